@@ -1,0 +1,12 @@
+# The magfx command: a thin layer of subcommands over the libraries.
+file(GLOB magfx_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/magfx/*.cpp)
+add_executable(magfx ${magfx_app_sources})
+magfx_set_warnings(magfx)
+target_link_libraries(magfx PRIVATE magfx::ref magfx::fixed Boost::program_options Boost::json)
+foreach(optional pipeline rtl vectors)
+  if(TARGET magfx::${optional})
+    target_link_libraries(magfx PRIVATE magfx::${optional})
+  endif()
+endforeach()
+target_compile_definitions(magfx PRIVATE MAGFX_VERSION="${PROJECT_VERSION}")
+install(TARGETS magfx)

@@ -1,0 +1,48 @@
+// magfx: command-line entry point; dispatches to the subcommands.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+#include "commands.hpp"
+
+namespace magfx::app {
+// Subcommand entry points, one file each (cmd_<name>.cpp).
+int cmd_version(int argc, char** argv);
+
+std::span<const command> all_commands() {
+  static constexpr command table[] = {
+      {"version", "print the magfx version", cmd_version},
+  };
+  return table;
+}
+}  // namespace magfx::app
+
+namespace {
+void print_usage() {
+  std::puts("usage: magfx <command> [options]   (magfx <command> --help for its options)\n");
+  std::puts("commands:");
+  for (const auto& c : magfx::app::all_commands())
+    std::printf("  %-12.*s %.*s\n", static_cast<int>(c.name.size()), c.name.data(),
+                static_cast<int>(c.summary.size()), c.summary.data());
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    print_usage();
+    return argc < 2 ? 2 : 0;
+  }
+  for (const auto& c : magfx::app::all_commands()) {
+    if (c.name == argv[1]) {
+      try {
+        return c.run(argc - 1, argv + 1);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "magfx %s: error: %s\n", argv[1], e.what());
+        return 1;
+      }
+    }
+  }
+  std::fprintf(stderr, "magfx: unknown command '%s'\n\n", argv[1]);
+  print_usage();
+  return 2;
+}

@@ -1,0 +1,15 @@
+# magfx_bench: one Google Benchmark binary; each bench_*.cpp adds its cases.
+# Speed claims are ratios against a baseline measured in the same run.
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+if(NOT bench_sources)
+  return()
+endif()
+add_executable(magfx_bench ${bench_sources})
+magfx_set_warnings(magfx_bench)
+target_link_libraries(magfx_bench PRIVATE magfx::fixed magfx::ref benchmark::benchmark_main)
+foreach(optional pipeline rtl vectors)
+  if(TARGET magfx::${optional})
+    target_link_libraries(magfx_bench PRIVATE magfx::${optional})
+  endif()
+endforeach()

@@ -1,0 +1,2 @@
+// Placeholder until the first real source lands.
+#include "magfx/ref/types.hpp"

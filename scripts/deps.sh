@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages magfx needs that are not installed yet.
+# Each package is named in README.md ("Dependencies") with the reason it is there.
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ clang           # build; clang++ for the cross-compiler determinism test
+  libeigen3-dev                         # ref/: double-precision reference model
+  libboost1.81-dev libboost-json1.81-dev libboost-program-options1.81-dev
+  libmpfr-dev libgmp-dev                # correctly rounded references (Boost.Multiprecision mpfr_float)
+  libgtest-dev libgmock-dev             # tests
+  libbenchmark-dev                      # bench/magfx_bench
+  gnuplot-nox                           # magfx budget plots
+  iverilog verilator yosys              # hdl/: simulators and synthesis
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "magfx: installing missing packages: ${missing[*]}"
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "magfx: not root; run as root or install them yourself" >&2
+    exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
