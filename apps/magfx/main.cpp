@@ -8,10 +8,16 @@
 namespace magfx::app {
 // Subcommand entry points, one file each (cmd_<name>.cpp).
 int cmd_version(int argc, char** argv);
+int cmd_calibrate(int argc, char** argv);
+int cmd_heading(int argc, char** argv);
+int cmd_cordic(int argc, char** argv);
 
 std::span<const command> all_commands() {
   static constexpr command table[] = {
       {"version", "print the magfx version", cmd_version},
+      {"calibrate", "fit a magnetometer calibration (eq. 7) to raw samples", cmd_calibrate},
+      {"heading", "heading per sample through the reference pipeline", cmd_heading},
+      {"cordic", "CORDIC atan2 accuracy: 16-bit exhaustive sweep, docs table", cmd_cordic},
   };
   return table;
 }

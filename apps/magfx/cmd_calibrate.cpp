@@ -1,0 +1,72 @@
+// magfx calibrate: fit a calibration (eq. 7) to raw magnetometer samples; summary and JSON.
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include "magfx/ref/calibration_json.hpp"
+#include "magfx/ref/fit.hpp"
+#include "magfx/ref/samples_io.hpp"
+
+namespace po = boost::program_options;
+
+namespace magfx::app {
+
+int cmd_calibrate(int argc, char** argv) {
+  po::options_description opts(
+      "magfx calibrate: fit offset, 3x3 matrix and field radius (eq. 7, M1 = MR (M - MR0)) to raw\n"
+      "magnetometer samples (x y z per line, comma or blank separated, '#' comments, optional\n"
+      "header; a header naming x, y, z selects those columns, e.g. t_s,x,y,z)");
+  std::string in, out, method_name = "ellipsoid-lm";
+  opts.add_options()("help,h", "show this help")(
+      "in", po::value(&in)->required(), "samples file")(
+      "method", po::value(&method_name)->default_value(method_name),
+      "six (the paper's eq. 10-19), ellipsoid (algebraic), ellipsoid-lm (refined)")(
+      "out", po::value(&out), "write the calibration JSON here")(
+      "allow-poor-coverage", "fit even if the samples lie nearly in a plane");
+  po::variables_map vm;
+  po::store(po::parse_command_line(argc, argv, opts), vm);
+  if (vm.count("help")) {
+    std::cout << opts << "\n";
+    return 0;
+  }
+  po::notify(vm);
+
+  const auto method = ref::parse_fit_method(method_name);
+  if (!method)
+    throw std::invalid_argument("--method '" + method_name +
+                                "': expected six, ellipsoid or ellipsoid-lm");
+  ref::FitOptions options;
+  options.allow_poor_coverage = vm.count("allow-poor-coverage") > 0;
+  const auto raw = ref::read_samples(in);
+  ref::FitResult r;
+  try {
+    r = ref::fit(raw, *method, options);
+  } catch (const ref::FitError& e) {
+    throw std::runtime_error(in + ": " + e.what());
+  }
+
+  const ref::Calibration& c = r.calibration;
+  std::printf("calibration of %s (%zu samples), method %s\n", in.c_str(), r.quality.samples,
+              std::string(ref::to_string(r.method)).c_str());
+  std::printf("  M1 = matrix * (raw - offset), |M1| = field_radius on the sphere\n");
+  std::printf("  offset        [%.6g, %.6g, %.6g]\n", c.offset(0), c.offset(1), c.offset(2));
+  for (int i = 0; i < 3; ++i)
+    std::printf("  %s [%.6f, %.6f, %.6f]\n", i == 0 ? "matrix       " : "             ",
+                c.matrix(i, 0), c.matrix(i, 1), c.matrix(i, 2));
+  std::printf("  field_radius  %.6g\n", c.field_radius);
+  std::printf("  residual spread %.3f %%, fit error %.3f %%, coverage %.1f %% of %d cells, "
+              "condition number %.3g",
+              r.quality.residual_spread_pct, r.quality.fit_error_pct, 100 * r.quality.coverage,
+              ref::coverage_cells, r.quality.condition_number);
+  if (r.method == ref::FitMethod::ellipsoid_lm) std::printf(", %d LM iterations", r.iterations);
+  std::printf("\n");
+  if (!out.empty()) {
+    ref::write_calibration_json(r, out);
+    std::printf("wrote %s\n", out.c_str());
+  }
+  return 0;
+}
+
+}  // namespace magfx::app

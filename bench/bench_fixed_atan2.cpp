@@ -1,0 +1,76 @@
+// Throughput of the bit-exact CORDIC atan2 (batch and scalar) against std::atan2 on the same
+// pre-generated 16-bit input pairs. Claims are ratios to fixed/atan2/std in the same run.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "magfx/fixed/cordic_atan2.hpp"
+
+namespace {
+
+constexpr std::size_t pairs = 4096;
+
+struct inputs {
+  std::vector<std::int32_t> y, x;
+  std::vector<double> yd, xd;  // the same pairs as doubles (conversion outside the timed loop)
+  inputs() {
+    std::mt19937 gen(12345);  // fixed seed: every run times the same data
+    std::uniform_int_distribution<std::int32_t> d(-32768, 32767);
+    for (std::size_t k = 0; k < pairs; ++k) {
+      y.push_back(d(gen));
+      x.push_back(d(gen));
+      yd.push_back(y.back());
+      xd.push_back(x.back());
+    }
+  }
+};
+
+const inputs& data() {
+  static const inputs in;
+  return in;
+}
+
+void bm_std(benchmark::State& state) {
+  const auto& in = data();
+  std::vector<double> out(pairs);
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < pairs; ++k) out[k] = std::atan2(in.yd[k], in.xd[k]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pairs));
+}
+
+void bm_cordic16(benchmark::State& state) {
+  const auto& in = data();
+  const magfx::fixed::cordic_atan2 atan2{magfx::fixed::cordic_atan2_config::sized(16, 16)};
+  std::vector<std::uint32_t> out(pairs);
+  for (auto _ : state) {
+    atan2.batch(in.y, in.x, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pairs));
+}
+
+void bm_cordic16_scalar(benchmark::State& state) {
+  const auto& in = data();
+  const magfx::fixed::cordic_atan2 atan2{magfx::fixed::cordic_atan2_config::sized(16, 16)};
+  std::vector<std::uint32_t> out(pairs);
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < pairs; ++k)
+      out[k] = static_cast<std::uint32_t>(atan2(in.y[k], in.x[k]).angle);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pairs));
+}
+
+}  // namespace
+
+BENCHMARK(bm_std)->Name("fixed/atan2/std");
+BENCHMARK(bm_cordic16)->Name("fixed/atan2/cordic16");
+BENCHMARK(bm_cordic16_scalar)->Name("fixed/atan2/cordic16_scalar");

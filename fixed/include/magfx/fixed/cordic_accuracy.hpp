@@ -1,0 +1,276 @@
+// Verification support for cordic_atan2 (not part of the bit-exact datapath): error against a
+// reference (double atan2, Boost.Multiprecision near decision thresholds), statistics by input
+// magnitude octave, and a threaded sweep over all pairs or a seeded sample (docs/cordic.md).
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <boost/math/constants/constants.hpp>
+#include <boost/multiprecision/cpp_bin_float.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "magfx/fixed/binary_angle.hpp"
+#include "magfx/fixed/cordic_atan2.hpp"
+
+namespace magfx::fixed {
+
+/// Bound on |error_lsb_double - exact error| for W <= 40: double atan2 (glibc, <= 1 ulp) times
+/// 2^W / (2 pi) (one more rounding) is within 4 ulp of a value < 2^(W-1) LSB, 4 * 2^(W-53) LSB;
+/// the subtraction from an integer < 2^W adds <= 2^(W-53). Rounded up to 2^(W-48).
+inline double reference_margin_lsb(int angle_bits) { return std::ldexp(1.0, angle_bits - 48); }
+
+/// Signed error (output LSB, in [-2^(W-1), 2^(W-1))) of binary angle `angle` against the exact
+/// atan2(y, x), from double atan2: accurate to reference_margin_lsb(W).
+inline double atan2_error_lsb(std::uint64_t angle, int angle_bits, std::int64_t y, std::int64_t x) {
+  const double scale = std::ldexp(1.0, angle_bits) / (2.0 * std::numbers::pi);
+  const double ref = std::atan2(static_cast<double>(y), static_cast<double>(x)) * scale;
+  const double turn = std::ldexp(1.0, angle_bits);
+  double e = static_cast<double>(angle) - ref;  // ref in (-2^(W-1), 2^(W-1)], angle in [0, 2^W)
+  if (e >= turn / 2) e -= turn;
+  if (e < -turn / 2) e += turn;
+  return e;
+}
+
+/// The same error computed with 50 decimal digits (Boost.Multiprecision cpp_bin_float_50): used
+/// only where the double result is within the margin of a threshold being decided.
+inline double atan2_error_lsb_precise(std::uint64_t angle, int angle_bits, std::int64_t y,
+                                      std::int64_t x) {
+  using mp = boost::multiprecision::cpp_bin_float_50;
+  const mp turn = ldexp(mp(1), angle_bits);
+  const mp ref = atan2(mp(y), mp(x)) * turn / (2 * boost::math::constants::pi<mp>());
+  mp e = mp(angle) - ref;
+  if (e >= turn / 2) e -= turn;
+  if (e < -turn / 2) e += turn;
+  return static_cast<double>(e);
+}
+
+/// |error| > bound, decided exactly: double when clear by the margin, else the precise path.
+inline bool atan2_error_exceeds(double err, double bound, std::uint64_t angle, int angle_bits,
+                                std::int64_t y, std::int64_t x) {
+  const double m = reference_margin_lsb(angle_bits);
+  if (std::fabs(err) > bound + m) return true;
+  if (std::fabs(err) < bound - m) return false;
+  return std::fabs(atan2_error_lsb_precise(angle, angle_bits, y, x)) > bound;
+}
+
+/// Error statistics of the inputs whose length is in [2^octave, 2^(octave+1)).
+struct cordic_octave_stats {
+  std::uint64_t count = 0;   ///< pairs in the bin
+  double max_abs_lsb = 0.0;  ///< max |error|, output LSB
+  double sum_sq_lsb = 0.0;   ///< sum of squared errors (RMS = sqrt(sum / count))
+  std::int64_t worst_y = 0, worst_x = 0;  ///< an input attaining max_abs_lsb
+  [[nodiscard]] double rms_lsb() const { return count ? std::sqrt(sum_sq_lsb / static_cast<double>(count)) : 0.0; }
+  void add(double err, std::int64_t y, std::int64_t x) {
+    ++count;
+    sum_sq_lsb += err * err;
+    if (std::fabs(err) > max_abs_lsb) {
+      max_abs_lsb = std::fabs(err);
+      worst_y = y;
+      worst_x = x;
+    }
+  }
+  void merge(const cordic_octave_stats& o) {
+    count += o.count;
+    sum_sq_lsb += o.sum_sq_lsb;
+    if (o.max_abs_lsb > max_abs_lsb) {
+      max_abs_lsb = o.max_abs_lsb;
+      worst_y = o.worst_y;
+      worst_x = o.worst_x;
+    }
+  }
+};
+
+/// Octave of |(x, y)| > 0: floor(log2 sqrt(x^2 + y^2)) = floor((bit_width(x^2 + y^2) - 1) / 2),
+/// exact in integers.
+inline int magnitude_octave(std::int64_t y, std::int64_t x) {
+  const auto r2 = static_cast<std::uint64_t>(x * x) + static_cast<std::uint64_t>(y * y);
+  return (static_cast<int>(std::bit_width(r2)) - 1) / 2;
+}
+
+/// Result of a sweep.
+struct cordic_sweep_result {
+  std::vector<cordic_octave_stats> octaves;  ///< index = octave; (0, 0) is excluded
+  std::uint64_t pairs = 0;                   ///< pairs evaluated (including (0, 0))
+  std::uint64_t batch_mismatches = 0;        ///< batch() != operator() (must be 0)
+  std::uint64_t budget_violations = 0;       ///< |error| > cordic_atan2_error_bound_lsb
+  std::int64_t first_bad_y = 0, first_bad_x = 0;  ///< an offending pair, if any
+  double seconds = 0.0;                      ///< wall time
+
+  /// Max |error| over octaves >= min_octave.
+  [[nodiscard]] double max_error_from(int min_octave) const {
+    double m = 0.0;
+    for (std::size_t b = static_cast<std::size_t>(std::max(min_octave, 0)); b < octaves.size(); ++b)
+      m = std::max(m, octaves[b].max_abs_lsb);
+    return m;
+  }
+  /// Merged statistics over octaves >= min_octave.
+  [[nodiscard]] cordic_octave_stats merged_from(int min_octave) const {
+    cordic_octave_stats s;
+    for (std::size_t b = static_cast<std::size_t>(std::max(min_octave, 0)); b < octaves.size(); ++b)
+      s.merge(octaves[b]);
+    return s;
+  }
+};
+
+/// Evaluate rows of pairs: `rows` calls of make_row(r, y, x) fill equal-length y/x buffers; each
+/// pair is run through batch() and operator(), compared, and its error binned and checked against
+/// the budget. Threads take rows from a shared counter; progress(done_rows) is called from
+/// thread 0 (may be empty).
+inline cordic_sweep_result cordic_sweep_rows(
+    const cordic_atan2& atan2, std::uint64_t rows, std::size_t row_length,
+    const std::function<void(std::uint64_t, std::vector<std::int32_t>&, std::vector<std::int32_t>&)>&
+        make_row,
+    unsigned threads, const std::function<void(std::uint64_t)>& progress = {}) {
+  const auto& cfg = atan2.config();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::atomic<std::uint64_t> next{0};
+  std::mutex mu;
+  cordic_sweep_result total;
+  total.octaves.resize(static_cast<std::size_t>(cfg.input_bits + 1));
+  const double bound_fixed = cordic_atan2_error_bound_lsb(
+      cfg.angle_bits, cfg.iterations, cfg.xy_guard_bits, cfg.angle_guard_bits, cfg.final_rounding,
+      std::numeric_limits<double>::infinity());
+  const double bound_path_at_1 =
+      cordic_atan2_error_bound_lsb(cfg.angle_bits, cfg.iterations, cfg.xy_guard_bits,
+                                   cfg.angle_guard_bits, cfg.final_rounding, 1.0) -
+      bound_fixed;
+  auto work = [&](unsigned id) {
+    cordic_sweep_result local;
+    local.octaves.resize(total.octaves.size());
+    std::vector<std::int32_t> y(row_length), x(row_length);
+    std::vector<std::uint32_t> a(row_length);
+    bool have_bad = false;
+    for (std::uint64_t r; (r = next.fetch_add(1)) < rows;) {
+      make_row(r, y, x);
+      atan2.batch(y, x, a);
+      for (std::size_t k = 0; k < row_length; ++k) {
+        const cordic_atan2_result s = atan2(y[k], x[k]);
+        ++local.pairs;
+        const bool mismatch = s.angle != a[k];
+        local.batch_mismatches += mismatch ? 1U : 0U;
+        if (y[k] == 0 && x[k] == 0) continue;
+        const double err = atan2_error_lsb(s.angle, cfg.angle_bits, y[k], x[k]);
+        // |v| from the exact integer x^2 + y^2 (one rounding in sqrt); the budget is
+        // fixed + path_at_1 / |v| with the same terms as cordic_atan2_error_bound_lsb.
+        const double r2 = static_cast<double>(std::int64_t{x[k]} * x[k] + std::int64_t{y[k]} * y[k]);
+        const double bound = bound_fixed + bound_path_at_1 / std::sqrt(r2);
+        const bool bad = atan2_error_exceeds(err, bound, s.angle, cfg.angle_bits, y[k], x[k]);
+        local.budget_violations += bad ? 1U : 0U;
+        if ((bad || mismatch) && !have_bad) {
+          have_bad = true;
+          local.first_bad_y = y[k];
+          local.first_bad_x = x[k];
+        }
+        local.octaves[static_cast<std::size_t>(magnitude_octave(y[k], x[k]))].add(err, y[k], x[k]);
+      }
+      if (id == 0 && progress) progress(std::min(next.load(), rows));
+    }
+    const std::lock_guard<std::mutex> lock(mu);
+    total.pairs += local.pairs;
+    if (have_bad && total.batch_mismatches + total.budget_violations == 0) {
+      total.first_bad_y = local.first_bad_y;
+      total.first_bad_x = local.first_bad_x;
+    }
+    total.batch_mismatches += local.batch_mismatches;
+    total.budget_violations += local.budget_violations;
+    for (std::size_t b = 0; b < total.octaves.size(); ++b) total.octaves[b].merge(local.octaves[b]);
+  };
+  threads = std::max(threads, 1U);
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& t : pool) t.join();
+  total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return total;
+}
+
+/// A Markdown table of a sweep by magnitude octave: pairs, max |error| (LSB, degrees), RMS (LSB).
+inline std::string format_octave_table(const cordic_sweep_result& r, int angle_bits) {
+  std::ostringstream os;
+  const double deg = 360.0 / std::ldexp(1.0, angle_bits);
+  os << "| length of (x, y) | pairs | max error (LSB) | max error (deg) | RMS (LSB) | worst (y, x) |\n"
+     << "|---|---:|---:|---:|---:|---|\n";
+  char line[256];
+  for (std::size_t b = 0; b < r.octaves.size(); ++b) {
+    const auto& o = r.octaves[b];
+    if (o.count == 0) continue;
+    char worst[64] = "-";  // no worst pair when every error is 0
+    if (o.max_abs_lsb > 0)
+      std::snprintf(worst, sizeof worst, "(%lld, %lld)", static_cast<long long>(o.worst_y),
+                    static_cast<long long>(o.worst_x));
+    std::snprintf(line, sizeof line, "| [2^%zu, 2^%zu) | %llu | %.4f | %.6f | %.4f | %s |\n", b,
+                  b + 1, static_cast<unsigned long long>(o.count), o.max_abs_lsb,
+                  o.max_abs_lsb * deg, o.rms_lsb(), worst);
+    os << line;
+  }
+  return os.str();
+}
+
+/// Every pair of input_bits-bit inputs (one row per y value). input_bits <= 16.
+inline cordic_sweep_result cordic_sweep_exhaustive(const cordic_atan2& atan2, unsigned threads,
+                                                   const std::function<void(std::uint64_t)>& progress = {}) {
+  const int n = atan2.config().input_bits;
+  if (n > 16) throw std::invalid_argument("cordic_sweep_exhaustive: input_bits above 16");
+  const std::int32_t lo = -(1 << (n - 1));
+  const std::size_t len = std::size_t{1} << n;
+  return cordic_sweep_rows(
+      atan2, len, len,
+      [lo](std::uint64_t r, std::vector<std::int32_t>& y, std::vector<std::int32_t>& x) {
+        for (std::size_t k = 0; k < x.size(); ++k) {
+          y[k] = lo + static_cast<std::int32_t>(r);
+          x[k] = lo + static_cast<std::int32_t>(k);
+        }
+      },
+      threads, progress);
+}
+
+/// A seeded sample: `rows` rows of 4096 pairs; even rows uniform over the full input range, odd
+/// rows octave-stratified (octave uniform in [N-8, N-1], then x, y uniform in [-2^b, 2^b)); row 0
+/// also holds the corners (0, +-1, +-max, min in every combination). Reproducible from the seed.
+inline cordic_sweep_result cordic_sweep_sample(const cordic_atan2& atan2, std::uint64_t rows,
+                                               std::uint64_t seed, unsigned threads) {
+  const int n = atan2.config().input_bits;
+  const std::int64_t lo = -(std::int64_t{1} << (n - 1)), hi = -lo - 1;
+  return cordic_sweep_rows(
+      atan2, rows, 4096,
+      [=](std::uint64_t r, std::vector<std::int32_t>& y, std::vector<std::int32_t>& x) {
+        std::mt19937_64 gen(seed ^ (r * 0x9E3779B97F4A7C15ULL));
+        for (std::size_t k = 0; k < x.size(); ++k) {
+          std::int64_t a = lo, b = hi;
+          if (r % 2 == 1) {
+            const int oct = std::uniform_int_distribution<int>(std::max(n - 8, 1), n - 1)(gen);
+            b = (std::int64_t{1} << oct) - 1;
+            a = -(std::int64_t{1} << oct);
+          }
+          std::uniform_int_distribution<std::int64_t> d(a, b);
+          y[k] = static_cast<std::int32_t>(d(gen));
+          x[k] = static_cast<std::int32_t>(d(gen));
+        }
+        if (r == 0) {
+          const std::int64_t corners[] = {0, 1, -1, hi, lo, hi - 1, lo + 1};
+          std::size_t k = 0;
+          for (const auto cy : corners)
+            for (const auto cx : corners) {
+              y[k] = static_cast<std::int32_t>(cy);
+              x[k] = static_cast<std::int32_t>(cx);
+              ++k;
+            }
+        }
+      },
+      threads);
+}
+
+}  // namespace magfx::fixed

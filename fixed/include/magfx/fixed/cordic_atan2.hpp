@@ -1,0 +1,297 @@
+// Bit-exact CORDIC vectoring atan2(y, x): binary-angle output and magnitude, runtime configured,
+// built from public micro-steps (pre_rotate, iterate, finish) that the rtl-model reuses.
+//
+//   magfx::fixed::cordic_atan2 atan2{magfx::fixed::cordic_atan2_config::sized(16, 16)};
+//   auto r = atan2(y, x);        // r.angle: 16-bit binary angle, r.magnitude: |(x, y)| rounded
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "magfx/fixed/binary_angle.hpp"
+#include "magfx/fixed/cordic_sizing.hpp"
+#include "magfx/fixed/cordic_table.hpp"
+#include "magfx/fixed/int128.hpp"
+#include "magfx/fixed/rounding.hpp"
+
+namespace magfx::fixed {
+
+/// Configuration of a CORDIC vectoring unit (see docs/cordic.md for formats and widths).
+struct cordic_atan2_config {
+  int input_bits = 16;        ///< x, y: signed two's complement, most negative value included
+  int angle_bits = 16;        ///< output binary angle W: unsigned, 2^W = one turn
+  int iterations = 19;        ///< micro-rotations i = 0 .. iterations-1
+  int xy_guard_bits = 11;     ///< G: fraction bits added to x, y before the iterations
+  int angle_guard_bits = 10;  ///< Ga: extra fraction bits of the angle accumulator and table
+  rounding final_rounding = rounding::half_to_even;  ///< angle (and magnitude) output rounding
+  bool compensate_gain = true;  ///< magnitude multiplied by round(2^30 / K_n) (one constant)
+
+  /// Inputs x, y, config from default_cordic_atan2_sizing(input_bits, angle_bits).
+  static cordic_atan2_config sized(int input_bits, int angle_bits) {
+    const cordic_sizing s = default_cordic_atan2_sizing(input_bits, angle_bits);
+    cordic_atan2_config c;
+    c.input_bits = input_bits;
+    c.angle_bits = angle_bits;
+    c.iterations = s.iterations;
+    c.xy_guard_bits = s.xy_guard_bits;
+    c.angle_guard_bits = s.angle_guard_bits;
+    return c;
+  }
+
+  /// Internal signed x/y register width: input_bits + 2 + G (|v| <= sqrt2 2^(N-1), gain < 1.65).
+  [[nodiscard]] int datapath_bits() const noexcept { return input_bits + 2 + xy_guard_bits; }
+  /// Accumulator fraction bits per turn: W + Ga (signed accumulator, |z| < 2^(W+Ga-1)).
+  [[nodiscard]] int accumulator_bits() const noexcept { return angle_bits + angle_guard_bits; }
+
+  /// Throws std::invalid_argument naming the first invalid field and its value.
+  void validate() const {
+    auto fail = [](const char* field, int v, const char* range) {
+      throw std::invalid_argument(std::string("cordic_atan2_config: ") + field + " = " +
+                                  std::to_string(v) + " outside " + range);
+    };
+    if (input_bits < 2 || input_bits > 32) fail("input_bits", input_bits, "2..32");
+    if (angle_bits < 3 || angle_bits > 40) fail("angle_bits", angle_bits, "3..40");
+    if (iterations < 1 || iterations > 48) fail("iterations", iterations, "1..48");
+    if (xy_guard_bits < 0 || datapath_bits() > 62)
+      fail("xy_guard_bits", xy_guard_bits, "0..(60 - input_bits)");
+    if (angle_guard_bits < 0 || accumulator_bits() > 60)
+      fail("angle_guard_bits", angle_guard_bits, "0..(60 - angle_bits)");
+  }
+};
+
+/// Output of cordic_atan2.
+struct cordic_atan2_result {
+  std::uint64_t angle;     ///< atan2(y, x) as a binary angle of angle_bits bits (0 for (0, 0))
+  std::int64_t magnitude;  ///< |(x, y)| in input units; times K_n unless compensate_gain
+  friend bool operator==(const cordic_atan2_result&, const cordic_atan2_result&) = default;
+};
+
+/// Register contents between micro-steps.
+struct cordic_atan2_state {
+  std::int64_t x;  ///< x register (G guard bits), >= 0 after pre_rotate
+  std::int64_t y;  ///< y register, driven toward 0
+  std::int64_t z;  ///< angle accumulator, 2^-(W+Ga) turn units
+  bool swapped;    ///< octant fold: |y| > |x|, so x and y were exchanged
+  bool x_negative; ///< x < 0 (reflected about the y axis)
+  bool y_negative; ///< y < 0 (reflected about the x axis)
+  bool on_axis;    ///< min(|x|, |y|) == 0: first-octant angle exactly 0
+  bool diagonal;   ///< |x| == |y| != 0: first-octant angle exactly 45 degrees
+  friend bool operator==(const cordic_atan2_state&, const cordic_atan2_state&) = default;
+};
+
+/// CORDIC vectoring atan2. Octant pre-rotation (abs, swap) brings every input into
+/// 0 <= y <= x, n micro-rotations drive y to 0 accumulating the angle, and finish() rounds the
+/// first-octant angle once and unfolds it exactly, so the result is exactly symmetric under the
+/// eight reflections of the square (odd in y, mirror in x, swap of x and y).
+class cordic_atan2 {
+ public:
+  /// Validates cfg (std::invalid_argument) and computes the angle table and gain constant.
+  explicit cordic_atan2(const cordic_atan2_config& cfg) : cfg_(cfg) {
+    cfg_.validate();
+    table_ = cordic_angle_table(cfg_.iterations, cfg_.accumulator_bits());
+    inverse_gain_ = inverse_gain(cfg_.iterations);
+    if (batch_uses_int32())
+      for (const std::int64_t t : table_) table32_.push_back(static_cast<std::int32_t>(t));
+  }
+
+  [[nodiscard]] const cordic_atan2_config& config() const noexcept { return cfg_; }
+  /// Table entry i: round(atan(2^-i) / 2 pi * 2^(W+Ga)).
+  [[nodiscard]] std::span<const std::int64_t> angle_table() const noexcept { return table_; }
+  /// round(2^30 / K_n), the unsigned Q0.30 gain compensation constant.
+  [[nodiscard]] std::int64_t inverse_gain_q30() const noexcept { return inverse_gain_; }
+
+  /// Throws std::out_of_range unless v fits input_bits signed bits.
+  void check_input(std::int64_t v, const char* name) const {
+    const std::int64_t lim = std::int64_t{1} << (cfg_.input_bits - 1);
+    if (v < -lim || v >= lim)
+      throw std::out_of_range(std::string("cordic_atan2: input ") + name + " = " +
+                              std::to_string(v) + " outside signed " +
+                              std::to_string(cfg_.input_bits) + "-bit range");
+  }
+
+  /// Octant fold: x' = max(|x|, |y|) 2^G, y' = min(|x|, |y|) 2^G, z = 0, flags recorded.
+  [[nodiscard]] cordic_atan2_state pre_rotate(std::int64_t y, std::int64_t x) const {
+    check_input(y, "y");
+    check_input(x, "x");
+    const std::int64_t ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
+    const bool swap = ay > ax;
+    const std::int64_t hi = swap ? ay : ax, lo = swap ? ax : ay;
+    const int g = cfg_.xy_guard_bits;
+    return {hi << g, lo << g, 0, swap, x < 0, y < 0, lo == 0, lo == hi && lo != 0};
+  }
+
+  /// Micro-rotation i: floor shifts, direction from the sign of y (y >= 0 rotates clockwise:
+  /// x += y >> i, y -= x >> i, z += t_i; y < 0 the opposite). Branchless: m = sign mask of y and
+  /// (v ^ m) - m is v or -v, as the batch lanes do.
+  [[nodiscard]] cordic_atan2_state iterate(cordic_atan2_state s, int i) const noexcept {
+    const std::int64_t xs = s.x >> i, ys = s.y >> i;  // arithmetic shift = floor (C++20)
+    const std::int64_t t = table_[static_cast<std::size_t>(i)];
+    const std::int64_t m = s.y >> 63;  // 0 when y >= 0, -1 when y < 0
+    s.x += (ys ^ m) - m;
+    s.y -= (xs ^ m) - m;
+    s.z += (t ^ m) - m;
+    return s;
+  }
+
+  /// Round the accumulator to W bits (final_rounding), apply the exact axis/diagonal values,
+  /// unfold the octant modulo 2^W; magnitude = x with G removed (times the inverse gain).
+  [[nodiscard]] cordic_atan2_result finish(const cordic_atan2_state& s) const noexcept {
+    const int w = cfg_.angle_bits;
+    std::int64_t r = shift_right(s.z, cfg_.angle_guard_bits, cfg_.final_rounding);
+    if (s.on_axis) r = 0;
+    if (s.diagonal) r = std::int64_t{1} << (w - 3);
+    const std::int64_t quarter = std::int64_t{1} << (w - 2), half = std::int64_t{1} << (w - 1);
+    std::int64_t a = s.swapped ? quarter - r : r;
+    if (s.x_negative) a = half - a;
+    if (s.y_negative) a = -a;
+    std::int64_t mag = 0;
+    if (cfg_.compensate_gain)
+      mag = static_cast<std::int64_t>(shift_right(static_cast<i128>(s.x) * inverse_gain_,
+                                                  cfg_.xy_guard_bits + inverse_gain_bits,
+                                                  cfg_.final_rounding));
+    else
+      mag = shift_right(s.x, cfg_.xy_guard_bits, cfg_.final_rounding);
+    return {wrap_angle(a, w), mag};
+  }
+
+  /// atan2(y, x) and |(x, y)|: pre_rotate, iterations 0..n-1, finish.
+  [[nodiscard]] cordic_atan2_result operator()(std::int64_t y, std::int64_t x) const {
+    cordic_atan2_state s = pre_rotate(y, x);
+    for (int i = 0; i < cfg_.iterations; ++i) s = iterate(s, i);
+    return finish(s);
+  }
+
+  /// True if batch() runs in int32 lanes (datapath and accumulator fit 31 bits, W <= 32).
+  [[nodiscard]] bool batch_uses_int32() const noexcept {
+    return cfg_.datapath_bits() <= 31 && cfg_.accumulator_bits() <= 30 && cfg_.angle_bits <= 32;
+  }
+
+  /// Angles of many pairs, equal to operator()(y[k], x[k]).angle for every k. Branchless blocks
+  /// of int32 lanes (auto-vectorised) when batch_uses_int32(), else the scalar path.
+  /// Throws std::invalid_argument on size mismatch or angle_bits > 32, std::out_of_range on an
+  /// input outside input_bits.
+  void batch(std::span<const std::int32_t> y, std::span<const std::int32_t> x,
+             std::span<std::uint32_t> angle) const;
+
+ private:
+  template <rounding R>
+  void batch_block32(const std::int32_t* y, const std::int32_t* x, std::uint32_t* out,
+                     std::size_t count) const noexcept;
+
+  cordic_atan2_config cfg_;
+  std::vector<std::int64_t> table_;
+  std::vector<std::int32_t> table32_;  // the same table for the int32 batch lanes
+  std::int64_t inverse_gain_ = 0;
+};
+
+template <rounding R>
+void cordic_atan2::batch_block32(const std::int32_t* y, const std::int32_t* x, std::uint32_t* out,
+                                 std::size_t count) const noexcept {
+  // Lanes of 16 pairs: small enough that the registers of a whole block stay in vector registers
+  // across all micro-rotations (no loads/stores inside the iteration loop).
+  constexpr std::size_t block = 16;
+  const int g = cfg_.xy_guard_bits, ga = cfg_.angle_guard_bits, w = cfg_.angle_bits;
+  const int n = cfg_.iterations;
+  const std::uint32_t mask = w == 32 ? ~0U : (1U << w) - 1U;
+  const auto quarter = static_cast<std::int32_t>(1U << (w - 2));
+  const auto half = static_cast<std::uint32_t>(1U << (w - 1));
+  const auto eighth = static_cast<std::int32_t>(1U << (w - 3));
+  for (std::size_t base = 0; base < count; base += block) {
+    const std::size_t m = std::min(block, count - base);
+    std::int32_t xin[block] = {}, yin[block] = {};  // a short tail is padded with (0, 0)
+    for (std::size_t k = 0; k < m; ++k) {
+      xin[k] = x[base + k];
+      yin[k] = y[base + k];
+    }
+    std::int32_t bx[block], by[block], bz[block], flags[block];
+    for (std::size_t k = 0; k < block; ++k) {  // octant fold, flags packed in one lane
+      const std::int32_t xv = xin[k], yv = yin[k];
+      const std::int32_t sx = xv >> 31, sy = yv >> 31;
+      const std::int32_t ax = (xv ^ sx) - sx, ay = (yv ^ sy) - sy;
+      const std::int32_t sw = -static_cast<std::int32_t>(ay > ax);
+      const std::int32_t hi = (ax & ~sw) | (ay & sw), lo = (ay & ~sw) | (ax & sw);
+      bx[k] = static_cast<std::int32_t>(static_cast<std::uint32_t>(hi) << g);
+      by[k] = static_cast<std::int32_t>(static_cast<std::uint32_t>(lo) << g);
+      bz[k] = 0;
+      flags[k] = (sw & 1) | (sx & 2) | (sy & 4) | (static_cast<std::int32_t>(lo == 0) << 3) |
+                 (static_cast<std::int32_t>(lo == hi && lo != 0) << 4);
+    }
+    for (int i = 0; i < n; ++i) {  // one micro-rotation over the block: shifts, adds, sign masks
+      const std::int32_t t = table32_[static_cast<std::size_t>(i)];
+      for (std::size_t k = 0; k < block; ++k) {
+        const std::int32_t xv = bx[k], yv = by[k];
+        const std::int32_t s = yv >> 31;  // 0 when y >= 0, -1 when y < 0
+        const std::int32_t xs = xv >> i, ys = yv >> i;
+        bx[k] = xv + ((ys ^ s) - s);
+        by[k] = yv - ((xs ^ s) - s);
+        bz[k] = bz[k] + ((t ^ s) - s);
+      }
+    }
+    std::uint32_t res[block];
+    for (std::size_t k = 0; k < block; ++k) {
+      auto r = static_cast<std::int32_t>(shift_right<R>(std::int64_t{bz[k]}, ga));
+      const std::int32_t f = flags[k];
+      const std::int32_t axis = -((f >> 3) & 1), diag = -((f >> 4) & 1);
+      r = (r & ~axis) & ~diag;
+      r |= eighth & diag;
+      const std::int32_t sw = -(f & 1);
+      const std::int32_t a1 = (r & ~sw) | ((quarter - r) & sw);
+      const auto ua1 = static_cast<std::uint32_t>(a1);
+      const std::uint32_t sxm = 0U - static_cast<std::uint32_t>((f >> 1) & 1);
+      const std::uint32_t sym = 0U - static_cast<std::uint32_t>((f >> 2) & 1);
+      const std::uint32_t a2 = (ua1 & ~sxm) | ((half - ua1) & sxm);
+      const std::uint32_t a3 = (a2 ^ sym) - sym;  // -a2 when y < 0, mod 2^32
+      res[k] = a3 & mask;
+    }
+    for (std::size_t k = 0; k < m; ++k) out[base + k] = res[k];
+  }
+}
+
+inline void cordic_atan2::batch(std::span<const std::int32_t> y, std::span<const std::int32_t> x,
+                                std::span<std::uint32_t> angle) const {
+  if (y.size() != x.size() || y.size() != angle.size())
+    throw std::invalid_argument("cordic_atan2::batch: y, x and angle sizes differ (" +
+                                std::to_string(y.size()) + ", " + std::to_string(x.size()) +
+                                ", " + std::to_string(angle.size()) + ")");
+  if (cfg_.angle_bits > 32)
+    throw std::invalid_argument("cordic_atan2::batch: angle_bits = " +
+                                std::to_string(cfg_.angle_bits) + " above 32");
+  // Range check first (a vectorisable min/max pass), then name the first offender.
+  const std::int64_t lim = std::int64_t{1} << (cfg_.input_bits - 1);
+  std::int32_t lo = 0, hi = 0;
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    lo = std::min({lo, y[k], x[k]});
+    hi = std::max({hi, y[k], x[k]});
+  }
+  if (lo < -lim || hi >= lim) {
+    for (std::size_t k = 0; k < y.size(); ++k) {
+      check_input(y[k], ("y[" + std::to_string(k) + "]").c_str());
+      check_input(x[k], ("x[" + std::to_string(k) + "]").c_str());
+    }
+  }
+  if (!batch_uses_int32()) {
+    for (std::size_t k = 0; k < y.size(); ++k)
+      angle[k] = static_cast<std::uint32_t>((*this)(y[k], x[k]).angle);
+    return;
+  }
+  using R = rounding;
+  const std::int32_t *py = y.data(), *px = x.data();
+  std::uint32_t* pa = angle.data();
+  const std::size_t n = y.size();
+  switch (cfg_.final_rounding) {
+    case R::trunc_to_neg_inf: return batch_block32<R::trunc_to_neg_inf>(py, px, pa, n);
+    case R::trunc_to_zero: return batch_block32<R::trunc_to_zero>(py, px, pa, n);
+    case R::half_to_pos_inf: return batch_block32<R::half_to_pos_inf>(py, px, pa, n);
+    case R::half_to_zero: return batch_block32<R::half_to_zero>(py, px, pa, n);
+    case R::half_away_from_zero: return batch_block32<R::half_away_from_zero>(py, px, pa, n);
+    case R::half_to_neg_inf: return batch_block32<R::half_to_neg_inf>(py, px, pa, n);
+    case R::half_to_even: return batch_block32<R::half_to_even>(py, px, pa, n);
+    case R::half_to_odd: return batch_block32<R::half_to_odd>(py, px, pa, n);
+  }
+}
+
+}  // namespace magfx::fixed

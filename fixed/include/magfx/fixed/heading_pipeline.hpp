@@ -1,0 +1,141 @@
+// The bit-exact heading pipeline: raw magnetometer counts (and attitude) to a binary-angle
+// heading, stage by stage, as configured by a pipeline_spec. docs/pipeline.md gives the exact
+// integer formula of every stage; rtl-model/ and hdl/ reproduce them bit for bit.
+//
+//   magfx::fixed::heading_pipeline p(spec, constants);  // constants: quantised calibration
+//   magfx::fixed::pipeline_stages st = p.run(input);     // every intermediate, raw integers
+//   std::uint64_t heading = st.heading;                  // spec.heading_bits binary angle
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "magfx/fixed/binary_angle.hpp"
+#include "magfx/fixed/cordic_atan2.hpp"
+#include "magfx/fixed/cordic_rotate.hpp"
+#include "magfx/fixed/matrix.hpp"
+#include "magfx/fixed/pipeline_spec.hpp"
+#include "magfx/fixed/telemetry.hpp"
+
+namespace magfx::fixed {
+
+/// The per-unit constants of a pipeline, already quantised to the spec's formats.
+struct pipeline_constants {
+  struct sensor_constants {
+    std::array<std::int64_t, 3> offset{};  ///< MR0, spec.offset format (raw counts, offset.frac)
+    std::array<std::int64_t, 9> matrix{};  ///< MR row-major, spec.matrix format
+  };
+  std::array<sensor_constants, 2> sensor{};  ///< [1] is used only when spec.sensors == 2
+  std::array<std::int64_t, 5> deviation{};   ///< A, B, C, D, E: spec.deviation_coef, heading LSBs
+  std::int64_t declination = 0;              ///< spec.deviation_coef, heading LSBs (east positive)
+};
+
+/// One sample's inputs.
+struct pipeline_input {
+  std::array<std::array<std::int64_t, 3>, 2> mag{};  ///< raw counts, signed mag_bits; [1] dual only
+  std::uint64_t pitch = 0;                           ///< attitude_bits binary angle (angles source)
+  std::uint64_t roll = 0;                            ///< attitude_bits binary angle (angles source)
+  std::array<std::int64_t, 3> accel{};               ///< counts, signed accel_bits (accelerometer)
+};
+
+/// Every intermediate of one sample, as raw integers in the formats named beside them.
+struct pipeline_stages {
+  std::array<std::array<std::int64_t, 3>, 2> centred{};  ///< mag * 2^offset.frac - offset (exact)
+  std::array<std::int64_t, 3> calibrated{};  ///< M1 = MR (M - MR0) (dual: the two averaged)
+  std::uint64_t pitch = 0, roll = 0;         ///< attitude_bits binary angles
+  std::int64_t cos_pitch = 0, sin_pitch = 0, cos_roll = 0, sin_roll = 0;  ///< trig
+  std::int64_t sin_roll_sin_pitch = 0, sin_roll_cos_pitch = 0;  ///< trig_product (eq5_sincos)
+  std::int64_t rotated_z = 0;          ///< cordic_rotation: z after the pitch rotation (calibrated.frac)
+  std::int64_t level_x = 0, level_y = 0;  ///< Mx2, My2: level format
+  std::uint64_t magnetic_heading = 0;  ///< CK = -atan2(My2, Mx2): heading_bits binary angle
+  std::int64_t correction = 0;         ///< round(Delta(CK) + declination): signed heading LSBs
+  std::uint64_t heading = 0;           ///< CK + correction mod 2^heading_bits
+  friend bool operator==(const pipeline_stages&, const pipeline_stages&) = default;
+};
+
+/// The bit-exact pipeline of one spec. Construction validates the spec and the constants and
+/// builds the CORDIC units; run() is const and allocation-free.
+class heading_pipeline {
+ public:
+  heading_pipeline(const pipeline_spec& spec, const pipeline_constants& constants);
+
+  [[nodiscard]] const pipeline_spec& spec() const noexcept { return spec_; }
+  [[nodiscard]] const pipeline_constants& constants() const noexcept { return k_; }
+
+  /// Records every requantisation into `t` (sites named after the stages); nullptr turns it off.
+  void attach_telemetry(overflow_telemetry* t);
+
+  /// Throws std::out_of_range naming the field and value if an input exceeds its width.
+  void check_input(const pipeline_input& in) const;
+
+  /// The whole pipeline; inputs are checked first.
+  [[nodiscard]] pipeline_stages run(const pipeline_input& in) const {
+    check_input(in);
+    pipeline_stages st;
+    centre(in, st);
+    calibrate(st);
+    attitude(in, st);
+    tilt(st);
+    heading(st);
+    correct(st);
+    return st;
+  }
+
+  // The stages, in order, each filling its fields of `st` from earlier ones (public so that the
+  // cycle-accurate rtl-model reuses the same arithmetic).
+  void centre(const pipeline_input& in, pipeline_stages& st) const noexcept;
+  void calibrate(pipeline_stages& st) const noexcept;
+  void attitude(const pipeline_input& in, pipeline_stages& st) const;
+  void tilt(pipeline_stages& st) const;
+  void heading(pipeline_stages& st) const;
+  void correct(pipeline_stages& st) const noexcept;
+
+  // Finer steps of tilt() and correct(), in the order those call them (for the rtl-model, whose
+  // stages register the CORDIC outputs in between).
+  /// eq5_sincos: sin_roll_sin_pitch, sin_roll_cos_pitch from the trig fields.
+  void tilt_products(pipeline_stages& st) const noexcept;
+  /// eq5_sincos: level_x, level_y from calibrated, the trig fields and the trig products.
+  void tilt_level(pipeline_stages& st) const noexcept;
+  /// cordic_rotation: rotated_z, level_x, level_y from r1 = R(-pitch)(x, z), r2 = R(roll)(y, z').
+  void tilt_level_rotated(pipeline_stages& st, const cordic_vec2& r1, const cordic_vec2& r2) const noexcept;
+  /// deviation: correction and heading from t1 = (cos, sin) CK and t2 = (cos, sin) 2CK.
+  void correct_sum(pipeline_stages& st, const cordic_vec2& t1, const cordic_vec2& t2) const noexcept;
+
+  /// Format of the centred field: exact, offset.frac fraction bits.
+  [[nodiscard]] const qformat& centred_format() const noexcept { return centred_fmt_; }
+  /// The calibration matrix's multiply-accumulate formats (dual: coefficients weigh one half).
+  [[nodiscard]] const mac_config& calibration_mac() const noexcept { return mac_; }
+  /// The CORDIC units, for the rtl-model's micro-steps. The optional ones are null when the spec
+  /// does not use them (attitude: accelerometer source; tilt rotation: cordic_rotation;
+  /// deviation: deviation enabled).
+  [[nodiscard]] const cordic_rotate& tilt_sincos_unit() const noexcept { return *tilt_sincos_; }
+  [[nodiscard]] const cordic_atan2& heading_unit() const noexcept { return heading_atan2_; }
+  [[nodiscard]] const cordic_atan2* attitude_pitch_unit() const noexcept { return opt(pitch_atan2_); }
+  [[nodiscard]] const cordic_atan2* attitude_roll_unit() const noexcept { return opt(roll_atan2_); }
+  [[nodiscard]] const cordic_rotate* tilt_pitch_unit() const noexcept { return opt(pitch_rotate_); }
+  [[nodiscard]] const cordic_rotate* tilt_roll_unit() const noexcept { return opt(roll_rotate_); }
+  [[nodiscard]] const cordic_rotate* deviation_unit() const noexcept { return opt(deviation_sincos_); }
+
+ private:
+  pipeline_spec spec_;
+  pipeline_constants k_;
+  qformat centred_fmt_;
+  mac_config mac_;  // matrix x centred -> calibrated (dual: 6-long dot with halved coefficients)
+  cordic_atan2 heading_atan2_;
+  std::optional<cordic_atan2> pitch_atan2_, roll_atan2_;       // accelerometer source
+  std::optional<cordic_rotate> tilt_sincos_;                   // eq5_sincos (always built)
+  std::optional<cordic_rotate> pitch_rotate_, roll_rotate_;    // cordic_rotation
+  std::optional<cordic_rotate> deviation_sincos_;
+  template <class T>
+  static const T* opt(const std::optional<T>& o) noexcept { return o ? &*o : nullptr; }
+  struct sites {
+    overflow_site *calibrated = nullptr, *trig_product = nullptr, *level = nullptr;
+  } sites_;
+};
+
+}  // namespace magfx::fixed
+
+#include "magfx/fixed/heading_pipeline_impl.hpp"

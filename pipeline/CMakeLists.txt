@@ -1,0 +1,9 @@
+# magfx::pipeline: the spec-driven pipeline around fixed/ and ref/: spec JSON, quantisation of a
+# reference calibration, the cross-check of fixed against ref, and the error budget.
+file(GLOB pipeline_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+magfx_add_library(pipeline SOURCES ${pipeline_sources}
+                  DEPENDS magfx::fixed magfx::ref Boost::json)
+target_compile_definitions(magfx_pipeline PRIVATE
+  MAGFX_SPECS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/specs"
+  MAGFX_INSTALLED_SPECS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/magfx/specs")
+install(DIRECTORY specs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/magfx/specs)

@@ -1,0 +1,21 @@
+// Reading attitude files: "pitch roll" in degrees per line (the `magfx heading --attitude` input).
+//
+// Fields separated by commas and/or blanks; '#' starts a comment; blank lines are skipped; a first
+// line whose fields are not numbers is a header. Every data line has exactly 2 finite numbers.
+// Errors throw std::runtime_error naming file and line: "att.txt:7: field 2: 'x': not a number".
+#pragma once
+
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "magfx/ref/attitude.hpp"
+
+namespace magfx::ref {
+
+/// Attitudes (converted to radians) from a file of pitch and roll in degrees.
+std::vector<Attitude> read_attitudes_deg(const std::string& path);
+/// The same from a stream; `name` stands for the path in messages.
+std::vector<Attitude> parse_attitudes_deg(std::istream& in, const std::string& name);
+
+}  // namespace magfx::ref

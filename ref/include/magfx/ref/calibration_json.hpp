@@ -1,0 +1,25 @@
+// Calibration files (JSON, Boost.JSON).
+//
+// {"method": "ellipsoid-lm", "offset": [x, y, z], "matrix": [[..],[..],[..]] (row major),
+//  "field_radius": R, "residual_spread_pct": .., "fit_error_pct": .., "coverage": ..,
+//  "condition_number": .., "samples": N, "iterations": n}
+// offset and field_radius in raw sensor units; apply as M1 = matrix * (raw - offset).
+#pragma once
+
+#include <string>
+
+#include "magfx/ref/calibration.hpp"
+#include "magfx/ref/fit.hpp"
+
+namespace magfx::ref {
+
+std::string calibration_to_json(const FitResult& result);   // pretty-printed, ends in a newline
+void write_calibration_json(const FitResult& result, const std::string& path);
+
+// Parses and validates: JSON syntax, keys method/offset/matrix/field_radius present, method known,
+// offset 3 numbers, matrix 3 rows of 3 numbers, all finite, field_radius > 0. Throws
+// std::runtime_error "<name>: key 'matrix': <problem>". Quality keys are optional on reading.
+Calibration parse_calibration_json(const std::string& text, const std::string& name);
+Calibration read_calibration_json(const std::string& path);
+
+}  // namespace magfx::ref

@@ -1,0 +1,49 @@
+// Residual compass deviation, the paper's eq. 4 with its typo fixed (E cos 2MK), its least-squares
+// fit from a swing, and declination.
+//
+//   std::vector<SwingPoint> swing = {{ck0, 0.0}, {ck45, 45.0}, ...};   // compass vs known heading
+//   DeviationFit f = fit_deviation(swing);
+//   double mk = f.model.apply(ck);                  // magnetic heading, [0, 360)
+//   double th = true_heading_deg(mk, 3.5);          // + declination (east positive)
+//
+// As docs/conventions.md fixes it, Delta is a function of the calibrated compass heading CK:
+//   MK = CK + Delta(CK),  Delta = A + B sin CK + C cos CK + D sin 2CK + E cos 2CK  (degrees).
+#pragma once
+
+#include <span>
+
+namespace magfx::ref {
+
+/// Eq. 4 coefficients in degrees: A constant, B/C semicircular, D/E quadrantal.
+struct DeviationModel {
+  double A = 0.0, B = 0.0, C = 0.0, D = 0.0, E = 0.0;
+  /// Delta(CK) in degrees.
+  double delta(double compass_deg) const;
+  /// MK = wrap(CK + Delta(CK)), in [0, 360).
+  double apply(double compass_deg) const;
+};
+
+/// One swing observation: the compass reading and the known magnetic heading, degrees.
+struct SwingPoint {
+  double compass_deg;
+  double magnetic_deg;
+};
+
+/// A fitted model and its quality.
+struct DeviationFit {
+  DeviationModel model;
+  double rms_residual_deg = 0.0;  ///< RMS of (MK - model.apply(CK)) wrapped to [-180, 180)
+  double condition = 0.0;         ///< 2-norm condition number of the design matrix
+};
+
+/// Least squares (Householder QR with column pivoting) of wrap_signed(MK - CK) on
+/// [1, sin CK, cos CK, sin 2CK, cos 2CK]. Throws std::invalid_argument with the reason for fewer
+/// than 5 points, NaN/Inf, or an ill-conditioned heading set (condition > 1e6: e.g. headings that
+/// are all equal, or only two opposite ones), and for a |Delta| residual over 90 degrees (a swing
+/// whose pairs do not belong together).
+DeviationFit fit_deviation(std::span<const SwingPoint> swing);
+
+/// True heading = wrap(MK + declination), declination east positive, degrees.
+double true_heading_deg(double magnetic_deg, double declination_deg);
+
+}  // namespace magfx::ref

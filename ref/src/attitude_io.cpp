@@ -1,0 +1,79 @@
+// Attitude file reader (pitch roll in degrees per line).
+#include "magfx/ref/attitude_io.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+namespace magfx::ref {
+
+namespace {
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : line) {
+    if (ch == ',' || ch == ' ' || ch == '\t' || ch == '\r') {
+      if (!cur.empty()) out.push_back(cur), cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+bool to_double(const std::string& s, double& v) {
+  const char* b = s.data();
+  const char* e = b + s.size();
+  if (b != e && *b == '+') ++b;
+  const auto r = std::from_chars(b, e, v);
+  return r.ec == std::errc() && r.ptr == e;
+}
+}  // namespace
+
+std::vector<Attitude> parse_attitudes_deg(std::istream& in, const std::string& name) {
+  std::vector<Attitude> out;
+  std::string line;
+  std::size_t n = 0;
+  bool first = true;
+  while (std::getline(in, line)) {
+    ++n;
+    if (const auto h = line.find('#'); h != std::string::npos) line.erase(h);
+    const std::vector<std::string> f = split(line);
+    if (f.empty()) continue;
+    double v[2] = {0.0, 0.0};
+    bool numeric = f.size() == 2;
+    for (std::size_t i = 0; i < f.size() && i < 2; ++i) numeric = to_double(f[i], v[i]) && numeric;
+    if (first && !numeric && !to_double(f[0], v[0])) {  // a header line
+      first = false;
+      continue;
+    }
+    first = false;
+    const std::string where = name + ":" + std::to_string(n) + ": ";
+    if (f.size() != 2)
+      throw std::runtime_error(where + "expected 2 fields (pitch roll, degrees), found " +
+                               std::to_string(f.size()));
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (!to_double(f[i], v[i]))
+        throw std::runtime_error(where + "field " + std::to_string(i + 1) + ": '" + f[i] +
+                                 "': not a number");
+      if (!std::isfinite(v[i]))
+        throw std::runtime_error(where + "field " + std::to_string(i + 1) + ": '" + f[i] +
+                                 "': not a finite number");
+    }
+    out.push_back({deg2rad(v[0]), deg2rad(v[1])});
+  }
+  if (out.empty()) throw std::runtime_error(name + ": no attitudes (empty file)");
+  return out;
+}
+
+std::vector<Attitude> read_attitudes_deg(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  return parse_attitudes_deg(in, path);
+}
+
+}  // namespace magfx::ref

@@ -1,0 +1,117 @@
+// Calibration JSON files: writing (hand-formatted, round-trip exact numbers) and validated reading.
+#include "magfx/ref/calibration_json.hpp"
+
+#include <boost/json.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace magfx::ref {
+
+namespace {
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+[[noreturn]] void fail(const std::string& name, const std::string& key, const std::string& what) {
+  throw std::runtime_error(name + ": key '" + key + "': " + what);
+}
+
+double number(const boost::json::value& v, const std::string& name, const std::string& key) {
+  if (!v.is_number()) fail(name, key, "expected a number, found " + boost::json::serialize(v));
+  const double d = v.to_number<double>();
+  if (!std::isfinite(d)) fail(name, key, "not a finite number");
+  return d;
+}
+
+const boost::json::value& member(const boost::json::object& o, const std::string& name,
+                                 const char* key) {
+  const auto* v = o.if_contains(key);
+  if (!v) fail(name, key, "missing");
+  return *v;
+}
+}  // namespace
+
+std::string calibration_to_json(const FitResult& r) {
+  const Calibration& c = r.calibration;
+  std::ostringstream s;
+  s << "{\n";
+  s << "  \"method\": \"" << to_string(r.method) << "\",\n";
+  s << "  \"offset\": [" << num(c.offset(0)) << ", " << num(c.offset(1)) << ", "
+    << num(c.offset(2)) << "],\n";
+  s << "  \"matrix\": [\n";
+  for (int i = 0; i < 3; ++i)
+    s << "    [" << num(c.matrix(i, 0)) << ", " << num(c.matrix(i, 1)) << ", "
+      << num(c.matrix(i, 2)) << "]" << (i < 2 ? "," : "") << "\n";
+  s << "  ],\n";
+  s << "  \"field_radius\": " << num(c.field_radius) << ",\n";
+  s << "  \"residual_spread_pct\": " << num(r.quality.residual_spread_pct) << ",\n";
+  s << "  \"fit_error_pct\": " << num(r.quality.fit_error_pct) << ",\n";
+  s << "  \"coverage\": " << num(r.quality.coverage) << ",\n";
+  s << "  \"condition_number\": " << num(r.quality.condition_number) << ",\n";
+  s << "  \"samples\": " << r.quality.samples << ",\n";
+  s << "  \"iterations\": " << r.iterations << "\n";
+  s << "}\n";
+  return s.str();
+}
+
+void write_calibration_json(const FitResult& result, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out << calibration_to_json(result);
+  out.close();
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+Calibration parse_calibration_json(const std::string& text, const std::string& name) {
+  boost::system::error_code ec;
+  const boost::json::value doc = boost::json::parse(text, ec);
+  if (ec) throw std::runtime_error(name + ": not valid JSON: " + ec.message());
+  if (!doc.is_object()) throw std::runtime_error(name + ": expected a JSON object");
+  const auto& o = doc.as_object();
+
+  const auto& method = member(o, name, "method");
+  if (!method.is_string() || !parse_fit_method(std::string(method.as_string())))
+    fail(name, "method", "expected \"six\", \"ellipsoid\" or \"ellipsoid-lm\", found " +
+                             boost::json::serialize(method));
+
+  Calibration c;
+  const auto& offset = member(o, name, "offset");
+  if (!offset.is_array() || offset.as_array().size() != 3)
+    fail(name, "offset", "expected an array of 3 numbers");
+  for (std::size_t i = 0; i < 3; ++i)
+    c.offset(static_cast<Eigen::Index>(i)) = number(offset.as_array()[i], name, "offset");
+
+  const auto& matrix = member(o, name, "matrix");
+  if (!matrix.is_array() || matrix.as_array().size() != 3)
+    fail(name, "matrix", "expected 3 rows of 3 numbers");
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& row = matrix.as_array()[i];
+    if (!row.is_array() || row.as_array().size() != 3)
+      fail(name, "matrix", "row " + std::to_string(i + 1) + ": expected 3 numbers");
+    for (std::size_t k = 0; k < 3; ++k)
+      c.matrix(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) =
+          number(row.as_array()[k], name, "matrix");
+  }
+
+  c.field_radius = number(member(o, name, "field_radius"), name, "field_radius");
+  if (!(c.field_radius > 0)) fail(name, "field_radius", "must be positive");
+  for (const char* key : {"residual_spread_pct", "fit_error_pct", "coverage", "condition_number",
+                          "samples", "iterations"})
+    if (const auto* v = o.if_contains(key)) number(*v, name, key);
+  return c;
+}
+
+Calibration read_calibration_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_calibration_json(text.str(), path);
+}
+
+}  // namespace magfx::ref

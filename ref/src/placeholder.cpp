@@ -1,2 +1,0 @@
-// Placeholder until the first real source lands.
-#include "magfx/ref/types.hpp"

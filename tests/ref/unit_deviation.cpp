@@ -1,0 +1,180 @@
+// Unit tests of the eq. 4 deviation model, its fit from a swing, and declination.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "magfx/ref/deviation.hpp"
+#include "magfx/ref/deviation_json.hpp"
+#include "magfx/ref/heading.hpp"
+#include "magfx/ref/heading_pipeline.hpp"
+#include "magfx/ref/simulator.hpp"
+#include "magfx/ref/tilt.hpp"
+
+using namespace magfx::ref;
+
+namespace {
+std::uint64_t seed() {
+  const std::uint64_t s = seed_from_env(31337);
+  std::printf("seed %llu (override with MAGFX_SEED)\n", static_cast<unsigned long long>(s));
+  return s;
+}
+
+const DeviationModel truth{1.5, -2.0, 3.0, 0.8, -1.2};
+
+// The compass heading CK a compass with deviation `m` shows on magnetic heading MK: solves
+// CK + Delta(CK) = MK by fixed-point iteration (|dDelta/dCK| < 1 for these coefficients).
+double compass_for(const DeviationModel& m, double mk) {
+  double ck = mk;
+  for (int i = 0; i < 200; ++i) ck = wrap_deg(mk - m.delta(ck));
+  return ck;
+}
+
+std::vector<SwingPoint> swing(const DeviationModel& m, int per_heading = 1) {
+  std::vector<SwingPoint> out;
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < per_heading; ++j) out.push_back({compass_for(m, 45.0 * k), 45.0 * k});
+  return out;
+}
+}  // namespace
+
+TEST(Deviation, fit_recovers_coefficients_exactly_without_noise) {
+  const DeviationFit f = fit_deviation(swing(truth));
+  EXPECT_NEAR(f.model.A, truth.A, 1e-9);
+  EXPECT_NEAR(f.model.B, truth.B, 1e-9);
+  EXPECT_NEAR(f.model.C, truth.C, 1e-9);
+  EXPECT_NEAR(f.model.D, truth.D, 1e-9);
+  EXPECT_NEAR(f.model.E, truth.E, 1e-9);
+  EXPECT_LT(f.rms_residual_deg, 1e-9);
+  EXPECT_LT(f.condition, 2.0);  // 8 equal steps: H^T H = diag(8, 4, 4, 4, 4)
+}
+
+// Noise sigma on each compass reading; with 8 headings x n repeats, H^T H = n diag(8, 4, 4, 4, 4), so
+// sd(A) = sigma / sqrt(8n) and sd(B..E) = sigma / sqrt(4n). Tolerance: 5 standard deviations.
+TEST(Deviation, fit_is_within_noise_derived_tolerance) {
+  const auto s = seed();
+  std::mt19937_64 rng(s);
+  const double sigma = 0.3;
+  const int n = 10;
+  std::vector<SwingPoint> pts = swing(truth, n);
+  for (SwingPoint& p : pts) p.compass_deg = wrap_deg(p.compass_deg + sigma * gaussian(rng));
+  const DeviationFit f = fit_deviation(pts);
+  const double sd_a = sigma / std::sqrt(8.0 * n), sd_b = sigma / std::sqrt(4.0 * n);
+  EXPECT_NEAR(f.model.A, truth.A, 5 * sd_a);
+  EXPECT_NEAR(f.model.B, truth.B, 5 * sd_b);
+  EXPECT_NEAR(f.model.C, truth.C, 5 * sd_b);
+  EXPECT_NEAR(f.model.D, truth.D, 5 * sd_b);
+  EXPECT_NEAR(f.model.E, truth.E, 5 * sd_b);
+  EXPECT_NEAR(f.rms_residual_deg, sigma, 0.3 * sigma);
+}
+
+TEST(Deviation, fit_works_on_five_unequal_headings) {
+  std::vector<SwingPoint> pts;
+  for (double mk : {10.0, 80.0, 150.0, 230.0, 300.0}) pts.push_back({compass_for(truth, mk), mk});
+  const DeviationFit f = fit_deviation(pts);
+  EXPECT_NEAR(f.model.D, truth.D, 1e-8);
+  EXPECT_NEAR(f.model.E, truth.E, 1e-8);
+}
+
+TEST(Deviation, fit_refuses_fewer_than_five_points) {
+  std::vector<SwingPoint> pts = swing(truth);
+  pts.resize(4);
+  EXPECT_THROW(fit_deviation(pts), std::invalid_argument);
+}
+
+TEST(Deviation, fit_refuses_ill_conditioned_headings) {
+  std::vector<SwingPoint> same(8, {10.0, 12.0});
+  EXPECT_THROW(fit_deviation(same), std::invalid_argument);
+  std::vector<SwingPoint> opposite;  // sin CK = 0 and sin 2CK = 0 everywhere: B and D unknown
+  for (int k = 0; k < 8; ++k) opposite.push_back({k % 2 ? 180.0 : 0.0, k % 2 ? 181.0 : 1.0});
+  EXPECT_THROW(fit_deviation(opposite), std::invalid_argument);
+}
+
+TEST(Deviation, fit_refuses_nan) {
+  std::vector<SwingPoint> pts = swing(truth);
+  pts[3].magnetic_deg = NAN;
+  EXPECT_THROW(fit_deviation(pts), std::invalid_argument);
+}
+
+TEST(Deviation, apply_and_declination_wrap_to_0_360) {
+  const DeviationModel a{10.0, 0, 0, 0, 0};
+  EXPECT_DOUBLE_EQ(a.apply(355.0), 5.0);
+  EXPECT_DOUBLE_EQ(true_heading_deg(350.0, 15.0), 5.0);
+  EXPECT_DOUBLE_EQ(true_heading_deg(5.0, -10.0), 355.0);
+  EXPECT_DOUBLE_EQ(DeviationModel{}.apply(123.0), 123.0);
+}
+
+TEST(Deviation, delta_uses_e_cos_2ck_not_the_printed_typo) {
+  const DeviationModel e{0, 0, 0, 0, 1.0};
+  EXPECT_NEAR(e.delta(90.0), -1.0, 1e-15);  // cos(180) = -1; the typo cos(E) cos(MK) gives 0
+  EXPECT_NEAR(e.delta(45.0), 0.0, 1e-15);
+}
+
+// A body-fixed residual field (left after calibration) produces semicircular deviation; a swing fit
+// and eq. 4 correction removes most of it at headings the swing did not visit.
+TEST(Deviation, swing_fit_reduces_residual_hard_iron_error) {
+  const EarthField earth{50.0, 60.0, 0.0};
+  const Vec3 residual(3.0, -2.0, 1.0);  // body axes, field units
+  auto compass = [&](double mk) {
+    const Vec3 m1 = body_to_level({deg2rad(mk), {}}).transpose() * earth.level_magnetic() + residual;
+    return heading_deg(tilt_compensate(m1, {}));
+  };
+  std::vector<SwingPoint> pts;
+  for (int k = 0; k < 8; ++k) pts.push_back({compass(45.0 * k), 45.0 * k});
+  const DeviationFit f = fit_deviation(pts);
+  double before = 0.0, after = 0.0;
+  for (double mk = 22.5; mk < 360.0; mk += 45.0) {
+    const double ck = compass(mk);
+    before = std::max(before, std::abs(wrap_deg_signed(ck - mk)));
+    after = std::max(after, std::abs(wrap_deg_signed(f.model.apply(ck) - mk)));
+  }
+  std::printf("max error before %.3f deg, after %.3f deg\n", before, after);
+  EXPECT_GT(before, 3.0);
+  EXPECT_LT(after, 0.1 * before);
+}
+
+TEST(Deviation, pipeline_applies_deviation_then_declination) {
+  const EarthField earth{50.0, 60.0, 0.0};
+  PipelineConfig cfg;
+  cfg.deviation = {2.0, 0, 0, 0, 0};
+  cfg.declination_deg = -5.0;
+  cfg.calibration.field_radius = earth.strength;
+  const HeadingPipeline p(cfg);
+  const Attitude att{0.2, -0.3};
+  const Vec3 raw = body_to_level({deg2rad(100.0), att}).transpose() * earth.level_magnetic();
+  const StageOutputs s = p.run(raw, att);
+  EXPECT_NEAR(s.compass_heading_deg, 100.0, 1e-10);
+  EXPECT_NEAR(s.magnetic_heading_deg, 102.0, 1e-10);
+  EXPECT_NEAR(s.true_heading_deg, 97.0, 1e-10);
+  EXPECT_LT((s.level - tilt_compensate(s.calibrated, att)).norm(), 1e-15);
+  const StageOutputs t = p.run_accel(raw, accel_at_rest(att, 9.81));
+  EXPECT_NEAR(t.true_heading_deg, 97.0, 1e-10);
+  EXPECT_THROW(p.run_accel(raw, Vec3::Zero()), std::invalid_argument);
+}
+
+TEST(Deviation, json_round_trips_exactly) {
+  const DeviationModel m = parse_deviation_json(deviation_to_json(truth), "mem");
+  EXPECT_EQ(m.A, truth.A);
+  EXPECT_EQ(m.B, truth.B);
+  EXPECT_EQ(m.C, truth.C);
+  EXPECT_EQ(m.D, truth.D);
+  EXPECT_EQ(m.E, truth.E);
+}
+
+TEST(Deviation, json_errors_name_file_and_key) {
+  auto message = [](const std::string& text) {
+    try {
+      parse_deviation_json(text, "dev.json");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(R"({"A":1,"B":2,"D":4,"E":5})"), "dev.json: key 'C': missing");
+  EXPECT_EQ(message(R"({"A":1,"B":2,"C":"x","D":4,"E":5})"), "dev.json: key 'C': not a number: \"x\"");
+  EXPECT_NE(message("{\"A\":").find("dev.json: not valid JSON"), std::string::npos);
+  EXPECT_THROW(read_deviation_json("/nonexistent/dev.json"), std::runtime_error);
+}
