@@ -10,6 +10,7 @@ packages=(
   libmpfr-dev libgmp-dev                # correctly rounded references (Boost.Multiprecision mpfr_float)
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # bench/magfx_bench
+  libssl-dev                            # vectors/: SHA-256 of every vector file (OpenSSL EVP)
   gnuplot-nox                           # magfx budget plots
   iverilog verilator yosys              # hdl/: simulators and synthesis
 )

@@ -1,5 +1,7 @@
-// magfx heading: the reference pipeline (eq. 7 -> 5 -> 6 -> 4 + declination) over a recording.
+// magfx heading: the reference pipeline (eq. 7 -> 5 -> 6 -> 4 + declination) over a recording,
+// or with --spec the bit-exact fixed-point pipeline of that spec.
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -7,6 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "magfx/fixed/binary_angle.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
+#include "magfx/pipeline/quantise.hpp"
+#include "magfx/pipeline/spec_json.hpp"
 #include "magfx/ref/attitude_io.hpp"
 #include "magfx/ref/calibration_json.hpp"
 #include "magfx/ref/deviation_json.hpp"
@@ -16,9 +22,23 @@
 namespace po = boost::program_options;
 
 namespace magfx::app {
+namespace {
+
+/// v as a raw integer of `bits` signed bits, or an error naming the file, line and axis.
+std::int64_t raw_count(double v, int bits, const std::string& file, std::size_t line, int axis) {
+  const double lim = std::ldexp(1.0, bits - 1);
+  if (v != std::floor(v) || v < -lim || v >= lim)
+    throw std::invalid_argument(file + ": sample " + std::to_string(line) + ": field " +
+                                std::to_string(axis + 1) + ": '" + std::to_string(v) +
+                                "' is not a signed " + std::to_string(bits) +
+                                "-bit integer count, as the spec's fixed-point inputs must be");
+  return static_cast<std::int64_t>(v);
+}
+
+}  // namespace
 
 int cmd_heading(int argc, char** argv) {
-  std::string calib, in, attitude, accel, out, deviation;
+  std::string calib, in, attitude, accel, out, deviation, spec_name;
   double declination = 0.0;
   po::options_description opts(
       "magfx heading: heading per sample through the reference pipeline\n"
@@ -35,7 +55,11 @@ int cmd_heading(int argc, char** argv) {
       ("declination", po::value(&declination)->default_value(0.0),
        "magnetic declination in degrees, east positive")
       ("deviation", po::value(&deviation), "deviation JSON with keys A..E in degrees (eq. 4)")
-      ("stages", "also write every stage: magnetic and compass heading, pitch, roll, M1, M2");
+      ("stages", "also write every stage: magnetic and compass heading, pitch, roll, M1, M2")
+      ("spec", po::value(&spec_name),
+       "run the bit-exact pipeline of this spec (shipped name or JSON file) instead of the "
+       "reference: samples must be integer counts; attitude in degrees is rounded to the spec's "
+       "binary angles; output adds the raw heading");
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, opts), vm);
   if (vm.count("help")) {
@@ -69,6 +93,47 @@ int cmd_heading(int argc, char** argv) {
   std::ofstream os(out);
   if (!os) throw std::runtime_error(out + ": cannot open for writing");
   const bool stages = vm.count("stages") != 0;
+  if (!spec_name.empty()) {
+    const fixed::pipeline_spec spec = pipeline::load_spec(spec_name);
+    if (spec.sensors != 1) throw std::invalid_argument(spec_name + ": dual-sensor specs need two inputs");
+    pipeline::reference_constants rc;
+    rc.calibration[0] = cfg.calibration;
+    rc.deviation = cfg.deviation;
+    rc.declination_deg = cfg.declination_deg;
+    if (!spec.deviation) rc = {{cfg.calibration}, {}, 0.0};
+    const fixed::heading_pipeline p(spec, pipeline::quantise(spec, rc));
+    const bool from_accel = spec.attitude == fixed::attitude_source::accelerometer;
+    if (from_accel && !acc.size())
+      throw std::invalid_argument(spec_name + " takes its attitude from an accelerometer: give --accel");
+    os << "# magfx heading --spec " << spec.name << " --calib " << calib << " --in " << in << "\n"
+       << (stages ? "# heading_deg heading_raw magnetic_raw correction pitch_raw roll_raw "
+                    "m1x m1y m1z m2x m2y (raw, formats in docs/pipeline.md)\n"
+                  : "# heading_deg heading_raw\n");
+    for (std::size_t i = 0; i < mag.size(); ++i) {
+      fixed::pipeline_input x;
+      for (int a = 0; a < 3; ++a)
+        x.mag[0][static_cast<std::size_t>(a)] = raw_count(mag[i][a], spec.mag_bits, in, i + 1, a);
+      if (from_accel) {
+        for (int a = 0; a < 3; ++a)
+          x.accel[static_cast<std::size_t>(a)] = raw_count(acc[i][a], spec.accel_bits, accel, i + 1, a);
+      } else {
+        const ref::Attitude t = att.empty() ? ref::attitude_from_accel(acc[i]) : att[i];
+        x.pitch = fixed::angle_from_degrees(ref::rad2deg(t.pitch), spec.attitude_bits);
+        x.roll = fixed::angle_from_degrees(ref::rad2deg(t.roll), spec.attitude_bits);
+      }
+      const fixed::pipeline_stages st = p.run(x);
+      os << fixed::angle_to_degrees(st.heading, spec.heading_bits) << ' ' << st.heading;
+      if (stages)
+        os << ' ' << st.magnetic_heading << ' ' << st.correction << ' ' << st.pitch << ' '
+           << st.roll << ' ' << st.calibrated[0] << ' ' << st.calibrated[1] << ' '
+           << st.calibrated[2] << ' ' << st.level_x << ' ' << st.level_y;
+      os << '\n';
+    }
+    if (!os) throw std::runtime_error(out + ": write failed");
+    std::printf("magfx heading: %zu samples through %s (bit-exact) -> %s\n", mag.size(),
+                spec.name.c_str(), out.c_str());
+    return 0;
+  }
   os << "# magfx heading --calib " << calib << " --in " << in
      << (att.empty() ? " --accel " : " --attitude ") << tilt_file << " --declination "
      << declination << (deviation.empty() ? "" : " --deviation " + deviation) << "\n";

@@ -11,6 +11,11 @@ int cmd_version(int argc, char** argv);
 int cmd_calibrate(int argc, char** argv);
 int cmd_heading(int argc, char** argv);
 int cmd_cordic(int argc, char** argv);
+int cmd_hdl(int argc, char** argv);
+int cmd_budget(int argc, char** argv);
+int cmd_rtl(int argc, char** argv);
+int cmd_vectors(int argc, char** argv);
+int cmd_replay(int argc, char** argv);
 
 std::span<const command> all_commands() {
   static constexpr command table[] = {
@@ -18,6 +23,11 @@ std::span<const command> all_commands() {
       {"calibrate", "fit a magnetometer calibration (eq. 7) to raw samples", cmd_calibrate},
       {"heading", "heading per sample through the reference pipeline", cmd_heading},
       {"cordic", "CORDIC atan2 accuracy: 16-bit exhaustive sweep, docs table", cmd_cordic},
+      {"hdl", "Verilog of a pipeline spec (pipelined or serial) and its testbench", cmd_hdl},
+      {"budget", "error budget of a spec: analytic vs measured, search, shards", cmd_budget},
+      {"rtl", "cycle-accurate rtl-model: latency, resources, activity, VCD", cmd_rtl},
+      {"vectors", "golden test vectors ($readmemh + manifest) for RTL testbenches", cmd_vectors},
+      {"replay", "check a vector folder (hashes, models) and RTL results", cmd_replay},
   };
   return table;
 }

@@ -6,8 +6,10 @@
 //   auto sc = rot.sincos(angle);        // cos, sin in Q2.14 (vector_bits = 16)
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <numbers>
 #include <span>
 #include <stdexcept>
@@ -114,15 +116,12 @@ class cordic_rotate {
   [[nodiscard]] cordic_rotate_state iterate(cordic_rotate_state s, int i) const noexcept {
     const std::int64_t xs = s.x >> i, ys = s.y >> i;
     const std::int64_t t = table_[static_cast<std::size_t>(i)];
-    if (s.z >= 0) {
-      s.x -= ys;
-      s.y += xs;
-      s.z -= t;
-    } else {
-      s.x += ys;
-      s.y -= xs;
-      s.z += t;
-    }
+    // Branchless (the direction is data-dependent and mispredicts half the time): m is the sign
+    // mask of z and (v ^ m) - m is v for z >= 0, -v for z < 0.
+    const std::int64_t m = s.z >> 63;
+    s.x -= (ys ^ m) - m;
+    s.y += (xs ^ m) - m;
+    s.z -= (t ^ m) - m;
     return s;
   }
 
@@ -173,6 +172,20 @@ class cordic_rotate {
     return {shift_right(s.x, g, cfg_.final_rounding), shift_right(s.y, g, cfg_.final_rounding)};
   }
 
+  /// True if sincos_batch() runs in int32 lanes: |x|, |y| <= 2^(B-2+G) + 2 n stays below 2^31
+  /// when B - 2 + G <= 29, and |z| <= 2^(W+Ga-3) when W + Ga <= 32.
+  [[nodiscard]] bool sincos_batch_uses_int32() const noexcept {
+    return cfg_.sincos_frac_bits() + cfg_.xy_guard_bits <= 29 &&
+           cfg_.angle_bits + cfg_.angle_guard_bits <= 32;
+  }
+
+  /// (c[k], s[k]) = sincos(angle[k]) for every k, bit for bit: the micro-rotations run over
+  /// blocks of lanes (int32 when sincos_batch_uses_int32(), else int64), which GCC vectorises;
+  /// start_sincos and finish_sincos are the scalar steps. Throws std::invalid_argument if the
+  /// three sizes differ.
+  void sincos_batch(std::span<const std::uint64_t> angle, std::span<std::int64_t> c,
+                    std::span<std::int64_t> s) const;
+
   /// The angle table: entry i = round(atan(2^-i) / 2 pi * 2^(W+Ga)).
   [[nodiscard]] std::span<const std::int64_t> angle_table() const noexcept { return table_; }
 
@@ -201,9 +214,112 @@ class cordic_rotate {
                               std::to_string(cfg_.vector_bits) + "-bit range");
   }
 
+  template <class T>
+  void sincos_lanes(const std::uint64_t* angle, std::int64_t* c, std::int64_t* s,
+                    std::size_t count) const noexcept;
+  template <class T>
+  void finish_lanes(const T* x, const T* y, std::int64_t* c, std::int64_t* s, std::size_t m,
+                    int g) const noexcept;
+
   cordic_rotate_config cfg_;
   std::vector<std::int64_t> table_;
   std::int64_t inverse_gain_ = 0;
 };
+
+namespace detail {
+
+/// cordic_rotate::iterate(s, i) for i = 0..n-1 on 16 lanes of T (the same shifts, adds and
+/// sign masks); exact while every register fits T. GCC vector types (the auto-vectoriser does
+/// not take this loop nest reliably): plain SSE2 for int32, split into scalar pieces for int64.
+template <class T>
+inline void rotate_iterate_lanes(T* bx, T* by, T* bz, const T* table, int n) noexcept {
+  using V [[gnu::vector_size(16 * sizeof(T))]] = T;
+  V x, y, z;
+  std::memcpy(&x, bx, sizeof x);
+  std::memcpy(&y, by, sizeof y);
+  std::memcpy(&z, bz, sizeof z);
+  for (int i = 0; i < n; ++i) {
+    const T t = table[i];
+    const V m = z >> static_cast<int>(sizeof(T) * 8 - 1);  // 0 when z >= 0, -1 when z < 0
+    const V xs = x >> i, ys = y >> i;
+    x -= (ys ^ m) - m;
+    y += (xs ^ m) - m;
+    z -= (t ^ m) - m;
+  }
+  std::memcpy(bx, &x, sizeof x);
+  std::memcpy(by, &y, sizeof y);
+  std::memcpy(bz, &z, sizeof z);
+}
+
+}  // namespace detail
+
+template <class T>
+void cordic_rotate::sincos_lanes(const std::uint64_t* angle, std::int64_t* c, std::int64_t* s,
+                                 std::size_t count) const noexcept {
+  // Blocks of 16 lanes: the x, y, z registers of a block stay in vector registers across the
+  // micro-rotations. Values fit T (see sincos_batch_uses_int32), so T arithmetic equals int64's.
+  constexpr std::size_t block = 16;
+  const int n = cfg_.iterations;
+  T table[48];
+  for (int i = 0; i < n; ++i)
+    table[i] = static_cast<T>(table_[static_cast<std::size_t>(i)]);
+  const std::int64_t x0 = start_sincos(0).x;
+  const int w = cfg_.angle_bits, g = cfg_.xy_guard_bits;
+  const std::uint64_t wmask = (std::uint64_t{1} << w) - 1U, eighth = std::uint64_t{1} << (w - 3);
+  const std::int64_t ga = std::int64_t{1} << cfg_.angle_guard_bits;
+  for (std::size_t base = 0; base < count; base += block) {
+    const std::size_t m = std::min(block, count - base);
+    T bx[block] = {}, by[block] = {}, bz[block] = {};  // a short tail runs on zeros
+    for (std::size_t k = 0; k < m; ++k) {
+      // pre_rotate(x0, 0, angle), branchless: quarter k gives (x0, 0), (0, x0), (-x0, 0), (0, -x0).
+      const std::uint64_t a = angle[base + k] & wmask;
+      const std::uint64_t q = ((a + eighth) >> (w - 2)) & 3U;
+      const std::int64_t phi = signed_angle(a - (q << (w - 2)), w);
+      const std::int64_t sign = -static_cast<std::int64_t>(q >> 1);  // -1 for quarters 2, 3
+      const std::int64_t v = (x0 ^ sign) - sign;
+      const std::int64_t odd = -static_cast<std::int64_t>(q & 1U);
+      bx[k] = static_cast<T>(v & ~odd);
+      by[k] = static_cast<T>(v & odd);
+      bz[k] = static_cast<T>(phi * ga);
+    }
+    detail::rotate_iterate_lanes(bx, by, bz, table, n);
+    finish_lanes(bx, by, c + base, s + base, m, g);  // finish_sincos: the G bits rounded off
+  }
+}
+
+template <class T>
+void cordic_rotate::finish_lanes(const T* x, const T* y, std::int64_t* c, std::int64_t* s,
+                                 std::size_t m, int g) const noexcept {
+  const auto run = [&]<rounding R>() {
+    for (std::size_t k = 0; k < m; ++k) {
+      c[k] = shift_right<R>(std::int64_t{x[k]}, g);
+      s[k] = shift_right<R>(std::int64_t{y[k]}, g);
+    }
+  };
+  using R = rounding;
+  switch (cfg_.final_rounding) {
+    case R::trunc_to_neg_inf: return run.template operator()<R::trunc_to_neg_inf>();
+    case R::trunc_to_zero: return run.template operator()<R::trunc_to_zero>();
+    case R::half_to_pos_inf: return run.template operator()<R::half_to_pos_inf>();
+    case R::half_to_zero: return run.template operator()<R::half_to_zero>();
+    case R::half_away_from_zero: return run.template operator()<R::half_away_from_zero>();
+    case R::half_to_neg_inf: return run.template operator()<R::half_to_neg_inf>();
+    case R::half_to_even: return run.template operator()<R::half_to_even>();
+    case R::half_to_odd: return run.template operator()<R::half_to_odd>();
+  }
+}
+
+inline void cordic_rotate::sincos_batch(std::span<const std::uint64_t> angle,
+                                        std::span<std::int64_t> c,
+                                        std::span<std::int64_t> s) const {
+  if (angle.size() != c.size() || angle.size() != s.size())
+    throw std::invalid_argument("cordic_rotate::sincos_batch: angle, c and s sizes differ (" +
+                                std::to_string(angle.size()) + ", " + std::to_string(c.size()) +
+                                ", " + std::to_string(s.size()) + ")");
+  if (sincos_batch_uses_int32())
+    sincos_lanes<std::int32_t>(angle.data(), c.data(), s.data(), angle.size());
+  else
+    sincos_lanes<std::int64_t>(angle.data(), c.data(), s.data(), angle.size());
+}
 
 }  // namespace magfx::fixed

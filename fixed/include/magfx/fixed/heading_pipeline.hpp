@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -84,6 +85,14 @@ class heading_pipeline {
     return st;
   }
 
+  /// out[k] = run(in[k]) for every k, bit for bit, in blocks whose CORDIC stages run in
+  /// vectorised lanes (heading_pipeline_batch.hpp). Inputs are checked block by block with
+  /// run()'s errors; when one throws, the blocks before it are written. std::invalid_argument if
+  /// the sizes differ.
+  void run_batch(std::span<const pipeline_input> in, std::span<pipeline_stages> out) const;
+  /// heading[k] = run(in[k]).heading for every k (the same blocks, only the headings kept).
+  void run_batch(std::span<const pipeline_input> in, std::span<std::uint64_t> heading) const;
+
   // The stages, in order, each filling its fields of `st` from earlier ones (public so that the
   // cycle-accurate rtl-model reuses the same arithmetic).
   void centre(const pipeline_input& in, pipeline_stages& st) const noexcept;
@@ -129,6 +138,7 @@ class heading_pipeline {
   std::optional<cordic_rotate> tilt_sincos_;                   // eq5_sincos (always built)
   std::optional<cordic_rotate> pitch_rotate_, roll_rotate_;    // cordic_rotation
   std::optional<cordic_rotate> deviation_sincos_;
+  void run_block(const pipeline_input* in, pipeline_stages* out, std::size_t n) const;
   template <class T>
   static const T* opt(const std::optional<T>& o) noexcept { return o ? &*o : nullptr; }
   struct sites {
@@ -139,3 +149,4 @@ class heading_pipeline {
 }  // namespace magfx::fixed
 
 #include "magfx/fixed/heading_pipeline_impl.hpp"
+#include "magfx/fixed/heading_pipeline_batch.hpp"

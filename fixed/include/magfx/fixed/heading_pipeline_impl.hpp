@@ -9,10 +9,12 @@ namespace magfx::fixed {
 
 namespace detail {
 
-inline void check_signed(const std::string& field, std::int64_t v, int bits) {
+/// Throws unless v fits `bits` signed bits; the field's name (field_name()) is only built then.
+template <class FieldName>
+inline void check_signed(FieldName field_name, std::int64_t v, int bits) {
   const std::int64_t lim = std::int64_t{1} << (bits - 1);
   if (v < -lim || v >= lim)
-    throw std::out_of_range(field + " = " + std::to_string(v) + " is outside signed " +
+    throw std::out_of_range(field_name() + " = " + std::to_string(v) + " is outside signed " +
                             std::to_string(bits) + "-bit range");
 }
 
@@ -115,8 +117,9 @@ inline void heading_pipeline::attach_telemetry(overflow_telemetry* t) {
 inline void heading_pipeline::check_input(const pipeline_input& in) const {
   for (int n = 0; n < spec_.sensors; ++n)
     for (std::size_t i = 0; i < 3; ++i)
-      detail::check_signed("mag[" + std::to_string(n) + "][" + std::to_string(i) + "]",
-                           in.mag[static_cast<std::size_t>(n)][i], spec_.mag_bits);
+      detail::check_signed(
+          [&] { return "mag[" + std::to_string(n) + "][" + std::to_string(i) + "]"; },
+          in.mag[static_cast<std::size_t>(n)][i], spec_.mag_bits);
   if (spec_.attitude == attitude_source::angles) {
     const std::uint64_t lim = std::uint64_t{1} << spec_.attitude_bits;
     if (in.pitch >= lim || in.roll >= lim)
@@ -126,7 +129,8 @@ inline void heading_pipeline::check_input(const pipeline_input& in) const {
                               "-bit binary angle");
   } else {
     for (std::size_t i = 0; i < 3; ++i)
-      detail::check_signed("accel[" + std::to_string(i) + "]", in.accel[i], spec_.accel_bits);
+      detail::check_signed([&] { return "accel[" + std::to_string(i) + "]"; }, in.accel[i],
+                           spec_.accel_bits);
   }
 }
 

@@ -111,6 +111,13 @@ constexpr i128 shift_right_any(i128 v, int shift, rounding mode) noexcept {
 constexpr std::int64_t requantize(i128 raw, int raw_frac, const qformat& to,
                                   overflow_site* site = nullptr) noexcept {
   const int shift = raw_frac - to.frac;
+  // 64-bit fast path, same result: shift_right's 64-bit and 128-bit forms agree on every value.
+  if (site == nullptr && shift >= 0 && shift < 63 && raw >= std::numeric_limits<std::int64_t>::min() &&
+      raw <= std::numeric_limits<std::int64_t>::max()) {
+    const auto r64 = static_cast<std::int64_t>(raw);
+    return fit_to_width(shift > 0 ? shift_right(r64, shift, to.round) : r64, to.width, to.is_signed,
+                        to.ovf);
+  }
   i128 v = raw;
   if (shift > 0 && shift < 63 && raw >= INT64_MIN && raw <= INT64_MAX) {
     // Common case on 64-bit registers: the same rounding rule, cheaper instructions.

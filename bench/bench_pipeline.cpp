@@ -1,0 +1,60 @@
+// Benchmark of the bit-exact pipeline per sample: "fixed/pipeline/default-16", on the same sample
+// set shape and count as "ref/pipeline" in bench_ref_heading.cpp (10^4 samples of a random 16-bit
+// sensor over uniform random rotations, the same seeds), so the two compare in one run.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "magfx/fixed/binary_angle.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
+#include "magfx/pipeline/quantise.hpp"
+#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/ref/simulator.hpp"
+
+namespace {
+using namespace magfx;
+
+struct fixed_data {
+  std::vector<fixed::pipeline_input> inputs;
+  fixed::pipeline_spec spec;
+  fixed::pipeline_constants constants;
+};
+
+const fixed_data& data() {
+  static const fixed_data d = [] {
+    const ref::EarthField earth{50.0, 60.0, 3.0};
+    ref::Simulator sim(earth, ref::random_sensor(ref::RandomSensorSpec{}, earth, 1), 2);
+    const ref::SimRun run = sim.run(ref::random_rotations(10000, 3));
+    fixed_data out;
+    out.spec = pipeline::load_spec("default-16");
+    pipeline::reference_constants rc;
+    rc.calibration[0] = run.calibration;
+    rc.deviation = {0.5, -1.0, 0.7, 0.2, -0.3};
+    rc.declination_deg = earth.declination_deg;
+    out.constants = pipeline::quantise(out.spec, rc);
+    for (const ref::SimSample& s : run.samples) {
+      fixed::pipeline_input in;
+      for (int i = 0; i < 3; ++i) in.mag[0][static_cast<std::size_t>(i)] = std::llround(s.raw[i]);
+      in.pitch = fixed::angle_from_degrees(s.truth.attitude.pitch * 57.29577951308232, out.spec.attitude_bits);
+      in.roll = fixed::angle_from_degrees(s.truth.attitude.roll * 57.29577951308232, out.spec.attitude_bits);
+      out.inputs.push_back(in);
+    }
+    return out;
+  }();
+  return d;
+}
+
+void fixed_pipeline_default16(benchmark::State& state) {
+  const fixed_data& d = data();
+  const fixed::heading_pipeline p(d.spec, d.constants);
+  for (auto _ : state) {
+    for (const fixed::pipeline_input& in : d.inputs) {
+      fixed::pipeline_stages st = p.run(in);
+      benchmark::DoNotOptimize(st);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
+}
+BENCHMARK(fixed_pipeline_default16)->Name("fixed/pipeline/default-16");
+
+}  // namespace

@@ -1,0 +1,77 @@
+// Benchmark of the batch form of the bit-exact pipeline: "fixed/pipeline/default-16/batch" (every
+// stage, like "fixed/pipeline/default-16") and ".../batch-headings" (headings only), on the same
+// sample set as bench_pipeline.cpp and bench_ref_heading.cpp (10^4 samples of a random 16-bit
+// sensor over uniform random rotations, the same seeds), so all compare in one run.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "magfx/fixed/binary_angle.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
+#include "magfx/pipeline/quantise.hpp"
+#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/ref/simulator.hpp"
+
+namespace {
+using namespace magfx;
+
+struct batch_data {
+  std::vector<fixed::pipeline_input> inputs;
+  fixed::pipeline_spec spec;
+  fixed::pipeline_constants constants;
+};
+
+// Built exactly as bench_pipeline.cpp builds its set (same simulator, seeds and constants).
+const batch_data& data() {
+  static const batch_data d = [] {
+    const ref::EarthField earth{50.0, 60.0, 3.0};
+    ref::Simulator sim(earth, ref::random_sensor(ref::RandomSensorSpec{}, earth, 1), 2);
+    const ref::SimRun run = sim.run(ref::random_rotations(10000, 3));
+    batch_data out;
+    out.spec = pipeline::load_spec("default-16");
+    pipeline::reference_constants rc;
+    rc.calibration[0] = run.calibration;
+    rc.deviation = {0.5, -1.0, 0.7, 0.2, -0.3};
+    rc.declination_deg = earth.declination_deg;
+    out.constants = pipeline::quantise(out.spec, rc);
+    constexpr double rad_to_deg = 57.29577951308232;
+    for (const ref::SimSample& s : run.samples) {
+      fixed::pipeline_input in;
+      for (int i = 0; i < 3; ++i) in.mag[0][static_cast<std::size_t>(i)] = std::llround(s.raw[i]);
+      in.pitch = fixed::angle_from_degrees(s.truth.attitude.pitch * rad_to_deg, out.spec.attitude_bits);
+      in.roll = fixed::angle_from_degrees(s.truth.attitude.roll * rad_to_deg, out.spec.attitude_bits);
+      out.inputs.push_back(in);
+    }
+    return out;
+  }();
+  return d;
+}
+
+void fixed_pipeline_default16_batch(benchmark::State& state) {
+  const batch_data& d = data();
+  const fixed::heading_pipeline p(d.spec, d.constants);
+  std::vector<fixed::pipeline_stages> out(d.inputs.size());
+  for (auto _ : state) {
+    p.run_batch(d.inputs, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
+}
+BENCHMARK(fixed_pipeline_default16_batch)->Name("fixed/pipeline/default-16/batch");
+
+void fixed_pipeline_default16_batch_headings(benchmark::State& state) {
+  const batch_data& d = data();
+  const fixed::heading_pipeline p(d.spec, d.constants);
+  std::vector<std::uint64_t> out(d.inputs.size());
+  for (auto _ : state) {
+    p.run_batch(d.inputs, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
+}
+BENCHMARK(fixed_pipeline_default16_batch_headings)->Name("fixed/pipeline/default-16/batch-headings");
+
+}  // namespace

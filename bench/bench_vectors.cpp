@@ -1,0 +1,85 @@
+// vectors/generate: records per second of `magfx vectors` generation written to disk (10^6
+// records of the default-16 random set: 22 hex files and their SHA-256), against the baseline
+// vectors/compute-only (the same records generated and computed, nothing written).
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/vectors/envelope.hpp"
+#include "magfx/vectors/generate.hpp"
+
+namespace {
+
+using namespace magfx;
+constexpr std::uint64_t records = 1000000;
+
+vectors::generate_options bench_options(const std::string& scenario, const std::string& dir) {
+  vectors::generate_options o;
+  o.spec = pipeline::load_spec("default-16");
+  o.constants = vectors::default_constants(o.spec);
+  o.scenario = scenario;
+  o.count = records;
+  o.seed = 1;
+  o.out_dir = dir;
+  o.command_line = "bench";
+  return o;
+}
+
+void generate_case(benchmark::State& state, const std::string& scenario) {
+  const auto dir = (std::filesystem::temp_directory_path() / "magfx_bench_vectors").string();
+  const vectors::generate_options o = bench_options(scenario, dir);
+  std::uint64_t bytes = 0;
+  for (auto _ : state) {
+    const vectors::generate_result r = vectors::generate(o);
+    benchmark::DoNotOptimize(r.files.size());
+    bytes = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) bytes += e.file_size();
+  }
+  state.counters["records_per_s"] =
+      benchmark::Counter(static_cast<double>(records) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+  state.counters["MB_written"] = static_cast<double>(bytes) / 1e6;
+  std::filesystem::remove_all(dir);
+}
+
+void BM_vectors_generate(benchmark::State& state) {
+  generate_case(state, "random");
+}
+void BM_vectors_generate_atan2(benchmark::State& state) {
+  generate_case(state, "cordic-atan2");
+}
+
+/// Baseline: the same records made and computed, nothing formatted or written.
+void BM_vectors_compute_only(benchmark::State& state) {
+  const vectors::generate_options o = bench_options("random", "");
+  const vectors::block_params bp{o.spec, o.constants, 8};
+  const auto blk = vectors::make_block("pipeline", bp);
+  const auto sc = vectors::make_scenario("random", bp, *blk, 1, nullptr);
+  std::vector<std::int64_t> row(blk->inputs().size() + blk->outputs().size());
+  for (auto _ : state) {
+    for (std::uint64_t k = 0; k < records; ++k) {
+      sc->inputs(k, records, row.data());
+      blk->compute(row.data(), row.data() + blk->inputs().size());
+      benchmark::DoNotOptimize(row.data());
+    }
+  }
+  state.counters["records_per_s"] =
+      benchmark::Counter(static_cast<double>(records) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+
+}  // namespace
+
+BENCHMARK(BM_vectors_compute_only)
+    ->Name("vectors/compute-only")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_vectors_generate)
+    ->Name("vectors/generate")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_vectors_generate_atan2)
+    ->Name("vectors/generate/cordic-atan2")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);

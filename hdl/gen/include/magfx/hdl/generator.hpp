@@ -1,0 +1,59 @@
+// The Verilog generator of magfx: a pipeline spec in, synthesizable Verilog-2005 of the heading
+// pipeline (pipelined or word-serial architecture) and its $readmemh testbench out.
+//
+//   auto d = magfx::hdl::generate(spec, magfx::hdl::architecture::pipelined, opts);
+//   for (const auto& f : d.files) write(dir / f.name, f.text);   // or magfx::hdl::write_design
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "magfx/fixed/pipeline_spec.hpp"
+
+namespace magfx::hdl {
+
+/// The two architectures of docs/hdl.md (one sample per clock, or one shared CORDIC stage and
+/// one shared multiplier).
+enum class architecture { pipelined, serial };
+
+/// "pipelined" or "serial".
+const char* name(architecture a) noexcept;
+/// Inverse of name(); throws std::invalid_argument naming the text.
+architecture parse_architecture(const std::string& text);
+
+/// What goes into the provenance header of every generated file.
+struct options {
+  std::string command_line = "magfx hdl";  ///< the command that produced the files
+  std::string version = "unknown";         ///< magfx version
+};
+
+/// One generated file: a name relative to the output folder and its text.
+struct file {
+  std::string name;
+  std::string text;
+};
+
+/// A generated design and the timing facts the testbenches and docs rely on.
+struct design {
+  std::string top;            ///< top module name: magfx_heading
+  architecture arch{};        ///< architecture generated
+  int latency = 0;            ///< clock edges from accepting a sample to its heading out_valid
+  int interval = 1;           ///< clocks between accepted samples at full rate
+  std::vector<file> files;    ///< magfx_prims.v, magfx_heading.v, tb_magfx_heading.sv (and
+                              ///< tb_magfx_blocks.sv for the pipelined blocks)
+  std::vector<std::string> sources;  ///< the synthesizable files (no testbench), in order
+};
+
+/// Throws fixed::spec_error (via validate) or std::invalid_argument naming a spec feature the
+/// generator does not support (dual sensors, accelerometer attitude, rounded or narrow matrix
+/// accumulation).
+design generate(const fixed::pipeline_spec& spec, architecture arch, const options& opts);
+
+/// The hand-written parameterised primitives (hdl/rtl/magfx_prims.v), embedded at build time.
+const std::string& primitives_source();
+
+/// Writes every file of `d` into `dir` (created if missing); throws std::runtime_error naming the
+/// file that could not be written.
+void write_design(const design& d, const std::string& dir);
+
+}  // namespace magfx::hdl

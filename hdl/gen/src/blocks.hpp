@@ -1,0 +1,61 @@
+// The generator's building blocks: each returns the Verilog text of one module (internal).
+#pragma once
+
+#include <string>
+
+#include "magfx/fixed/cordic_atan2.hpp"
+#include "magfx/fixed/cordic_rotate.hpp"
+#include "magfx/fixed/pipeline_spec.hpp"
+
+namespace magfx::hdl::detail {
+
+/// Widths every architecture shares, derived from the spec exactly as fixed::heading_pipeline does.
+struct widths {
+  int mag = 0;        ///< magnetometer input
+  int centred = 0;    ///< max(mag + offset.frac, offset.width) + 1
+  int att = 0;        ///< pitch, roll binary angles
+  int head = 0;       ///< heading binary angle
+  int corr = 0;       ///< correction output (signed heading LSBs, full width)
+  fixed::cordic_rotate_config tilt_sincos, pitch_rot, roll_rot, dev_sincos;
+  fixed::cordic_atan2_config heading;
+};
+
+/// Widths and CORDIC configurations of a spec (validates it; refuses unsupported features).
+widths derive(const fixed::pipeline_spec& s);
+
+/// Fully pipelined CORDIC rotation, one micro-rotation per stage, latency iterations + 2.
+/// sincos: input angle, outputs cos_o, sin_o (vector_bits); else inputs x_i, y_i (vector_bits)
+/// and outputs x_o, y_o (vector_bits + 2), gain compensated.
+std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotate_config& c,
+                               bool sincos);
+
+/// Fully pipelined CORDIC vectoring atan2(y_i, x_i) -> angle_o, latency iterations + 2.
+std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_config& c);
+
+/// Centred field d (3 x centred bits) times the matrix: products stage, sum + round stage.
+std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec& s, const widths& w);
+
+/// eq5_sincos tilt: trig products stage, then products + sums + rounding stage (latency 2).
+std::string pipelined_tilt_eq5(const std::string& mod, const fixed::pipeline_spec& s, const widths& w);
+
+/// Deviation + declination (eq. 4): two sin/cos units, then one products + sum + rounding +
+/// heading-add stage (latency dev iterations + 3); `sincos_mod` names the deviation sin/cos module.
+std::string pipelined_deviation(const std::string& mod, const std::string& sincos_mod,
+                                const fixed::pipeline_spec& s, const widths& w);
+
+/// Latency in clocks of a block emitted above.
+inline int rotation_latency(const fixed::cordic_rotate_config& c) { return c.iterations + 2; }
+inline int atan2_latency(const fixed::cordic_atan2_config& c) { return c.iterations + 2; }
+
+/// The word-serial top-level module magfx_heading (hdl/gen/src/serial.cpp); sets `cycles` to
+/// the clocks per sample.
+std::string serial_top(const fixed::pipeline_spec& s, const widths& w, int& cycles);
+
+/// The block-level testbench tb_magfx_blocks of the pipelined atan2, sin/cos and matvec blocks.
+std::string block_testbench(const fixed::pipeline_spec& s, const widths& w);
+
+/// The $readmemh testbench of magfx_heading for either architecture.
+std::string testbench(const fixed::pipeline_spec& s, const widths& w, const std::string& arch,
+                      int latency, int interval);
+
+}  // namespace magfx::hdl::detail

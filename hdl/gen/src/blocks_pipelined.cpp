@@ -1,0 +1,277 @@
+// Fully pipelined blocks: CORDIC rotation and vectoring unrolled one micro-rotation per register
+// stage, the matrix x vector, the eq. 5 tilt and the deviation stage. Each is the exact integer
+// formula of docs/pipeline.md with a register after every step of fixed/'s micro-steps.
+#include <algorithm>
+#include <sstream>
+#include <string>
+
+#include "blocks.hpp"
+#include "magfx/fixed/cordic_table.hpp"
+#include "magfx/fixed/int128.hpp"
+#include "verilog_text.hpp"
+
+namespace magfx::hdl::detail {
+
+namespace {
+
+std::string s(int v) { return std::to_string(v); }
+// "prefix<v>" built by appending (GCC 12 warns falsely on literal + temporary, -Wrestrict).
+std::string cat(const char* prefix, int v) {
+  std::string r(prefix);
+  r += std::to_string(v);
+  return r;
+}
+
+// Angle table entries atan(2^-i) in 2^-(bits) turns, as localparams T<i> of width zw.
+void table(body& b, int n, int bits, int zw) {
+  const auto t = fixed::cordic_angle_table(n, bits);
+  for (int i = 0; i < n; ++i)
+    b.out << "  localparam " << sw(zw) << " T" << i << " = " << slit(zw, t[static_cast<std::size_t>(i)])
+          << ";\n";
+}
+
+}  // namespace
+
+std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotate_config& c,
+                               bool sincos) {
+  const int bv = c.vector_bits, w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
+  const int n = c.iterations, dw = c.datapath_bits(), zw = w + ga + 1;
+  const int ow = sincos ? bv : bv + 2;
+  body b;
+  b.out << "// CORDIC rotation" << (sincos ? " (sin/cos)" : "") << ": vector_bits " << bv
+        << ", angle_bits " << w << ", " << n << " iterations, G " << g << ", Ga " << ga
+        << ", rounding " << fixed::name(c.final_rounding) << "; latency " << n + 2 << ".\n"
+        << "module " << mod << " (\n  input wire clk, input wire rst, input wire in_valid,\n"
+        << "  input wire " << uw(w) << " angle,\n";
+  if (!sincos)
+    b.out << "  input wire " << sw(bv) << " x_i, input wire " << sw(bv) << " y_i,\n";
+  b.out << "  output wire out_valid,\n  output reg " << sw(ow) << (sincos ? " cos_o" : " x_o")
+        << ", output reg " << sw(ow) << (sincos ? " sin_o" : " y_o") << "\n);\n";
+  table(b, n, w + ga, zw);
+  // Quarter-turn pre-rotation: k = nearest multiple of 90 degrees, phi = angle - k/4 turn.
+  b.out << "  wire " << uw(w) << " asum = angle + " << ulit(w, std::uint64_t{1} << (w - 3)) << ";\n"
+        << "  wire [1:0] k = asum[" << w - 1 << ":" << w - 2 << "];\n"
+        << "  wire " << uw(w) << " phi = {angle[" << w - 1 << ":" << w - 2 << "] - k, angle["
+        << w - 3 << ":0]};\n"
+        << "  wire " << sw(w) << " phis = phi;\n"
+        << "  wire " << sw(zw) << " zpre = phis <<< " << ga << ";\n";
+  if (sincos) {
+    // Start vector (2^(B-2+G) / K_n, 0), from the Q0.30 inverse gain rounded half to even.
+    const fixed::i128 scaled = static_cast<fixed::i128>(fixed::inverse_gain(n)) << (bv - 2 + g);
+    const auto x0 = static_cast<std::int64_t>(
+        fixed::shift_right(scaled, fixed::inverse_gain_bits, fixed::rounding::half_to_even));
+    b.out << "  localparam " << sw(dw) << " X0 = " << slit(dw, x0) << ";\n"
+          << "  wire " << sw(dw) << " px = (k == 2'd0) ? X0 : (k == 2'd2) ? -X0 : " << slit(dw, 0)
+          << ";\n"
+          << "  wire " << sw(dw) << " py = (k == 2'd1) ? X0 : (k == 2'd3) ? -X0 : " << slit(dw, 0)
+          << ";\n";
+  } else {
+    b.out << "  wire " << sw(dw) << " xe = x_i, ye = y_i;\n"
+          << "  wire " << sw(dw) << " sx = xe <<< " << g << ", sy = ye <<< " << g << ";\n"
+          << "  wire " << sw(dw) << " px = (k == 2'd0) ? sx : (k == 2'd1) ? -sy : (k == 2'd2) ? -sx : sy;\n"
+          << "  wire " << sw(dw) << " py = (k == 2'd0) ? sy : (k == 2'd1) ? sx : (k == 2'd2) ? -sy : -sx;\n";
+  }
+  for (int i = 0; i <= n; ++i)
+    b.out << "  reg " << sw(dw) << " x" << i << ", y" << i << ";\n  reg " << sw(zw) << " z" << i
+          << ";\n";
+  const std::string xn = cat("x", n), yn = cat("y", n);
+  if (sincos) {
+    b.requant("cos_w", xn, dw, g, ow, c.final_rounding, fixed::overflow::wrap);
+    b.requant("sin_w", yn, dw, g, ow, c.final_rounding, fixed::overflow::wrap);
+  } else {
+    // Gain compensation: one multiply by round(2^30 / K_n), rounded once.
+    const int pw = dw + 32;
+    b.out << "  localparam signed [31:0] IG = 32'sd" << fixed::inverse_gain(n) << ";\n"
+          << "  wire " << sw(pw) << " gx = " << xn << " * IG, gy = " << yn << " * IG;\n";
+    b.requant("x_w", "gx", pw, g + fixed::inverse_gain_bits, ow, c.final_rounding, fixed::overflow::wrap);
+    b.requant("y_w", "gy", pw, g + fixed::inverse_gain_bits, ow, c.final_rounding, fixed::overflow::wrap);
+  }
+  b.valid_chain("vld", "in_valid", n + 2);
+  // Every stage loads only when the sample entering it is valid (clock enable), as the rtl-model.
+  b.out << "  always @(posedge clk) begin\n    if (in_valid) begin x0 <= px; y0 <= py; z0 <= zpre; end\n";
+  // Micro-rotation i: z >= 0 rotates counter-clockwise by atan(2^-i); floor (arithmetic) shifts.
+  for (int i = 0; i < n; ++i) {
+    const std::string a = s(i), nx = s(i + 1);
+    b.out << "    if (vld[" << i << "]) begin\n"
+          << "      if (!z" << a << "[" << zw - 1 << "]) begin x" << nx << " <= x" << a << " - (y" << a
+          << " >>> " << i << "); y" << nx << " <= y" << a << " + (x" << a << " >>> " << i << "); z"
+          << nx << " <= z" << a << " - T" << a << "; end\n"
+          << "      else begin x" << nx << " <= x" << a << " + (y" << a << " >>> " << i << "); y" << nx
+          << " <= y" << a << " - (x" << a << " >>> " << i << "); z" << nx << " <= z" << a << " + T"
+          << a << "; end\n    end\n";
+  }
+  if (sincos)
+    b.out << "    if (vld[" << n << "]) begin cos_o <= cos_w; sin_o <= sin_w; end\n";
+  else
+    b.out << "    if (vld[" << n << "]) begin x_o <= x_w; y_o <= y_w; end\n";
+  b.out << "  end\n";
+  b.out << "  assign out_valid = vld[" << n + 1 << "];\nendmodule\n\n";
+  return b.out.str();
+}
+
+std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_config& c) {
+  const int nb = c.input_bits, w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
+  const int n = c.iterations, dw = c.datapath_bits(), zw = w + ga + 1;
+  body b;
+  b.out << "// CORDIC vectoring atan2(y, x): input_bits " << nb << ", angle_bits " << w << ", " << n
+        << " iterations, G " << g << ", Ga " << ga << ", rounding " << fixed::name(c.final_rounding)
+        << "; latency " << n + 2 << ".\n"
+        << "module " << mod << " (\n  input wire clk, input wire rst, input wire in_valid,\n"
+        << "  input wire " << sw(nb) << " y_i, input wire " << sw(nb) << " x_i,\n"
+        << "  output wire out_valid, output reg " << uw(w) << " angle_o, output reg " << uw(nb + 1)
+        << " mag_o\n);\n";
+  table(b, n, w + ga, zw);
+  // Octant fold: x' = max(|x|, |y|) 2^G, y' = min(|x|, |y|) 2^G, flags for the exact unfold.
+  b.out << "  wire " << sw(nb + 1) << " xe = x_i, ye = y_i;\n"
+        << "  wire " << uw(nb + 1) << " ax = xe[" << nb << "] ? -xe : xe;\n"
+        << "  wire " << uw(nb + 1) << " ay = ye[" << nb << "] ? -ye : ye;\n"
+        << "  wire swp = ay > ax;\n"
+        << "  wire " << uw(nb + 1) << " hi = swp ? ay : ax, lo = swp ? ax : ay;\n"
+        << "  wire " << sw(dw) << " hx = $signed({1'b0, hi}) <<< " << g << ";\n"
+        << "  wire " << sw(dw) << " ly = $signed({1'b0, lo}) <<< " << g << ";\n"
+        << "  wire [4:0] fpre = {(lo == hi) && (lo != " << ulit(nb + 1, 0) << "), lo == "
+        << ulit(nb + 1, 0) << ", y_i[" << nb - 1 << "], x_i[" << nb - 1 << "], swp};\n";
+  for (int i = 0; i <= n; ++i)
+    b.out << "  reg " << sw(dw) << " x" << i << ", y" << i << ";\n  reg " << sw(zw) << " z" << i
+          << ";\n  reg [4:0] f" << i << ";\n";
+  b.valid_chain("vld", "in_valid", n + 2);
+  b.out << "  always @(posedge clk) begin\n    if (in_valid) begin x0 <= hx; y0 <= ly; z0 <= "
+        << slit(zw, 0) << "; f0 <= fpre; end\n";
+  // Micro-rotation i: y >= 0 rotates clockwise (drives y toward 0), accumulating the angle.
+  for (int i = 0; i < n; ++i) {
+    const std::string a = s(i), nx = s(i + 1);
+    b.out << "    if (vld[" << i << "]) begin\n      f" << nx << " <= f" << a << ";\n"
+          << "      if (!y" << a << "[" << dw - 1 << "]) begin x" << nx << " <= x" << a << " + (y" << a
+          << " >>> " << i << "); y" << nx << " <= y" << a << " - (x" << a << " >>> " << i << "); z"
+          << nx << " <= z" << a << " + T" << a << "; end\n"
+          << "      else begin x" << nx << " <= x" << a << " - (y" << a << " >>> " << i << "); y" << nx
+          << " <= y" << a << " + (x" << a << " >>> " << i << "); z" << nx << " <= z" << a << " - T"
+          << a << "; end\n    end\n";
+  }
+  b.out << "  end\n";
+  // Finish: round the first-octant angle once, exact axis/diagonal values, unfold modulo 2^W.
+  const std::string zn = cat("z", n), fn = cat("f", n);
+  b.requant("r_w", zn, zw, ga, w + 2, c.final_rounding, fixed::overflow::wrap);
+  // Magnitude without gain compensation: K_n |(x, y)|, the x register with G removed.
+  b.requant("m_w", cat("x", n), dw, g, nb + 2, c.final_rounding, fixed::overflow::wrap);
+  b.out << "  wire " << uw(w) << " r1 = " << fn << "[3] ? " << ulit(w, 0) << " : " << fn << "[4] ? "
+        << ulit(w, std::uint64_t{1} << (w - 3)) << " : r_w[" << w - 1 << ":0];\n"
+        << "  wire " << uw(w) << " a1 = " << fn << "[0] ? " << ulit(w, std::uint64_t{1} << (w - 2))
+        << " - r1 : r1;\n"
+        << "  wire " << uw(w) << " a2 = " << fn << "[1] ? " << ulit(w, std::uint64_t{1} << (w - 1))
+        << " - a1 : a1;\n"
+        << "  wire " << uw(w) << " a3 = " << fn << "[2] ? -a2 : a2;\n"
+        << "  always @(posedge clk) if (vld[" << n << "]) begin angle_o <= a3; mag_o <= m_w["
+        << nb << ":0]; end\n";
+  b.out << "  assign out_valid = vld[" << n + 1 << "];\nendmodule\n\n";
+  return b.out.str();
+}
+
+std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec& sp, const widths& w) {
+  const int dw = w.centred, cw = sp.matrix.width, pw = cw + dw, ow = sp.calibrated.width;
+  const int sh = sp.matrix.frac + sp.offset.frac - sp.calibrated.frac;
+  body b;
+  b.out << "// Calibration matrix x centred field (eq. 7): exact products, exact sum, one rounding to "
+        << sp.calibrated.name() << "; latency 2.\n"
+        << "module " << mod << " (\n  input wire clk, input wire rst, input wire in_valid,\n"
+        << "  input wire " << sw(dw) << " d0, input wire " << sw(dw) << " d1, input wire " << sw(dw)
+        << " d2,\n";
+  for (int i = 0; i < 9; ++i) b.out << "  input wire " << sw(cw) << " m" << i << ",\n";
+  b.out << "  output wire out_valid,\n  output reg " << sw(ow) << " c0, output reg " << sw(ow)
+        << " c1, output reg " << sw(ow) << " c2\n);\n";
+  for (int j = 0; j < 3; ++j)
+    for (int k = 0; k < 3; ++k) b.out << "  reg " << sw(pw) << " p" << j << k << ";\n";
+  b.valid_chain("vld", "in_valid", 2);
+  b.out << "  always @(posedge clk) if (in_valid) begin\n";
+  for (int j = 0; j < 3; ++j)
+    for (int k = 0; k < 3; ++k)
+      b.out << "    p" << j << k << " <= m" << 3 * j + k << " * d" << k << ";\n";
+  b.out << "  end\n";
+  for (int j = 0; j < 3; ++j) {
+    const std::string js = s(j);
+    b.out << "  wire " << sw(pw + 2) << " s" << js << " = p" << js << "0 + p" << js << "1 + p" << js
+          << "2;\n";
+    b.requant("c" + js + "_w", "s" + js, pw + 2, sh, sp.calibrated);
+  }
+  b.out << "  always @(posedge clk) if (vld[0]) begin c0 <= c0_w; c1 <= c1_w; c2 <= c2_w; end\n";
+  b.out << "  assign out_valid = vld[1];\nendmodule\n\n";
+  return b.out.str();
+}
+
+std::string pipelined_tilt_eq5(const std::string& mod, const fixed::pipeline_spec& sp, const widths& w) {
+  (void)w;
+  const int cw = sp.calibrated.width, bt = sp.trig.width, pw = sp.trig_product.width;
+  const int tf = sp.trig.frac, pf = sp.trig_product.frac, cf = sp.calibrated.frac;
+  const int f = std::max(tf, pf), lf = sp.level.frac;
+  const int xw = cw + bt + 1;
+  const int yw = std::max(cw + pw + 1 + (f - pf), cw + bt + (f - tf)) + 1;
+  body b;
+  b.out << "// Tilt compensation, eq. 5 with sin/cos: trig products, products, sums rounded to "
+        << sp.level.name() << "; latency 2.\n"
+        << "module " << mod << " (\n  input wire clk, input wire rst, input wire in_valid,\n"
+        << "  input wire " << sw(cw) << " c0, input wire " << sw(cw) << " c1, input wire " << sw(cw)
+        << " c2,\n  input wire " << sw(bt) << " cp, input wire " << sw(bt) << " sp, input wire "
+        << sw(bt) << " cr, input wire " << sw(bt) << " sr,\n"
+        << "  output wire out_valid, output reg " << sw(sp.level.width) << " lx, output reg "
+        << sw(sp.level.width) << " ly\n);\n";
+  b.valid_chain("vld", "in_valid", 2);
+  // Stage 1: sin(roll) sin(pitch), sin(roll) cos(pitch) rounded to trig_product.
+  b.out << "  wire " << sw(2 * bt) << " ss = sr * sp, sc = sr * cp;\n";
+  b.requant("ss_w", "ss", 2 * bt, 2 * tf - pf, sp.trig_product);
+  b.requant("sc_w", "sc", 2 * bt, 2 * tf - pf, sp.trig_product);
+  b.out << "  reg " << sw(pw) << " srsp, srcp;\n  reg " << sw(cw) << " a0, a1, a2;\n  reg " << sw(bt)
+        << " acp, asp, acr;\n"
+        << "  always @(posedge clk) if (in_valid) begin srsp <= ss_w; srcp <= sc_w; a0 <= c0;"
+        << " a1 <= c1; a2 <= c2; acp <= cp; asp <= sp; acr <= cr; end\n";
+  // Stage 2: Mx2 = cx cp + cz sp; My2 = cx srsp - cz srcp + cy cr: exact products, aligned
+  // exactly, one rounding each.
+  b.out << "  wire " << sw(cw + bt) << " px1 = a0 * acp, px2 = a2 * asp, py3 = a1 * acr;\n"
+        << "  wire " << sw(cw + pw) << " py1 = a0 * srsp, py2 = a2 * srcp;\n"
+        << "  wire " << sw(xw) << " sx = px1 + px2;\n"
+        << "  wire " << sw(yw) << " sy = ((py1 - py2) <<< " << f - pf << ") + (py3 <<< " << f - tf
+        << ");\n";
+  b.requant("lx_w", "sx", xw, cf + tf - lf, sp.level);
+  b.requant("ly_w", "sy", yw, cf + f - lf, sp.level);
+  b.out << "  always @(posedge clk) if (vld[0]) begin lx <= lx_w; ly <= ly_w; end\n";
+  b.out << "  assign out_valid = vld[1];\nendmodule\n\n";
+  return b.out.str();
+}
+
+std::string pipelined_deviation(const std::string& mod, const std::string& sincos_mod,
+                                const fixed::pipeline_spec& sp, const widths& w) {
+  const int hw = w.head, kw = sp.deviation_coef.width, db = sp.deviation_trig.width;
+  const int dtf = sp.deviation_trig.frac, kf = sp.deviation_coef.frac;
+  const int qw = std::max(kw + 1 + dtf, kw + db);
+  const int sum_w = qw + 3, sh = kf + dtf;
+  const int lat = rotation_latency(w.dev_sincos);
+  body b;
+  b.out << "// Deviation (eq. 4) + declination: sin/cos of CK and 2 CK, products, one rounding to "
+           "heading LSBs, heading = CK + correction; latency "
+        << lat + 1 << ".\n"
+        << "module " << mod << " (\n  input wire clk, input wire rst, input wire in_valid,\n"
+        << "  input wire " << uw(hw) << " ck,\n";
+  for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"})
+    b.out << "  input wire " << sw(kw) << " " << k << ",\n";
+  b.out << "  output wire out_valid, output reg " << uw(hw) << " heading_o, output reg "
+        << sw(w.corr) << " corr_o\n);\n"
+        << "  wire " << uw(hw) << " ck2 = {ck[" << hw - 2 << ":0], 1'b0};\n"
+        << "  wire v1, v2;\n  wire " << sw(db) << " c1, s1, c2, s2;\n"
+        << "  " << sincos_mod << " u_t1 (.clk(clk), .rst(rst), .in_valid(in_valid), .angle(ck),"
+        << " .out_valid(v1), .cos_o(c1), .sin_o(s1));\n"
+        << "  " << sincos_mod << " u_t2 (.clk(clk), .rst(rst), .in_valid(in_valid), .angle(ck2),"
+        << " .out_valid(v2), .cos_o(c2), .sin_o(s2));\n";
+  b.delay("ckd", "ck", uw(hw), lat);
+  b.out << "  wire " << sw(kw + 1) << " ae = dev_a, de = decl;\n"
+        << "  wire " << sw(kw + 1 + dtf) << " q0 = (ae + de) <<< " << dtf << ";\n"
+        << "  wire " << sw(kw + db) << " q1 = dev_b * s1, q2 = dev_c * c1, q3 = dev_d * s2,"
+        << " q4 = dev_e * c2;\n"
+        << "  wire " << sw(sum_w) << " sum = q0 + q1 + q2 + q3 + q4;\n";
+  b.requant("corr_w", "sum", sum_w, sh, w.corr, sp.deviation_rounding, fixed::overflow::wrap);
+  b.out << "  always @(posedge clk) if (v1) begin heading_o <= ckd + corr_w[" << hw - 1
+        << ":0]; corr_o <= corr_w; end\n";
+  b.valid_chain("vld", "v1", 1);
+  b.out << "  assign out_valid = vld;\nendmodule\n\n";
+  return b.out.str();
+}
+
+}  // namespace magfx::hdl::detail

@@ -1,0 +1,255 @@
+// magfx::hdl::generate: widths from the spec, the pipelined top level, provenance headers, files.
+#include "magfx/hdl/generator.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "blocks.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
+#include "verilog_text.hpp"
+
+namespace magfx::hdl {
+
+const char* name(architecture a) noexcept {
+  return a == architecture::pipelined ? "pipelined" : "serial";
+}
+
+architecture parse_architecture(const std::string& text) {
+  if (text == "pipelined") return architecture::pipelined;
+  if (text == "serial") return architecture::serial;
+  throw std::invalid_argument("--arch = '" + text + "': expected pipelined or serial");
+}
+
+namespace detail {
+
+widths derive(const fixed::pipeline_spec& s) {
+  s.validate();
+  auto refuse = [&](const std::string& what) {
+    throw std::invalid_argument("magfx hdl: spec '" + s.name + "': " + what +
+                                " is not supported by the HDL generator (docs/hdl.md)");
+  };
+  if (s.sensors != 1) refuse("sensors = " + std::to_string(s.sensors));
+  if (s.attitude != fixed::attitude_source::angles) refuse("attitude.source = accelerometer");
+  if (s.matrix_accumulation.round_products) refuse("matrix.accumulation.round_products");
+  if (s.matrix_accumulation.acc_width != 0) refuse("matrix.accumulation.accumulator_bits");
+  widths w;
+  w.mag = s.mag_bits;
+  w.centred = std::max(s.mag_bits + s.offset.frac, s.offset.width) + 1;
+  w.att = s.attitude_bits;
+  w.head = s.heading_bits;
+  // The same unit configurations as fixed::heading_pipeline's constructor.
+  auto rot = [](const fixed::cordic_spec& c, int vb, int ab, fixed::rounding r) {
+    fixed::cordic_rotate_config cfg;
+    cfg.vector_bits = vb;
+    cfg.angle_bits = ab;
+    cfg.iterations = c.iterations;
+    cfg.xy_guard_bits = c.guard_bits;
+    cfg.angle_guard_bits = c.angle_guard_bits;
+    cfg.final_rounding = r;
+    cfg.validate();
+    return cfg;
+  };
+  w.tilt_sincos = rot(s.tilt_cordic, s.trig.width, s.attitude_bits, s.trig.round);
+  if (s.tilt == fixed::tilt_form::cordic_rotation) {
+    w.pitch_rot = rot(s.tilt_cordic, s.calibrated.width, s.attitude_bits, s.level.round);
+    w.roll_rot = rot(s.tilt_cordic, s.calibrated.width + 1, s.attitude_bits, s.level.round);
+  }
+  w.dev_sincos = rot(s.deviation_cordic, s.deviation_trig.width, s.heading_bits,
+                     s.deviation_trig.round);
+  w.heading.input_bits = s.level.width;
+  w.heading.angle_bits = s.heading_bits;
+  w.heading.iterations = s.heading_cordic.iterations;
+  w.heading.xy_guard_bits = s.heading_cordic.guard_bits;
+  w.heading.angle_guard_bits = s.heading_cordic.angle_guard_bits;
+  w.heading.final_rounding = s.heading_rounding;
+  w.heading.compensate_gain = false;
+  w.heading.validate();
+  if (s.deviation) {
+    const int kw = s.deviation_coef.width, dtf = s.deviation_trig.frac;
+    const int sum_w = std::max(kw + 1 + dtf, kw + s.deviation_trig.width) + 3;
+    w.corr = sum_w - (s.deviation_coef.frac + dtf) + 1;
+    if (s.deviation_coef.frac + dtf >= sum_w) refuse("deviation.coef.frac + trig.frac this large");
+  } else {
+    w.corr = 2;
+  }
+  return w;
+}
+
+namespace {
+
+std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& latency) {
+  const int cw = s.calibrated.width, lw = s.level.width, kw = s.deviation_coef.width;
+  const int of = s.offset.frac, dw = w.centred;
+  body b;
+  b.out << "// Top level, fully pipelined: one sample per clock, in_ready always 1, no back-pressure\n"
+           "// (every out_valid pulse must be taken). Stage numbers as the rtl-model: stage 0 is the\n"
+           "// input register; a sample accepted at edge t leaves stage k at edge t + k. Data registers\n"
+           "// load only under their stage's valid; only valid bits are reset. Constants are\n"
+           "// quasi-static inputs.\n"
+        << "module magfx_heading (\n  input wire clk, input wire rst,\n"
+        << "  input wire in_valid, output wire in_ready,\n"
+        << "  input wire " << sw(w.mag) << " mag_x, input wire " << sw(w.mag) << " mag_y, input wire "
+        << sw(w.mag) << " mag_z,\n"
+        << "  input wire " << uw(w.att) << " pitch, input wire " << uw(w.att) << " roll,\n";
+  for (const char* k : {"off_x", "off_y", "off_z"})
+    b.out << "  input wire " << sw(s.offset.width) << " " << k << ",\n";
+  for (int i = 0; i < 9; ++i) b.out << "  input wire " << sw(s.matrix.width) << " mr" << i << ",\n";
+  for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"})
+    b.out << "  input wire " << sw(kw) << " " << k << ",\n";
+  b.out << "  output wire cal_valid, output wire " << sw(cw) << " cal_x, output wire " << sw(cw)
+        << " cal_y, output wire " << sw(cw) << " cal_z,\n"
+        << "  output wire lvl_valid, output wire " << sw(lw) << " lvl_x, output wire " << sw(lw)
+        << " lvl_y,\n"
+        << "  output wire mh_valid, output wire " << uw(w.head) << " mag_heading,\n"
+        << "  output wire out_valid, output wire " << uw(w.head) << " heading, output wire "
+        << sw(w.corr) << " correction\n);\n  assign in_ready = 1'b1;\n";
+  // Stage 0: the input register (as the rtl-model), loaded on acceptance.
+  b.out << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
+        << "  reg v0;\n"
+        << "  always @(posedge clk) if (in_valid) begin in_mx <= mag_x; in_my <= mag_y; in_mz <= mag_z;"
+           " in_p <= pitch; in_r <= roll; end\n"
+        << "  always @(posedge clk) v0 <= rst ? 1'b0 : in_valid;\n";
+  // Stage 1: centre, d = m 2^offset.frac - MR0, exact.
+  b.out << "  wire " << sw(dw) << " mxe = in_mx, mye = in_my, mze = in_mz;\n"
+        << "  wire " << sw(dw) << " oxe = off_x, oye = off_y, oze = off_z;\n"
+        << "  reg " << sw(dw) << " d0, d1, d2;\n  reg dvld;\n"
+        << "  always @(posedge clk) if (v0) begin d0 <= (mxe <<< " << of << ") - oxe; d1 <= (mye <<< "
+        << of << ") - oye; d2 <= (mze <<< " << of << ") - oze; end\n"
+        << "  always @(posedge clk) dvld <= rst ? 1'b0 : v0;\n"
+        << "  magfx_matvec u_mv (.clk(clk), .rst(rst), .in_valid(dvld), .d0(d0), .d1(d1), .d2(d2)";
+  for (int i = 0; i < 9; ++i) b.out << ", .m" << i << "(mr" << i << ")";
+  b.out << ",\n    .out_valid(cal_valid), .c0(cal_x), .c1(cal_y), .c2(cal_z));\n";
+  const int cal_t = 3;
+  int level_t = 0;
+  if (s.tilt == fixed::tilt_form::eq5_sincos) {
+    const int bt = s.trig.width, trig_t = rotation_latency(w.tilt_sincos);
+    b.out << "  wire vp, vr;\n  wire " << sw(bt) << " cp, sp, cr, sr;\n"
+          << "  magfx_sincos_tilt u_sp (.clk(clk), .rst(rst), .in_valid(v0), .angle(in_p),"
+             " .out_valid(vp), .cos_o(cp), .sin_o(sp));\n"
+          << "  magfx_sincos_tilt u_sr (.clk(clk), .rst(rst), .in_valid(v0), .angle(in_r),"
+             " .out_valid(vr), .cos_o(cr), .sin_o(sr));\n";
+    b.delay("cxd", "cal_x", sw(cw), trig_t - cal_t);
+    b.delay("cyd", "cal_y", sw(cw), trig_t - cal_t);
+    b.delay("czd", "cal_z", sw(cw), trig_t - cal_t);
+    b.out << "  magfx_tilt u_tilt (.clk(clk), .rst(rst), .in_valid(vp), .c0(cxd), .c1(cyd), .c2(czd),"
+             " .cp(cp), .sp(sp), .cr(cr), .sr(sr),\n    .out_valid(lvl_valid), .lx(lvl_x), .ly(lvl_y));\n";
+    level_t = trig_t + 2;
+  } else {
+    // Two gain-compensated rotations: (Mx2, z') = R(-pitch)(x, z), (My2, .) = R(roll)(y, z').
+    const int r_t = rotation_latency(w.pitch_rot);
+    b.delay("pd", "in_p", uw(w.att), cal_t);
+    b.delay("rd", "in_r", uw(w.att), cal_t);
+    b.out << "  wire " << uw(w.att) << " negp = -pd;\n  wire v1, v2;\n  wire " << sw(cw + 2)
+          << " r1x, r1y;\n  wire " << sw(cw + 3) << " r2x, r2y;\n"
+          << "  magfx_rotate_pitch u_rp (.clk(clk), .rst(rst), .in_valid(cal_valid), .angle(negp),"
+             " .x_i(cal_x), .y_i(cal_z), .out_valid(v1), .x_o(r1x), .y_o(r1y));\n";
+    b.delay("cyd", "cal_y", sw(cw), r_t);
+    b.delay("rdd", "rd", uw(w.att), r_t);
+    b.out << "  wire " << sw(cw + 1) << " cye = cyd;\n  wire " << sw(cw + 1) << " zr = r1y[" << cw
+          << ":0];\n"
+          << "  magfx_rotate_roll u_rr (.clk(clk), .rst(rst), .in_valid(v1), .angle(rdd),"
+             " .x_i(cye), .y_i(zr), .out_valid(v2), .x_o(r2x), .y_o(r2y));\n";
+    b.delay("r1xd", "r1x", sw(cw + 2), r_t);
+    const int sh = s.calibrated.frac - s.level.frac;
+    b.requant("lx_w", "r1xd", cw + 2, sh, s.level);
+    b.requant("ly_w", "r2x", cw + 3, sh, s.level);
+    b.out << "  reg " << sw(lw) << " lx_r, ly_r;\n  reg lv_r;\n"
+          << "  always @(posedge clk) if (v2) begin lx_r <= lx_w; ly_r <= ly_w; end\n"
+          << "  always @(posedge clk) lv_r <= rst ? 1'b0 : v2;\n"
+          << "  assign lvl_x = lx_r;\n  assign lvl_y = ly_r;\n  assign lvl_valid = lv_r;\n";
+    level_t = cal_t + 2 * r_t + 1;
+  }
+  // Heading: CK = -atan2(My2, Mx2) modulo one turn.
+  b.out << "  wire " << uw(w.head) << " ha;\n"
+        << "  magfx_atan2_heading u_h (.clk(clk), .rst(rst), .in_valid(lvl_valid), .y_i(lvl_y),"
+           " .x_i(lvl_x), .out_valid(mh_valid), .angle_o(ha), .mag_o());\n"
+        << "  assign mag_heading = -ha;\n";
+  const int mh_t = level_t + atan2_latency(w.heading);
+  if (s.deviation) {
+    b.out << "  magfx_deviation u_dev (.clk(clk), .rst(rst), .in_valid(mh_valid), .ck(mag_heading),"
+             " .dev_a(dev_a), .dev_b(dev_b), .dev_c(dev_c), .dev_d(dev_d), .dev_e(dev_e),"
+             " .decl(decl),\n    .out_valid(out_valid), .heading_o(heading), .corr_o(correction));\n";
+    latency = mh_t + rotation_latency(w.dev_sincos) + 1;
+  } else {
+    b.out << "  assign out_valid = mh_valid;\n  assign heading = mag_heading;\n"
+          << "  assign correction = " << slit(w.corr, 0) << ";\n";
+    latency = mh_t;
+  }
+  b.out << "endmodule\n";
+  return b.out.str();
+}
+
+std::string header(const fixed::pipeline_spec& s, const options& o, architecture a,
+                   const widths& w, int latency, int interval) {
+  std::ostringstream h;
+  h << "// Generated by magfx " << o.version << " (magfx::hdl::generate): do not edit.\n"
+    << "// Command: " << o.command_line << "\n"
+    << "// Spec: " << s.name << " (" << s.description << ")\n"
+    << "// Architecture: " << name(a) << "; latency " << latency << " clocks, one sample every "
+    << interval << " clock" << (interval == 1 ? "" : "s") << "\n"
+    << "// Formats: mag " << w.mag << "-bit signed counts; pitch/roll " << w.att
+    << "-bit binary angles; offset " << s.offset.name() << "; matrix " << s.matrix.name()
+    << "; calibrated " << s.calibrated.name() << "; trig " << s.trig.name() << "; level "
+    << s.level.name() << "; heading " << w.head << "-bit binary angle; deviation coef "
+    << s.deviation_coef.name() << ", trig " << s.deviation_trig.name() << "\n"
+    << "// Tilt form: " << (s.tilt == fixed::tilt_form::eq5_sincos ? "eq5_sincos" : "cordic_rotation")
+    << "; deviation " << (s.deviation ? "on" : "off")
+    << ". Every formula: docs/pipeline.md; interfaces and timing: docs/hdl.md.\n";
+  return h.str();
+}
+
+}  // namespace
+}  // namespace detail
+
+design generate(const fixed::pipeline_spec& spec, architecture arch, const options& opts) {
+  using namespace detail;
+  const widths w = derive(spec);
+  design d;
+  d.top = "magfx_heading";
+  d.arch = arch;
+  std::string body;
+  if (arch == architecture::pipelined) {
+    body += pipelined_rotation("magfx_sincos_tilt", w.tilt_sincos, true);
+    if (spec.tilt == fixed::tilt_form::cordic_rotation) {
+      body += pipelined_rotation("magfx_rotate_pitch", w.pitch_rot, false);
+      body += pipelined_rotation("magfx_rotate_roll", w.roll_rot, false);
+    }
+    body += pipelined_atan2("magfx_atan2_heading", w.heading);
+    body += pipelined_matvec("magfx_matvec", spec, w);
+    if (spec.tilt == fixed::tilt_form::eq5_sincos) body += pipelined_tilt_eq5("magfx_tilt", spec, w);
+    if (spec.deviation) {
+      body += pipelined_rotation("magfx_sincos_dev", w.dev_sincos, true);
+      body += pipelined_deviation("magfx_deviation", "magfx_sincos_dev", spec, w);
+    }
+    body += pipelined_top(spec, w, d.latency);
+    d.interval = 1;
+  } else {
+    body += serial_top(spec, w, d.interval);
+    d.latency = d.interval - 1;  // the microcode length P: out_valid after edge t + P
+  }
+  const std::string head = header(spec, opts, arch, w, d.latency, d.interval);
+  d.files.push_back({"magfx_prims.v", primitives_source()});
+  d.files.push_back({"magfx_heading.v", head + "`default_nettype none\n\n" + body +
+                                            "`default_nettype wire\n"});
+  d.files.push_back({"tb_magfx_heading.sv", head + testbench(spec, w, name(arch), d.latency, d.interval)});
+  if (arch == architecture::pipelined)
+    d.files.push_back({"tb_magfx_blocks.sv", head + block_testbench(spec, w)});
+  d.sources = {"magfx_prims.v", "magfx_heading.v"};
+  return d;
+}
+
+void write_design(const design& d, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  for (const auto& f : d.files) {
+    const std::filesystem::path p = std::filesystem::path(dir) / f.name;
+    std::ofstream out(p, std::ios::binary);
+    out << f.text;
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + p.string());
+  }
+}
+
+}  // namespace magfx::hdl

@@ -1,0 +1,322 @@
+// Word-serial architecture: one CORDIC stage (vectoring/rotation muxed, one barrel shifter, the
+// tables in a ROM decoded from the program counter) and one multiplier with an accumulator, run
+// by the same microcode program as magfx::rtl::serial_model (docs/rtl-model.md): one word per
+// clock, busy while it runs, in_ready = !busy, out_valid one clock after the last word's edge.
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "blocks.hpp"
+#include "magfx/fixed/cordic_table.hpp"
+#include "magfx/fixed/int128.hpp"
+#include "verilog_text.hpp"
+
+namespace magfx::hdl::detail {
+
+namespace {
+
+std::string s(int v) { return std::to_string(v); }
+// "prefix<v>" built by appending (GCC 12 warns falsely on literal + temporary, -Wrestrict).
+std::string cat(const char* prefix, int v) {
+  std::string r(prefix);
+  r += std::to_string(v);
+  return r;
+}
+
+// One microcode word: the action at its clock, and what it asks of the shared multiplier and
+// CORDIC stage (decoded combinationally from the program counter).
+struct word {
+  std::string action;     // statements executed at this word's edge
+  std::string ma, mb;     // multiplier operands (empty: multiplier idle)
+  int shift = -1;         // CORDIC iteration: shift amount and table entry
+  std::int64_t table = 0;
+  bool vectoring = false;
+  int asel = 0;           // angle select of the sin/cos start (0: first angle, 1: second)
+};
+
+// Quarter-turn pre-rotation wires of a rotation unit, prefixed p: p_x, p_y (dwm), p_z (zwm).
+void rot_pre(body& b, const std::string& p, const fixed::cordic_rotate_config& c, bool sincos,
+             const std::string& angle, const std::string& x, const std::string& y, int dwm, int zwm) {
+  const int w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
+  b.out << "  wire " << uw(w) << " " << p << "_a = " << angle << ";\n"
+        << "  wire " << uw(w) << " " << p << "_as = " << p << "_a + " << ulit(w, std::uint64_t{1} << (w - 3))
+        << ";\n  wire [1:0] " << p << "_k = " << p << "_as[" << w - 1 << ":" << w - 2 << "];\n"
+        << "  wire " << sw(w) << " " << p << "_phi = {" << p << "_a[" << w - 1 << ":" << w - 2 << "] - "
+        << p << "_k, " << p << "_a[" << w - 3 << ":0]};\n"
+        << "  wire " << sw(zwm) << " " << p << "_z = " << p << "_phi <<< " << ga << ";\n";
+  const std::string k = p + "_k";
+  if (sincos) {
+    const fixed::i128 scaled = static_cast<fixed::i128>(fixed::inverse_gain(c.iterations))
+                               << (c.vector_bits - 2 + g);
+    const auto x0 = static_cast<std::int64_t>(
+        fixed::shift_right(scaled, fixed::inverse_gain_bits, fixed::rounding::half_to_even));
+    const std::string lit = slit(dwm, x0), zero = slit(dwm, 0);
+    b.out << "  wire " << sw(dwm) << " " << p << "_x = (" << k << " == 2'd0) ? " << lit << " : (" << k
+          << " == 2'd2) ? -" << lit << " : " << zero << ";\n"
+          << "  wire " << sw(dwm) << " " << p << "_y = (" << k << " == 2'd1) ? " << lit << " : (" << k
+          << " == 2'd3) ? -" << lit << " : " << zero << ";\n";
+  } else {
+    b.out << "  wire " << sw(dwm) << " " << p << "_xe = " << x << ", " << p << "_ye = " << y << ";\n"
+          << "  wire " << sw(dwm) << " " << p << "_sx = " << p << "_xe <<< " << g << ", " << p
+          << "_sy = " << p << "_ye <<< " << g << ";\n"
+          << "  wire " << sw(dwm) << " " << p << "_x = (" << k << " == 2'd0) ? " << p << "_sx : (" << k
+          << " == 2'd1) ? -" << p << "_sy : (" << k << " == 2'd2) ? -" << p << "_sx : " << p << "_sy;\n"
+          << "  wire " << sw(dwm) << " " << p << "_y = (" << k << " == 2'd0) ? " << p << "_sy : (" << k
+          << " == 2'd1) ? " << p << "_sx : (" << k << " == 2'd2) ? -" << p << "_sy : -" << p << "_sx;\n";
+  }
+}
+
+}  // namespace
+
+std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cycles) {
+  const bool eq5 = sp.tilt == fixed::tilt_form::eq5_sincos;
+  const int cw = sp.calibrated.width, lw = sp.level.width, kw = sp.deviation_coef.width;
+  const int bt = sp.trig.width, pw = sp.trig_product.width, db = sp.deviation_trig.width;
+  const int tf = sp.trig.frac, pf = sp.trig_product.frac, cf = sp.calibrated.frac;
+  const int f = std::max(tf, pf), lf = sp.level.frac, dtf = sp.deviation_trig.frac;
+  const auto& hc = w.heading;
+  // Shared CORDIC register widths: the widest unit (narrower units' values fit unchanged).
+  int dwm = hc.datapath_bits(), zwm = hc.angle_bits + hc.angle_guard_bits + 1;
+  std::vector<const fixed::cordic_rotate_config*> rots;
+  if (eq5) rots.push_back(&w.tilt_sincos); else { rots.push_back(&w.pitch_rot); rots.push_back(&w.roll_rot); }
+  if (sp.deviation) rots.push_back(&w.dev_sincos);
+  for (const auto* c : rots) {
+    dwm = std::max(dwm, c->datapath_bits());
+    zwm = std::max(zwm, c->angle_bits + c->angle_guard_bits + 1);
+  }
+  // Multiplier operand widths: the widest operand of each side over the program.
+  int aw = std::max({sp.matrix.width, bt, cw, kw}), bwd = std::max({w.centred, bt, db});
+  if (eq5) bwd = std::max(bwd, pw);
+  if (!eq5) { aw = std::max(aw, dwm); bwd = std::max(bwd, 32); }
+  const int prw = aw + bwd, acw = prw + std::max(f, dtf) + 4;
+
+  std::vector<word> prog;
+  auto add = [&](word x) { prog.push_back(std::move(x)); };
+  {
+    std::string centre;
+    for (const char* a : {"x", "y", "z"}) {
+      const std::string i = std::string(a) == "x" ? "0" : std::string(a) == "y" ? "1" : "2";
+      centre += "d" + i + " <= (m" + a + "e <<< " + s(sp.offset.frac) + ") - o" + a + "e; ";
+    }
+    add({centre, "", ""});
+  }
+  for (int j = 0; j < 3; ++j) {
+    for (int k = 0; k < 3; ++k)
+      add({k == 0 ? "acc <= P;" : "acc <= acc + P;", cat("mr", 3 * j + k), cat("d", k)});
+    const std::string reg = j == 0 ? "c0" : j == 1 ? "c1c" : "c2c";  // c1, c2: deviation cosines
+    add({reg + " <= cal_w;" + (j == 2 ? " cal_valid <= 1'b1;" : ""), "", ""});
+  }
+  auto iterate = [&](const fixed::cordic_rotate_config& c, bool vec, int bits) {
+    const auto t = fixed::cordic_angle_table(c.iterations, bits);
+    for (int i = 0; i < c.iterations; ++i) {
+      word x{"X <= xn; Y <= yn; Z <= zn;", "", ""};
+      x.shift = i;
+      x.table = t[static_cast<std::size_t>(i)];
+      x.vectoring = vec;
+      add(x);
+    }
+  };
+  const auto& ts = w.tilt_sincos;
+  if (eq5) {
+    for (int u = 0; u < 2; ++u) {
+      word st{"X <= ts_x; Y <= ts_y; Z <= ts_z;", "", ""};
+      st.asel = u;
+      add(st);
+      iterate(ts, false, ts.angle_bits + ts.angle_guard_bits);
+      add({u == 0 ? "cp <= tcx_w; sp <= tcy_w;" : "cr <= tcx_w; sr <= tcy_w;", "", ""});
+    }
+    add({"srsp <= tp_w;", "sr", "sp"});
+    add({"srcp <= tp_w;", "sr", "cp"});
+    add({"acc <= P;", "c0", "cp"});
+    add({"lx <= lx_w;", "c2c", "sp"});
+    const std::string al = s(f - pf);
+    add({std::string("acc <= P <<< ").append(al).append(";"), "c0", "srsp"});
+    add({std::string("acc <= acc - (P <<< ").append(al).append(");"), "c2c", "srcp"});
+    add({"ly <= ly_w; lvl_valid <= 1'b1;", "c1c", "cr"});
+  } else {
+    const auto& r1 = w.pitch_rot;
+    add({"X <= r1_x; Y <= r1_y; Z <= r1_z;", "", ""});
+    iterate(r1, false, r1.angle_bits + r1.angle_guard_bits);
+    add({"r1x <= rf1_w;", "X", "IG1"});
+    add({"r1y <= rf1_w;", "Y", "IG1"});
+    const auto& r2 = w.roll_rot;
+    add({"X <= r2_x; Y <= r2_y; Z <= r2_z;", "", ""});
+    iterate(r2, false, r2.angle_bits + r2.angle_guard_bits);
+    add({"r2x <= rf2_w;", "X", "IG2"});
+    add({"lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;", "", ""});
+  }
+  add({"X <= hx; Y <= hy; Z <= " + slit(zwm, 0) + "; F <= fpre;", "", ""});
+  {
+    fixed::cordic_rotate_config hcfg;  // only iterations and table width matter for iterate()
+    hcfg.iterations = hc.iterations;
+    iterate(hcfg, true, hc.angle_bits + hc.angle_guard_bits);
+  }
+  add({std::string("ck <= ck_w; mh_valid <= 1'b1;") + (sp.deviation ? "" : " heading <= ck_w; corr <= " + slit(w.corr, 0) + ";"), "", ""});
+  if (sp.deviation) {
+    const auto& dv = w.dev_sincos;
+    for (int u = 0; u < 2; ++u) {
+      word st{"X <= dv_x; Y <= dv_y; Z <= dv_z;", "", ""};
+      st.asel = u;
+      add(st);
+      iterate(dv, false, dv.angle_bits + dv.angle_guard_bits);
+      add({u == 0 ? "c1 <= dcx_w; s1 <= dcy_w;" : "c2 <= dcx_w; s2 <= dcy_w;", "", ""});
+    }
+    add({"acc <= q0 + P;", "dev_b", "s1"});
+    add({"acc <= acc + P;", "dev_c", "c1"});
+    add({"acc <= acc + P;", "dev_d", "s2"});
+    add({std::string("corr <= corr_w; heading <= ck + corr_w[").append(s(w.head - 1)).append(":0];"),
+         "dev_e", "c2"});
+  }
+  const int np = static_cast<int>(prog.size());
+  cycles = np + 1;
+  int pcw = 1;
+  while ((1 << pcw) < np) ++pcw;
+
+  body b;
+  b.out << "// Top level, word-serial: microcode of " << np << " words, one per clock; in_ready = !busy;\n"
+        << "// a sample accepted at edge t gives out_valid after edge t + " << np << " (one clock), the next\n"
+        << "// sample is accepted at edge t + " << np + 1 << " at the earliest. One multiplier (" << aw
+        << " x " << bwd << " bits), one CORDIC stage (x/y " << dwm << " bits, z " << zwm << " bits).\n"
+        << "module magfx_heading (\n  input wire clk, input wire rst,\n"
+        << "  input wire in_valid, output wire in_ready,\n"
+        << "  input wire " << sw(w.mag) << " mag_x, input wire " << sw(w.mag) << " mag_y, input wire "
+        << sw(w.mag) << " mag_z,\n"
+        << "  input wire " << uw(w.att) << " pitch, input wire " << uw(w.att) << " roll,\n";
+  for (const char* k : {"off_x", "off_y", "off_z"})
+    b.out << "  input wire " << sw(sp.offset.width) << " " << k << ",\n";
+  for (int i = 0; i < 9; ++i) b.out << "  input wire " << sw(sp.matrix.width) << " mr" << i << ",\n";
+  for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"})
+    b.out << "  input wire " << sw(kw) << " " << k << ",\n";
+  b.out << "  output reg cal_valid, output wire " << sw(cw) << " cal_x, output wire " << sw(cw)
+        << " cal_y, output wire " << sw(cw) << " cal_z,\n"
+        << "  output reg lvl_valid, output wire " << sw(lw) << " lvl_x, output wire " << sw(lw)
+        << " lvl_y,\n  output reg mh_valid, output wire " << uw(w.head) << " mag_heading,\n"
+        << "  output reg out_valid, output reg " << uw(w.head) << " heading, output wire "
+        << sw(w.corr) << " correction\n);\n";
+  // Registers.
+  b.out << "  reg busy;\n  reg " << uw(pcw) << " pc;\n  assign in_ready = !busy;\n"
+        << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
+        << "  reg " << sw(w.centred) << " d0, d1, d2;\n  reg " << sw(cw) << " c0, c1c, c2c;\n"
+        << "  assign cal_x = c0;\n  assign cal_y = c1c;\n  assign cal_z = c2c;\n"
+        << "  reg " << sw(lw) << " lx, ly;\n  reg " << uw(w.head) << " ck;\n  reg " << sw(w.corr)
+        << " corr;\n  assign lvl_x = lx;\n  assign lvl_y = ly;\n  assign mag_heading = ck;\n"
+        << "  assign correction = corr;\n"
+        << "  reg " << sw(acw) << " acc;\n  reg " << sw(dwm) << " X, Y;\n  reg " << sw(zwm) << " Z;\n"
+        << "  reg [4:0] F;\n";
+  if (eq5)
+    b.out << "  reg " << sw(bt) << " cp, sp, cr, sr;\n  reg " << sw(pw) << " srsp, srcp;\n";
+  else
+    b.out << "  reg " << sw(cw + 2) << " r1x, r1y;\n  reg " << sw(cw + 3) << " r2x;\n";
+  b.out << "  reg " << sw(db) << " c1, s1, c2, s2;\n";
+  // Decode of the program counter: multiplier operands, CORDIC shift, table entry, mode, angle.
+  b.out << "  reg " << sw(aw) << " mA;\n  reg " << sw(bwd) << " mB;\n  reg [5:0] sh;\n  reg " << sw(zwm)
+        << " T;\n  reg vec, asel;\n"
+        << "  localparam signed [31:0] IG1 = 32'sd"
+        << fixed::inverse_gain(eq5 ? ts.iterations : w.pitch_rot.iterations) << ", IG2 = 32'sd"
+        << fixed::inverse_gain(eq5 ? ts.iterations : w.roll_rot.iterations) << ";\n"
+        << "  always @* begin\n    mA = " << slit(aw, 0) << "; mB = " << slit(bwd, 0)
+        << "; sh = 6'd0; T = " << slit(zwm, 0) << "; vec = 1'b0; asel = 1'b0;\n    case (pc)\n";
+  for (int a = 0; a < np; ++a) {
+    const word& x = prog[static_cast<std::size_t>(a)];
+    if (x.ma.empty() && x.shift < 0 && x.asel == 0) continue;
+    b.out << "      " << ulit(pcw, static_cast<std::uint64_t>(a)) << ": begin";
+    if (!x.ma.empty()) b.out << " mA = " << x.ma << "; mB = " << x.mb << ";";
+    if (x.shift >= 0)
+      b.out << " sh = 6'd" << x.shift << "; T = " << slit(zwm, x.table) << ";"
+            << (x.vectoring ? " vec = 1'b1;" : "");
+    if (x.asel) b.out << " asel = 1'b1;";
+    b.out << " end\n";
+  }
+  b.out << "      default: ;\n    endcase\n  end\n";
+  // The one multiplier and the one CORDIC stage.
+  b.out << "  wire " << sw(prw) << " P = mA * mB;\n"
+        << "  wire " << sw(dwm) << " xs = X >>> sh, ys = Y >>> sh;\n"
+        << "  wire ccw = vec ? Y[" << dwm - 1 << "] : !Z[" << zwm - 1 << "];\n"
+        << "  wire " << sw(dwm) << " xn = ccw ? X - ys : X + ys, yn = ccw ? Y + xs : Y - xs;\n"
+        << "  wire " << sw(zwm) << " zn = ccw ? Z - T : Z + T;\n";
+  // Centre and calibration rounding.
+  b.out << "  wire " << sw(w.centred) << " mxe = in_mx, mye = in_my, mze = in_mz, oxe = off_x,"
+        << " oye = off_y, oze = off_z;\n";
+  b.requant("cal_w", "acc", acw, sp.matrix.frac + sp.offset.frac - cf, sp.calibrated);
+  if (eq5) {
+    rot_pre(b, "ts", ts, true, "asel ? in_r : in_p", "", "", dwm, zwm);
+    b.requant("tcx_w", "X", dwm, ts.xy_guard_bits, bt, ts.final_rounding, fixed::overflow::wrap);
+    b.requant("tcy_w", "Y", dwm, ts.xy_guard_bits, bt, ts.final_rounding, fixed::overflow::wrap);
+    b.requant("tp_w", "P", prw, 2 * tf - pf, sp.trig_product);
+    b.out << "  wire " << sw(acw) << " acc_p = acc + P, acc_py = acc + (P <<< " << f - tf << ");\n";
+    b.requant("lx_w", "acc_p", acw, cf + tf - lf, sp.level);
+    b.requant("ly_w", "acc_py", acw, cf + f - lf, sp.level);
+  } else {
+    const auto& r1 = w.pitch_rot;
+    const auto& r2 = w.roll_rot;
+    b.out << "  wire " << uw(w.att) << " negp = -in_p;\n  wire " << sw(cw + 1) << " r1y_n = r1y["
+          << cw << ":0];\n";
+    rot_pre(b, "r1", r1, false, "negp", "c0", "c2c", dwm, zwm);
+    rot_pre(b, "r2", r2, false, "in_r", "c1c", "r1y_n", dwm, zwm);
+    b.requant("rf1_w", "P", prw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2, r1.final_rounding,
+              fixed::overflow::wrap);
+    b.requant("rf2_w", "P", prw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3, r2.final_rounding,
+              fixed::overflow::wrap);
+    b.requant("lxr_w", "r1x", cw + 2, cf - lf, sp.level);
+    b.requant("lyr_w", "r2x", cw + 3, cf - lf, sp.level);
+  }
+  // Heading vectoring: octant fold of (lx, ly), finish and unfold, CK = -atan2.
+  {
+    const int nb = hc.input_bits, g = hc.xy_guard_bits, hw = w.head;
+    b.out << "  wire " << sw(nb + 1) << " hxe = lx, hye = ly;\n"
+          << "  wire " << uw(nb + 1) << " hax = hxe[" << nb << "] ? -hxe : hxe, hay = hye[" << nb
+          << "] ? -hye : hye;\n  wire hswp = hay > hax;\n"
+          << "  wire " << uw(nb + 1) << " hhi = hswp ? hay : hax, hlo = hswp ? hax : hay;\n"
+          << "  wire " << sw(dwm) << " hx = $signed({1'b0, hhi}) <<< " << g << ", hy = $signed({1'b0, hlo}) <<< "
+          << g << ";\n"
+          << "  wire [4:0] fpre = {(hlo == hhi) && (hlo != " << ulit(nb + 1, 0) << "), hlo == "
+          << ulit(nb + 1, 0) << ", ly[" << nb - 1 << "], lx[" << nb - 1 << "], hswp};\n";
+    b.requant("hr_w", "Z", zwm, hc.angle_guard_bits, hw + 2, hc.final_rounding, fixed::overflow::wrap);
+    b.out << "  wire " << uw(hw) << " hr1 = F[3] ? " << ulit(hw, 0) << " : F[4] ? "
+          << ulit(hw, std::uint64_t{1} << (hw - 3)) << " : hr_w[" << hw - 1 << ":0];\n"
+          << "  wire " << uw(hw) << " ha1 = F[0] ? " << ulit(hw, std::uint64_t{1} << (hw - 2))
+          << " - hr1 : hr1;\n  wire " << uw(hw) << " ha2 = F[1] ? "
+          << ulit(hw, std::uint64_t{1} << (hw - 1)) << " - ha1 : ha1;\n"
+          << "  wire " << uw(hw) << " ck_w = F[2] ? ha2 : -ha2;\n";
+  }
+  if (sp.deviation) {
+    const auto& dv = w.dev_sincos;
+    const int qw = kw + 1 + dtf;
+    b.out << "  wire " << uw(w.head) << " ck2 = {ck[" << w.head - 2 << ":0], 1'b0};\n";
+    rot_pre(b, "dv", dv, true, "asel ? ck2 : ck", "", "", dwm, zwm);
+    b.requant("dcx_w", "X", dwm, dv.xy_guard_bits, db, dv.final_rounding, fixed::overflow::wrap);
+    b.requant("dcy_w", "Y", dwm, dv.xy_guard_bits, db, dv.final_rounding, fixed::overflow::wrap);
+    b.out << "  wire " << sw(kw + 1) << " ae = dev_a, de = decl;\n"
+          << "  wire " << sw(qw) << " q0 = (ae + de) <<< " << dtf << ";\n"
+          << "  wire " << sw(acw) << " acc_e = acc + P;\n";
+    b.requant("corr_w", "acc_e", acw, sp.deviation_coef.frac + dtf, w.corr, sp.deviation_rounding,
+              fixed::overflow::wrap);
+  }
+  // Sequencer: one word per clock while busy.
+  b.out << "  always @(posedge clk) begin\n"
+        << "    if (rst) begin\n      busy <= 1'b0; pc <= " << ulit(pcw, 0)
+        << "; out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;\n"
+        << "    end else begin\n      out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0;"
+        << " mh_valid <= 1'b0;\n"
+        << "      if (!busy) begin\n        if (in_valid) begin\n          busy <= 1'b1; pc <= "
+        << ulit(pcw, 0) << ";\n          in_mx <= mag_x; in_my <= mag_y; in_mz <= mag_z;"
+        << " in_p <= pitch; in_r <= roll;\n        end\n      end else begin\n        case (pc)\n";
+  // Consecutive words with the same action share one case item.
+  for (int a = 0; a < np;) {
+    int e = a;
+    const std::string& act = prog[static_cast<std::size_t>(a)].action;
+    while (e + 1 < np && prog[static_cast<std::size_t>(e + 1)].action == act) ++e;
+    b.out << "          ";
+    for (int i = a; i <= e; ++i) b.out << (i > a ? ", " : "") << ulit(pcw, static_cast<std::uint64_t>(i));
+    b.out << ": begin " << act << " end\n";
+    a = e + 1;
+  }
+  b.out << "          default: ;\n        endcase\n"
+        << "        if (pc == " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
+        << ") begin busy <= 1'b0; pc <= " << ulit(pcw, 0) << "; out_valid <= 1'b1; end\n"
+        << "        else pc <= pc + " << ulit(pcw, 1) << ";\n      end\n    end\n  end\nendmodule\n";
+  return b.out.str();
+}
+
+}  // namespace magfx::hdl::detail

@@ -1,0 +1,127 @@
+// The generated block-level $readmemh testbench tb_magfx_blocks (pipelined blocks alone): the
+// heading CORDIC atan2, the tilt sin/cos CORDIC and the calibration matrix x vector, driven by
+// the block vector sets of docs/vectors.md (scenarios cordic-atan2, cordic-sincos, matvec).
+// One module for the three so that Verilator builds it once: +block= selects the unit.
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "blocks.hpp"
+#include "verilog_text.hpp"
+
+namespace magfx::hdl::detail {
+
+namespace {
+
+struct port {
+  std::string stream;  // file stem
+  std::string pin;     // DUT port
+  int width;
+};
+
+struct unit {
+  std::string kind;    // +block= value, the vectors scenario name
+  std::string module;  // DUT module
+  int latency;         // edges from the accepting edge to out_valid
+  std::vector<port> ins, outs;
+};
+
+}  // namespace
+
+std::string block_testbench(const fixed::pipeline_spec& s, const widths& w) {
+  const int nb = w.heading.input_bits, hw = w.head, bt = s.trig.width;
+  std::vector<unit> units = {
+      {"cordic-atan2", "magfx_atan2_heading", atan2_latency(w.heading) - 1,
+       {{"y", "y_i", nb}, {"x", "x_i", nb}},
+       {{"angle", "angle_o", hw}, {"magnitude", "mag_o", nb + 1}}},
+      {"cordic-sincos", "magfx_sincos_tilt", rotation_latency(w.tilt_sincos) - 1,
+       {{"angle", "angle", w.att}},
+       {{"cos", "cos_o", bt}, {"sin", "sin_o", bt}}},
+      {"matvec", "magfx_matvec", 1, {}, {}}};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      units[2].ins.push_back({"m" + std::to_string(r) + std::to_string(c),
+                              "m" + std::to_string(3 * r + c), s.matrix.width});
+  const char* xyz[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    units[2].ins.push_back({std::string("v_") + xyz[i], "d" + std::to_string(i), w.centred});
+    units[2].outs.push_back({std::string("out_") + xyz[i], "c" + std::to_string(i), s.calibrated.width});
+  }
+  std::ostringstream o;
+  o << "// Block testbench: +block=cordic-atan2|cordic-sincos|matvec +n=<records> +vectors=<dir>\n"
+       "// (a block vector folder of docs/vectors.md). One record per clock; every output compared\n"
+       "// bit for bit in order, every record's latency checked. Prints PASS or FAIL; $fatal on FAIL.\n"
+    << "`timescale 1ns/1ps\nmodule tb_magfx_blocks;\n  parameter integer MAXN = 65536;\n"
+    << "  reg clk = 1'b0;\n  always #5 clk = ~clk;\n  reg rst = 1'b1;\n"
+    << "  integer n, ii, oc, cycle, errors, sel;\n  string dir, blk;\n  integer in_cycle [0:MAXN-1];\n"
+    << "  wire go = !rst && ii < n;\n";
+  for (std::size_t u = 0; u < units.size(); ++u) {
+    const unit& x = units[u];
+    const std::string p = "u" + std::to_string(u) + "_";
+    for (const auto& pt : x.ins) o << "  reg " << uw(pt.width) << " " << p << pt.stream << " [0:MAXN-1];\n";
+    for (const auto& pt : x.outs)
+      o << "  reg " << uw(pt.width) << " " << p << "e_" << pt.stream << " [0:MAXN-1];\n  wire "
+        << uw(pt.width) << " " << p << pt.stream << "_o;\n";
+    o << "  wire " << p << "ov;\n  " << x.module << " dut" << u << " (.clk(clk), .rst(rst), .in_valid(go && sel == "
+      << u << ")";
+    for (const auto& pt : x.ins) o << ", ." << pt.pin << "(" << p << pt.stream << "[ii])";
+    o << ", .out_valid(" << p << "ov)";
+    for (const auto& pt : x.outs) o << ", ." << pt.pin << "(" << p << pt.stream << "_o)";
+    o << ");\n";
+  }
+  o << "  wire ov = sel == 0 ? u0_ov : sel == 1 ? u1_ov : u2_ov;\n"
+    << "  function automatic bit exists(input string p);\n    integer fd;\n"
+    << "    fd = $fopen(p, \"r\");\n    if (fd == 0) return 0;\n    $fclose(fd);\n    return 1;\n"
+    << "  endfunction\n"
+    << "  task automatic load(input string stream, output string path);\n"
+    << "    path = {dir, \"/\", stream, \".hex\"};\n"
+    << "    if (!exists(path)) begin $display(\"FAIL: stream %0s: no file '%0s'\", stream, path); "
+       "$fatal(1); end\n  endtask\n"
+    << "  initial begin : setup\n    string path;\n    errors = 0; ii = 0; oc = 0; cycle = 0; sel = -1;\n"
+    << "    if (!$value$plusargs(\"n=%d\", n) || n < 1 || n > MAXN) begin $display(\"FAIL: +n=<1..MAXN> "
+       "missing\"); $fatal(1); end\n"
+    << "    if (!$value$plusargs(\"vectors=%s\", dir)) begin $display(\"FAIL: +vectors= missing\"); "
+       "$fatal(1); end\n"
+    << "    if (!$value$plusargs(\"block=%s\", blk)) blk = \"\";\n";
+  for (std::size_t u = 0; u < units.size(); ++u) {
+    const unit& x = units[u];
+    const std::string p = "u" + std::to_string(u) + "_";
+    o << "    if (blk == \"" << x.kind << "\") begin\n      sel = " << u << ";\n";
+    for (const auto& pt : x.ins)
+      o << "      load(\"" << pt.stream << "\", path); $readmemh(path, " << p << pt.stream
+        << ", 0, n - 1);\n";
+    for (const auto& pt : x.outs)
+      o << "      load(\"" << pt.stream << "\", path); $readmemh(path, " << p << "e_" << pt.stream
+        << ", 0, n - 1);\n";
+    o << "    end\n";
+  }
+  o << "    if (sel < 0) begin $display(\"FAIL: +block=%0s: expected cordic-atan2, cordic-sincos or "
+       "matvec\", blk); $fatal(1); end\n"
+    << "    repeat (3) @(posedge clk);\n    rst <= 1'b0;\n  end\n"
+    << "  always @(posedge clk) begin\n    if (!rst) cycle <= cycle + 1;\n"
+    << "    if (go) begin in_cycle[ii] <= cycle; ii <= ii + 1; end\n  end\n"
+    << "  always @(posedge clk) if (!rst && ov) begin\n";
+  for (std::size_t u = 0; u < units.size(); ++u) {
+    const unit& x = units[u];
+    const std::string p = "u" + std::to_string(u) + "_";
+    o << "    if (sel == " << u << ") begin\n";
+    for (const auto& pt : x.outs)
+      o << "      if (" << p << pt.stream << "_o !== " << p << "e_" << pt.stream << "[oc]) begin\n"
+        << "        errors = errors + 1;\n        if (errors <= 10) $display(\"FAIL: record %0d stream "
+        << pt.stream << ": expected %h, got %h\", oc, " << p << "e_" << pt.stream << "[oc], " << p
+        << pt.stream << "_o);\n      end\n";
+    o << "      if (cycle - 1 - in_cycle[oc] != " << x.latency << ") begin errors = errors + 1;\n"
+      << "        if (errors <= 10) $display(\"FAIL: record %0d: latency %0d, expected " << x.latency
+      << "\", oc, cycle - 1 - in_cycle[oc]); end\n    end\n";
+  }
+  o << "    oc <= oc + 1;\n  end\n"
+    << "  always @(posedge clk) begin\n    if (!rst && oc == n) begin\n"
+    << "      if (errors == 0) begin $display(\"PASS: %0d records of block %0s, bit-exact\", n, blk); "
+       "$finish; end\n"
+    << "      else begin $display(\"FAIL: %0d errors\", errors); $fatal(1); end\n    end\n"
+    << "    if (cycle > n + 200) begin $display(\"FAIL: timeout, %0d of %0d outputs\", oc, n); "
+       "$fatal(1); end\n  end\nendmodule\n";
+  return o.str();
+}
+
+}  // namespace magfx::hdl::detail

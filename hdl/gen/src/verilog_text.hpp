@@ -1,0 +1,81 @@
+// Small helpers that print Verilog-2005 text: declarations, literals, requantiser instances,
+// delay lines. Internal to the generator (hdl/gen/src).
+#pragma once
+
+#include <cstdint>
+#include <sstream>
+#include <string>
+
+#include "magfx/fixed/overflow.hpp"
+#include "magfx/fixed/qformat.hpp"
+#include "magfx/fixed/rounding.hpp"
+
+namespace magfx::hdl::detail {
+
+/// "signed [w-1:0]"
+// (strings are built by appending: GCC 12 warns falsely on literal + temporary, -Wrestrict)
+inline std::string sw(int w) { return std::string("signed [").append(std::to_string(w - 1)).append(":0]"); }
+/// "[w-1:0]"
+inline std::string uw(int w) { return std::string("[").append(std::to_string(w - 1)).append(":0]"); }
+
+/// A sized signed decimal literal of width w: 12'sd5 or -12'sd5.
+inline std::string slit(int w, std::int64_t v) {
+  const std::string mag = std::to_string(v < 0 ? -static_cast<std::uint64_t>(v)
+                                               : static_cast<std::uint64_t>(v));
+  return std::string(v < 0 ? "-" : "").append(std::to_string(w)).append("'sd").append(mag);
+}
+/// A sized unsigned decimal literal.
+inline std::string ulit(int w, std::uint64_t v) {
+  return std::to_string(w).append("'d").append(std::to_string(v));
+}
+
+/// Verilog encodings of the modes, as magfx_requant's RND and OVF parameters.
+inline int code(fixed::rounding r) { return static_cast<int>(r); }
+inline int code(fixed::overflow o) { return static_cast<int>(o); }
+
+/// Text of a module body, with a counter for unique instance names.
+class body {
+ public:
+  std::ostringstream out;
+  /// `magfx_requant` instance: y (declared here, signed wo bits) = requant(v of wi bits, sh).
+  void requant(const std::string& y, const std::string& v, int wi, int sh, int wo,
+               fixed::rounding r, fixed::overflow o) {
+    out << "  wire " << sw(wo) << " " << y << ";\n"
+        << "  magfx_requant #(.WI(" << wi << "), .SH(" << sh << "), .WO(" << wo << "), .RND("
+        << code(r) << "), .OVF(" << code(o) << ")) u_rq" << n_++ << " (.v(" << v << "), .y(" << y
+        << "));\n";
+  }
+  /// Requantise into a spec format (its rounding and overflow).
+  void requant(const std::string& y, const std::string& v, int wi, int sh, const fixed::qformat& f) {
+    requant(y, v, wi, sh, f.width, f.round, f.ovf);
+  }
+  /// out = in delayed by `depth` clocks (depth 0: a wire). Declares `out`.
+  void delay(const std::string& outn, const std::string& in, const std::string& type, int depth) {
+    if (depth <= 0) {
+      out << "  wire " << type << " " << outn << " = " << in << ";\n";
+      return;
+    }
+    for (int i = 0; i < depth; ++i) out << "  reg " << type << " " << outn << "_d" << i << ";\n";
+    out << "  always @(posedge clk) begin\n    " << outn << "_d0 <= " << in << ";\n";
+    for (int i = 1; i < depth; ++i)
+      out << "    " << outn << "_d" << i << " <= " << outn << "_d" << i - 1 << ";\n";
+    out << "  end\n  wire " << type << " " << outn << " = " << outn << "_d" << depth - 1 << ";\n";
+  }
+  /// A valid shift register of `depth` stages fed by `in`, reset by rst; declares reg [depth-1:0]
+  /// `name` (bit k = stage k+1 valid).
+  void valid_chain(const std::string& name, const std::string& in, int depth) {
+    out << "  reg " << uw(depth) << " " << name << ";\n"
+        << "  always @(posedge clk) begin\n"
+        << "    if (rst) " << name << " <= " << ulit(depth, 0) << ";\n";
+    if (depth == 1)
+      out << "    else " << name << " <= " << in << ";\n";
+    else
+      out << "    else " << name << " <= {" << name << "[" << depth - 2 << ":0], " << in << "};\n";
+    out << "  end\n";
+  }
+
+ private:
+  int n_ = 0;
+};
+
+}  // namespace magfx::hdl::detail

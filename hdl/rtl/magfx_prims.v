@@ -1,0 +1,71 @@
+// magfx HDL primitives: requantisation (shift with one of the eight rounding modes of
+// docs/rounding-and-overflow.md, then fit to a width by one of the four overflow modes), written
+// once with parameters; every generated magfx design instantiates them. Verilog-2005.
+`ifndef MAGFX_PRIMS_V
+`define MAGFX_PRIMS_V
+
+// y = round(v / 2^SH) (SH > 0), v * 2^-SH (SH < 0, exact) or v (SH = 0), fitted to WO bits.
+// RND: 0 trunc_to_neg_inf, 1 trunc_to_zero, 2 half_to_pos_inf, 3 half_to_zero,
+//      4 half_away_from_zero, 5 half_to_neg_inf, 6 half_to_even, 7 half_to_odd.
+// OVF: 0 wrap, 1 saturate, 2 saturate_to_zero, 3 saturate_symmetric. Signed in and out.
+module magfx_requant #(
+  parameter integer WI = 8,
+  parameter integer SH = 0,
+  parameter integer WO = 8,
+  parameter integer RND = 6,
+  parameter integer OVF = 1
+) (
+  input  wire signed [WI-1:0] v,
+  output wire signed [WO-1:0] y
+);
+  // Width of the shifted value before fitting: one bit more than the quotient, for the round-up.
+  localparam integer WT = (SH > 0) ? (WI - SH + 1) : (WI - SH);
+  wire signed [WT-1:0] t;
+  generate
+    if (SH > 0) begin : g_right
+      wire signed [WI-SH-1:0] q = v[WI-1:SH];     // floor(v / 2^SH)
+      wire [SH-1:0] r = v[SH-1:0];                 // dropped bits, unsigned
+      wire [SH-1:0] lo_mask = {SH{1'b1}} >> 1;     // bits below the half bit
+      wire half_bit = r[SH-1];
+      wire lo_nz = |(r & lo_mask);
+      wire above = half_bit & lo_nz;               // r > half
+      wire tie = half_bit & ~lo_nz;                // r == half
+      wire neg = v[WI-1];
+      wire up = (RND == 0) ? 1'b0 :
+                (RND == 1) ? (neg & (|r)) :
+                (RND == 2) ? half_bit :
+                (RND == 3) ? (above | (tie & neg)) :
+                (RND == 4) ? (above | (tie & ~neg)) :
+                (RND == 5) ? above :
+                (RND == 6) ? (above | (tie & q[0])) :
+                             (above | (tie & ~q[0]));
+      assign t = q + $signed({1'b0, up});  // q sign-extended to WT bits first
+    end else if (SH < 0) begin : g_left
+      assign t = v <<< (-SH);  // exact: WT = WI - SH bits
+    end else begin : g_none
+      assign t = v;
+    end
+  endgenerate
+
+  localparam signed [WO-1:0] MAXV = {1'b0, {(WO-1){1'b1}}};
+  localparam signed [WO-1:0] MINV = {1'b1, {(WO-1){1'b0}}};
+  wire signed [WO-1:0] fitted;
+  generate
+    if (WT <= WO) begin : g_wide
+      assign fitted = t;  // sign-extended by the signed assignment
+    end else begin : g_narrow
+      // In range iff the bits above WO-1 all equal the sign bit of the WO-bit result.
+      wire [WT-WO:0] top = t[WT-1:WO-1];
+      wire ovf = ~((&top) | ~(|top));
+      wire signed [WO-1:0] low = t[WO-1:0];
+      assign fitted = (!ovf || OVF == 0) ? low :
+                      (OVF == 2) ? {WO{1'b0}} :
+                      (OVF == 3) ? (t[WT-1] ? -MAXV : MAXV) :
+                      (t[WT-1] ? MINV : MAXV);
+    end
+  endgenerate
+  // saturate_symmetric also maps the in-range minimum to -max.
+  assign y = (OVF == 3 && fitted == MINV) ? -MAXV : fitted;
+endmodule
+
+`endif

@@ -1,0 +1,200 @@
+// pipelined_model: the stage schedule and the operations of each stage, each a call into fixed/'s
+// stage functions and CORDIC micro-steps (no arithmetic of its own).
+#include "magfx/rtl/pipelined.hpp"
+
+#include <algorithm>
+
+#include "pipelined_detail.hpp"
+
+namespace magfx::rtl {
+
+using pdetail::op_name;
+
+pipelined_model::pipelined_model(const pipeline_spec& spec, const pipeline_constants& constants)
+    : pl_(spec, constants) {
+  const int n3 = 3 * spec.sensors;
+  for (std::size_t j = 0; j < 3; ++j)
+    for (int k = 0; k < n3; ++k)
+      coef_[j][static_cast<std::size_t>(k)] =
+          constants.sensor[static_cast<std::size_t>(k / 3)].matrix[3 * j + static_cast<std::size_t>(k % 3)];
+  build_schedule();
+  std::size_t cap = 1;
+  while (cap < static_cast<std::size_t>(last_) + 1) cap <<= 1;
+  slots_.assign(cap, token{});
+  mask_ = cap - 1;
+  build_registers();
+  reset();
+}
+
+pipelined_model::~pipelined_model() = default;
+
+void pipelined_model::reset() noexcept {
+  for (auto& t : slots_) t.valid = false;
+  out_ = {false, &slots_[(head_ - static_cast<std::size_t>(last_)) & mask_].st};
+}
+
+void pipelined_model::build_schedule() {
+  const pipeline_spec& s = pl_.spec();
+  ops_.clear();
+  auto add = [&](pk k, int stage, int unit = 0, int iter = 0) { ops_.push_back({k, unit, iter, stage}); };
+  add(pk::centre, 1);
+  add(pk::mat_mul, 2);
+  add(pk::mat_add, 3);
+  const int cal = 3;
+  int att = 0;
+  if (s.attitude == attitude_source::accelerometer) {
+    const int n = s.attitude_cordic.iterations;
+    add(pk::att_pitch_pre, 1);
+    for (int i = 0; i < n; ++i) add(pk::att_iter, 2 + i, 0, i);
+    add(pk::att_pitch_finish, n + 2);
+    add(pk::att_roll_pre, n + 3);
+    for (int i = 0; i < n; ++i) add(pk::att_iter, n + 4 + i, 1, i);
+    add(pk::att_roll_finish, 2 * n + 4);
+    att = 2 * n + 4;
+  }
+  int lvl = 0;
+  const int nt = s.tilt_cordic.iterations;
+  if (s.tilt == tilt_form::eq5_sincos) {
+    add(pk::sc_start, att + 1);
+    for (int i = 0; i < nt; ++i) add(pk::rot_iter_ab, att + 2 + i, 0, i);
+    add(pk::sc_finish, att + nt + 2);
+    add(pk::tilt_products, att + nt + 3);
+    lvl = std::max(att + nt + 3, cal) + 1;
+    add(pk::tilt_level, lvl);
+  } else {
+    const int b = std::max(att, cal);
+    add(pk::rot1_start, b + 1);
+    for (int i = 0; i < nt; ++i) add(pk::rot_iter_a, b + 2 + i, 1, i);
+    add(pk::rot1_finish, b + nt + 2);
+    add(pk::rot2_start, b + nt + 3);
+    for (int i = 0; i < nt; ++i) add(pk::rot_iter_a, b + nt + 4 + i, 2, i);
+    add(pk::rot2_finish, b + 2 * nt + 4);
+    lvl = b + 2 * nt + 5;
+    add(pk::level_rot, lvl);
+  }
+  const int nh = s.heading_cordic.iterations;
+  add(pk::hd_pre, lvl + 1);
+  for (int i = 0; i < nh; ++i) add(pk::hd_iter, lvl + 2 + i, 2, i);
+  const int h = lvl + nh + 2;
+  add(pk::hd_finish, h);
+  last_ = h;
+  if (s.deviation) {
+    const int nd = s.deviation_cordic.iterations;
+    add(pk::dev_start, h + 1);
+    for (int i = 0; i < nd; ++i) add(pk::rot_iter_ab, h + 2 + i, 3, i);
+    add(pk::dev_finish, h + nd + 2);
+    add(pk::dev_sum, h + nd + 3);
+    last_ = h + nd + 3;
+  }
+  std::stable_sort(ops_.begin(), ops_.end(), [](const op& a, const op& b) { return a.stage < b.stage; });
+}
+
+bool pipelined_model::step(const input_port& in) {
+  if (in.valid) pl_.check_input(in.data);
+  ++cycle_;
+  head_ = (head_ + 1) & mask_;
+  token& t0 = slots_[head_];
+  t0.valid = in.valid;
+  if (in.valid) {
+    t0.in = in.data;
+    if (pl_.spec().attitude == attitude_source::angles) pl_.attitude(t0.in, t0.st);  // a register copy
+  }
+  for (const op& o : ops_) {
+    token& t = slots_[(head_ - static_cast<std::size_t>(o.stage)) & mask_];
+    if (t.valid) exec(o, t);
+  }
+  const token& out = slots_[(head_ - static_cast<std::size_t>(last_)) & mask_];
+  out_.valid = out.valid;
+  out_.stages = &out.st;
+  if (probe_ != nullptr) capture();
+  return in.valid;
+}
+
+void pipelined_model::exec(const op& o, token& t) const {
+  const pipeline_spec& s = pl_.spec();
+  switch (o.kind) {
+    case pk::centre: pl_.centre(t.in, t.st); return;
+    case pk::mat_mul: {
+      const mac_config& m = pl_.calibration_mac();
+      const std::size_t n3 = 3 * static_cast<std::size_t>(s.sensors);
+      for (std::size_t j = 0; j < 3; ++j)
+        for (std::size_t k = 0; k < n3; ++k)
+          t.prod[j * n3 + k] = mac_product(coef_[j][k], t.st.centred[k / 3][k % 3], m);
+      return;
+    }
+    case pk::mat_add: {
+      const mac_config& m = pl_.calibration_mac();
+      const std::size_t n3 = 3 * static_cast<std::size_t>(s.sensors);
+      for (std::size_t j = 0; j < 3; ++j) {
+        i128 acc = 0;
+        for (std::size_t k = 0; k < n3; ++k) acc = mac_accumulate(acc, t.prod[j * n3 + k], m);
+        t.st.calibrated[j] = mac_result(acc, m);
+      }
+      return;
+    }
+    case pk::att_pitch_pre: t.att = pl_.attitude_pitch_unit()->pre_rotate(t.in.accel[0], -t.in.accel[2]); return;
+    case pk::att_iter:
+      t.att = (o.unit == 0 ? pl_.attitude_pitch_unit() : pl_.attitude_roll_unit())->iterate(t.att, o.iter);
+      return;
+    case pk::att_pitch_finish: {
+      const cordic_atan2_result r = pl_.attitude_pitch_unit()->finish(t.att);
+      t.st.pitch = r.angle;
+      t.att_mag = r.magnitude;
+      return;
+    }
+    case pk::att_roll_pre: t.att = pl_.attitude_roll_unit()->pre_rotate(-t.in.accel[1], t.att_mag); return;
+    case pk::att_roll_finish: t.st.roll = pl_.attitude_roll_unit()->finish(t.att).angle; return;
+    case pk::sc_start:
+      t.ra = pl_.tilt_sincos_unit().start_sincos(t.st.pitch);
+      t.rb = pl_.tilt_sincos_unit().start_sincos(t.st.roll);
+      return;
+    case pk::rot_iter_ab: {
+      const cordic_rotate& u = o.unit == 0 ? pl_.tilt_sincos_unit() : *pl_.deviation_unit();
+      t.ra = u.iterate(t.ra, o.iter);
+      t.rb = u.iterate(t.rb, o.iter);
+      return;
+    }
+    case pk::sc_finish: {
+      const cordic_vec2 p = pl_.tilt_sincos_unit().finish_sincos(t.ra);
+      const cordic_vec2 r = pl_.tilt_sincos_unit().finish_sincos(t.rb);
+      t.st.cos_pitch = p.x;
+      t.st.sin_pitch = p.y;
+      t.st.cos_roll = r.x;
+      t.st.sin_roll = r.y;
+      return;
+    }
+    case pk::tilt_products: pl_.tilt_products(t.st); return;
+    case pk::tilt_level: pl_.tilt_level(t.st); return;
+    case pk::rot1_start:
+      t.ra = pl_.tilt_pitch_unit()->start_rotate(t.st.calibrated[0], t.st.calibrated[2],
+                                                 negate_angle(t.st.pitch, s.attitude_bits));
+      return;
+    case pk::rot_iter_a:
+      t.ra = (o.unit == 1 ? pl_.tilt_pitch_unit() : pl_.tilt_roll_unit())->iterate(t.ra, o.iter);
+      return;
+    case pk::rot1_finish: t.r1 = pl_.tilt_pitch_unit()->finish_rotate(t.ra); return;
+    case pk::rot2_start:
+      t.ra = pl_.tilt_roll_unit()->start_rotate(t.st.calibrated[1], t.r1.y, t.st.roll);
+      return;
+    case pk::rot2_finish: t.r2 = pl_.tilt_roll_unit()->finish_rotate(t.ra); return;
+    case pk::level_rot: pl_.tilt_level_rotated(t.st, t.r1, t.r2); return;
+    case pk::hd_pre: t.hd = pl_.heading_unit().pre_rotate(t.st.level_y, t.st.level_x); return;
+    case pk::hd_iter: t.hd = pl_.heading_unit().iterate(t.hd, o.iter); return;
+    case pk::hd_finish:
+      t.st.magnetic_heading = negate_angle(pl_.heading_unit().finish(t.hd).angle, s.heading_bits);
+      if (!s.deviation) pl_.correct(t.st);  // heading = magnetic heading (wiring)
+      return;
+    case pk::dev_start:
+      t.ra = pl_.deviation_unit()->start_sincos(t.st.magnetic_heading);
+      t.rb = pl_.deviation_unit()->start_sincos(
+          wrap_angle(static_cast<std::int64_t>(t.st.magnetic_heading << 1), s.heading_bits));
+      return;
+    case pk::dev_finish:
+      t.t1 = pl_.deviation_unit()->finish_sincos(t.ra);
+      t.t2 = pl_.deviation_unit()->finish_sincos(t.rb);
+      return;
+    case pk::dev_sum: pl_.correct_sum(t.st, t.t1, t.t2); return;
+  }
+}
+
+}  // namespace magfx::rtl

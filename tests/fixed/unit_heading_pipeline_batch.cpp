@@ -1,0 +1,265 @@
+// heading_pipeline::run_batch against run(), field for field with ==, and
+// cordic_rotate::sincos_batch against sincos(): random samples per shipped spec (plus a
+// dual-sensor and an accelerometer variant), the extremes of every input width, odd block sizes.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "fixed_test_support.hpp"
+#include "magfx/fixed/cordic_rotate.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
+#include "magfx/pipeline/quantise.hpp"
+#include "magfx/pipeline/spec_json.hpp"
+
+namespace {
+
+using namespace magfx;
+using fixed::heading_pipeline;
+using fixed::pipeline_input;
+using fixed::pipeline_stages;
+
+/// Random constants that fit the spec: offsets up to 0.3 of full scale, a matrix near identity
+/// with off-diagonals (the products and sums use all their bits), a deviation model of a few
+/// degrees and a declination.
+fixed::pipeline_constants random_constants(const fixed::pipeline_spec& spec, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double fs = std::ldexp(1.0, spec.mag_bits - 1);
+  pipeline::reference_constants rc;
+  for (auto& cal : rc.calibration) {
+    cal.offset = ref::Vec3(0.3 * fs * u(rng), 0.3 * fs * u(rng), 0.3 * fs * u(rng));
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) cal.matrix(i, j) = (i == j ? 1.0 : 0.0) + 0.15 * u(rng);
+  }
+  rc.deviation = {2 * u(rng), 3 * u(rng), 3 * u(rng), 1.5 * u(rng), 1.5 * u(rng)};
+  rc.declination_deg = 20 * u(rng);
+  return pipeline::quantise(spec, rc);
+}
+
+/// Random inputs over the full widths; one in eight components is an extreme of its width
+/// (min, max, -1, 0, 1) so the saturating and wrapping corners are exercised.
+pipeline_input random_input(const fixed::pipeline_spec& spec, std::mt19937_64& rng) {
+  const auto signed_value = [&](int bits) {
+    const std::int64_t lim = std::int64_t{1} << (bits - 1);
+    if (rng() % 8U == 0U) {
+      const std::int64_t corners[] = {-lim, lim - 1, -1, 0, 1, -lim + 1};
+      return corners[rng() % 6U];
+    }
+    return static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(2 * lim)) - lim;
+  };
+  const auto angle = [&](int bits) {
+    const std::uint64_t mask = (std::uint64_t{1} << bits) - 1U;
+    if (rng() % 8U == 0U) {
+      const std::uint64_t corners[] = {0, mask, mask >> 1, (mask >> 1) + 1, mask >> 2, mask >> 3};
+      return corners[rng() % 6U];
+    }
+    return rng() & mask;
+  };
+  pipeline_input in;
+  for (auto& m : in.mag)
+    for (auto& v : m) v = signed_value(spec.mag_bits);
+  in.pitch = angle(spec.attitude_bits);
+  in.roll = angle(spec.attitude_bits);
+  for (auto& v : in.accel) v = signed_value(spec.accel_bits);
+  if (spec.attitude == fixed::attitude_source::angles) in.accel = {};
+  if (spec.sensors == 1) in.mag[1] = {};
+  return in;
+}
+
+struct variant {
+  std::string spec;
+  int sensors;
+  bool accelerometer;
+};
+
+std::string variant_name(const ::testing::TestParamInfo<variant>& info) {
+  std::string n = info.param.spec + (info.param.sensors == 2 ? "_dual" : "") +
+                  (info.param.accelerometer ? "_accel" : "");
+  for (char& c : n)
+    if (c == '-') c = '_';
+  return n;
+}
+
+fixed::pipeline_spec load_variant(const variant& v) {
+  auto spec = pipeline::load_spec(v.spec);
+  spec.sensors = v.sensors;
+  if (v.accelerometer) spec.attitude = fixed::attitude_source::accelerometer;
+  return spec;
+}
+
+class PipelineBatch : public ::testing::TestWithParam<variant> {};
+
+TEST_P(PipelineBatch, run_batch_equals_run_on_every_stage) {
+  const auto spec = load_variant(GetParam());
+  const std::uint64_t seed = fixed::test::test_seed(20261213, "run_batch_equals_run_on_every_stage");
+  std::mt19937_64 rng(seed);
+  const heading_pipeline p(spec, random_constants(spec, rng));
+  constexpr std::size_t count = 100000;
+  std::vector<pipeline_input> in(count);
+  for (auto& x : in) x = random_input(spec, rng);
+  std::vector<pipeline_stages> out(count);
+  std::vector<std::uint64_t> headings(count);
+  p.run_batch(in, out);
+  p.run_batch(in, headings);
+  std::size_t bad = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const pipeline_stages want = p.run(in[k]);
+    if (!(out[k] == want) || headings[k] != want.heading) {
+      if (++bad <= 5)
+        ADD_FAILURE() << "sample " << k << ": heading " << out[k].heading << " (headings-only "
+                      << headings[k] << ") vs run() " << want.heading << ", level "
+                      << out[k].level_x << "," << out[k].level_y << " vs " << want.level_x << ","
+                      << want.level_y;
+    }
+  }
+  EXPECT_EQ(bad, 0U) << "of " << count << " samples, seed " << seed;
+}
+
+TEST_P(PipelineBatch, run_batch_equals_run_for_odd_block_sizes) {
+  const auto spec = load_variant(GetParam());
+  const std::uint64_t seed = fixed::test::test_seed(77, "run_batch_equals_run_for_odd_block_sizes");
+  std::mt19937_64 rng(seed);
+  const heading_pipeline p(spec, random_constants(spec, rng));
+  for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{63},
+                              std::size_t{64}, std::size_t{65}, std::size_t{1000}}) {
+    std::vector<pipeline_input> in(n);
+    for (auto& x : in) x = random_input(spec, rng);
+    std::vector<pipeline_stages> out(n);
+    std::vector<std::uint64_t> headings(n);
+    p.run_batch(in, out);
+    p.run_batch(in, headings);
+    for (std::size_t k = 0; k < n; ++k) {
+      const pipeline_stages want = p.run(in[k]);
+      ASSERT_TRUE(out[k] == want) << "block size " << n << ", sample " << k << ", seed " << seed;
+      ASSERT_EQ(headings[k], want.heading) << "block size " << n << ", sample " << k;
+    }
+  }
+}
+
+TEST_P(PipelineBatch, run_batch_equals_run_on_input_extremes) {
+  // Every combination of extreme field components (min, max, 0) with extreme angles: the
+  // calibrated and level formats saturate here, and the heading CORDIC sees its widest inputs.
+  const auto spec = load_variant(GetParam());
+  const std::uint64_t seed = fixed::test::test_seed(5, "run_batch_equals_run_on_input_extremes");
+  std::mt19937_64 rng(seed);
+  const heading_pipeline p(spec, random_constants(spec, rng));
+  const std::int64_t lim = std::int64_t{1} << (spec.mag_bits - 1);
+  const std::int64_t alim = std::int64_t{1} << (spec.accel_bits - 1);
+  const std::uint64_t amask = (std::uint64_t{1} << spec.attitude_bits) - 1U;
+  const std::int64_t vals[] = {-lim, lim - 1, 0};
+  const std::int64_t avals[] = {-alim, alim - 1, 0};
+  const std::uint64_t angs[] = {0, amask, amask / 8, amask / 4 + 1, amask / 2 + 1};
+  std::vector<pipeline_input> in;
+  for (const auto x : vals)
+    for (const auto y : vals)
+      for (const auto z : vals)
+        for (const auto pa : angs)
+          for (const auto ra : angs) {
+            pipeline_input s;
+            s.mag[0] = {x, y, z};
+            if (spec.sensors == 2) s.mag[1] = {y, z, x};
+            if (spec.attitude == fixed::attitude_source::angles) {
+              s.pitch = pa;
+              s.roll = ra;
+            } else {
+              s.accel = {avals[pa % 3], avals[ra % 3], avals[(pa + ra) % 3]};
+            }
+            in.push_back(s);
+          }
+  std::vector<pipeline_stages> out(in.size());
+  p.run_batch(in, out);
+  for (std::size_t k = 0; k < in.size(); ++k)
+    ASSERT_TRUE(out[k] == p.run(in[k])) << "extreme sample " << k;
+}
+
+TEST_P(PipelineBatch, run_batch_rejects_out_of_range_input_like_run) {
+  const auto spec = load_variant(GetParam());
+  const heading_pipeline p(spec, pipeline::quantise(spec, {}));
+  std::vector<pipeline_input> in(70);
+  in[66].mag[0][1] = std::int64_t{1} << (spec.mag_bits - 1);  // one above the maximum
+  std::string want;
+  try {
+    (void)p.run(in[66]);
+  } catch (const std::out_of_range& e) {
+    want = e.what();
+  }
+  ASSERT_FALSE(want.empty());
+  std::vector<pipeline_stages> out(in.size());
+  try {
+    p.run_batch(in, out);
+    FAIL() << "run_batch accepted mag[0][1] = 2^(mag_bits-1)";
+  } catch (const std::out_of_range& e) {
+    EXPECT_EQ(std::string(e.what()), want);
+  }
+  std::vector<pipeline_stages> short_out(3);
+  EXPECT_THROW(p.run_batch(in, short_out), std::invalid_argument);
+}
+
+INSTANTIATE_TEST_SUITE_P(Specs, PipelineBatch,
+                         ::testing::Values(variant{"default-16", 1, false},
+                                           variant{"low-power-12", 1, false},
+                                           variant{"precise-24", 1, false},
+                                           variant{"default-16", 2, false},
+                                           variant{"default-16", 1, true},
+                                           variant{"low-power-12", 2, true}),
+                         variant_name);
+
+/// A rotation unit's configuration: vector bits B, angle bits W, n iterations, guard bits G, Ga.
+fixed::cordic_rotate_config rotate_cfg(int b, int w, int n, int g, int ga) {
+  fixed::cordic_rotate_config c;
+  c.vector_bits = b;
+  c.angle_bits = w;
+  c.iterations = n;
+  c.xy_guard_bits = g;
+  c.angle_guard_bits = ga;
+  return c;
+}
+
+TEST(SincosBatch, sincos_batch_equals_sincos_on_every_16_bit_angle) {
+  // A sized unit and default-16's tilt and deviation units (int32 lanes), and one whose angle
+  // register needs 33 bits (int64 lanes).
+  for (const auto& cfg : {fixed::cordic_rotate_config::sized(16, 16), rotate_cfg(20, 16, 22, 10, 14),
+                          rotate_cfg(18, 16, 20, 5, 6), rotate_cfg(20, 16, 22, 6, 17)}) {
+    const int bits = cfg.vector_bits;
+    const fixed::cordic_rotate unit(cfg);
+    EXPECT_EQ(unit.sincos_batch_uses_int32(), cfg.angle_guard_bits != 17);
+    std::vector<std::uint64_t> a(std::size_t{1} << 16);
+    for (std::size_t k = 0; k < a.size(); ++k) a[k] = k;
+    std::vector<std::int64_t> c(a.size()), s(a.size());
+    unit.sincos_batch(a, c, s);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const auto want = unit.sincos(a[k]);
+      ASSERT_EQ(c[k], want.x) << "vector_bits " << bits << " angle " << k;
+      ASSERT_EQ(s[k], want.y) << "vector_bits " << bits << " angle " << k;
+    }
+  }
+}
+
+TEST(SincosBatch, sincos_batch_equals_sincos_on_random_wide_angles) {
+  const std::uint64_t seed = fixed::test::test_seed(99, "sincos_batch_equals_sincos_on_random_wide_angles");
+  std::mt19937_64 rng(seed);
+  // precise-24's tilt (int64 lanes: W + Ga = 34) and deviation units, a 30-bit angle with
+  // W + Ga = 32 (int32), a 40-bit angle (int64).
+  for (const auto& cfg : {rotate_cfg(26, 24, 28, 4, 10), rotate_cfg(24, 24, 26, 6, 6),
+                          rotate_cfg(14, 30, 18, 4, 2), rotate_cfg(16, 40, 20, 4, 0)}) {
+    const int b = cfg.vector_bits, w = cfg.angle_bits;
+    const fixed::cordic_rotate unit(cfg);
+    std::vector<std::uint64_t> a(20001);
+    for (auto& x : a) x = rng() & ((std::uint64_t{1} << w) - 1U);
+    std::vector<std::int64_t> c(a.size()), s(a.size());
+    unit.sincos_batch(a, c, s);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const auto want = unit.sincos(a[k]);
+      ASSERT_EQ(c[k], want.x) << "B " << b << " W " << w << " angle " << a[k] << " seed " << seed;
+      ASSERT_EQ(s[k], want.y) << "B " << b << " W " << w << " angle " << a[k] << " seed " << seed;
+    }
+  }
+  const fixed::cordic_rotate unit(fixed::cordic_rotate_config::sized(16, 16));
+  std::vector<std::uint64_t> a(3);
+  std::vector<std::int64_t> c(3), s(2);
+  EXPECT_THROW(unit.sincos_batch(a, c, s), std::invalid_argument);
+}
+
+}  // namespace

@@ -1,0 +1,47 @@
+# HDL tests (label hdl): generated Verilog of every shipped spec and architecture, run in Icarus
+# Verilog and Verilator against vector folders, plus one-flipped-bit checks that must fail.
+add_executable(hdl_selfcheck_vectors tools/hdl_selfcheck_vectors.cpp)
+magfx_set_warnings(hdl_selfcheck_vectors)
+target_link_libraries(hdl_selfcheck_vectors PRIVATE magfx::fixed magfx::pipeline)
+add_executable(hdl_generate tools/hdl_generate.cpp)
+magfx_set_warnings(hdl_generate)
+target_link_libraries(hdl_generate PRIVATE magfx::hdl magfx::pipeline)
+
+# One test per simulator, shipped spec and architecture (each builds its model once and runs
+# every applicable vector set plus two one-flipped-bit copies that must fail).
+find_program(MAGFX_IVERILOG iverilog)
+find_program(MAGFX_VVP vvp)
+find_program(MAGFX_VERILATOR verilator)
+set(hdl_sims "")
+if(MAGFX_IVERILOG AND MAGFX_VVP)
+  list(APPEND hdl_sims iverilog)
+else()
+  message(WARNING "iverilog/vvp not found: the Icarus HDL tests are not registered (scripts/deps.sh)")
+endif()
+if(MAGFX_VERILATOR)
+  list(APPEND hdl_sims verilator)
+else()
+  message(WARNING "verilator not found: the Verilator HDL tests are not registered (scripts/deps.sh)")
+endif()
+foreach(sim ${hdl_sims})
+  foreach(spec default-16 low-power-12 precise-24)
+    foreach(arch pipelined serial)
+      set(name hdl_${sim}_${spec}_${arch})
+      # Self-check records: the serial design needs ~100-170 clocks per record.
+      if(arch STREQUAL "serial")
+        set(records 500)  # the 343 corner records, then random ones
+      else()
+        set(records 2000)
+      endif()
+      add_test(NAME ${name}
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hdl_sim.sh ${sim}
+                       $<TARGET_FILE:hdl_generate> $<TARGET_FILE:hdl_selfcheck_vectors>
+                       ${spec} ${arch} ${CMAKE_CURRENT_BINARY_DIR}/work/${sim}-${spec}-${arch}
+                       ${PROJECT_SOURCE_DIR}/vectors/golden ${records})
+      set_tests_properties(${name} PROPERTIES LABELS "hdl" TIMEOUT 600)
+    endforeach()
+  endforeach()
+endforeach()
+
+# unit_generator.cpp (picked up by the tests/ glob) also needs the generator library.
+target_link_libraries(hdl_unit_generator PRIVATE magfx::hdl)

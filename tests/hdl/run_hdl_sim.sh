@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# One HDL test: generate the Verilog of SPEC/ARCH, build it once in SIM (iverilog or verilator),
+# run it on every vector set that applies: the committed golden sets of vectors/golden/SPEC
+# (whole-pipeline sets with both architectures; block sets cordic-atan2, cordic-sincos, matvec
+# with the pipelined blocks' testbench) and a self-check set from fixed/. A copy with one flipped
+# bit in an expected stream, and one in an input stream, must both FAIL (and one of a block set).
+#   run_hdl_sim.sh SIM GENERATOR SELFCHECK SPEC ARCH WORKDIR GOLDEN_ROOT COUNT
+set -euo pipefail
+sim=$1 gen=$2 selfcheck=$3 spec=$4 arch=$5 work=$6 golden=$7 count=$8
+rm -rf "$work"
+mkdir -p "$work"
+"$gen" "$spec" "$arch" "$work/design" >/dev/null
+srcs=("$work/design/magfx_prims.v" "$work/design/magfx_heading.v" "$work/design/tb_magfx_heading.sv")
+build() {  # top-module name, output name, sources...
+  local top=$1 name=$2
+  shift 2
+  case "$sim" in
+    iverilog) iverilog -g2012 -s "$top" -o "$work/$name" "$@" ;;
+    verilator)
+      # -O0 C++ keeps the model's compile time small; the speed comparison builds its own -O3 model.
+      verilator --binary -Wno-fatal -Wno-lint -Wno-style --top-module "$top" \
+        -Mdir "$work/obj-$name" -j 2 -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0" \
+        "$@" >"$work/verilator-$name.log" 2>&1 || { cat "$work/verilator-$name.log"; exit 1; } ;;
+    *) echo "run_hdl_sim.sh: unknown simulator '$sim'" >&2; exit 2 ;;
+  esac
+}
+run() {  # name, plusargs...
+  local name=$1
+  shift
+  case "$sim" in
+    iverilog) vvp -n "$work/$name" "$@" ;;
+    verilator) "$work/obj-$name/V$(cat "$work/$name.top")" "$@" ;;
+  esac
+}
+build tb_magfx_heading top "${srcs[@]}"
+echo tb_magfx_heading >"$work/top.top"
+
+kind_of() {  # the manifest's block, else pipeline when the folder has a heading stream
+  local k=""
+  [[ -f "$1/manifest.json" ]] && k=$(sed -n 's/.*"block": *"\([^"]*\)".*/\1/p' "$1/manifest.json" | head -1)
+  [[ -z $k && -f "$1/heading.hex" ]] && k=pipeline
+  echo "${k:-unknown}"
+}
+first_out() {  # a stream that every record of the folder has
+  case "$(kind_of "$1")" in
+    pipeline) echo heading ;; cordic-atan2) echo angle ;; cordic-sincos) echo cos ;; matvec) echo out_x ;;
+  esac
+}
+# Runs the right testbench on folder $1; prints its verdict; returns 0 on PASS.
+check() {
+  local dir=$1 kind n out rc=0
+  kind=$(kind_of "$dir")
+  n=$(grep -cv '^//' "$dir/$(first_out "$dir").hex")
+  if [[ $kind == pipeline ]]; then
+    out=$(run top +n="$n" +vectors="$dir" 2>&1) || rc=$?
+  else
+    out=$(run blocks +n="$n" +block="$kind" +vectors="$dir" 2>&1) || rc=$?
+  fi
+  echo "  $(basename "$(dirname "$dir")")/$(basename "$dir") [$kind]: $(grep -m1 -E '^(PASS|FAIL)' <<<"$out" || echo "no verdict") (exit $rc)"
+  [[ $rc -eq 0 ]] && grep -q '^PASS' <<<"$out"
+}
+
+sets=() block_sets=()
+if [[ -d "$golden/$spec" ]]; then
+  for d in "$golden/$spec"/*/; do
+    d=${d%/}
+    case "$(kind_of "$d")" in
+      pipeline) sets+=("$d") ;;
+      cordic-atan2|cordic-sincos|matvec)
+        if [[ $arch == pipelined ]]; then block_sets+=("$d")
+        else echo "  $(basename "$d"): block set, run by the pipelined architecture's block testbench"; fi ;;
+      *) echo "  $(basename "$d"): block '$(kind_of "$d")' has no HDL unit of that configuration, not run" ;;
+    esac
+  done
+fi
+"$selfcheck" "$spec" "$count" 1 "$work/selfcheck/random" >/dev/null
+sets+=("$work/selfcheck/random")
+if [[ ${#block_sets[@]} -gt 0 ]]; then
+  build tb_magfx_blocks blocks "$work/design/magfx_prims.v" "$work/design/magfx_heading.v" \
+    "$work/design/tb_magfx_blocks.sv"
+  echo tb_magfx_blocks >"$work/blocks.top"
+fi
+
+echo "$sim $spec $arch: ${#sets[@]} pipeline vector sets, ${#block_sets[@]} block sets"
+fail=0
+for d in "${sets[@]}" "${block_sets[@]}"; do check "$d" || fail=1; done
+
+# Corrupted copies: one flipped bit must make the run fail.
+flip() {  # flip bit 0 of record $3 of stream $2 in a copy of folder $1 at $4
+  rm -rf "$4"; cp -r "$1" "$4"
+  awk -v rec="$3" 'BEGIN { r = -1 }
+    /^\/\// { print; next }
+    { r++; if (r == rec) { d = substr($0, length($0), 1); v = index("0123456789abcdef", tolower(d)) - 1;
+        v = (v % 2 == 0) ? v + 1 : v - 1; $0 = substr($0, 1, length($0) - 1) substr("0123456789abcdef", v + 1, 1) } print }' \
+    "$1/$2.hex" >"$4/$2.hex"
+}
+corrupt() {  # folder, stream: a copy with one flipped bit must FAIL
+  local to="$work/corrupt-$(basename "$1")-$2"
+  flip "$1" "$2" 3 "$to"
+  if check "$to" >/dev/null; then
+    echo "  $(basename "$1") with one flipped bit in $2: PASSED, expected FAIL"; fail=1
+  else
+    echo "  $(basename "$1") with one flipped bit in $2: FAIL as expected"
+  fi
+}
+corrupt "${sets[0]}" heading
+corrupt "${sets[0]}" mag_x
+[[ ${#block_sets[@]} -gt 0 ]] && corrupt "${block_sets[0]}" "$(first_out "${block_sets[0]}")"
+exit $fail

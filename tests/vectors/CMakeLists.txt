@@ -1,0 +1,10 @@
+# Extra vectors tests: byte-identical vectors from g++ -O0 and clang++ -O3 builds (label golden).
+find_program(MAGFX_CLANGXX clang++)
+find_program(MAGFX_GXX g++)
+if(MAGFX_CLANGXX AND MAGFX_GXX AND TARGET magfx::vectors)
+  add_test(NAME vectors_golden_determinism_gcc_O0_clang_O3
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/determinism)
+  set_tests_properties(vectors_golden_determinism_gcc_O0_clang_O3 PROPERTIES
+                       LABELS "golden;vectors" TIMEOUT 400)
+endif()

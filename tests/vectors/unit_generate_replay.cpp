@@ -1,0 +1,225 @@
+// Vector folders: same command -> same bytes, shards concatenate to the whole set, replay passes a
+// fresh folder and names the record, stage and bit of a flipped bit or a wrong RTL result.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "magfx/vectors/cli.hpp"
+#include "magfx/vectors/hex_io.hpp"
+#include "magfx/vectors/manifest.hpp"
+#include "magfx/vectors/replay.hpp"
+#include "magfx/vectors/rtl_timing.hpp"
+
+namespace {
+
+using namespace magfx::vectors;
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("magfx_vectors_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+generate_result gen(const std::vector<std::string>& args) {
+  return run_vectors(parse_vectors_args(args), nullptr);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+replay_options opts(const fs::path& d) {
+  replay_options o;
+  o.vectors_dir = d.string();
+  return o;
+}
+
+/// The file without its `//` lines.
+std::string records_only(const fs::path& p) {
+  std::istringstream in(slurp(p));
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.rfind("//", 0) != 0) out += line + "\n";
+  return out;
+}
+
+/// Flips bit `bit` of record `record` of a hex file in place.
+void flip(const fs::path& p, std::size_t record, int bit) {
+  std::istringstream in(slurp(p));
+  std::string line, out;
+  std::size_t k = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("//", 0) != 0 && k++ == record) {
+      std::uint64_t w = std::stoull(line, nullptr, 16) ^ (std::uint64_t{1} << bit);
+      std::string s(line.size(), '0');
+      for (std::size_t i = s.size(); i-- > 0; w >>= 4) s[i] = "0123456789abcdef"[w & 15U];
+      line = s;
+    }
+    out += line + "\n";
+  }
+  std::ofstream(p, std::ios::binary) << out;
+}
+
+TEST(Vectors, same_command_writes_identical_bytes) {
+  const fs::path a = scratch("same"), b = a.string() + "_b";
+  fs::remove_all(b);
+  // Same --out string in two working directories so the recorded command lines agree.
+  const fs::path cwd = fs::current_path();
+  for (const fs::path& d : {a, b}) {
+    fs::create_directories(d);
+    fs::current_path(d);
+    gen({"--spec", "default-16", "--scenario", "random", "--count", "200", "--seed", "7", "--out",
+         "v"});
+  }
+  fs::current_path(cwd);
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(a / "v")) {
+    EXPECT_EQ(slurp(e.path()), slurp(b / "v" / e.path().filename())) << e.path();
+    ++n;
+  }
+  EXPECT_GT(n, 20U);
+}
+
+TEST(Vectors, different_seeds_give_different_inputs) {
+  const fs::path a = scratch("seed1"), b = scratch("seed2");
+  gen({"--spec", "default-16", "--scenario", "random", "--count", "50", "--seed", "1", "--out",
+       a.string()});
+  gen({"--spec", "default-16", "--scenario", "random", "--count", "50", "--seed", "2", "--out",
+       b.string()});
+  EXPECT_NE(records_only(a / "mag_x.hex"), records_only(b / "mag_x.hex"));
+}
+
+TEST(Vectors, shards_concatenate_to_the_unsharded_set) {
+  for (const std::string scenario : {"random", "corners", "cordic-atan2"}) {
+    const fs::path whole = scratch("whole_" + scenario);
+    std::vector<std::string> base{"--spec", "default-16", "--scenario", scenario, "--seed", "3"};
+    if (scenario != "corners") base.insert(base.end(), {"--count", "301"});
+    auto args = base;
+    args.insert(args.end(), {"--out", whole.string()});
+    const generate_result r = gen(args);
+    std::vector<fs::path> parts;
+    for (int i = 0; i < 3; ++i) {
+      parts.push_back(scratch("part" + std::to_string(i) + "_" + scenario));
+      auto a = base;
+      a.insert(a.end(), {"--shard", std::to_string(i) + "/3", "--out", parts.back().string()});
+      gen(a);
+      EXPECT_TRUE(replay(opts(parts.back())).ok()) << parts.back();
+    }
+    std::size_t files = 0;
+    for (const auto& [name, hash] : r.files) {
+      if (name.rfind("const_", 0) == 0) continue;  // constants: every shard carries its copy
+      std::string cat;
+      for (const auto& p : parts) cat += records_only(p / name);
+      EXPECT_EQ(cat, records_only(whole / name)) << scenario << " " << name;
+      ++files;
+    }
+    EXPECT_GT(files, 3U) << scenario;
+  }
+}
+
+TEST(Vectors, replay_passes_a_fresh_folder_and_checks_every_model) {
+  const fs::path d = scratch("fresh");
+  gen({"--spec", "low-power-12", "--scenario", "corners", "--out", d.string()});
+  replay_options o = opts(d);
+  o.extra_models = rtl_replay_models();
+  const replay_report r = replay(o);
+  EXPECT_TRUE(r.ok()) << r.text();
+  EXPECT_GE(r.checked.size(), 2U + o.extra_models.size()) << r.text();
+}
+
+TEST(Vectors, replay_detects_one_flipped_bit_in_an_output_and_names_it) {
+  const fs::path d = scratch("flip_out");
+  gen({"--spec", "default-16", "--scenario", "random", "--count", "100", "--out", d.string()});
+  flip(d / "level_y.hex", 42, 3);
+  const replay_report r = replay(opts(d));
+  ASSERT_FALSE(r.ok());
+  ASSERT_TRUE(r.first_model_mismatch.has_value()) << r.text();
+  EXPECT_EQ(r.first_model_mismatch->record, 42U);
+  EXPECT_EQ(r.first_model_mismatch->column, "level_y");
+  EXPECT_EQ(r.first_model_mismatch->stage, "tilt");
+  EXPECT_EQ(r.first_model_mismatch->expected ^ r.first_model_mismatch->found, 8U);
+  EXPECT_NE(r.text().find("SHA-256"), std::string::npos) << r.text();
+}
+
+TEST(Vectors, replay_detects_one_flipped_bit_in_an_input_by_hash_and_by_model) {
+  const fs::path d = scratch("flip_in");
+  gen({"--spec", "default-16", "--scenario", "cordic-atan2", "--count", "100", "--out",
+       d.string()});
+  flip(d / "x.hex", 90, 0);
+  const replay_report r = replay(opts(d));
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.problems.at(0).find("x.hex: SHA-256"), std::string::npos) << r.text();
+  ASSERT_TRUE(r.first_model_mismatch.has_value()) << r.text();
+  EXPECT_EQ(r.first_model_mismatch->record, 90U);
+}
+
+TEST(Vectors, results_file_mismatch_names_record_stage_and_bit) {
+  const fs::path d = scratch("results"), res = scratch("results_rtl");
+  gen({"--spec", "default-16", "--scenario", "sweep", "--count", "90", "--out", d.string()});
+  fs::create_directories(res);
+  fs::copy_file(d / "heading.hex", res / "heading.hex");
+  fs::copy_file(d / "level_x.hex", res / "level_x.hex");
+  replay_options o = opts(d);
+  o.results = res.string();
+  o.models = false;
+  EXPECT_TRUE(replay(o).ok());
+  flip(res / "heading.hex", 61, 15);
+  flip(res / "level_x.hex", 70, 1);
+  const replay_report r = replay(o);
+  ASSERT_TRUE(r.first_results_mismatch.has_value()) << r.text();
+  const mismatch& m = *r.first_results_mismatch;
+  EXPECT_EQ(m.record, 61U);  // the earliest record wins over the earlier stage
+  EXPECT_EQ(m.column, "heading");
+  EXPECT_EQ(m.stage, "output");
+  EXPECT_EQ(m.expected ^ m.found, 1U << 15);
+  EXPECT_EQ(m.mismatched_records, 2U);
+  EXPECT_NE(m.text().find("bit 15 differs"), std::string::npos) << m.text();
+}
+
+TEST(Vectors, manifest_records_provenance_formats_and_hashes) {
+  const fs::path d = scratch("manifest");
+  gen({"--spec", "default-16", "--scenario", "random", "--count", "10", "--seed", "5", "--out",
+       d.string()});
+  const manifest m = read_manifest((d / "manifest.json").string());
+  EXPECT_EQ(m.seed, 5U);
+  EXPECT_EQ(m.count, 10U);
+  EXPECT_EQ(m.command.rfind("magfx vectors --spec default-16", 0), 0U);
+  EXPECT_TRUE(m.bound.known);
+  EXPECT_GT(m.bound.lsb, 0.0);
+  EXPECT_FALSE(m.git_revision.empty());
+  for (const column& c : m.columns) {
+    ASSERT_TRUE(m.files.count(c.name + ".hex")) << c.name;
+    EXPECT_EQ(m.files.at(c.name + ".hex"), sha256_file((d / (c.name + ".hex")).string()));
+  }
+}
+
+TEST(Vectors, bad_options_are_refused_by_name) {
+  auto msg = [](const std::vector<std::string>& a) {
+    try {
+      gen(a);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string out = scratch("bad").string();
+  EXPECT_NE(msg({"--spec", "default-16", "--scenario", "random", "--out", out}).find("--count"),
+            std::string::npos);
+  EXPECT_NE(msg({"--spec", "default-16", "--scenario", "nope", "--count", "3", "--out", out})
+                .find("nope"),
+            std::string::npos);
+  EXPECT_NE(msg({"--spec", "default-16", "--scenario", "random", "--count", "3", "--shard", "3/2",
+                 "--out", out})
+                .find("--shard"),
+            std::string::npos);
+  EXPECT_NE(
+      msg({"--spec", "default-16", "--scenario", "exhaustive", "--count", "70000", "--out", out})
+          .find("only 65536"),
+      std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,34 @@
+# magfx::vectors: golden test vectors ($readmemh hex files + JSON manifest) for RTL testbenches,
+# generated from the bit-exact fixed/ pipeline and checked back by `magfx replay`.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of every file (libssl-dev)
+file(GLOB vectors_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(vectors_depends magfx::fixed magfx::ref magfx::pipeline Boost::json Boost::program_options
+    OpenSSL::Crypto)
+if(TARGET magfx::rtl)
+  list(APPEND vectors_depends magfx::rtl)
+endif()
+magfx_add_library(vectors SOURCES ${vectors_sources} DEPENDS ${vectors_depends})
+if(TARGET magfx::rtl)
+  target_compile_definitions(magfx_vectors PRIVATE MAGFX_VECTORS_HAVE_RTL=1)
+endif()
+# The vector bits must not depend on the compiler: no FMA contraction in anything computed here.
+target_compile_options(magfx_vectors PRIVATE -ffp-contract=off)
+
+# Provenance written into every manifest: version and git revision (read at configure time).
+set(magfx_git_revision unknown)
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE rev
+                  RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(rc EQUAL 0 AND rev)
+    set(magfx_git_revision ${rev})
+  endif()
+endif()
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/provenance.cpp APPEND PROPERTY
+  COMPILE_DEFINITIONS MAGFX_VECTORS_VERSION="${PROJECT_VERSION}"
+                      MAGFX_VECTORS_GIT_REVISION="${magfx_git_revision}")
+# GCC 12 reports false -Wrestrict positives on operator+(const char*, std::string&&) (GCC PR105329).
+target_compile_options(magfx_vectors PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# The shipped recordings, for the replay scenario's default input.
+target_compile_definitions(magfx_vectors PRIVATE MAGFX_VECTORS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

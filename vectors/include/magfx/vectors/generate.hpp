@@ -1,0 +1,67 @@
+// Generating a vector folder: one $readmemh file per column, constant files, and manifest.json
+// (docs/vectors.md is the format's full description).
+//
+//   magfx::vectors::generate_options o;  // spec, constants, scenario, count, seed, out_dir, ...
+//   magfx::vectors::generate_result r = magfx::vectors::generate(o);
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "magfx/fixed/heading_pipeline.hpp"
+#include "magfx/vectors/blocks.hpp"
+#include "magfx/vectors/scenarios.hpp"
+
+namespace magfx::vectors {
+
+/// The expected output cycles of one rtl-model architecture for pipeline records.
+struct cycle_source {
+  std::string arch;         ///< e.g. "pipelined", "serial": the file is cycle_<arch>.hex
+  std::string description;  ///< the timing contract (when inputs are offered, reset, ...)
+  std::uint64_t cycles_per_sample =
+      1;  ///< at full rate: a shard starting at record f adds f times this
+  /// Cycle of each record's output given the records' inputs offered in order from reset.
+  std::function<std::vector<std::uint64_t>(std::span<const fixed::pipeline_input>)> cycles;
+};
+
+/// Everything a vector set is made from.
+struct generate_options {
+  std::string spec_arg;  ///< as given (--spec), for messages
+  fixed::pipeline_spec spec;
+  fixed::pipeline_constants constants;
+  std::string constants_source = "default";  ///< "default" (docs/vectors.md) or the calib file
+  std::string scenario = "random";
+  std::optional<std::uint64_t> count;  ///< required unless the scenario defines its own
+  std::uint64_t seed = 1;
+  int shard_index = 0;  ///< 0-based shard number, < shard_count
+  int shard_count = 1;
+  int exhaustive_bits = 8;  ///< exhaustive scenario: input width of the unit
+  std::string out_dir;
+  std::string command_line;                   ///< recorded verbatim in the manifest and headers
+  const recording* rec = nullptr;             ///< replay scenario
+  std::optional<error_bound> pipeline_bound;  ///< the analytic heading bound (pipeline scenarios)
+  std::vector<cycle_source> cycles;           ///< rtl-model timing streams (pipeline scenarios)
+};
+
+/// What was written.
+struct generate_result {
+  std::uint64_t total = 0, first = 0, count = 0;  ///< the set, and this shard's records
+  std::map<std::string, std::string> files;       ///< file name -> SHA-256
+  error_bound bound;                              ///< as written into the manifest
+  std::string telemetry_text;                     ///< overflow telemetry table (pipeline)
+};
+
+/// Records [first, first + count) of shard `index` of `n` of a `total`-record set:
+/// first = floor(index * total / n), so the shards in order are the unsharded set.
+std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t total, int index, int n);
+
+/// Writes the folder. Throws std::invalid_argument for inconsistent options and
+/// std::runtime_error for file errors (each naming the option or file).
+generate_result generate(const generate_options& o);
+
+}  // namespace magfx::vectors

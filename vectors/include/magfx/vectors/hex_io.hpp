@@ -1,0 +1,76 @@
+// Writing and reading $readmemh files: `//` comment header, then one fixed-width hex word per line.
+// The writer is built for throughput (a 256-entry digit-pair table, one large buffer per file,
+// SHA-256 computed on the buffer as it is flushed, no iostreams).
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "magfx/vectors/column.hpp"
+#include "magfx/vectors/sha256.hpp"
+
+namespace magfx::vectors {
+
+/// Writes one column's file. Every byte written goes through the SHA-256 as well.
+class hex_writer {
+ public:
+  /// Opens `path` for writing (std::runtime_error naming it on failure).
+  hex_writer(const std::string& path, const column& col);
+  ~hex_writer();
+  hex_writer(const hex_writer&) = delete;
+  hex_writer& operator=(const hex_writer&) = delete;
+
+  /// A header line: "// " + text + "\n" (text must not contain a newline).
+  void comment(const std::string& text);
+  /// One record: the low `width` bits of v as hex_digits() lower-case digits and a newline.
+  void put(std::int64_t v) {
+    if (end_ - pos_ < 24) flush_buffer();
+    std::uint64_t w = static_cast<std::uint64_t>(v) & mask_;
+    char* p = pos_ + digits_;
+    *p = '\n';
+    int d = digits_;
+    while (d >= 2) {  // two digits per table lookup, from the low end
+      p -= 2;
+      const char* t = pairs() + 2 * (w & 0xFFU);
+      p[0] = t[0];
+      p[1] = t[1];
+      w >>= 8;
+      d -= 2;
+    }
+    if (d == 1) *--p = "0123456789abcdef"[w & 0xFU];
+    pos_ += digits_ + 1;
+  }
+  /// Flushes, closes and returns the file's SHA-256 (hex). Throws on a write error.
+  std::string finish();
+
+ private:
+  static const char* pairs() noexcept;
+  void flush_buffer();
+
+  std::string path_;
+  std::FILE* f_ = nullptr;
+  std::vector<char> buf_;
+  char* pos_ = nullptr;
+  char* end_ = nullptr;
+  std::uint64_t mask_ = 0;
+  int digits_ = 0;
+  sha256 hash_;
+};
+
+/// A parsed $readmemh file: the words in address order and the line each came from.
+struct hex_file {
+  std::string path;
+  std::vector<std::uint64_t> words;
+  std::vector<std::uint32_t> lines;   ///< 1-based source line of each word
+  std::vector<std::string> comments;  ///< text of the `//` lines, without the "// "
+};
+
+/// Reads a $readmemh file: `//` and `/* */` comments, blanks, `@addr` address jumps (hex, word
+/// addresses; only forward or contiguous use is accepted), hex words of at most `max_digits`
+/// digits. Underscores inside words are allowed (Verilog). Throws std::runtime_error naming the
+/// file, line and text for anything else (x/z digits, over-long words, holes left by `@`).
+hex_file read_hex_file(const std::string& path, int max_digits = 16);
+
+}  // namespace magfx::vectors

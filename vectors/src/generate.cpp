@@ -1,0 +1,196 @@
+// Vector folder generation: scenario -> block -> hex writers, then the manifest.
+#include "magfx/vectors/generate.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/vectors/hex_io.hpp"
+#include "magfx/vectors/manifest.hpp"
+#include "magfx/vectors/provenance.hpp"
+
+namespace magfx::vectors {
+
+namespace fs = std::filesystem;
+
+std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t total, int index, int n) {
+  if (n < 1 || index < 0 || index >= n)
+    throw std::invalid_argument("--shard " + std::to_string(index) + "/" + std::to_string(n) +
+                                ": need 0 <= i < n");
+  const auto at = [&](int i) {
+    return static_cast<std::uint64_t>(static_cast<fixed::u128>(total) * static_cast<unsigned>(i) /
+                                      static_cast<unsigned>(n));
+  };
+  return {at(index), at(index + 1) - at(index)};
+}
+
+namespace {
+
+/// Header lines shared by every file of the set.
+std::vector<std::string> common_header(const generate_options& o, std::uint64_t first,
+                                       std::uint64_t count, std::uint64_t total) {
+  return {"spec " + o.spec.name + ", scenario " + o.scenario + ", seed " + std::to_string(o.seed) +
+              ", records " + std::to_string(first) + ".." + std::to_string(first + count) +
+              " (exclusive) of " + std::to_string(total) + ", shard " +
+              std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count),
+          "generator: magfx vectors " + generator_version() + "; see manifest.json",
+          "command: " + o.command_line};
+}
+
+void write_header(hex_writer& w, const column& c, const std::vector<std::string>& common) {
+  w.comment("magfx vectors: " + c.name + ".hex, " +
+            (c.dir == direction::input ? "input" : "expected output") + " of stage " + c.stage +
+            ": " + c.description);
+  w.comment("format: " + c.format_text() + ", one record per line, $readmemh");
+  w.comment("units: " + c.units + (c.frac != 0 ? " (raw / 2^" + std::to_string(c.frac) + ")" : ""));
+  for (const std::string& l : common) w.comment(l);
+}
+
+/// A small file of constants (one word per line), returned hash.
+std::string write_constants(const std::string& path, const column& c,
+                            const std::vector<std::int64_t>& values,
+                            const std::vector<std::string>& common, const std::string& order) {
+  hex_writer w(path, c);
+  write_header(w, c, common);
+  w.comment("order: " + order);
+  for (const std::int64_t v : values) w.put(v);
+  return w.finish();
+}
+
+}  // namespace
+
+generate_result generate(const generate_options& o) {
+  if (o.out_dir.empty()) throw std::invalid_argument("--out: no output folder given");
+  block_params bp{o.spec, o.constants, o.exhaustive_bits};
+  const std::unique_ptr<block> blk = make_block(block_kind_of(o.scenario), bp);
+  const std::unique_ptr<scenario> sc = make_scenario(o.scenario, bp, *blk, o.seed, o.rec);
+
+  generate_result res;
+  const std::optional<std::uint64_t> natural = sc->natural_count();
+  if (natural) {
+    res.total = o.count.value_or(*natural);
+    if (res.total > *natural)
+      throw std::invalid_argument("--count " + std::to_string(res.total) + ": scenario " +
+                                  o.scenario + " has only " + std::to_string(*natural) +
+                                  " records");
+  } else {
+    if (!o.count)
+      throw std::invalid_argument("--count: scenario " + o.scenario + " needs a record count");
+    res.total = *o.count;
+  }
+  if (res.total == 0) throw std::invalid_argument("--count 0: a vector set needs records");
+  std::tie(res.first, res.count) = shard_range(res.total, o.shard_index, o.shard_count);
+
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec) throw std::runtime_error(o.out_dir + ": cannot create folder: " + ec.message());
+
+  const auto& ins = blk->inputs();
+  const auto& outs = blk->outputs();
+  std::vector<column> cols = ins;
+  cols.insert(cols.end(), outs.begin(), outs.end());
+  const bool timed = blk->kind() == "pipeline" && !o.cycles.empty();
+  for (const cycle_source& cs : (timed ? o.cycles : std::vector<cycle_source>{}))
+    cols.push_back({"cycle_" + cs.arch, "cycle", direction::output, 48, 0, false,
+                    "clock cycles after reset", "rtl-model " + cs.arch + ": " + cs.description});
+
+  const auto common = common_header(o, res.first, res.count, res.total);
+  std::vector<std::unique_ptr<hex_writer>> writers;
+  for (const column& c : cols) {
+    writers.push_back(
+        std::make_unique<hex_writer>((fs::path(o.out_dir) / (c.name + ".hex")).string(), c));
+    write_header(*writers.back(), c, common);
+  }
+  const std::size_t nin = ins.size(), nout = outs.size();
+  std::vector<std::int64_t> row(nin + nout);
+  std::vector<fixed::pipeline_input> timed_inputs;
+  for (std::uint64_t k = res.first; k < res.first + res.count; ++k) {
+    sc->inputs(k, res.total, row.data());
+    for (std::size_t i = 0; i < nin; ++i)
+      if (!ins[i].contains(row[i]))
+        throw std::logic_error("vectors: scenario " + o.scenario + " record " + std::to_string(k) +
+                               ": input " + ins[i].name + " = " + std::to_string(row[i]) +
+                               " outside its column");
+    blk->compute(row.data(), row.data() + nin);
+    for (std::size_t i = 0; i < nin + nout; ++i) writers[i]->put(row[i]);
+    if (timed) timed_inputs.push_back(pipeline_input_from_row(o.spec, row.data()));
+  }
+  if (timed) {
+    for (std::size_t a = 0; a < o.cycles.size(); ++a) {
+      const std::vector<std::uint64_t> cyc = o.cycles[a].cycles(timed_inputs);
+      if (cyc.size() != timed_inputs.size())
+        throw std::logic_error("rtl-model " + o.cycles[a].arch + ": " + std::to_string(cyc.size()) +
+                               " cycles for " + std::to_string(timed_inputs.size()) + " records");
+      // Cycles count from reset of the whole set, records offered back to back from record 0;
+      // the architectures' timing does not depend on the data, so a shard is offset exactly.
+      const std::uint64_t offset = res.first * o.cycles[a].cycles_per_sample;
+      for (const std::uint64_t c : cyc)
+        writers[nin + nout + a]->put(static_cast<std::int64_t>(c + offset));
+    }
+  }
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    res.files[cols[i].name + ".hex"] = writers[i]->finish();
+  writers.clear();
+
+  // Constants the testbench loads as parameters (pipeline block only).
+  if (blk->kind() == "pipeline") {
+    const auto& s = o.spec;
+    std::vector<std::int64_t> off, mat, dev;
+    for (std::size_t n = 0; n < static_cast<std::size_t>(s.sensors); ++n) {
+      off.insert(off.end(), o.constants.sensor[n].offset.begin(),
+                 o.constants.sensor[n].offset.end());
+      mat.insert(mat.end(), o.constants.sensor[n].matrix.begin(),
+                 o.constants.sensor[n].matrix.end());
+    }
+    dev.assign(o.constants.deviation.begin(), o.constants.deviation.end());
+    dev.push_back(o.constants.declination);
+    const auto path = [&](const char* f) { return (fs::path(o.out_dir) / f).string(); };
+    res.files["const_offset.hex"] = write_constants(
+        path("const_offset.hex"),
+        {"const_offset", "constant", direction::input, s.offset.width, s.offset.frac, true,
+         "magnetometer counts", "MR0, hard-iron offset (eq. 7)"},
+        off, common, "sensor 1 x, y, z" + std::string(s.sensors == 2 ? ", sensor 2 x, y, z" : ""));
+    res.files["const_matrix.hex"] =
+        write_constants(path("const_matrix.hex"),
+                        {"const_matrix", "constant", direction::input, s.matrix.width,
+                         s.matrix.frac, true, "dimensionless", "MR, calibration matrix (eq. 7)"},
+                        mat, common,
+                        "row-major m00 m01 m02 m10 .. m22" +
+                            std::string(s.sensors == 2 ? ", sensor 1 then 2" : ""));
+    res.files["const_deviation.hex"] = write_constants(
+        path("const_deviation.hex"),
+        {"const_deviation", "constant", direction::input, s.deviation_coef.width,
+         s.deviation_coef.frac, true, "heading LSBs", "eq. 4 coefficients and declination"},
+        dev, common, "A, B, C, D, E, declination (east positive)");
+  }
+
+  res.bound = blk->kind() == "pipeline" && o.pipeline_bound ? *o.pipeline_bound : blk->bound();
+  if (const fixed::overflow_telemetry* t = blk->telemetry()) res.telemetry_text = t->report();
+
+  manifest m;
+  m.command = o.command_line;
+  m.spec_json = pipeline::spec_to_json(o.spec);
+  m.scenario = o.scenario;
+  m.block = blk->kind();
+  m.seed = o.seed;
+  m.exhaustive_bits = o.exhaustive_bits;
+  m.total = res.total;
+  m.first = res.first;
+  m.count = res.count;
+  m.shard_index = o.shard_index;
+  m.shard_count = o.shard_count;
+  m.constants = o.constants;
+  m.constants_source = o.constants_source;
+  m.recording_source = o.rec != nullptr ? o.rec->source : "";
+  m.columns = cols;
+  m.files = res.files;
+  m.bound = res.bound;
+  if (const fixed::overflow_telemetry* t = blk->telemetry())
+    for (const auto& site : t->sites())
+      m.telemetry.push_back({site->name, site->samples, site->saturations, site->wraps});
+  write_manifest(m, (fs::path(o.out_dir) / "manifest.json").string());
+  return res;
+}
+
+}  // namespace magfx::vectors
