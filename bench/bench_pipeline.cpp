@@ -1,8 +1,10 @@
-// Benchmark of the bit-exact pipeline per sample: "fixed/pipeline/default-16", on the same sample
+// Benchmarks of the bit-exact pipeline: "fixed/pipeline/default-16" (run(), per sample) and its
+// batch form ".../batch" (run_batch(), every stage) and ".../batch-headings", on the same sample
 // set shape and count as "ref/pipeline" in bench_ref_heading.cpp (10^4 samples of a random 16-bit
-// sensor over uniform random rotations, the same seeds), so the two compare in one run.
+// sensor over uniform random rotations, the same seeds), so all compare in one run.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <vector>
 
 #include "magfx/fixed/binary_angle.hpp"
@@ -56,5 +58,31 @@ void fixed_pipeline_default16(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
 }
 BENCHMARK(fixed_pipeline_default16)->Name("fixed/pipeline/default-16");
+
+void fixed_pipeline_default16_batch(benchmark::State& state) {
+  const fixed_data& d = data();
+  const fixed::heading_pipeline p(d.spec, d.constants);
+  std::vector<fixed::pipeline_stages> out(d.inputs.size());
+  for (auto _ : state) {
+    p.run_batch(d.inputs, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
+}
+BENCHMARK(fixed_pipeline_default16_batch)->Name("fixed/pipeline/default-16/batch");
+
+void fixed_pipeline_default16_batch_headings(benchmark::State& state) {
+  const fixed_data& d = data();
+  const fixed::heading_pipeline p(d.spec, d.constants);
+  std::vector<std::uint64_t> out(d.inputs.size());
+  for (auto _ : state) {
+    p.run_batch(d.inputs, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
+}
+BENCHMARK(fixed_pipeline_default16_batch_headings)->Name("fixed/pipeline/default-16/batch-headings");
 
 }  // namespace
