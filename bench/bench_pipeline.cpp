@@ -1,7 +1,9 @@
 // Benchmarks of the bit-exact pipeline: "fixed/pipeline/default-16" (run(), per sample) and its
 // batch form ".../batch" (run_batch(), every stage) and ".../batch-headings", on the same sample
 // set shape and count as "ref/pipeline" in bench_ref_heading.cpp (10^4 samples of a random 16-bit
-// sensor over uniform random rotations, the same seeds), so all compare in one run.
+// sensor over uniform random rotations, the same seeds), so all compare in one run. The
+// ".../cordic" forms turn the sin/cos tables off (pipeline_options), every sin/cos then runs its
+// micro-rotations: the same bits, the cost of the shortcut made visible.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -46,9 +48,9 @@ const fixed_data& data() {
   return d;
 }
 
-void fixed_pipeline_default16(benchmark::State& state) {
+void fixed_pipeline_default16(benchmark::State& state, bool memoise) {
   const fixed_data& d = data();
-  const fixed::heading_pipeline p(d.spec, d.constants);
+  const fixed::heading_pipeline p(d.spec, d.constants, fixed::pipeline_options{memoise});
   for (auto _ : state) {
     for (const fixed::pipeline_input& in : d.inputs) {
       fixed::pipeline_stages st = p.run(in);
@@ -57,11 +59,12 @@ void fixed_pipeline_default16(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
 }
-BENCHMARK(fixed_pipeline_default16)->Name("fixed/pipeline/default-16");
+BENCHMARK_CAPTURE(fixed_pipeline_default16, memo, true)->Name("fixed/pipeline/default-16");
+BENCHMARK_CAPTURE(fixed_pipeline_default16, cordic, false)->Name("fixed/pipeline/default-16/cordic");
 
-void fixed_pipeline_default16_batch(benchmark::State& state) {
+void fixed_pipeline_default16_batch(benchmark::State& state, bool memoise) {
   const fixed_data& d = data();
-  const fixed::heading_pipeline p(d.spec, d.constants);
+  const fixed::heading_pipeline p(d.spec, d.constants, fixed::pipeline_options{memoise});
   std::vector<fixed::pipeline_stages> out(d.inputs.size());
   for (auto _ : state) {
     p.run_batch(d.inputs, out);
@@ -70,7 +73,8 @@ void fixed_pipeline_default16_batch(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
 }
-BENCHMARK(fixed_pipeline_default16_batch)->Name("fixed/pipeline/default-16/batch");
+BENCHMARK_CAPTURE(fixed_pipeline_default16_batch, memo, true)->Name("fixed/pipeline/default-16/batch");
+BENCHMARK_CAPTURE(fixed_pipeline_default16_batch, cordic, false)->Name("fixed/pipeline/default-16/batch-cordic");
 
 void fixed_pipeline_default16_batch_headings(benchmark::State& state) {
   const fixed_data& d = data();

@@ -1,6 +1,7 @@
-// heading_pipeline::run_batch against run(), field for field with ==, and
-// cordic_rotate::sincos_batch against sincos(): random samples per shipped spec (plus a
-// dual-sensor and an accelerometer variant), the extremes of every input width, odd block sizes.
+// heading_pipeline::run_batch against run(), field for field with ==, with and without the
+// memoised sin/cos tables, and cordic_rotate::sincos_batch against sincos(): random samples per
+// shipped spec (plus a dual-sensor and an accelerometer variant), the extremes of every input
+// width, odd block sizes.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -95,26 +96,46 @@ TEST_P(PipelineBatch, run_batch_equals_run_on_every_stage) {
   const auto spec = load_variant(GetParam());
   const std::uint64_t seed = fixed::test::test_seed(20261213, "run_batch_equals_run_on_every_stage");
   std::mt19937_64 rng(seed);
-  const heading_pipeline p(spec, random_constants(spec, rng));
+  const auto constants = random_constants(spec, rng);
+  // want: run() with every sin/cos by its micro-rotations; both forms of both models must match.
+  const heading_pipeline cordic(spec, constants, fixed::pipeline_options{false});
+  const heading_pipeline memo(spec, constants);
   constexpr std::size_t count = 100000;
   std::vector<pipeline_input> in(count);
   for (auto& x : in) x = random_input(spec, rng);
-  std::vector<pipeline_stages> out(count);
-  std::vector<std::uint64_t> headings(count);
-  p.run_batch(in, out);
-  p.run_batch(in, headings);
-  std::size_t bad = 0;
-  for (std::size_t k = 0; k < count; ++k) {
-    const pipeline_stages want = p.run(in[k]);
-    if (!(out[k] == want) || headings[k] != want.heading) {
-      if (++bad <= 5)
-        ADD_FAILURE() << "sample " << k << ": heading " << out[k].heading << " (headings-only "
-                      << headings[k] << ") vs run() " << want.heading << ", level "
-                      << out[k].level_x << "," << out[k].level_y << " vs " << want.level_x << ","
-                      << want.level_y;
+  for (const heading_pipeline* p : {&cordic, &memo}) {
+    const char* form = p == &cordic ? "micro-rotations" : "memoised sin/cos";
+    std::vector<pipeline_stages> out(count);
+    std::vector<std::uint64_t> headings(count);
+    p->run_batch(in, out);
+    p->run_batch(in, headings);
+    std::size_t bad = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      const pipeline_stages want = cordic.run(in[k]);
+      const pipeline_stages got = p->run(in[k]);
+      if (!(out[k] == want) || !(got == want) || headings[k] != want.heading) {
+        if (++bad <= 5)
+          ADD_FAILURE() << form << ", sample " << k << ": heading batch " << out[k].heading
+                        << ", run " << got.heading << ", headings-only " << headings[k]
+                        << " vs " << want.heading << "; level " << out[k].level_x << ","
+                        << out[k].level_y << " vs " << want.level_x << "," << want.level_y;
+      }
     }
+    EXPECT_EQ(bad, 0U) << form << ": of " << count << " samples, seed " << seed;
   }
-  EXPECT_EQ(bad, 0U) << "of " << count << " samples, seed " << seed;
+}
+
+TEST_P(PipelineBatch, sincos_tables_are_used_exactly_where_they_fit) {
+  const auto spec = load_variant(GetParam());
+  const auto k = pipeline::quantise(spec, {});
+  const heading_pipeline memo(spec, k), cordic(spec, k, fixed::pipeline_options{false});
+  EXPECT_EQ(memo.tilt_sincos_table() != nullptr,
+            spec.tilt == fixed::tilt_form::eq5_sincos && spec.attitude_bits <= 16);
+  EXPECT_EQ(memo.deviation_sincos_table() != nullptr, spec.deviation && spec.heading_bits <= 16);
+  EXPECT_EQ(cordic.tilt_sincos_table(), nullptr);
+  EXPECT_EQ(cordic.deviation_sincos_table(), nullptr);
+  const heading_pipeline copy = memo;  // copies share the tables
+  EXPECT_EQ(copy.tilt_sincos_table(), memo.tilt_sincos_table());
 }
 
 TEST_P(PipelineBatch, run_batch_equals_run_for_odd_block_sizes) {

@@ -145,9 +145,14 @@ class cordic_atan2 {
     if (s.on_axis) r = 0;
     if (s.diagonal) r = std::int64_t{1} << (w - 3);
     const std::int64_t quarter = std::int64_t{1} << (w - 2), half = std::int64_t{1} << (w - 1);
-    std::int64_t a = s.swapped ? quarter - r : r;
-    if (s.x_negative) a = half - a;
-    if (s.y_negative) a = -a;
+    // Unfold branchlessly (the flags are data-dependent): with m = -flag, (a ^ m) - m is a or
+    // -a, and base & m adds the base only when the flag is set.
+    const std::int64_t ms = -static_cast<std::int64_t>(s.swapped);
+    const std::int64_t mx = -static_cast<std::int64_t>(s.x_negative);
+    const std::int64_t my = -static_cast<std::int64_t>(s.y_negative);
+    std::int64_t a = ((r ^ ms) - ms) + (quarter & ms);  // swapped: quarter - r
+    a = ((a ^ mx) - mx) + (half & mx);                  // x < 0: half - a
+    a = (a ^ my) - my;                                  // y < 0: -a
     std::int64_t mag = 0;
     if (cfg_.compensate_gain)
       mag = static_cast<std::int64_t>(shift_right(static_cast<i128>(s.x) * inverse_gain_,

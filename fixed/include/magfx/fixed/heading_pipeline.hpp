@@ -9,6 +9,8 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
+#include <memory>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -19,6 +21,7 @@
 #include "magfx/fixed/cordic_rotate.hpp"
 #include "magfx/fixed/matrix.hpp"
 #include "magfx/fixed/pipeline_spec.hpp"
+#include "magfx/fixed/sincos_table.hpp"
 #include "magfx/fixed/telemetry.hpp"
 
 namespace magfx::fixed {
@@ -57,11 +60,19 @@ struct pipeline_stages {
   friend bool operator==(const pipeline_stages&, const pipeline_stages&) = default;
 };
 
+/// How the software model computes (never what it computes: every option gives the same bits).
+struct pipeline_options {
+  /// Memoise the sin/cos CORDICs whose angle has <= sincos_table::max_angle_bits bits (the
+  /// tables are shared by copies of the pipeline). Off: every sin/cos runs its micro-rotations.
+  bool memoise_sincos = true;
+};
+
 /// The bit-exact pipeline of one spec. Construction validates the spec and the constants and
-/// builds the CORDIC units; run() is const and allocation-free.
+/// builds the CORDIC units (and their sin/cos tables); run() is const and allocation-free.
 class heading_pipeline {
  public:
-  heading_pipeline(const pipeline_spec& spec, const pipeline_constants& constants);
+  heading_pipeline(const pipeline_spec& spec, const pipeline_constants& constants,
+                   const pipeline_options& options = {});
 
   [[nodiscard]] const pipeline_spec& spec() const noexcept { return spec_; }
   [[nodiscard]] const pipeline_constants& constants() const noexcept { return k_; }
@@ -76,9 +87,14 @@ class heading_pipeline {
   [[nodiscard]] pipeline_stages run(const pipeline_input& in) const {
     check_input(in);
     pipeline_stages st;
+    clear(st);
+    attitude(in, st);  // first, so the sin/cos table entries load while the field is calibrated
+    if (tilt_table_) {
+      tilt_table_->prefetch(st.pitch);
+      tilt_table_->prefetch(st.roll);
+    }
     centre(in, st);
     calibrate(st);
-    attitude(in, st);
     tilt(st);
     heading(st);
     correct(st);
@@ -127,6 +143,9 @@ class heading_pipeline {
   [[nodiscard]] const cordic_rotate* tilt_pitch_unit() const noexcept { return opt(pitch_rotate_); }
   [[nodiscard]] const cordic_rotate* tilt_roll_unit() const noexcept { return opt(roll_rotate_); }
   [[nodiscard]] const cordic_rotate* deviation_unit() const noexcept { return opt(deviation_sincos_); }
+  /// The sin/cos tables in use (null when not memoised).
+  [[nodiscard]] const sincos_table* tilt_sincos_table() const noexcept { return tilt_table_.get(); }
+  [[nodiscard]] const sincos_table* deviation_sincos_table() const noexcept { return deviation_table_.get(); }
 
  private:
   pipeline_spec spec_;
@@ -138,7 +157,27 @@ class heading_pipeline {
   std::optional<cordic_rotate> tilt_sincos_;                   // eq5_sincos (always built)
   std::optional<cordic_rotate> pitch_rotate_, roll_rotate_;    // cordic_rotation
   std::optional<cordic_rotate> deviation_sincos_;
+  std::shared_ptr<const sincos_table> tilt_table_, deviation_table_;
+  /// int64 forms of the multiply-accumulate stages, chosen once from the spec's widths: each
+  /// flag holds when every exact intermediate of that stage fits 63 bits for every input.
+  struct int64_plan {
+    bool calibrate = false, tilt = false, correct = false;
+    int cal_shift = 0, prod_shift = 0, x_shift = 0, y_shift = 0, dev_shift = 0;
+    std::int64_t align_product = 1, align_trig = 1;  // 2^(f - pf), 2^(f - tf) in tilt_level
+  } plan_;
+  [[nodiscard]] cordic_vec2 tilt_trig(std::uint64_t angle) const noexcept {
+    return tilt_table_ ? (*tilt_table_)(angle) : tilt_sincos_->sincos(angle);
+  }
+  [[nodiscard]] cordic_vec2 deviation_trig(std::uint64_t angle) const noexcept {
+    return deviation_table_ ? (*deviation_table_)(angle) : deviation_sincos_->sincos(angle);
+  }
   void run_block(const pipeline_input* in, pipeline_stages* out, std::size_t n) const;
+  /// st = {} as a copy of a zero constant: GCC turns the value-initialisation of this 184-byte
+  /// struct into `rep stos`, which cost a tenth of the whole pipeline; the copy is plain stores.
+  static void clear(pipeline_stages& st) noexcept {
+    static constexpr pipeline_stages zero{};
+    std::memcpy(&st, &zero, sizeof st);
+  }
   template <class T>
   static const T* opt(const std::optional<T>& o) noexcept { return o ? &*o : nullptr; }
   struct sites {

@@ -54,10 +54,46 @@ inline const pipeline_spec& validated(const pipeline_spec& s) {
   return s;
 }
 
+/// fit_to_width(v, f.width, f.is_signed, f.ovf) for a 64-bit v, in 64-bit arithmetic (the same
+/// limits and modes; widths 1..63 hold every limit in int64).
+[[gnu::always_inline]] constexpr std::int64_t fit64(std::int64_t v, const qformat& f) noexcept {
+  const int w = std::clamp(f.width, 1, 63);
+  const std::int64_t lo = f.is_signed ? -(std::int64_t{1} << (w - 1)) : 0;
+  const std::int64_t hi = f.is_signed ? (std::int64_t{1} << (w - 1)) - 1
+                                      : static_cast<std::int64_t>((std::uint64_t{1} << w) - 1U);
+  switch (f.ovf) {
+    case overflow::wrap: {
+      const std::uint64_t u = static_cast<std::uint64_t>(v) & ((std::uint64_t{1} << w) - 1U);
+      if (!f.is_signed) return static_cast<std::int64_t>(u);
+      const std::uint64_t sign = std::uint64_t{1} << (w - 1);
+      return static_cast<std::int64_t>(u ^ sign) - static_cast<std::int64_t>(sign);
+    }
+    case overflow::saturate: break;
+    case overflow::saturate_to_zero: return (v < lo || v > hi) ? 0 : v;
+    case overflow::saturate_symmetric:
+      if (f.is_signed) return v > hi ? hi : (v < -hi ? -hi : v);
+      break;
+  }
+  return v < lo ? lo : (v > hi ? hi : v);
+}
+
+/// requantize(raw, raw_frac, to, site) with shift = raw_frac - to.frac in [0, 63): the same
+/// rounding, telemetry observation and fit, in 64-bit arithmetic.
+[[gnu::always_inline]] constexpr std::int64_t rq64(std::int64_t raw, int shift, const qformat& to,
+                            overflow_site* site) noexcept {
+  const std::int64_t v = shift > 0 ? shift_right(raw, shift, to.round) : raw;
+  if (site != nullptr) site->observe(v, to.width, to.is_signed, to.ovf);
+  return fit64(v, to);
+}
+
+/// True if a shift of a requantisation may take the 64-bit path.
+constexpr bool shift64(int shift) noexcept { return shift >= 0 && shift < 63; }
+
 }  // namespace detail
 
 inline heading_pipeline::heading_pipeline(const pipeline_spec& spec,
-                                          const pipeline_constants& constants)
+                                          const pipeline_constants& constants,
+                                          const pipeline_options& options)
     : spec_(detail::validated(spec)),
       k_(constants),
       heading_atan2_(detail::atan2_config(spec.heading_cordic, spec.level.width, spec.heading_bits,
@@ -102,6 +138,33 @@ inline heading_pipeline::heading_pipeline(const pipeline_spec& spec,
     roll_rotate_.emplace(detail::rotate_config(s.tilt_cordic, s.calibrated.width + 1,
                                                s.attitude_bits, s.level.round));
   }
+  if (options.memoise_sincos) {
+    if (s.tilt == tilt_form::eq5_sincos && sincos_table::fits(tilt_sincos_->config()))
+      tilt_table_ = std::make_shared<const sincos_table>(*tilt_sincos_);
+    if (deviation_sincos_ && sincos_table::fits(deviation_sincos_->config()))
+      deviation_table_ = std::make_shared<const sincos_table>(*deviation_sincos_);
+  }
+
+  // int64 plan. Matrix: the exact accumulator width bounds every sum. Tilt: |c| < 2^(cw-1),
+  // |trig| < 2^(tw-1), |product| < 2^(pw-1), so each aligned sum stays below 2^62. Deviation:
+  // |sum| < 5 2^(coef.width + dtrig.width - 2).
+  using detail::shift64;
+  plan_.cal_shift = mac_.acc_frac() - s.calibrated.frac;
+  plan_.calibrate = !mac_.acc.round_products && mac_.acc.acc_width == 0 &&
+                    mac_.full_acc_width(3 * s.sensors) <= 63 && shift64(plan_.cal_shift);
+  const int tf = s.trig.frac, pf = s.trig_product.frac, cf = s.calibrated.frac;
+  const int f = std::max(tf, pf);
+  const int cw = s.calibrated.width, tw = s.trig.width, pw = s.trig_product.width;
+  plan_.prod_shift = 2 * tf - pf;
+  plan_.x_shift = cf + tf - s.level.frac;
+  plan_.y_shift = cf + f - s.level.frac;
+  plan_.align_product = std::int64_t{1} << (f - pf);
+  plan_.align_trig = std::int64_t{1} << (f - tf);
+  plan_.tilt = 2 * tw <= 63 && cw + tw <= 63 && cw + std::max(pw + f - pf, tw + f - tf) <= 63 &&
+               shift64(plan_.prod_shift) && shift64(plan_.x_shift) && shift64(plan_.y_shift);
+  plan_.dev_shift = s.deviation_coef.frac + s.deviation_trig.frac;
+  plan_.correct = s.deviation_coef.width + s.deviation_trig.width + 1 <= 63 &&
+                  shift64(plan_.dev_shift);
 }
 
 inline void heading_pipeline::attach_telemetry(overflow_telemetry* t) {
@@ -144,6 +207,17 @@ inline void heading_pipeline::centre(const pipeline_input& in, pipeline_stages& 
 
 inline void heading_pipeline::calibrate(pipeline_stages& st) const noexcept {
   const auto& m0 = k_.sensor[0].matrix;
+  if (plan_.calibrate) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      std::int64_t acc = 0;
+      for (std::size_t sn = 0; sn < static_cast<std::size_t>(spec_.sensors); ++sn) {
+        const auto& m = k_.sensor[sn].matrix;
+        for (std::size_t i = 0; i < 3; ++i) acc += m[3 * j + i] * st.centred[sn][i];
+      }
+      st.calibrated[j] = detail::rq64(acc, plan_.cal_shift, spec_.calibrated, sites_.calibrated);
+    }
+    return;
+  }
   if (spec_.sensors == 1) {
     for (std::size_t j = 0; j < 3; ++j)
       st.calibrated[j] = dot(m0.data() + 3 * j, 1, st.centred[0].data(), 1, 3, mac_, sites_.calibrated);
@@ -180,8 +254,8 @@ inline void heading_pipeline::tilt(pipeline_stages& st) const {
     tilt_level_rotated(st, r1, r2);
     return;
   }
-  const cordic_vec2 p = tilt_sincos_->sincos(st.pitch);
-  const cordic_vec2 r = tilt_sincos_->sincos(st.roll);
+  const cordic_vec2 p = tilt_trig(st.pitch);
+  const cordic_vec2 r = tilt_trig(st.roll);
   st.cos_pitch = p.x;
   st.sin_pitch = p.y;
   st.cos_roll = r.x;
@@ -199,6 +273,13 @@ inline void heading_pipeline::tilt_level_rotated(pipeline_stages& st, const cord
 }
 
 inline void heading_pipeline::tilt_products(pipeline_stages& st) const noexcept {
+  if (plan_.tilt) {
+    st.sin_roll_sin_pitch = detail::rq64(st.sin_roll * st.sin_pitch, plan_.prod_shift,
+                                         spec_.trig_product, sites_.trig_product);
+    st.sin_roll_cos_pitch = detail::rq64(st.sin_roll * st.cos_pitch, plan_.prod_shift,
+                                         spec_.trig_product, sites_.trig_product);
+    return;
+  }
   const int tf = spec_.trig.frac;
   st.sin_roll_sin_pitch = requantize(static_cast<i128>(st.sin_roll) * st.sin_pitch, 2 * tf,
                                      spec_.trig_product, sites_.trig_product);
@@ -208,6 +289,15 @@ inline void heading_pipeline::tilt_products(pipeline_stages& st) const noexcept 
 
 inline void heading_pipeline::tilt_level(pipeline_stages& st) const noexcept {
   const auto& c = st.calibrated;
+  if (plan_.tilt) {  // the same exact sums in int64
+    st.level_x = detail::rq64(c[0] * st.cos_pitch + c[2] * st.sin_pitch, plan_.x_shift,
+                              spec_.level, sites_.level);
+    const std::int64_t my2 =
+        (c[0] * st.sin_roll_sin_pitch - c[2] * st.sin_roll_cos_pitch) * plan_.align_product +
+        c[1] * st.cos_roll * plan_.align_trig;
+    st.level_y = detail::rq64(my2, plan_.y_shift, spec_.level, sites_.level);
+    return;
+  }
   const int cf = spec_.calibrated.frac;
   const cordic_vec2 p{st.cos_pitch, st.sin_pitch}, r{st.cos_roll, st.sin_roll};
   const int tf = spec_.trig.frac, pf = spec_.trig_product.frac;
@@ -237,8 +327,8 @@ inline void heading_pipeline::correct(pipeline_stages& st) const noexcept {
   }
   // Delta = A + B sin CK + C cos CK + D sin 2CK + E cos 2CK (eq. 4) plus declination, exact in
   // coef.frac + trig.frac fraction bits, rounded once to whole heading LSBs.
-  const cordic_vec2 t1 = deviation_sincos_->sincos(st.magnetic_heading);
-  const cordic_vec2 t2 = deviation_sincos_->sincos(wrap_angle(
+  const cordic_vec2 t1 = deviation_trig(st.magnetic_heading);
+  const cordic_vec2 t2 = deviation_trig(wrap_angle(
       static_cast<std::int64_t>(st.magnetic_heading << 1), w));
   correct_sum(st, t1, t2);
 }
@@ -248,6 +338,13 @@ inline void heading_pipeline::correct_sum(pipeline_stages& st, const cordic_vec2
   const int w = spec_.heading_bits;
   const auto& d = k_.deviation;
   const int tf = spec_.deviation_trig.frac;
+  if (plan_.correct) {  // shift_right's 64-bit and 128-bit forms agree for shifts below 63
+    const std::int64_t sum = (d[0] + k_.declination) * (std::int64_t{1} << tf) + d[1] * t1.y +
+                             d[2] * t1.x + d[3] * t2.y + d[4] * t2.x;
+    st.correction = shift_right(sum, plan_.dev_shift, spec_.deviation_rounding);
+    st.heading = wrap_angle(static_cast<std::int64_t>(st.magnetic_heading) + st.correction, w);
+    return;
+  }
   const i128 sum = static_cast<i128>(d[0] + k_.declination) * (i128{1} << tf) +
                    static_cast<i128>(d[1]) * t1.y + static_cast<i128>(d[2]) * t1.x +
                    static_cast<i128>(d[3]) * t2.y + static_cast<i128>(d[4]) * t2.x;
