@@ -1,8 +1,10 @@
 // vectors/generate: records per second of `magfx vectors` generation written to disk (10^6
 // records of the default-16 random set: 22 hex files and their SHA-256), against the baseline
-// vectors/compute-only (the same records generated and computed, nothing written).
+// vectors/compute-only (the same records generated and computed in one thread, nothing written).
+// Wall-clock time: generate() computes the next chunk on a second thread while it writes.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "magfx/pipeline/spec_json.hpp"
@@ -56,12 +58,15 @@ void BM_vectors_compute_only(benchmark::State& state) {
   const vectors::block_params bp{o.spec, o.constants, 8};
   const auto blk = vectors::make_block("pipeline", bp);
   const auto sc = vectors::make_scenario("random", bp, *blk, 1, nullptr);
-  std::vector<std::int64_t> row(blk->inputs().size() + blk->outputs().size());
+  const std::size_t width = blk->inputs().size() + blk->outputs().size();
+  constexpr std::uint64_t chunk = 4096;
+  std::vector<std::int64_t> rows(chunk * width);
   for (auto _ : state) {
-    for (std::uint64_t k = 0; k < records; ++k) {
-      sc->inputs(k, records, row.data());
-      blk->compute(row.data(), row.data() + blk->inputs().size());
-      benchmark::DoNotOptimize(row.data());
+    for (std::uint64_t k0 = 0; k0 < records; k0 += chunk) {
+      const std::uint64_t n = std::min(chunk, records - k0);
+      for (std::uint64_t r = 0; r < n; ++r) sc->inputs(k0 + r, records, rows.data() + r * width);
+      blk->compute_rows(rows.data(), n, width);
+      benchmark::DoNotOptimize(rows.data());
     }
   }
   state.counters["records_per_s"] =
@@ -74,12 +79,15 @@ void BM_vectors_compute_only(benchmark::State& state) {
 BENCHMARK(BM_vectors_compute_only)
     ->Name("vectors/compute-only")
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Iterations(1);
 BENCHMARK(BM_vectors_generate)
     ->Name("vectors/generate")
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Iterations(1);
 BENCHMARK(BM_vectors_generate_atan2)
     ->Name("vectors/generate/cordic-atan2")
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Iterations(1);

@@ -1,9 +1,10 @@
 # magfx::vectors: golden test vectors ($readmemh hex files + JSON manifest) for RTL testbenches,
 # generated from the bit-exact fixed/ pipeline and checked back by `magfx replay`.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of every file (libssl-dev)
+find_package(Threads REQUIRED)  # generate() computes the next chunk while writing this one
 file(GLOB vectors_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 set(vectors_depends magfx::fixed magfx::ref magfx::pipeline Boost::json Boost::program_options
-    OpenSSL::Crypto)
+    OpenSSL::Crypto Threads::Threads)
 if(TARGET magfx::rtl)
   list(APPEND vectors_depends magfx::rtl)
 endif()

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "magfx/fixed/cordic_sizing.hpp"
 
@@ -18,6 +19,9 @@ int block::output_index(const std::string& name) const {
   for (std::size_t i = 0; i < out_.size(); ++i)
     if (out_[i].name == name) return static_cast<int>(i);
   return -1;
+}
+void block::compute_rows(std::int64_t* rows, std::size_t n, std::size_t stride) const {
+  for (std::size_t r = 0; r < n; ++r) compute(rows + r * stride, rows + r * stride + in_.size());
 }
 
 namespace {
@@ -136,6 +140,16 @@ class pipeline_block final : public block {
     pipe_.heading(st);
     pipe_.correct(st);
     pipeline_outputs_from_stages(spec_, st, out);
+  }
+
+  void compute_rows(std::int64_t* rows, std::size_t n, std::size_t stride) const override {
+    const std::size_t nin = in_.size();
+    std::vector<fixed::pipeline_input> pin(n);
+    for (std::size_t r = 0; r < n; ++r) pin[r] = pipeline_input_from_row(spec_, rows + r * stride);
+    std::vector<fixed::pipeline_stages> st(n);
+    pipe_.run_batch(pin, st);  // == the stage functions of compute(), telemetry included (tested)
+    for (std::size_t r = 0; r < n; ++r)
+      pipeline_outputs_from_stages(spec_, st[r], rows + r * stride + nin);
   }
 
   error_bound bound() const override {

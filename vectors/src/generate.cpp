@@ -1,9 +1,12 @@
 // Vector folder generation: scenario -> block -> hex writers, then the manifest.
 #include "magfx/vectors/generate.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <stdexcept>
+#include <vector>
 
 #include "magfx/pipeline/spec_json.hpp"
 #include "magfx/vectors/hex_io.hpp"
@@ -102,19 +105,47 @@ generate_result generate(const generate_options& o) {
         std::make_unique<hex_writer>((fs::path(o.out_dir) / (c.name + ".hex")).string(), c));
     write_header(*writers.back(), c, common);
   }
-  const std::size_t nin = ins.size(), nout = outs.size();
-  std::vector<std::int64_t> row(nin + nout);
+  // Records in chunks: a worker makes and computes chunk c + 1 (scenario, then the block's
+  // batch form) while this thread formats, hashes and writes chunk c. Only the worker touches
+  // the scenario and the block, one chunk after another in record order, so the files are the
+  // same bytes as a one-thread loop's.
+  const std::size_t nin = ins.size(), nout = outs.size(), width = nin + nout;
+  constexpr std::uint64_t chunk = 4096;
+  const auto produce = [&](std::uint64_t k0, std::uint64_t n, std::vector<std::int64_t>& rows) {
+    rows.resize(static_cast<std::size_t>(n) * width);
+    for (std::uint64_t r = 0; r < n; ++r) {
+      std::int64_t* row = rows.data() + r * width;
+      sc->inputs(k0 + r, res.total, row);
+      for (std::size_t i = 0; i < nin; ++i)
+        if (!ins[i].contains(row[i]))
+          throw std::logic_error("vectors: scenario " + o.scenario + " record " +
+                                 std::to_string(k0 + r) + ": input " + ins[i].name + " = " +
+                                 std::to_string(row[i]) + " outside its column");
+    }
+    blk->compute_rows(rows.data(), static_cast<std::size_t>(n), width);
+  };
   std::vector<fixed::pipeline_input> timed_inputs;
-  for (std::uint64_t k = res.first; k < res.first + res.count; ++k) {
-    sc->inputs(k, res.total, row.data());
-    for (std::size_t i = 0; i < nin; ++i)
-      if (!ins[i].contains(row[i]))
-        throw std::logic_error("vectors: scenario " + o.scenario + " record " + std::to_string(k) +
-                               ": input " + ins[i].name + " = " + std::to_string(row[i]) +
-                               " outside its column");
-    blk->compute(row.data(), row.data() + nin);
-    for (std::size_t i = 0; i < nin + nout; ++i) writers[i]->put(row[i]);
-    if (timed) timed_inputs.push_back(pipeline_input_from_row(o.spec, row.data()));
+  const std::uint64_t end = res.first + res.count;
+  std::vector<std::int64_t> ready, next;
+  const auto chunk_at = [&](std::uint64_t k0) { return std::min(chunk, end - k0); };
+  produce(res.first, chunk_at(res.first), ready);
+  for (std::uint64_t k0 = res.first; k0 < end; k0 += chunk) {
+    const std::uint64_t n = chunk_at(k0), k1 = k0 + n;
+    std::future<void> worker;
+    if (k1 < end)
+      worker = std::async(std::launch::async, produce, k1, chunk_at(k1), std::ref(next));
+    try {
+      for (std::uint64_t r = 0; r < n; ++r) {
+        const std::int64_t* row = ready.data() + r * width;
+        for (std::size_t i = 0; i < width; ++i) writers[i]->put(row[i]);
+        if (timed) timed_inputs.push_back(pipeline_input_from_row(o.spec, row));
+      }
+    } catch (...) {
+      if (worker.valid()) worker.wait();  // the worker uses locals of this frame
+      throw;
+    }
+    if (worker.valid()) worker.get();  // rethrows the worker's error
+    std::swap(ready, next);
   }
   if (timed) {
     for (std::size_t a = 0; a < o.cycles.size(); ++a) {

@@ -1,7 +1,6 @@
 // $readmemh writer and reader.
 #include "magfx/vectors/hex_io.hpp"
 
-#include <array>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -11,23 +10,7 @@ namespace magfx::vectors {
 
 namespace {
 constexpr std::size_t buffer_bytes = std::size_t{1} << 18;
-
-struct pair_table {
-  std::array<char, 512> t{};
-  pair_table() {
-    constexpr char d[] = "0123456789abcdef";
-    for (int i = 0; i < 256; ++i) {
-      t[static_cast<std::size_t>(2 * i)] = d[i >> 4];
-      t[static_cast<std::size_t>(2 * i + 1)] = d[i & 15];
-    }
-  }
-};
 }  // namespace
-
-const char* hex_writer::pairs() noexcept {
-  static const pair_table table;
-  return table.t.data();
-}
 
 hex_writer::hex_writer(const std::string& path, const column& col)
     : path_(path), buf_(buffer_bytes), mask_(col.mask()), digits_(col.hex_digits()) {

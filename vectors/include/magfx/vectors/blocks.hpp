@@ -36,6 +36,10 @@ class block {
   /// Outputs of one record (`in` has inputs().size() values, `out` outputs().size()). Inputs must
   /// fit their columns (the caller checks; generators produce them in range).
   virtual void compute(const std::int64_t* in, std::int64_t* out) const = 0;
+  /// compute() on n rows of `stride` values laid out inputs then outputs (row r: inputs at
+  /// rows + r stride, outputs right after them). The same values as compute() row by row; blocks
+  /// with a batch form (the pipeline: run_batch) override it for speed.
+  virtual void compute_rows(std::int64_t* rows, std::size_t n, std::size_t stride) const;
   /// The block's analytic bound against the reference (the datapath only).
   [[nodiscard]] virtual error_bound bound() const = 0;
   /// Overflow telemetry of everything computed so far (empty for blocks without sites).

@@ -3,6 +3,7 @@
 // SHA-256 computed on the buffer as it is flushed, no iostreams).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -12,6 +13,19 @@
 #include "magfx/vectors/sha256.hpp"
 
 namespace magfx::vectors {
+
+namespace detail {
+/// "000102..ff": the two hex digits of every byte, built at compile time.
+inline constexpr std::array<char, 512> hex_pairs = [] {
+  std::array<char, 512> t{};
+  constexpr char d[] = "0123456789abcdef";
+  for (std::size_t i = 0; i < 256; ++i) {
+    t[2 * i] = d[i >> 4];
+    t[2 * i + 1] = d[i & 15U];
+  }
+  return t;
+}();
+}  // namespace detail
 
 /// Writes one column's file. Every byte written goes through the SHA-256 as well.
 class hex_writer {
@@ -33,7 +47,7 @@ class hex_writer {
     int d = digits_;
     while (d >= 2) {  // two digits per table lookup, from the low end
       p -= 2;
-      const char* t = pairs() + 2 * (w & 0xFFU);
+      const char* t = detail::hex_pairs.data() + 2 * (w & 0xFFU);
       p[0] = t[0];
       p[1] = t[1];
       w >>= 8;
@@ -46,7 +60,6 @@ class hex_writer {
   std::string finish();
 
  private:
-  static const char* pairs() noexcept;
   void flush_buffer();
 
   std::string path_;
