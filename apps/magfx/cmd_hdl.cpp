@@ -14,6 +14,7 @@ namespace magfx::app {
 
 int cmd_hdl(int argc, char** argv) {
   std::string spec_name, arch_name, out;
+  int small_bits = 0;
   po::options_description opts(
       "magfx hdl --spec SPEC --arch pipelined|serial --out DIR\n"
       "Generates magfx_prims.v, magfx_heading.v (top module magfx_heading),\n"
@@ -22,7 +23,10 @@ int cmd_hdl(int argc, char** argv) {
   opts.add_options()("help,h", "show this help")
       ("spec", po::value(&spec_name)->required(), "shipped spec name (default-16) or JSON file")
       ("arch", po::value(&arch_name)->default_value("pipelined"), "pipelined or serial")
-      ("out", po::value(&out)->required(), "output folder (created if missing)");
+      ("out", po::value(&out)->required(), "output folder (created if missing)")
+      ("small-atan2-bits", po::value(&small_bits)->default_value(0),
+       "pipelined: also put magfx_atan2_small (the heading CORDIC with inputs this wide) into\n"
+       "tb_magfx_blocks.sv, for `magfx vectors --scenario exhaustive --bits N` sets");
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, opts), vm);
   if (vm.count("help")) {
@@ -34,6 +38,8 @@ int cmd_hdl(int argc, char** argv) {
   hdl::options o;
   o.version = MAGFX_VERSION;
   o.command_line = "magfx hdl --spec " + spec_name + " --arch " + arch_name + " --out " + out;
+  if (small_bits != 0) o.command_line += " --small-atan2-bits " + std::to_string(small_bits);
+  o.small_atan2_bits = small_bits;
   const hdl::design d = hdl::generate(spec, hdl::parse_architecture(arch_name), o);
   hdl::write_design(d, out);
   for (const auto& f : d.files) std::printf("wrote %s/%s\n", out.c_str(), f.name.c_str());

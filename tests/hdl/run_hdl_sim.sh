@@ -2,14 +2,26 @@
 # One HDL test: generate the Verilog of SPEC/ARCH, build it once in SIM (iverilog or verilator),
 # run it on every vector set that applies: the committed golden sets of vectors/golden/SPEC
 # (whole-pipeline sets with both architectures; block sets cordic-atan2, cordic-sincos, matvec
-# with the pipelined blocks' testbench) and a self-check set from fixed/. A copy with one flipped
-# bit in an expected stream, and one in an input stream, must both FAIL (and one of a block set).
+# and the exhaustive cordic-atan2-small with the pipelined blocks' testbench) and a self-check
+# set from fixed/. A copy with one flipped bit in an expected stream, and one in an input stream,
+# must both FAIL (and one of a block set).
 #   run_hdl_sim.sh SIM GENERATOR SELFCHECK SPEC ARCH WORKDIR GOLDEN_ROOT COUNT
 set -euo pipefail
 sim=$1 gen=$2 selfcheck=$3 spec=$4 arch=$5 work=$6 golden=$7 count=$8
 rm -rf "$work"
 mkdir -p "$work"
-"$gen" "$spec" "$arch" "$work/design" >/dev/null
+# An exhaustive set (block cordic-atan2-small) needs the narrow heading unit in the block testbench.
+small_bits=""
+for m in "$golden/$spec"/*/manifest.json; do
+  if [[ -f $m ]] && grep -q '"block": *"cordic-atan2-small"' "$m"; then
+    small_bits=$(sed -n 's/.*"exhaustive_bits": *\([0-9]*\).*/\1/p' "$m" | head -1)
+  fi
+done
+if [[ $arch == pipelined && -n $small_bits ]]; then
+  "$gen" "$spec" "$arch" "$work/design" "$small_bits" >/dev/null
+else
+  "$gen" "$spec" "$arch" "$work/design" >/dev/null
+fi
 srcs=("$work/design/magfx_prims.v" "$work/design/magfx_heading.v" "$work/design/tb_magfx_heading.sv")
 build() {  # top-module name, output name, sources...
   local top=$1 name=$2
@@ -43,7 +55,7 @@ kind_of() {  # the manifest's block, else pipeline when the folder has a heading
 }
 first_out() {  # a stream that every record of the folder has
   case "$(kind_of "$1")" in
-    pipeline) echo heading ;; cordic-atan2) echo angle ;; cordic-sincos) echo cos ;; matvec) echo out_x ;;
+    pipeline) echo heading ;; cordic-atan2|cordic-atan2-small) echo angle ;; cordic-sincos) echo cos ;; matvec) echo out_x ;;
   esac
 }
 # Runs the right testbench on folder $1; prints its verdict; returns 0 on PASS.
@@ -66,7 +78,7 @@ if [[ -d "$golden/$spec" ]]; then
     d=${d%/}
     case "$(kind_of "$d")" in
       pipeline) sets+=("$d") ;;
-      cordic-atan2|cordic-sincos|matvec)
+      cordic-atan2|cordic-sincos|matvec|cordic-atan2-small)
         if [[ $arch == pipelined ]]; then block_sets+=("$d")
         else echo "  $(basename "$d"): block set, run by the pipelined architecture's block testbench"; fi ;;
       *) echo "  $(basename "$d"): block '$(kind_of "$d")' has no HDL unit of that configuration, not run" ;;

@@ -51,8 +51,10 @@ inline int atan2_latency(const fixed::cordic_atan2_config& c) { return c.iterati
 /// the clocks per sample.
 std::string serial_top(const fixed::pipeline_spec& s, const widths& w, int& cycles);
 
-/// The block-level testbench tb_magfx_blocks of the pipelined atan2, sin/cos and matvec blocks.
-std::string block_testbench(const fixed::pipeline_spec& s, const widths& w);
+/// The block-level testbench tb_magfx_blocks of the pipelined atan2, sin/cos and matvec blocks,
+/// and of magfx_atan2_small (configuration *small) when small is not null.
+std::string block_testbench(const fixed::pipeline_spec& s, const widths& w,
+                            const fixed::cordic_atan2_config* small);
 
 /// The $readmemh testbench of magfx_heading for either architecture.
 std::string testbench(const fixed::pipeline_spec& s, const widths& w, const std::string& arch,

@@ -235,8 +235,23 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
   d.files.push_back({"magfx_heading.v", head + "`default_nettype none\n\n" + body +
                                             "`default_nettype wire\n"});
   d.files.push_back({"tb_magfx_heading.sv", head + testbench(spec, w, name(arch), d.latency, d.interval)});
-  if (arch == architecture::pipelined)
-    d.files.push_back({"tb_magfx_blocks.sv", head + block_testbench(spec, w)});
+  if (arch == architecture::pipelined) {
+    std::string extra;
+    fixed::cordic_atan2_config small = w.heading;
+    if (opts.small_atan2_bits > 0) {
+      if (opts.small_atan2_bits < 2 || opts.small_atan2_bits > w.heading.input_bits)
+        throw std::invalid_argument("small atan2 bits = " + std::to_string(opts.small_atan2_bits) +
+                                    " outside 2.." + std::to_string(w.heading.input_bits) +
+                                    " (the heading unit's input width)");
+      small.input_bits = opts.small_atan2_bits;
+      extra = "`default_nettype none\n\n" + pipelined_atan2("magfx_atan2_small", small) +
+              "`default_nettype wire\n\n";
+    }
+    d.files.push_back({"tb_magfx_blocks.sv",
+                       head + extra + block_testbench(spec, w, extra.empty() ? nullptr : &small)});
+  } else if (opts.small_atan2_bits > 0) {
+    throw std::invalid_argument("small atan2 unit: only with the pipelined architecture");
+  }
   d.sources = {"magfx_prims.v", "magfx_heading.v"};
   return d;
 }

@@ -28,7 +28,8 @@ struct unit {
 
 }  // namespace
 
-std::string block_testbench(const fixed::pipeline_spec& s, const widths& w) {
+std::string block_testbench(const fixed::pipeline_spec& s, const widths& w,
+                            const fixed::cordic_atan2_config* small) {
   const int nb = w.heading.input_bits, hw = w.head, bt = s.trig.width;
   std::vector<unit> units = {
       {"cordic-atan2", "magfx_atan2_heading", atan2_latency(w.heading) - 1,
@@ -47,8 +48,20 @@ std::string block_testbench(const fixed::pipeline_spec& s, const widths& w) {
     units[2].ins.push_back({std::string("v_") + xyz[i], "d" + std::to_string(i), w.centred});
     units[2].outs.push_back({std::string("out_") + xyz[i], "c" + std::to_string(i), s.calibrated.width});
   }
+  if (small != nullptr) {
+    const int sb = small->input_bits;
+    units.push_back({"cordic-atan2-small", "magfx_atan2_small", atan2_latency(*small) - 1,
+                     {{"y", "y_i", sb}, {"x", "x_i", sb}},
+                     {{"angle", "angle_o", hw}, {"magnitude", "mag_o", sb + 1}}});
+  }
+  std::string kinds;  // "a, b or c"
+  for (std::size_t u = 0; u < units.size(); ++u)
+    kinds += (u == 0 ? "" : u + 1 == units.size() ? " or " : ", ") + units[u].kind;
+  std::string ov = "1'b0";  // sel picks the unit's out_valid
+  for (std::size_t u = units.size(); u-- > 0;)
+    ov = "sel == " + std::to_string(u) + " ? u" + std::to_string(u) + "_ov : " + ov;
   std::ostringstream o;
-  o << "// Block testbench: +block=cordic-atan2|cordic-sincos|matvec +n=<records> +vectors=<dir>\n"
+  o << "// Block testbench: +block=<" << kinds << "> +n=<records> +vectors=<dir>\n"
        "// (a block vector folder of docs/vectors.md). One record per clock; every output compared\n"
        "// bit for bit in order, every record's latency checked. Prints PASS or FAIL; $fatal on FAIL.\n"
     << "`timescale 1ns/1ps\nmodule tb_magfx_blocks;\n  parameter integer MAXN = 65536;\n"
@@ -69,7 +82,7 @@ std::string block_testbench(const fixed::pipeline_spec& s, const widths& w) {
     for (const auto& pt : x.outs) o << ", ." << pt.pin << "(" << p << pt.stream << "_o)";
     o << ");\n";
   }
-  o << "  wire ov = sel == 0 ? u0_ov : sel == 1 ? u1_ov : u2_ov;\n"
+  o << "  wire ov = " << ov << ";\n"
     << "  function automatic bit exists(input string p);\n    integer fd;\n"
     << "    fd = $fopen(p, \"r\");\n    if (fd == 0) return 0;\n    $fclose(fd);\n    return 1;\n"
     << "  endfunction\n"
@@ -95,8 +108,8 @@ std::string block_testbench(const fixed::pipeline_spec& s, const widths& w) {
         << ", 0, n - 1);\n";
     o << "    end\n";
   }
-  o << "    if (sel < 0) begin $display(\"FAIL: +block=%0s: expected cordic-atan2, cordic-sincos or "
-       "matvec\", blk); $fatal(1); end\n"
+  o << "    if (sel < 0) begin $display(\"FAIL: +block=%0s: expected " << kinds
+    << "\", blk); $fatal(1); end\n"
     << "    repeat (3) @(posedge clk);\n    rst <= 1'b0;\n  end\n"
     << "  always @(posedge clk) begin\n    if (!rst) cycle <= cycle + 1;\n"
     << "    if (go) begin in_cycle[ii] <= cycle; ii <= ii + 1; end\n  end\n"

@@ -25,6 +25,10 @@ architecture parse_architecture(const std::string& text);
 struct options {
   std::string command_line = "magfx hdl";  ///< the command that produced the files
   std::string version = "unknown";         ///< magfx version
+  /// > 0 (pipelined only): tb_magfx_blocks.sv also holds magfx_atan2_small, the heading CORDIC
+  /// with inputs this wide, for the exhaustive block sets (scenario exhaustive, --bits). Test
+  /// only: magfx_heading.v does not change.
+  int small_atan2_bits = 0;
 };
 
 /// One generated file: a name relative to the output folder and its text.
