@@ -47,6 +47,11 @@ std::string pipelined_deviation(const std::string& mod, const std::string& sinco
 inline int rotation_latency(const fixed::cordic_rotate_config& c) { return c.iterations + 2; }
 inline int atan2_latency(const fixed::cordic_atan2_config& c) { return c.iterations + 2; }
 
+/// The port list of the top-level module magfx_heading, "module magfx_heading (" to ");". The
+/// architectures differ only in how the outputs are driven: `registered` declares the valids and
+/// the heading as `output reg` (word-serial), else all outputs are wires (pipelined).
+std::string top_ports(const fixed::pipeline_spec& s, const widths& w, bool registered);
+
 /// The word-serial top-level module magfx_heading (hdl/gen/src/serial.cpp); sets `cycles` to
 /// the clocks per sample.
 std::string serial_top(const fixed::pipeline_spec& s, const widths& w, int& cycles);

@@ -78,10 +78,34 @@ widths derive(const fixed::pipeline_spec& s) {
   return w;
 }
 
+std::string top_ports(const fixed::pipeline_spec& s, const widths& w, bool registered) {
+  const int cw = s.calibrated.width, lw = s.level.width, kw = s.deviation_coef.width;
+  const char* valid = registered ? "output reg" : "output wire";
+  std::ostringstream o;
+  o << "module magfx_heading (\n  input wire clk, input wire rst,\n"
+    << "  input wire in_valid, output wire in_ready,\n"
+    << "  input wire " << sw(w.mag) << " mag_x, input wire " << sw(w.mag) << " mag_y, input wire "
+    << sw(w.mag) << " mag_z,\n"
+    << "  input wire " << uw(w.att) << " pitch, input wire " << uw(w.att) << " roll,\n";
+  for (const char* k : {"off_x", "off_y", "off_z"})
+    o << "  input wire " << sw(s.offset.width) << " " << k << ",\n";
+  for (int i = 0; i < 9; ++i) o << "  input wire " << sw(s.matrix.width) << " mr" << i << ",\n";
+  for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"})
+    o << "  input wire " << sw(kw) << " " << k << ",\n";
+  o << "  " << valid << " cal_valid, output wire " << sw(cw) << " cal_x, output wire " << sw(cw)
+    << " cal_y, output wire " << sw(cw) << " cal_z,\n"
+    << "  " << valid << " lvl_valid, output wire " << sw(lw) << " lvl_x, output wire " << sw(lw)
+    << " lvl_y,\n"
+    << "  " << valid << " mh_valid, output wire " << uw(w.head) << " mag_heading,\n"
+    << "  " << valid << " out_valid, " << valid << " " << uw(w.head) << " heading, output wire "
+    << sw(w.corr) << " correction\n);\n";
+  return o.str();
+}
+
 namespace {
 
 std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& latency) {
-  const int cw = s.calibrated.width, lw = s.level.width, kw = s.deviation_coef.width;
+  const int cw = s.calibrated.width, lw = s.level.width;
   const int of = s.offset.frac, dw = w.centred;
   body b;
   b.out << "// Top level, fully pipelined: one sample per clock, in_ready always 1, no back-pressure\n"
@@ -89,23 +113,7 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
            "// input register; a sample accepted at edge t leaves stage k at edge t + k. Data registers\n"
            "// load only under their stage's valid; only valid bits are reset. Constants are\n"
            "// quasi-static inputs.\n"
-        << "module magfx_heading (\n  input wire clk, input wire rst,\n"
-        << "  input wire in_valid, output wire in_ready,\n"
-        << "  input wire " << sw(w.mag) << " mag_x, input wire " << sw(w.mag) << " mag_y, input wire "
-        << sw(w.mag) << " mag_z,\n"
-        << "  input wire " << uw(w.att) << " pitch, input wire " << uw(w.att) << " roll,\n";
-  for (const char* k : {"off_x", "off_y", "off_z"})
-    b.out << "  input wire " << sw(s.offset.width) << " " << k << ",\n";
-  for (int i = 0; i < 9; ++i) b.out << "  input wire " << sw(s.matrix.width) << " mr" << i << ",\n";
-  for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"})
-    b.out << "  input wire " << sw(kw) << " " << k << ",\n";
-  b.out << "  output wire cal_valid, output wire " << sw(cw) << " cal_x, output wire " << sw(cw)
-        << " cal_y, output wire " << sw(cw) << " cal_z,\n"
-        << "  output wire lvl_valid, output wire " << sw(lw) << " lvl_x, output wire " << sw(lw)
-        << " lvl_y,\n"
-        << "  output wire mh_valid, output wire " << uw(w.head) << " mag_heading,\n"
-        << "  output wire out_valid, output wire " << uw(w.head) << " heading, output wire "
-        << sw(w.corr) << " correction\n);\n  assign in_ready = 1'b1;\n";
+        << top_ports(s, w, false) << "  assign in_ready = 1'b1;\n";
   // Stage 0: the input register (as the rtl-model), loaded on acceptance.
   b.out << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
         << "  reg v0;\n"

@@ -178,22 +178,7 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
         << "// a sample accepted at edge t gives out_valid after edge t + " << np << " (one clock), the next\n"
         << "// sample is accepted at edge t + " << np + 1 << " at the earliest. One multiplier (" << aw
         << " x " << bwd << " bits), one CORDIC stage (x/y " << dwm << " bits, z " << zwm << " bits).\n"
-        << "module magfx_heading (\n  input wire clk, input wire rst,\n"
-        << "  input wire in_valid, output wire in_ready,\n"
-        << "  input wire " << sw(w.mag) << " mag_x, input wire " << sw(w.mag) << " mag_y, input wire "
-        << sw(w.mag) << " mag_z,\n"
-        << "  input wire " << uw(w.att) << " pitch, input wire " << uw(w.att) << " roll,\n";
-  for (const char* k : {"off_x", "off_y", "off_z"})
-    b.out << "  input wire " << sw(sp.offset.width) << " " << k << ",\n";
-  for (int i = 0; i < 9; ++i) b.out << "  input wire " << sw(sp.matrix.width) << " mr" << i << ",\n";
-  for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"})
-    b.out << "  input wire " << sw(kw) << " " << k << ",\n";
-  b.out << "  output reg cal_valid, output wire " << sw(cw) << " cal_x, output wire " << sw(cw)
-        << " cal_y, output wire " << sw(cw) << " cal_z,\n"
-        << "  output reg lvl_valid, output wire " << sw(lw) << " lvl_x, output wire " << sw(lw)
-        << " lvl_y,\n  output reg mh_valid, output wire " << uw(w.head) << " mag_heading,\n"
-        << "  output reg out_valid, output reg " << uw(w.head) << " heading, output wire "
-        << sw(w.corr) << " correction\n);\n";
+        << top_ports(sp, w, true);
   // Registers.
   b.out << "  reg busy;\n  reg " << uw(pcw) << " pc;\n  assign in_ready = !busy;\n"
         << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
