@@ -37,6 +37,7 @@ std::uint64_t splitmix(std::uint64_t x) {
 struct sample_case {
   fixed::pipeline_input in;
   ref::Vec3 raw;           // the same integers as in.mag[0]
+  ref::Vec3 raw2;          // dual-sensor specs: the same integers as in.mag[1]
   ref::Attitude att_q;     // the attitude the fixed pipeline sees, in radians (exact)
   bool accel = false;      // attitude from the accelerometer counts in in.accel
   bool has_truth = false;
@@ -109,8 +110,15 @@ struct models {
   }
   models(const models&) = delete;
   models& operator=(const models&) = delete;
-  static ref::PipelineConfig to_config(const reference_constants& r) {
-    return {r.calibration[0], r.deviation, r.declination_deg};
+  ref::PipelineConfig to_config(const reference_constants& r) const {
+    ref::PipelineConfig c{r.calibration[0], r.deviation, r.declination_deg, std::nullopt};
+    if (fixed.spec().sensors == 2) c.second_sensor = r.calibration[1];
+    return c;
+  }
+  /// The reference of either mode on a sample's raw readings.
+  static ref::StageOutputs run(const ref::HeadingPipeline& p, const sample_case& c,
+                               const ref::Attitude& att) {
+    return p.config().second_sensor ? p.run_dual(c.raw, c.raw2, att) : p.run(c.raw, att);
   }
 };
 
@@ -119,8 +127,8 @@ void evaluate(const pipeline_spec& s, const models& m, const budget_model& bm, c
               cross_check_result& r, std::uint64_t& hash) {
   const fixed::pipeline_stages st = m.fixed.run(c.in);
   hash = hash_stages(hash, st);
-  const ref::StageOutputs a = m.ref_dq.run(c.raw, c.att_q);
-  const ref::StageOutputs b = m.ref_exact.run(c.raw, c.att_q);
+  const ref::StageOutputs a = models::run(m.ref_dq, c, c.att_q);
+  const ref::StageOutputs b = models::run(m.ref_exact, c, c.att_q);
   compare(s, st, a.calibrated, a.level[0], a.level[1], a.compass_heading_deg, a.true_heading_deg, r.datapath);
   compare(s, st, b.calibrated, b.level[0], b.level[1], b.compass_heading_deg, b.true_heading_deg,
           r.implementation);
@@ -134,7 +142,7 @@ void evaluate(const pipeline_spec& s, const models& m, const budget_model& bm, c
   const double ck = c.ck_true_deg * deg;
   const double lx = c.h_true * std::cos(ck), ly = -c.h_true * std::sin(ck);
   compare(s, st, c.body, lx, ly, c.ck_true_deg, c.heading_true_deg, r.fixed_truth);
-  const ref::StageOutputs t = m.ref_exact.run(c.raw, c.att_true);
+  const ref::StageOutputs t = models::run(m.ref_exact, c, c.att_true);
   stage_errors& e = r.ref_truth;
   e.calibrated.add((t.calibrated - c.body).norm());
   e.level.add(std::hypot(t.level[0] - lx, t.level[1] - ly));
@@ -181,8 +189,17 @@ void run_chunk(const pipeline_spec& s, const envelope& env, const budget_model& 
   sensor.adc_bits = s.mag_bits;
   sensor.full_scale = std::ldexp(1.0, s.mag_bits - 1);  // one count per field unit
   sensor.noise_sd = env.noise_counts;
+  // Dual-sensor specs: a second, independently drawn sensor in the same body axes (its
+  // misalignment is part of its calibration), seeing the same field; the vehicle's
+  // antisymmetric field cancels exactly in the mean, so it is left out.
+  const bool dual = s.sensors == 2;
+  ref::SensorModel sensor2 = dual ? ref::random_sensor(rs, nominal, splitmix(cs ^ 0x5E2)) : sensor;
+  sensor2.adc_bits = sensor.adc_bits;
+  sensor2.full_scale = sensor.full_scale;
+  sensor2.noise_sd = sensor.noise_sd;
   reference_constants rc;
   rc.calibration[0] = sensor.true_calibration(nominal);
+  if (dual) rc.calibration[1] = sensor2.true_calibration(nominal);
   rc.deviation = env.deviation;
   rc.declination_deg = env.declination_deg;
   const models m(s, rc);
@@ -203,13 +220,22 @@ void run_chunk(const pipeline_spec& s, const envelope& env, const budget_model& 
     ck = ref::wrap_deg(ck);
     ref::Simulator sim({field, incl, env.declination_deg}, sensor, splitmix(cs + i));
     const ref::SimSample ss = sim.sample({ck * deg, att});
-    if (ss.clipped) {
+    ref::SimSample ss2;
+    if (dual) {
+      ref::Simulator sim2({field, incl, env.declination_deg}, sensor2, splitmix(cs + i) ^ 0x5E2);
+      ss2 = sim2.sample({ck * deg, att});
+    }
+    if (ss.clipped || (dual && ss2.clipped)) {
       ++r.clipped;
       continue;
     }
     sample_case c;
     for (int k = 0; k < 3; ++k) c.in.mag[0][static_cast<std::size_t>(k)] = std::llround(ss.raw[k]);
     c.raw = ss.raw;
+    if (dual) {
+      for (int k = 0; k < 3; ++k) c.in.mag[1][static_cast<std::size_t>(k)] = std::llround(ss2.raw[k]);
+      c.raw2 = ss2.raw;
+    }
     if (s.attitude == fixed::attitude_source::angles) set_attitude(s, att, c);
     else set_accel(s, ss.accel, c);
     c.has_truth = true;
@@ -292,9 +318,6 @@ void stage_errors::merge(const stage_errors& o) {
 cross_check_result run_cross_check(const pipeline_spec& spec, const envelope& env,
                                    const cross_check_options& opt) {
   spec.validate();
-  if (spec.sensors != 1)
-    throw fixed::spec_error("cross-check: spec " + spec.name + " has sensors = 2; the simulator "
-                            "models one magnetometer (dual-sensor cross-check is not implemented)");
   if (opt.shard_count < 1 || opt.shard_index < 0 || opt.shard_index >= opt.shard_count)
     throw std::invalid_argument("shard " + std::to_string(opt.shard_index) + "/" +
                                 std::to_string(opt.shard_count) + " is not i/n with 0 <= i < n");

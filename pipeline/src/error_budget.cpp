@@ -85,7 +85,8 @@ double sincos_max_error(const fixed::cordic_spec& c, const qformat& trig, int an
 
 budget_model::budget_model(const pipeline_spec& spec, const budget_conditions& c) : s_(spec), c_(c) {
   s_.validate();
-  if (s_.sensors != 1) throw fixed::spec_error("error budget: dual-sensor specs are not covered");
+  // Dual sensors: calibrated = (MR1 c1 + MR2 c2) / 2 with one rounding, so each term is the mean
+  // of the two sensors' terms, each within the single-sensor bound of the same envelope.
   lsb_rad_ = 2.0 * std::numbers::pi / std::ldexp(1.0, s_.heading_bits);
   lsb_per_deg_ = std::ldexp(1.0, s_.heading_bits) / 360.0;
   tilt_trig_err_ = sincos_err(s_.tilt_cordic, s_.trig, s_.attitude_bits);

@@ -16,11 +16,12 @@ namespace magfx::pipeline::test {
 /// Runs the simulated cross-check of `name` and asserts the budget both ways: every stage's
 /// measured max within its bound, the final heading bound at most 4x the measured max, no sample
 /// over its own bound, no overflow telemetry event.
-inline void check_spec_against_budget(const std::string& name, std::uint64_t samples) {
+inline void check_spec_against_budget(const fixed::pipeline_spec& spec, std::uint64_t samples) {
+  const std::string name = spec.name;
   const std::uint64_t seed = ref::seed_from_env(20261213);
-  std::printf("spec %s, %llu samples, seed %llu (MAGFX_SEED overrides)\n", name.c_str(),
+  std::printf("spec %s (%d sensor%s), %llu samples, seed %llu (MAGFX_SEED overrides)\n",
+              name.c_str(), spec.sensors, spec.sensors == 2 ? "s" : "",
               static_cast<unsigned long long>(samples), static_cast<unsigned long long>(seed));
-  const auto spec = load_spec(name);
   const envelope env = default_envelope(spec);
   const error_budget b = analyse(spec, conditions_for(env));
   cross_check_options opt;
@@ -45,10 +46,14 @@ inline void check_spec_against_budget(const std::string& name, std::uint64_t sam
     ASSERT_TRUE(r.overflow.count(site)) << site;
     EXPECT_EQ(r.overflow.at(site).samples, (site == std::string("level") ? 2 : 3) * r.evaluated) << site;
   }
-  if (name == "default-16") {
+  if (name == "default-16" && spec.sensors == 1) {
     EXPECT_LE(r.datapath.heading.max, 2.0) << "issue 4: at most 2 LSB of a 16-bit heading";
     EXPECT_LE(b.datapath.heading_lsb, 2.0);
   }
+}
+
+inline void check_spec_against_budget(const std::string& name, std::uint64_t samples) {
+  check_spec_against_budget(load_spec(name), samples);
 }
 
 }  // namespace magfx::pipeline::test

@@ -101,15 +101,12 @@ TEST(CrossCheck, out_of_range_field_saturates_calibrated_as_documented) {
   EXPECT_FALSE(t.any_overflow());
 }
 
-TEST(CrossCheck, dual_sensor_spec_is_refused_by_name) {
+TEST(CrossCheck, dual_sensor_default16_is_within_budget) {
+  // Two independently drawn sensors averaged (the paper's dual mode): the single-sensor budget
+  // holds term by term for the mean, and must still be approached (4x).
   auto spec = load_spec("default-16");
   spec.sensors = 2;
-  try {
-    (void)run_cross_check(spec, default_envelope(spec), {});
-    FAIL() << "accepted";
-  } catch (const fixed::spec_error& e) {
-    EXPECT_NE(std::string(e.what()).find("sensors = 2"), std::string::npos) << e.what();
-  }
+  test::check_spec_against_budget(spec, 50000);
 }
 
 }  // namespace

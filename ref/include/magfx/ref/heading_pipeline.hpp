@@ -8,6 +8,7 @@
 //   s.true_heading_deg;                             // [0, 360)
 #pragma once
 
+#include <optional>
 #include <utility>
 
 #include "magfx/ref/attitude.hpp"
@@ -22,6 +23,9 @@ struct PipelineConfig {
   Calibration calibration;      ///< eq. 7
   DeviationModel deviation;     ///< eq. 4 (zero model: no correction)
   double declination_deg = 0.0; ///< east positive
+  /// Dual-sensor mode: sensor 2's calibration, mapping its raw reading into body axes (its
+  /// mounting rotation folded into the matrix); run_dual() averages the two calibrated fields.
+  std::optional<Calibration> second_sensor;
 };
 
 /// Every stage's output for one sample.
@@ -43,9 +47,13 @@ class HeadingPipeline {
   /// One sample with pitch and roll from the accelerometer's specific force (throws for a zero or
   /// non-finite vector).
   StageOutputs run_accel(const Vec3& raw, const Vec3& accel) const;
+  /// Dual-sensor sample: calibrated = (cal1(raw1) + cal2(raw2)) / 2 (DualSensor::combine with the
+  /// mounting in cal2), then as run(). std::logic_error without config().second_sensor.
+  StageOutputs run_dual(const Vec3& raw1, const Vec3& raw2, const Attitude& attitude) const;
   const PipelineConfig& config() const { return config_; }
 
  private:
+  StageOutputs from_calibrated(const Vec3& calibrated, const Attitude& attitude) const;
   PipelineConfig config_;
 };
 
