@@ -89,4 +89,30 @@ void fixed_pipeline_default16_batch_headings(benchmark::State& state) {
 }
 BENCHMARK(fixed_pipeline_default16_batch_headings)->Name("fixed/pipeline/default-16/batch-headings");
 
+/// Construction (the shared sin/cos tables already cached), and the one-time cost of a table:
+/// the tilt unit's 2^16 angles through its CORDIC.
+void fixed_pipeline_default16_construct(benchmark::State& state, bool memoise) {
+  const fixed_data& d = data();
+  for (auto _ : state) {
+    const fixed::heading_pipeline p(d.spec, d.constants, fixed::pipeline_options{memoise});
+    benchmark::DoNotOptimize(&p);
+  }
+}
+BENCHMARK_CAPTURE(fixed_pipeline_default16_construct, memo, true)
+    ->Name("fixed/pipeline/default-16/construct")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(fixed_pipeline_default16_construct, cordic, false)
+    ->Name("fixed/pipeline/default-16/construct-cordic")
+    ->Unit(benchmark::kMicrosecond);
+
+void fixed_sincos_table_build(benchmark::State& state) {
+  const fixed_data& d = data();
+  const fixed::heading_pipeline p(d.spec, d.constants);
+  for (auto _ : state) {
+    const fixed::sincos_table t(p.tilt_sincos_unit());
+    benchmark::DoNotOptimize(&t);
+  }
+}
+BENCHMARK(fixed_sincos_table_build)->Name("fixed/sincos_table/default-16-tilt")->Unit(benchmark::kMillisecond);
+
 }  // namespace

@@ -45,6 +45,23 @@ TEST(SincosTable, equals_the_cordic_on_every_angle_of_the_shipped_units) {
   }
 }
 
+TEST(SincosTable, shared_tables_are_built_once_per_configuration) {
+  const fixed::cordic_rotate a(fixed::cordic_rotate_config::sized(16, 12));
+  const fixed::cordic_rotate b(fixed::cordic_rotate_config::sized(16, 12));
+  const fixed::cordic_rotate other(fixed::cordic_rotate_config::sized(14, 12));
+  const auto ta = fixed::sincos_table::shared(a);
+  EXPECT_EQ(fixed::sincos_table::shared(b), ta) << "same configuration, same table";
+  const auto to = fixed::sincos_table::shared(other);
+  EXPECT_NE(to, ta);
+  EXPECT_EQ((*to)(1000).x, other.sincos(1000).x);
+  // More configurations than the cache keeps: the first is evicted and rebuilt, still exact.
+  for (int w = 6; w < 6 + static_cast<int>(fixed::sincos_table::cache_entries); ++w)
+    (void)fixed::sincos_table::shared(fixed::cordic_rotate(fixed::cordic_rotate_config::sized(10, w)));
+  const auto again = fixed::sincos_table::shared(a);
+  EXPECT_NE(again, ta) << "evicted configuration was not rebuilt";
+  for (std::uint64_t x = 0; x < 4096; ++x) ASSERT_TRUE((*again)(x) == a.sincos(x)) << x;
+}
+
 TEST(SincosTable, refuses_angles_wider_than_16_bits) {
   const fixed::cordic_rotate unit(fixed::cordic_rotate_config::sized(16, 17));
   EXPECT_FALSE(fixed::sincos_table::fits(unit.config()));

@@ -63,7 +63,8 @@ struct pipeline_stages {
 /// How the software model computes (never what it computes: every option gives the same bits).
 struct pipeline_options {
   /// Memoise the sin/cos CORDICs whose angle has <= sincos_table::max_angle_bits bits (the
-  /// tables are shared by copies of the pipeline). Off: every sin/cos runs its micro-rotations.
+  /// tables come from sincos_table::shared, so pipelines of one spec share them). Off: every
+  /// sin/cos runs its micro-rotations.
   bool memoise_sincos = true;
 };
 

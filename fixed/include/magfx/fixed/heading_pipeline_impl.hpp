@@ -140,9 +140,9 @@ inline heading_pipeline::heading_pipeline(const pipeline_spec& spec,
   }
   if (options.memoise_sincos) {
     if (s.tilt == tilt_form::eq5_sincos && sincos_table::fits(tilt_sincos_->config()))
-      tilt_table_ = std::make_shared<const sincos_table>(*tilt_sincos_);
+      tilt_table_ = sincos_table::shared(*tilt_sincos_);
     if (deviation_sincos_ && sincos_table::fits(deviation_sincos_->config()))
-      deviation_table_ = std::make_shared<const sincos_table>(*deviation_sincos_);
+      deviation_table_ = sincos_table::shared(*deviation_sincos_);
   }
 
   // int64 plan. Matrix: the exact accumulator width bounds every sum. Tilt: |c| < 2^(cw-1),

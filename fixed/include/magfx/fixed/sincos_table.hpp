@@ -5,12 +5,14 @@
 // hdl/ step its micro-rotations).
 //
 //   magfx::fixed::cordic_rotate unit{magfx::fixed::cordic_rotate_config::sized(18, 16)};
-//   magfx::fixed::sincos_table table(unit);   // 2^16 entries, built in about a millisecond
+//   magfx::fixed::sincos_table table(unit);   // 2^16 entries, built in a few milliseconds
 //   magfx::fixed::cordic_vec2 cs = table(angle);  // == unit.sincos(angle)
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -75,6 +77,44 @@ class sincos_table {
   }
 
   [[nodiscard]] std::size_t size() const noexcept { return mask_ + 1U; }
+
+  /// Configurations whose tables shared() keeps.
+  static constexpr std::size_t cache_entries = 8;
+
+  /// The table of `unit` from a process-wide cache of the most recently used configurations: a
+  /// table depends only on the configuration, and callers such as the cross-check build a
+  /// pipeline per sensor model. Thread-safe; a configuration is built once while it stays among
+  /// the last cache_entries used.
+  [[nodiscard]] static std::shared_ptr<const sincos_table> shared(const cordic_rotate& unit) {
+    const cordic_rotate_config& c = unit.config();
+    const std::array<int, 6> key{c.vector_bits, c.angle_bits, c.iterations, c.xy_guard_bits,
+                                 c.angle_guard_bits, static_cast<int>(c.final_rounding)};
+    struct entry {
+      std::array<int, 6> key;
+      std::shared_ptr<const sincos_table> table;
+      std::uint64_t used;
+    };
+    static std::mutex mutex;
+    static std::vector<entry> cache;
+    static std::uint64_t clock = 0;
+    const std::lock_guard<std::mutex> lock(mutex);
+    ++clock;
+    for (entry& e : cache)
+      if (e.key == key) {
+        e.used = clock;
+        return e.table;
+      }
+    auto table = std::make_shared<const sincos_table>(unit);
+    if (cache.size() < cache_entries) {
+      cache.push_back({key, table, clock});
+    } else {
+      entry* oldest = &cache.front();
+      for (entry& e : cache)
+        if (e.used < oldest->used) oldest = &e;
+      *oldest = {key, table, clock};
+    }
+    return table;
+  }
 
  private:
   std::vector<std::int16_t> narrow_;  // cos, sin interleaved, when vector_bits <= 16
