@@ -54,36 +54,13 @@ inline const pipeline_spec& validated(const pipeline_spec& s) {
   return s;
 }
 
-/// fit_to_width(v, f.width, f.is_signed, f.ovf) for a 64-bit v, in 64-bit arithmetic (the same
-/// limits and modes; widths 1..63 hold every limit in int64).
-[[gnu::always_inline]] constexpr std::int64_t fit64(std::int64_t v, const qformat& f) noexcept {
-  const int w = std::clamp(f.width, 1, 63);
-  const std::int64_t lo = f.is_signed ? -(std::int64_t{1} << (w - 1)) : 0;
-  const std::int64_t hi = f.is_signed ? (std::int64_t{1} << (w - 1)) - 1
-                                      : static_cast<std::int64_t>((std::uint64_t{1} << w) - 1U);
-  switch (f.ovf) {
-    case overflow::wrap: {
-      const std::uint64_t u = static_cast<std::uint64_t>(v) & ((std::uint64_t{1} << w) - 1U);
-      if (!f.is_signed) return static_cast<std::int64_t>(u);
-      const std::uint64_t sign = std::uint64_t{1} << (w - 1);
-      return static_cast<std::int64_t>(u ^ sign) - static_cast<std::int64_t>(sign);
-    }
-    case overflow::saturate: break;
-    case overflow::saturate_to_zero: return (v < lo || v > hi) ? 0 : v;
-    case overflow::saturate_symmetric:
-      if (f.is_signed) return v > hi ? hi : (v < -hi ? -hi : v);
-      break;
-  }
-  return v < lo ? lo : (v > hi ? hi : v);
-}
-
 /// requantize(raw, raw_frac, to, site) with shift = raw_frac - to.frac in [0, 63): the same
 /// rounding, telemetry observation and fit, in 64-bit arithmetic.
 [[gnu::always_inline]] constexpr std::int64_t rq64(std::int64_t raw, int shift, const qformat& to,
                             overflow_site* site) noexcept {
   const std::int64_t v = shift > 0 ? shift_right(raw, shift, to.round) : raw;
   if (site != nullptr) site->observe(v, to.width, to.is_signed, to.ovf);
-  return fit64(v, to);
+  return fit_to_width64(v, to.width, to.is_signed, to.ovf);
 }
 
 /// True if a shift of a requantisation may take the 64-bit path.

@@ -95,6 +95,30 @@ constexpr std::int64_t fit_to_width(i128 v, int width, bool is_signed, overflow 
   return static_cast<std::int64_t>(v);
 }
 
+/// fit_to_width for a 64-bit v, in 64-bit arithmetic: the same limits and modes (every limit of a
+/// 1..63-bit width fits int64). Always inlined: it is the tail of every hot requantisation.
+[[gnu::always_inline]] constexpr std::int64_t fit_to_width64(std::int64_t v, int width,
+                                                             bool is_signed, overflow mode) noexcept {
+  const int w = width < 1 ? 1 : (width > 63 ? 63 : width);
+  const std::int64_t lo = is_signed ? -(std::int64_t{1} << (w - 1)) : 0;
+  const std::int64_t hi = is_signed ? (std::int64_t{1} << (w - 1)) - 1
+                                    : static_cast<std::int64_t>((std::uint64_t{1} << w) - 1U);
+  switch (mode) {
+    case overflow::wrap: {
+      const std::uint64_t u = static_cast<std::uint64_t>(v) & ((std::uint64_t{1} << w) - 1U);
+      if (!is_signed) return static_cast<std::int64_t>(u);
+      const std::uint64_t sign = std::uint64_t{1} << (w - 1);
+      return static_cast<std::int64_t>(u ^ sign) - static_cast<std::int64_t>(sign);
+    }
+    case overflow::saturate: break;
+    case overflow::saturate_to_zero: return (v < lo || v > hi) ? 0 : v;
+    case overflow::saturate_symmetric:
+      if (is_signed) return v > hi ? hi : (v < -hi ? -hi : v);
+      break;
+  }
+  return v < lo ? lo : (v > hi ? hi : v);
+}
+
 /// Same as fit_to_width(v, width, is_signed, O) with the mode fixed at compile time.
 template <overflow O>
 constexpr std::int64_t fit_to_width(i128 v, int width, bool is_signed) noexcept {

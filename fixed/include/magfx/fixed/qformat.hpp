@@ -105,19 +105,32 @@ constexpr i128 shift_right_any(i128 v, int shift, rounding mode) noexcept {
 
 }  // namespace detail
 
+namespace detail {
+/// requantize() beyond its 64-bit fast path: 128-bit values, left shifts, telemetry.
+constexpr std::int64_t requantize_general(i128 raw, int raw_frac, const qformat& to,
+                                          overflow_site* site) noexcept;
+}  // namespace detail
+
 /// Requantise `raw` (a value raw * 2^-raw_frac) into format `to`: shift by raw_frac - to.frac with
 /// to.round (left shifts are exact), then fit_to_width with to.ovf. If `site` is non-null the
 /// pre-overflow value is recorded there. `to` must be valid.
-constexpr std::int64_t requantize(i128 raw, int raw_frac, const qformat& to,
-                                  overflow_site* site = nullptr) noexcept {
+[[gnu::always_inline]] constexpr std::int64_t requantize(i128 raw, int raw_frac, const qformat& to,
+                                                         overflow_site* site = nullptr) noexcept {
   const int shift = raw_frac - to.frac;
-  // 64-bit fast path, same result: shift_right's 64-bit and 128-bit forms agree on every value.
+  // 64-bit fast path, inlined (the formats are often constants, and then it folds to a few
+  // instructions); same result: shift_right's 64-bit and 128-bit forms agree on every value.
   if (site == nullptr && shift >= 0 && shift < 63 && raw >= std::numeric_limits<std::int64_t>::min() &&
       raw <= std::numeric_limits<std::int64_t>::max()) {
     const auto r64 = static_cast<std::int64_t>(raw);
-    return fit_to_width(shift > 0 ? shift_right(r64, shift, to.round) : r64, to.width, to.is_signed,
-                        to.ovf);
+    return fit_to_width64(shift > 0 ? shift_right(r64, shift, to.round) : r64, to.width,
+                          to.is_signed, to.ovf);
   }
+  return detail::requantize_general(raw, raw_frac, to, site);
+}
+
+constexpr std::int64_t detail::requantize_general(i128 raw, int raw_frac, const qformat& to,
+                                                  overflow_site* site) noexcept {
+  const int shift = raw_frac - to.frac;
   i128 v = raw;
   if (shift > 0 && shift < 63 && raw >= INT64_MIN && raw <= INT64_MAX) {
     // Common case on 64-bit registers: the same rounding rule, cheaper instructions.
