@@ -7,3 +7,6 @@ target_compile_definitions(magfx_pipeline PRIVATE
   MAGFX_SPECS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/specs"
   MAGFX_INSTALLED_SPECS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/magfx/specs")
 install(DIRECTORY specs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/magfx/specs)
+# GCC 12 reports false -Wrestrict positives on operator+(const char*, std::string&&) (GCC PR105329),
+# here in error_budget.cpp's term labels; as in vectors/.
+target_compile_options(magfx_pipeline PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "magfx/fixed/binary_angle.hpp"
+#include "magfx/fixed/cordic_lanes.hpp"
 #include "magfx/fixed/cordic_sizing.hpp"
 #include "magfx/fixed/cordic_table.hpp"
 #include "magfx/fixed/int128.hpp"
@@ -198,7 +199,7 @@ void cordic_atan2::batch_block32(const std::int32_t* y, const std::int32_t* x, s
                                  std::size_t count) const noexcept {
   // Lanes of 16 pairs: small enough that the registers of a whole block stay in vector registers
   // across all micro-rotations (no loads/stores inside the iteration loop).
-  constexpr std::size_t block = 16;
+  constexpr auto block = static_cast<std::size_t>(detail::cordic_lanes);
   const int g = cfg_.xy_guard_bits, ga = cfg_.angle_guard_bits, w = cfg_.angle_bits;
   const int n = cfg_.iterations;
   const std::uint32_t mask = w == 32 ? ~0U : (1U << w) - 1U;
@@ -225,17 +226,7 @@ void cordic_atan2::batch_block32(const std::int32_t* y, const std::int32_t* x, s
       flags[k] = (sw & 1) | (sx & 2) | (sy & 4) | (static_cast<std::int32_t>(lo == 0) << 3) |
                  (static_cast<std::int32_t>(lo == hi && lo != 0) << 4);
     }
-    for (int i = 0; i < n; ++i) {  // one micro-rotation over the block: shifts, adds, sign masks
-      const std::int32_t t = table32_[static_cast<std::size_t>(i)];
-      for (std::size_t k = 0; k < block; ++k) {
-        const std::int32_t xv = bx[k], yv = by[k];
-        const std::int32_t s = yv >> 31;  // 0 when y >= 0, -1 when y < 0
-        const std::int32_t xs = xv >> i, ys = yv >> i;
-        bx[k] = xv + ((ys ^ s) - s);
-        by[k] = yv - ((xs ^ s) - s);
-        bz[k] = bz[k] + ((t ^ s) - s);
-      }
-    }
+    detail::cordic_iterate_lanes<true>(bx, by, bz, table32_.data(), n);
     std::uint32_t res[block];
     for (std::size_t k = 0; k < block; ++k) {
       auto r = static_cast<std::int32_t>(shift_right<R>(std::int64_t{bz[k]}, ga));
@@ -283,20 +274,9 @@ inline void cordic_atan2::batch(std::span<const std::int32_t> y, std::span<const
       angle[k] = static_cast<std::uint32_t>((*this)(y[k], x[k]).angle);
     return;
   }
-  using R = rounding;
-  const std::int32_t *py = y.data(), *px = x.data();
-  std::uint32_t* pa = angle.data();
-  const std::size_t n = y.size();
-  switch (cfg_.final_rounding) {
-    case R::trunc_to_neg_inf: return batch_block32<R::trunc_to_neg_inf>(py, px, pa, n);
-    case R::trunc_to_zero: return batch_block32<R::trunc_to_zero>(py, px, pa, n);
-    case R::half_to_pos_inf: return batch_block32<R::half_to_pos_inf>(py, px, pa, n);
-    case R::half_to_zero: return batch_block32<R::half_to_zero>(py, px, pa, n);
-    case R::half_away_from_zero: return batch_block32<R::half_away_from_zero>(py, px, pa, n);
-    case R::half_to_neg_inf: return batch_block32<R::half_to_neg_inf>(py, px, pa, n);
-    case R::half_to_even: return batch_block32<R::half_to_even>(py, px, pa, n);
-    case R::half_to_odd: return batch_block32<R::half_to_odd>(py, px, pa, n);
-  }
+  with_rounding(cfg_.final_rounding, [&]<rounding R>() {
+    batch_block32<R>(y.data(), x.data(), angle.data(), y.size());
+  });
 }
 
 }  // namespace magfx::fixed

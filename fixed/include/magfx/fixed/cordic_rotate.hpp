@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "magfx/fixed/binary_angle.hpp"
+#include "magfx/fixed/cordic_lanes.hpp"
 #include "magfx/fixed/cordic_table.hpp"
 #include "magfx/fixed/int128.hpp"
 #include "magfx/fixed/rounding.hpp"
@@ -226,39 +227,13 @@ class cordic_rotate {
   std::int64_t inverse_gain_ = 0;
 };
 
-namespace detail {
-
-/// cordic_rotate::iterate(s, i) for i = 0..n-1 on 16 lanes of T (the same shifts, adds and
-/// sign masks); exact while every register fits T. GCC vector types (the auto-vectoriser does
-/// not take this loop nest reliably): plain SSE2 for int32, split into scalar pieces for int64.
-template <class T>
-inline void rotate_iterate_lanes(T* bx, T* by, T* bz, const T* table, int n) noexcept {
-  using V [[gnu::vector_size(16 * sizeof(T))]] = T;
-  V x, y, z;
-  std::memcpy(&x, bx, sizeof x);
-  std::memcpy(&y, by, sizeof y);
-  std::memcpy(&z, bz, sizeof z);
-  for (int i = 0; i < n; ++i) {
-    const T t = table[i];
-    const V m = z >> static_cast<int>(sizeof(T) * 8 - 1);  // 0 when z >= 0, -1 when z < 0
-    const V xs = x >> i, ys = y >> i;
-    x -= (ys ^ m) - m;
-    y += (xs ^ m) - m;
-    z -= (t ^ m) - m;
-  }
-  std::memcpy(bx, &x, sizeof x);
-  std::memcpy(by, &y, sizeof y);
-  std::memcpy(bz, &z, sizeof z);
-}
-
-}  // namespace detail
 
 template <class T>
 void cordic_rotate::sincos_lanes(const std::uint64_t* angle, std::int64_t* c, std::int64_t* s,
                                  std::size_t count) const noexcept {
   // Blocks of 16 lanes: the x, y, z registers of a block stay in vector registers across the
   // micro-rotations. Values fit T (see sincos_batch_uses_int32), so T arithmetic equals int64's.
-  constexpr std::size_t block = 16;
+  constexpr auto block = static_cast<std::size_t>(detail::cordic_lanes);
   const int n = cfg_.iterations;
   T table[48];
   for (int i = 0; i < n; ++i)
@@ -282,7 +257,7 @@ void cordic_rotate::sincos_lanes(const std::uint64_t* angle, std::int64_t* c, st
       by[k] = static_cast<T>(v & odd);
       bz[k] = static_cast<T>(phi * ga);
     }
-    detail::rotate_iterate_lanes(bx, by, bz, table, n);
+    detail::cordic_iterate_lanes<false>(bx, by, bz, table, n);
     finish_lanes(bx, by, c + base, s + base, m, g);  // finish_sincos: the G bits rounded off
   }
 }
@@ -290,23 +265,12 @@ void cordic_rotate::sincos_lanes(const std::uint64_t* angle, std::int64_t* c, st
 template <class T>
 void cordic_rotate::finish_lanes(const T* x, const T* y, std::int64_t* c, std::int64_t* s,
                                  std::size_t m, int g) const noexcept {
-  const auto run = [&]<rounding R>() {
+  with_rounding(cfg_.final_rounding, [&]<rounding R>() {
     for (std::size_t k = 0; k < m; ++k) {
       c[k] = shift_right<R>(std::int64_t{x[k]}, g);
       s[k] = shift_right<R>(std::int64_t{y[k]}, g);
     }
-  };
-  using R = rounding;
-  switch (cfg_.final_rounding) {
-    case R::trunc_to_neg_inf: return run.template operator()<R::trunc_to_neg_inf>();
-    case R::trunc_to_zero: return run.template operator()<R::trunc_to_zero>();
-    case R::half_to_pos_inf: return run.template operator()<R::half_to_pos_inf>();
-    case R::half_to_zero: return run.template operator()<R::half_to_zero>();
-    case R::half_away_from_zero: return run.template operator()<R::half_away_from_zero>();
-    case R::half_to_neg_inf: return run.template operator()<R::half_to_neg_inf>();
-    case R::half_to_even: return run.template operator()<R::half_to_even>();
-    case R::half_to_odd: return run.template operator()<R::half_to_odd>();
-  }
+  });
 }
 
 inline void cordic_rotate::sincos_batch(std::span<const std::uint64_t> angle,

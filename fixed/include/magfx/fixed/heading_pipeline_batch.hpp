@@ -26,36 +26,13 @@ namespace detail {
 /// Samples per block of run_batch: the block's stage arrays stay in L1.
 inline constexpr std::size_t pipeline_batch_block = 64;
 
-/// cordic_atan2::iterate(s, i) for i = 0..n-1 on 16 lanes of T; `table` holds the angle table
-/// as T. Exact while every register fits T (the caller checks). GCC vector types, as
-/// cordic_rotate's lanes.
-template <class T>
-inline void atan2_iterate_lanes(T* bx, T* by, T* bz, const T* table, int n) noexcept {
-  using V [[gnu::vector_size(16 * sizeof(T))]] = T;
-  V x, y, z;
-  std::memcpy(&x, bx, sizeof x);
-  std::memcpy(&y, by, sizeof y);
-  std::memcpy(&z, bz, sizeof z);
-  for (int i = 0; i < n; ++i) {
-    const T t = table[i];
-    const V m = y >> static_cast<int>(sizeof(T) * 8 - 1);  // 0 when y >= 0, -1 when y < 0
-    const V xs = x >> i, ys = y >> i;
-    x += (ys ^ m) - m;
-    y -= (xs ^ m) - m;
-    z += (t ^ m) - m;
-  }
-  std::memcpy(bx, &x, sizeof x);
-  std::memcpy(by, &y, sizeof y);
-  std::memcpy(bz, &z, sizeof z);
-}
-
 /// The micro-rotations of unit u on states st[0..count) in place (pre_rotate before, finish
 /// after, both scalar). Lanes of 16: int32 when the block's x registers are <= 2^28 (then
 /// |x|, |y| < 2.33 * 2^28 throughout, as cordic_atan2::batch_uses_int32 argues) and the
 /// accumulator has <= 30 bits, else int64 (validate() bounds every register by 2^62).
 inline void atan2_iterate_states(const cordic_atan2& u, cordic_atan2_state* st,
                                  std::size_t count) noexcept {
-  constexpr std::size_t lanes = 16;
+  constexpr auto lanes = static_cast<std::size_t>(cordic_lanes);
   const int n = u.config().iterations;
   const auto tab = u.angle_table();
   std::int32_t t32[48] = {};
@@ -77,7 +54,7 @@ inline void atan2_iterate_states(const cordic_atan2& u, cordic_atan2_state* st,
         by[k] = static_cast<std::int32_t>(s[k].y);
         bz[k] = static_cast<std::int32_t>(s[k].z);
       }
-      atan2_iterate_lanes(bx, by, bz, t32, n);
+      cordic_iterate_lanes<true>(bx, by, bz, t32, n);
       for (std::size_t k = 0; k < m; ++k) {
         s[k].x = bx[k];
         s[k].y = by[k];
@@ -90,7 +67,7 @@ inline void atan2_iterate_states(const cordic_atan2& u, cordic_atan2_state* st,
         by[k] = s[k].y;
         bz[k] = s[k].z;
       }
-      atan2_iterate_lanes(bx, by, bz, t64, n);
+      cordic_iterate_lanes<true>(bx, by, bz, t64, n);
       for (std::size_t k = 0; k < m; ++k) {
         s[k].x = bx[k];
         s[k].y = by[k];

@@ -133,6 +133,24 @@ constexpr std::int64_t shift_right(std::int64_t v, int shift) noexcept {
   return shift_right(v, shift, R);
 }
 
+/// f.template operator()<R>() with R = mode: one switch that turns a runtime mode into a
+/// compile-time one for a whole loop (the batch kernels).
+template <class F>
+constexpr decltype(auto) with_rounding(rounding mode, F&& f) {
+  using R = rounding;
+  switch (mode) {
+    case R::trunc_to_neg_inf: return f.template operator()<R::trunc_to_neg_inf>();
+    case R::trunc_to_zero: return f.template operator()<R::trunc_to_zero>();
+    case R::half_to_pos_inf: return f.template operator()<R::half_to_pos_inf>();
+    case R::half_to_zero: return f.template operator()<R::half_to_zero>();
+    case R::half_away_from_zero: return f.template operator()<R::half_away_from_zero>();
+    case R::half_to_neg_inf: return f.template operator()<R::half_to_neg_inf>();
+    case R::half_to_even: return f.template operator()<R::half_to_even>();
+    case R::half_to_odd: break;
+  }
+  return f.template operator()<R::half_to_odd>();
+}
+
 /// Same as shift_right(v, shift, R) for 128-bit values, mode fixed at compile time.
 template <rounding R>
 constexpr i128 shift_right(i128 v, int shift) noexcept {
