@@ -27,7 +27,7 @@ find_package(Boost 1.81 REQUIRED COMPONENTS json program_options)
 # rtl-model builds on fixed, vectors on all of them.
 add_subdirectory(fixed)
 add_subdirectory(ref)
-foreach(component pipeline rtl-model vectors hdl)
+foreach(component analysis rtl-model vectors hdl)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

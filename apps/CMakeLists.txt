@@ -3,7 +3,7 @@ file(GLOB magfx_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/magfx/
 add_executable(magfx ${magfx_app_sources})
 magfx_set_warnings(magfx)
 target_link_libraries(magfx PRIVATE magfx::ref magfx::fixed Boost::program_options Boost::json)
-foreach(optional pipeline rtl vectors hdl)
+foreach(optional analysis rtl_model vectors hdl)
   if(TARGET magfx::${optional})
     target_link_libraries(magfx PRIVATE magfx::${optional})
   endif()

@@ -11,8 +11,8 @@
 
 #include "magfx/fixed/binary_angle.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
-#include "magfx/pipeline/quantise.hpp"
-#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/analysis/quantise.hpp"
+#include "magfx/analysis/spec_json.hpp"
 #include "magfx/ref/simulator.hpp"
 
 namespace {
@@ -30,12 +30,12 @@ const fixed_data& data() {
     ref::Simulator sim(earth, ref::random_sensor(ref::RandomSensorSpec{}, earth, 1), 2);
     const ref::SimRun run = sim.run(ref::random_rotations(10000, 3));
     fixed_data out;
-    out.spec = pipeline::load_spec("default-16");
-    pipeline::reference_constants rc;
+    out.spec = analysis::load_spec("default-16");
+    analysis::reference_constants rc;
     rc.calibration[0] = run.calibration;
     rc.deviation = {0.5, -1.0, 0.7, 0.2, -0.3};
     rc.declination_deg = earth.declination_deg;
-    out.constants = pipeline::quantise(out.spec, rc);
+    out.constants = analysis::quantise(out.spec, rc);
     for (const ref::SimSample& s : run.samples) {
       fixed::pipeline_input in;
       for (int i = 0; i < 3; ++i) in.mag[0][static_cast<std::size_t>(i)] = std::llround(s.raw[i]);

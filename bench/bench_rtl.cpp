@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "magfx/fixed/heading_pipeline.hpp"
-#include "magfx/pipeline/quantise.hpp"
-#include "magfx/pipeline/spec_json.hpp"
-#include "magfx/rtl/pipelined.hpp"
-#include "magfx/rtl/serial.hpp"
+#include "magfx/analysis/quantise.hpp"
+#include "magfx/analysis/spec_json.hpp"
+#include "magfx/rtl_model/pipelined.hpp"
+#include "magfx/rtl_model/serial.hpp"
 
 namespace {
 
@@ -27,8 +27,8 @@ struct setup {
 const setup& default16() {
   static const setup s = [] {
     setup r;
-    r.spec = pipeline::load_spec("default-16");
-    r.k = pipeline::quantise(r.spec, {});
+    r.spec = analysis::load_spec("default-16");
+    r.k = analysis::quantise(r.spec, {});
     std::mt19937_64 g(2026);
     std::uniform_int_distribution<std::int64_t> mag(-32768, 32767);
     for (std::size_t i = 0; i < batch; ++i) {
@@ -64,8 +64,8 @@ void bench_model(benchmark::State& state) {
       done ? static_cast<double>(state.iterations()) / static_cast<double>(done) : 0.0;
 }
 
-void rtl_pipelined(benchmark::State& state) { bench_model<rtl::pipelined_model>(state); }
-void rtl_serial(benchmark::State& state) { bench_model<rtl::serial_model>(state); }
+void rtl_pipelined(benchmark::State& state) { bench_model<rtl_model::pipelined_model>(state); }
+void rtl_serial(benchmark::State& state) { bench_model<rtl_model::serial_model>(state); }
 
 void rtl_baseline_fixed(benchmark::State& state) {
   const setup& s = default16();

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/analysis/spec_json.hpp"
 #include "magfx/vectors/envelope.hpp"
 #include "magfx/vectors/generate.hpp"
 
@@ -18,7 +18,7 @@ constexpr std::uint64_t records = 1000000;
 
 vectors::generate_options bench_options(const std::string& scenario, const std::string& dir) {
   vectors::generate_options o;
-  o.spec = pipeline::load_spec("default-16");
+  o.spec = analysis::load_spec("default-16");
   o.constants = vectors::default_constants(o.spec);
   o.scenario = scenario;
   o.count = records;

@@ -23,7 +23,7 @@ endfunction()
 # every magfx library; realdata_ gives the label real-data.
 set(magfx_test_tiers unit exhaustive equivalence golden realdata hdl long)
 set(magfx_test_libs magfx::fixed magfx::ref)
-foreach(optional pipeline rtl vectors)
+foreach(optional analysis rtl_model vectors)
   if(TARGET magfx::${optional})
     list(APPEND magfx_test_libs magfx::${optional})
   endif()

@@ -3,13 +3,13 @@
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of every file (libssl-dev)
 find_package(Threads REQUIRED)  # generate() computes the next chunk while writing this one
 file(GLOB vectors_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-set(vectors_depends magfx::fixed magfx::ref magfx::pipeline Boost::json Boost::program_options
+set(vectors_depends magfx::fixed magfx::ref magfx::analysis Boost::json Boost::program_options
     OpenSSL::Crypto Threads::Threads)
-if(TARGET magfx::rtl)
-  list(APPEND vectors_depends magfx::rtl)
+if(TARGET magfx::rtl_model)
+  list(APPEND vectors_depends magfx::rtl_model)
 endif()
 magfx_add_library(vectors SOURCES ${vectors_sources} DEPENDS ${vectors_depends})
-if(TARGET magfx::rtl)
+if(TARGET magfx::rtl_model)
   target_compile_definitions(magfx_vectors PRIVATE MAGFX_VECTORS_HAVE_RTL=1)
 endif()
 # The vector bits must not depend on the compiler: no FMA contraction in anything computed here.

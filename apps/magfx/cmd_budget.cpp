@@ -17,15 +17,15 @@
 #include <thread>
 #include <vector>
 
-#include "magfx/pipeline/cross_check.hpp"
-#include "magfx/pipeline/cross_check_json.hpp"
-#include "magfx/pipeline/error_budget.hpp"
-#include "magfx/pipeline/spec_json.hpp"
-#include "magfx/pipeline/spec_search.hpp"
+#include "magfx/analysis/cross_check.hpp"
+#include "magfx/analysis/cross_check_json.hpp"
+#include "magfx/analysis/error_budget.hpp"
+#include "magfx/analysis/spec_json.hpp"
+#include "magfx/analysis/spec_search.hpp"
 
 namespace po = boost::program_options;
 namespace json = boost::json;
-namespace mp = magfx::pipeline;
+namespace mp = magfx::analysis;
 
 namespace magfx::app {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "magfx/hdl/generator.hpp"
-#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/analysis/spec_json.hpp"
 
 namespace po = boost::program_options;
 
@@ -34,7 +34,7 @@ int cmd_hdl(int argc, char** argv) {
     return 0;
   }
   po::notify(vm);
-  const fixed::pipeline_spec spec = pipeline::load_spec(spec_name);
+  const fixed::pipeline_spec spec = analysis::load_spec(spec_name);
   hdl::options o;
   o.version = MAGFX_VERSION;
   o.command_line = "magfx hdl --spec " + spec_name + " --arch " + arch_name + " --out " + out;

@@ -11,8 +11,8 @@
 
 #include "magfx/fixed/binary_angle.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
-#include "magfx/pipeline/quantise.hpp"
-#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/analysis/quantise.hpp"
+#include "magfx/analysis/spec_json.hpp"
 #include "magfx/ref/attitude_io.hpp"
 #include "magfx/ref/calibration_json.hpp"
 #include "magfx/ref/deviation_json.hpp"
@@ -94,14 +94,14 @@ int cmd_heading(int argc, char** argv) {
   if (!os) throw std::runtime_error(out + ": cannot open for writing");
   const bool stages = vm.count("stages") != 0;
   if (!spec_name.empty()) {
-    const fixed::pipeline_spec spec = pipeline::load_spec(spec_name);
+    const fixed::pipeline_spec spec = analysis::load_spec(spec_name);
     if (spec.sensors != 1) throw std::invalid_argument(spec_name + ": dual-sensor specs need two inputs");
-    pipeline::reference_constants rc;
+    analysis::reference_constants rc;
     rc.calibration[0] = cfg.calibration;
     rc.deviation = cfg.deviation;
     rc.declination_deg = cfg.declination_deg;
     if (!spec.deviation) rc = {{cfg.calibration}, {}, 0.0};
-    const fixed::heading_pipeline p(spec, pipeline::quantise(spec, rc));
+    const fixed::heading_pipeline p(spec, analysis::quantise(spec, rc));
     const bool from_accel = spec.attitude == fixed::attitude_source::accelerometer;
     if (from_accel && !acc.size())
       throw std::invalid_argument(spec_name + " takes its attitude from an accelerometer: give --accel");

@@ -14,12 +14,12 @@
 #include <string>
 
 #include "magfx/fixed/heading_pipeline.hpp"
-#include "magfx/pipeline/quantise.hpp"
-#include "magfx/pipeline/spec_json.hpp"
-#include "magfx/rtl/activity.hpp"
-#include "magfx/rtl/pipelined.hpp"
-#include "magfx/rtl/serial.hpp"
-#include "magfx/rtl/vcd_writer.hpp"
+#include "magfx/analysis/quantise.hpp"
+#include "magfx/analysis/spec_json.hpp"
+#include "magfx/rtl_model/activity.hpp"
+#include "magfx/rtl_model/pipelined.hpp"
+#include "magfx/rtl_model/serial.hpp"
+#include "magfx/rtl_model/vcd_writer.hpp"
 
 namespace po = boost::program_options;
 
@@ -37,7 +37,7 @@ struct options {
 };
 
 // Every register grouped by scope: "scope: name[width] ...".
-std::string register_listing(std::span<const rtl::register_info> regs) {
+std::string register_listing(std::span<const rtl_model::register_info> regs) {
   std::string out, scope;
   for (const auto& r : regs) {
     if (r.scope != scope) {
@@ -50,7 +50,7 @@ std::string register_listing(std::span<const rtl::register_info> regs) {
   return out + "\n";
 }
 
-void print_listing(const rtl::pipelined_model& m) {
+void print_listing(const rtl_model::pipelined_model& m) {
   std::printf("stages (operations loading each stage register):\n");
   for (const auto& st : m.stages()) {
     std::string ops;
@@ -60,7 +60,7 @@ void print_listing(const rtl::pipelined_model& m) {
   std::printf("\nregisters (scope: name[width]):\n%s\n", register_listing(m.registers()).c_str());
 }
 
-void print_listing(const rtl::serial_model& m) {
+void print_listing(const rtl_model::serial_model& m) {
   std::printf("microcode (address, operation, unit, argument):\n%s\n", m.program_listing().c_str());
   std::printf("registers (scope: name[width]):\n%s\n", register_listing(m.registers()).c_str());
 }
@@ -84,7 +84,7 @@ fixed::pipeline_input random_input(const fixed::pipeline_spec& s, std::mt19937_6
 template <class Model>
 int run(const fixed::pipeline_spec& spec, const options& o) {
   // Identity calibration, no deviation: the datapath's cost does not depend on the constants.
-  const fixed::pipeline_constants k = pipeline::quantise(spec, {});
+  const fixed::pipeline_constants k = analysis::quantise(spec, {});
   Model m(spec, k);
   const fixed::heading_pipeline ref(spec, k);
   std::printf("magfx rtl: spec %s, architecture %s\n\n", spec.name.c_str(),
@@ -96,18 +96,18 @@ int run(const fixed::pipeline_spec& spec, const options& o) {
   std::printf("resources:\n%s\n", m.resources().table().c_str());
   if (o.listing) print_listing(m);
 
-  rtl::activity_counter act(m.registers());
-  rtl::probe probe;
+  rtl_model::activity_counter act(m.registers());
+  rtl_model::probe probe;
   probe.activity = &act;
   std::ofstream vcd_file;
-  std::unique_ptr<rtl::vcd_writer> vcd;
+  std::unique_ptr<rtl_model::vcd_writer> vcd;
   if (!o.vcd.empty()) {
     vcd_file.open(o.vcd);
     if (!vcd_file) throw std::runtime_error("cannot write --vcd file " + o.vcd);
     std::string module = "rtl_" + spec.name;
     for (char& c : module)
       if (c == '-' || c == '.' || c == '/') c = '_';  // a plain identifier for every viewer
-    vcd = std::make_unique<rtl::vcd_writer>(vcd_file, m.registers(), module,
+    vcd = std::make_unique<rtl_model::vcd_writer>(vcd_file, m.registers(), module,
                                             "magfx rtl --spec " + spec.name + " --seed " +
                                                 std::to_string(o.seed));
     probe.vcd = vcd.get();
@@ -175,11 +175,11 @@ int cmd_rtl(int argc, char** argv) {
   }
   po::notify(vm);
   if (o.samples == 0) throw std::invalid_argument("--samples must be at least 1");
-  const auto a = rtl::parse_architecture(arch);
+  const auto a = rtl_model::parse_architecture(arch);
   if (!a) throw std::invalid_argument("--arch " + arch + ": expected pipelined or serial");
-  const fixed::pipeline_spec spec = pipeline::load_spec(spec_name);
-  return *a == rtl::architecture::pipelined ? run<rtl::pipelined_model>(spec, o)
-                                            : run<rtl::serial_model>(spec, o);
+  const fixed::pipeline_spec spec = analysis::load_spec(spec_name);
+  return *a == rtl_model::architecture::pipelined ? run<rtl_model::pipelined_model>(spec, o)
+                                            : run<rtl_model::serial_model>(spec, o);
 }
 
 }  // namespace magfx::app

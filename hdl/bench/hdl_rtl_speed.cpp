@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "magfx/fixed/heading_pipeline.hpp"
-#include "magfx/pipeline/spec_json.hpp"
-#include "magfx/rtl/pipelined.hpp"
-#include "magfx/rtl/serial.hpp"
+#include "magfx/analysis/spec_json.hpp"
+#include "magfx/rtl_model/pipelined.hpp"
+#include "magfx/rtl_model/serial.hpp"
 
 namespace {
 
@@ -36,7 +36,7 @@ int run(Model& m, const std::vector<magfx::fixed::pipeline_input>& in) {
   m.reset();
   std::size_t next = 0, done = 0;
   std::uint64_t sum = 0, cycles = 0;
-  magfx::rtl::input_port port;
+  magfx::rtl_model::input_port port;
   const auto t0 = std::chrono::steady_clock::now();
   while (done < in.size()) {
     port.valid = next < in.size();
@@ -62,7 +62,7 @@ int main(int argc, char** argv) try {
     std::fprintf(stderr, "usage: hdl_rtl_speed SPEC pipelined|serial DIR\n");
     return 2;
   }
-  const auto spec = magfx::pipeline::load_spec(argv[1]);
+  const auto spec = magfx::analysis::load_spec(argv[1]);
   const std::string arch = argv[2], dir = argv[3];
   const auto mx = read_hex(dir + "/mag_x.hex", spec.mag_bits, true);
   const auto my = read_hex(dir + "/mag_y.hex", spec.mag_bits, true);
@@ -86,11 +86,11 @@ int main(int argc, char** argv) try {
     in[r].roll = static_cast<std::uint64_t>(roll[r]);
   }
   if (arch == "pipelined") {
-    magfx::rtl::pipelined_model m(spec, k);
+    magfx::rtl_model::pipelined_model m(spec, k);
     return run(m, in);
   }
   if (arch == "serial") {
-    magfx::rtl::serial_model m(spec, k);
+    magfx::rtl_model::serial_model m(spec, k);
     return run(m, in);
   }
   throw std::invalid_argument("architecture '" + arch + "': expected pipelined or serial");

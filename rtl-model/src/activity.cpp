@@ -1,14 +1,14 @@
 // activity_counter and the probe dispatch.
-#include "magfx/rtl/activity.hpp"
+#include "magfx/rtl_model/activity.hpp"
 
 #include <algorithm>
 #include <bit>
 #include <cstdio>
 #include <numeric>
 
-#include "magfx/rtl/vcd_writer.hpp"
+#include "magfx/rtl_model/vcd_writer.hpp"
 
-namespace magfx::rtl {
+namespace magfx::rtl_model {
 
 void record(probe& p, std::uint64_t cycle, const std::uint64_t* values, std::size_t count) {
   if (p.activity != nullptr) p.activity->observe(values, count);
@@ -66,4 +66,4 @@ void activity_counter::clear() noexcept {
   edges_ = 0;
 }
 
-}  // namespace magfx::rtl
+}  // namespace magfx::rtl_model

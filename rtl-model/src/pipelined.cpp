@@ -1,12 +1,12 @@
 // pipelined_model: the stage schedule and the operations of each stage, each a call into fixed/'s
 // stage functions and CORDIC micro-steps (no arithmetic of its own).
-#include "magfx/rtl/pipelined.hpp"
+#include "magfx/rtl_model/pipelined.hpp"
 
 #include <algorithm>
 
 #include "pipelined_detail.hpp"
 
-namespace magfx::rtl {
+namespace magfx::rtl_model {
 
 using pdetail::op_name;
 
@@ -197,4 +197,4 @@ void pipelined_model::exec(const op& o, token& t) const {
   }
 }
 
-}  // namespace magfx::rtl
+}  // namespace magfx::rtl_model

@@ -1,4 +1,4 @@
-// Internal to magfx::rtl: the pipelined model's signals, operations and token (shared by
+// Internal to magfx::rtl_model: the pipelined model's signals, operations and token (shared by
 // pipelined.cpp, which steps them, and pipelined_structure.cpp, which derives registers and cost).
 #pragma once
 
@@ -6,9 +6,9 @@
 #include <iterator>
 #include <vector>
 
-#include "magfx/rtl/pipelined.hpp"
+#include "magfx/rtl_model/pipelined.hpp"
 
-namespace magfx::rtl {
+namespace magfx::rtl_model {
 
 using namespace magfx::fixed;
 
@@ -94,4 +94,4 @@ io op_io(const pipelined_model::op& o, const heading_pipeline& pl);
 i128 read_signal(const pipelined_model::token& t, grp g, int i);
 }  // namespace pdetail
 
-}  // namespace magfx::rtl
+}  // namespace magfx::rtl_model

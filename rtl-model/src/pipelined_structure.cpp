@@ -6,7 +6,7 @@
 
 #include "pipelined_detail.hpp"
 
-namespace magfx::rtl {
+namespace magfx::rtl_model {
 
 namespace pdetail {
 const char* op_name(pk k) {
@@ -389,4 +389,4 @@ resource_report pipelined_model::resources() const {
   return rep;
 }
 
-}  // namespace magfx::rtl
+}  // namespace magfx::rtl_model

@@ -1,11 +1,11 @@
 // resource_report: merging operator groups and the table printed by `magfx rtl`.
-#include "magfx/rtl/resources.hpp"
+#include "magfx/rtl_model/resources.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <tuple>
 
-namespace magfx::rtl {
+namespace magfx::rtl_model {
 
 const char* name(op_kind k) noexcept {
   switch (k) {
@@ -58,4 +58,4 @@ std::string resource_report::table() const {
   return out;
 }
 
-}  // namespace magfx::rtl
+}  // namespace magfx::rtl_model

@@ -1,13 +1,13 @@
 // serial_model: the microcode program built from the spec, one word executed per clock (each a
 // call into fixed/'s stage functions, MAC steps and CORDIC micro-steps), registers and cost.
-#include "magfx/rtl/serial.hpp"
+#include "magfx/rtl_model/serial.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <set>
 #include <utility>
 
-namespace magfx::rtl {
+namespace magfx::rtl_model {
 
 using namespace magfx::fixed;
 
@@ -236,4 +236,4 @@ std::string serial_model::program_listing() const {
   return out;
 }
 
-}  // namespace magfx::rtl
+}  // namespace magfx::rtl_model

@@ -5,9 +5,9 @@
 #include <set>
 #include <utility>
 
-#include "magfx/rtl/serial.hpp"
+#include "magfx/rtl_model/serial.hpp"
 
-namespace magfx::rtl {
+namespace magfx::rtl_model {
 
 using namespace magfx::fixed;
 
@@ -222,4 +222,4 @@ resource_report serial_model::resources() const {
   return rep;
 }
 
-}  // namespace magfx::rtl
+}  // namespace magfx::rtl_model

@@ -1,9 +1,9 @@
 // vcd_writer: header, identifier codes, value changes.
-#include "magfx/rtl/vcd_writer.hpp"
+#include "magfx/rtl_model/vcd_writer.hpp"
 
 #include <algorithm>
 
-namespace magfx::rtl {
+namespace magfx::rtl_model {
 
 namespace {
 // VCD identifiers: printable ASCII 33..126, shortest first ("!" is the clock).
@@ -73,4 +73,4 @@ void vcd_writer::observe(std::uint64_t cycle, const std::uint64_t* values, std::
   out_ << '#' << cycle * 10 + 5 << "\n0!\n";
 }
 
-}  // namespace magfx::rtl
+}  // namespace magfx::rtl_model

@@ -12,8 +12,8 @@
 #include "fixed_test_support.hpp"
 #include "magfx/fixed/cordic_rotate.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
-#include "magfx/pipeline/quantise.hpp"
-#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/analysis/quantise.hpp"
+#include "magfx/analysis/spec_json.hpp"
 
 namespace {
 
@@ -28,7 +28,7 @@ using fixed::pipeline_stages;
 fixed::pipeline_constants random_constants(const fixed::pipeline_spec& spec, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double fs = std::ldexp(1.0, spec.mag_bits - 1);
-  pipeline::reference_constants rc;
+  analysis::reference_constants rc;
   for (auto& cal : rc.calibration) {
     cal.offset = ref::Vec3(0.3 * fs * u(rng), 0.3 * fs * u(rng), 0.3 * fs * u(rng));
     for (int i = 0; i < 3; ++i)
@@ -36,7 +36,7 @@ fixed::pipeline_constants random_constants(const fixed::pipeline_spec& spec, std
   }
   rc.deviation = {2 * u(rng), 3 * u(rng), 3 * u(rng), 1.5 * u(rng), 1.5 * u(rng)};
   rc.declination_deg = 20 * u(rng);
-  return pipeline::quantise(spec, rc);
+  return analysis::quantise(spec, rc);
 }
 
 /// Random inputs over the full widths; one in eight components is an extreme of its width
@@ -84,7 +84,7 @@ std::string variant_name(const ::testing::TestParamInfo<variant>& info) {
 }
 
 fixed::pipeline_spec load_variant(const variant& v) {
-  auto spec = pipeline::load_spec(v.spec);
+  auto spec = analysis::load_spec(v.spec);
   spec.sensors = v.sensors;
   if (v.accelerometer) spec.attitude = fixed::attitude_source::accelerometer;
   return spec;
@@ -127,7 +127,7 @@ TEST_P(PipelineBatch, run_batch_equals_run_on_every_stage) {
 
 TEST_P(PipelineBatch, sincos_tables_are_used_exactly_where_they_fit) {
   const auto spec = load_variant(GetParam());
-  const auto k = pipeline::quantise(spec, {});
+  const auto k = analysis::quantise(spec, {});
   const heading_pipeline memo(spec, k), cordic(spec, k, fixed::pipeline_options{false});
   EXPECT_EQ(memo.tilt_sincos_table() != nullptr,
             spec.tilt == fixed::tilt_form::eq5_sincos && spec.attitude_bits <= 16);
@@ -197,7 +197,7 @@ TEST_P(PipelineBatch, run_batch_equals_run_on_input_extremes) {
 
 TEST_P(PipelineBatch, run_batch_rejects_out_of_range_input_like_run) {
   const auto spec = load_variant(GetParam());
-  const heading_pipeline p(spec, pipeline::quantise(spec, {}));
+  const heading_pipeline p(spec, analysis::quantise(spec, {}));
   std::vector<pipeline_input> in(70);
   in[66].mag[0][1] = std::int64_t{1} << (spec.mag_bits - 1);  // one above the maximum
   std::string want;

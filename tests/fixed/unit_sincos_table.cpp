@@ -7,8 +7,8 @@
 
 #include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/fixed/sincos_table.hpp"
-#include "magfx/pipeline/quantise.hpp"
-#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/analysis/quantise.hpp"
+#include "magfx/analysis/spec_json.hpp"
 
 namespace {
 
@@ -36,8 +36,8 @@ TEST(SincosTable, equals_the_cordic_on_every_angle_of_sized_units) {
 
 TEST(SincosTable, equals_the_cordic_on_every_angle_of_the_shipped_units) {
   for (const std::string name : {"low-power-12", "default-16", "precise-24"}) {
-    const auto spec = pipeline::load_spec(name);
-    const fixed::heading_pipeline p(spec, pipeline::quantise(spec, {}));
+    const auto spec = analysis::load_spec(name);
+    const fixed::heading_pipeline p(spec, analysis::quantise(spec, {}));
     if (fixed::sincos_table::fits(p.tilt_sincos_unit().config()))
       expect_table_equals_unit(p.tilt_sincos_unit(), name + " tilt");
     if (p.deviation_unit() != nullptr && fixed::sincos_table::fits(p.deviation_unit()->config()))

@@ -2,10 +2,10 @@
 # Verilog and Verilator against vector folders, plus one-flipped-bit checks that must fail.
 add_executable(hdl_selfcheck_vectors tools/hdl_selfcheck_vectors.cpp)
 magfx_set_warnings(hdl_selfcheck_vectors)
-target_link_libraries(hdl_selfcheck_vectors PRIVATE magfx::fixed magfx::pipeline)
+target_link_libraries(hdl_selfcheck_vectors PRIVATE magfx::fixed magfx::analysis)
 add_executable(hdl_generate tools/hdl_generate.cpp)
 magfx_set_warnings(hdl_generate)
-target_link_libraries(hdl_generate PRIVATE magfx::hdl magfx::pipeline)
+target_link_libraries(hdl_generate PRIVATE magfx::hdl magfx::analysis)
 
 # One test per simulator, shipped spec and architecture (each builds its model once and runs
 # every applicable vector set plus two one-flipped-bit copies that must fail).

@@ -6,9 +6,9 @@
 
 #include "magfx/fixed/cordic_table.hpp"
 #include "magfx/hdl/generator.hpp"
-#include "magfx/pipeline/spec_json.hpp"
-#include "magfx/rtl/pipelined.hpp"
-#include "magfx/rtl/serial.hpp"
+#include "magfx/analysis/spec_json.hpp"
+#include "magfx/rtl_model/pipelined.hpp"
+#include "magfx/rtl_model/serial.hpp"
 
 namespace {
 
@@ -23,21 +23,21 @@ const hdl::file& file_named(const hdl::design& d, const std::string& name) {
 
 TEST(HdlGenerator, latency_and_interval_equal_the_rtl_model_for_every_shipped_spec) {
   const mf::pipeline_constants k{};
-  for (const std::string& name : magfx::pipeline::shipped_spec_names()) {
-    const mf::pipeline_spec spec = magfx::pipeline::load_spec(name);
+  for (const std::string& name : magfx::analysis::shipped_spec_names()) {
+    const mf::pipeline_spec spec = magfx::analysis::load_spec(name);
     const auto p = hdl::generate(spec, hdl::architecture::pipelined, {});
-    const magfx::rtl::pipelined_model pm(spec, k);
+    const magfx::rtl_model::pipelined_model pm(spec, k);
     EXPECT_EQ(p.latency, pm.latency()) << name;
     EXPECT_EQ(p.interval, pm.cycles_per_sample()) << name;
     const auto s = hdl::generate(spec, hdl::architecture::serial, {});
-    const magfx::rtl::serial_model sm(spec, k);
+    const magfx::rtl_model::serial_model sm(spec, k);
     EXPECT_EQ(s.latency, sm.latency()) << name;
     EXPECT_EQ(s.interval, sm.cycles_per_sample()) << name;
   }
 }
 
 TEST(HdlGenerator, generated_files_carry_their_provenance) {
-  const mf::pipeline_spec spec = magfx::pipeline::load_spec("default-16");
+  const mf::pipeline_spec spec = magfx::analysis::load_spec("default-16");
   hdl::options o;
   o.command_line = "magfx hdl --spec default-16 --arch serial --out x";
   o.version = "9.9.9";
@@ -53,7 +53,7 @@ TEST(HdlGenerator, generated_files_carry_their_provenance) {
 }
 
 TEST(HdlGenerator, cordic_tables_come_from_fixed) {
-  const mf::pipeline_spec spec = magfx::pipeline::load_spec("default-16");
+  const mf::pipeline_spec spec = magfx::analysis::load_spec("default-16");
   const auto d = hdl::generate(spec, hdl::architecture::pipelined, {});
   const std::string& v = file_named(d, "magfx_heading.v").text;
   const int bits = spec.heading_bits + spec.heading_cordic.angle_guard_bits;
@@ -67,14 +67,14 @@ TEST(HdlGenerator, cordic_tables_come_from_fixed) {
 }
 
 TEST(HdlGenerator, primitives_are_embedded_in_every_design) {
-  const auto d = hdl::generate(magfx::pipeline::load_spec("low-power-12"),
+  const auto d = hdl::generate(magfx::analysis::load_spec("low-power-12"),
                                hdl::architecture::pipelined, {});
   EXPECT_EQ(file_named(d, "magfx_prims.v").text, hdl::primitives_source());
   EXPECT_NE(hdl::primitives_source().find("module magfx_requant"), std::string::npos);
 }
 
 TEST(HdlGenerator, unsupported_spec_features_are_refused_by_name) {
-  mf::pipeline_spec spec = magfx::pipeline::load_spec("default-16");
+  mf::pipeline_spec spec = magfx::analysis::load_spec("default-16");
   spec.sensors = 2;
   try {
     (void)hdl::generate(spec, hdl::architecture::pipelined, {});
@@ -82,7 +82,7 @@ TEST(HdlGenerator, unsupported_spec_features_are_refused_by_name) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("sensors = 2"), std::string::npos) << e.what();
   }
-  spec = magfx::pipeline::load_spec("default-16");
+  spec = magfx::analysis::load_spec("default-16");
   spec.attitude = mf::attitude_source::accelerometer;
   EXPECT_THROW((void)hdl::generate(spec, hdl::architecture::serial, {}), std::invalid_argument);
 }

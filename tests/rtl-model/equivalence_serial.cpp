@@ -1,6 +1,6 @@
 // The word-serial rtl-model equals fixed/'s heading_pipeline sample for sample (every intermediate,
 // ==) on MAGFX_EQUIV_SAMPLES (default 10^6) random samples per shipped spec and variant.
-#include "magfx/rtl/serial.hpp"
+#include "magfx/rtl_model/serial.hpp"
 #include "rtl_test_support.hpp"
 
 namespace {
@@ -11,7 +11,7 @@ TEST_P(SerialEquivalence, outputs_equal_fixed_pipeline_sample_for_sample) {
   const auto s = rtl_test::spec(GetParam());
   const std::uint64_t n = rtl_test::equivalence_samples();
   std::uint64_t cycles = 0;
-  EXPECT_EQ(rtl_test::run_equivalence<magfx::rtl::serial_model>(s, n, rtl_test::seed(0x5eed0002), &cycles), 0U);
+  EXPECT_EQ(rtl_test::run_equivalence<magfx::rtl_model::serial_model>(s, n, rtl_test::seed(0x5eed0002), &cycles), 0U);
   std::printf("%s: %llu samples in %llu clocks\n", s.name.c_str(), static_cast<unsigned long long>(n),
               static_cast<unsigned long long>(cycles));
 }

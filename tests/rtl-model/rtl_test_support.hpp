@@ -12,8 +12,8 @@
 #include <string>
 
 #include "magfx/fixed/heading_pipeline.hpp"
-#include "magfx/pipeline/spec_json.hpp"
-#include "magfx/rtl/clocked.hpp"
+#include "magfx/analysis/spec_json.hpp"
+#include "magfx/rtl_model/clocked.hpp"
 
 namespace rtl_test {
 
@@ -37,20 +37,20 @@ inline std::uint64_t equivalence_samples() {
 /// (accelerometer attitude source), "accel-rot-12" (low-power-12 with the accelerometer).
 inline fixed::pipeline_spec spec(const std::string& name) {
   if (name == "dual-16") {
-    auto s = pipeline::load_spec("default-16");
+    auto s = analysis::load_spec("default-16");
     s.name = name;
     s.sensors = 2;
     return s;
   }
   if (name == "accel-16" || name == "accel-rot-12") {
-    auto s = pipeline::load_spec(name == "accel-16" ? "default-16" : "low-power-12");
+    auto s = analysis::load_spec(name == "accel-16" ? "default-16" : "low-power-12");
     s.name = name;
     s.attitude = fixed::attitude_source::accelerometer;
     s.accel_bits = name == "accel-16" ? 16 : 12;
     s.attitude_cordic = {name == "accel-16" ? 18 : 14, 4, 4};
     return s;
   }
-  return pipeline::load_spec(name);
+  return analysis::load_spec(name);
 }
 
 /// Uniform raw value of a signed `bits` format, with its extremes and zero 1/8 of the time.

@@ -5,10 +5,10 @@
 #include <map>
 #include <sstream>
 
-#include "magfx/rtl/activity.hpp"
-#include "magfx/rtl/pipelined.hpp"
-#include "magfx/rtl/serial.hpp"
-#include "magfx/rtl/vcd_writer.hpp"
+#include "magfx/rtl_model/activity.hpp"
+#include "magfx/rtl_model/pipelined.hpp"
+#include "magfx/rtl_model/serial.hpp"
+#include "magfx/rtl_model/vcd_writer.hpp"
 #include "rtl_test_support.hpp"
 
 namespace {
@@ -16,10 +16,10 @@ namespace {
 using namespace magfx;
 
 template <class Model>
-std::string run_with_probe(const fixed::pipeline_spec& s, int samples, rtl::probe& p, Model& m,
+std::string run_with_probe(const fixed::pipeline_spec& s, int samples, rtl_model::probe& p, Model& m,
                            std::mt19937_64& g) {
   std::ostringstream vcd;
-  rtl::vcd_writer w(vcd, m.registers(), "top", "test");
+  rtl_model::vcd_writer w(vcd, m.registers(), "top", "test");
   p.vcd = &w;
   m.attach_probe(&p);
   int out = 0;
@@ -90,8 +90,8 @@ TEST_P(Probe, vcd_is_well_formed_with_value_changes_only_and_toggles_match_it) {
   std::mt19937_64 g(rtl_test::seed(21));
   const auto k = rtl_test::constants(s, g);
   auto check = [&](auto& m, const char* arch) {
-    rtl::activity_counter act(m.registers());
-    rtl::probe p;
+    rtl_model::activity_counter act(m.registers());
+    rtl_model::probe p;
     p.activity = &act;
     const std::string text = run_with_probe(s, 40, p, m, g);
     const parsed_vcd v = parse(text);
@@ -105,9 +105,9 @@ TEST_P(Probe, vcd_is_well_formed_with_value_changes_only_and_toggles_match_it) {
     EXPECT_EQ(act.edges(), m.cycle()) << arch;
     EXPECT_EQ(p.width_violations, 0U) << arch;
   };
-  rtl::pipelined_model pm(s, k);
+  rtl_model::pipelined_model pm(s, k);
   check(pm, "pipelined");
-  rtl::serial_model sm(s, k);
+  rtl_model::serial_model sm(s, k);
   check(sm, "serial");
 }
 
@@ -116,11 +116,11 @@ TEST_P(Probe, every_register_value_fits_its_declared_width) {
   std::mt19937_64 g(rtl_test::seed(22));
   for (int round = 0; round < 4; ++round) {
     const auto k = rtl_test::constants(s, g);
-    rtl::probe p;
-    rtl::pipelined_model pm(s, k);
+    rtl_model::probe p;
+    rtl_model::pipelined_model pm(s, k);
     pm.attach_probe(&p);
     for (int e = 0; e < 3000; ++e) pm.step({true, rtl_test::input(s, g)});
-    rtl::serial_model sm(s, k);
+    rtl_model::serial_model sm(s, k);
     sm.attach_probe(&p);
     for (int e = 0; e < 300 * sm.cycles_per_sample(); ++e) sm.step({true, rtl_test::input(s, g)});
     ASSERT_EQ(p.width_violations, 0U) << "round " << round;
@@ -131,10 +131,10 @@ TEST_P(Probe, resources_follow_the_architecture) {
   const auto s = rtl_test::spec(GetParam());
   std::mt19937_64 g(1);
   const auto k = rtl_test::constants(s, g);
-  const rtl::pipelined_model pm(s, k);
-  const rtl::serial_model sm(s, k);
+  const rtl_model::pipelined_model pm(s, k);
+  const rtl_model::serial_model sm(s, k);
   const auto rp = pm.resources(), rs = sm.resources();
-  using K = rtl::op_kind;
+  using K = rtl_model::op_kind;
   // Pipelined: 3 x 3n matrix multipliers, eq. 5 adds 2 + 5, the deviation 4; serial: one.
   const long mults = 9L * s.sensors + (s.tilt == fixed::tilt_form::eq5_sincos ? 7 : 0) + (s.deviation ? 4 : 0);
   EXPECT_EQ(rp.count(K::multiplier), mults);
@@ -154,8 +154,8 @@ TEST_P(Probe, resources_follow_the_architecture) {
 }
 
 TEST(Probe, activity_top_lists_registers_by_toggles) {
-  const std::vector<rtl::register_info> regs{{"a", "x", 8}, {"a", "y", 8}, {"b", "z", 4}};
-  rtl::activity_counter c(regs);
+  const std::vector<rtl_model::register_info> regs{{"a", "x", 8}, {"a", "y", 8}, {"b", "z", 4}};
+  rtl_model::activity_counter c(regs);
   const std::uint64_t v1[] = {0xFF, 0x01, 0x3};
   const std::uint64_t v2[] = {0x00, 0x01, 0x0};
   c.observe(v1, 3);

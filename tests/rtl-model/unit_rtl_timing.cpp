@@ -3,15 +3,15 @@
 // while not ready are not lost, reset mid-stream clears valid.
 #include <vector>
 
-#include "magfx/rtl/pipelined.hpp"
-#include "magfx/rtl/serial.hpp"
+#include "magfx/rtl_model/pipelined.hpp"
+#include "magfx/rtl_model/serial.hpp"
 #include "rtl_test_support.hpp"
 
 namespace {
 
 using namespace magfx;
-using rtl::pipelined_model;
-using rtl::serial_model;
+using rtl_model::pipelined_model;
+using rtl_model::serial_model;
 
 // docs/rtl-model.md, "Pipelined": stage of the level register, then heading and deviation.
 int pipelined_latency_formula(const fixed::pipeline_spec& s) {

@@ -7,12 +7,12 @@ src=$1
 work=$2
 rm -rf "$work"
 mkdir -p "$work"
-sources=("$src"/tests/vectors/tool/vectors_gen.cpp "$src"/pipeline/src/spec_json.cpp)
+sources=("$src"/tests/vectors/tool/vectors_gen.cpp "$src"/analysis/src/spec_json.cpp)
 for f in sha256 hex_io blocks envelope scenarios generate manifest json_text provenance cli; do
   sources+=("$src/vectors/src/$f.cpp")
 done
-flags=(-std=c++20 -ffp-contract=off -I"$src"/fixed/include -I"$src"/pipeline/include
-       -I"$src"/vectors/include -DMAGFX_SPECS_DIR=\""$src"/pipeline/specs\"
+flags=(-std=c++20 -ffp-contract=off -I"$src"/fixed/include -I"$src"/analysis/include
+       -I"$src"/vectors/include -DMAGFX_SPECS_DIR=\""$src"/specs\"
        -DMAGFX_INSTALLED_SPECS_DIR=\"/nonexistent\" -DMAGFX_VECTORS_VERSION=\"check\")
 libs=(-lboost_json -lboost_program_options -lcrypto)
 build() {  # compiler opt output

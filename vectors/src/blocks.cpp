@@ -155,7 +155,7 @@ class pipeline_block final : public block {
   error_bound bound() const override {
     error_bound b;
     b.output = "heading";
-    b.note = "pipeline bound: filled from pipeline::analyse() by the caller";
+    b.note = "pipeline bound: filled from analysis::analyse() by the caller";
     return b;
   }
   const fixed::overflow_telemetry* telemetry() const override { return &telemetry_; }

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/analysis/spec_json.hpp"
 #include "magfx/vectors/envelope.hpp"
 
 namespace magfx::vectors {
@@ -86,7 +86,7 @@ vectors_args parse_vectors_args(const std::vector<std::string>& args) {
 generate_options options_with_defaults(const vectors_args& a) {
   generate_options o;
   o.spec_arg = a.spec;
-  o.spec = pipeline::load_spec(a.spec);
+  o.spec = analysis::load_spec(a.spec);
   o.constants = default_constants(o.spec);
   o.constants_source = "default (docs/vectors.md, Default constants)";
   o.scenario = a.scenario;

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/analysis/spec_json.hpp"
 #include "magfx/vectors/hex_io.hpp"
 #include "magfx/vectors/manifest.hpp"
 #include "magfx/vectors/provenance.hpp"
@@ -201,7 +201,7 @@ generate_result generate(const generate_options& o) {
 
   manifest m;
   m.command = o.command_line;
-  m.spec_json = pipeline::spec_to_json(o.spec);
+  m.spec_json = analysis::spec_to_json(o.spec);
   m.scenario = o.scenario;
   m.block = blk->kind();
   m.seed = o.seed;

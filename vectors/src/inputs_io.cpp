@@ -1,5 +1,5 @@
 // Calibration, recording and error-bound inputs of `magfx vectors` (through magfx::ref and
-// magfx::pipeline).
+// magfx::analysis).
 #include "magfx/vectors/inputs_io.hpp"
 
 #include <Eigen/Dense>
@@ -8,8 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "magfx/pipeline/error_budget.hpp"
-#include "magfx/pipeline/quantise.hpp"
+#include "magfx/analysis/error_budget.hpp"
+#include "magfx/analysis/quantise.hpp"
 #include "magfx/ref/calibration_json.hpp"
 #include "magfx/ref/deviation_json.hpp"
 #include "magfx/ref/samples_io.hpp"
@@ -24,12 +24,12 @@ fixed::pipeline_constants constants_from_files(const fixed::pipeline_spec& spec,
                                                const std::string& calib_path,
                                                const std::string& deviation_path,
                                                double declination_deg) {
-  pipeline::reference_constants rc;
+  analysis::reference_constants rc;
   rc.calibration[0] = rc.calibration[1] = ref::read_calibration_json(calib_path);
   if (!deviation_path.empty()) rc.deviation = ref::read_deviation_json(deviation_path);
   rc.declination_deg = declination_deg;
   try {
-    return pipeline::quantise(spec, rc);
+    return analysis::quantise(spec, rc);
   } catch (const std::exception& e) {
     throw std::runtime_error(calib_path + ": " + e.what());
   }
@@ -141,8 +141,8 @@ recording load_recording(const fixed::pipeline_spec& spec, const std::string& in
 
 error_bound pipeline_error_bound(const fixed::pipeline_spec& spec,
                                  const fixed::pipeline_constants& constants, std::string* text) {
-  const pipeline::reference_constants rc = pipeline::dequantise(spec, constants);
-  pipeline::budget_conditions c;
+  const analysis::reference_constants rc = analysis::dequantise(spec, constants);
+  analysis::budget_conditions c;
   const double scale = std::ldexp(1.0, spec.mag_bits - 16);
   c.max_inclination_deg = 75.0;
   c.h_min_counts = 300.0 * scale * std::cos(75.0 * 3.14159265358979323846 / 180.0);
@@ -160,13 +160,15 @@ error_bound pipeline_error_bound(const fixed::pipeline_spec& spec,
   c.matrix_inv_norm = inv_norm;
   c.deviation = rc.deviation;
   c.declination_deg = rc.declination_deg;
-  const pipeline::error_budget b = pipeline::analyse(spec, c);
-  if (text != nullptr) *text = pipeline::budget_text(b);
+  const analysis::error_budget b = analysis::analyse(spec, c);
+  if (text != nullptr) *text = analysis::budget_text(b);
   error_bound e;
   e.known = true;
   e.lsb = b.datapath.heading_lsb;
   e.degrees = b.datapath.heading_lsb * b.lsb_deg;
   e.output = "heading";
+  // The text is part of the committed golden manifests (format magfx-vectors/1), so it keeps the
+  // name analysis::analyse had when they were made.
   e.source =
       "pipeline::analyse (docs/error-budget.md), datapath scope: fixed vs the reference "
       "on the same inputs and constants";

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "magfx/fixed/int128.hpp"
-#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/analysis/spec_json.hpp"
 #include "magfx/vectors/hex_io.hpp"
 #include "magfx/vectors/sha256.hpp"
 
@@ -168,7 +168,7 @@ replay_report replay(const replay_options& o) {
   if (o.models && inputs_ok) {
     try {
       block_params bp{
-          pipeline::parse_spec(m.spec_json, (dir / "manifest.json").string() + ": spec"),
+          analysis::parse_spec(m.spec_json, (dir / "manifest.json").string() + ": spec"),
           m.constants, m.exhaustive_bits};
       const std::unique_ptr<block> blk = make_block(m.block, bp);
       const auto& bin = blk->inputs();

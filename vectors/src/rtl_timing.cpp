@@ -1,13 +1,13 @@
-// rtl-model timing streams and replay models (compiled in when magfx::rtl exists).
+// rtl-model timing streams and replay models (compiled in when magfx::rtl_model exists).
 #include "magfx/vectors/rtl_timing.hpp"
 
 #include <stdexcept>
 
-#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/analysis/spec_json.hpp"
 
 #ifdef MAGFX_VECTORS_HAVE_RTL
-#include "magfx/rtl/pipelined.hpp"
-#include "magfx/rtl/serial.hpp"
+#include "magfx/rtl_model/pipelined.hpp"
+#include "magfx/rtl_model/serial.hpp"
 #endif
 
 namespace magfx::vectors {
@@ -30,7 +30,7 @@ std::vector<std::uint64_t> run_model(Model& m, std::span<const fixed::pipeline_i
     if (edge > limit)
       throw std::logic_error("rtl-model: outputs stopped after " + std::to_string(cycles.size()) +
                              " records");
-    rtl::input_port port;
+    rtl_model::input_port port;
     if (next < in.size()) {
       port.valid = true;
       port.data = in[next];
@@ -80,7 +80,7 @@ replay_model make_replay(const char* arch) {
     std::vector<std::vector<std::uint64_t>> words;
     names.clear();
     if (m.block != "pipeline") return words;
-    const block_params bp{pipeline::parse_spec(m.spec_json, "manifest spec"), m.constants, 8};
+    const block_params bp{analysis::parse_spec(m.spec_json, "manifest spec"), m.constants, 8};
     const auto blk = make_block("pipeline", bp);
     std::vector<fixed::pipeline_input> in(m.count);
     std::vector<std::int64_t> row(blk->inputs().size());
@@ -112,12 +112,12 @@ replay_model make_replay(const char* arch) {
 
 std::vector<cycle_source> rtl_cycle_sources(const fixed::pipeline_spec& spec,
                                             const fixed::pipeline_constants& constants) {
-  return {make_source<rtl::pipelined_model>(spec, constants, "pipelined"),
-          make_source<rtl::serial_model>(spec, constants, "serial")};
+  return {make_source<rtl_model::pipelined_model>(spec, constants, "pipelined"),
+          make_source<rtl_model::serial_model>(spec, constants, "serial")};
 }
 
 std::vector<replay_model> rtl_replay_models() {
-  return {make_replay<rtl::pipelined_model>("pipelined"), make_replay<rtl::serial_model>("serial")};
+  return {make_replay<rtl_model::pipelined_model>("pipelined"), make_replay<rtl_model::serial_model>("serial")};
 }
 
 #else

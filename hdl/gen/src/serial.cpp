@@ -1,6 +1,6 @@
 // Word-serial architecture: one CORDIC stage (vectoring/rotation muxed, one barrel shifter, the
 // tables in a ROM decoded from the program counter) and one multiplier with an accumulator, run
-// by the same microcode program as magfx::rtl::serial_model (docs/rtl-model.md): one word per
+// by the same microcode program as magfx::rtl_model::serial_model (docs/rtl-model.md): one word per
 // clock, busy while it runs, in_ready = !busy, out_valid one clock after the last word's edge.
 #include <algorithm>
 #include <sstream>

@@ -1,11 +1,11 @@
 // hdl_generate: the library call behind `magfx hdl`, as a small tool for the HDL tests (so they
-// depend only on magfx::hdl and magfx::pipeline).   hdl_generate SPEC ARCH OUTDIR [SMALL_ATAN2_BITS]
+// depend only on magfx::hdl and magfx::analysis).   hdl_generate SPEC ARCH OUTDIR [SMALL_ATAN2_BITS]
 #include <cstdio>
 #include <exception>
 #include <string>
 
 #include "magfx/hdl/generator.hpp"
-#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/analysis/spec_json.hpp"
 
 int main(int argc, char** argv) try {
   if (argc != 4 && argc != 5) {
@@ -18,7 +18,7 @@ int main(int argc, char** argv) try {
     o.small_atan2_bits = std::stoi(argv[4]);
     o.command_line += std::string(" ") + argv[4];
   }
-  const auto d = magfx::hdl::generate(magfx::pipeline::load_spec(argv[1]),
+  const auto d = magfx::hdl::generate(magfx::analysis::load_spec(argv[1]),
                                       magfx::hdl::parse_architecture(argv[2]), o);
   magfx::hdl::write_design(d, argv[3]);
   std::printf("%d %d\n", d.latency, d.interval);

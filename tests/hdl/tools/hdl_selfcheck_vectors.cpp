@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "magfx/fixed/heading_pipeline.hpp"
-#include "magfx/pipeline/spec_json.hpp"
+#include "magfx/analysis/spec_json.hpp"
 
 namespace mf = magfx::fixed;
 
@@ -52,7 +52,7 @@ int main(int argc, char** argv) try {
     std::fprintf(stderr, "usage: hdl_selfcheck_vectors SPEC COUNT SEED OUTDIR\n");
     return 2;
   }
-  const mf::pipeline_spec spec = magfx::pipeline::load_spec(argv[1]);
+  const mf::pipeline_spec spec = magfx::analysis::load_spec(argv[1]);
   const long count = std::stol(argv[2]);
   const std::uint64_t seed = std::stoull(argv[3]);
   const std::string dir = argv[4];

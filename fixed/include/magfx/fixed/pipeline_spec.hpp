@@ -1,6 +1,6 @@
 // The pipeline spec: every signal's format and every architecture choice of the fixed-point
 // heading pipeline. One spec configures fixed/, rtl-model/, the vectors, the error budget and
-// the HDL. JSON reading and writing live in magfx::pipeline (spec_json.hpp); docs/pipeline.md
+// the HDL. JSON reading and writing live in magfx::analysis (spec_json.hpp); docs/pipeline.md
 // describes each field and the datapath it configures.
 #pragma once
 

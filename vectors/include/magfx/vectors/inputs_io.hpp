@@ -12,7 +12,7 @@
 namespace magfx::vectors {
 
 /// Constants from a calibration JSON (and optional deviation JSON and declination in degrees),
-/// quantised by pipeline::quantise (refused by name if they do not fit the spec's formats).
+/// quantised by analysis::quantise (refused by name if they do not fit the spec's formats).
 fixed::pipeline_constants constants_from_files(const fixed::pipeline_spec& spec,
                                                const std::string& calib_path,
                                                const std::string& deviation_path,
@@ -28,7 +28,7 @@ recording load_recording(const fixed::pipeline_spec& spec, const std::string& in
                          const std::string& accel);
 
 /// The pipeline's datapath bound (fixed vs the reference on the same inputs and constants) from
-/// pipeline::analyse at the vector envelope (field 300..30000 counts scaled to mag_bits,
+/// analysis::analyse at the vector envelope (field 300..30000 counts scaled to mag_bits,
 /// inclination up to 75 degrees); `text` (if not null) receives the budget table.
 error_bound pipeline_error_bound(const fixed::pipeline_spec& spec,
                                  const fixed::pipeline_constants& constants, std::string* text);

@@ -24,7 +24,7 @@ struct manifest {
   std::string format = "magfx-vectors/1";
   std::string generator_version, git_revision;  ///< filled by write_manifest when empty
   std::string command;
-  std::string spec_json;  ///< canonical spec (pipeline::spec_to_json)
+  std::string spec_json;  ///< canonical spec (analysis::spec_to_json)
   std::string scenario, block;
   std::uint64_t seed = 0;
   int exhaustive_bits = 8;

@@ -1,0 +1,92 @@
+// The fully pipelined architecture: one sample per clock, every operation its own hardware, each
+// CORDIC unrolled one micro-rotation per stage. docs/rtl-model.md lists its stages and registers.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "magfx/fixed/heading_pipeline.hpp"
+#include "magfx/rtl_model/clocked.hpp"
+#include "magfx/rtl_model/resources.hpp"
+
+namespace magfx::rtl_model {
+
+/// One pipeline stage: its register name prefix and the operations that load it.
+struct stage_info {
+  int index = 0;
+  std::string name;                 ///< e.g. "s25_heading_pre"
+  std::vector<std::string> ops;     ///< operations computed between stage index-1 and index
+  long register_bits = 0;           ///< live registers of the stage, valid bit included
+};
+
+/// Cycle-accurate model of the fully pipelined datapath of one spec.
+///
+/// Timing: stage 0 is the input register. A sample offered with in_valid at edge t is captured
+/// there at edge t and leaves stage k at edge t + k; out_valid is high after edge t + latency()
+/// with that sample's result. in_ready is always high (a new sample every clock). There is no
+/// output back-pressure: a result is valid for exactly one cycle and must be taken then.
+/// reset() clears every valid bit; data registers keep their values (no reset, as in most
+/// datapaths) and load only when their stage's incoming valid is high (clock enable).
+class pipelined_model {
+ public:
+  pipelined_model(const fixed::pipeline_spec& spec, const fixed::pipeline_constants& constants);
+  ~pipelined_model();
+  pipelined_model(const pipelined_model&) = delete;
+  pipelined_model& operator=(const pipelined_model&) = delete;
+
+  /// Synchronous reset: every stage's valid bit cleared, the cycle count kept.
+  void reset() noexcept;
+  /// in_ready before the next edge: always true.
+  [[nodiscard]] static constexpr bool in_ready() noexcept { return true; }
+  /// One rising clock edge. Returns true if `in` was accepted (in.valid, since always ready).
+  /// Throws std::out_of_range (before any register changes) if an accepted input exceeds its width.
+  bool step(const input_port& in);
+  /// Registered outputs after the last edge.
+  [[nodiscard]] const output_port& output() const noexcept { return out_; }
+
+  /// Edges from acceptance to out_valid (= index of the last stage).
+  [[nodiscard]] int latency() const noexcept { return last_; }
+  /// Clocks between accepted samples at full rate.
+  [[nodiscard]] static constexpr int cycles_per_sample() noexcept { return 1; }
+  /// Edges since construction.
+  [[nodiscard]] std::uint64_t cycle() const noexcept { return cycle_; }
+
+  [[nodiscard]] const std::vector<stage_info>& stages() const noexcept { return stages_; }
+  /// Every live register (stage scope, field, width), valid bits included: what VCD and activity see.
+  [[nodiscard]] std::span<const register_info> registers() const noexcept { return regs_; }
+  /// Operators, register bits and constants of this architecture, from its stage list.
+  [[nodiscard]] resource_report resources() const;
+  /// Observers called after every edge; nullptr detaches.
+  void attach_probe(probe* p);
+  /// The bit-exact pipeline whose arithmetic the stages call.
+  [[nodiscard]] const fixed::heading_pipeline& datapath() const noexcept { return pl_; }
+
+  struct op;     // one operation of one stage (pipelined.cpp)
+  struct token;  // the registers a sample occupies as it travels (pipelined.cpp)
+  struct reg_ref;
+
+ private:
+  void exec(const op& o, token& t) const;
+  void capture();
+  void build_schedule();
+  void build_registers();
+
+  fixed::heading_pipeline pl_;
+  std::vector<op> ops_;
+  std::vector<token> slots_;  // ring: the sample in stage s is slots_[(head_ - s) & mask_]
+  std::size_t mask_ = 0, head_ = 0;
+  int last_ = 0;
+  std::uint64_t cycle_ = 0;
+  output_port out_{};
+  std::vector<stage_info> stages_;
+  std::vector<register_info> regs_;
+  std::vector<reg_ref> reg_refs_;
+  std::vector<std::uint64_t> values_;
+  probe* probe_ = nullptr;
+  std::array<std::array<std::int64_t, 6>, 3> coef_{};  // matrix row j, operand k (dual: 6)
+};
+
+}  // namespace magfx::rtl_model
