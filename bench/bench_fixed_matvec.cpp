@@ -53,7 +53,8 @@ const inputs& make_inputs() {
 // saturate: the calibration-matrix shape of the pipeline.
 void bm_matvec3_q16(benchmark::State& state) {
   const inputs& in = make_inputs();
-  const mf::mac_config cfg{{16, 14, true}, {16, 15, true},
+  const mf::mac_config cfg{{16, 14, true},
+                           {16, 15, true},
                            {16, 13, true, mf::rounding::half_to_even, mf::overflow::saturate}};
   std::size_t i = 0;
   for (auto _ : state) {

@@ -9,10 +9,10 @@
 #include <cmath>
 #include <vector>
 
-#include "magfx/fixed/binary_angle.hpp"
-#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/analysis/quantise.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/binary_angle.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/ref/simulator.hpp"
 
 namespace {
@@ -39,8 +39,10 @@ const fixed_data& data() {
     for (const ref::SimSample& s : run.samples) {
       fixed::pipeline_input in;
       for (int i = 0; i < 3; ++i) in.mag[0][static_cast<std::size_t>(i)] = std::llround(s.raw[i]);
-      in.pitch = fixed::angle_from_degrees(s.truth.attitude.pitch * 57.29577951308232, out.spec.attitude_bits);
-      in.roll = fixed::angle_from_degrees(s.truth.attitude.roll * 57.29577951308232, out.spec.attitude_bits);
+      in.pitch = fixed::angle_from_degrees(s.truth.attitude.pitch * 57.29577951308232,
+                                           out.spec.attitude_bits);
+      in.roll = fixed::angle_from_degrees(s.truth.attitude.roll * 57.29577951308232,
+                                          out.spec.attitude_bits);
       out.inputs.push_back(in);
     }
     return out;
@@ -60,7 +62,8 @@ void fixed_pipeline_default16(benchmark::State& state, bool memoise) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
 }
 BENCHMARK_CAPTURE(fixed_pipeline_default16, memo, true)->Name("fixed/pipeline/default-16");
-BENCHMARK_CAPTURE(fixed_pipeline_default16, cordic, false)->Name("fixed/pipeline/default-16/cordic");
+BENCHMARK_CAPTURE(fixed_pipeline_default16, cordic, false)
+    ->Name("fixed/pipeline/default-16/cordic");
 
 void fixed_pipeline_default16_batch(benchmark::State& state, bool memoise) {
   const fixed_data& d = data();
@@ -73,8 +76,10 @@ void fixed_pipeline_default16_batch(benchmark::State& state, bool memoise) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
 }
-BENCHMARK_CAPTURE(fixed_pipeline_default16_batch, memo, true)->Name("fixed/pipeline/default-16/batch");
-BENCHMARK_CAPTURE(fixed_pipeline_default16_batch, cordic, false)->Name("fixed/pipeline/default-16/batch-cordic");
+BENCHMARK_CAPTURE(fixed_pipeline_default16_batch, memo, true)
+    ->Name("fixed/pipeline/default-16/batch");
+BENCHMARK_CAPTURE(fixed_pipeline_default16_batch, cordic, false)
+    ->Name("fixed/pipeline/default-16/batch-cordic");
 
 void fixed_pipeline_default16_batch_headings(benchmark::State& state) {
   const fixed_data& d = data();
@@ -87,7 +92,8 @@ void fixed_pipeline_default16_batch_headings(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
 }
-BENCHMARK(fixed_pipeline_default16_batch_headings)->Name("fixed/pipeline/default-16/batch-headings");
+BENCHMARK(fixed_pipeline_default16_batch_headings)
+    ->Name("fixed/pipeline/default-16/batch-headings");
 
 /// Construction (the shared sin/cos tables already cached), and the one-time cost of a table:
 /// the tilt unit's 2^16 angles through its CORDIC.
@@ -113,6 +119,8 @@ void fixed_sincos_table_build(benchmark::State& state) {
     benchmark::DoNotOptimize(&t);
   }
 }
-BENCHMARK(fixed_sincos_table_build)->Name("fixed/sincos_table/default-16-tilt")->Unit(benchmark::kMillisecond);
+BENCHMARK(fixed_sincos_table_build)
+    ->Name("fixed/sincos_table/default-16-tilt")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -22,9 +22,15 @@ void fit_bench(benchmark::State& state, magfx::ref::FitMethod method) {
 }
 
 // ref/six_parameter is the baseline the other two are compared with (same run).
-void six(benchmark::State& s) { fit_bench(s, magfx::ref::FitMethod::six_parameter); }
-void ellipsoid(benchmark::State& s) { fit_bench(s, magfx::ref::FitMethod::ellipsoid); }
-void ellipsoid_lm(benchmark::State& s) { fit_bench(s, magfx::ref::FitMethod::ellipsoid_lm); }
+void six(benchmark::State& s) {
+  fit_bench(s, magfx::ref::FitMethod::six_parameter);
+}
+void ellipsoid(benchmark::State& s) {
+  fit_bench(s, magfx::ref::FitMethod::ellipsoid);
+}
+void ellipsoid_lm(benchmark::State& s) {
+  fit_bench(s, magfx::ref::FitMethod::ellipsoid_lm);
+}
 
 }  // namespace
 

@@ -6,9 +6,9 @@
 #include <random>
 #include <vector>
 
-#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/analysis/quantise.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/rtl_model/pipelined.hpp"
 #include "magfx/rtl_model/serial.hpp"
 
@@ -64,8 +64,12 @@ void bench_model(benchmark::State& state) {
       done ? static_cast<double>(state.iterations()) / static_cast<double>(done) : 0.0;
 }
 
-void rtl_pipelined(benchmark::State& state) { bench_model<rtl_model::pipelined_model>(state); }
-void rtl_serial(benchmark::State& state) { bench_model<rtl_model::serial_model>(state); }
+void rtl_pipelined(benchmark::State& state) {
+  bench_model<rtl_model::pipelined_model>(state);
+}
+void rtl_serial(benchmark::State& state) {
+  bench_model<rtl_model::serial_model>(state);
+}
 
 void rtl_baseline_fixed(benchmark::State& state) {
   const setup& s = default16();

@@ -12,9 +12,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "magfx/analysis/quantise.hpp"
 #include "magfx/fixed/binary_angle.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
-#include "magfx/analysis/quantise.hpp"
 #include "magfx/ref/fit.hpp"
 #include "magfx/ref/heading.hpp"
 #include "magfx/ref/heading_pipeline.hpp"
@@ -36,13 +36,13 @@ std::uint64_t splitmix(std::uint64_t x) {
 /// One sample as both models see it, with the truth where there is one.
 struct sample_case {
   fixed::pipeline_input in;
-  ref::Vec3 raw;           // the same integers as in.mag[0]
-  ref::Vec3 raw2;          // dual-sensor specs: the same integers as in.mag[1]
-  ref::Attitude att_q;     // the attitude the fixed pipeline sees, in radians (exact)
-  bool accel = false;      // attitude from the accelerometer counts in in.accel
+  ref::Vec3 raw;        // the same integers as in.mag[0]
+  ref::Vec3 raw2;       // dual-sensor specs: the same integers as in.mag[1]
+  ref::Attitude att_q;  // the attitude the fixed pipeline sees, in radians (exact)
+  bool accel = false;   // attitude from the accelerometer counts in in.accel
   bool has_truth = false;
   ref::Attitude att_true;
-  ref::Vec3 body;          // true M1 (counts)
+  ref::Vec3 body;  // true M1 (counts)
   double h_true = 0, ck_true_deg = 0, heading_true_deg = 0;
 };
 
@@ -67,16 +67,19 @@ void set_accel(const pipeline_spec& s, const ref::Vec3& f, sample_case& c) {
 }
 
 double angle_err_lsb(std::uint64_t a, int bits, double ref_deg) {
-  return ref::wrap_deg_signed(fixed::angle_to_degrees(a, bits) - ref_deg) * std::ldexp(1.0, bits) / 360.0;
+  return ref::wrap_deg_signed(fixed::angle_to_degrees(a, bits) - ref_deg) * std::ldexp(1.0, bits) /
+         360.0;
 }
 
 void compare(const pipeline_spec& s, const fixed::pipeline_stages& st, const ref::Vec3& cal,
              double lx, double ly, double ck_deg, double hd_deg, stage_errors& e) {
   const double cu = std::ldexp(1.0, -s.calibrated.frac), lu = std::ldexp(1.0, -s.level.frac);
-  const ref::Vec3 fc(static_cast<double>(st.calibrated[0]) * cu, static_cast<double>(st.calibrated[1]) * cu,
+  const ref::Vec3 fc(static_cast<double>(st.calibrated[0]) * cu,
+                     static_cast<double>(st.calibrated[1]) * cu,
                      static_cast<double>(st.calibrated[2]) * cu);
   e.calibrated.add((fc - cal).norm());
-  e.level.add(std::hypot(static_cast<double>(st.level_x) * lu - lx, static_cast<double>(st.level_y) * lu - ly));
+  e.level.add(std::hypot(static_cast<double>(st.level_x) * lu - lx,
+                         static_cast<double>(st.level_y) * lu - ly));
   e.magnetic.add(angle_err_lsb(st.magnetic_heading, s.heading_bits, ck_deg));
   e.heading.add(angle_err_lsb(st.heading, s.heading_bits, hd_deg));
 }
@@ -129,12 +132,14 @@ void evaluate(const pipeline_spec& s, const models& m, const budget_model& bm, c
   hash = hash_stages(hash, st);
   const ref::StageOutputs a = models::run(m.ref_dq, c, c.att_q);
   const ref::StageOutputs b = models::run(m.ref_exact, c, c.att_q);
-  compare(s, st, a.calibrated, a.level[0], a.level[1], a.compass_heading_deg, a.true_heading_deg, r.datapath);
+  compare(s, st, a.calibrated, a.level[0], a.level[1], a.compass_heading_deg, a.true_heading_deg,
+          r.datapath);
   compare(s, st, b.calibrated, b.level[0], b.level[1], b.compass_heading_deg, b.true_heading_deg,
           r.implementation);
   const double err = std::abs(angle_err_lsb(st.heading, s.heading_bits, a.true_heading_deg));
-  const double bound = bm.at(std::hypot(a.level[0], a.level[1]), a.calibrated.norm(),
-                             budget_scope::datapath).heading_lsb;
+  const double bound =
+      bm.at(std::hypot(a.level[0], a.level[1]), a.calibrated.norm(), budget_scope::datapath)
+          .heading_lsb;
   if (err > bound) ++r.bound_violations;
   r.worst_bound_ratio = std::max(r.worst_bound_ratio, err / bound);
   ++r.evaluated;
@@ -149,10 +154,12 @@ void evaluate(const pipeline_spec& s, const models& m, const budget_model& bm, c
   const double lsb_per_deg = std::ldexp(1.0, s.heading_bits) / 360.0;
   e.magnetic.add(ref::wrap_deg_signed(t.compass_heading_deg - c.ck_true_deg) * lsb_per_deg);
   e.heading.add(ref::wrap_deg_signed(t.true_heading_deg - c.heading_true_deg) * lsb_per_deg);
-  const auto bin = static_cast<std::size_t>(std::clamp(static_cast<int>(c.heading_true_deg), 0, 359));
+  const auto bin =
+      static_cast<std::size_t>(std::clamp(static_cast<int>(c.heading_true_deg), 0, 359));
   r.datapath_by_heading[bin] = std::max(r.datapath_by_heading[bin], err);
-  r.truth_by_heading[bin] = std::max(
-      r.truth_by_heading[bin], std::abs(angle_err_lsb(st.heading, s.heading_bits, c.heading_true_deg)));
+  r.truth_by_heading[bin] =
+      std::max(r.truth_by_heading[bin],
+               std::abs(angle_err_lsb(st.heading, s.heading_bits, c.heading_true_deg)));
 }
 
 void collect_telemetry(const fixed::overflow_telemetry& t, cross_check_result& r) {
@@ -206,10 +213,12 @@ void run_chunk(const pipeline_spec& s, const envelope& env, const budget_model& 
   std::uint64_t hash = 0xCBF29CE484222325ULL;
   for (std::uint64_t i = 0; i < n; ++i) {
     const bool corner = u() < env.corner_fraction;
-    auto sym = [&](double lim) { return corner ? (u() < 0.5 ? -lim : lim) : (2.0 * u() - 1.0) * lim; };
-    const double field = corner ? env.min_field_counts
-                                : env.min_field_counts *
-                                      std::pow(env.max_field_counts / env.min_field_counts, u());
+    auto sym = [&](double lim) {
+      return corner ? (u() < 0.5 ? -lim : lim) : (2.0 * u() - 1.0) * lim;
+    };
+    const double field =
+        corner ? env.min_field_counts
+               : env.min_field_counts * std::pow(env.max_field_counts / env.min_field_counts, u());
     const double incl = sym(env.max_inclination_deg);
     const ref::Attitude att{sym(env.max_pitch_deg) * deg, sym(env.max_roll_deg) * deg};
     // Deviation as a heading-dependent field rotation: the sensor sees compass heading CK with
@@ -233,11 +242,14 @@ void run_chunk(const pipeline_spec& s, const envelope& env, const budget_model& 
     for (int k = 0; k < 3; ++k) c.in.mag[0][static_cast<std::size_t>(k)] = std::llround(ss.raw[k]);
     c.raw = ss.raw;
     if (dual) {
-      for (int k = 0; k < 3; ++k) c.in.mag[1][static_cast<std::size_t>(k)] = std::llround(ss2.raw[k]);
+      for (int k = 0; k < 3; ++k)
+        c.in.mag[1][static_cast<std::size_t>(k)] = std::llround(ss2.raw[k]);
       c.raw2 = ss2.raw;
     }
-    if (s.attitude == fixed::attitude_source::angles) set_attitude(s, att, c);
-    else set_accel(s, ss.accel, c);
+    if (s.attitude == fixed::attitude_source::angles)
+      set_attitude(s, att, c);
+    else
+      set_accel(s, ss.accel, c);
     c.has_truth = true;
     c.att_true = att;
     c.body = ss.body_field;
@@ -274,7 +286,9 @@ void merge_into(cross_check_result& into, const cross_check_result& p) {
 
 }  // namespace
 
-double envelope::h_min() const { return min_field_counts * std::cos(max_inclination_deg * deg); }
+double envelope::h_min() const {
+  return min_field_counts * std::cos(max_inclination_deg * deg);
+}
 
 double envelope::raw_per_field() const {
   // |raw - offset| <= (1 + scale) (1 + 2 soft) |B| (misalignment is a rotation); plus the offset.
@@ -288,8 +302,8 @@ envelope default_envelope(const pipeline_spec& spec) {
   e.max_field_counts = std::min(e.max_field_counts, std::floor(room / e.raw_per_field()));
   if (e.max_field_counts < e.min_field_counts)
     throw fixed::spec_error("magnetometer.bits = " + std::to_string(spec.mag_bits) +
-                            ": the envelope's weakest field of " + std::to_string(e.min_field_counts) +
-                            " counts does not fit");
+                            ": the envelope's weakest field of " +
+                            std::to_string(e.min_field_counts) + " counts does not fit");
   return e;
 }
 
@@ -330,7 +344,8 @@ cross_check_result run_cross_check(const pipeline_spec& spec, const envelope& en
        c += static_cast<std::uint64_t>(opt.shard_count))
     mine.push_back(c);
   std::uint64_t my_samples = 0;
-  for (std::uint64_t c : mine) my_samples += std::min(opt.chunk_size, opt.samples - c * opt.chunk_size);
+  for (std::uint64_t c : mine)
+    my_samples += std::min(opt.chunk_size, opt.samples - c * opt.chunk_size);
 
   std::vector<cross_check_result> part(static_cast<std::size_t>(threads), empty_result(spec));
   std::atomic<std::size_t> next{0};
@@ -409,7 +424,8 @@ std::vector<stamped> read_stamped_csv(const std::string& path) {
     double t = 0, x = 0, y = 0, z = 0;
     if (line.empty()) continue;
     if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t, &x, &y, &z) != 4)
-      throw std::runtime_error(path + ":" + std::to_string(no) + ": expected t_s,x,y,z, got '" + line + "'");
+      throw std::runtime_error(path + ":" + std::to_string(no) + ": expected t_s,x,y,z, got '" +
+                               line + "'");
     out.push_back({t, {x, y, z}});
   }
   return out;
@@ -419,7 +435,8 @@ void fit_calibration(recording& r) {
   std::vector<ref::Vec3> raw;
   raw.reserve(r.mag.size());
   for (const auto& m : r.mag)
-    raw.emplace_back(static_cast<double>(m[0]), static_cast<double>(m[1]), static_cast<double>(m[2]));
+    raw.emplace_back(static_cast<double>(m[0]), static_cast<double>(m[1]),
+                     static_cast<double>(m[2]));
   r.calibration = ref::fit(raw, ref::FitMethod::ellipsoid_lm).calibration;
 }
 
@@ -443,8 +460,9 @@ recording load_sunsided(const std::string& dir) {
     for (int k = 0; k < 3; ++k) {
       const double c = ours[k] * counts_per_gauss;
       if (std::abs(c - std::nearbyint(c)) > 1e-3)
-        throw std::runtime_error(dir + "/hmc5883l_compass.csv:" + std::to_string(i + 2) + ": value " +
-                                 std::to_string(ours[k]) + " gauss is not a whole count at 1090/gauss");
+        throw std::runtime_error(dir + "/hmc5883l_compass.csv:" + std::to_string(i + 2) +
+                                 ": value " + std::to_string(ours[k]) +
+                                 " gauss is not a whole count at 1090/gauss");
       counts[static_cast<std::size_t>(k)] = std::llround(c);
     }
     r.mag.push_back(counts);
@@ -467,7 +485,8 @@ recording load_bazhin(const std::string& path) {
     std::istringstream ls(line);
     std::array<std::int64_t, 3> v{};
     if (!(ls >> v[0] >> v[1] >> v[2]))
-      throw std::runtime_error(path + ":" + std::to_string(no) + ": expected three integers, got '" + line + "'");
+      throw std::runtime_error(path + ":" + std::to_string(no) +
+                               ": expected three integers, got '" + line + "'");
     r.mag.push_back(v);
     r.attitude.push_back({});
   }
@@ -479,7 +498,8 @@ cross_check_result cross_check_recording(const pipeline_spec& spec, const record
                                          const envelope& env) {
   spec.validate();
   if (spec.sensors != 1 || spec.attitude != fixed::attitude_source::angles)
-    throw fixed::spec_error("cross-check of a recording needs a single-sensor spec with angle inputs");
+    throw fixed::spec_error(
+        "cross-check of a recording needs a single-sensor spec with angle inputs");
   budget_conditions bc = conditions_for(env);
   const budget_model bm(spec, bc);
   reference_constants rc;
@@ -498,9 +518,10 @@ cross_check_result cross_check_recording(const pipeline_spec& spec, const record
     for (std::size_t k = 0; k < 3; ++k) {
       const std::int64_t lim = std::int64_t{1} << (spec.mag_bits - 1);
       if (rec.mag[i][k] < -lim || rec.mag[i][k] >= lim)
-        throw std::out_of_range(rec.name + ": sample " + std::to_string(i) + " axis " + std::to_string(k) +
-                                " = " + std::to_string(rec.mag[i][k]) + " does not fit magnetometer.bits = " +
-                                std::to_string(spec.mag_bits));
+        throw std::out_of_range(
+            rec.name + ": sample " + std::to_string(i) + " axis " + std::to_string(k) + " = " +
+            std::to_string(rec.mag[i][k]) +
+            " does not fit magnetometer.bits = " + std::to_string(spec.mag_bits));
       c.raw[static_cast<int>(k)] = static_cast<double>(rec.mag[i][k]);
     }
     set_attitude(spec, rec.attitude[i], c);
@@ -519,7 +540,8 @@ std::string cross_check_table(const pipeline_spec& spec, const error_budget& b,
   if (r.source == "simulation") os << ", seed " << r.seed;
   os << "), heading LSB " << lsb_deg << " deg; H_min " << b.conditions.h_min_counts
      << " counts, |M| <= " << b.conditions.max_field_counts << " counts\n";
-  auto line = [&](const char* stage, const char* unit, double bound, const error_stats& e, double scale) {
+  auto line = [&](const char* stage, const char* unit, double bound, const error_stats& e,
+                  double scale) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "  %-11s %-6s %11.4g %11.4g %11.4g %11.4g\n", stage, unit,
                   bound * scale, e.max * scale, e.quantile(0.999) * scale, e.rms() * scale);
@@ -534,18 +556,22 @@ std::string cross_check_table(const pipeline_spec& spec, const error_budget& b,
     line("heading", "LSB", sb.heading_lsb * nb, e.heading, 1.0);
     line("heading", "deg", sb.heading_lsb * nb, e.heading, lsb_deg);
   };
-  block("datapath (fixed vs reference, same inputs and coefficients):", b.datapath, r.datapath, true);
-  block("implementation (fixed vs reference with exact coefficients, same inputs):", b.implementation,
-        r.implementation, true);
+  block("datapath (fixed vs reference, same inputs and coefficients):", b.datapath, r.datapath,
+        true);
+  block("implementation (fixed vs reference with exact coefficients, same inputs):",
+        b.implementation, r.implementation, true);
   if (r.fixed_truth.heading.count != 0) {
-    block("end to end, fixed vs truth (adds sensor quantisation and noise):", b.end_to_end, r.fixed_truth, true);
-    block("end to end, reference (exact constants and attitude) vs truth:", b.end_to_end, r.ref_truth, false);
+    block("end to end, fixed vs truth (adds sensor quantisation and noise):", b.end_to_end,
+          r.fixed_truth, true);
+    block("end to end, reference (exact constants and attitude) vs truth:", b.end_to_end,
+          r.ref_truth, false);
   }
   os << "samples over their own datapath bound: " << r.bound_violations
      << "; worst error / own bound: " << r.worst_bound_ratio << "\n";
   os << "overflow telemetry:";
   for (const auto& [k, v] : r.overflow)
-    os << ' ' << k << " " << v.saturations << " saturations " << v.wraps << " wraps /" << v.samples << ';';
+    os << ' ' << k << " " << v.saturations << " saturations " << v.wraps << " wraps /" << v.samples
+       << ';';
   os << '\n';
   return os.str();
 }

@@ -58,7 +58,8 @@ struct reader {
     if (neg) i = 1;
     if (i == s.size()) fail(key, "'" + s + "' is not an integer");
     for (; i < s.size(); ++i) {
-      if (s[i] < '0' || s[i] > '9' || r > (fixed::i128{1} << 120)) fail(key, "'" + s + "' is not an integer");
+      if (s[i] < '0' || s[i] > '9' || r > (fixed::i128{1} << 120))
+        fail(key, "'" + s + "' is not an integer");
       r = r * 10 + (s[i] - '0');
     }
     return neg ? -r : r;
@@ -210,7 +211,11 @@ json::object to_json(const error_budget& b) {
   o["end_to_end"] = bounds_json(b.end_to_end);
   json::array t;
   for (const budget_term& x : b.terms)
-    t.push_back({{"stage", x.stage}, {"scope", x.scope}, {"name", x.name}, {"value", x.value}, {"unit", x.unit}});
+    t.push_back({{"stage", x.stage},
+                 {"scope", x.scope},
+                 {"name", x.name},
+                 {"value", x.value},
+                 {"unit", x.unit}});
   o["terms"] = std::move(t);
   return o;
 }

@@ -6,10 +6,10 @@
 #include <iomanip>
 #include <map>
 #include <mutex>
-#include <thread>
-#include <tuple>
 #include <numbers>
 #include <sstream>
+#include <thread>
+#include <tuple>
 
 #include "magfx/fixed/cordic_rotate.hpp"
 #include "magfx/fixed/cordic_sizing.hpp"
@@ -82,8 +82,8 @@ double sincos_max_error(const fixed::cordic_spec& c, const qformat& trig, int an
   return r;
 }
 
-
-budget_model::budget_model(const pipeline_spec& spec, const budget_conditions& c) : s_(spec), c_(c) {
+budget_model::budget_model(const pipeline_spec& spec, const budget_conditions& c)
+    : s_(spec), c_(c) {
   s_.validate();
   // Dual sensors: calibrated = (MR1 c1 + MR2 c2) / 2 with one rounding, so each term is the mean
   // of the two sensors' terms, each within the single-sensor bound of the same envelope.
@@ -91,8 +91,10 @@ budget_model::budget_model(const pipeline_spec& spec, const budget_conditions& c
   lsb_per_deg_ = std::ldexp(1.0, s_.heading_bits) / 360.0;
   tilt_trig_err_ = sincos_err(s_.tilt_cordic, s_.trig, s_.attitude_bits);
   if (s_.attitude_bits <= max_enumerated_angle_bits)
-    tilt_trig_err_ = std::min(tilt_trig_err_, sincos_max_error(s_.tilt_cordic, s_.trig, s_.attitude_bits));
-  if (s_.deviation) dev_trig_err_ = sincos_err(s_.deviation_cordic, s_.deviation_trig, s_.heading_bits);
+    tilt_trig_err_ =
+        std::min(tilt_trig_err_, sincos_max_error(s_.tilt_cordic, s_.trig, s_.attitude_bits));
+  if (s_.deviation)
+    dev_trig_err_ = sincos_err(s_.deviation_cordic, s_.deviation_trig, s_.heading_bits);
   if (s_.tilt == fixed::tilt_form::cordic_rotation) {
     pitch_rot_.emplace(fixed::detail::rotate_config(s_.tilt_cordic, s_.calibrated.width,
                                                     s_.attitude_bits, s_.level.round));
@@ -102,7 +104,7 @@ budget_model::budget_model(const pipeline_spec& spec, const budget_conditions& c
 }
 
 stage_bounds budget_model::at(double h, double m, budget_scope scope,
-                            std::vector<budget_term>* out) const {
+                              std::vector<budget_term>* out) const {
   // Names are built only when the terms are wanted (the per-sample bound skips them).
   auto term = [&](const char* stage, const char* sc, auto&& name, double v, const char* unit) {
     if (out != nullptr) out->push_back({stage, sc, name(), v, unit});
@@ -113,21 +115,37 @@ stage_bounds budget_model::at(double h, double m, budget_scope scope,
   stage_bounds r;
   // --- calibrated: M1 = round(MR (M - MR0)), one rounding per component (exact products) ---
   double comp = round_err(s_.calibrated);
-  if (s_.matrix_accumulation.round_products) comp += 3.0 * round_err(s_.matrix_accumulation.product);
-  double cal = term("calibrated", "datapath", [&] { return std::string("requantisation to " + s_.calibrated.name() + " (3-D)"); },
-                    std::sqrt(3.0) * comp, "counts");
-  cal += term("calibrated", "datapath", [&] { return std::string("reference double arithmetic"); }, ref_rel * m, "counts");
+  if (s_.matrix_accumulation.round_products)
+    comp += 3.0 * round_err(s_.matrix_accumulation.product);
+  double cal = term(
+      "calibrated", "datapath",
+      [&] { return std::string("requantisation to " + s_.calibrated.name() + " (3-D)"); },
+      std::sqrt(3.0) * comp, "counts");
+  cal += term(
+      "calibrated", "datapath", [&] { return std::string("reference double arithmetic"); },
+      ref_rel * m, "counts");
   if (impl) {
-    cal += term("calibrated", "coefficients", [&] { return std::string("offset " + s_.offset.name() + " through MR"); },
-                c_.matrix_norm * std::sqrt(3.0) * round_err(s_.offset), "counts");
-    cal += term("calibrated", "coefficients", [&] { return std::string("matrix " + s_.matrix.name() + " x |M - MR0|"); },
-                3.0 * round_err(s_.matrix) * c_.matrix_inv_norm * m, "counts");
+    cal += term(
+        "calibrated", "coefficients",
+        [&] { return std::string("offset " + s_.offset.name() + " through MR"); },
+        c_.matrix_norm * std::sqrt(3.0) * round_err(s_.offset), "counts");
+    cal += term(
+        "calibrated", "coefficients",
+        [&] { return std::string("matrix " + s_.matrix.name() + " x |M - MR0|"); },
+        3.0 * round_err(s_.matrix) * c_.matrix_inv_norm * m, "counts");
   }
   if (e2e) {
-    cal += term("calibrated", "sensor", [&] { return std::string("ADC rounding (1/2 count per axis) through MR"); },
-                c_.matrix_norm * std::sqrt(3.0) * 0.5, "counts");
-    cal += term("calibrated", "sensor", [&] { return std::string("noise (" + fmt_num(c_.noise_sigmas) + " sd of the 3-D norm) through MR"); },
-                c_.matrix_norm * c_.noise_sigmas * c_.noise_counts, "counts");
+    cal += term(
+        "calibrated", "sensor",
+        [&] { return std::string("ADC rounding (1/2 count per axis) through MR"); },
+        c_.matrix_norm * std::sqrt(3.0) * 0.5, "counts");
+    cal += term(
+        "calibrated", "sensor",
+        [&] {
+          return std::string("noise (" + fmt_num(c_.noise_sigmas) +
+                             " sd of the 3-D norm) through MR");
+        },
+        c_.matrix_norm * c_.noise_sigmas * c_.noise_counts, "counts");
   }
   r.calibrated_counts = cal;
   // --- level: the calibrated error rotates (norm kept); tilt adds its own ---
@@ -135,43 +153,60 @@ stage_bounds budget_model::at(double h, double m, budget_scope scope,
   if (s_.tilt == fixed::tilt_form::eq5_sincos) {
     const double et = tilt_trig_err_;
     const double ep = s_.trig_product.frac < 2 * s_.trig.frac ? round_err(s_.trig_product) : 0.0;
-    const double ex = std::sqrt(2.0) * et;                       // cos, sin of pitch
-    // My2 = x (sr sp) + y cr - z (sr cp): the product errors are at most (|sr| + |sp|) et + et^2 + ep
-    // and (|sr| + |cp|) et + et^2 + ep; their squares sum to at most 2 ((1 + 1/sqrt 2) et + et^2 + ep)^2
-    // (at |sr| = 1, |sp| = |cp|); with cr's et, Cauchy-Schwarz against |M1|.
+    const double ex = std::sqrt(2.0) * et;  // cos, sin of pitch
+    // My2 = x (sr sp) + y cr - z (sr cp): the product errors are at most (|sr| + |sp|) et + et^2 +
+    // ep and (|sr| + |cp|) et + et^2 + ep; their squares sum to at most 2 ((1 + 1/sqrt 2) et + et^2
+    // + ep)^2 (at |sr| = 1, |sp| = |cp|); with cr's et, Cauchy-Schwarz against |M1|.
     const double py = (1.0 + std::sqrt(0.5)) * et + et * et + ep;
     const double ey = std::sqrt(2.0 * py * py + et * et);
-    lev += term("level", "datapath", [&] { return std::string("CORDIC sin/cos " + s_.trig.name() + " and products " +
-                    s_.trig_product.name() + " x |M1|"); },
-                std::hypot(ex, ey) * m, "counts");
+    lev += term(
+        "level", "datapath",
+        [&] {
+          return std::string("CORDIC sin/cos " + s_.trig.name() + " and products " +
+                             s_.trig_product.name() + " x |M1|");
+        },
+        std::hypot(ex, ey) * m, "counts");
     const bool rounds = s_.level.frac < s_.calibrated.frac + s_.trig.frac;
-    lev += term("level", "datapath", [&] { return std::string("requantisation to " + s_.level.name() + " (2-D)"); },
-                rounds ? std::sqrt(2.0) * round_err(s_.level) : 0.0, "counts");
+    lev += term(
+        "level", "datapath",
+        [&] { return std::string("requantisation to " + s_.level.name() + " (2-D)"); },
+        rounds ? std::sqrt(2.0) * round_err(s_.level) : 0.0, "counts");
   } else {
     const int cf = s_.calibrated.frac;
     const double e1 = pitch_rot_->error_bound_lsb(m * std::ldexp(1.0, cf)) * std::ldexp(1.0, -cf);
     const double e2 = roll_rot_->error_bound_lsb(m * std::ldexp(1.0, cf)) * std::ldexp(1.0, -cf);
-    lev += term("level", "datapath", [&] { return std::string("CORDIC rotation by pitch, then roll (2-D)"); },
-                std::hypot(e1, e1 + e2), "counts");
-    lev += term("level", "datapath", [&] { return std::string("requantisation to " + s_.level.name() + " (2-D)"); },
-                s_.level.frac < cf ? std::sqrt(2.0) * round_err(s_.level) : 0.0, "counts");
+    lev += term(
+        "level", "datapath",
+        [&] { return std::string("CORDIC rotation by pitch, then roll (2-D)"); },
+        std::hypot(e1, e1 + e2), "counts");
+    lev += term(
+        "level", "datapath",
+        [&] { return std::string("requantisation to " + s_.level.name() + " (2-D)"); },
+        s_.level.frac < cf ? std::sqrt(2.0) * round_err(s_.level) : 0.0, "counts");
   }
-  lev += term("level", "datapath", [&] { return std::string("reference double arithmetic"); }, ref_rel * m, "counts");
+  lev += term(
+      "level", "datapath", [&] { return std::string("reference double arithmetic"); }, ref_rel * m,
+      "counts");
   if (e2e) {
     const double da = 0.5 * 2.0 * std::numbers::pi / std::ldexp(1.0, s_.attitude_bits);
-    lev += term("level", "sensor", [&] { return std::string("attitude quantisation (1/2 LSB of pitch and roll) x |M1|"); },
-                2.0 * da * m, "counts");
+    lev += term(
+        "level", "sensor",
+        [&] { return std::string("attitude quantisation (1/2 LSB of pitch and roll) x |M1|"); },
+        2.0 * da * m, "counts");
   }
   r.level_counts = lev;
   // --- magnetic heading: the level error turns the vector by at most asin(e / H) ---
   const double turn = std::asin(std::min(1.0, lev / h)) / lsb_rad_;
-  double ck = term("magnetic", "datapath", [&] { return std::string("level error / H"); }, turn, "LSB");
+  double ck = term(
+      "magnetic", "datapath", [&] { return std::string("level error / H"); }, turn, "LSB");
   const auto& hc = s_.heading_cordic;
   const double mag = std::max(h - lev, 1e-9) * std::ldexp(1.0, s_.level.frac);
-  ck += term("magnetic", "datapath", [&] { return std::string("CORDIC atan2 (rounding, atan(2^-(n-1)), table, datapath)"); },
-             fixed::cordic_atan2_error_bound_lsb(s_.heading_bits, hc.iterations, hc.guard_bits,
-                                                 hc.angle_guard_bits, s_.heading_rounding, mag),
-             "LSB");
+  ck += term(
+      "magnetic", "datapath",
+      [&] { return std::string("CORDIC atan2 (rounding, atan(2^-(n-1)), table, datapath)"); },
+      fixed::cordic_atan2_error_bound_lsb(s_.heading_bits, hc.iterations, hc.guard_bits,
+                                          hc.angle_guard_bits, s_.heading_rounding, mag),
+      "LSB");
   r.magnetic_lsb = ck;
   // --- heading: CK error through Delta, Delta's own sin/cos, one rounding ---
   if (!s_.deviation) {
@@ -181,17 +216,28 @@ stage_bounds budget_model::at(double h, double m, budget_scope scope,
   const auto& d = c_.deviation;
   const double slope = std::numbers::pi / 180.0 *
                        (std::abs(d.B) + std::abs(d.C) + 2.0 * std::abs(d.D) + 2.0 * std::abs(d.E));
-  double hd = term("heading", "datapath", [&] { return std::string("CK error x (1 + |dDelta/dCK|)"); }, ck * (1.0 + slope), "LSB");
+  double hd = term(
+      "heading", "datapath", [&] { return std::string("CK error x (1 + |dDelta/dCK|)"); },
+      ck * (1.0 + slope), "LSB");
   const double coef_lsb =
       (std::abs(d.B) + std::abs(d.C) + std::abs(d.D) + std::abs(d.E)) * lsb_per_deg_;
-  hd += term("heading", "datapath", [&] { return std::string("deviation CORDIC sin/cos " + s_.deviation_trig.name() + " x |B..E|"); },
-             coef_lsb * dev_trig_err_, "LSB");
-  hd += term("heading", "datapath", [&] { return std::string("rounding of Delta + declination"); },
-             fixed::final_rounding_error_lsb(s_.deviation_rounding), "LSB");
-  hd += term("heading", "datapath", [&] { return std::string("reference double arithmetic"); }, ref_rel * std::ldexp(1.0, s_.heading_bits), "LSB");
+  hd += term(
+      "heading", "datapath",
+      [&] {
+        return std::string("deviation CORDIC sin/cos " + s_.deviation_trig.name() + " x |B..E|");
+      },
+      coef_lsb * dev_trig_err_, "LSB");
+  hd += term(
+      "heading", "datapath", [&] { return std::string("rounding of Delta + declination"); },
+      fixed::final_rounding_error_lsb(s_.deviation_rounding), "LSB");
+  hd += term(
+      "heading", "datapath", [&] { return std::string("reference double arithmetic"); },
+      ref_rel * std::ldexp(1.0, s_.heading_bits), "LSB");
   if (impl)
-    hd += term("heading", "coefficients", [&] { return std::string("A..E and declination " + s_.deviation_coef.name()); },
-               (2.0 + 2.0 * std::sqrt(2.0)) * round_err(s_.deviation_coef), "LSB");
+    hd += term(
+        "heading", "coefficients",
+        [&] { return std::string("A..E and declination " + s_.deviation_coef.name()); },
+        (2.0 + 2.0 * std::sqrt(2.0)) * round_err(s_.deviation_coef), "LSB");
   r.heading_lsb = hd;
   return r;
 }
@@ -222,9 +268,10 @@ error_budget analyse(const pipeline_spec& spec, const budget_conditions& c) {
 
 std::string budget_text(const error_budget& b) {
   std::ostringstream os;
-  os << "analytic budget at H_min = " << b.conditions.h_min_counts << " counts, |M| <= "
-     << b.conditions.max_field_counts << " counts, inclination <= "
-     << b.conditions.max_inclination_deg << " deg (LSB = " << b.lsb_deg << " deg)\n";
+  os << "analytic budget at H_min = " << b.conditions.h_min_counts
+     << " counts, |M| <= " << b.conditions.max_field_counts
+     << " counts, inclination <= " << b.conditions.max_inclination_deg
+     << " deg (LSB = " << b.lsb_deg << " deg)\n";
   for (const budget_term& t : b.terms)
     os << "  " << std::left << std::setw(11) << t.stage << std::setw(13) << t.scope << std::right
        << std::setw(12) << std::setprecision(4) << t.value << ' ' << std::left << std::setw(7)

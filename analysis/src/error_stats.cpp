@@ -48,8 +48,9 @@ double error_stats::quantile(double q) const {
   std::uint64_t cum = 0;
   for (std::size_t b = 0; b < hist.size(); ++b) {
     cum += hist[b];
-    if (cum >= need) return b == 0 ? std::min(max, std::ldexp(1.0, min_octave))
-                                   : std::min(max, bin_upper(static_cast<int>(b)));
+    if (cum >= need)
+      return b == 0 ? std::min(max, std::ldexp(1.0, min_octave))
+                    : std::min(max, bin_upper(static_cast<int>(b)));
   }
   return max;
 }

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-
 namespace magfx::analysis {
 namespace {
 
@@ -13,7 +12,8 @@ using fixed::qformat;
 /// Quantises x to f, refusing (not saturating) a value outside the format.
 std::int64_t quantise_one(double x, const qformat& f, const std::string& what, double& max_err,
                           double unit = 1.0) {
-  if (!std::isfinite(x)) throw fixed::spec_error(what + " = " + std::to_string(x) + " is not finite");
+  if (!std::isfinite(x))
+    throw fixed::spec_error(what + " = " + std::to_string(x) + " is not finite");
   const double scaled = x / unit;
   const double lo = std::ldexp(static_cast<double>(f.min_raw()), -f.frac);
   const double hi = std::ldexp(static_cast<double>(f.max_raw()), -f.frac);
@@ -28,7 +28,9 @@ std::int64_t quantise_one(double x, const qformat& f, const std::string& what, d
   return raw;
 }
 
-double lsb_per_degree(int bits) { return std::ldexp(1.0, bits) / 360.0; }
+double lsb_per_degree(int bits) {
+  return std::ldexp(1.0, bits) / 360.0;
+}
 
 }  // namespace
 
@@ -50,8 +52,8 @@ fixed::pipeline_constants quantise(const fixed::pipeline_spec& spec, const refer
     const ref::Calibration& c = r.calibration[s];
     const std::string p = "sensor[" + std::to_string(n) + "].";
     for (int i = 0; i < 3; ++i)
-      k.sensor[s].offset[static_cast<std::size_t>(i)] =
-          quantise_one(c.offset[i], spec.offset, p + "offset[" + std::to_string(i) + "]", rep.offset_counts);
+      k.sensor[s].offset[static_cast<std::size_t>(i)] = quantise_one(
+          c.offset[i], spec.offset, p + "offset[" + std::to_string(i) + "]", rep.offset_counts);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
         k.sensor[s].matrix[static_cast<std::size_t>(3 * i + j)] = quantise_one(
@@ -63,25 +65,29 @@ fixed::pipeline_constants quantise(const fixed::pipeline_spec& spec, const refer
     const std::array<double, 5> coef{r.deviation.A, r.deviation.B, r.deviation.C, r.deviation.D,
                                      r.deviation.E};
     for (std::size_t i = 0; i < 5; ++i)
-      k.deviation[i] = quantise_one(coef[i], spec.deviation_coef,
-                                    std::string("deviation.") + "ABCDE"[i], rep.deviation_lsb, unit);
+      k.deviation[i] =
+          quantise_one(coef[i], spec.deviation_coef, std::string("deviation.") + "ABCDE"[i],
+                       rep.deviation_lsb, unit);
     k.declination = quantise_one(r.declination_deg, spec.deviation_coef, "declination",
                                  rep.deviation_lsb, unit);
-  } else if (r.deviation.A != 0 || r.deviation.B != 0 || r.deviation.C != 0 ||
-             r.deviation.D != 0 || r.deviation.E != 0 || r.declination_deg != 0) {
-    throw fixed::spec_error("spec " + spec.name +
-                            " has deviation disabled, but a deviation model or declination was given");
+  } else if (r.deviation.A != 0 || r.deviation.B != 0 || r.deviation.C != 0 || r.deviation.D != 0 ||
+             r.deviation.E != 0 || r.declination_deg != 0) {
+    throw fixed::spec_error(
+        "spec " + spec.name +
+        " has deviation disabled, but a deviation model or declination was given");
   }
   if (report != nullptr) *report = rep;
   return k;
 }
 
-reference_constants dequantise(const fixed::pipeline_spec& spec, const fixed::pipeline_constants& k) {
+reference_constants dequantise(const fixed::pipeline_spec& spec,
+                               const fixed::pipeline_constants& k) {
   reference_constants r;
   for (int n = 0; n < spec.sensors; ++n) {
     const auto s = static_cast<std::size_t>(n);
     for (int i = 0; i < 3; ++i) {
-      r.calibration[s].offset[i] = fixed::to_double(k.sensor[s].offset[static_cast<std::size_t>(i)], spec.offset);
+      r.calibration[s].offset[i] =
+          fixed::to_double(k.sensor[s].offset[static_cast<std::size_t>(i)], spec.offset);
       for (int j = 0; j < 3; ++j)
         r.calibration[s].matrix(i, j) =
             fixed::to_double(k.sensor[s].matrix[static_cast<std::size_t>(3 * i + j)], spec.matrix);

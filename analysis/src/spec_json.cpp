@@ -1,4 +1,5 @@
-// Pipeline spec JSON: a strict reader (every key known, every value checked) and a canonical writer.
+// Pipeline spec JSON: a strict reader (every key known, every value checked) and a canonical
+// writer.
 #include "magfx/analysis/spec_json.hpp"
 
 #include <algorithm>
@@ -51,10 +52,10 @@ class object_reader {
 
   int integer(std::string_view key) {
     const json::value& v = get(key);
-    if (!v.is_int64() && !v.is_uint64())
-      fail(key_path(key), quoted(v) + " is not an integer");
+    if (!v.is_int64() && !v.is_uint64()) fail(key_path(key), quoted(v) + " is not an integer");
     const auto i = v.is_int64() ? v.as_int64() : static_cast<std::int64_t>(v.as_uint64());
-    if (v.is_uint64() && v.as_uint64() > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+    if (v.is_uint64() &&
+        v.as_uint64() > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
       fail(key_path(key), json::serialize(v) + " is out of range");
     if (i < std::numeric_limits<int>::min() || i > std::numeric_limits<int>::max())
       fail(key_path(key), json::serialize(v) + " is out of range");
@@ -86,8 +87,7 @@ class object_reader {
   /// Refuses keys that were not read.
   void finish() const {
     for (const auto& kv : *obj_)
-      if (!taken_.count(std::string(kv.key())))
-        fail(key_path(kv.key()), "unknown key");
+      if (!taken_.count(std::string(kv.key()))) fail(key_path(kv.key()), "unknown key");
   }
 
  private:
@@ -100,18 +100,18 @@ class object_reader {
 // The modes' names come from fixed/ (name(), parse_*()), so the JSON spelling is the library's.
 fixed::rounding read_rounding(object_reader& r, std::string_view key) {
   using fixed::rounding;
-  const std::size_t i = r.choice(
-      key, {name(rounding::trunc_to_neg_inf), name(rounding::trunc_to_zero),
-            name(rounding::half_to_pos_inf), name(rounding::half_to_zero),
-            name(rounding::half_away_from_zero), name(rounding::half_to_neg_inf),
-            name(rounding::half_to_even), name(rounding::half_to_odd)});
+  const std::size_t i =
+      r.choice(key, {name(rounding::trunc_to_neg_inf), name(rounding::trunc_to_zero),
+                     name(rounding::half_to_pos_inf), name(rounding::half_to_zero),
+                     name(rounding::half_away_from_zero), name(rounding::half_to_neg_inf),
+                     name(rounding::half_to_even), name(rounding::half_to_odd)});
   return static_cast<rounding>(i);
 }
 fixed::overflow read_overflow(object_reader& r, std::string_view key) {
   using fixed::overflow;
-  const std::size_t i = r.choice(key, {name(overflow::wrap), name(overflow::saturate),
-                                       name(overflow::saturate_to_zero),
-                                       name(overflow::saturate_symmetric)});
+  const std::size_t i =
+      r.choice(key, {name(overflow::wrap), name(overflow::saturate),
+                     name(overflow::saturate_to_zero), name(overflow::saturate_symmetric)});
   return static_cast<overflow>(i);
 }
 
@@ -148,9 +148,11 @@ std::string read_file(const std::string& path) {
 /// "line L, column C" of a byte offset, for parse errors.
 std::string position(std::string_view text, std::size_t offset) {
   offset = std::min(offset, text.size());
-  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n');
+  const auto line =
+      1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n');
   const auto last_nl = text.rfind('\n', offset == 0 ? 0 : offset - 1);
-  const std::size_t col = last_nl == std::string_view::npos || offset == 0 ? offset + 1 : offset - last_nl;
+  const std::size_t col =
+      last_nl == std::string_view::npos || offset == 0 ? offset + 1 : offset - last_nl;
   return "line " + std::to_string(line) + ", column " + std::to_string(col);
 }
 
@@ -178,7 +180,8 @@ void pretty(std::ostream& os, const json::value& v, int indent) {
   const std::string pad(static_cast<std::size_t>(indent), ' ');
   if (v.is_object() && !v.as_object().empty()) {
     const auto& o = v.as_object();
-    bool flat = std::all_of(o.begin(), o.end(), [](const auto& kv) { return !kv.value().is_object(); });
+    bool flat =
+        std::all_of(o.begin(), o.end(), [](const auto& kv) { return !kv.value().is_object(); });
     os << '{';
     bool first = true;
     for (const auto& kv : o) {
@@ -202,7 +205,8 @@ fixed::pipeline_spec parse_spec(std::string_view text, const std::string& origin
   json::stream_parser p({}, opt);
   const std::size_t used = p.write_some(text.data(), text.size(), ec);
   if (!ec) p.finish(ec);
-  if (ec) throw spec_error(origin + ": " + position(text, used) + ": invalid JSON: " + ec.message());
+  if (ec)
+    throw spec_error(origin + ": " + position(text, used) + ": invalid JSON: " + ec.message());
   const json::value root = p.release();
 
   object_reader top(root, "", origin);
@@ -246,8 +250,9 @@ fixed::pipeline_spec parse_spec(std::string_view text, const std::string& origin
   s.calibrated = read_format(top, "calibrated");
   {
     object_reader t = top.child("tilt");
-    s.tilt = t.choice("form", {"eq5_sincos", "cordic_rotation"}) == 0 ? fixed::tilt_form::eq5_sincos
-                                                                       : fixed::tilt_form::cordic_rotation;
+    s.tilt = t.choice("form", {"eq5_sincos", "cordic_rotation"}) == 0
+                 ? fixed::tilt_form::eq5_sincos
+                 : fixed::tilt_form::cordic_rotation;
     s.trig = read_format(t, "trig");
     if (s.tilt == fixed::tilt_form::eq5_sincos) s.trig_product = read_format(t, "trig_product");
     s.tilt_cordic = read_cordic(t, "cordic");
@@ -288,7 +293,8 @@ fixed::pipeline_spec load_spec(const std::string& name_or_path) {
     if (!std::filesystem::exists(shipped)) {
       std::string names;
       for (const auto& n : shipped_spec_names()) names += (names.empty() ? "" : ", ") + n;
-      throw spec_error(name_or_path + ": no such spec file, and not a shipped spec (" + names + ")");
+      throw spec_error(name_or_path + ": no such spec file, and not a shipped spec (" + names +
+                       ")");
     }
     p = shipped;
   }
@@ -310,8 +316,9 @@ std::string spec_to_json(const fixed::pipeline_spec& s) {
   o["description"] = s.description;
   o["sensors"] = s.sensors;
   o["magnetometer"] = {{"bits", s.mag_bits}};
-  json::object att{{"source", s.attitude == fixed::attitude_source::angles ? "angles" : "accelerometer"},
-                   {"bits", s.attitude_bits}};
+  json::object att{
+      {"source", s.attitude == fixed::attitude_source::angles ? "angles" : "accelerometer"},
+      {"bits", s.attitude_bits}};
   if (s.attitude == fixed::attitude_source::accelerometer) {
     att["accelerometer_bits"] = s.accel_bits;
     att["cordic"] = cordic_json(s.attitude_cordic);
@@ -323,11 +330,13 @@ std::string spec_to_json(const fixed::pipeline_spec& s) {
   json::object accumulation{{"round_products", acc.round_products}};
   if (acc.round_products) accumulation["product"] = format_json(acc.product);
   accumulation["accumulator_bits"] = acc.acc_width;
-  if (acc.acc_width != 0) accumulation["accumulator_overflow"] = std::string(fixed::name(acc.acc_ovf));
+  if (acc.acc_width != 0)
+    accumulation["accumulator_overflow"] = std::string(fixed::name(acc.acc_ovf));
   o["matrix"] = {{"coef", format_json(s.matrix)}, {"accumulation", std::move(accumulation)}};
   o["calibrated"] = format_json(s.calibrated);
-  json::object tilt{{"form", s.tilt == fixed::tilt_form::eq5_sincos ? "eq5_sincos" : "cordic_rotation"},
-                    {"trig", format_json(s.trig)}};
+  json::object tilt{
+      {"form", s.tilt == fixed::tilt_form::eq5_sincos ? "eq5_sincos" : "cordic_rotation"},
+      {"trig", format_json(s.trig)}};
   if (s.tilt == fixed::tilt_form::eq5_sincos) tilt["trig_product"] = format_json(s.trig_product);
   tilt["cordic"] = cordic_json(s.tilt_cordic);
   o["tilt"] = std::move(tilt);

@@ -25,7 +25,9 @@ double cordic_bits(const fixed::cordic_spec& c, int xy_bits, int angle_bits) {
   return 2.0 * (xy_bits + 2 + c.guard_bits) + angle_bits + c.angle_guard_bits;
 }
 
-double cost_value(const spec_cost& c, cost_model m) { return m == cost_model::bits ? c.bits : c.area; }
+double cost_value(const spec_cost& c, cost_model m) {
+  return m == cost_model::bits ? c.bits : c.area;
+}
 
 /// Implementation bound in degrees, or +inf if the spec is not valid.
 double bound_deg(const pipeline_spec& s, const budget_conditions& bc) {
@@ -72,10 +74,11 @@ budget_conditions conditions(const search_options& opt) {
 spec_knobs generous(int mag_bits) {
   spec_knobs k;
   k.heading_bits = 26;
-  k.field_frac = std::min(16, 30 - mag_bits);  // level width mag_bits + 2 + frac <= 32 (atan2 input)
+  k.field_frac =
+      std::min(16, 30 - mag_bits);  // level width mag_bits + 2 + frac <= 32 (atan2 input)
   k.offset_frac = 12;
   k.matrix_frac = 30;
-  k.trig_frac = 24;                 // CORDIC sin/cos: width + guard bits <= 30
+  k.trig_frac = 24;  // CORDIC sin/cos: width + guard bits <= 30
   k.tilt_cordic = {30, 4, 14};
   k.heading_cordic = {32, 8, 12};
   k.deviation_trig_frac = 22;
@@ -97,7 +100,8 @@ search_point point(const spec_knobs& k, const search_options& opt, const budget_
 
 /// Greedy descent for one target (the cut with the best cost saving per bound increase first);
 /// every accepted point is appended to `path`.
-search_point descend(const search_options& opt, std::vector<search_point>& path, std::size_t& evaluated) {
+search_point descend(const search_options& opt, std::vector<search_point>& path,
+                     std::size_t& evaluated) {
   const budget_conditions bc = conditions(opt);
   search_point cur = point(generous(opt.mag_bits), opt, bc, evaluated);
   if (cur.bound_deg * opt.margin > opt.target_deg) return cur;
@@ -149,7 +153,8 @@ spec_cost cost_of(const pipeline_spec& s) {
   const int centred = std::max(s.mag_bits + s.offset.frac, s.offset.width) + 1;
   const int mac_sum = s.matrix.width + centred + 2;
   // Calibration: 3 offset subtractions, 9 multipliers, 6 adders, the three outputs.
-  c.area += 3.0 * centred + 9.0 * s.matrix.width * centred + 6.0 * mac_sum + 3.0 * s.calibrated.width;
+  c.area +=
+      3.0 * centred + 9.0 * s.matrix.width * centred + 6.0 * mac_sum + 3.0 * s.calibrated.width;
   c.bits += 3.0 * s.offset.width + 9.0 * s.matrix.width + 3.0 * centred + 3.0 * s.calibrated.width;
   if (s.tilt == fixed::tilt_form::eq5_sincos) {
     c.area += 2.0 * cordic_cost(s.tilt_cordic, s.trig.width, s.attitude_bits);
@@ -160,7 +165,8 @@ spec_cost cost_of(const pipeline_spec& s) {
   } else {
     c.area += 2.0 * cordic_cost(s.tilt_cordic, s.calibrated.width + 1, s.attitude_bits);
     c.area += 4.0 * (s.calibrated.width + 1) * 30.0 + 2.0 * s.level.width;  // gain constants
-    c.bits += 2.0 * cordic_bits(s.tilt_cordic, s.calibrated.width + 1, s.attitude_bits) + 2.0 * s.level.width;
+    c.bits += 2.0 * cordic_bits(s.tilt_cordic, s.calibrated.width + 1, s.attitude_bits) +
+              2.0 * s.level.width;
   }
   c.area += cordic_cost(s.heading_cordic, s.level.width, s.heading_bits) + s.heading_bits;
   c.bits += cordic_bits(s.heading_cordic, s.level.width, s.heading_bits) + s.heading_bits;
@@ -174,7 +180,8 @@ spec_cost cost_of(const pipeline_spec& s) {
   return c;
 }
 
-pipeline_spec spec_from_knobs(const spec_knobs& k, int mag_bits, int attitude_bits, const std::string& name) {
+pipeline_spec spec_from_knobs(const spec_knobs& k, int mag_bits, int attitude_bits,
+                              const std::string& name) {
   pipeline_spec s;
   s.name = name;
   s.description = "found by magfx budget --target-deg";
@@ -195,7 +202,8 @@ pipeline_spec spec_from_knobs(const spec_knobs& k, int mag_bits, int attitude_bi
   s.heading_rounding = hte;
   s.deviation = true;
   // Coefficients and declination up to +-180 degrees = 2^(W-1) LSB: W + 1 integer bits.
-  s.deviation_coef = {k.heading_bits + 1 + k.deviation_coef_frac, k.deviation_coef_frac, true, hte, sat};
+  s.deviation_coef = {k.heading_bits + 1 + k.deviation_coef_frac, k.deviation_coef_frac, true, hte,
+                      sat};
   s.deviation_trig = {k.deviation_trig_frac + 2, k.deviation_trig_frac, true, hte, sat};
   s.deviation_cordic = {k.deviation_cordic[0], k.deviation_cordic[1], k.deviation_cordic[2]};
   s.deviation_rounding = hte;

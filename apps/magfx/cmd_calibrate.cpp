@@ -19,8 +19,7 @@ int cmd_calibrate(int argc, char** argv) {
       "magnetometer samples (x y z per line, comma or blank separated, '#' comments, optional\n"
       "header; a header naming x, y, z selects those columns, e.g. t_s,x,y,z)");
   std::string in, out, method_name = "ellipsoid-lm";
-  opts.add_options()("help,h", "show this help")(
-      "in", po::value(&in)->required(), "samples file")(
+  opts.add_options()("help,h", "show this help")("in", po::value(&in)->required(), "samples file")(
       "method", po::value(&method_name)->default_value(method_name),
       "six (the paper's eq. 10-19), ellipsoid (algebraic), ellipsoid-lm (refined)")(
       "out", po::value(&out), "write the calibration JSON here")(
@@ -56,10 +55,11 @@ int cmd_calibrate(int argc, char** argv) {
     std::printf("  %s [%.6f, %.6f, %.6f]\n", i == 0 ? "matrix       " : "             ",
                 c.matrix(i, 0), c.matrix(i, 1), c.matrix(i, 2));
   std::printf("  field_radius  %.6g\n", c.field_radius);
-  std::printf("  residual spread %.3f %%, fit error %.3f %%, coverage %.1f %% of %d cells, "
-              "condition number %.3g",
-              r.quality.residual_spread_pct, r.quality.fit_error_pct, 100 * r.quality.coverage,
-              ref::coverage_cells, r.quality.condition_number);
+  std::printf(
+      "  residual spread %.3f %%, fit error %.3f %%, coverage %.1f %% of %d cells, "
+      "condition number %.3g",
+      r.quality.residual_spread_pct, r.quality.fit_error_pct, 100 * r.quality.coverage,
+      ref::coverage_cells, r.quality.condition_number);
   if (r.method == ref::FitMethod::ellipsoid_lm) std::printf(", %d LM iterations", r.iterations);
   std::printf("\n");
   if (!out.empty()) {

@@ -1,7 +1,7 @@
 // magfx cordic: exhaustive/sampled accuracy runs of the bit-exact CORDIC atan2 (--sweep) and the
 // generator of docs/cordic-accuracy.md (--table).
-#include <boost/program_options.hpp>
 #include <algorithm>
+#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -82,9 +82,10 @@ void table_rows(std::ostream& os, int bits, unsigned threads, std::uint64_t rows
        << " pairs (even rows uniform over the full range, odd rows octave-stratified over "
           "|v| in [2^"
        << (bits - 8) << ", 2^" << bits << ")), plus 49 corner pairs; seed " << seed << ".\n\n";
-  os << "| n | G | Ga | max err, \\|v\\| >= 2^" << bits - 2 << " (LSB) | (deg) | max err, \\|v\\| >= 2^"
-     << bits - 6 << " (LSB) | (deg) | RMS, \\|v\\| >= 2^" << bits - 6
-     << " (LSB) | budget at 2^" << bits - 2 << " (LSB) | above budget |\n"
+  os << "| n | G | Ga | max err, \\|v\\| >= 2^" << bits - 2
+     << " (LSB) | (deg) | max err, \\|v\\| >= 2^" << bits - 6
+     << " (LSB) | (deg) | RMS, \\|v\\| >= 2^" << bits - 6 << " (LSB) | budget at 2^" << bits - 2
+     << " (LSB) | above budget |\n"
      << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::vector<mf::cordic_atan2_config> cfgs;
   for (int dn : {-4, -2, 0, 2}) {
@@ -107,9 +108,9 @@ void table_rows(std::ostream& os, int bits, unsigned threads, std::uint64_t rows
     const mf::cordic_atan2 atan2{c};
     const auto r = run(atan2, threads, exhaustive, rows, seed, false);
     const double big = r.max_error_from(bits - 2), small = r.max_error_from(bits - 6);
-    const double bound = mf::cordic_atan2_error_bound_lsb(c.angle_bits, c.iterations,
-                                                          c.xy_guard_bits, c.angle_guard_bits,
-                                                          c.final_rounding, std::ldexp(1.0, bits - 2));
+    const double bound = mf::cordic_atan2_error_bound_lsb(
+        c.angle_bits, c.iterations, c.xy_guard_bits, c.angle_guard_bits, c.final_rounding,
+        std::ldexp(1.0, bits - 2));
     char line[400];
     const bool is_def = c.iterations == def.iterations && c.xy_guard_bits == def.xy_guard_bits &&
                         c.angle_guard_bits == def.angle_guard_bits;

@@ -5,8 +5,8 @@
 #include <iostream>
 #include <string>
 
-#include "magfx/hdl/generator.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/hdl/generator.hpp"
 
 namespace po = boost::program_options;
 
@@ -20,13 +20,13 @@ int cmd_hdl(int argc, char** argv) {
       "Generates magfx_prims.v, magfx_heading.v (top module magfx_heading),\n"
       "tb_magfx_heading.sv and, pipelined, tb_magfx_blocks.sv (docs/hdl.md);\n"
       "prints latency and interval");
-  opts.add_options()("help,h", "show this help")
-      ("spec", po::value(&spec_name)->required(), "shipped spec name (default-16) or JSON file")
-      ("arch", po::value(&arch_name)->default_value("pipelined"), "pipelined or serial")
-      ("out", po::value(&out)->required(), "output folder (created if missing)")
-      ("small-atan2-bits", po::value(&small_bits)->default_value(0),
-       "pipelined: also put magfx_atan2_small (the heading CORDIC with inputs this wide) into\n"
-       "tb_magfx_blocks.sv, for `magfx vectors --scenario exhaustive --bits N` sets");
+  opts.add_options()("help,h", "show this help")("spec", po::value(&spec_name)->required(),
+                                                 "shipped spec name (default-16) or JSON file")(
+      "arch", po::value(&arch_name)->default_value("pipelined"), "pipelined or serial")(
+      "out", po::value(&out)->required(), "output folder (created if missing)")(
+      "small-atan2-bits", po::value(&small_bits)->default_value(0),
+      "pipelined: also put magfx_atan2_small (the heading CORDIC with inputs this wide) into\n"
+      "tb_magfx_blocks.sv, for `magfx vectors --scenario exhaustive --bits N` sets");
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, opts), vm);
   if (vm.count("help")) {

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "magfx/fixed/binary_angle.hpp"
-#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/analysis/quantise.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/binary_angle.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/ref/attitude_io.hpp"
 #include "magfx/ref/calibration_json.hpp"
 #include "magfx/ref/deviation_json.hpp"
@@ -46,20 +46,20 @@ int cmd_heading(int argc, char** argv) {
       "declination\n"
       "Axes: x forward, y right, z down (docs/conventions.md); headings in degrees in [0, 360).\n"
       "Options");
-  opts.add_options()("help,h", "show this help")
-      ("calib", po::value(&calib)->required(), "calibration JSON (magfx calibrate --out)")
-      ("in", po::value(&in)->required(), "magnetometer samples, x y z per line (raw units)")
-      ("attitude", po::value(&attitude), "pitch roll in degrees per line, one per sample")
-      ("accel", po::value(&accel), "accelerometer x y z per line (specific force, level = 0 0 -g)")
-      ("out", po::value(&out)->required(), "output file, one line per sample")
-      ("declination", po::value(&declination)->default_value(0.0),
-       "magnetic declination in degrees, east positive")
-      ("deviation", po::value(&deviation), "deviation JSON with keys A..E in degrees (eq. 4)")
-      ("stages", "also write every stage: magnetic and compass heading, pitch, roll, M1, M2")
-      ("spec", po::value(&spec_name),
-       "run the bit-exact pipeline of this spec (shipped name or JSON file) instead of the "
-       "reference: samples must be integer counts; attitude in degrees is rounded to the spec's "
-       "binary angles; output adds the raw heading");
+  opts.add_options()("help,h", "show this help")("calib", po::value(&calib)->required(),
+                                                 "calibration JSON (magfx calibrate --out)")(
+      "in", po::value(&in)->required(), "magnetometer samples, x y z per line (raw units)")(
+      "attitude", po::value(&attitude), "pitch roll in degrees per line, one per sample")(
+      "accel", po::value(&accel), "accelerometer x y z per line (specific force, level = 0 0 -g)")(
+      "out", po::value(&out)->required(), "output file, one line per sample")(
+      "declination", po::value(&declination)->default_value(0.0),
+      "magnetic declination in degrees, east positive")(
+      "deviation", po::value(&deviation), "deviation JSON with keys A..E in degrees (eq. 4)")(
+      "stages", "also write every stage: magnetic and compass heading, pitch, roll, M1, M2")(
+      "spec", po::value(&spec_name),
+      "run the bit-exact pipeline of this spec (shipped name or JSON file) instead of the "
+      "reference: samples must be integer counts; attitude in degrees is rounded to the spec's "
+      "binary angles; output adds the raw heading");
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, opts), vm);
   if (vm.count("help")) {
@@ -86,8 +86,8 @@ int cmd_heading(int argc, char** argv) {
     acc = ref::read_samples(accel);
   const std::size_t n_tilt = att.empty() ? acc.size() : att.size();
   if (n_tilt != mag.size())
-    throw std::invalid_argument(tilt_file + " has " + std::to_string(n_tilt) +
-                                " samples but " + in + " has " + std::to_string(mag.size()) +
+    throw std::invalid_argument(tilt_file + " has " + std::to_string(n_tilt) + " samples but " +
+                                in + " has " + std::to_string(mag.size()) +
                                 ": they must match line for line");
 
   std::ofstream os(out);
@@ -95,7 +95,8 @@ int cmd_heading(int argc, char** argv) {
   const bool stages = vm.count("stages") != 0;
   if (!spec_name.empty()) {
     const fixed::pipeline_spec spec = analysis::load_spec(spec_name);
-    if (spec.sensors != 1) throw std::invalid_argument(spec_name + ": dual-sensor specs need two inputs");
+    if (spec.sensors != 1)
+      throw std::invalid_argument(spec_name + ": dual-sensor specs need two inputs");
     analysis::reference_constants rc;
     rc.calibration[0] = cfg.calibration;
     rc.deviation = cfg.deviation;
@@ -104,7 +105,8 @@ int cmd_heading(int argc, char** argv) {
     const fixed::heading_pipeline p(spec, analysis::quantise(spec, rc));
     const bool from_accel = spec.attitude == fixed::attitude_source::accelerometer;
     if (from_accel && !acc.size())
-      throw std::invalid_argument(spec_name + " takes its attitude from an accelerometer: give --accel");
+      throw std::invalid_argument(spec_name +
+                                  " takes its attitude from an accelerometer: give --accel");
     os << "# magfx heading --spec " << spec.name << " --calib " << calib << " --in " << in << "\n"
        << (stages ? "# heading_deg heading_raw magnetic_raw correction pitch_raw roll_raw "
                     "m1x m1y m1z m2x m2y (raw, formats in docs/pipeline.md)\n"
@@ -115,7 +117,8 @@ int cmd_heading(int argc, char** argv) {
         x.mag[0][static_cast<std::size_t>(a)] = raw_count(mag[i][a], spec.mag_bits, in, i + 1, a);
       if (from_accel) {
         for (int a = 0; a < 3; ++a)
-          x.accel[static_cast<std::size_t>(a)] = raw_count(acc[i][a], spec.accel_bits, accel, i + 1, a);
+          x.accel[static_cast<std::size_t>(a)] =
+              raw_count(acc[i][a], spec.accel_bits, accel, i + 1, a);
       } else {
         const ref::Attitude t = att.empty() ? ref::attitude_from_accel(acc[i]) : att[i];
         x.pitch = fixed::angle_from_degrees(ref::rad2deg(t.pitch), spec.attitude_bits);
@@ -137,8 +140,9 @@ int cmd_heading(int argc, char** argv) {
   os << "# magfx heading --calib " << calib << " --in " << in
      << (att.empty() ? " --accel " : " --attitude ") << tilt_file << " --declination "
      << declination << (deviation.empty() ? "" : " --deviation " + deviation) << "\n";
-  os << (stages ? "# heading_deg magnetic_deg compass_deg pitch_deg roll_deg m1x m1y m1z m2x m2y m2z\n"
-                : "# heading_deg\n");
+  os << (stages
+             ? "# heading_deg magnetic_deg compass_deg pitch_deg roll_deg m1x m1y m1z m2x m2y m2z\n"
+             : "# heading_deg\n");
   char buf[512];
   for (std::size_t i = 0; i < mag.size(); ++i) {
     ref::StageOutputs s;
@@ -150,9 +154,8 @@ int cmd_heading(int argc, char** argv) {
     if (stages)
       std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f %.6f %.6f %.9g %.9g %.9g %.9g %.9g %.9g\n",
                     s.true_heading_deg, s.magnetic_heading_deg, s.compass_heading_deg,
-                    ref::rad2deg(s.attitude.pitch), ref::rad2deg(s.attitude.roll),
-                    s.calibrated.x(), s.calibrated.y(), s.calibrated.z(), s.level.x(), s.level.y(),
-                    s.level.z());
+                    ref::rad2deg(s.attitude.pitch), ref::rad2deg(s.attitude.roll), s.calibrated.x(),
+                    s.calibrated.y(), s.calibrated.z(), s.level.x(), s.level.y(), s.level.z());
     else
       std::snprintf(buf, sizeof buf, "%.6f\n", s.true_heading_deg);
     os << buf;

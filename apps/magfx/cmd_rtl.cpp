@@ -1,7 +1,6 @@
 // magfx rtl: the cycle-accurate rtl-model of a spec in one architecture: latency, throughput,
 // resources, switching activity and a bit-exact check against fixed/ on a seeded random run.
 #include <boost/program_options.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -13,9 +12,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/analysis/quantise.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/rtl_model/activity.hpp"
 #include "magfx/rtl_model/pipelined.hpp"
 #include "magfx/rtl_model/serial.hpp"
@@ -55,7 +54,8 @@ void print_listing(const rtl_model::pipelined_model& m) {
   for (const auto& st : m.stages()) {
     std::string ops;
     for (const auto& o : st.ops) ops.append(ops.empty() ? "" : " + ").append(o);
-    std::printf("  %3d %-28s %5ld bits  %s\n", st.index, st.name.c_str(), st.register_bits, ops.c_str());
+    std::printf("  %3d %-28s %5ld bits  %s\n", st.index, st.name.c_str(), st.register_bits,
+                ops.c_str());
   }
   std::printf("\nregisters (scope: name[width]):\n%s\n", register_listing(m.registers()).c_str());
 }
@@ -107,9 +107,9 @@ int run(const fixed::pipeline_spec& spec, const options& o) {
     std::string module = "rtl_" + spec.name;
     for (char& c : module)
       if (c == '-' || c == '.' || c == '/') c = '_';  // a plain identifier for every viewer
-    vcd = std::make_unique<rtl_model::vcd_writer>(vcd_file, m.registers(), module,
-                                            "magfx rtl --spec " + spec.name + " --seed " +
-                                                std::to_string(o.seed));
+    vcd = std::make_unique<rtl_model::vcd_writer>(
+        vcd_file, m.registers(), module,
+        "magfx rtl --spec " + spec.name + " --seed " + std::to_string(o.seed));
     probe.vcd = vcd.get();
   }
   m.attach_probe(&probe);
@@ -128,7 +128,8 @@ int run(const fixed::pipeline_spec& spec, const options& o) {
     if (expect.empty() || m.output().stages->heading != expect.front()) {
       if (++mismatches <= 5)
         std::fprintf(stderr, "mismatch at output %llu, cycle %llu\n",
-                     static_cast<unsigned long long>(received), static_cast<unsigned long long>(m.cycle()));
+                     static_cast<unsigned long long>(received),
+                     static_cast<unsigned long long>(m.cycle()));
     }
     if (!expect.empty()) expect.pop_front();
     if (++received == o.vcd_samples && vcd) {
@@ -137,17 +138,20 @@ int run(const fixed::pipeline_spec& spec, const options& o) {
     }
   }
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("activity (seed %llu, %llu random samples):\n%s\n", static_cast<unsigned long long>(o.seed),
-              static_cast<unsigned long long>(o.samples), act.summary(o.samples, o.top).c_str());
+  std::printf("activity (seed %llu, %llu random samples):\n%s\n",
+              static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.samples),
+              act.summary(o.samples, o.top).c_str());
   if (!o.vcd.empty())
     std::printf("VCD: %s (first %llu samples, %zu registers)\n", o.vcd.c_str(),
                 static_cast<unsigned long long>(o.vcd_samples), m.registers().size());
   std::printf("simulated %llu samples in %llu clocks, %.3f s (with activity counting)\n",
-              static_cast<unsigned long long>(o.samples), static_cast<unsigned long long>(m.cycle()), sec);
+              static_cast<unsigned long long>(o.samples),
+              static_cast<unsigned long long>(m.cycle()), sec);
   std::printf("register widths: %llu values outside their declared width\n",
               static_cast<unsigned long long>(probe.width_violations));
   std::printf("equivalence with fixed/: %llu samples, %llu mismatches (%s)\n",
-              static_cast<unsigned long long>(o.samples), static_cast<unsigned long long>(mismatches),
+              static_cast<unsigned long long>(o.samples),
+              static_cast<unsigned long long>(mismatches),
               mismatches == 0 ? "bit-exact" : "FAILED");
   return mismatches == 0 && probe.width_violations == 0 ? 0 : 1;
 }
@@ -158,8 +162,8 @@ int cmd_rtl(int argc, char** argv) {
   options o;
   std::string spec_name = "default-16", arch = "pipelined";
   po::options_description desc("magfx rtl: cycle-accurate rtl-model of a pipeline spec\noptions");
-  desc.add_options()("help,h", "this help")(
-      "spec", po::value(&spec_name)->default_value(spec_name), "shipped spec name or JSON file")(
+  desc.add_options()("help,h", "this help")("spec", po::value(&spec_name)->default_value(spec_name),
+                                            "shipped spec name or JSON file")(
       "arch", po::value(&arch)->default_value(arch), "pipelined | serial")(
       "samples", po::value(&o.samples)->default_value(o.samples), "random samples to simulate")(
       "seed", po::value(&o.seed)->default_value(o.seed), "random seed of the inputs")(
@@ -179,7 +183,7 @@ int cmd_rtl(int argc, char** argv) {
   if (!a) throw std::invalid_argument("--arch " + arch + ": expected pipelined or serial");
   const fixed::pipeline_spec spec = analysis::load_spec(spec_name);
   return *a == rtl_model::architecture::pipelined ? run<rtl_model::pipelined_model>(spec, o)
-                                            : run<rtl_model::serial_model>(spec, o);
+                                                  : run<rtl_model::serial_model>(spec, o);
 }
 
 }  // namespace magfx::app

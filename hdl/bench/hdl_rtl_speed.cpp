@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/rtl_model/pipelined.hpp"
 #include "magfx/rtl_model/serial.hpp"
 
@@ -26,7 +26,8 @@ std::vector<std::int64_t> read_hex(const std::string& path, int width, bool is_s
     if (line.empty() || line.rfind("//", 0) == 0) continue;
     const std::uint64_t w = std::stoull(line, nullptr, 16);
     // Sign-extend through unsigned arithmetic: (w ^ sign) - sign.
-    v.push_back(is_signed ? static_cast<std::int64_t>((w ^ sign) - sign) : static_cast<std::int64_t>(w));
+    v.push_back(is_signed ? static_cast<std::int64_t>((w ^ sign) - sign)
+                          : static_cast<std::int64_t>(w));
   }
   return v;
 }

@@ -40,21 +40,29 @@ int main(int argc, char** argv) try {
   const auto mx = read_hex(dir + "/mag_x.hex"), my = read_hex(dir + "/mag_y.hex");
   const auto mz = read_hex(dir + "/mag_z.hex"), pitch = read_hex(dir + "/pitch.hex");
   const auto roll = read_hex(dir + "/roll.hex"), off = read_hex(dir + "/const_offset.hex");
-  const auto mat = read_hex(dir + "/const_matrix.hex"), dev = read_hex(dir + "/const_deviation.hex");
+  const auto mat = read_hex(dir + "/const_matrix.hex"),
+             dev = read_hex(dir + "/const_deviation.hex");
   const std::size_t n = mx.size();
   auto ctx = std::make_unique<VerilatedContext>();
   auto m = std::make_unique<Vmagfx_heading>(ctx.get());
   m->off_x = static_cast<std::uint32_t>(off[0]);
   m->off_y = static_cast<std::uint32_t>(off[1]);
   m->off_z = static_cast<std::uint32_t>(off[2]);
-  m->mr0 = static_cast<std::uint32_t>(mat[0]); m->mr1 = static_cast<std::uint32_t>(mat[1]);
-  m->mr2 = static_cast<std::uint32_t>(mat[2]); m->mr3 = static_cast<std::uint32_t>(mat[3]);
-  m->mr4 = static_cast<std::uint32_t>(mat[4]); m->mr5 = static_cast<std::uint32_t>(mat[5]);
-  m->mr6 = static_cast<std::uint32_t>(mat[6]); m->mr7 = static_cast<std::uint32_t>(mat[7]);
+  m->mr0 = static_cast<std::uint32_t>(mat[0]);
+  m->mr1 = static_cast<std::uint32_t>(mat[1]);
+  m->mr2 = static_cast<std::uint32_t>(mat[2]);
+  m->mr3 = static_cast<std::uint32_t>(mat[3]);
+  m->mr4 = static_cast<std::uint32_t>(mat[4]);
+  m->mr5 = static_cast<std::uint32_t>(mat[5]);
+  m->mr6 = static_cast<std::uint32_t>(mat[6]);
+  m->mr7 = static_cast<std::uint32_t>(mat[7]);
   m->mr8 = static_cast<std::uint32_t>(mat[8]);
-  m->dev_a = static_cast<std::uint32_t>(dev[0]); m->dev_b = static_cast<std::uint32_t>(dev[1]);
-  m->dev_c = static_cast<std::uint32_t>(dev[2]); m->dev_d = static_cast<std::uint32_t>(dev[3]);
-  m->dev_e = static_cast<std::uint32_t>(dev[4]); m->decl = static_cast<std::uint32_t>(dev[5]);
+  m->dev_a = static_cast<std::uint32_t>(dev[0]);
+  m->dev_b = static_cast<std::uint32_t>(dev[1]);
+  m->dev_c = static_cast<std::uint32_t>(dev[2]);
+  m->dev_d = static_cast<std::uint32_t>(dev[3]);
+  m->dev_e = static_cast<std::uint32_t>(dev[4]);
+  m->decl = static_cast<std::uint32_t>(dev[5]);
   auto tick = [&] {
     m->clk = 0;
     m->eval();

@@ -30,9 +30,13 @@ Mat3 rot_z(double a) {
   return r;
 }
 
-Mat3 tilt_rotation(const Attitude& a) { return rot_x(a.roll) * rot_y(a.pitch); }
+Mat3 tilt_rotation(const Attitude& a) {
+  return rot_x(a.roll) * rot_y(a.pitch);
+}
 
-Mat3 body_to_level(const Pose& p) { return rot_z(p.heading) * tilt_rotation(p.attitude); }
+Mat3 body_to_level(const Pose& p) {
+  return rot_z(p.heading) * tilt_rotation(p.attitude);
+}
 
 Pose pose_from_rotation(const Mat3& r) {
   const double err = (r.transpose() * r - Mat3::Identity()).norm();
@@ -68,7 +72,9 @@ Vec3 gravity_body(const Attitude& a) {
   return {-std::sin(a.pitch) * cg, std::sin(a.roll), std::cos(a.pitch) * cg};
 }
 
-Vec3 accel_at_rest(const Attitude& a, double g) { return -g * gravity_body(a); }
+Vec3 accel_at_rest(const Attitude& a, double g) {
+  return -g * gravity_body(a);
+}
 
 Attitude attitude_from_accel(const Vec3& f) {
   const double n = f.norm();

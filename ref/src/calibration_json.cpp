@@ -41,8 +41,8 @@ std::string calibration_to_json(const FitResult& r) {
   std::ostringstream s;
   s << "{\n";
   s << "  \"method\": \"" << to_string(r.method) << "\",\n";
-  s << "  \"offset\": [" << num(c.offset(0)) << ", " << num(c.offset(1)) << ", "
-    << num(c.offset(2)) << "],\n";
+  s << "  \"offset\": [" << num(c.offset(0)) << ", " << num(c.offset(1)) << ", " << num(c.offset(2))
+    << "],\n";
   s << "  \"matrix\": [\n";
   for (int i = 0; i < 3; ++i)
     s << "    [" << num(c.matrix(i, 0)) << ", " << num(c.matrix(i, 1)) << ", "
@@ -76,8 +76,9 @@ Calibration parse_calibration_json(const std::string& text, const std::string& n
 
   const auto& method = member(o, name, "method");
   if (!method.is_string() || !parse_fit_method(std::string(method.as_string())))
-    fail(name, "method", "expected \"six\", \"ellipsoid\" or \"ellipsoid-lm\", found " +
-                             boost::json::serialize(method));
+    fail(name, "method",
+         "expected \"six\", \"ellipsoid\" or \"ellipsoid-lm\", found " +
+             boost::json::serialize(method));
 
   Calibration c;
   const auto& offset = member(o, name, "offset");

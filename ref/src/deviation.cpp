@@ -25,7 +25,9 @@ double DeviationModel::delta(double ck) const {
   return regressors(ck) * c;
 }
 
-double DeviationModel::apply(double ck) const { return wrap_deg(ck + delta(ck)); }
+double DeviationModel::apply(double ck) const {
+  return wrap_deg(ck + delta(ck));
+}
 
 DeviationFit fit_deviation(std::span<const SwingPoint> swing) {
   const auto n = static_cast<Eigen::Index>(swing.size());

@@ -32,8 +32,8 @@ DeviationModel parse_deviation_json(const std::string& text, const std::string& 
     const boost::json::value* x = o.if_contains(keys[i]);
     if (x == nullptr) throw std::runtime_error(name + ": key '" + keys[i] + "': missing");
     if (!x->is_number())
-      throw std::runtime_error(name + ": key '" + keys[i] + "': not a number: " +
-                               boost::json::serialize(*x));
+      throw std::runtime_error(name + ": key '" + keys[i] +
+                               "': not a number: " + boost::json::serialize(*x));
     c[i] = x->to_number<double>();
     if (!std::isfinite(c[i]))
       throw std::runtime_error(name + ": key '" + keys[i] + "': not a finite number");

@@ -13,12 +13,14 @@
 
 namespace magfx::ref {
 
-
 std::string_view to_string(FitMethod method) {
   switch (method) {
-    case FitMethod::six_parameter: return "six";
-    case FitMethod::ellipsoid: return "ellipsoid";
-    case FitMethod::ellipsoid_lm: return "ellipsoid-lm";
+    case FitMethod::six_parameter:
+      return "six";
+    case FitMethod::ellipsoid:
+      return "ellipsoid";
+    case FitMethod::ellipsoid_lm:
+      return "ellipsoid-lm";
   }
   return "?";
 }
@@ -35,9 +37,12 @@ std::size_t min_samples(FitMethod method) {
 
 FitResult fit(const std::vector<Vec3>& raw, FitMethod method, const FitOptions& options) {
   switch (method) {
-    case FitMethod::six_parameter: return fit_six_parameter(raw, options);
-    case FitMethod::ellipsoid: return fit_ellipsoid(raw, options);
-    case FitMethod::ellipsoid_lm: return fit_ellipsoid_lm(raw, options);
+    case FitMethod::six_parameter:
+      return fit_six_parameter(raw, options);
+    case FitMethod::ellipsoid:
+      return fit_ellipsoid(raw, options);
+    case FitMethod::ellipsoid_lm:
+      return fit_ellipsoid_lm(raw, options);
   }
   throw std::invalid_argument("fit: unknown method");
 }
@@ -62,7 +67,8 @@ Frame check_and_frame(const std::vector<Vec3>& raw, FitMethod method, const FitO
   f.scale = std::sqrt(cov.trace());
   if (!(f.scale > 0))
     throw FitError(FitRefusal::poor_coverage, "all samples are equal: the sensor did not move");
-  const Vec3 lambda = Eigen::SelfAdjointEigenSolver<Mat3>(cov, Eigen::EigenvaluesOnly).eigenvalues();
+  const Vec3 lambda =
+      Eigen::SelfAdjointEigenSolver<Mat3>(cov, Eigen::EigenvaluesOnly).eigenvalues();
   const double ratio = lambda(0) / lambda(2);
   if (!options.allow_poor_coverage && !(ratio >= options.min_spread_ratio))
     throw FitError(FitRefusal::poor_coverage,
@@ -110,15 +116,15 @@ FitResult finish(const std::vector<Vec3>& raw, FitMethod method, const Calibrati
       Eigen::SelfAdjointEigenSolver<Mat3>(calibration.matrix, Eigen::EigenvaluesOnly).eigenvalues();
   const double axis_ratio = l(2) / l(0);  // semi-axes are R / eigenvalue
   if (!(axis_ratio <= options.max_axis_ratio))
-    throw FitError(FitRefusal::implausible_radius,
-                   fmt("ellipsoid axis ratio %.3g exceeds %.3g", axis_ratio, options.max_axis_ratio));
+    throw FitError(FitRefusal::implausible_radius, fmt("ellipsoid axis ratio %.3g exceeds %.3g",
+                                                       axis_ratio, options.max_axis_ratio));
   const double ratio = calibration.field_radius / frame.scale;
   if (!std::isfinite(ratio) || ratio < options.min_radius_ratio || ratio > options.max_radius_ratio)
-    throw FitError(FitRefusal::implausible_radius,
-                   fmt("field radius %.6g is %.3g times the samples' RMS distance from their mean "
-                       "(accepted %.3g to %.3g)",
-                       calibration.field_radius, ratio, options.min_radius_ratio,
-                       options.max_radius_ratio));
+    throw FitError(
+        FitRefusal::implausible_radius,
+        fmt("field radius %.6g is %.3g times the samples' RMS distance from their mean "
+            "(accepted %.3g to %.3g)",
+            calibration.field_radius, ratio, options.min_radius_ratio, options.max_radius_ratio));
   FitResult r;
   r.method = method;
   r.calibration = calibration;

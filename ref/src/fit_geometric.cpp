@@ -39,7 +39,7 @@ void residuals(const std::vector<Vec3>& u, const Params& p, Eigen::VectorXd& r,
     const Vec3 e = w * v;
     const double n = e.norm();
     r(row) = n - 1.0;
-    const Vec3 g = e / n;  // d|e|/de
+    const Vec3 g = e / n;                          // d|e|/de
     j.block<1, 3>(row, 0) = -(w * g).transpose();  // W symmetric: d|e|/do = -W^T g
     j(row, 3) = g(0) * v(0);
     j(row, 4) = g(1) * v(1);
@@ -89,7 +89,8 @@ FitResult refine_geometric(const std::vector<Vec3>& raw, const Calibration& star
         p = trial;
         lambda = std::max(lambda / 10, 1e-12);
         converged = gain <= options.lm_relative_tolerance * c ||
-                    step.norm() <= options.lm_relative_tolerance * (1 + p.norm()) || c_trial < 1e-30;
+                    step.norm() <= options.lm_relative_tolerance * (1 + p.norm()) ||
+                    c_trial < 1e-30;
         c = c_trial;
       } else {
         lambda *= 10;
@@ -102,9 +103,9 @@ FitResult refine_geometric(const std::vector<Vec3>& raw, const Calibration& star
     }
   }
   if (!converged)
-    throw FitError(FitRefusal::no_convergence,
-                   detail::fmt("Levenberg-Marquardt did not converge in %d iterations (cost %.3g)",
-                               it, c));
+    throw FitError(
+        FitRefusal::no_convergence,
+        detail::fmt("Levenberg-Marquardt did not converge in %d iterations (cost %.3g)", it, c));
   residuals(u, p, r, j);
   const Eigen::VectorXd sv = j.jacobiSvd().singularValues();
   condition_number = sv(8) > 0 ? sv(0) / sv(8) : INFINITY;

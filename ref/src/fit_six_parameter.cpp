@@ -28,14 +28,14 @@ SixParameterSolution solve_in_frame(const std::vector<Vec3>& u) {
   if (!(x4 > 0) || !(x5 > 0))
     throw FitError(FitRefusal::not_an_ellipsoid,
                    detail::fmt("six-parameter fit: X4 = %.3g, X5 = %.3g must be positive", x4, x5));
-  s.offset = Vec3(x(0) / 2, x(1) / (2 * x4), x(2) / (2 * x5));                    // eq. 13-15
+  s.offset = Vec3(x(0) / 2, x(1) / (2 * x4), x(2) / (2 * x5));  // eq. 13-15
   const double a = x(5) + s.offset.x() * s.offset.x() + x4 * s.offset.y() * s.offset.y() +
-                   x5 * s.offset.z() * s.offset.z();                                 // eq. 16
-  s.abc = Vec3(a, a / x4, a / x5);                                                   // eq. 17
+                   x5 * s.offset.z() * s.offset.z();  // eq. 16
+  s.abc = Vec3(a, a / x4, a / x5);                    // eq. 17
   if (!(a > 0))
     throw FitError(FitRefusal::not_an_ellipsoid,
                    detail::fmt("six-parameter fit: A = %.3g must be positive", a));
-  s.scale = s.abc.cwiseSqrt();                                                       // eq. 18-19
+  s.scale = s.abc.cwiseSqrt();  // eq. 18-19
   return s;
 }
 }  // namespace

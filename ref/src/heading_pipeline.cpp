@@ -22,7 +22,8 @@ StageOutputs HeadingPipeline::run_dual(const Vec3& raw1, const Vec3& raw2,
       dual.combine(config_.calibration.apply(raw1), config_.second_sensor->apply(raw2)), attitude);
 }
 
-StageOutputs HeadingPipeline::from_calibrated(const Vec3& calibrated, const Attitude& attitude) const {
+StageOutputs HeadingPipeline::from_calibrated(const Vec3& calibrated,
+                                              const Attitude& attitude) const {
   StageOutputs s;
   s.calibrated = calibrated;
   s.attitude = attitude;

@@ -107,7 +107,8 @@ std::vector<Vec3> parse_samples(std::istream& in, const std::string& name) {
     for (std::size_t k = 0; k < fields.size(); ++k) {
       const auto axis = std::find(columns.begin(), columns.end(), k);
       const std::optional<double> x = to_number(fields[k]);
-      const std::string field = where + ": field " + std::to_string(k + 1) + ": '" + fields[k] + "': ";
+      const std::string field =
+          where + ": field " + std::to_string(k + 1) + ": '" + fields[k] + "': ";
       if (!x) throw std::runtime_error(field + "not a number");
       if (axis == columns.end()) continue;  // a column we do not read (e.g. t_s), still checked
       if (!std::isfinite(*x)) throw std::runtime_error(field + "not a finite number");
@@ -117,7 +118,8 @@ std::vector<Vec3> parse_samples(std::istream& in, const std::string& name) {
   }
   if (in.bad()) throw std::runtime_error(name + ": read error");
   if (out.empty())
-    throw std::runtime_error(name + (first ? ": no samples (empty file)" : ": no samples (header only)"));
+    throw std::runtime_error(name +
+                             (first ? ": no samples (empty file)" : ": no samples (header only)"));
   return out;
 }
 

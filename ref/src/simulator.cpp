@@ -1,8 +1,8 @@
 // Seeded sensor simulator: attitude sequences, sensor model, true calibration.
 #include "magfx/ref/simulator.hpp"
 
-#include <Eigen/Geometry>
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
@@ -99,7 +99,8 @@ SensorModel random_sensor(const RandomSensorSpec& spec, const EarthField& earth,
   SensorModel s;
   for (int i = 0; i < 3; ++i) s.hard_iron[i] = sym(spec.max_offset_frac * earth.strength);
   for (int i = 0; i < 3; ++i)
-    for (int j = i + 1; j < 3; ++j) s.soft_iron(i, j) = s.soft_iron(j, i) = sym(spec.max_soft_offdiag);
+    for (int j = i + 1; j < 3; ++j)
+      s.soft_iron(i, j) = s.soft_iron(j, i) = sym(spec.max_soft_offdiag);
   for (int i = 0; i < 3; ++i) s.scale[i] = 1.0 + sym(spec.max_scale_dev);
   Vec3 axis(gaussian(rng), gaussian(rng), gaussian(rng));
   if (axis.norm() == 0.0) axis = Vec3::UnitZ();
@@ -132,7 +133,8 @@ SimSample Simulator::sample(const Pose& pose) {
   s.magnetic_heading_deg = wrap_deg(rad2deg(pose.heading));
   s.true_heading_deg = wrap_deg(s.magnetic_heading_deg + earth_.declination_deg);
 
-  Vec3 analog = sensor_.scale.asDiagonal() * (sensor_.soft_iron * (sensor_.misalignment * s.body_field));
+  Vec3 analog =
+      sensor_.scale.asDiagonal() * (sensor_.soft_iron * (sensor_.misalignment * s.body_field));
   analog += sensor_.hard_iron;
   for (int i = 0; i < 3; ++i) analog[i] += sensor_.noise_sd * gaussian(rng_);
   if (sensor_.adc_bits == 0) {
@@ -142,8 +144,14 @@ SimSample Simulator::sample(const Pose& pose) {
     const double q = sensor_.lsb();
     for (int i = 0; i < 3; ++i) {
       double c = std::nearbyint(analog[i] / q);  // default rounding mode: half to even
-      if (c > top - 1.0) { c = top - 1.0; s.clipped = true; }
-      if (c < -top) { c = -top; s.clipped = true; }
+      if (c > top - 1.0) {
+        c = top - 1.0;
+        s.clipped = true;
+      }
+      if (c < -top) {
+        c = -top;
+        s.clipped = true;
+      }
       s.raw[i] = c;
     }
   }
@@ -205,8 +213,9 @@ std::vector<Pose> level_flight(std::size_t n, double roll_amp, double pitch_amp,
   out.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(n == 0 ? 1 : n);
-    out.push_back({two_pi * turns * t,
-                   {pitch_amp * std::sin(two_pi * 3.0 * t), roll_amp * std::sin(two_pi * 5.0 * t)}});
+    out.push_back(
+        {two_pi * turns * t,
+         {pitch_amp * std::sin(two_pi * 3.0 * t), roll_amp * std::sin(two_pi * 5.0 * t)}});
   }
   return out;
 }

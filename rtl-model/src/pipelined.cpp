@@ -15,8 +15,8 @@ pipelined_model::pipelined_model(const pipeline_spec& spec, const pipeline_const
   const int n3 = 3 * spec.sensors;
   for (std::size_t j = 0; j < 3; ++j)
     for (int k = 0; k < n3; ++k)
-      coef_[j][static_cast<std::size_t>(k)] =
-          constants.sensor[static_cast<std::size_t>(k / 3)].matrix[3 * j + static_cast<std::size_t>(k % 3)];
+      coef_[j][static_cast<std::size_t>(k)] = constants.sensor[static_cast<std::size_t>(k / 3)]
+                                                  .matrix[3 * j + static_cast<std::size_t>(k % 3)];
   build_schedule();
   std::size_t cap = 1;
   while (cap < static_cast<std::size_t>(last_) + 1) cap <<= 1;
@@ -36,7 +36,9 @@ void pipelined_model::reset() noexcept {
 void pipelined_model::build_schedule() {
   const pipeline_spec& s = pl_.spec();
   ops_.clear();
-  auto add = [&](pk k, int stage, int unit = 0, int iter = 0) { ops_.push_back({k, unit, iter, stage}); };
+  auto add = [&](pk k, int stage, int unit = 0, int iter = 0) {
+    ops_.push_back({k, unit, iter, stage});
+  };
   add(pk::centre, 1);
   add(pk::mat_mul, 2);
   add(pk::mat_add, 3);
@@ -86,7 +88,8 @@ void pipelined_model::build_schedule() {
     add(pk::dev_sum, h + nd + 3);
     last_ = h + nd + 3;
   }
-  std::stable_sort(ops_.begin(), ops_.end(), [](const op& a, const op& b) { return a.stage < b.stage; });
+  std::stable_sort(ops_.begin(), ops_.end(),
+                   [](const op& a, const op& b) { return a.stage < b.stage; });
 }
 
 bool pipelined_model::step(const input_port& in) {
@@ -97,7 +100,8 @@ bool pipelined_model::step(const input_port& in) {
   t0.valid = in.valid;
   if (in.valid) {
     t0.in = in.data;
-    if (pl_.spec().attitude == attitude_source::angles) pl_.attitude(t0.in, t0.st);  // a register copy
+    if (pl_.spec().attitude == attitude_source::angles)
+      pl_.attitude(t0.in, t0.st);  // a register copy
   }
   for (const op& o : ops_) {
     token& t = slots_[(head_ - static_cast<std::size_t>(o.stage)) & mask_];
@@ -113,7 +117,9 @@ bool pipelined_model::step(const input_port& in) {
 void pipelined_model::exec(const op& o, token& t) const {
   const pipeline_spec& s = pl_.spec();
   switch (o.kind) {
-    case pk::centre: pl_.centre(t.in, t.st); return;
+    case pk::centre:
+      pl_.centre(t.in, t.st);
+      return;
     case pk::mat_mul: {
       const mac_config& m = pl_.calibration_mac();
       const std::size_t n3 = 3 * static_cast<std::size_t>(s.sensors);
@@ -132,9 +138,12 @@ void pipelined_model::exec(const op& o, token& t) const {
       }
       return;
     }
-    case pk::att_pitch_pre: t.att = pl_.attitude_pitch_unit()->pre_rotate(t.in.accel[0], -t.in.accel[2]); return;
+    case pk::att_pitch_pre:
+      t.att = pl_.attitude_pitch_unit()->pre_rotate(t.in.accel[0], -t.in.accel[2]);
+      return;
     case pk::att_iter:
-      t.att = (o.unit == 0 ? pl_.attitude_pitch_unit() : pl_.attitude_roll_unit())->iterate(t.att, o.iter);
+      t.att = (o.unit == 0 ? pl_.attitude_pitch_unit() : pl_.attitude_roll_unit())
+                  ->iterate(t.att, o.iter);
       return;
     case pk::att_pitch_finish: {
       const cordic_atan2_result r = pl_.attitude_pitch_unit()->finish(t.att);
@@ -142,8 +151,12 @@ void pipelined_model::exec(const op& o, token& t) const {
       t.att_mag = r.magnitude;
       return;
     }
-    case pk::att_roll_pre: t.att = pl_.attitude_roll_unit()->pre_rotate(-t.in.accel[1], t.att_mag); return;
-    case pk::att_roll_finish: t.st.roll = pl_.attitude_roll_unit()->finish(t.att).angle; return;
+    case pk::att_roll_pre:
+      t.att = pl_.attitude_roll_unit()->pre_rotate(-t.in.accel[1], t.att_mag);
+      return;
+    case pk::att_roll_finish:
+      t.st.roll = pl_.attitude_roll_unit()->finish(t.att).angle;
+      return;
     case pk::sc_start:
       t.ra = pl_.tilt_sincos_unit().start_sincos(t.st.pitch);
       t.rb = pl_.tilt_sincos_unit().start_sincos(t.st.roll);
@@ -163,8 +176,12 @@ void pipelined_model::exec(const op& o, token& t) const {
       t.st.sin_roll = r.y;
       return;
     }
-    case pk::tilt_products: pl_.tilt_products(t.st); return;
-    case pk::tilt_level: pl_.tilt_level(t.st); return;
+    case pk::tilt_products:
+      pl_.tilt_products(t.st);
+      return;
+    case pk::tilt_level:
+      pl_.tilt_level(t.st);
+      return;
     case pk::rot1_start:
       t.ra = pl_.tilt_pitch_unit()->start_rotate(t.st.calibrated[0], t.st.calibrated[2],
                                                  negate_angle(t.st.pitch, s.attitude_bits));
@@ -172,14 +189,24 @@ void pipelined_model::exec(const op& o, token& t) const {
     case pk::rot_iter_a:
       t.ra = (o.unit == 1 ? pl_.tilt_pitch_unit() : pl_.tilt_roll_unit())->iterate(t.ra, o.iter);
       return;
-    case pk::rot1_finish: t.r1 = pl_.tilt_pitch_unit()->finish_rotate(t.ra); return;
+    case pk::rot1_finish:
+      t.r1 = pl_.tilt_pitch_unit()->finish_rotate(t.ra);
+      return;
     case pk::rot2_start:
       t.ra = pl_.tilt_roll_unit()->start_rotate(t.st.calibrated[1], t.r1.y, t.st.roll);
       return;
-    case pk::rot2_finish: t.r2 = pl_.tilt_roll_unit()->finish_rotate(t.ra); return;
-    case pk::level_rot: pl_.tilt_level_rotated(t.st, t.r1, t.r2); return;
-    case pk::hd_pre: t.hd = pl_.heading_unit().pre_rotate(t.st.level_y, t.st.level_x); return;
-    case pk::hd_iter: t.hd = pl_.heading_unit().iterate(t.hd, o.iter); return;
+    case pk::rot2_finish:
+      t.r2 = pl_.tilt_roll_unit()->finish_rotate(t.ra);
+      return;
+    case pk::level_rot:
+      pl_.tilt_level_rotated(t.st, t.r1, t.r2);
+      return;
+    case pk::hd_pre:
+      t.hd = pl_.heading_unit().pre_rotate(t.st.level_y, t.st.level_x);
+      return;
+    case pk::hd_iter:
+      t.hd = pl_.heading_unit().iterate(t.hd, o.iter);
+      return;
     case pk::hd_finish:
       t.st.magnetic_heading = negate_angle(pl_.heading_unit().finish(t.hd).angle, s.heading_bits);
       if (!s.deviation) pl_.correct(t.st);  // heading = magnetic heading (wiring)
@@ -193,7 +220,9 @@ void pipelined_model::exec(const op& o, token& t) const {
       t.t1 = pl_.deviation_unit()->finish_sincos(t.ra);
       t.t2 = pl_.deviation_unit()->finish_sincos(t.rb);
       return;
-    case pk::dev_sum: pl_.correct_sum(t.st, t.t1, t.t2); return;
+    case pk::dev_sum:
+      pl_.correct_sum(t.st, t.t1, t.t2);
+      return;
   }
 }
 

@@ -14,19 +14,90 @@ using namespace magfx::fixed;
 
 /// The datapath's signals; a register is (stage, signal, element).
 enum class grp : std::uint8_t {
-  mag, accel, pitch, roll, centred, product, calibrated,
-  att_x, att_y, att_z, att_flags, att_mag, ra_x, ra_y, ra_z, rb_x, rb_y, rb_z,
-  cos_pitch, sin_pitch, cos_roll, sin_roll, srsp, srcp, r1_x, r1_y, r2_x, level_x, level_y,
-  hd_x, hd_y, hd_z, hd_flags, ck, t1_x, t1_y, t2_x, t2_y, correction, heading, count_
+  mag,
+  accel,
+  pitch,
+  roll,
+  centred,
+  product,
+  calibrated,
+  att_x,
+  att_y,
+  att_z,
+  att_flags,
+  att_mag,
+  ra_x,
+  ra_y,
+  ra_z,
+  rb_x,
+  rb_y,
+  rb_z,
+  cos_pitch,
+  sin_pitch,
+  cos_roll,
+  sin_roll,
+  srsp,
+  srcp,
+  r1_x,
+  r1_y,
+  r2_x,
+  level_x,
+  level_y,
+  hd_x,
+  hd_y,
+  hd_z,
+  hd_flags,
+  ck,
+  t1_x,
+  t1_y,
+  t2_x,
+  t2_y,
+  correction,
+  heading,
+  count_
 };
 
 namespace pdetail {
-inline constexpr const char* grp_names[] = {
-    "mag", "accel", "pitch", "roll", "centred", "product", "calibrated",
-    "att_x", "att_y", "att_z", "att_flags", "att_mag", "a_x", "a_y", "a_z", "b_x", "b_y", "b_z",
-    "cos_pitch", "sin_pitch", "cos_roll", "sin_roll", "sin_roll_sin_pitch", "sin_roll_cos_pitch",
-    "r1_x", "r1_y", "r2_x", "level_x", "level_y", "hd_x", "hd_y", "hd_z", "hd_flags",
-    "magnetic_heading", "t1_cos", "t1_sin", "t2_cos", "t2_sin", "correction", "heading"};
+inline constexpr const char* grp_names[] = {"mag",
+                                            "accel",
+                                            "pitch",
+                                            "roll",
+                                            "centred",
+                                            "product",
+                                            "calibrated",
+                                            "att_x",
+                                            "att_y",
+                                            "att_z",
+                                            "att_flags",
+                                            "att_mag",
+                                            "a_x",
+                                            "a_y",
+                                            "a_z",
+                                            "b_x",
+                                            "b_y",
+                                            "b_z",
+                                            "cos_pitch",
+                                            "sin_pitch",
+                                            "cos_roll",
+                                            "sin_roll",
+                                            "sin_roll_sin_pitch",
+                                            "sin_roll_cos_pitch",
+                                            "r1_x",
+                                            "r1_y",
+                                            "r2_x",
+                                            "level_x",
+                                            "level_y",
+                                            "hd_x",
+                                            "hd_y",
+                                            "hd_z",
+                                            "hd_flags",
+                                            "magnetic_heading",
+                                            "t1_cos",
+                                            "t1_sin",
+                                            "t2_cos",
+                                            "t2_sin",
+                                            "correction",
+                                            "heading"};
 static_assert(std::size(grp_names) == static_cast<std::size_t>(grp::count_));
 
 // Unsigned signals (binary angles and flags); every other one is two's complement.
@@ -42,30 +113,55 @@ struct elem {
 };
 struct io {
   std::vector<elem> reads, writes;
-  void r(grp g, int n = 1) { for (int i = 0; i < n; ++i) reads.push_back({g, i, 0}); }
+  void r(grp g, int n = 1) {
+    for (int i = 0; i < n; ++i) reads.push_back({g, i, 0});
+  }
   void r1(grp g, int i) { reads.push_back({g, i, 0}); }
-  void w(grp g, int width, int n = 1) { for (int i = 0; i < n; ++i) writes.push_back({g, i, width}); }
+  void w(grp g, int width, int n = 1) {
+    for (int i = 0; i < n; ++i) writes.push_back({g, i, width});
+  }
 };
 
 inline std::uint64_t flags_of(const cordic_atan2_state& s) {
   return static_cast<std::uint64_t>(s.swapped) | static_cast<std::uint64_t>(s.x_negative) << 1 |
-         static_cast<std::uint64_t>(s.y_negative) << 2 | static_cast<std::uint64_t>(s.on_axis) << 3 |
-         static_cast<std::uint64_t>(s.diagonal) << 4;
+         static_cast<std::uint64_t>(s.y_negative) << 2 |
+         static_cast<std::uint64_t>(s.on_axis) << 3 | static_cast<std::uint64_t>(s.diagonal) << 4;
 }
 }  // namespace pdetail
 
 /// Operation kinds of the pipelined datapath (docs/rtl-model.md, "Pipelined").
 enum class pk : std::uint8_t {
-  centre, mat_mul, mat_add,
-  att_pitch_pre, att_iter, att_pitch_finish, att_roll_pre, att_roll_finish,
-  sc_start, rot_iter_ab, sc_finish, tilt_products, tilt_level,
-  rot1_start, rot_iter_a, rot1_finish, rot2_start, rot2_finish, level_rot,
-  hd_pre, hd_iter, hd_finish, dev_start, dev_finish, dev_sum,
+  centre,
+  mat_mul,
+  mat_add,
+  att_pitch_pre,
+  att_iter,
+  att_pitch_finish,
+  att_roll_pre,
+  att_roll_finish,
+  sc_start,
+  rot_iter_ab,
+  sc_finish,
+  tilt_products,
+  tilt_level,
+  rot1_start,
+  rot_iter_a,
+  rot1_finish,
+  rot2_start,
+  rot2_finish,
+  level_rot,
+  hd_pre,
+  hd_iter,
+  hd_finish,
+  dev_start,
+  dev_finish,
+  dev_sum,
 };
 
 struct pipelined_model::op {
   pk kind;
-  int unit;   // CORDIC unit: atan2 0 pitch 1 roll 2 heading; rotate 0 tilt sincos 1 pitch 2 roll 3 deviation
+  int unit;   // CORDIC unit: atan2 0 pitch 1 roll 2 heading; rotate 0 tilt sincos 1 pitch 2 roll 3
+              // deviation
   int iter;   // micro-rotation index
   int stage;  // the stage whose register this operation loads
 };
@@ -74,10 +170,10 @@ struct pipelined_model::token {
   bool valid = false;
   pipeline_input in{};
   pipeline_stages st{};
-  std::array<i128, 18> prod{};      // matrix products, row j operand k at [j * 3 sensors + k]
-  cordic_atan2_state att{}, hd{};   // attitude and heading vectoring CORDIC registers
-  cordic_rotate_state ra{}, rb{};   // rotation CORDIC lanes a and b
-  std::int64_t att_mag = 0;         // |(a_x, -a_z)| from the pitch CORDIC
+  std::array<i128, 18> prod{};         // matrix products, row j operand k at [j * 3 sensors + k]
+  cordic_atan2_state att{}, hd{};      // attitude and heading vectoring CORDIC registers
+  cordic_rotate_state ra{}, rb{};      // rotation CORDIC lanes a and b
+  std::int64_t att_mag = 0;            // |(a_x, -a_z)| from the pitch CORDIC
   cordic_vec2 r1{}, r2{}, t1{}, t2{};  // tilt rotations' and deviation sin/cos results
 };
 
@@ -86,7 +182,6 @@ struct pipelined_model::reg_ref {
   grp g;
   int index;
 };
-
 
 namespace pdetail {
 const char* op_name(pk k);

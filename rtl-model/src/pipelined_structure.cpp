@@ -11,31 +11,56 @@ namespace magfx::rtl_model {
 namespace pdetail {
 const char* op_name(pk k) {
   switch (k) {
-    case pk::centre: return "centre";
-    case pk::mat_mul: return "matrix_mul";
-    case pk::mat_add: return "matrix_add";
-    case pk::att_pitch_pre: return "pitch_pre";
-    case pk::att_iter: return "attitude_iter";
-    case pk::att_pitch_finish: return "pitch_finish";
-    case pk::att_roll_pre: return "roll_pre";
-    case pk::att_roll_finish: return "roll_finish";
-    case pk::sc_start: return "tilt_sincos_start";
-    case pk::rot_iter_ab: return "sincos_iter";
-    case pk::sc_finish: return "tilt_sincos_finish";
-    case pk::tilt_products: return "tilt_products";
-    case pk::tilt_level: return "tilt_level";
-    case pk::rot1_start: return "tilt_rot1_start";
-    case pk::rot_iter_a: return "tilt_rot_iter";
-    case pk::rot1_finish: return "tilt_rot1_finish";
-    case pk::rot2_start: return "tilt_rot2_start";
-    case pk::rot2_finish: return "tilt_rot2_finish";
-    case pk::level_rot: return "tilt_level";
-    case pk::hd_pre: return "heading_pre";
-    case pk::hd_iter: return "heading_iter";
-    case pk::hd_finish: return "heading_finish";
-    case pk::dev_start: return "deviation_sincos_start";
-    case pk::dev_finish: return "deviation_sincos_finish";
-    case pk::dev_sum: return "deviation_sum";
+    case pk::centre:
+      return "centre";
+    case pk::mat_mul:
+      return "matrix_mul";
+    case pk::mat_add:
+      return "matrix_add";
+    case pk::att_pitch_pre:
+      return "pitch_pre";
+    case pk::att_iter:
+      return "attitude_iter";
+    case pk::att_pitch_finish:
+      return "pitch_finish";
+    case pk::att_roll_pre:
+      return "roll_pre";
+    case pk::att_roll_finish:
+      return "roll_finish";
+    case pk::sc_start:
+      return "tilt_sincos_start";
+    case pk::rot_iter_ab:
+      return "sincos_iter";
+    case pk::sc_finish:
+      return "tilt_sincos_finish";
+    case pk::tilt_products:
+      return "tilt_products";
+    case pk::tilt_level:
+      return "tilt_level";
+    case pk::rot1_start:
+      return "tilt_rot1_start";
+    case pk::rot_iter_a:
+      return "tilt_rot_iter";
+    case pk::rot1_finish:
+      return "tilt_rot1_finish";
+    case pk::rot2_start:
+      return "tilt_rot2_start";
+    case pk::rot2_finish:
+      return "tilt_rot2_finish";
+    case pk::level_rot:
+      return "tilt_level";
+    case pk::hd_pre:
+      return "heading_pre";
+    case pk::hd_iter:
+      return "heading_iter";
+    case pk::hd_finish:
+      return "heading_finish";
+    case pk::dev_start:
+      return "deviation_sincos_start";
+    case pk::dev_finish:
+      return "deviation_sincos_finish";
+    case pk::dev_sum:
+      return "deviation_sum";
   }
   return "?";
 }
@@ -56,11 +81,15 @@ io op_io(const pipelined_model::op& o, const heading_pipeline& pl) {
   const mac_config& m = pl.calibration_mac();
   io x;
   auto att_unit = [&](int u) -> const cordic_atan2& {
-    return u == 0 ? *pl.attitude_pitch_unit() : u == 1 ? *pl.attitude_roll_unit() : pl.heading_unit();
+    return u == 0   ? *pl.attitude_pitch_unit()
+           : u == 1 ? *pl.attitude_roll_unit()
+                    : pl.heading_unit();
   };
   auto rot_unit = [&](int u) -> const cordic_rotate& {
-    return u == 0 ? pl.tilt_sincos_unit() : u == 1 ? *pl.tilt_pitch_unit()
-                                          : u == 2 ? *pl.tilt_roll_unit() : *pl.deviation_unit();
+    return u == 0   ? pl.tilt_sincos_unit()
+           : u == 1 ? *pl.tilt_pitch_unit()
+           : u == 2 ? *pl.tilt_roll_unit()
+                    : *pl.deviation_unit();
   };
   auto vec_w = [&](grp gx, grp gy, grp gz, grp gf, const cordic_atan2& u) {
     x.w(gx, u.config().datapath_bits());
@@ -68,65 +97,158 @@ io op_io(const pipelined_model::op& o, const heading_pipeline& pl) {
     x.w(gz, u.config().accumulator_bits());
     x.w(gf, 5);
   };
-  auto vec_r = [&](grp gx, grp gy, grp gz, grp gf) { x.r(gx); x.r(gy); x.r(gz); x.r(gf); };
+  auto vec_r = [&](grp gx, grp gy, grp gz, grp gf) {
+    x.r(gx);
+    x.r(gy);
+    x.r(gz);
+    x.r(gf);
+  };
   auto rot_w = [&](bool b, const cordic_rotate& u) {
     x.w(b ? grp::rb_x : grp::ra_x, u.config().datapath_bits());
     x.w(b ? grp::rb_y : grp::ra_y, u.config().datapath_bits());
     x.w(b ? grp::rb_z : grp::ra_z, rot_z_bits(u));
   };
   auto rot_r = [&](bool b) {
-    x.r(b ? grp::rb_x : grp::ra_x); x.r(b ? grp::rb_y : grp::ra_y); x.r(b ? grp::rb_z : grp::ra_z);
+    x.r(b ? grp::rb_x : grp::ra_x);
+    x.r(b ? grp::rb_y : grp::ra_y);
+    x.r(b ? grp::rb_z : grp::ra_z);
   };
   const int pw = m.acc.round_products ? m.acc.product.width : m.a.width + m.b.width;
   switch (o.kind) {
-    case pk::centre: x.r(grp::mag, n3); x.w(grp::centred, pl.centred_format().width, n3); break;
-    case pk::mat_mul: x.r(grp::centred, n3); x.w(grp::product, pw, 3 * n3); break;
-    case pk::mat_add: x.r(grp::product, 3 * n3); x.w(grp::calibrated, s.calibrated.width, 3); break;
-    case pk::att_pitch_pre: x.r1(grp::accel, 0); x.r1(grp::accel, 2);
-      vec_w(grp::att_x, grp::att_y, grp::att_z, grp::att_flags, att_unit(0)); break;
-    case pk::att_iter: vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
-      vec_w(grp::att_x, grp::att_y, grp::att_z, grp::att_flags, att_unit(o.unit)); break;
-    case pk::att_pitch_finish: vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
-      x.w(grp::pitch, s.attitude_bits); x.w(grp::att_mag, s.accel_bits + 2); break;
-    case pk::att_roll_pre: x.r1(grp::accel, 1); x.r(grp::att_mag);
-      vec_w(grp::att_x, grp::att_y, grp::att_z, grp::att_flags, att_unit(1)); break;
-    case pk::att_roll_finish: vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
-      x.w(grp::roll, s.attitude_bits); break;
-    case pk::sc_start: x.r(grp::pitch); x.r(grp::roll); rot_w(false, rot_unit(0)); rot_w(true, rot_unit(0)); break;
-    case pk::rot_iter_ab: rot_r(false); rot_r(true); rot_w(false, rot_unit(o.unit)); rot_w(true, rot_unit(o.unit)); break;
-    case pk::sc_finish: rot_r(false); rot_r(true);
-      for (grp g : {grp::cos_pitch, grp::sin_pitch, grp::cos_roll, grp::sin_roll}) x.w(g, s.trig.width);
+    case pk::centre:
+      x.r(grp::mag, n3);
+      x.w(grp::centred, pl.centred_format().width, n3);
       break;
-    case pk::tilt_products: x.r(grp::cos_pitch); x.r(grp::sin_pitch); x.r(grp::sin_roll);
-      x.w(grp::srsp, s.trig_product.width); x.w(grp::srcp, s.trig_product.width); break;
-    case pk::tilt_level: x.r(grp::calibrated, 3); x.r(grp::cos_pitch); x.r(grp::sin_pitch);
-      x.r(grp::cos_roll); x.r(grp::srsp); x.r(grp::srcp);
-      x.w(grp::level_x, s.level.width); x.w(grp::level_y, s.level.width); break;
-    case pk::rot1_start: x.r1(grp::calibrated, 0); x.r1(grp::calibrated, 2); x.r(grp::pitch);
-      rot_w(false, rot_unit(1)); break;
-    case pk::rot_iter_a: rot_r(false); rot_w(false, rot_unit(o.unit)); break;
-    case pk::rot1_finish: rot_r(false);
-      x.w(grp::r1_x, s.calibrated.width + 1); x.w(grp::r1_y, s.calibrated.width + 1); break;
-    case pk::rot2_start: x.r1(grp::calibrated, 1); x.r(grp::r1_y); x.r(grp::roll);
-      rot_w(false, rot_unit(2)); break;
-    case pk::rot2_finish: rot_r(false); x.w(grp::r2_x, s.calibrated.width + 2); break;
-    case pk::level_rot: x.r(grp::r1_x); x.r(grp::r2_x);
-      x.w(grp::level_x, s.level.width); x.w(grp::level_y, s.level.width); break;
-    case pk::hd_pre: x.r(grp::level_x); x.r(grp::level_y);
-      vec_w(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags, pl.heading_unit()); break;
-    case pk::hd_iter: vec_r(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags);
-      vec_w(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags, pl.heading_unit()); break;
-    case pk::hd_finish: vec_r(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags);
+    case pk::mat_mul:
+      x.r(grp::centred, n3);
+      x.w(grp::product, pw, 3 * n3);
+      break;
+    case pk::mat_add:
+      x.r(grp::product, 3 * n3);
+      x.w(grp::calibrated, s.calibrated.width, 3);
+      break;
+    case pk::att_pitch_pre:
+      x.r1(grp::accel, 0);
+      x.r1(grp::accel, 2);
+      vec_w(grp::att_x, grp::att_y, grp::att_z, grp::att_flags, att_unit(0));
+      break;
+    case pk::att_iter:
+      vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
+      vec_w(grp::att_x, grp::att_y, grp::att_z, grp::att_flags, att_unit(o.unit));
+      break;
+    case pk::att_pitch_finish:
+      vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
+      x.w(grp::pitch, s.attitude_bits);
+      x.w(grp::att_mag, s.accel_bits + 2);
+      break;
+    case pk::att_roll_pre:
+      x.r1(grp::accel, 1);
+      x.r(grp::att_mag);
+      vec_w(grp::att_x, grp::att_y, grp::att_z, grp::att_flags, att_unit(1));
+      break;
+    case pk::att_roll_finish:
+      vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
+      x.w(grp::roll, s.attitude_bits);
+      break;
+    case pk::sc_start:
+      x.r(grp::pitch);
+      x.r(grp::roll);
+      rot_w(false, rot_unit(0));
+      rot_w(true, rot_unit(0));
+      break;
+    case pk::rot_iter_ab:
+      rot_r(false);
+      rot_r(true);
+      rot_w(false, rot_unit(o.unit));
+      rot_w(true, rot_unit(o.unit));
+      break;
+    case pk::sc_finish:
+      rot_r(false);
+      rot_r(true);
+      for (grp g : {grp::cos_pitch, grp::sin_pitch, grp::cos_roll, grp::sin_roll})
+        x.w(g, s.trig.width);
+      break;
+    case pk::tilt_products:
+      x.r(grp::cos_pitch);
+      x.r(grp::sin_pitch);
+      x.r(grp::sin_roll);
+      x.w(grp::srsp, s.trig_product.width);
+      x.w(grp::srcp, s.trig_product.width);
+      break;
+    case pk::tilt_level:
+      x.r(grp::calibrated, 3);
+      x.r(grp::cos_pitch);
+      x.r(grp::sin_pitch);
+      x.r(grp::cos_roll);
+      x.r(grp::srsp);
+      x.r(grp::srcp);
+      x.w(grp::level_x, s.level.width);
+      x.w(grp::level_y, s.level.width);
+      break;
+    case pk::rot1_start:
+      x.r1(grp::calibrated, 0);
+      x.r1(grp::calibrated, 2);
+      x.r(grp::pitch);
+      rot_w(false, rot_unit(1));
+      break;
+    case pk::rot_iter_a:
+      rot_r(false);
+      rot_w(false, rot_unit(o.unit));
+      break;
+    case pk::rot1_finish:
+      rot_r(false);
+      x.w(grp::r1_x, s.calibrated.width + 1);
+      x.w(grp::r1_y, s.calibrated.width + 1);
+      break;
+    case pk::rot2_start:
+      x.r1(grp::calibrated, 1);
+      x.r(grp::r1_y);
+      x.r(grp::roll);
+      rot_w(false, rot_unit(2));
+      break;
+    case pk::rot2_finish:
+      rot_r(false);
+      x.w(grp::r2_x, s.calibrated.width + 2);
+      break;
+    case pk::level_rot:
+      x.r(grp::r1_x);
+      x.r(grp::r2_x);
+      x.w(grp::level_x, s.level.width);
+      x.w(grp::level_y, s.level.width);
+      break;
+    case pk::hd_pre:
+      x.r(grp::level_x);
+      x.r(grp::level_y);
+      vec_w(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags, pl.heading_unit());
+      break;
+    case pk::hd_iter:
+      vec_r(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags);
+      vec_w(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags, pl.heading_unit());
+      break;
+    case pk::hd_finish:
+      vec_r(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags);
       x.w(grp::ck, s.heading_bits);
       if (!s.deviation) x.w(grp::heading, s.heading_bits);
       break;
-    case pk::dev_start: x.r(grp::ck); rot_w(false, rot_unit(3)); rot_w(true, rot_unit(3)); break;
-    case pk::dev_finish: rot_r(false); rot_r(true);
+    case pk::dev_start:
+      x.r(grp::ck);
+      rot_w(false, rot_unit(3));
+      rot_w(true, rot_unit(3));
+      break;
+    case pk::dev_finish:
+      rot_r(false);
+      rot_r(true);
       for (grp g : {grp::t1_x, grp::t1_y, grp::t2_x, grp::t2_y}) x.w(g, s.deviation_trig.width);
       break;
-    case pk::dev_sum: x.r(grp::ck); x.r(grp::t1_x); x.r(grp::t1_y); x.r(grp::t2_x); x.r(grp::t2_y);
+    case pk::dev_sum:
+      x.r(grp::ck);
+      x.r(grp::t1_x);
+      x.r(grp::t1_y);
+      x.r(grp::t2_x);
+      x.r(grp::t2_y);
       x.w(grp::correction, s.deviation_coef.width - s.deviation_coef.frac + 3);
-      x.w(grp::heading, s.heading_bits); break;
+      x.w(grp::heading, s.heading_bits);
+      break;
   }
   return x;
 }
@@ -134,47 +256,88 @@ io op_io(const pipelined_model::op& o, const heading_pipeline& pl) {
 i128 read_signal(const pipelined_model::token& t, grp g, int i) {
   const auto u = static_cast<std::size_t>(i);
   switch (g) {
-    case grp::mag: return t.in.mag[u / 3][u % 3];
-    case grp::accel: return t.in.accel[u];
-    case grp::pitch: return static_cast<i128>(t.st.pitch);
-    case grp::roll: return static_cast<i128>(t.st.roll);
-    case grp::centred: return t.st.centred[u / 3][u % 3];
-    case grp::product: return t.prod[u];
-    case grp::calibrated: return t.st.calibrated[u];
-    case grp::att_x: return t.att.x;
-    case grp::att_y: return t.att.y;
-    case grp::att_z: return t.att.z;
-    case grp::att_flags: return static_cast<i128>(flags_of(t.att));
-    case grp::att_mag: return t.att_mag;
-    case grp::ra_x: return t.ra.x;
-    case grp::ra_y: return t.ra.y;
-    case grp::ra_z: return t.ra.z;
-    case grp::rb_x: return t.rb.x;
-    case grp::rb_y: return t.rb.y;
-    case grp::rb_z: return t.rb.z;
-    case grp::cos_pitch: return t.st.cos_pitch;
-    case grp::sin_pitch: return t.st.sin_pitch;
-    case grp::cos_roll: return t.st.cos_roll;
-    case grp::sin_roll: return t.st.sin_roll;
-    case grp::srsp: return t.st.sin_roll_sin_pitch;
-    case grp::srcp: return t.st.sin_roll_cos_pitch;
-    case grp::r1_x: return t.r1.x;
-    case grp::r1_y: return t.r1.y;
-    case grp::r2_x: return t.r2.x;
-    case grp::level_x: return t.st.level_x;
-    case grp::level_y: return t.st.level_y;
-    case grp::hd_x: return t.hd.x;
-    case grp::hd_y: return t.hd.y;
-    case grp::hd_z: return t.hd.z;
-    case grp::hd_flags: return static_cast<i128>(flags_of(t.hd));
-    case grp::ck: return static_cast<i128>(t.st.magnetic_heading);
-    case grp::t1_x: return t.t1.x;
-    case grp::t1_y: return t.t1.y;
-    case grp::t2_x: return t.t2.x;
-    case grp::t2_y: return t.t2.y;
-    case grp::correction: return t.st.correction;
-    case grp::heading: return static_cast<i128>(t.st.heading);
-    case grp::count_: break;
+    case grp::mag:
+      return t.in.mag[u / 3][u % 3];
+    case grp::accel:
+      return t.in.accel[u];
+    case grp::pitch:
+      return static_cast<i128>(t.st.pitch);
+    case grp::roll:
+      return static_cast<i128>(t.st.roll);
+    case grp::centred:
+      return t.st.centred[u / 3][u % 3];
+    case grp::product:
+      return t.prod[u];
+    case grp::calibrated:
+      return t.st.calibrated[u];
+    case grp::att_x:
+      return t.att.x;
+    case grp::att_y:
+      return t.att.y;
+    case grp::att_z:
+      return t.att.z;
+    case grp::att_flags:
+      return static_cast<i128>(flags_of(t.att));
+    case grp::att_mag:
+      return t.att_mag;
+    case grp::ra_x:
+      return t.ra.x;
+    case grp::ra_y:
+      return t.ra.y;
+    case grp::ra_z:
+      return t.ra.z;
+    case grp::rb_x:
+      return t.rb.x;
+    case grp::rb_y:
+      return t.rb.y;
+    case grp::rb_z:
+      return t.rb.z;
+    case grp::cos_pitch:
+      return t.st.cos_pitch;
+    case grp::sin_pitch:
+      return t.st.sin_pitch;
+    case grp::cos_roll:
+      return t.st.cos_roll;
+    case grp::sin_roll:
+      return t.st.sin_roll;
+    case grp::srsp:
+      return t.st.sin_roll_sin_pitch;
+    case grp::srcp:
+      return t.st.sin_roll_cos_pitch;
+    case grp::r1_x:
+      return t.r1.x;
+    case grp::r1_y:
+      return t.r1.y;
+    case grp::r2_x:
+      return t.r2.x;
+    case grp::level_x:
+      return t.st.level_x;
+    case grp::level_y:
+      return t.st.level_y;
+    case grp::hd_x:
+      return t.hd.x;
+    case grp::hd_y:
+      return t.hd.y;
+    case grp::hd_z:
+      return t.hd.z;
+    case grp::hd_flags:
+      return static_cast<i128>(flags_of(t.hd));
+    case grp::ck:
+      return static_cast<i128>(t.st.magnetic_heading);
+    case grp::t1_x:
+      return t.t1.x;
+    case grp::t1_y:
+      return t.t1.y;
+    case grp::t2_x:
+      return t.t2.x;
+    case grp::t2_y:
+      return t.t2.y;
+    case grp::correction:
+      return t.st.correction;
+    case grp::heading:
+      return static_cast<i128>(t.st.heading);
+    case grp::count_:
+      break;
   }
   return 0;
 }
@@ -217,7 +380,8 @@ void pipelined_model::build_registers() {
     if (o.kind == pk::att_iter || o.kind == pk::rot_iter_ab || o.kind == pk::rot_iter_a ||
         o.kind == pk::hd_iter)
       nm += std::to_string(o.iter);
-    if (o.kind == pk::rot_iter_ab && o.unit == 3) nm = std::string("deviation_iter").append(std::to_string(o.iter));
+    if (o.kind == pk::rot_iter_ab && o.unit == 3)
+      nm = std::string("deviation_iter").append(std::to_string(o.iter));
     if (o.kind == pk::att_iter)
       nm = std::string(o.unit == 0 ? "pitch_iter" : "roll_iter").append(std::to_string(o.iter));
     st.ops.push_back(nm);
@@ -245,8 +409,9 @@ void pipelined_model::build_registers() {
                                     [&](int r) { return r > k && r <= next_write; });
       if (!live) continue;
       std::string nm = grp_names[static_cast<std::size_t>(key.first)];
-      const bool array = key.first == grp::mag || key.first == grp::accel || key.first == grp::centred ||
-                         key.first == grp::product || key.first == grp::calibrated;
+      const bool array = key.first == grp::mag || key.first == grp::accel ||
+                         key.first == grp::centred || key.first == grp::product ||
+                         key.first == grp::calibrated;
       if (array) nm.append("_").append(std::to_string(key.second));
       regs_.push_back({st.name, nm, width});
       reg_refs_.push_back({k, key.first, key.second});
@@ -256,7 +421,9 @@ void pipelined_model::build_registers() {
   values_.assign(regs_.size(), 0);
 }
 
-void pipelined_model::attach_probe(probe* p) { probe_ = p; }
+void pipelined_model::attach_probe(probe* p) {
+  probe_ = p;
+}
 
 void pipelined_model::capture() {
   for (std::size_t r = 0; r < reg_refs_.size(); ++r) {
@@ -281,11 +448,15 @@ resource_report pipelined_model::resources() const {
   const int n3 = 3 * s.sensors;
   resource_report rep;
   using K = op_kind;
-  auto rz = [&](const cordic_rotate& u) { return u.config().angle_bits + u.config().angle_guard_bits; };
+  auto rz = [&](const cordic_rotate& u) {
+    return u.config().angle_bits + u.config().angle_guard_bits;
+  };
   for (const op& o : ops_) {
     const std::string where = op_name(o.kind);
     switch (o.kind) {
-      case pk::centre: rep.add(K::add_sub, pl_.centred_format().width, 0, n3, where); break;
+      case pk::centre:
+        rep.add(K::add_sub, pl_.centred_format().width, 0, n3, where);
+        break;
       case pk::mat_mul:
         rep.add(K::multiplier, m.a.width, m.b.width, 3L * n3, where);
         if (m.acc.round_products) rep.add(K::add_sub, m.acc.product.width, 0, 3L * n3, where);
@@ -296,52 +467,68 @@ resource_report pipelined_model::resources() const {
         rep.add(K::add_sub, s.calibrated.width, 0, 3, where + " rounding");
         break;
       }
-      case pk::att_pitch_pre: case pk::att_roll_pre: case pk::hd_pre: {
-        const cordic_atan2& u = o.kind == pk::hd_pre ? pl_.heading_unit()
+      case pk::att_pitch_pre:
+      case pk::att_roll_pre:
+      case pk::hd_pre: {
+        const cordic_atan2& u = o.kind == pk::hd_pre          ? pl_.heading_unit()
                                 : o.kind == pk::att_pitch_pre ? *pl_.attitude_pitch_unit()
                                                               : *pl_.attitude_roll_unit();
-        rep.add(K::add_sub, u.config().input_bits, 0, 3, "vectoring pre-rotation (|x|, |y|, compare)");
+        rep.add(K::add_sub, u.config().input_bits, 0, 3,
+                "vectoring pre-rotation (|x|, |y|, compare)");
         if (o.kind == pk::att_pitch_pre) rep.add(K::add_sub, s.accel_bits + 1, 0, 1, "-a_z");
         if (o.kind == pk::att_roll_pre) rep.add(K::add_sub, s.accel_bits, 0, 1, "-a_y");
         break;
       }
-      case pk::att_iter: case pk::hd_iter: {
+      case pk::att_iter:
+      case pk::hd_iter: {
         const cordic_atan2& u = o.kind == pk::hd_iter ? pl_.heading_unit()
-                                : o.unit == 0 ? *pl_.attitude_pitch_unit() : *pl_.attitude_roll_unit();
+                                : o.unit == 0         ? *pl_.attitude_pitch_unit()
+                                                      : *pl_.attitude_roll_unit();
         rep.add(K::add_sub, u.config().datapath_bits(), 0, 2, "vectoring iteration x, y");
         rep.add(K::add_sub, u.config().accumulator_bits(), 0, 1, "vectoring iteration z");
         rep.constant_bits += u.config().accumulator_bits();
         break;
       }
-      case pk::att_pitch_finish: case pk::att_roll_finish: case pk::hd_finish: {
-        const cordic_atan2& u = o.kind == pk::hd_finish ? pl_.heading_unit()
+      case pk::att_pitch_finish:
+      case pk::att_roll_finish:
+      case pk::hd_finish: {
+        const cordic_atan2& u = o.kind == pk::hd_finish          ? pl_.heading_unit()
                                 : o.kind == pk::att_pitch_finish ? *pl_.attitude_pitch_unit()
                                                                  : *pl_.attitude_roll_unit();
         rep.add(K::add_sub, u.config().angle_bits, 0, o.kind == pk::hd_finish ? 5 : 4,
                 "vectoring finish (round, unfold octant)");
         if (o.kind == pk::att_pitch_finish) {
-          rep.add(K::const_mult, u.config().datapath_bits(), inverse_gain_bits + 1, 1, "magnitude gain");
+          rep.add(K::const_mult, u.config().datapath_bits(), inverse_gain_bits + 1, 1,
+                  "magnitude gain");
           rep.add(K::add_sub, u.config().input_bits + 1, 0, 1, "magnitude rounding");
           rep.constant_bits += inverse_gain_bits;
         }
         break;
       }
-      case pk::sc_start: case pk::dev_start: {
-        const cordic_rotate& u = o.kind == pk::sc_start ? pl_.tilt_sincos_unit() : *pl_.deviation_unit();
-        rep.add(K::add_sub, u.config().angle_bits, 0, 2, "rotation pre-rotation (angle - k/4 turn)");
+      case pk::sc_start:
+      case pk::dev_start: {
+        const cordic_rotate& u =
+            o.kind == pk::sc_start ? pl_.tilt_sincos_unit() : *pl_.deviation_unit();
+        rep.add(K::add_sub, u.config().angle_bits, 0, 2,
+                "rotation pre-rotation (angle - k/4 turn)");
         rep.constant_bits += u.config().datapath_bits();  // the start vector 2^(B-2+G)/K
         break;
       }
-      case pk::rot1_start: case pk::rot2_start: {
-        const cordic_rotate& u = o.kind == pk::rot1_start ? *pl_.tilt_pitch_unit() : *pl_.tilt_roll_unit();
+      case pk::rot1_start:
+      case pk::rot2_start: {
+        const cordic_rotate& u =
+            o.kind == pk::rot1_start ? *pl_.tilt_pitch_unit() : *pl_.tilt_roll_unit();
         rep.add(K::add_sub, u.config().angle_bits, 0, o.kind == pk::rot1_start ? 2 : 1,
                 "rotation pre-rotation (angle - k/4 turn)");
         rep.add(K::add_sub, u.config().datapath_bits(), 0, 2, "rotation pre-rotation (negate)");
         break;
       }
-      case pk::rot_iter_ab: case pk::rot_iter_a: {
-        const cordic_rotate& u = o.unit == 0 ? pl_.tilt_sincos_unit() : o.unit == 1 ? *pl_.tilt_pitch_unit()
-                                 : o.unit == 2 ? *pl_.tilt_roll_unit() : *pl_.deviation_unit();
+      case pk::rot_iter_ab:
+      case pk::rot_iter_a: {
+        const cordic_rotate& u = o.unit == 0   ? pl_.tilt_sincos_unit()
+                                 : o.unit == 1 ? *pl_.tilt_pitch_unit()
+                                 : o.unit == 2 ? *pl_.tilt_roll_unit()
+                                               : *pl_.deviation_unit();
         const long lanes = o.kind == pk::rot_iter_ab ? 2 : 1;
         rep.add(K::add_sub, u.config().datapath_bits(), 0, 2 * lanes, "rotation iteration x, y");
         rep.add(K::add_sub, rz(u), 0, lanes, "rotation iteration z");
@@ -354,9 +541,12 @@ resource_report pipelined_model::resources() const {
       case pk::dev_finish:
         rep.add(K::add_sub, s.deviation_trig.width, 0, 4, "sin/cos rounding");
         break;
-      case pk::rot1_finish: case pk::rot2_finish: {
-        const cordic_rotate& u = o.kind == pk::rot1_finish ? *pl_.tilt_pitch_unit() : *pl_.tilt_roll_unit();
-        rep.add(K::const_mult, u.config().datapath_bits(), inverse_gain_bits + 1, 2, "rotation gain");
+      case pk::rot1_finish:
+      case pk::rot2_finish: {
+        const cordic_rotate& u =
+            o.kind == pk::rot1_finish ? *pl_.tilt_pitch_unit() : *pl_.tilt_roll_unit();
+        rep.add(K::const_mult, u.config().datapath_bits(), inverse_gain_bits + 1, 2,
+                "rotation gain");
         rep.add(K::add_sub, u.config().vector_bits + 1, 0, 2, "rotation rounding");
         rep.constant_bits += inverse_gain_bits;
         break;
@@ -373,7 +563,9 @@ resource_report pipelined_model::resources() const {
         rep.add(K::add_sub, s.level.width, 0, 2, where + " rounding");
         break;
       }
-      case pk::level_rot: rep.add(K::add_sub, s.level.width, 0, 2, "tilt_level rounding"); break;
+      case pk::level_rot:
+        rep.add(K::add_sub, s.level.width, 0, 2, "tilt_level rounding");
+        break;
       case pk::dev_sum: {
         rep.add(K::multiplier, s.deviation_coef.width, s.deviation_trig.width, 4, where);
         const int sw = s.deviation_coef.width + s.deviation_trig.width + 3;
@@ -384,8 +576,9 @@ resource_report pipelined_model::resources() const {
     }
   }
   for (const auto& st : stages_) rep.register_bits += st.register_bits;
-  rep.coefficient_bits = static_cast<long>(s.sensors) * (3L * s.offset.width + 9L * s.matrix.width) +
-                         (s.deviation ? 6L * s.deviation_coef.width : 0L);
+  rep.coefficient_bits =
+      static_cast<long>(s.sensors) * (3L * s.offset.width + 9L * s.matrix.width) +
+      (s.deviation ? 6L * s.deviation_coef.width : 0L);
   return rep;
 }
 

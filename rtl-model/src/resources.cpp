@@ -9,9 +9,12 @@ namespace magfx::rtl_model {
 
 const char* name(op_kind k) noexcept {
   switch (k) {
-    case op_kind::add_sub: return "add/sub";
-    case op_kind::multiplier: return "multiplier";
-    case op_kind::const_mult: return "const multiplier";
+    case op_kind::add_sub:
+      return "add/sub";
+    case op_kind::multiplier:
+      return "multiplier";
+    case op_kind::const_mult:
+      return "const multiplier";
   }
   return "?";
 }
@@ -45,8 +48,8 @@ std::string resource_report::table() const {
     if (g.kind == op_kind::add_sub)
       std::snprintf(buf, sizeof buf, "| %s | %d | %ld | ", name(g.kind), g.width_a, g.count);
     else
-      std::snprintf(buf, sizeof buf, "| %s | %d x %d | %ld | ", name(g.kind), g.width_a,
-                    g.width_b, g.count);
+      std::snprintf(buf, sizeof buf, "| %s | %d x %d | %ld | ", name(g.kind), g.width_a, g.width_b,
+                    g.count);
     out += buf + g.where + " |\n";
   }
   std::snprintf(buf, sizeof buf,

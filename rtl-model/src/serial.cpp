@@ -12,7 +12,9 @@ namespace magfx::rtl_model {
 using namespace magfx::fixed;
 
 namespace {
-constexpr cordic_rotate_state rot_of(const cordic_atan2_state& c) noexcept { return {c.x, c.y, c.z}; }
+constexpr cordic_rotate_state rot_of(const cordic_atan2_state& c) noexcept {
+  return {c.x, c.y, c.z};
+}
 void set_rot(cordic_atan2_state& c, const cordic_rotate_state& r) noexcept {
   c.x = r.x;
   c.y = r.y;
@@ -20,22 +22,38 @@ void set_rot(cordic_atan2_state& c, const cordic_rotate_state& r) noexcept {
 }
 const char* op_name(serial_op op) noexcept {
   switch (op) {
-    case serial_op::centre: return "centre";
-    case serial_op::mac: return "mac";
-    case serial_op::mac_round: return "mac_round";
-    case serial_op::vec_pre: return "vec_pre";
-    case serial_op::vec_iter: return "vec_iter";
-    case serial_op::vec_finish: return "vec_finish";
-    case serial_op::sincos_start: return "sincos_start";
-    case serial_op::rot_start: return "rot_start";
-    case serial_op::rot_iter: return "rot_iter";
-    case serial_op::sincos_finish: return "sincos_finish";
-    case serial_op::rot_finish_x: return "rot_finish_x";
-    case serial_op::rot_finish_y: return "rot_finish_y";
-    case serial_op::tilt_products: return "tilt_products";
-    case serial_op::tilt_level: return "tilt_level";
-    case serial_op::tilt_level_rot: return "tilt_level_rot";
-    case serial_op::dev_sum: return "dev_sum";
+    case serial_op::centre:
+      return "centre";
+    case serial_op::mac:
+      return "mac";
+    case serial_op::mac_round:
+      return "mac_round";
+    case serial_op::vec_pre:
+      return "vec_pre";
+    case serial_op::vec_iter:
+      return "vec_iter";
+    case serial_op::vec_finish:
+      return "vec_finish";
+    case serial_op::sincos_start:
+      return "sincos_start";
+    case serial_op::rot_start:
+      return "rot_start";
+    case serial_op::rot_iter:
+      return "rot_iter";
+    case serial_op::sincos_finish:
+      return "sincos_finish";
+    case serial_op::rot_finish_x:
+      return "rot_finish_x";
+    case serial_op::rot_finish_y:
+      return "rot_finish_y";
+    case serial_op::tilt_products:
+      return "tilt_products";
+    case serial_op::tilt_level:
+      return "tilt_level";
+    case serial_op::tilt_level_rot:
+      return "tilt_level_rot";
+    case serial_op::dev_sum:
+      return "dev_sum";
   }
   return "?";
 }
@@ -46,8 +64,8 @@ serial_model::serial_model(const pipeline_spec& spec, const pipeline_constants& 
   const int n3 = 3 * spec.sensors;
   for (std::size_t j = 0; j < 3; ++j)
     for (int k = 0; k < n3; ++k)
-      coef_[j][static_cast<std::size_t>(k)] =
-          constants.sensor[static_cast<std::size_t>(k / 3)].matrix[3 * j + static_cast<std::size_t>(k % 3)];
+      coef_[j][static_cast<std::size_t>(k)] = constants.sensor[static_cast<std::size_t>(k / 3)]
+                                                  .matrix[3 * j + static_cast<std::size_t>(k % 3)];
   build_program();
   build_registers();
   reset();
@@ -55,24 +73,40 @@ serial_model::serial_model(const pipeline_spec& spec, const pipeline_constants& 
 
 const char* serial_model::unit_name(serial_op op, int unit) noexcept {
   switch (op) {
-    case serial_op::vec_pre: case serial_op::vec_iter: case serial_op::vec_finish:
+    case serial_op::vec_pre:
+    case serial_op::vec_iter:
+    case serial_op::vec_finish:
       return unit == 0 ? "pitch" : unit == 1 ? "roll" : "heading";
-    case serial_op::sincos_start: case serial_op::sincos_finish:
-      return unit == 0 ? "tilt_pitch" : unit == 1 ? "tilt_roll" : unit == 2 ? "deviation_ck" : "deviation_2ck";
+    case serial_op::sincos_start:
+    case serial_op::sincos_finish:
+      return unit == 0   ? "tilt_pitch"
+             : unit == 1 ? "tilt_roll"
+             : unit == 2 ? "deviation_ck"
+                         : "deviation_2ck";
     case serial_op::rot_iter:
-      return unit == 0 ? "tilt_sincos" : unit == 1 ? "tilt_rot1" : unit == 2 ? "tilt_rot2" : "deviation";
-    case serial_op::rot_start: case serial_op::rot_finish_x: case serial_op::rot_finish_y:
+      return unit == 0   ? "tilt_sincos"
+             : unit == 1 ? "tilt_rot1"
+             : unit == 2 ? "tilt_rot2"
+                         : "deviation";
+    case serial_op::rot_start:
+    case serial_op::rot_finish_x:
+    case serial_op::rot_finish_y:
       return unit == 1 ? "tilt_rot1" : "tilt_rot2";
-    default: return "-";
+    default:
+      return "-";
   }
 }
 
 const cordic_atan2& serial_model::vec_unit(int u) const noexcept {
-  return u == 0 ? *pl_.attitude_pitch_unit() : u == 1 ? *pl_.attitude_roll_unit() : pl_.heading_unit();
+  return u == 0   ? *pl_.attitude_pitch_unit()
+         : u == 1 ? *pl_.attitude_roll_unit()
+                  : pl_.heading_unit();
 }
 const cordic_rotate& serial_model::rot_unit(int u) const noexcept {
-  return u == 0 ? pl_.tilt_sincos_unit() : u == 1 ? *pl_.tilt_pitch_unit()
-                                         : u == 2 ? *pl_.tilt_roll_unit() : *pl_.deviation_unit();
+  return u == 0   ? pl_.tilt_sincos_unit()
+         : u == 1 ? *pl_.tilt_pitch_unit()
+         : u == 2 ? *pl_.tilt_roll_unit()
+                  : *pl_.deviation_unit();
 }
 
 void serial_model::build_program() {
@@ -80,7 +114,9 @@ void serial_model::build_program() {
   auto add = [&](serial_op op, int unit, int arg) {
     program_.push_back({op, static_cast<std::uint8_t>(unit), static_cast<std::int16_t>(arg)});
   };
-  auto repeat = [&](serial_op op, int unit, int n) { for (int i = 0; i < n; ++i) add(op, unit, i); };
+  auto repeat = [&](serial_op op, int unit, int n) {
+    for (int i = 0; i < n; ++i) add(op, unit, i);
+  };
   add(serial_op::centre, 0, 0);
   const int n3 = 3 * s.sensors;
   for (int j = 0; j < 3; ++j) {
@@ -140,7 +176,8 @@ bool serial_model::step(const input_port& in) {
   r_.out_valid = false;
   if (accept) {
     r_.in = in.data;
-    if (pl_.spec().attitude == attitude_source::angles) pl_.attitude(r_.in, r_.st);  // register load
+    if (pl_.spec().attitude == attitude_source::angles)
+      pl_.attitude(r_.in, r_.st);  // register load
     r_.busy = true;
     r_.pc = 0;
   } else if (r_.busy) {
@@ -160,22 +197,30 @@ void serial_model::exec(const serial_step& w) {
   const pipeline_spec& s = pl_.spec();
   auto& st = r_.st;
   switch (w.op) {
-    case serial_op::centre: pl_.centre(r_.in, st); return;
+    case serial_op::centre:
+      pl_.centre(r_.in, st);
+      return;
     case serial_op::mac: {
       const auto j = static_cast<std::size_t>(w.arg / 8), k = static_cast<std::size_t>(w.arg % 8);
       const mac_config& m = pl_.calibration_mac();
-      r_.acc = mac_accumulate(k == 0 ? i128{0} : r_.acc, mac_product(coef_[j][k], st.centred[k / 3][k % 3], m), m);
+      r_.acc = mac_accumulate(k == 0 ? i128{0} : r_.acc,
+                              mac_product(coef_[j][k], st.centred[k / 3][k % 3], m), m);
       return;
     }
     case serial_op::mac_round:
       st.calibrated[static_cast<std::size_t>(w.arg)] = mac_result(r_.acc, pl_.calibration_mac());
       return;
     case serial_op::vec_pre:
-      if (w.unit == 0) r_.cordic = vec_unit(0).pre_rotate(r_.in.accel[0], -r_.in.accel[2]);
-      else if (w.unit == 1) r_.cordic = vec_unit(1).pre_rotate(-r_.in.accel[1], r_.att_mag);
-      else r_.cordic = vec_unit(2).pre_rotate(st.level_y, st.level_x);
+      if (w.unit == 0)
+        r_.cordic = vec_unit(0).pre_rotate(r_.in.accel[0], -r_.in.accel[2]);
+      else if (w.unit == 1)
+        r_.cordic = vec_unit(1).pre_rotate(-r_.in.accel[1], r_.att_mag);
+      else
+        r_.cordic = vec_unit(2).pre_rotate(st.level_y, st.level_x);
       return;
-    case serial_op::vec_iter: r_.cordic = vec_unit(w.unit).iterate(r_.cordic, w.arg); return;
+    case serial_op::vec_iter:
+      r_.cordic = vec_unit(w.unit).iterate(r_.cordic, w.arg);
+      return;
     case serial_op::vec_finish: {
       const cordic_atan2_result r = vec_unit(w.unit).finish(r_.cordic);
       if (w.unit == 0) {
@@ -190,9 +235,12 @@ void serial_model::exec(const serial_step& w) {
       return;
     }
     case serial_op::sincos_start: {
-      const std::uint64_t a = w.unit == 0 ? st.pitch : w.unit == 1 ? st.roll
-                              : w.unit == 2 ? st.magnetic_heading
-                                            : wrap_angle(static_cast<std::int64_t>(st.magnetic_heading << 1), s.heading_bits);
+      const std::uint64_t a =
+          w.unit == 0   ? st.pitch
+          : w.unit == 1 ? st.roll
+          : w.unit == 2
+              ? st.magnetic_heading
+              : wrap_angle(static_cast<std::int64_t>(st.magnetic_heading << 1), s.heading_bits);
       set_rot(r_.cordic, rot_unit(w.unit < 2 ? 0 : 3).start_sincos(a));
       return;
     }
@@ -203,13 +251,21 @@ void serial_model::exec(const serial_step& w) {
       else
         set_rot(r_.cordic, rot_unit(2).start_rotate(st.calibrated[1], r_.res_a.y, st.roll));
       return;
-    case serial_op::rot_iter: set_rot(r_.cordic, rot_unit(w.unit).iterate(rot_of(r_.cordic), w.arg)); return;
+    case serial_op::rot_iter:
+      set_rot(r_.cordic, rot_unit(w.unit).iterate(rot_of(r_.cordic), w.arg));
+      return;
     case serial_op::sincos_finish: {
       const cordic_vec2 v = rot_unit(w.unit < 2 ? 0 : 3).finish_sincos(rot_of(r_.cordic));
-      if (w.unit == 0) { st.cos_pitch = v.x; st.sin_pitch = v.y; }
-      else if (w.unit == 1) { st.cos_roll = v.x; st.sin_roll = v.y; }
-      else if (w.unit == 2) r_.res_a = v;
-      else r_.res_b = v;
+      if (w.unit == 0) {
+        st.cos_pitch = v.x;
+        st.sin_pitch = v.y;
+      } else if (w.unit == 1) {
+        st.cos_roll = v.x;
+        st.sin_roll = v.y;
+      } else if (w.unit == 2)
+        r_.res_a = v;
+      else
+        r_.res_b = v;
       return;
     }
     case serial_op::rot_finish_x:
@@ -218,10 +274,18 @@ void serial_model::exec(const serial_step& w) {
     case serial_op::rot_finish_y:
       (w.unit == 1 ? r_.res_a : r_.res_b).y = rot_unit(w.unit).finish_rotate(rot_of(r_.cordic)).y;
       return;
-    case serial_op::tilt_products: if (w.arg == 1) pl_.tilt_products(st); return;
-    case serial_op::tilt_level: if (w.arg == 4) pl_.tilt_level(st); return;
-    case serial_op::tilt_level_rot: pl_.tilt_level_rotated(st, r_.res_a, r_.res_b); return;
-    case serial_op::dev_sum: if (w.arg == 3) pl_.correct_sum(st, r_.res_a, r_.res_b); return;
+    case serial_op::tilt_products:
+      if (w.arg == 1) pl_.tilt_products(st);
+      return;
+    case serial_op::tilt_level:
+      if (w.arg == 4) pl_.tilt_level(st);
+      return;
+    case serial_op::tilt_level_rot:
+      pl_.tilt_level_rotated(st, r_.res_a, r_.res_b);
+      return;
+    case serial_op::dev_sum:
+      if (w.arg == 3) pl_.correct_sum(st, r_.res_a, r_.res_b);
+      return;
   }
 }
 
@@ -230,7 +294,8 @@ std::string serial_model::program_listing() const {
   char buf[96];
   for (std::size_t a = 0; a < program_.size(); ++a) {
     const serial_step& w = program_[a];
-    std::snprintf(buf, sizeof buf, "%4zu  %-15s %-14s %d\n", a, op_name(w.op), unit_name(w.op, w.unit), w.arg);
+    std::snprintf(buf, sizeof buf, "%4zu  %-15s %-14s %d\n", a, op_name(w.op),
+                  unit_name(w.op, w.unit), w.arg);
     out += buf;
   }
   return out;

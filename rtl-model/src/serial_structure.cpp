@@ -14,8 +14,8 @@ using namespace magfx::fixed;
 namespace {
 std::uint64_t flags_of(const cordic_atan2_state& s) noexcept {
   return static_cast<std::uint64_t>(s.swapped) | static_cast<std::uint64_t>(s.x_negative) << 1 |
-         static_cast<std::uint64_t>(s.y_negative) << 2 | static_cast<std::uint64_t>(s.on_axis) << 3 |
-         static_cast<std::uint64_t>(s.diagonal) << 4;
+         static_cast<std::uint64_t>(s.y_negative) << 2 |
+         static_cast<std::uint64_t>(s.on_axis) << 3 | static_cast<std::uint64_t>(s.diagonal) << 4;
 }
 int rot_z_bits(const cordic_rotate& u) {
   return u.config().angle_bits + u.config().angle_guard_bits - 1;
@@ -30,13 +30,17 @@ struct unit_widths {
   std::set<std::pair<int, int>> gains;   // distinct gain constants (iterations, use)
   std::set<std::int64_t> start_vectors;
 };
-void widen(int& w, int v) { w = std::max(w, v); }
+void widen(int& w, int v) {
+  w = std::max(w, v);
+}
 const cordic_atan2& vec_unit(const heading_pipeline& pl, int u) {
   return u == 0 ? *pl.attitude_pitch_unit() : u == 1 ? *pl.attitude_roll_unit() : pl.heading_unit();
 }
 const cordic_rotate& rot_unit(const heading_pipeline& pl, int u) {
-  return u == 0 ? pl.tilt_sincos_unit() : u == 1 ? *pl.tilt_pitch_unit()
-                                        : u == 2 ? *pl.tilt_roll_unit() : *pl.deviation_unit();
+  return u == 0   ? pl.tilt_sincos_unit()
+         : u == 1 ? *pl.tilt_pitch_unit()
+         : u == 2 ? *pl.tilt_roll_unit()
+                  : *pl.deviation_unit();
 }
 
 // One pass over the program: the width every shared unit needs for its widest use.
@@ -47,7 +51,9 @@ unit_widths measure(const heading_pipeline& pl, const std::vector<serial_step>& 
   widen(u.acc, m.acc.acc_width > 0 ? m.acc.acc_width : m.full_acc_width(3 * s.sensors));
   for (const serial_step& w : program) {
     switch (w.op) {
-      case serial_op::vec_pre: case serial_op::vec_iter: case serial_op::vec_finish: {
+      case serial_op::vec_pre:
+      case serial_op::vec_iter:
+      case serial_op::vec_finish: {
         const auto& c = vec_unit(pl, w.unit).config();
         u.vectoring = true;
         widen(u.cordic_xy, c.datapath_bits());
@@ -62,17 +68,23 @@ unit_widths measure(const heading_pipeline& pl, const std::vector<serial_step>& 
         }
         break;
       }
-      case serial_op::sincos_start: case serial_op::rot_start: case serial_op::rot_iter:
-      case serial_op::sincos_finish: case serial_op::rot_finish_x: case serial_op::rot_finish_y: {
+      case serial_op::sincos_start:
+      case serial_op::rot_start:
+      case serial_op::rot_iter:
+      case serial_op::sincos_finish:
+      case serial_op::rot_finish_x:
+      case serial_op::rot_finish_y: {
         const int unit = (w.op == serial_op::sincos_start || w.op == serial_op::sincos_finish)
-                             ? (w.unit < 2 ? 0 : 3) : w.unit;
+                             ? (w.unit < 2 ? 0 : 3)
+                             : w.unit;
         const cordic_rotate& r = rot_unit(pl, unit);
         u.rotation = true;
         widen(u.cordic_xy, r.config().datapath_bits());
         widen(u.cordic_z, rot_z_bits(r));
         widen(u.rot_angle, r.config().angle_bits);
         widen(u.rot_round, r.config().vector_bits + 2);
-        if (w.op == serial_op::rot_iter) u.tables.insert({r.config().iterations, rot_z_bits(r) + 1});
+        if (w.op == serial_op::rot_iter)
+          u.tables.insert({r.config().iterations, rot_z_bits(r) + 1});
         if (w.op == serial_op::sincos_start) u.start_vectors.insert(r.start_sincos(0).x);
         if (w.op == serial_op::rot_finish_x) {
           widen(u.mul_a, r.config().datapath_bits());
@@ -86,7 +98,9 @@ unit_widths measure(const heading_pipeline& pl, const std::vector<serial_step>& 
         widen(u.mul_b, pl.calibration_mac().b.width);
         break;
       }
-      case serial_op::mac_round: widen(u.round_out, s.calibrated.width); break;
+      case serial_op::mac_round:
+        widen(u.round_out, s.calibrated.width);
+        break;
       case serial_op::tilt_products:
         widen(u.mul_a, s.trig.width);
         widen(u.mul_b, s.trig.width);
@@ -98,14 +112,17 @@ unit_widths measure(const heading_pipeline& pl, const std::vector<serial_step>& 
         widen(u.acc, s.calibrated.width + std::max(s.trig.width, s.trig_product.width) + 2);
         widen(u.round_out, s.level.width);
         break;
-      case serial_op::tilt_level_rot: widen(u.round_out, s.level.width); break;
+      case serial_op::tilt_level_rot:
+        widen(u.round_out, s.level.width);
+        break;
       case serial_op::dev_sum:
         widen(u.mul_a, s.deviation_coef.width);
         widen(u.mul_b, s.deviation_trig.width);
         widen(u.acc, s.deviation_coef.width + s.deviation_trig.width + 3);
         widen(u.round_out, s.heading_bits);
         break;
-      case serial_op::centre: break;
+      case serial_op::centre:
+        break;
     }
   }
   return u;
@@ -129,14 +146,16 @@ void serial_model::build_registers() {
       reg("input", "mag_" + std::to_string(3 * n + static_cast<int>(i)), s.mag_bits,
           &r_.in.mag[static_cast<std::size_t>(n)][i], 0);
   if (s.attitude == attitude_source::accelerometer)
-    for (std::size_t i = 0; i < 3; ++i) reg("input", "accel_" + std::to_string(i), s.accel_bits, &r_.in.accel[i], 0);
+    for (std::size_t i = 0; i < 3; ++i)
+      reg("input", "accel_" + std::to_string(i), s.accel_bits, &r_.in.accel[i], 0);
   reg("attitude", "pitch", s.attitude_bits, &r_.st.pitch, 1);
   reg("attitude", "roll", s.attitude_bits, &r_.st.roll, 1);
-  if (s.attitude == attitude_source::accelerometer) reg("attitude", "att_mag", s.accel_bits + 2, &r_.att_mag, 0);
+  if (s.attitude == attitude_source::accelerometer)
+    reg("attitude", "att_mag", s.accel_bits + 2, &r_.att_mag, 0);
   for (int n = 0; n < s.sensors; ++n)
     for (std::size_t i = 0; i < 3; ++i)
-      reg("centre", "centred_" + std::to_string(3 * n + static_cast<int>(i)), pl_.centred_format().width,
-          &r_.st.centred[static_cast<std::size_t>(n)][i], 0);
+      reg("centre", "centred_" + std::to_string(3 * n + static_cast<int>(i)),
+          pl_.centred_format().width, &r_.st.centred[static_cast<std::size_t>(n)][i], 0);
   const unit_widths uw = measure(pl_, program_);
   reg("mac", "acc", std::min(uw.acc, 64), &r_.acc, 2);
   for (std::size_t j = 0; j < 3; ++j)
@@ -164,7 +183,8 @@ void serial_model::build_registers() {
   reg("tilt", "level_y", s.level.width, &r_.st.level_y, 0);
   reg("heading", "magnetic_heading", s.heading_bits, &r_.st.magnetic_heading, 1);
   if (s.deviation)
-    reg("heading", "correction", s.deviation_coef.width - s.deviation_coef.frac + 3, &r_.st.correction, 0);
+    reg("heading", "correction", s.deviation_coef.width - s.deviation_coef.frac + 3,
+        &r_.st.correction, 0);
   reg("heading", "heading", s.heading_bits, &r_.st.heading, 1);
   values_.assign(regs_.size(), 0);
 }
@@ -175,12 +195,28 @@ void serial_model::capture() {
     i128 v = 0;
     bool is_signed = true;
     switch (src.type) {
-      case 0: v = *static_cast<const std::int64_t*>(src.ptr); break;
-      case 1: v = static_cast<i128>(*static_cast<const std::uint64_t*>(src.ptr)); is_signed = false; break;
-      case 2: v = *static_cast<const i128*>(src.ptr); break;
-      case 3: v = *static_cast<const bool*>(src.ptr) ? 1 : 0; is_signed = false; break;
-      case 4: v = *static_cast<const std::uint32_t*>(src.ptr); is_signed = false; break;
-      default: v = static_cast<i128>(flags_of(*static_cast<const cordic_atan2_state*>(src.ptr))); is_signed = false; break;
+      case 0:
+        v = *static_cast<const std::int64_t*>(src.ptr);
+        break;
+      case 1:
+        v = static_cast<i128>(*static_cast<const std::uint64_t*>(src.ptr));
+        is_signed = false;
+        break;
+      case 2:
+        v = *static_cast<const i128*>(src.ptr);
+        break;
+      case 3:
+        v = *static_cast<const bool*>(src.ptr) ? 1 : 0;
+        is_signed = false;
+        break;
+      case 4:
+        v = *static_cast<const std::uint32_t*>(src.ptr);
+        is_signed = false;
+        break;
+      default:
+        v = static_cast<i128>(flags_of(*static_cast<const cordic_atan2_state*>(src.ptr)));
+        is_signed = false;
+        break;
     }
     const int w = regs_[r].width;
     if (w < 64 && !fits_width(v, w, is_signed)) ++probe_->width_violations;
@@ -212,13 +248,15 @@ resource_report serial_model::resources() const {
   for (const auto& [n, bits] : u.tables) rep.rom_bits += static_cast<long>(n) * bits;
   // Microcode ROM: one word per clock, op (4 bits), unit (2), argument (bits of the largest).
   int arg_bits = 1;
-  for (const serial_step& w : program_) arg_bits = std::max(arg_bits, static_cast<int>(std::bit_width(static_cast<unsigned>(w.arg))));
+  for (const serial_step& w : program_)
+    arg_bits = std::max(arg_bits, static_cast<int>(std::bit_width(static_cast<unsigned>(w.arg))));
   rep.rom_bits += static_cast<long>(program_.size()) * (4 + 2 + arg_bits);
   rep.constant_bits = static_cast<long>(u.gains.size()) * inverse_gain_bits +
                       static_cast<long>(u.start_vectors.size()) * u.cordic_xy;
   for (const auto& r : regs_) rep.register_bits += r.width;
-  rep.coefficient_bits = static_cast<long>(s.sensors) * (3L * s.offset.width + 9L * s.matrix.width) +
-                         (s.deviation ? 6L * s.deviation_coef.width : 0L);
+  rep.coefficient_bits =
+      static_cast<long>(s.sensors) * (3L * s.offset.width + 9L * s.matrix.width) +
+      (s.deviation ? 6L * s.deviation_coef.width : 0L);
   return rep;
 }
 

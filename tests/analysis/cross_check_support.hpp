@@ -44,7 +44,8 @@ inline void check_spec_against_budget(const fixed::pipeline_spec& spec, std::uin
     EXPECT_EQ(c.saturations + c.wraps, 0U) << site << " overflowed on in-range inputs";
   for (const char* site : {"calibrated", "level"}) {
     ASSERT_TRUE(r.overflow.count(site)) << site;
-    EXPECT_EQ(r.overflow.at(site).samples, (site == std::string("level") ? 2 : 3) * r.evaluated) << site;
+    EXPECT_EQ(r.overflow.at(site).samples, (site == std::string("level") ? 2 : 3) * r.evaluated)
+        << site;
   }
   if (name == "default-16" && spec.sensors == 1) {
     EXPECT_LE(r.datapath.heading.max, 2.0) << "issue 4: at most 2 LSB of a 16-bit heading";

@@ -4,13 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <boost/json.hpp>
-
 #include <cmath>
 
 #include "cross_check_support.hpp"
-#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/analysis/cross_check_json.hpp"
 #include "magfx/analysis/quantise.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 
 namespace {
 
@@ -60,8 +59,10 @@ TEST(CrossCheck, shards_merge_through_json_to_the_unsharded_result) {
     const cross_check_result back =
         result_from_json(boost::json::parse(boost::json::serialize(to_json(part))), "shard");
     ASSERT_TRUE(back == part) << "JSON is not lossless";
-    if (i == 0) merged = back;
-    else merge(merged, back);
+    if (i == 0)
+      merged = back;
+    else
+      merge(merged, back);
   }
   merged.shard_count = 1;  // the unsharded run calls itself shard 0/1
   merged.shards = {0};

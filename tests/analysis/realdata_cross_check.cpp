@@ -18,9 +18,11 @@ void check(const recording& rec) {
     const cross_check_result r = cross_check_recording(spec, rec, env);
     std::printf("%s", cross_check_table(spec, analyse(spec, conditions_for(env)), r).c_str());
     EXPECT_EQ(r.evaluated, rec.mag.size());
-    EXPECT_EQ(r.bound_violations, 0U) << name << ": worst error / own bound " << r.worst_bound_ratio;
+    EXPECT_EQ(r.bound_violations, 0U)
+        << name << ": worst error / own bound " << r.worst_bound_ratio;
     EXPECT_GT(r.datapath.heading.max, 0.0) << name << ": a datapath with no rounding at all?";
-    for (const auto& [site, c] : r.overflow) EXPECT_EQ(c.saturations + c.wraps, 0U) << name << " " << site;
+    for (const auto& [site, c] : r.overflow)
+      EXPECT_EQ(c.saturations + c.wraps, 0U) << name << " " << site;
   }
 }
 

@@ -6,12 +6,12 @@
 #include <numbers>
 #include <random>
 
-#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/analysis/cross_check.hpp"
 #include "magfx/analysis/error_budget.hpp"
 #include "magfx/analysis/error_stats.hpp"
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/analysis/spec_search.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/ref/simulator.hpp"
 
 namespace {
@@ -22,7 +22,8 @@ using namespace magfx::analysis;
 std::vector<double> random_errors(std::uint64_t seed, std::size_t n) {
   std::mt19937_64 rng(seed);
   std::vector<double> v;
-  for (std::size_t i = 0; i < n; ++i) v.push_back(std::ldexp(ref::uniform01(rng), static_cast<int>(rng() % 20) - 10));
+  for (std::size_t i = 0; i < n; ++i)
+    v.push_back(std::ldexp(ref::uniform01(rng), static_cast<int>(rng() % 20) - 10));
   return v;
 }
 
@@ -50,9 +51,11 @@ TEST(ErrorStats, quantile_is_within_one_bin_above_the_exact_quantile) {
   for (double e : v) s.add(e);
   std::sort(v.begin(), v.end());
   for (double q : {0.5, 0.9, 0.999}) {
-    const double exact = v[static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1];
+    const double exact =
+        v[static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1];
     EXPECT_GE(s.quantile(q), exact) << q;
-    EXPECT_LE(s.quantile(q), exact * std::exp2(1.0 / error_stats::bins_per_octave) * (1 + 1e-12)) << q;
+    EXPECT_LE(s.quantile(q), exact * std::exp2(1.0 / error_stats::bins_per_octave) * (1 + 1e-12))
+        << q;
   }
   EXPECT_EQ(s.quantile(1.0), v.back());
   double sq = 0;
@@ -63,11 +66,13 @@ TEST(ErrorStats, quantile_is_within_one_bin_above_the_exact_quantile) {
 TEST(ErrorBudget, enumerated_sincos_error_is_within_the_cordic_bound) {
   const auto spec = load_spec("default-16");
   const double exhaustive = sincos_max_error(spec.tilt_cordic, spec.trig, spec.attitude_bits);
-  const fixed::cordic_rotate u(
-      fixed::detail::rotate_config(spec.tilt_cordic, spec.trig.width, spec.attitude_bits, spec.trig.round));
-  const double analytic = u.error_bound_lsb(std::ldexp(1.0, spec.trig.frac)) * std::ldexp(1.0, -spec.trig.frac);
+  const fixed::cordic_rotate u(fixed::detail::rotate_config(spec.tilt_cordic, spec.trig.width,
+                                                            spec.attitude_bits, spec.trig.round));
+  const double analytic =
+      u.error_bound_lsb(std::ldexp(1.0, spec.trig.frac)) * std::ldexp(1.0, -spec.trig.frac);
   EXPECT_LE(exhaustive, analytic);
-  EXPECT_GE(exhaustive, 0.5 * std::ldexp(1.0, -spec.trig.frac) * 0.9) << "the final rounding is reached";
+  EXPECT_GE(exhaustive, 0.5 * std::ldexp(1.0, -spec.trig.frac) * 0.9)
+      << "the final rounding is reached";
 }
 
 TEST(ErrorBudget, bound_grows_as_the_horizontal_field_weakens) {

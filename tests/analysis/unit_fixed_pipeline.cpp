@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "magfx/fixed/binary_angle.hpp"
-#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/analysis/quantise.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/binary_angle.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/ref/attitude.hpp"
 
 namespace {
@@ -31,7 +31,8 @@ ref::Vec3 body_field(double psi_deg, double pitch_deg, double roll_deg, double h
 pipeline_input input_for(const fixed::pipeline_spec& s, const ref::Vec3& field, double pitch_deg,
                          double roll_deg, const ref::Vec3& offset = ref::Vec3::Zero()) {
   pipeline_input in;
-  for (int i = 0; i < 3; ++i) in.mag[0][static_cast<std::size_t>(i)] = std::llround(field[i] + offset[i]);
+  for (int i = 0; i < 3; ++i)
+    in.mag[0][static_cast<std::size_t>(i)] = std::llround(field[i] + offset[i]);
   in.pitch = fixed::angle_from_degrees(pitch_deg, s.attitude_bits);
   in.roll = fixed::angle_from_degrees(roll_deg, s.attitude_bits);
   return in;
@@ -66,7 +67,8 @@ TEST_P(FixedPipeline, tilt_compensation_removes_pitch_and_roll) {
     for (auto [pitch, roll] : {std::pair{30.0, 0.0}, {0.0, -40.0}, {-25.0, 35.0}, {60.0, 60.0}}) {
       const auto st = p.run(input_for(spec, body_field(psi, pitch, roll, h, v), pitch, roll));
       const auto expect = fixed::angle_from_degrees(psi, spec.heading_bits);
-      const double bound = 2.0 / h / (2 * std::numbers::pi) * std::ldexp(1.0, spec.heading_bits) + 2;
+      const double bound =
+          2.0 / h / (2 * std::numbers::pi) * std::ldexp(1.0, spec.heading_bits) + 2;
       EXPECT_LE(std::abs(angle_diff(st.heading, expect, spec.heading_bits)), bound)
           << "psi " << psi << " pitch " << pitch << " roll " << roll;
     }
@@ -79,12 +81,14 @@ TEST_P(FixedPipeline, offset_is_removed) {
   rc.calibration[0].offset = ref::Vec3(0.3 * h, -0.2 * h, 0.25 * h);
   const heading_pipeline p(spec, analysis::quantise(spec, rc));
   const heading_pipeline p0(spec, analysis::quantise(spec, {}));
-  const auto with = p.run(input_for(spec, body_field(77, 0, 0, h, h), 0, 0, rc.calibration[0].offset));
+  const auto with =
+      p.run(input_for(spec, body_field(77, 0, 0, h, h), 0, 0, rc.calibration[0].offset));
   const auto without = p0.run(input_for(spec, body_field(77, 0, 0, h, h), 0, 0));
   // Each reading is rounded to whole counts (|error| <= sqrt(3)/2 counts), moving each heading by
   // at most that over h radians; the datapath adds at most a few LSB.
   const double bound =
-      2 * (std::sqrt(3.0) / 2 / h) / (2 * std::numbers::pi) * std::ldexp(1.0, spec.heading_bits) + 2;
+      2 * (std::sqrt(3.0) / 2 / h) / (2 * std::numbers::pi) * std::ldexp(1.0, spec.heading_bits) +
+      2;
   EXPECT_LE(std::abs(angle_diff(with.heading, without.heading, spec.heading_bits)), bound);
 }
 

@@ -7,10 +7,10 @@
 
 namespace {
 
-using magfx::fixed::spec_error;
 using magfx::analysis::load_spec;
 using magfx::analysis::parse_spec;
 using magfx::analysis::spec_to_json;
+using magfx::fixed::spec_error;
 
 std::string error_of(const std::string& text) {
   try {
@@ -44,7 +44,8 @@ TEST(SpecJson, canonical_json_round_trips) {
 }
 
 TEST(SpecJson, unknown_key_is_named) {
-  const std::string e = error_of(default_with("\"level\": {\"width\"", "\"level\": {\"widht\": 3, \"width\""));
+  const std::string e =
+      error_of(default_with("\"level\": {\"width\"", "\"level\": {\"widht\": 3, \"width\""));
   EXPECT_NE(e.find("test.json: level.widht: unknown key"), std::string::npos) << e;
 }
 
@@ -54,7 +55,8 @@ TEST(SpecJson, missing_key_is_named) {
 }
 
 TEST(SpecJson, width_out_of_range_is_named_with_value) {
-  const std::string e = error_of(default_with("\"level\": {\"width\": 25", "\"level\": {\"width\": 70"));
+  const std::string e =
+      error_of(default_with("\"level\": {\"width\": 25", "\"level\": {\"width\": 70"));
   EXPECT_NE(e.find("level"), std::string::npos) << e;
   EXPECT_NE(e.find("70"), std::string::npos) << e;
 }

@@ -16,7 +16,9 @@ namespace mf = magfx::fixed;
 
 namespace {
 
-unsigned threads() { return std::clamp(std::thread::hardware_concurrency(), 1U, 2U); }
+unsigned threads() {
+  return std::clamp(std::thread::hardware_concurrency(), 1U, 2U);
+}
 
 class CordicExhaustive : public ::testing::TestWithParam<int> {};
 

@@ -30,20 +30,30 @@ Int ref_round(Int v, Int d, rounding mode) {
   const Int twice = 2 * m;
   auto abs_of = [](Int x) { return x < 0 ? Int(-x) : x; };
   switch (mode) {
-    case rounding::trunc_to_neg_inf: return f;
-    case rounding::trunc_to_zero: return abs_of(f) < abs_of(c) ? f : c;
-    default: break;
+    case rounding::trunc_to_neg_inf:
+      return f;
+    case rounding::trunc_to_zero:
+      return abs_of(f) < abs_of(c) ? f : c;
+    default:
+      break;
   }
   if (twice < d) return f;
   if (twice > d) return c;
   switch (mode) {
-    case rounding::half_to_pos_inf: return c;
-    case rounding::half_to_neg_inf: return f;
-    case rounding::half_to_zero: return abs_of(f) < abs_of(c) ? f : c;
-    case rounding::half_away_from_zero: return abs_of(f) > abs_of(c) ? f : c;
-    case rounding::half_to_even: return (f % 2 == 0) ? f : c;
-    case rounding::half_to_odd: return (f % 2 != 0) ? f : c;
-    default: return f;
+    case rounding::half_to_pos_inf:
+      return c;
+    case rounding::half_to_neg_inf:
+      return f;
+    case rounding::half_to_zero:
+      return abs_of(f) < abs_of(c) ? f : c;
+    case rounding::half_away_from_zero:
+      return abs_of(f) > abs_of(c) ? f : c;
+    case rounding::half_to_even:
+      return (f % 2 == 0) ? f : c;
+    case rounding::half_to_odd:
+      return (f % 2 != 0) ? f : c;
+    default:
+      return f;
   }
 }
 
@@ -54,14 +64,22 @@ std::int64_t shift_fixed(std::int64_t v, int s) {
 
 std::int64_t shift_by_template(std::int64_t v, int s, rounding mode) {
   switch (mode) {
-    case rounding::trunc_to_neg_inf: return shift_fixed<rounding::trunc_to_neg_inf>(v, s);
-    case rounding::trunc_to_zero: return shift_fixed<rounding::trunc_to_zero>(v, s);
-    case rounding::half_to_pos_inf: return shift_fixed<rounding::half_to_pos_inf>(v, s);
-    case rounding::half_to_zero: return shift_fixed<rounding::half_to_zero>(v, s);
-    case rounding::half_away_from_zero: return shift_fixed<rounding::half_away_from_zero>(v, s);
-    case rounding::half_to_neg_inf: return shift_fixed<rounding::half_to_neg_inf>(v, s);
-    case rounding::half_to_even: return shift_fixed<rounding::half_to_even>(v, s);
-    case rounding::half_to_odd: return shift_fixed<rounding::half_to_odd>(v, s);
+    case rounding::trunc_to_neg_inf:
+      return shift_fixed<rounding::trunc_to_neg_inf>(v, s);
+    case rounding::trunc_to_zero:
+      return shift_fixed<rounding::trunc_to_zero>(v, s);
+    case rounding::half_to_pos_inf:
+      return shift_fixed<rounding::half_to_pos_inf>(v, s);
+    case rounding::half_to_zero:
+      return shift_fixed<rounding::half_to_zero>(v, s);
+    case rounding::half_away_from_zero:
+      return shift_fixed<rounding::half_away_from_zero>(v, s);
+    case rounding::half_to_neg_inf:
+      return shift_fixed<rounding::half_to_neg_inf>(v, s);
+    case rounding::half_to_even:
+      return shift_fixed<rounding::half_to_even>(v, s);
+    case rounding::half_to_odd:
+      return shift_fixed<rounding::half_to_odd>(v, s);
   }
   return 0;
 }
@@ -77,8 +95,10 @@ std::int64_t ref_fit(std::int64_t v, int w, bool is_signed, overflow mode) {
       if (is_signed && r > hi) r -= span;
       return r;
     }
-    case overflow::saturate: return v < lo ? lo : (v > hi ? hi : v);
-    case overflow::saturate_to_zero: return (v < lo || v > hi) ? 0 : v;
+    case overflow::saturate:
+      return v < lo ? lo : (v > hi ? hi : v);
+    case overflow::saturate_to_zero:
+      return (v < lo || v > hi) ? 0 : v;
     case overflow::saturate_symmetric: {
       const std::int64_t slo = is_signed ? -hi : lo;
       return v < slo ? slo : (v > hi ? hi : v);

@@ -1,13 +1,12 @@
 // Shared helpers for the fixed/ tests: seeded RNG (MAGFX_SEED override) and big-integer references.
 #pragma once
 
+#include <boost/multiprecision/cpp_int.hpp>
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
 #include <random>
 #include <string>
-
-#include <boost/multiprecision/cpp_int.hpp>
 
 #include "magfx/fixed/int128.hpp"
 
@@ -67,12 +66,18 @@ inline big ref_round_big(const big& v, int shift, rounding mode) {
   if (2 * r < d) return f;
   if (2 * r > d) return c;
   switch (mode) {
-    case rounding::half_to_pos_inf: return c;
-    case rounding::half_to_neg_inf: return f;
-    case rounding::half_to_zero: return mag(f) < mag(c) ? f : c;
-    case rounding::half_away_from_zero: return mag(f) > mag(c) ? f : c;
-    case rounding::half_to_even: return (f % 2 == 0) ? f : c;
-    default: return (f % 2 != 0) ? f : c;
+    case rounding::half_to_pos_inf:
+      return c;
+    case rounding::half_to_neg_inf:
+      return f;
+    case rounding::half_to_zero:
+      return mag(f) < mag(c) ? f : c;
+    case rounding::half_away_from_zero:
+      return mag(f) > mag(c) ? f : c;
+    case rounding::half_to_even:
+      return (f % 2 == 0) ? f : c;
+    default:
+      return (f % 2 != 0) ? f : c;
   }
 }
 
@@ -87,8 +92,10 @@ inline big ref_fit_big(const big& v, int w, bool is_signed, overflow mode) {
       if (is_signed && r > hi) r -= span;
       return r;
     }
-    case overflow::saturate: return v < lo ? lo : (v > hi ? hi : v);
-    case overflow::saturate_to_zero: return (v < lo || v > hi) ? big(0) : v;
+    case overflow::saturate:
+      return v < lo ? lo : (v > hi ? hi : v);
+    case overflow::saturate_to_zero:
+      return (v < lo || v > hi) ? big(0) : v;
     case overflow::saturate_symmetric: {
       const big slo = is_signed ? big(-hi) : lo;
       return v < slo ? slo : (v > hi ? hi : v);

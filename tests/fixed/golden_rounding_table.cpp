@@ -53,7 +53,8 @@ std::string generate() {
   os << '\n';
   const auto row = [&](std::int64_t v, bool is_signed) {
     os << "| " << v << " | " << (is_signed ? "signed" : "unsigned") << " |";
-    for (const auto o : mf::all_overflows) os << ' ' << mf::fit_to_width(v, 8, is_signed, o) << " |";
+    for (const auto o : mf::all_overflows)
+      os << ' ' << mf::fit_to_width(v, 8, is_signed, o) << " |";
     os << '\n';
   };
   for (const std::int64_t v : {127, 128, 200, 300, -127, -128, -129, -200}) row(v, true);

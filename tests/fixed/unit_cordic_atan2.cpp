@@ -19,7 +19,8 @@ namespace {
 std::uint64_t test_seed() {
   const char* env = std::getenv("MAGFX_SEED");
   const std::uint64_t seed = env ? std::strtoull(env, nullptr, 0) : 20261213ULL;
-  std::printf("MAGFX_SEED=%llu (set MAGFX_SEED to override)\n", static_cast<unsigned long long>(seed));
+  std::printf("MAGFX_SEED=%llu (set MAGFX_SEED to override)\n",
+              static_cast<unsigned long long>(seed));
   return seed;
 }
 
@@ -34,7 +35,8 @@ std::vector<pair> random_pairs(int bits, std::size_t count, std::uint64_t seed) 
   std::uniform_int_distribution<std::int64_t> d(lo, hi);
   std::vector<pair> v;
   for (const std::int64_t a : {lo, lo + 1, std::int64_t{-1}, std::int64_t{0}, std::int64_t{1}, hi})
-    for (const std::int64_t b : {lo, lo + 1, std::int64_t{-1}, std::int64_t{0}, std::int64_t{1}, hi})
+    for (const std::int64_t b :
+         {lo, lo + 1, std::int64_t{-1}, std::int64_t{0}, std::int64_t{1}, hi})
       v.push_back({a, b});
   while (v.size() < count) v.push_back({d(gen), d(gen)});
   return v;

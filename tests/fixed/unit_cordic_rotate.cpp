@@ -18,11 +18,14 @@ namespace {
 std::uint64_t test_seed() {
   const char* env = std::getenv("MAGFX_SEED");
   const std::uint64_t seed = env ? std::strtoull(env, nullptr, 0) : 20261213ULL;
-  std::printf("MAGFX_SEED=%llu (set MAGFX_SEED to override)\n", static_cast<unsigned long long>(seed));
+  std::printf("MAGFX_SEED=%llu (set MAGFX_SEED to override)\n",
+              static_cast<unsigned long long>(seed));
   return seed;
 }
 
-double radians(std::uint64_t a, int w) { return static_cast<double>(a) * 2 * std::numbers::pi / std::ldexp(1.0, w); }
+double radians(std::uint64_t a, int w) {
+  return static_cast<double>(a) * 2 * std::numbers::pi / std::ldexp(1.0, w);
+}
 
 const mf::cordic_rotate rot16{mf::cordic_rotate_config::sized(16, 16)};
 

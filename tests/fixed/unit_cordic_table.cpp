@@ -15,7 +15,9 @@ using mp = boost::multiprecision::cpp_bin_float_50;
 
 namespace {
 // round(v) of a positive multiprecision value, as an integer.
-std::int64_t round_mp(const mp& v) { return static_cast<std::int64_t>(floor(v + mp(0.5))); }
+std::int64_t round_mp(const mp& v) {
+  return static_cast<std::int64_t>(floor(v + mp(0.5)));
+}
 }  // namespace
 
 // Compile time: the table is usable in constant expressions (atan(1) = 1/8 turn exactly).
@@ -39,8 +41,7 @@ TEST(CordicTable, two_pi_constant_is_correctly_rounded) {
     const mp want = floor(two_pi * ldexp(mp(1), f) + mp(0.5));
     const mp got_mp = mp(static_cast<std::uint64_t>(got >> 64)) * ldexp(mp(1), 64) +
                       mp(static_cast<std::uint64_t>(got));
-    EXPECT_EQ(got_mp, want)
-        << "frac_bits=" << f;
+    EXPECT_EQ(got_mp, want) << "frac_bits=" << f;
   }
 }
 

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "fixed_test_support.hpp"
-#include "magfx/fixed/cordic_rotate.hpp"
-#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/analysis/quantise.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/cordic_rotate.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 
 namespace {
 
@@ -94,7 +94,8 @@ class PipelineBatch : public ::testing::TestWithParam<variant> {};
 
 TEST_P(PipelineBatch, run_batch_equals_run_on_every_stage) {
   const auto spec = load_variant(GetParam());
-  const std::uint64_t seed = fixed::test::test_seed(20261213, "run_batch_equals_run_on_every_stage");
+  const std::uint64_t seed =
+      fixed::test::test_seed(20261213, "run_batch_equals_run_on_every_stage");
   std::mt19937_64 rng(seed);
   const auto constants = random_constants(spec, rng);
   // want: run() with every sin/cos by its micro-rotations; both forms of both models must match.
@@ -116,9 +117,9 @@ TEST_P(PipelineBatch, run_batch_equals_run_on_every_stage) {
       if (!(out[k] == want) || !(got == want) || headings[k] != want.heading) {
         if (++bad <= 5)
           ADD_FAILURE() << form << ", sample " << k << ": heading batch " << out[k].heading
-                        << ", run " << got.heading << ", headings-only " << headings[k]
-                        << " vs " << want.heading << "; level " << out[k].level_x << ","
-                        << out[k].level_y << " vs " << want.level_x << "," << want.level_y;
+                        << ", run " << got.heading << ", headings-only " << headings[k] << " vs "
+                        << want.heading << "; level " << out[k].level_x << "," << out[k].level_y
+                        << " vs " << want.level_x << "," << want.level_y;
       }
     }
     EXPECT_EQ(bad, 0U) << form << ": of " << count << " samples, seed " << seed;
@@ -218,14 +219,12 @@ TEST_P(PipelineBatch, run_batch_rejects_out_of_range_input_like_run) {
   EXPECT_THROW(p.run_batch(in, short_out), std::invalid_argument);
 }
 
-INSTANTIATE_TEST_SUITE_P(Specs, PipelineBatch,
-                         ::testing::Values(variant{"default-16", 1, false},
-                                           variant{"low-power-12", 1, false},
-                                           variant{"precise-24", 1, false},
-                                           variant{"default-16", 2, false},
-                                           variant{"default-16", 1, true},
-                                           variant{"low-power-12", 2, true}),
-                         variant_name);
+INSTANTIATE_TEST_SUITE_P(
+    Specs, PipelineBatch,
+    ::testing::Values(variant{"default-16", 1, false}, variant{"low-power-12", 1, false},
+                      variant{"precise-24", 1, false}, variant{"default-16", 2, false},
+                      variant{"default-16", 1, true}, variant{"low-power-12", 2, true}),
+    variant_name);
 
 /// A rotation unit's configuration: vector bits B, angle bits W, n iterations, guard bits G, Ga.
 fixed::cordic_rotate_config rotate_cfg(int b, int w, int n, int g, int ga) {
@@ -241,8 +240,9 @@ fixed::cordic_rotate_config rotate_cfg(int b, int w, int n, int g, int ga) {
 TEST(SincosBatch, sincos_batch_equals_sincos_on_every_16_bit_angle) {
   // A sized unit and default-16's tilt and deviation units (int32 lanes), and one whose angle
   // register needs 33 bits (int64 lanes).
-  for (const auto& cfg : {fixed::cordic_rotate_config::sized(16, 16), rotate_cfg(20, 16, 22, 10, 14),
-                          rotate_cfg(18, 16, 20, 5, 6), rotate_cfg(20, 16, 22, 6, 17)}) {
+  for (const auto& cfg :
+       {fixed::cordic_rotate_config::sized(16, 16), rotate_cfg(20, 16, 22, 10, 14),
+        rotate_cfg(18, 16, 20, 5, 6), rotate_cfg(20, 16, 22, 6, 17)}) {
     const int bits = cfg.vector_bits;
     const fixed::cordic_rotate unit(cfg);
     EXPECT_EQ(unit.sincos_batch_uses_int32(), cfg.angle_guard_bits != 17);
@@ -259,7 +259,8 @@ TEST(SincosBatch, sincos_batch_equals_sincos_on_every_16_bit_angle) {
 }
 
 TEST(SincosBatch, sincos_batch_equals_sincos_on_random_wide_angles) {
-  const std::uint64_t seed = fixed::test::test_seed(99, "sincos_batch_equals_sincos_on_random_wide_angles");
+  const std::uint64_t seed =
+      fixed::test::test_seed(99, "sincos_batch_equals_sincos_on_random_wide_angles");
   std::mt19937_64 rng(seed);
   // precise-24's tilt (int64 lanes: W + Ga = 34) and deviation units, a 30-bit angle with
   // W + Ga = 32 (int32), a 40-bit angle (int64).

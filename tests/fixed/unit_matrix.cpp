@@ -36,7 +36,8 @@ std::int64_t ref_dot(const std::vector<std::int64_t>& a, const std::vector<std::
   }
   const int sfrac = c.acc.round_products ? c.acc.product.frac : pfrac;
   const big r = mf::test::ref_round_big(s, sfrac - c.out.frac, c.out.round);
-  return static_cast<std::int64_t>(mf::test::ref_fit_big(r, c.out.width, c.out.is_signed, c.out.ovf));
+  return static_cast<std::int64_t>(
+      mf::test::ref_fit_big(r, c.out.width, c.out.is_signed, c.out.ovf));
 }
 
 qformat random_format(std::mt19937_64& rng, int max_width) {
@@ -50,11 +51,16 @@ std::int64_t random_entry(std::mt19937_64& rng, const qformat& f) {
   const std::int64_t lo = f.min_raw();
   const std::int64_t hi = f.max_raw();
   switch (rng() % 8U) {
-    case 0: return lo;
-    case 1: return hi;
-    case 2: return lo + 1;
-    case 3: return f.is_signed ? -1 : 0;
-    default: break;
+    case 0:
+      return lo;
+    case 1:
+      return hi;
+    case 2:
+      return lo + 1;
+    case 3:
+      return f.is_signed ? -1 : 0;
+    default:
+      break;
   }
   const auto span = static_cast<std::uint64_t>(hi - lo) + 1U;
   return lo + static_cast<std::int64_t>(rng() % span);
@@ -63,7 +69,8 @@ std::int64_t random_entry(std::mt19937_64& rng, const qformat& f) {
 accumulation random_accumulation(std::mt19937_64& rng, const qformat& a, const qformat& b) {
   accumulation acc;
   switch (rng() % 3U) {
-    case 0: break;  // full precision
+    case 0:
+      break;  // full precision
     case 1:
       acc.round_products = true;
       acc.product = random_format(rng, 63);
@@ -100,8 +107,8 @@ TEST(Matrix, matvec_is_bit_exact_against_big_integer_reference_on_random_formats
       const std::int64_t want = ref_dot(row, x, c);
       ASSERT_EQ(y[static_cast<std::size_t>(i)], want)
           << "trial " << trial << " row " << i << " a " << c.a.name() << " b " << c.b.name()
-          << " out " << c.out.name() << " round_products " << c.acc.round_products
-          << " acc_width " << c.acc.acc_width;
+          << " out " << c.out.name() << " round_products " << c.acc.round_products << " acc_width "
+          << c.acc.acc_width;
       if (want == c.out.max_raw() || want == c.out.min_raw()) ++saturated;
     }
   }
@@ -164,7 +171,9 @@ TEST(Matrix, rounded_products_differ_from_full_precision_by_at_most_n_half_lsb) 
   const qformat q{16, 14, true, rounding::half_to_even, overflow::saturate};
   const qformat out{24, 14, true, rounding::half_to_even, overflow::saturate};
   const mac_config full{q, q, out};
-  const mac_config rp{q, q, out, accumulation::rounded_products({32, 14, true, rounding::half_to_even, overflow::saturate})};
+  const mac_config rp{
+      q, q, out,
+      accumulation::rounded_products({32, 14, true, rounding::half_to_even, overflow::saturate})};
   int differ = 0;
   for (int t = 0; t < 20000; ++t) {
     std::array<std::int64_t, 9> m{};

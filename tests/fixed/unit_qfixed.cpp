@@ -1,4 +1,5 @@
-// Properties of the static qfixed type: result-width rules, exact arithmetic, conversions, printing.
+// Properties of the static qfixed type: result-width rules, exact arithmetic, conversions,
+// printing.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -102,7 +103,7 @@ TEST(QFixed, requantize_rounds_and_saturates_like_the_runtime_layer) {
     const auto x = sq<4, 6>::from_raw(r);
     const To y = mf::requantize<To>(x);
     EXPECT_EQ(y.raw(), mf::requantize(mf::i128{r}, 6, To::format)) << x;
-    EXPECT_EQ(To(x), y);  // explicit construction is the same conversion
+    EXPECT_EQ(To(x), y);      // explicit construction is the same conversion
     EXPECT_GE(y.raw(), -15);  // symmetric: the 5-bit minimum -16 is never produced
   }
   EXPECT_EQ(mf::requantize<To>(sq<4, 6>::min()).raw(), -15);

@@ -1,13 +1,12 @@
 // Properties of the runtime qformat layer: validation, requantize, exact from_double, to_double.
 #include <gtest/gtest.h>
 
+#include <boost/multiprecision/cpp_int.hpp>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <random>
 #include <stdexcept>
-
-#include <boost/multiprecision/cpp_int.hpp>
 
 #include "fixed_test_support.hpp"
 #include "magfx/fixed/qformat.hpp"
@@ -52,12 +51,24 @@ big ref_quantize(double x, const qformat& f) {
       v = c;
     } else {
       switch (f.round) {
-        case rounding::half_to_pos_inf: v = c; break;
-        case rounding::half_to_neg_inf: v = fl; break;
-        case rounding::half_to_zero: v = mag(fl) < mag(c) ? fl : c; break;
-        case rounding::half_away_from_zero: v = mag(fl) > mag(c) ? fl : c; break;
-        case rounding::half_to_even: v = (fl % 2 == 0) ? fl : c; break;
-        default: v = (fl % 2 != 0) ? fl : c; break;
+        case rounding::half_to_pos_inf:
+          v = c;
+          break;
+        case rounding::half_to_neg_inf:
+          v = fl;
+          break;
+        case rounding::half_to_zero:
+          v = mag(fl) < mag(c) ? fl : c;
+          break;
+        case rounding::half_away_from_zero:
+          v = mag(fl) > mag(c) ? fl : c;
+          break;
+        case rounding::half_to_even:
+          v = (fl % 2 == 0) ? fl : c;
+          break;
+        default:
+          v = (fl % 2 != 0) ? fl : c;
+          break;
       }
     }
   }
@@ -70,8 +81,10 @@ big ref_quantize(double x, const qformat& f) {
       if (f.is_signed && w > hi) w -= span;
       return w;
     }
-    case overflow::saturate: return v < lo ? lo : (v > hi ? hi : v);
-    case overflow::saturate_to_zero: return (v < lo || v > hi) ? big(0) : v;
+    case overflow::saturate:
+      return v < lo ? lo : (v > hi ? hi : v);
+    case overflow::saturate_to_zero:
+      return (v < lo || v > hi) ? big(0) : v;
     case overflow::saturate_symmetric: {
       const big slo = f.is_signed ? big(-hi) : lo;
       return v < slo ? slo : (v > hi ? hi : v);
@@ -111,8 +124,8 @@ TEST(QFormat, requantize_equals_shift_right_then_fit_to_width) {
                (rng() & 1U) != 0U, mf::all_roundings[rng() % 8], mf::all_overflows[rng() % 4]};
     const i128 raw = mf::test::random_i128(rng);
     const int raw_frac = to.frac + static_cast<int>(rng() % 140);  // right shifts only
-    const i128 shifted = raw_frac - to.frac <= 126 ? mf::shift_right(raw, raw_frac - to.frac, to.round)
-                                                   : i128{-99};
+    const i128 shifted =
+        raw_frac - to.frac <= 126 ? mf::shift_right(raw, raw_frac - to.frac, to.round) : i128{-99};
     if (shifted == -99) continue;
     ASSERT_EQ(mf::requantize(raw, raw_frac, to),
               mf::fit_to_width(shifted, to.width, to.is_signed, to.ovf))
@@ -124,10 +137,11 @@ TEST(QFormat, requantize_left_shift_is_exact_or_overflows_like_the_big_integer) 
   const std::uint64_t seed = mf::test::test_seed(11, "requantize left shift");
   std::mt19937_64 rng(seed);
   for (int i = 0; i < 20000; ++i) {
-    qformat to{static_cast<int>(1 + rng() % 63), static_cast<int>(rng() % 40),
-               (rng() & 1U) != 0U, rounding::half_to_even, mf::all_overflows[rng() % 4]};
-    const i128 raw = (rng() & 3U) == 0U ? mf::test::random_i128(rng)
-                                        : static_cast<i128>(static_cast<std::int32_t>(rng()) >> (rng() % 31));
+    qformat to{static_cast<int>(1 + rng() % 63), static_cast<int>(rng() % 40), (rng() & 1U) != 0U,
+               rounding::half_to_even, mf::all_overflows[rng() % 4]};
+    const i128 raw = (rng() & 3U) == 0U
+                         ? mf::test::random_i128(rng)
+                         : static_cast<i128>(static_cast<std::int32_t>(rng()) >> (rng() % 31));
     const int n = static_cast<int>(rng() % 150);  // left shift by n
     const big v = mf::test::to_big(raw) << n;
     const big span = big(1) << to.width;
@@ -139,8 +153,12 @@ TEST(QFormat, requantize_left_shift_is_exact_or_overflows_like_the_big_integer) 
         want = ((v % span) + span) % span;
         if (to.is_signed && want > hi) want -= span;
         break;
-      case overflow::saturate: want = v < lo ? lo : (v > hi ? hi : v); break;
-      case overflow::saturate_to_zero: want = (v < lo || v > hi) ? big(0) : v; break;
+      case overflow::saturate:
+        want = v < lo ? lo : (v > hi ? hi : v);
+        break;
+      case overflow::saturate_to_zero:
+        want = (v < lo || v > hi) ? big(0) : v;
+        break;
       case overflow::saturate_symmetric: {
         const big slo = to.is_signed ? big(-hi) : lo;
         want = v < slo ? slo : (v > hi ? hi : v);
@@ -186,7 +204,8 @@ TEST(QFormat, requantize_matches_big_integer_reference_for_shifts_up_to_300) {
   std::mt19937_64 rng(seed);
   for (int i = 0; i < 20000; ++i) {
     const qformat to{static_cast<int>(1 + rng() % 63), static_cast<int>(rng() % 60) - 20,
-                     (rng() & 1U) != 0U, mf::all_roundings[rng() % 8], mf::all_overflows[rng() % 4]};
+                     (rng() & 1U) != 0U, mf::all_roundings[rng() % 8],
+                     mf::all_overflows[rng() % 4]};
     i128 raw = mf::test::random_i128(rng);
     if ((rng() & 3U) == 0U) raw = -(i128{1} << (rng() % 127)) + static_cast<i128>(rng() % 3);
     const int shift = static_cast<int>(rng() % 300) - 40;

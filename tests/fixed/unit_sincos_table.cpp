@@ -1,14 +1,15 @@
 // sincos_table against the CORDIC it memoises: every angle of every shipped spec's sin/cos units
-// and of sized units from 6 to 16 angle bits (int16 and int32 entries), compared with == to sincos(); refusal above 16 bits.
+// and of sized units from 6 to 16 angle bits (int16 and int32 entries), compared with == to
+// sincos(); refusal above 16 bits.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <string>
 
-#include "magfx/fixed/heading_pipeline.hpp"
-#include "magfx/fixed/sincos_table.hpp"
 #include "magfx/analysis/quantise.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
+#include "magfx/fixed/sincos_table.hpp"
 
 namespace {
 
@@ -56,7 +57,8 @@ TEST(SincosTable, shared_tables_are_built_once_per_configuration) {
   EXPECT_EQ((*to)(1000).x, other.sincos(1000).x);
   // More configurations than the cache keeps: the first is evicted and rebuilt, still exact.
   for (int w = 6; w < 6 + static_cast<int>(fixed::sincos_table::cache_entries); ++w)
-    (void)fixed::sincos_table::shared(fixed::cordic_rotate(fixed::cordic_rotate_config::sized(10, w)));
+    (void)fixed::sincos_table::shared(
+        fixed::cordic_rotate(fixed::cordic_rotate_config::sized(10, w)));
   const auto again = fixed::sincos_table::shared(a);
   EXPECT_NE(again, ta) << "evicted configuration was not rebuilt";
   for (std::uint64_t x = 0; x < 4096; ++x) ASSERT_TRUE((*again)(x) == a.sincos(x)) << x;

@@ -4,9 +4,9 @@
 
 #include <string>
 
+#include "magfx/analysis/spec_json.hpp"
 #include "magfx/fixed/cordic_table.hpp"
 #include "magfx/hdl/generator.hpp"
-#include "magfx/analysis/spec_json.hpp"
 #include "magfx/rtl_model/pipelined.hpp"
 #include "magfx/rtl_model/serial.hpp"
 
@@ -67,8 +67,8 @@ TEST(HdlGenerator, cordic_tables_come_from_fixed) {
 }
 
 TEST(HdlGenerator, primitives_are_embedded_in_every_design) {
-  const auto d = hdl::generate(magfx::analysis::load_spec("low-power-12"),
-                               hdl::architecture::pipelined, {});
+  const auto d =
+      hdl::generate(magfx::analysis::load_spec("low-power-12"), hdl::architecture::pipelined, {});
   EXPECT_EQ(file_named(d, "magfx_prims.v").text, hdl::primitives_source());
   EXPECT_NE(hdl::primitives_source().find("module magfx_requant"), std::string::npos);
 }
@@ -88,7 +88,8 @@ TEST(HdlGenerator, unsupported_spec_features_are_refused_by_name) {
 }
 
 TEST(HdlGenerator, architecture_names_round_trip_and_bad_names_are_named) {
-  EXPECT_EQ(hdl::parse_architecture(hdl::name(hdl::architecture::serial)), hdl::architecture::serial);
+  EXPECT_EQ(hdl::parse_architecture(hdl::name(hdl::architecture::serial)),
+            hdl::architecture::serial);
   EXPECT_EQ(hdl::parse_architecture("pipelined"), hdl::architecture::pipelined);
   try {
     (void)hdl::parse_architecture("systolic");

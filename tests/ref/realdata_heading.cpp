@@ -5,8 +5,8 @@
 // z up for both parts, and its accelerometer reads the gravity direction, not the specific force:
 // level it reads (0, 0, -1) with z up, nose up (x up) it reads (-1, 0, 0). The data agree: whenever
 // gravity lies along an axis, the magnetometer's large downward field component lies along the same
-// axis with the same sign, so both parts share the axes. Mapped to ours (x forward, y right, z down)
-// that is a 180-degree rotation about x:
+// axis with the same sign, so both parts share the axes. Mapped to ours (x forward, y right, z
+// down) that is a 180-degree rotation about x:
 //   magnetometer: ours = ( x, -y, -z)
 //   accelerometer: gravity in our axes = (x, -y, -z), so specific force = (-x, y, z)
 // Samples are paired by nearest time stamp (|dt| <= 10 ms).
@@ -39,7 +39,8 @@ std::vector<Stamped> read_csv(const std::string& path) {
   std::getline(in, line);  // header t_s,x,y,z
   double t, x, y, z;
   while (std::getline(in, line))
-    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t, &x, &y, &z) == 4) out.push_back({t, {x, y, z}});
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t, &x, &y, &z) == 4)
+      out.push_back({t, {x, y, z}});
   return out;
 }
 
@@ -89,7 +90,9 @@ Circular circular(const std::vector<double>& deg) {
   return {wrap_deg(rad2deg(std::atan2(s, c))), rad2deg(std::sqrt(-2.0 * std::log(r)))};
 }
 
-bool quasi_static(const Paired& p) { return std::abs(p.accel.norm() - 1.0) < 0.03; }
+bool quasi_static(const Paired& p) {
+  return std::abs(p.accel.norm() - 1.0) < 0.03;
+}
 
 double mean(const std::vector<double>& v) {
   double s = 0;
@@ -120,8 +123,9 @@ TEST(RealDataHeading, dip_angle_is_steady_in_every_orientation) {
     const Vec3 u2 = tilt_compensate(r.cal.apply(p.mag).cwiseProduct(Vec3(1, -1, -1)), a);
     dip_unmapped.push_back(rad2deg(std::asin(u2.z() / u2.norm())));
   }
-  std::printf("%zu quasi-static samples: dip %.2f +- %.2f deg; unmapped magnetometer axes %.2f +- %.2f\n",
-              dip.size(), mean(dip), sd(dip), mean(dip_unmapped), sd(dip_unmapped));
+  std::printf(
+      "%zu quasi-static samples: dip %.2f +- %.2f deg; unmapped magnetometer axes %.2f +- %.2f\n",
+      dip.size(), mean(dip), sd(dip), mean(dip_unmapped), sd(dip_unmapped));
   ASSERT_GT(dip.size(), 1000u);
   EXPECT_LT(sd(dip), 3.0);
   EXPECT_GT(sd(dip_unmapped), 5.0 * sd(dip));
@@ -147,9 +151,10 @@ TEST(RealDataHeading, tilt_compensated_heading_is_steady_through_a_pitch_loop) {
     pmax = std::max(pmax, rad2deg(a.pitch));
   }
   const Circular c = circular(comp), u = circular(uncomp);
-  std::printf("pitch loop %.1f..%.1f deg, %zu samples: compensated heading %.1f +- %.1f deg, "
-              "uncompensated %.1f +- %.1f deg\n", pmin, pmax, comp.size(), c.mean_deg, c.sd_deg,
-              u.mean_deg, u.sd_deg);
+  std::printf(
+      "pitch loop %.1f..%.1f deg, %zu samples: compensated heading %.1f +- %.1f deg, "
+      "uncompensated %.1f +- %.1f deg\n",
+      pmin, pmax, comp.size(), c.mean_deg, c.sd_deg, u.mean_deg, u.sd_deg);
   ASSERT_GT(comp.size(), 300u);
   EXPECT_GT(pmax - pmin, 300.0);  // the loop is really there
   EXPECT_LT(c.sd_deg, 15.0);
@@ -172,8 +177,10 @@ TEST(RealDataHeading, level_still_period_gives_a_stable_heading_with_averaged_ac
     averaged.push_back(heading_deg(tilt_compensate(m1, attitude_from_accel(mean_accel))));
   }
   const Circular a = circular(raw_accel), b = circular(averaged);
-  std::printf("still period, %zu samples: heading %.2f +- %.2f deg per-sample accelerometer, "
-              "%.2f +- %.2f deg averaged\n", averaged.size(), a.mean_deg, a.sd_deg, b.mean_deg, b.sd_deg);
+  std::printf(
+      "still period, %zu samples: heading %.2f +- %.2f deg per-sample accelerometer, "
+      "%.2f +- %.2f deg averaged\n",
+      averaged.size(), a.mean_deg, a.sd_deg, b.mean_deg, b.sd_deg);
   ASSERT_GT(averaged.size(), 200u);
   EXPECT_LT(b.sd_deg, 3.0);
   EXPECT_LT(b.sd_deg, a.sd_deg);

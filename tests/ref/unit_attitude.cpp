@@ -105,7 +105,8 @@ TEST(Attitude, accelerometer_pitch_roll_round_trips) {
 TEST(Attitude, accelerometer_gives_gravity_of_the_simulated_rotation) {
   const auto s = seed();
   for (const Pose& p : random_rotations(500, s)) {
-    const Vec3 g_level = body_to_level(p) * gravity_body(attitude_from_accel(accel_at_rest(p.attitude)));
+    const Vec3 g_level =
+        body_to_level(p) * gravity_body(attitude_from_accel(accel_at_rest(p.attitude)));
     EXPECT_LT((g_level - Vec3::UnitZ()).norm(), 1e-12);
   }
 }

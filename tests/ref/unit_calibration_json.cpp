@@ -58,9 +58,9 @@ TEST(CalibrationJson, write_then_read_round_trips_within_one_ulp) {
 
 TEST(CalibrationJson, written_file_holds_the_required_keys) {
   const std::string text = calibration_to_json(some_fit());
-  for (const char* key : {"\"method\": \"ellipsoid-lm\"", "\"offset\"", "\"matrix\"",
-                          "\"field_radius\"", "\"residual_spread_pct\"", "\"fit_error_pct\"",
-                          "\"coverage\"", "\"samples\": 300"})
+  for (const char* key :
+       {"\"method\": \"ellipsoid-lm\"", "\"offset\"", "\"matrix\"", "\"field_radius\"",
+        "\"residual_spread_pct\"", "\"fit_error_pct\"", "\"coverage\"", "\"samples\": 300"})
     EXPECT_NE(text.find(key), std::string::npos) << key;
 }
 
@@ -81,8 +81,9 @@ TEST(CalibrationJson, bad_files_are_refused_naming_the_key) {
   EXPECT_NE(error_of(with("[1, 2, 3]", "[1, 2]")).find("key 'offset'"), std::string::npos);
   EXPECT_NE(error_of(with("[0,1,0]", "[0,1]")).find("key 'matrix': row 2"), std::string::npos);
   EXPECT_NE(error_of(with("[0,0,1]", "[0,\"a\",1]")).find("key 'matrix'"), std::string::npos);
-  EXPECT_NE(error_of(with("\"field_radius\": 5", "\"field_radius\": -5")).find("key 'field_radius'"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(with("\"field_radius\": 5", "\"field_radius\": -5")).find("key 'field_radius'"),
+      std::string::npos);
   EXPECT_NE(error_of(with("\"field_radius\"", "\"radius\"")).find("key 'field_radius': missing"),
             std::string::npos);
 }

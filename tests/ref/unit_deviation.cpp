@@ -52,8 +52,8 @@ TEST(Deviation, fit_recovers_coefficients_exactly_without_noise) {
   EXPECT_LT(f.condition, 2.0);  // 8 equal steps: H^T H = diag(8, 4, 4, 4, 4)
 }
 
-// Noise sigma on each compass reading; with 8 headings x n repeats, H^T H = n diag(8, 4, 4, 4, 4), so
-// sd(A) = sigma / sqrt(8n) and sd(B..E) = sigma / sqrt(4n). Tolerance: 5 standard deviations.
+// Noise sigma on each compass reading; with 8 headings x n repeats, H^T H = n diag(8, 4, 4, 4, 4),
+// so sd(A) = sigma / sqrt(8n) and sd(B..E) = sigma / sqrt(4n). Tolerance: 5 standard deviations.
 TEST(Deviation, fit_is_within_noise_derived_tolerance) {
   const auto s = seed();
   std::mt19937_64 rng(s);
@@ -119,7 +119,8 @@ TEST(Deviation, swing_fit_reduces_residual_hard_iron_error) {
   const EarthField earth{50.0, 60.0, 0.0};
   const Vec3 residual(3.0, -2.0, 1.0);  // body axes, field units
   auto compass = [&](double mk) {
-    const Vec3 m1 = body_to_level({deg2rad(mk), {}}).transpose() * earth.level_magnetic() + residual;
+    const Vec3 m1 =
+        body_to_level({deg2rad(mk), {}}).transpose() * earth.level_magnetic() + residual;
     return heading_deg(tilt_compensate(m1, {}));
   };
   std::vector<SwingPoint> pts;
@@ -174,7 +175,8 @@ TEST(Deviation, json_errors_name_file_and_key) {
     return std::string("no error");
   };
   EXPECT_EQ(message(R"({"A":1,"B":2,"D":4,"E":5})"), "dev.json: key 'C': missing");
-  EXPECT_EQ(message(R"({"A":1,"B":2,"C":"x","D":4,"E":5})"), "dev.json: key 'C': not a number: \"x\"");
+  EXPECT_EQ(message(R"({"A":1,"B":2,"C":"x","D":4,"E":5})"),
+            "dev.json: key 'C': not a number: \"x\"");
   EXPECT_NE(message("{\"A\":").find("dev.json: not valid JSON"), std::string::npos);
   EXPECT_THROW(read_deviation_json("/nonexistent/dev.json"), std::runtime_error);
 }

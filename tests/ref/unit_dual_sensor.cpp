@@ -24,7 +24,8 @@ const Vec3 disturbance(4.0, -3.0, 2.0);  // body axes, field units, as seen by s
 const Mat3 mount2 = rot_z(std::numbers::pi) * rot_x(0.1);  // sensor 2 axes -> body axes
 
 double error_deg(const Vec3& m1, const Pose& p) {
-  return std::abs(wrap_deg_signed(heading_deg(tilt_compensate(m1, p.attitude)) - rad2deg(p.heading)));
+  return std::abs(
+      wrap_deg_signed(heading_deg(tilt_compensate(m1, p.attitude)) - rad2deg(p.heading)));
 }
 }  // namespace
 
@@ -35,7 +36,7 @@ TEST(DualSensor, equal_and_opposite_disturbance_cancels) {
   for (const Pose& p : random_rotations(500, s)) {
     if (std::abs(std::cos(p.attitude.roll)) < 1e-2) continue;
     const Vec3 b = body_to_level(p).transpose() * earth.level_magnetic();
-    const Vec3 m1 = b + disturbance;                      // sensor 1, body axes
+    const Vec3 m1 = b + disturbance;                         // sensor 1, body axes
     const Vec3 m2 = mount2.transpose() * (b - disturbance);  // sensor 2, its own axes
     const Vec3 c = dual.combine(m1, m2);
     EXPECT_LT((c - b).norm(), 1e-12);
@@ -43,7 +44,8 @@ TEST(DualSensor, equal_and_opposite_disturbance_cancels) {
     worst_single = std::max(worst_single, error_deg(m1, p));
     worst_dual = std::max(worst_dual, error_deg(c, p));
   }
-  std::printf("worst heading error: one sensor %.3f deg, dual %.2e deg\n", worst_single, worst_dual);
+  std::printf("worst heading error: one sensor %.3f deg, dual %.2e deg\n", worst_single,
+              worst_dual);
   EXPECT_GT(worst_single, 5.0);
   EXPECT_LT(worst_dual, 1e-8);
 }
@@ -57,7 +59,7 @@ TEST(DualSensor, same_sign_disturbance_is_not_cancelled) {
     const Vec3 m1 = b + disturbance;
     const Vec3 m2 = mount2.transpose() * (b + disturbance);
     const Vec3 c = dual.combine(m1, m2);
-    EXPECT_LT((c - m1).norm(), 1e-12);  // identical to one sensor alone
+    EXPECT_LT((c - m1).norm(), 1e-12);                  // identical to one sensor alone
     EXPECT_LT(dual.disturbance(m1, m2).norm(), 1e-12);  // and invisible in the half-difference
   }
 }

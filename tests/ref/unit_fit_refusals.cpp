@@ -79,7 +79,8 @@ TEST(FitRefusals, five_samples_are_too_few) {
 
 TEST(FitRefusals, nan_and_inf_are_refused_naming_the_sample) {
   auto raw = simulate(random_rotations(200, 6), 6);
-  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+  for (double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     auto copy = raw;
     copy[41].y() = bad;
     for (FitMethod m : all_methods) {

@@ -1,10 +1,9 @@
 // Calibration fits against H2's simulator: recovery of offset and matrix, six-parameter limits.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
-
-#include <Eigen/LU>
 
 #include "magfx/ref/fit.hpp"
 #include "magfx/ref/fit_six_parameter.hpp"
@@ -59,11 +58,11 @@ TEST_P(FitSimulated, full_fit_recovers_offset_and_gram_matrix_within_noise_budge
     // the same unit-sphere map MR / R: det(MR_truth / R)^(-1/3).
     const double radius_truth = std::cbrt(1.0 / (truth.matrix / R).determinant());
     const double radius_err = std::abs(r.calibration.field_radius / radius_truth - 1);
-    std::printf("seed %llu %s: offset err %.3g R, gram err %.3g, radius err %.3g (tol %.3g), "
-                "spread %.3f %%\n",
-                static_cast<unsigned long long>(seed + 10 * k),
-                std::string(to_string(GetParam())).c_str(), offset_err, gram_err, radius_err, tol,
-                r.quality.residual_spread_pct);
+    std::printf(
+        "seed %llu %s: offset err %.3g R, gram err %.3g, radius err %.3g (tol %.3g), "
+        "spread %.3f %%\n",
+        static_cast<unsigned long long>(seed + 10 * k), std::string(to_string(GetParam())).c_str(),
+        offset_err, gram_err, radius_err, tol, r.quality.residual_spread_pct);
     EXPECT_LT(offset_err, tol);
     EXPECT_LT(gram_err, 2 * tol);  // entries of MR^T MR carry two factors of MR's error
     EXPECT_LT(radius_err, tol);
@@ -148,8 +147,8 @@ TEST(FitDecomposition, full_fit_matrix_is_symmetric_and_decomposes_with_identity
   EXPECT_LT((r.calibration.matrix - r.calibration.matrix.transpose()).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_NEAR(r.calibration.matrix.determinant(), 1.0, 1e-12);
   EXPECT_LT((r.decomposition.rotation - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-9);
-  const Mat3 rebuilt = r.decomposition.rotation * r.decomposition.scale.asDiagonal() *
-                       r.decomposition.soft_iron;
+  const Mat3 rebuilt =
+      r.decomposition.rotation * r.decomposition.scale.asDiagonal() * r.decomposition.soft_iron;
   EXPECT_LT((rebuilt - r.calibration.matrix).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((r.decomposition.soft_iron.diagonal() - Vec3::Ones()).cwiseAbs().maxCoeff(), 1e-12);
 }

@@ -36,7 +36,8 @@ double rms_heading_error(const Calibration& cal, SensorModel sensor, std::uint64
   for (const Pose& pose : random_rotations(2000, s)) {
     if (std::abs(pose.attitude.roll) > deg2rad(80.0)) continue;
     const SimSample x = sim.sample(pose);
-    const double e = wrap_deg_signed(p.run_accel(x.raw, x.accel).true_heading_deg - x.true_heading_deg);
+    const double e =
+        wrap_deg_signed(p.run_accel(x.raw, x.accel).true_heading_deg - x.true_heading_deg);
     ss += e * e;
     ++n;
   }
@@ -48,7 +49,8 @@ TEST(HeadingPipeline, stages_match_the_individual_functions) {
   const auto s = seed();
   const SensorModel sensor = random_sensor(RandomSensorSpec{}, earth, s);
   Simulator sim(earth, sensor, s);
-  PipelineConfig cfg{sensor.true_calibration(earth), {1.0, -0.5, 0.3, 0.2, -0.1}, earth.declination_deg};
+  PipelineConfig cfg{
+      sensor.true_calibration(earth), {1.0, -0.5, 0.3, 0.2, -0.1}, earth.declination_deg};
   const HeadingPipeline p(cfg);
   for (const Pose& pose : random_rotations(200, s + 1)) {
     const SimSample x = sim.sample(pose);
@@ -62,7 +64,8 @@ TEST(HeadingPipeline, stages_match_the_individual_functions) {
 }
 
 // With the true calibration only the ADC's 16-bit rounding remains: the heading error is a few
-// lsb over the horizontal field, ~ (0.5 lsb / H) rad = 0.5 * 2.5 F / 2^15 / (F cos 60) = 4.4e-3 deg.
+// lsb over the horizontal field, ~ (0.5 lsb / H) rad = 0.5 * 2.5 F / 2^15 / (F cos 60) = 4.4e-3
+// deg.
 TEST(HeadingPipeline, true_calibration_gives_the_true_heading) {
   const auto s = seed();
   RandomSensorSpec spec;
@@ -89,10 +92,13 @@ TEST(HeadingPipeline, full_fit_heading_error_is_within_0_2_deg_rms) {
     const SimRun run = sim.run(random_rotations(2000, s + 10 * k + 2));
     std::vector<Vec3> raw;
     for (const SimSample& x : run.samples) raw.push_back(x.raw);
-    const double full = rms_heading_error(fit(raw, FitMethod::ellipsoid_lm).calibration, sensor, s + 3);
-    const double six = rms_heading_error(fit(raw, FitMethod::six_parameter).calibration, sensor, s + 3);
-    std::printf("sensor %llu: heading error full fit %.4f deg RMS, six-parameter fit %.3f deg RMS\n",
-                static_cast<unsigned long long>(k), full, six);
+    const double full =
+        rms_heading_error(fit(raw, FitMethod::ellipsoid_lm).calibration, sensor, s + 3);
+    const double six =
+        rms_heading_error(fit(raw, FitMethod::six_parameter).calibration, sensor, s + 3);
+    std::printf(
+        "sensor %llu: heading error full fit %.4f deg RMS, six-parameter fit %.3f deg RMS\n",
+        static_cast<unsigned long long>(k), full, six);
     EXPECT_LT(full, 0.2);
     EXPECT_GT(six, 5.0 * full);  // the paper's fit cannot represent soft iron
   }
@@ -119,7 +125,9 @@ TEST(HeadingPipeline, full_fit_matches_truth_up_to_the_unobservable_rotation) {
   const Calibration eq = sensor.fit_equivalent_calibration(earth);
   EXPECT_LT((fitted.offset - eq.offset).norm(), 0.01 * eq.field_radius);
   // Same unit-sphere matrix MR / R (the split of scale between MR and R is a normalisation choice).
-  EXPECT_LT((fitted.matrix / fitted.field_radius - eq.matrix / eq.field_radius).norm() * eq.field_radius, 0.01);
+  EXPECT_LT(
+      (fitted.matrix / fitted.field_radius - eq.matrix / eq.field_radius).norm() * eq.field_radius,
+      0.01);
 }
 
 // Misalignment is invisible to a sphere fit: the heading error it leaves equals the rotation's
@@ -132,9 +140,11 @@ TEST(HeadingPipeline, misalignment_is_not_recovered_by_a_sphere_fit) {
   const SimRun run = sim.run(random_rotations(2000, s + 1));
   std::vector<Vec3> raw;
   for (const SimSample& x : run.samples) raw.push_back(x.raw);
-  const double fitted = rms_heading_error(fit(raw, FitMethod::ellipsoid_lm).calibration, sensor, s + 2);
+  const double fitted =
+      rms_heading_error(fit(raw, FitMethod::ellipsoid_lm).calibration, sensor, s + 2);
   const double truth = rms_heading_error(run.calibration, sensor, s + 2);
-  std::printf("3 deg yaw misalignment: fitted %.3f deg RMS, true calibration %.5f deg RMS\n", fitted, truth);
+  std::printf("3 deg yaw misalignment: fitted %.3f deg RMS, true calibration %.5f deg RMS\n",
+              fitted, truth);
   EXPECT_GT(fitted, 1.0);
   EXPECT_LT(truth, 1e-9);
 }

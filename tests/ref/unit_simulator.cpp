@@ -3,10 +3,9 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
-#include <cstdlib>
-
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -30,7 +29,8 @@ TEST(Simulator, same_seed_gives_identical_samples) {
   const auto poses = random_rotations(200, s + 1);
   Simulator a(earth, sensor, s), b(earth, sensor, s);
   const SimRun ra = a.run(poses), rb = b.run(poses);
-  for (std::size_t i = 0; i < poses.size(); ++i) EXPECT_EQ(ra.samples[i].raw, rb.samples[i].raw) << i;
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    EXPECT_EQ(ra.samples[i].raw, rb.samples[i].raw) << i;
 }
 
 TEST(Simulator, different_seeds_give_different_noise) {
@@ -215,7 +215,8 @@ TEST(Simulator, fit_equivalent_calibration_is_symmetric_and_keeps_magnitudes) {
   spec.noise_frac = 0.0;
   spec.adc_bits = 0;
   const SensorModel sensor = random_sensor(spec, earth, s);
-  const Calibration t = sensor.true_calibration(earth), f = sensor.fit_equivalent_calibration(earth);
+  const Calibration t = sensor.true_calibration(earth),
+                    f = sensor.fit_equivalent_calibration(earth);
   EXPECT_LT((f.matrix - f.matrix.transpose()).norm(), 1e-14);
   EXPECT_LT((sensor.unobservable_rotation() * f.matrix - t.matrix).norm(), 1e-12);
   Simulator sim(earth, sensor, s);

@@ -40,10 +40,10 @@ TEST(TiltHeading, eq5_equals_the_rotation_rx_ry) {
 
 TEST(TiltHeading, level_cardinal_headings_have_the_conventional_sign) {
   const double h = earth.level_magnetic().x();
-  EXPECT_DOUBLE_EQ(heading_deg(Vec3(h, 0.0, 1.0)), 0.0);    // north
-  EXPECT_DOUBLE_EQ(heading_deg(Vec3(0.0, -h, 1.0)), 90.0);  // east: My2 = -H
-  EXPECT_DOUBLE_EQ(heading_deg(Vec3(-h, 0.0, 1.0)), 180.0); // south
-  EXPECT_DOUBLE_EQ(heading_deg(Vec3(0.0, h, 1.0)), 270.0);  // west
+  EXPECT_DOUBLE_EQ(heading_deg(Vec3(h, 0.0, 1.0)), 0.0);     // north
+  EXPECT_DOUBLE_EQ(heading_deg(Vec3(0.0, -h, 1.0)), 90.0);   // east: My2 = -H
+  EXPECT_DOUBLE_EQ(heading_deg(Vec3(-h, 0.0, 1.0)), 180.0);  // south
+  EXPECT_DOUBLE_EQ(heading_deg(Vec3(0.0, h, 1.0)), 270.0);   // west
   for (double psi : {0.0, 90.0, 180.0, 270.0}) EXPECT_NEAR(heading_at(psi, 0, 0), psi, 1e-12);
 }
 
@@ -55,13 +55,15 @@ TEST(TiltHeading, heading_is_quadrant_correct) {
 TEST(TiltHeading, roll_only_is_compensated) {
   for (double psi : {0.0, 45.0, 90.0, 180.0, 270.0})
     for (double roll : {-60.0, -20.0, 15.0, 45.0, 80.0})
-      EXPECT_NEAR(wrap_deg_signed(heading_at(psi, 0, roll) - psi), 0.0, 1e-10) << psi << " " << roll;
+      EXPECT_NEAR(wrap_deg_signed(heading_at(psi, 0, roll) - psi), 0.0, 1e-10)
+          << psi << " " << roll;
 }
 
 TEST(TiltHeading, pitch_only_is_compensated) {
   for (double psi : {0.0, 45.0, 90.0, 180.0, 270.0})
     for (double pitch : {-80.0, -30.0, 10.0, 60.0, 89.0})
-      EXPECT_NEAR(wrap_deg_signed(heading_at(psi, pitch, 0) - psi), 0.0, 1e-10) << psi << " " << pitch;
+      EXPECT_NEAR(wrap_deg_signed(heading_at(psi, pitch, 0) - psi), 0.0, 1e-10)
+          << psi << " " << pitch;
 }
 
 TEST(TiltHeading, combined_pitch_and_roll_are_compensated) {
@@ -75,7 +77,8 @@ TEST(TiltHeading, combined_pitch_and_roll_are_compensated) {
 }
 
 TEST(TiltHeading, uncompensated_heading_is_wrong_under_tilt) {
-  // Without eq. 5, 30 degrees of roll at heading 90 with 65 degrees of dip is off by tens of degrees.
+  // Without eq. 5, 30 degrees of roll at heading 90 with 65 degrees of dip is off by tens of
+  // degrees.
   const Vec3 m1 = body_field(90.0, 0.0, 30.0);
   EXPECT_GT(std::abs(wrap_deg_signed(heading_deg(m1) - 90.0)), 20.0);
 }

@@ -11,9 +11,11 @@ TEST_P(PipelinedEquivalence, outputs_equal_fixed_pipeline_sample_for_sample) {
   const auto s = rtl_test::spec(GetParam());
   const std::uint64_t n = rtl_test::equivalence_samples();
   std::uint64_t cycles = 0;
-  EXPECT_EQ(rtl_test::run_equivalence<magfx::rtl_model::pipelined_model>(s, n, rtl_test::seed(0x5eed0001), &cycles), 0U);
-  std::printf("%s: %llu samples in %llu clocks\n", s.name.c_str(), static_cast<unsigned long long>(n),
-              static_cast<unsigned long long>(cycles));
+  EXPECT_EQ(rtl_test::run_equivalence<magfx::rtl_model::pipelined_model>(
+                s, n, rtl_test::seed(0x5eed0001), &cycles),
+            0U);
+  std::printf("%s: %llu samples in %llu clocks\n", s.name.c_str(),
+              static_cast<unsigned long long>(n), static_cast<unsigned long long>(cycles));
 }
 
 INSTANTIATE_TEST_SUITE_P(Specs, PipelinedEquivalence,
@@ -21,7 +23,8 @@ INSTANTIATE_TEST_SUITE_P(Specs, PipelinedEquivalence,
                                            "accel-16", "accel-rot-12"),
                          [](const auto& p) {
                            std::string n = p.param;
-                           for (auto& c : n) if (c == '-') c = '_';
+                           for (auto& c : n)
+                             if (c == '-') c = '_';
                            return n;
                          });
 

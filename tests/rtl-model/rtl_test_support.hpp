@@ -11,8 +11,8 @@
 #include <random>
 #include <string>
 
-#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/rtl_model/clocked.hpp"
 
 namespace rtl_test {
@@ -57,11 +57,16 @@ inline fixed::pipeline_spec spec(const std::string& name) {
 inline std::int64_t signed_value(std::mt19937_64& g, int bits) {
   const std::int64_t lo = -(std::int64_t{1} << (bits - 1)), hi = -lo - 1;
   switch (g() % 32) {
-    case 0: return lo;
-    case 1: return hi;
-    case 2: return 0;
-    case 3: return lo + 1;
-    default: return std::uniform_int_distribution<std::int64_t>(lo, hi)(g);
+    case 0:
+      return lo;
+    case 1:
+      return hi;
+    case 2:
+      return 0;
+    case 3:
+      return lo + 1;
+    default:
+      return std::uniform_int_distribution<std::int64_t>(lo, hi)(g);
   }
 }
 
@@ -81,7 +86,8 @@ inline fixed::pipeline_constants constants(const fixed::pipeline_spec& s, std::m
       }
     }
   }
-  for (auto& d : k.deviation) d = signed_value(g, wild ? s.deviation_coef.width : s.deviation_coef.width - 6);
+  for (auto& d : k.deviation)
+    d = signed_value(g, wild ? s.deviation_coef.width : s.deviation_coef.width - 6);
   k.declination = signed_value(g, s.deviation_coef.width - 2);
   return k;
 }

@@ -16,8 +16,8 @@ namespace {
 using namespace magfx;
 
 template <class Model>
-std::string run_with_probe(const fixed::pipeline_spec& s, int samples, rtl_model::probe& p, Model& m,
-                           std::mt19937_64& g) {
+std::string run_with_probe(const fixed::pipeline_spec& s, int samples, rtl_model::probe& p,
+                           Model& m, std::mt19937_64& g) {
   std::ostringstream vcd;
   rtl_model::vcd_writer w(vcd, m.registers(), "top", "test");
   p.vcd = &w;
@@ -32,9 +32,9 @@ std::string run_with_probe(const fixed::pipeline_spec& s, int samples, rtl_model
 }
 
 struct parsed_vcd {
-  std::map<std::string, int> widths;   // id -> width
-  std::uint64_t repeats = 0;           // value records equal to the previous value of their id
-  std::uint64_t bit_changes = 0;       // sum of popcount(new ^ old) over the body (clock excluded)
+  std::map<std::string, int> widths;  // id -> width
+  std::uint64_t repeats = 0;          // value records equal to the previous value of their id
+  std::uint64_t bit_changes = 0;      // sum of popcount(new ^ old) over the body (clock excluded)
   bool has_timescale = false, has_enddefinitions = false;
   int scopes = 0, upscopes = 0;
 };
@@ -61,8 +61,14 @@ parsed_vcd parse(const std::string& text) {
       }
       continue;
     }
-    if (tok == "$dumpvars") { dumpvars = true; continue; }
-    if (tok == "$end") { dumpvars = false; continue; }
+    if (tok == "$dumpvars") {
+      dumpvars = true;
+      continue;
+    }
+    if (tok == "$end") {
+      dumpvars = false;
+      continue;
+    }
     if (tok[0] == '#') continue;
     std::uint64_t v = 0;
     std::string id;
@@ -136,7 +142,8 @@ TEST_P(Probe, resources_follow_the_architecture) {
   const auto rp = pm.resources(), rs = sm.resources();
   using K = rtl_model::op_kind;
   // Pipelined: 3 x 3n matrix multipliers, eq. 5 adds 2 + 5, the deviation 4; serial: one.
-  const long mults = 9L * s.sensors + (s.tilt == fixed::tilt_form::eq5_sincos ? 7 : 0) + (s.deviation ? 4 : 0);
+  const long mults =
+      9L * s.sensors + (s.tilt == fixed::tilt_form::eq5_sincos ? 7 : 0) + (s.deviation ? 4 : 0);
   EXPECT_EQ(rp.count(K::multiplier), mults);
   EXPECT_EQ(rs.count(K::multiplier), 1);
   EXPECT_GT(rp.count(K::add_sub), 10 * rs.count(K::add_sub));
@@ -175,7 +182,8 @@ INSTANTIATE_TEST_SUITE_P(Specs, Probe,
                                            "accel-16", "accel-rot-12"),
                          [](const auto& p) {
                            std::string n = p.param;
-                           for (auto& c : n) if (c == '-') c = '_';
+                           for (auto& c : n)
+                             if (c == '-') c = '_';
                            return n;
                          });
 

@@ -15,10 +15,12 @@ using rtl_model::serial_model;
 
 // docs/rtl-model.md, "Pipelined": stage of the level register, then heading and deviation.
 int pipelined_latency_formula(const fixed::pipeline_spec& s) {
-  const int att = s.attitude == fixed::attitude_source::accelerometer ? 2 * s.attitude_cordic.iterations + 4 : 0;
+  const int att = s.attitude == fixed::attitude_source::accelerometer
+                      ? 2 * s.attitude_cordic.iterations + 4
+                      : 0;
   const int nt = s.tilt_cordic.iterations;
   const int lvl = s.tilt == fixed::tilt_form::eq5_sincos ? std::max(att + nt + 3, 3) + 1
-                                                          : std::max(att, 3) + 2 * nt + 5;
+                                                         : std::max(att, 3) + 2 * nt + 5;
   const int h = lvl + s.heading_cordic.iterations + 2;
   return s.deviation ? h + s.deviation_cordic.iterations + 3 : h;
 }
@@ -26,7 +28,8 @@ int pipelined_latency_formula(const fixed::pipeline_spec& s) {
 // docs/rtl-model.md, "Serial": microcode words P.
 int serial_program_formula(const fixed::pipeline_spec& s) {
   int p = 1 + 3 * (3 * s.sensors + 1);
-  if (s.attitude == fixed::attitude_source::accelerometer) p += 2 * (s.attitude_cordic.iterations + 2);
+  if (s.attitude == fixed::attitude_source::accelerometer)
+    p += 2 * (s.attitude_cordic.iterations + 2);
   const int nt = s.tilt_cordic.iterations;
   p += s.tilt == fixed::tilt_form::eq5_sincos ? 2 * (nt + 2) + 2 + 5 : 2 * nt + 6;
   p += s.heading_cordic.iterations + 2;
@@ -109,7 +112,8 @@ TEST_P(Timing, serial_cycles_per_sample_are_exact_and_ready_drops_while_busy) {
   for (std::size_t i = 0; i < output_edges.size(); ++i)
     EXPECT_EQ(output_edges[i], accept_edges[i] + static_cast<std::uint64_t>(m.latency()));
   for (std::size_t i = 1; i < accept_edges.size(); ++i)
-    EXPECT_EQ(accept_edges[i] - accept_edges[i - 1], static_cast<std::uint64_t>(m.cycles_per_sample()));
+    EXPECT_EQ(accept_edges[i] - accept_edges[i - 1],
+              static_cast<std::uint64_t>(m.cycles_per_sample()));
 }
 
 TEST_P(Timing, reset_mid_stream_clears_valid) {
@@ -164,7 +168,8 @@ INSTANTIATE_TEST_SUITE_P(Specs, Timing,
                                            "accel-16", "accel-rot-12"),
                          [](const auto& p) {
                            std::string n = p.param;
-                           for (auto& c : n) if (c == '-') c = '_';
+                           for (auto& c : n)
+                             if (c == '-') c = '_';
                            return n;
                          });
 

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "magfx/fixed/int128.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/int128.hpp"
 #include "magfx/vectors/hex_io.hpp"
 #include "magfx/vectors/sha256.hpp"
 

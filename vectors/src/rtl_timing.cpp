@@ -117,7 +117,8 @@ std::vector<cycle_source> rtl_cycle_sources(const fixed::pipeline_spec& spec,
 }
 
 std::vector<replay_model> rtl_replay_models() {
-  return {make_replay<rtl_model::pipelined_model>("pipelined"), make_replay<rtl_model::serial_model>("serial")};
+  return {make_replay<rtl_model::pipelined_model>("pipelined"),
+          make_replay<rtl_model::serial_model>("serial")};
 }
 
 #else

@@ -11,11 +11,11 @@ namespace magfx::hdl::detail {
 
 /// Widths every architecture shares, derived from the spec exactly as fixed::heading_pipeline does.
 struct widths {
-  int mag = 0;        ///< magnetometer input
-  int centred = 0;    ///< max(mag + offset.frac, offset.width) + 1
-  int att = 0;        ///< pitch, roll binary angles
-  int head = 0;       ///< heading binary angle
-  int corr = 0;       ///< correction output (signed heading LSBs, full width)
+  int mag = 0;      ///< magnetometer input
+  int centred = 0;  ///< max(mag + offset.frac, offset.width) + 1
+  int att = 0;      ///< pitch, roll binary angles
+  int head = 0;     ///< heading binary angle
+  int corr = 0;     ///< correction output (signed heading LSBs, full width)
   fixed::cordic_rotate_config tilt_sincos, pitch_rot, roll_rot, dev_sincos;
   fixed::cordic_atan2_config heading;
 };
@@ -33,10 +33,12 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
 std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_config& c);
 
 /// Centred field d (3 x centred bits) times the matrix: products stage, sum + round stage.
-std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec& s, const widths& w);
+std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec& s,
+                             const widths& w);
 
 /// eq5_sincos tilt: trig products stage, then products + sums + rounding stage (latency 2).
-std::string pipelined_tilt_eq5(const std::string& mod, const fixed::pipeline_spec& s, const widths& w);
+std::string pipelined_tilt_eq5(const std::string& mod, const fixed::pipeline_spec& s,
+                               const widths& w);
 
 /// Deviation + declination (eq. 4): two sin/cos units, then one products + sum + rounding +
 /// heading-add stage (latency dev iterations + 3); `sincos_mod` names the deviation sin/cos module.
@@ -44,8 +46,12 @@ std::string pipelined_deviation(const std::string& mod, const std::string& sinco
                                 const fixed::pipeline_spec& s, const widths& w);
 
 /// Latency in clocks of a block emitted above.
-inline int rotation_latency(const fixed::cordic_rotate_config& c) { return c.iterations + 2; }
-inline int atan2_latency(const fixed::cordic_atan2_config& c) { return c.iterations + 2; }
+inline int rotation_latency(const fixed::cordic_rotate_config& c) {
+  return c.iterations + 2;
+}
+inline int atan2_latency(const fixed::cordic_atan2_config& c) {
+  return c.iterations + 2;
+}
 
 /// The port list of the top-level module magfx_heading, "module magfx_heading (" to ");". The
 /// architectures differ only in how the outputs are driven: `registered` declares the valids and

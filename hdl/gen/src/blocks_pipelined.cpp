@@ -14,7 +14,9 @@ namespace magfx::hdl::detail {
 
 namespace {
 
-std::string s(int v) { return std::to_string(v); }
+std::string s(int v) {
+  return std::to_string(v);
+}
 // "prefix<v>" built by appending (GCC 12 warns falsely on literal + temporary, -Wrestrict).
 std::string cat(const char* prefix, int v) {
   std::string r(prefix);
@@ -26,8 +28,8 @@ std::string cat(const char* prefix, int v) {
 void table(body& b, int n, int bits, int zw) {
   const auto t = fixed::cordic_angle_table(n, bits);
   for (int i = 0; i < n; ++i)
-    b.out << "  localparam " << sw(zw) << " T" << i << " = " << slit(zw, t[static_cast<std::size_t>(i)])
-          << ";\n";
+    b.out << "  localparam " << sw(zw) << " T" << i << " = "
+          << slit(zw, t[static_cast<std::size_t>(i)]) << ";\n";
 }
 
 }  // namespace
@@ -43,8 +45,7 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
         << ", rounding " << fixed::name(c.final_rounding) << "; latency " << n + 2 << ".\n"
         << "module " << mod << " (\n  input wire clk, input wire rst, input wire in_valid,\n"
         << "  input wire " << uw(w) << " angle,\n";
-  if (!sincos)
-    b.out << "  input wire " << sw(bv) << " x_i, input wire " << sw(bv) << " y_i,\n";
+  if (!sincos) b.out << "  input wire " << sw(bv) << " x_i, input wire " << sw(bv) << " y_i,\n";
   b.out << "  output wire out_valid,\n  output reg " << sw(ow) << (sincos ? " cos_o" : " x_o")
         << ", output reg " << sw(ow) << (sincos ? " sin_o" : " y_o") << "\n);\n";
   table(b, n, w + ga, zw);
@@ -68,8 +69,10 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
   } else {
     b.out << "  wire " << sw(dw) << " xe = x_i, ye = y_i;\n"
           << "  wire " << sw(dw) << " sx = xe <<< " << g << ", sy = ye <<< " << g << ";\n"
-          << "  wire " << sw(dw) << " px = (k == 2'd0) ? sx : (k == 2'd1) ? -sy : (k == 2'd2) ? -sx : sy;\n"
-          << "  wire " << sw(dw) << " py = (k == 2'd0) ? sy : (k == 2'd1) ? sx : (k == 2'd2) ? -sy : -sx;\n";
+          << "  wire " << sw(dw)
+          << " px = (k == 2'd0) ? sx : (k == 2'd1) ? -sy : (k == 2'd2) ? -sx : sy;\n"
+          << "  wire " << sw(dw)
+          << " py = (k == 2'd0) ? sy : (k == 2'd1) ? sx : (k == 2'd2) ? -sy : -sx;\n";
   }
   for (int i = 0; i <= n; ++i)
     b.out << "  reg " << sw(dw) << " x" << i << ", y" << i << ";\n  reg " << sw(zw) << " z" << i
@@ -83,22 +86,25 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
     const int pw = dw + 32;
     b.out << "  localparam signed [31:0] IG = 32'sd" << fixed::inverse_gain(n) << ";\n"
           << "  wire " << sw(pw) << " gx = " << xn << " * IG, gy = " << yn << " * IG;\n";
-    b.requant("x_w", "gx", pw, g + fixed::inverse_gain_bits, ow, c.final_rounding, fixed::overflow::wrap);
-    b.requant("y_w", "gy", pw, g + fixed::inverse_gain_bits, ow, c.final_rounding, fixed::overflow::wrap);
+    b.requant("x_w", "gx", pw, g + fixed::inverse_gain_bits, ow, c.final_rounding,
+              fixed::overflow::wrap);
+    b.requant("y_w", "gy", pw, g + fixed::inverse_gain_bits, ow, c.final_rounding,
+              fixed::overflow::wrap);
   }
   b.valid_chain("vld", "in_valid", n + 2);
   // Every stage loads only when the sample entering it is valid (clock enable), as the rtl-model.
-  b.out << "  always @(posedge clk) begin\n    if (in_valid) begin x0 <= px; y0 <= py; z0 <= zpre; end\n";
+  b.out << "  always @(posedge clk) begin\n    if (in_valid) begin x0 <= px; y0 <= py; z0 <= zpre; "
+           "end\n";
   // Micro-rotation i: z >= 0 rotates counter-clockwise by atan(2^-i); floor (arithmetic) shifts.
   for (int i = 0; i < n; ++i) {
     const std::string a = s(i), nx = s(i + 1);
     b.out << "    if (vld[" << i << "]) begin\n"
-          << "      if (!z" << a << "[" << zw - 1 << "]) begin x" << nx << " <= x" << a << " - (y" << a
-          << " >>> " << i << "); y" << nx << " <= y" << a << " + (x" << a << " >>> " << i << "); z"
-          << nx << " <= z" << a << " - T" << a << "; end\n"
-          << "      else begin x" << nx << " <= x" << a << " + (y" << a << " >>> " << i << "); y" << nx
-          << " <= y" << a << " - (x" << a << " >>> " << i << "); z" << nx << " <= z" << a << " + T"
-          << a << "; end\n    end\n";
+          << "      if (!z" << a << "[" << zw - 1 << "]) begin x" << nx << " <= x" << a << " - (y"
+          << a << " >>> " << i << "); y" << nx << " <= y" << a << " + (x" << a << " >>> " << i
+          << "); z" << nx << " <= z" << a << " - T" << a << "; end\n"
+          << "      else begin x" << nx << " <= x" << a << " + (y" << a << " >>> " << i << "); y"
+          << nx << " <= y" << a << " - (x" << a << " >>> " << i << "); z" << nx << " <= z" << a
+          << " + T" << a << "; end\n    end\n";
   }
   if (sincos)
     b.out << "    if (vld[" << n << "]) begin cos_o <= cos_w; sin_o <= sin_w; end\n";
@@ -129,8 +135,9 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
         << "  wire " << uw(nb + 1) << " hi = swp ? ay : ax, lo = swp ? ax : ay;\n"
         << "  wire " << sw(dw) << " hx = $signed({1'b0, hi}) <<< " << g << ";\n"
         << "  wire " << sw(dw) << " ly = $signed({1'b0, lo}) <<< " << g << ";\n"
-        << "  wire [4:0] fpre = {(lo == hi) && (lo != " << ulit(nb + 1, 0) << "), lo == "
-        << ulit(nb + 1, 0) << ", y_i[" << nb - 1 << "], x_i[" << nb - 1 << "], swp};\n";
+        << "  wire [4:0] fpre = {(lo == hi) && (lo != " << ulit(nb + 1, 0)
+        << "), lo == " << ulit(nb + 1, 0) << ", y_i[" << nb - 1 << "], x_i[" << nb - 1
+        << "], swp};\n";
   for (int i = 0; i <= n; ++i)
     b.out << "  reg " << sw(dw) << " x" << i << ", y" << i << ";\n  reg " << sw(zw) << " z" << i
           << ";\n  reg [4:0] f" << i << ";\n";
@@ -141,12 +148,12 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
   for (int i = 0; i < n; ++i) {
     const std::string a = s(i), nx = s(i + 1);
     b.out << "    if (vld[" << i << "]) begin\n      f" << nx << " <= f" << a << ";\n"
-          << "      if (!y" << a << "[" << dw - 1 << "]) begin x" << nx << " <= x" << a << " + (y" << a
-          << " >>> " << i << "); y" << nx << " <= y" << a << " - (x" << a << " >>> " << i << "); z"
-          << nx << " <= z" << a << " + T" << a << "; end\n"
-          << "      else begin x" << nx << " <= x" << a << " - (y" << a << " >>> " << i << "); y" << nx
-          << " <= y" << a << " + (x" << a << " >>> " << i << "); z" << nx << " <= z" << a << " - T"
-          << a << "; end\n    end\n";
+          << "      if (!y" << a << "[" << dw - 1 << "]) begin x" << nx << " <= x" << a << " + (y"
+          << a << " >>> " << i << "); y" << nx << " <= y" << a << " - (x" << a << " >>> " << i
+          << "); z" << nx << " <= z" << a << " + T" << a << "; end\n"
+          << "      else begin x" << nx << " <= x" << a << " - (y" << a << " >>> " << i << "); y"
+          << nx << " <= y" << a << " + (x" << a << " >>> " << i << "); z" << nx << " <= z" << a
+          << " - T" << a << "; end\n    end\n";
   }
   b.out << "  end\n";
   // Finish: round the first-octant angle once, exact axis/diagonal values, unfold modulo 2^W.
@@ -161,17 +168,19 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
         << "  wire " << uw(w) << " a2 = " << fn << "[1] ? " << ulit(w, std::uint64_t{1} << (w - 1))
         << " - a1 : a1;\n"
         << "  wire " << uw(w) << " a3 = " << fn << "[2] ? -a2 : a2;\n"
-        << "  always @(posedge clk) if (vld[" << n << "]) begin angle_o <= a3; mag_o <= m_w["
-        << nb << ":0]; end\n";
+        << "  always @(posedge clk) if (vld[" << n << "]) begin angle_o <= a3; mag_o <= m_w[" << nb
+        << ":0]; end\n";
   b.out << "  assign out_valid = vld[" << n + 1 << "];\nendmodule\n\n";
   return b.out.str();
 }
 
-std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec& sp, const widths& w) {
+std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec& sp,
+                             const widths& w) {
   const int dw = w.centred, cw = sp.matrix.width, pw = cw + dw, ow = sp.calibrated.width;
   const int sh = sp.matrix.frac + sp.offset.frac - sp.calibrated.frac;
   body b;
-  b.out << "// Calibration matrix x centred field (eq. 7): exact products, exact sum, one rounding to "
+  b.out << "// Calibration matrix x centred field (eq. 7): exact products, exact sum, one rounding "
+           "to "
         << sp.calibrated.name() << "; latency 2.\n"
         << "module " << mod << " (\n  input wire clk, input wire rst, input wire in_valid,\n"
         << "  input wire " << sw(dw) << " d0, input wire " << sw(dw) << " d1, input wire " << sw(dw)
@@ -198,7 +207,8 @@ std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec&
   return b.out.str();
 }
 
-std::string pipelined_tilt_eq5(const std::string& mod, const fixed::pipeline_spec& sp, const widths& w) {
+std::string pipelined_tilt_eq5(const std::string& mod, const fixed::pipeline_spec& sp,
+                               const widths& w) {
   (void)w;
   const int cw = sp.calibrated.width, bt = sp.trig.width, pw = sp.trig_product.width;
   const int tf = sp.trig.frac, pf = sp.trig_product.frac, cf = sp.calibrated.frac;
@@ -219,8 +229,8 @@ std::string pipelined_tilt_eq5(const std::string& mod, const fixed::pipeline_spe
   b.out << "  wire " << sw(2 * bt) << " ss = sr * sp, sc = sr * cp;\n";
   b.requant("ss_w", "ss", 2 * bt, 2 * tf - pf, sp.trig_product);
   b.requant("sc_w", "sc", 2 * bt, 2 * tf - pf, sp.trig_product);
-  b.out << "  reg " << sw(pw) << " srsp, srcp;\n  reg " << sw(cw) << " a0, a1, a2;\n  reg " << sw(bt)
-        << " acp, asp, acr;\n"
+  b.out << "  reg " << sw(pw) << " srsp, srcp;\n  reg " << sw(cw) << " a0, a1, a2;\n  reg "
+        << sw(bt) << " acp, asp, acr;\n"
         << "  always @(posedge clk) if (in_valid) begin srsp <= ss_w; srcp <= sc_w; a0 <= c0;"
         << " a1 <= c1; a2 <= c2; acp <= cp; asp <= sp; acr <= cr; end\n";
   // Stage 2: Mx2 = cx cp + cz sp; My2 = cx srsp - cz srcp + cy cr: exact products, aligned

@@ -57,8 +57,8 @@ widths derive(const fixed::pipeline_spec& s) {
     w.pitch_rot = rot(s.tilt_cordic, s.calibrated.width, s.attitude_bits, s.level.round);
     w.roll_rot = rot(s.tilt_cordic, s.calibrated.width + 1, s.attitude_bits, s.level.round);
   }
-  w.dev_sincos = rot(s.deviation_cordic, s.deviation_trig.width, s.heading_bits,
-                     s.deviation_trig.round);
+  w.dev_sincos =
+      rot(s.deviation_cordic, s.deviation_trig.width, s.heading_bits, s.deviation_trig.round);
   w.heading.input_bits = s.level.width;
   w.heading.angle_bits = s.heading_bits;
   w.heading.iterations = s.heading_cordic.iterations;
@@ -108,24 +108,28 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
   const int cw = s.calibrated.width, lw = s.level.width;
   const int of = s.offset.frac, dw = w.centred;
   body b;
-  b.out << "// Top level, fully pipelined: one sample per clock, in_ready always 1, no back-pressure\n"
-           "// (every out_valid pulse must be taken). Stage numbers as the rtl-model: stage 0 is the\n"
-           "// input register; a sample accepted at edge t leaves stage k at edge t + k. Data registers\n"
+  b.out << "// Top level, fully pipelined: one sample per clock, in_ready always 1, no "
+           "back-pressure\n"
+           "// (every out_valid pulse must be taken). Stage numbers as the rtl-model: stage 0 is "
+           "the\n"
+           "// input register; a sample accepted at edge t leaves stage k at edge t + k. Data "
+           "registers\n"
            "// load only under their stage's valid; only valid bits are reset. Constants are\n"
            "// quasi-static inputs.\n"
         << top_ports(s, w, false) << "  assign in_ready = 1'b1;\n";
   // Stage 0: the input register (as the rtl-model), loaded on acceptance.
   b.out << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
         << "  reg v0;\n"
-        << "  always @(posedge clk) if (in_valid) begin in_mx <= mag_x; in_my <= mag_y; in_mz <= mag_z;"
+        << "  always @(posedge clk) if (in_valid) begin in_mx <= mag_x; in_my <= mag_y; in_mz <= "
+           "mag_z;"
            " in_p <= pitch; in_r <= roll; end\n"
         << "  always @(posedge clk) v0 <= rst ? 1'b0 : in_valid;\n";
   // Stage 1: centre, d = m 2^offset.frac - MR0, exact.
   b.out << "  wire " << sw(dw) << " mxe = in_mx, mye = in_my, mze = in_mz;\n"
         << "  wire " << sw(dw) << " oxe = off_x, oye = off_y, oze = off_z;\n"
         << "  reg " << sw(dw) << " d0, d1, d2;\n  reg dvld;\n"
-        << "  always @(posedge clk) if (v0) begin d0 <= (mxe <<< " << of << ") - oxe; d1 <= (mye <<< "
-        << of << ") - oye; d2 <= (mze <<< " << of << ") - oze; end\n"
+        << "  always @(posedge clk) if (v0) begin d0 <= (mxe <<< " << of
+        << ") - oxe; d1 <= (mye <<< " << of << ") - oye; d2 <= (mze <<< " << of << ") - oze; end\n"
         << "  always @(posedge clk) dvld <= rst ? 1'b0 : v0;\n"
         << "  magfx_matvec u_mv (.clk(clk), .rst(rst), .in_valid(dvld), .d0(d0), .d1(d1), .d2(d2)";
   for (int i = 0; i < 9; ++i) b.out << ", .m" << i << "(mr" << i << ")";
@@ -142,8 +146,10 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
     b.delay("cxd", "cal_x", sw(cw), trig_t - cal_t);
     b.delay("cyd", "cal_y", sw(cw), trig_t - cal_t);
     b.delay("czd", "cal_z", sw(cw), trig_t - cal_t);
-    b.out << "  magfx_tilt u_tilt (.clk(clk), .rst(rst), .in_valid(vp), .c0(cxd), .c1(cyd), .c2(czd),"
-             " .cp(cp), .sp(sp), .cr(cr), .sr(sr),\n    .out_valid(lvl_valid), .lx(lvl_x), .ly(lvl_y));\n";
+    b.out
+        << "  magfx_tilt u_tilt (.clk(clk), .rst(rst), .in_valid(vp), .c0(cxd), .c1(cyd), .c2(czd),"
+           " .cp(cp), .sp(sp), .cr(cr), .sr(sr),\n    .out_valid(lvl_valid), .lx(lvl_x), "
+           ".ly(lvl_y));\n";
     level_t = trig_t + 2;
   } else {
     // Two gain-compensated rotations: (Mx2, z') = R(-pitch)(x, z), (My2, .) = R(roll)(y, z').
@@ -177,9 +183,10 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
         << "  assign mag_heading = -ha;\n";
   const int mh_t = level_t + atan2_latency(w.heading);
   if (s.deviation) {
-    b.out << "  magfx_deviation u_dev (.clk(clk), .rst(rst), .in_valid(mh_valid), .ck(mag_heading),"
-             " .dev_a(dev_a), .dev_b(dev_b), .dev_c(dev_c), .dev_d(dev_d), .dev_e(dev_e),"
-             " .decl(decl),\n    .out_valid(out_valid), .heading_o(heading), .corr_o(correction));\n";
+    b.out
+        << "  magfx_deviation u_dev (.clk(clk), .rst(rst), .in_valid(mh_valid), .ck(mag_heading),"
+           " .dev_a(dev_a), .dev_b(dev_b), .dev_c(dev_c), .dev_d(dev_d), .dev_e(dev_e),"
+           " .decl(decl),\n    .out_valid(out_valid), .heading_o(heading), .corr_o(correction));\n";
     latency = mh_t + rotation_latency(w.dev_sincos) + 1;
   } else {
     b.out << "  assign out_valid = mh_valid;\n  assign heading = mag_heading;\n"
@@ -190,8 +197,8 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
   return b.out.str();
 }
 
-std::string header(const fixed::pipeline_spec& s, const options& o, architecture a,
-                   const widths& w, int latency, int interval) {
+std::string header(const fixed::pipeline_spec& s, const options& o, architecture a, const widths& w,
+                   int latency, int interval) {
   std::ostringstream h;
   h << "// Generated by magfx " << o.version << " (magfx::hdl::generate): do not edit.\n"
     << "// Command: " << o.command_line << "\n"
@@ -203,8 +210,9 @@ std::string header(const fixed::pipeline_spec& s, const options& o, architecture
     << "; calibrated " << s.calibrated.name() << "; trig " << s.trig.name() << "; level "
     << s.level.name() << "; heading " << w.head << "-bit binary angle; deviation coef "
     << s.deviation_coef.name() << ", trig " << s.deviation_trig.name() << "\n"
-    << "// Tilt form: " << (s.tilt == fixed::tilt_form::eq5_sincos ? "eq5_sincos" : "cordic_rotation")
-    << "; deviation " << (s.deviation ? "on" : "off")
+    << "// Tilt form: "
+    << (s.tilt == fixed::tilt_form::eq5_sincos ? "eq5_sincos" : "cordic_rotation") << "; deviation "
+    << (s.deviation ? "on" : "off")
     << ". Every formula: docs/pipeline.md; interfaces and timing: docs/hdl.md.\n";
   return h.str();
 }
@@ -227,7 +235,8 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
     }
     body += pipelined_atan2("magfx_atan2_heading", w.heading);
     body += pipelined_matvec("magfx_matvec", spec, w);
-    if (spec.tilt == fixed::tilt_form::eq5_sincos) body += pipelined_tilt_eq5("magfx_tilt", spec, w);
+    if (spec.tilt == fixed::tilt_form::eq5_sincos)
+      body += pipelined_tilt_eq5("magfx_tilt", spec, w);
     if (spec.deviation) {
       body += pipelined_rotation("magfx_sincos_dev", w.dev_sincos, true);
       body += pipelined_deviation("magfx_deviation", "magfx_sincos_dev", spec, w);
@@ -240,9 +249,10 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
   }
   const std::string head = header(spec, opts, arch, w, d.latency, d.interval);
   d.files.push_back({"magfx_prims.v", primitives_source()});
-  d.files.push_back({"magfx_heading.v", head + "`default_nettype none\n\n" + body +
-                                            "`default_nettype wire\n"});
-  d.files.push_back({"tb_magfx_heading.sv", head + testbench(spec, w, name(arch), d.latency, d.interval)});
+  d.files.push_back(
+      {"magfx_heading.v", head + "`default_nettype none\n\n" + body + "`default_nettype wire\n"});
+  d.files.push_back(
+      {"tb_magfx_heading.sv", head + testbench(spec, w, name(arch), d.latency, d.interval)});
   if (arch == architecture::pipelined) {
     std::string extra;
     fixed::cordic_atan2_config small = w.heading;

@@ -16,7 +16,9 @@ namespace magfx::hdl::detail {
 
 namespace {
 
-std::string s(int v) { return std::to_string(v); }
+std::string s(int v) {
+  return std::to_string(v);
+}
 // "prefix<v>" built by appending (GCC 12 warns falsely on literal + temporary, -Wrestrict).
 std::string cat(const char* prefix, int v) {
   std::string r(prefix);
@@ -27,23 +29,25 @@ std::string cat(const char* prefix, int v) {
 // One microcode word: the action at its clock, and what it asks of the shared multiplier and
 // CORDIC stage (decoded combinationally from the program counter).
 struct word {
-  std::string action;     // statements executed at this word's edge
-  std::string ma, mb;     // multiplier operands (empty: multiplier idle)
-  int shift = -1;         // CORDIC iteration: shift amount and table entry
+  std::string action;  // statements executed at this word's edge
+  std::string ma, mb;  // multiplier operands (empty: multiplier idle)
+  int shift = -1;      // CORDIC iteration: shift amount and table entry
   std::int64_t table = 0;
   bool vectoring = false;
-  int asel = 0;           // angle select of the sin/cos start (0: first angle, 1: second)
+  int asel = 0;  // angle select of the sin/cos start (0: first angle, 1: second)
 };
 
 // Quarter-turn pre-rotation wires of a rotation unit, prefixed p: p_x, p_y (dwm), p_z (zwm).
 void rot_pre(body& b, const std::string& p, const fixed::cordic_rotate_config& c, bool sincos,
-             const std::string& angle, const std::string& x, const std::string& y, int dwm, int zwm) {
+             const std::string& angle, const std::string& x, const std::string& y, int dwm,
+             int zwm) {
   const int w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
   b.out << "  wire " << uw(w) << " " << p << "_a = " << angle << ";\n"
-        << "  wire " << uw(w) << " " << p << "_as = " << p << "_a + " << ulit(w, std::uint64_t{1} << (w - 3))
-        << ";\n  wire [1:0] " << p << "_k = " << p << "_as[" << w - 1 << ":" << w - 2 << "];\n"
-        << "  wire " << sw(w) << " " << p << "_phi = {" << p << "_a[" << w - 1 << ":" << w - 2 << "] - "
-        << p << "_k, " << p << "_a[" << w - 3 << ":0]};\n"
+        << "  wire " << uw(w) << " " << p << "_as = " << p << "_a + "
+        << ulit(w, std::uint64_t{1} << (w - 3)) << ";\n  wire [1:0] " << p << "_k = " << p << "_as["
+        << w - 1 << ":" << w - 2 << "];\n"
+        << "  wire " << sw(w) << " " << p << "_phi = {" << p << "_a[" << w - 1 << ":" << w - 2
+        << "] - " << p << "_k, " << p << "_a[" << w - 3 << ":0]};\n"
         << "  wire " << sw(zwm) << " " << p << "_z = " << p << "_phi <<< " << ga << ";\n";
   const std::string k = p + "_k";
   if (sincos) {
@@ -52,18 +56,21 @@ void rot_pre(body& b, const std::string& p, const fixed::cordic_rotate_config& c
     const auto x0 = static_cast<std::int64_t>(
         fixed::shift_right(scaled, fixed::inverse_gain_bits, fixed::rounding::half_to_even));
     const std::string lit = slit(dwm, x0), zero = slit(dwm, 0);
-    b.out << "  wire " << sw(dwm) << " " << p << "_x = (" << k << " == 2'd0) ? " << lit << " : (" << k
-          << " == 2'd2) ? -" << lit << " : " << zero << ";\n"
-          << "  wire " << sw(dwm) << " " << p << "_y = (" << k << " == 2'd1) ? " << lit << " : (" << k
-          << " == 2'd3) ? -" << lit << " : " << zero << ";\n";
+    b.out << "  wire " << sw(dwm) << " " << p << "_x = (" << k << " == 2'd0) ? " << lit << " : ("
+          << k << " == 2'd2) ? -" << lit << " : " << zero << ";\n"
+          << "  wire " << sw(dwm) << " " << p << "_y = (" << k << " == 2'd1) ? " << lit << " : ("
+          << k << " == 2'd3) ? -" << lit << " : " << zero << ";\n";
   } else {
-    b.out << "  wire " << sw(dwm) << " " << p << "_xe = " << x << ", " << p << "_ye = " << y << ";\n"
+    b.out << "  wire " << sw(dwm) << " " << p << "_xe = " << x << ", " << p << "_ye = " << y
+          << ";\n"
           << "  wire " << sw(dwm) << " " << p << "_sx = " << p << "_xe <<< " << g << ", " << p
           << "_sy = " << p << "_ye <<< " << g << ";\n"
-          << "  wire " << sw(dwm) << " " << p << "_x = (" << k << " == 2'd0) ? " << p << "_sx : (" << k
-          << " == 2'd1) ? -" << p << "_sy : (" << k << " == 2'd2) ? -" << p << "_sx : " << p << "_sy;\n"
-          << "  wire " << sw(dwm) << " " << p << "_y = (" << k << " == 2'd0) ? " << p << "_sy : (" << k
-          << " == 2'd1) ? " << p << "_sx : (" << k << " == 2'd2) ? -" << p << "_sy : -" << p << "_sx;\n";
+          << "  wire " << sw(dwm) << " " << p << "_x = (" << k << " == 2'd0) ? " << p << "_sx : ("
+          << k << " == 2'd1) ? -" << p << "_sy : (" << k << " == 2'd2) ? -" << p << "_sx : " << p
+          << "_sy;\n"
+          << "  wire " << sw(dwm) << " " << p << "_y = (" << k << " == 2'd0) ? " << p << "_sy : ("
+          << k << " == 2'd1) ? " << p << "_sx : (" << k << " == 2'd2) ? -" << p << "_sy : -" << p
+          << "_sx;\n";
   }
 }
 
@@ -79,7 +86,12 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
   // Shared CORDIC register widths: the widest unit (narrower units' values fit unchanged).
   int dwm = hc.datapath_bits(), zwm = hc.angle_bits + hc.angle_guard_bits + 1;
   std::vector<const fixed::cordic_rotate_config*> rots;
-  if (eq5) rots.push_back(&w.tilt_sincos); else { rots.push_back(&w.pitch_rot); rots.push_back(&w.roll_rot); }
+  if (eq5)
+    rots.push_back(&w.tilt_sincos);
+  else {
+    rots.push_back(&w.pitch_rot);
+    rots.push_back(&w.roll_rot);
+  }
   if (sp.deviation) rots.push_back(&w.dev_sincos);
   for (const auto* c : rots) {
     dwm = std::max(dwm, c->datapath_bits());
@@ -88,7 +100,10 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
   // Multiplier operand widths: the widest operand of each side over the program.
   int aw = std::max({sp.matrix.width, bt, cw, kw}), bwd = std::max({w.centred, bt, db});
   if (eq5) bwd = std::max(bwd, pw);
-  if (!eq5) { aw = std::max(aw, dwm); bwd = std::max(bwd, 32); }
+  if (!eq5) {
+    aw = std::max(aw, dwm);
+    bwd = std::max(bwd, 32);
+  }
   const int prw = aw + bwd, acw = prw + std::max(f, dtf) + 4;
 
   std::vector<word> prog;
@@ -152,7 +167,9 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
     hcfg.iterations = hc.iterations;
     iterate(hcfg, true, hc.angle_bits + hc.angle_guard_bits);
   }
-  add({std::string("ck <= ck_w; mh_valid <= 1'b1;") + (sp.deviation ? "" : " heading <= ck_w; corr <= " + slit(w.corr, 0) + ";"), "", ""});
+  add({std::string("ck <= ck_w; mh_valid <= 1'b1;") +
+           (sp.deviation ? "" : " heading <= ck_w; corr <= " + slit(w.corr, 0) + ";"),
+       "", ""});
   if (sp.deviation) {
     const auto& dv = w.dev_sincos;
     for (int u = 0; u < 2; ++u) {
@@ -165,7 +182,9 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
     add({"acc <= q0 + P;", "dev_b", "s1"});
     add({"acc <= acc + P;", "dev_c", "c1"});
     add({"acc <= acc + P;", "dev_d", "s2"});
-    add({std::string("corr <= corr_w; heading <= ck + corr_w[").append(s(w.head - 1)).append(":0];"),
+    add({std::string("corr <= corr_w; heading <= ck + corr_w[")
+             .append(s(w.head - 1))
+             .append(":0];"),
          "dev_e", "c2"});
   }
   const int np = static_cast<int>(prog.size());
@@ -174,10 +193,13 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
   while ((1 << pcw) < np) ++pcw;
 
   body b;
-  b.out << "// Top level, word-serial: microcode of " << np << " words, one per clock; in_ready = !busy;\n"
-        << "// a sample accepted at edge t gives out_valid after edge t + " << np << " (one clock), the next\n"
-        << "// sample is accepted at edge t + " << np + 1 << " at the earliest. One multiplier (" << aw
-        << " x " << bwd << " bits), one CORDIC stage (x/y " << dwm << " bits, z " << zwm << " bits).\n"
+  b.out << "// Top level, word-serial: microcode of " << np
+        << " words, one per clock; in_ready = !busy;\n"
+        << "// a sample accepted at edge t gives out_valid after edge t + " << np
+        << " (one clock), the next\n"
+        << "// sample is accepted at edge t + " << np + 1 << " at the earliest. One multiplier ("
+        << aw << " x " << bwd << " bits), one CORDIC stage (x/y " << dwm << " bits, z " << zwm
+        << " bits).\n"
         << top_ports(sp, w, true);
   // Registers.
   b.out << "  reg busy;\n  reg " << uw(pcw) << " pc;\n  assign in_ready = !busy;\n"
@@ -187,7 +209,8 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
         << "  reg " << sw(lw) << " lx, ly;\n  reg " << uw(w.head) << " ck;\n  reg " << sw(w.corr)
         << " corr;\n  assign lvl_x = lx;\n  assign lvl_y = ly;\n  assign mag_heading = ck;\n"
         << "  assign correction = corr;\n"
-        << "  reg " << sw(acw) << " acc;\n  reg " << sw(dwm) << " X, Y;\n  reg " << sw(zwm) << " Z;\n"
+        << "  reg " << sw(acw) << " acc;\n  reg " << sw(dwm) << " X, Y;\n  reg " << sw(zwm)
+        << " Z;\n"
         << "  reg [4:0] F;\n";
   if (eq5)
     b.out << "  reg " << sw(bt) << " cp, sp, cr, sr;\n  reg " << sw(pw) << " srsp, srcp;\n";
@@ -195,8 +218,8 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
     b.out << "  reg " << sw(cw + 2) << " r1x, r1y;\n  reg " << sw(cw + 3) << " r2x;\n";
   b.out << "  reg " << sw(db) << " c1, s1, c2, s2;\n";
   // Decode of the program counter: multiplier operands, CORDIC shift, table entry, mode, angle.
-  b.out << "  reg " << sw(aw) << " mA;\n  reg " << sw(bwd) << " mB;\n  reg [5:0] sh;\n  reg " << sw(zwm)
-        << " T;\n  reg vec, asel;\n"
+  b.out << "  reg " << sw(aw) << " mA;\n  reg " << sw(bwd) << " mB;\n  reg [5:0] sh;\n  reg "
+        << sw(zwm) << " T;\n  reg vec, asel;\n"
         << "  localparam signed [31:0] IG1 = 32'sd"
         << fixed::inverse_gain(eq5 ? ts.iterations : w.pitch_rot.iterations) << ", IG2 = 32'sd"
         << fixed::inverse_gain(eq5 ? ts.iterations : w.roll_rot.iterations) << ";\n"
@@ -239,10 +262,10 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
           << cw << ":0];\n";
     rot_pre(b, "r1", r1, false, "negp", "c0", "c2c", dwm, zwm);
     rot_pre(b, "r2", r2, false, "in_r", "c1c", "r1y_n", dwm, zwm);
-    b.requant("rf1_w", "P", prw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2, r1.final_rounding,
-              fixed::overflow::wrap);
-    b.requant("rf2_w", "P", prw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3, r2.final_rounding,
-              fixed::overflow::wrap);
+    b.requant("rf1_w", "P", prw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2,
+              r1.final_rounding, fixed::overflow::wrap);
+    b.requant("rf2_w", "P", prw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3,
+              r2.final_rounding, fixed::overflow::wrap);
     b.requant("lxr_w", "r1x", cw + 2, cf - lf, sp.level);
     b.requant("lyr_w", "r2x", cw + 3, cf - lf, sp.level);
   }
@@ -253,11 +276,13 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
           << "  wire " << uw(nb + 1) << " hax = hxe[" << nb << "] ? -hxe : hxe, hay = hye[" << nb
           << "] ? -hye : hye;\n  wire hswp = hay > hax;\n"
           << "  wire " << uw(nb + 1) << " hhi = hswp ? hay : hax, hlo = hswp ? hax : hay;\n"
-          << "  wire " << sw(dwm) << " hx = $signed({1'b0, hhi}) <<< " << g << ", hy = $signed({1'b0, hlo}) <<< "
-          << g << ";\n"
-          << "  wire [4:0] fpre = {(hlo == hhi) && (hlo != " << ulit(nb + 1, 0) << "), hlo == "
-          << ulit(nb + 1, 0) << ", ly[" << nb - 1 << "], lx[" << nb - 1 << "], hswp};\n";
-    b.requant("hr_w", "Z", zwm, hc.angle_guard_bits, hw + 2, hc.final_rounding, fixed::overflow::wrap);
+          << "  wire " << sw(dwm) << " hx = $signed({1'b0, hhi}) <<< " << g
+          << ", hy = $signed({1'b0, hlo}) <<< " << g << ";\n"
+          << "  wire [4:0] fpre = {(hlo == hhi) && (hlo != " << ulit(nb + 1, 0)
+          << "), hlo == " << ulit(nb + 1, 0) << ", ly[" << nb - 1 << "], lx[" << nb - 1
+          << "], hswp};\n";
+    b.requant("hr_w", "Z", zwm, hc.angle_guard_bits, hw + 2, hc.final_rounding,
+              fixed::overflow::wrap);
     b.out << "  wire " << uw(hw) << " hr1 = F[3] ? " << ulit(hw, 0) << " : F[4] ? "
           << ulit(hw, std::uint64_t{1} << (hw - 3)) << " : hr_w[" << hw - 1 << ":0];\n"
           << "  wire " << uw(hw) << " ha1 = F[0] ? " << ulit(hw, std::uint64_t{1} << (hw - 2))
@@ -293,14 +318,16 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
     const std::string& act = prog[static_cast<std::size_t>(a)].action;
     while (e + 1 < np && prog[static_cast<std::size_t>(e + 1)].action == act) ++e;
     b.out << "          ";
-    for (int i = a; i <= e; ++i) b.out << (i > a ? ", " : "") << ulit(pcw, static_cast<std::uint64_t>(i));
+    for (int i = a; i <= e; ++i)
+      b.out << (i > a ? ", " : "") << ulit(pcw, static_cast<std::uint64_t>(i));
     b.out << ": begin " << act << " end\n";
     a = e + 1;
   }
   b.out << "          default: ;\n        endcase\n"
         << "        if (pc == " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
         << ") begin busy <= 1'b0; pc <= " << ulit(pcw, 0) << "; out_valid <= 1'b1; end\n"
-        << "        else pc <= pc + " << ulit(pcw, 1) << ";\n      end\n    end\n  end\nendmodule\n";
+        << "        else pc <= pc + " << ulit(pcw, 1)
+        << ";\n      end\n    end\n  end\nendmodule\n";
   return b.out.str();
 }
 

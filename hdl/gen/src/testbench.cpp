@@ -22,8 +22,8 @@ struct stream {
 
 std::string testbench(const fixed::pipeline_spec& s, const widths& w, const std::string& arch,
                       int latency, int interval) {
-  const std::vector<stream> inputs = {{"mag_x", w.mag}, {"mag_y", w.mag}, {"mag_z", w.mag},
-                                      {"pitch", w.att}, {"roll", w.att}};
+  const std::vector<stream> inputs = {
+      {"mag_x", w.mag}, {"mag_y", w.mag}, {"mag_z", w.mag}, {"pitch", w.att}, {"roll", w.att}};
   std::vector<std::string> konst = {"off_x", "off_y", "off_z"};
   for (int i = 0; i < 9; ++i) konst.push_back("mr" + std::to_string(i));
   for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"}) konst.push_back(k);
@@ -52,13 +52,17 @@ std::string testbench(const fixed::pipeline_spec& s, const widths& w, const std:
     return n;
   };
   std::ostringstream o;
-  o << "// Testbench: +n=<records> +vectors=<dir>: a vector folder of docs/vectors.md, each stream\n"
-       "// <dir>/<stream>.hex (a plusarg +<stream>=<file> overrides one). Inputs mag_x mag_y mag_z\n"
-       "// pitch roll; constants const_offset const_matrix const_deviation; expected streams, each\n"
+  o << "// Testbench: +n=<records> +vectors=<dir>: a vector folder of docs/vectors.md, each "
+       "stream\n"
+       "// <dir>/<stream>.hex (a plusarg +<stream>=<file> overrides one). Inputs mag_x mag_y "
+       "mag_z\n"
+       "// pitch roll; constants const_offset const_matrix const_deviation; expected streams, "
+       "each\n"
        "// compared when present: calibrated_x/y/z level_x/y magnetic_heading correction (modulo\n"
        "// 2^heading_bits) heading (required); cycle_<arch> (or +cycles=<file>): the edge after\n"
        "// which out_valid carries each record, edge 0 = first edge after reset, records offered\n"
-       "// back to back. Every record's latency is checked too. Prints PASS or FAIL; $fatal on FAIL.\n"
+       "// back to back. Every record's latency is checked too. Prints PASS or FAIL; $fatal on "
+       "FAIL.\n"
     << "`timescale 1ns/1ps\nmodule tb_magfx_heading;\n"
     << "  parameter integer MAXN = 65536;\n"
     << "  localparam integer LATENCY = " << latency << ", INTERVAL = " << interval << ";\n"
@@ -82,7 +86,9 @@ std::string testbench(const fixed::pipeline_spec& s, const widths& w, const std:
   o << "  magfx_heading dut (.clk(clk), .rst(rst), .in_valid(in_valid), .in_ready(in_ready)";
   for (const auto& st : inputs) o << ",\n    ." << st.name << "(m_" << st.name << "[ii])";
   for (const auto& k : konst) {
-    const int kw = k[0] == 'o' ? s.offset.width : k[0] == 'm' ? s.matrix.width : s.deviation_coef.width;
+    const int kw = k[0] == 'o'   ? s.offset.width
+                   : k[0] == 'm' ? s.matrix.width
+                                 : s.deviation_coef.width;
     o << ",\n    ." << k << "(k_" << k << "[" << kw - 1 << ":0])";
   }
   for (const auto& g : groups) {
@@ -149,11 +155,12 @@ std::string testbench(const fixed::pipeline_spec& s, const widths& w, const std:
       << "    if (" << cnt << " >= n) begin errors = errors + 1; $display(\"FAIL: " << g.valid
       << " beyond record %0d\", n); end\n    else begin\n";
     for (const auto& st : g.outs)
-      o << "      if (h_" << st.name << " && " << cmp(st, st.name) << " !== "
-        << cmp(st, "e_" + st.name + "[" + cnt + "]") << ") begin\n        errors = errors + 1;\n        if (errors <= 10) $display(\"FAIL: "
+      o << "      if (h_" << st.name << " && " << cmp(st, st.name)
+        << " !== " << cmp(st, "e_" + st.name + "[" + cnt + "]")
+        << ") begin\n        errors = errors + 1;\n        if (errors <= 10) $display(\"FAIL: "
            "record %0d stream "
-        << st.name << ": expected %h, got %h (bits %h differ)\", " << cnt << ", e_" << st.name << "["
-        << cnt << "], " << st.name << ", e_" << st.name << "[" << cnt << "] ^ " << st.name
+        << st.name << ": expected %h, got %h (bits %h differ)\", " << cnt << ", e_" << st.name
+        << "[" << cnt << "], " << st.name << ", e_" << st.name << "[" << cnt << "] ^ " << st.name
         << ");\n      end\n";
     if (g.valid == "out_valid") {
       // out_valid is sampled one edge after the edge that raised it: latency = edges from the
@@ -163,7 +170,8 @@ std::string testbench(const fixed::pipeline_spec& s, const widths& w, const std:
         << cnt << ", cycle - 1 - in_cycle[" << cnt << "], LATENCY); end\n"
         << "      if (have_cycles && cycle - 1 - first_cycle != exp_cycle[" << cnt
         << "]) begin errors = errors + 1;\n"
-        << "        if (errors <= 10) $display(\"FAIL: record %0d: out at edge %0d, expected %0d\", "
+        << "        if (errors <= 10) $display(\"FAIL: record %0d: out at edge %0d, expected "
+           "%0d\", "
         << cnt << ", cycle - 1 - first_cycle, exp_cycle[" << cnt << "]); end\n";
     }
     o << "    end\n    " << cnt << " <= " << cnt << " + 1;\n  end\n";

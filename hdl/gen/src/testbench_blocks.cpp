@@ -31,14 +31,17 @@ struct unit {
 std::string block_testbench(const fixed::pipeline_spec& s, const widths& w,
                             const fixed::cordic_atan2_config* small) {
   const int nb = w.heading.input_bits, hw = w.head, bt = s.trig.width;
-  std::vector<unit> units = {
-      {"cordic-atan2", "magfx_atan2_heading", atan2_latency(w.heading) - 1,
-       {{"y", "y_i", nb}, {"x", "x_i", nb}},
-       {{"angle", "angle_o", hw}, {"magnitude", "mag_o", nb + 1}}},
-      {"cordic-sincos", "magfx_sincos_tilt", rotation_latency(w.tilt_sincos) - 1,
-       {{"angle", "angle", w.att}},
-       {{"cos", "cos_o", bt}, {"sin", "sin_o", bt}}},
-      {"matvec", "magfx_matvec", 1, {}, {}}};
+  std::vector<unit> units = {{"cordic-atan2",
+                              "magfx_atan2_heading",
+                              atan2_latency(w.heading) - 1,
+                              {{"y", "y_i", nb}, {"x", "x_i", nb}},
+                              {{"angle", "angle_o", hw}, {"magnitude", "mag_o", nb + 1}}},
+                             {"cordic-sincos",
+                              "magfx_sincos_tilt",
+                              rotation_latency(w.tilt_sincos) - 1,
+                              {{"angle", "angle", w.att}},
+                              {{"cos", "cos_o", bt}, {"sin", "sin_o", bt}}},
+                             {"matvec", "magfx_matvec", 1, {}, {}}};
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
       units[2].ins.push_back({"m" + std::to_string(r) + std::to_string(c),
@@ -46,11 +49,14 @@ std::string block_testbench(const fixed::pipeline_spec& s, const widths& w,
   const char* xyz[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     units[2].ins.push_back({std::string("v_") + xyz[i], "d" + std::to_string(i), w.centred});
-    units[2].outs.push_back({std::string("out_") + xyz[i], "c" + std::to_string(i), s.calibrated.width});
+    units[2].outs.push_back(
+        {std::string("out_") + xyz[i], "c" + std::to_string(i), s.calibrated.width});
   }
   if (small != nullptr) {
     const int sb = small->input_bits;
-    units.push_back({"cordic-atan2-small", "magfx_atan2_small", atan2_latency(*small) - 1,
+    units.push_back({"cordic-atan2-small",
+                     "magfx_atan2_small",
+                     atan2_latency(*small) - 1,
                      {{"y", "y_i", sb}, {"x", "x_i", sb}},
                      {{"angle", "angle_o", hw}, {"magnitude", "mag_o", sb + 1}}});
   }
@@ -61,22 +67,27 @@ std::string block_testbench(const fixed::pipeline_spec& s, const widths& w,
   for (std::size_t u = units.size(); u-- > 0;)
     ov = "sel == " + std::to_string(u) + " ? u" + std::to_string(u) + "_ov : " + ov;
   std::ostringstream o;
-  o << "// Block testbench: +block=<" << kinds << "> +n=<records> +vectors=<dir>\n"
-       "// (a block vector folder of docs/vectors.md). One record per clock; every output compared\n"
-       "// bit for bit in order, every record's latency checked. Prints PASS or FAIL; $fatal on FAIL.\n"
+  o << "// Block testbench: +block=<" << kinds
+    << "> +n=<records> +vectors=<dir>\n"
+       "// (a block vector folder of docs/vectors.md). One record per clock; every output "
+       "compared\n"
+       "// bit for bit in order, every record's latency checked. Prints PASS or FAIL; $fatal on "
+       "FAIL.\n"
     << "`timescale 1ns/1ps\nmodule tb_magfx_blocks;\n  parameter integer MAXN = 65536;\n"
     << "  reg clk = 1'b0;\n  always #5 clk = ~clk;\n  reg rst = 1'b1;\n"
-    << "  integer n, ii, oc, cycle, errors, sel;\n  string dir, blk;\n  integer in_cycle [0:MAXN-1];\n"
+    << "  integer n, ii, oc, cycle, errors, sel;\n  string dir, blk;\n  integer in_cycle "
+       "[0:MAXN-1];\n"
     << "  wire go = !rst && ii < n;\n";
   for (std::size_t u = 0; u < units.size(); ++u) {
     const unit& x = units[u];
     const std::string p = "u" + std::to_string(u) + "_";
-    for (const auto& pt : x.ins) o << "  reg " << uw(pt.width) << " " << p << pt.stream << " [0:MAXN-1];\n";
+    for (const auto& pt : x.ins)
+      o << "  reg " << uw(pt.width) << " " << p << pt.stream << " [0:MAXN-1];\n";
     for (const auto& pt : x.outs)
       o << "  reg " << uw(pt.width) << " " << p << "e_" << pt.stream << " [0:MAXN-1];\n  wire "
         << uw(pt.width) << " " << p << pt.stream << "_o;\n";
-    o << "  wire " << p << "ov;\n  " << x.module << " dut" << u << " (.clk(clk), .rst(rst), .in_valid(go && sel == "
-      << u << ")";
+    o << "  wire " << p << "ov;\n  " << x.module << " dut" << u
+      << " (.clk(clk), .rst(rst), .in_valid(go && sel == " << u << ")";
     for (const auto& pt : x.ins) o << ", ." << pt.pin << "(" << p << pt.stream << "[ii])";
     o << ", .out_valid(" << p << "ov)";
     for (const auto& pt : x.outs) o << ", ." << pt.pin << "(" << p << pt.stream << "_o)";
@@ -90,10 +101,13 @@ std::string block_testbench(const fixed::pipeline_spec& s, const widths& w,
     << "    path = {dir, \"/\", stream, \".hex\"};\n"
     << "    if (!exists(path)) begin $display(\"FAIL: stream %0s: no file '%0s'\", stream, path); "
        "$fatal(1); end\n  endtask\n"
-    << "  initial begin : setup\n    string path;\n    errors = 0; ii = 0; oc = 0; cycle = 0; sel = -1;\n"
-    << "    if (!$value$plusargs(\"n=%d\", n) || n < 1 || n > MAXN) begin $display(\"FAIL: +n=<1..MAXN> "
+    << "  initial begin : setup\n    string path;\n    errors = 0; ii = 0; oc = 0; cycle = 0; sel "
+       "= -1;\n"
+    << "    if (!$value$plusargs(\"n=%d\", n) || n < 1 || n > MAXN) begin $display(\"FAIL: "
+       "+n=<1..MAXN> "
        "missing\"); $fatal(1); end\n"
-    << "    if (!$value$plusargs(\"vectors=%s\", dir)) begin $display(\"FAIL: +vectors= missing\"); "
+    << "    if (!$value$plusargs(\"vectors=%s\", dir)) begin $display(\"FAIL: +vectors= "
+       "missing\"); "
        "$fatal(1); end\n"
     << "    if (!$value$plusargs(\"block=%s\", blk)) blk = \"\";\n";
   for (std::size_t u = 0; u < units.size(); ++u) {
@@ -120,16 +134,18 @@ std::string block_testbench(const fixed::pipeline_spec& s, const widths& w,
     o << "    if (sel == " << u << ") begin\n";
     for (const auto& pt : x.outs)
       o << "      if (" << p << pt.stream << "_o !== " << p << "e_" << pt.stream << "[oc]) begin\n"
-        << "        errors = errors + 1;\n        if (errors <= 10) $display(\"FAIL: record %0d stream "
+        << "        errors = errors + 1;\n        if (errors <= 10) $display(\"FAIL: record %0d "
+           "stream "
         << pt.stream << ": expected %h, got %h\", oc, " << p << "e_" << pt.stream << "[oc], " << p
         << pt.stream << "_o);\n      end\n";
     o << "      if (cycle - 1 - in_cycle[oc] != " << x.latency << ") begin errors = errors + 1;\n"
-      << "        if (errors <= 10) $display(\"FAIL: record %0d: latency %0d, expected " << x.latency
-      << "\", oc, cycle - 1 - in_cycle[oc]); end\n    end\n";
+      << "        if (errors <= 10) $display(\"FAIL: record %0d: latency %0d, expected "
+      << x.latency << "\", oc, cycle - 1 - in_cycle[oc]); end\n    end\n";
   }
   o << "    oc <= oc + 1;\n  end\n"
     << "  always @(posedge clk) begin\n    if (!rst && oc == n) begin\n"
-    << "      if (errors == 0) begin $display(\"PASS: %0d records of block %0s, bit-exact\", n, blk); "
+    << "      if (errors == 0) begin $display(\"PASS: %0d records of block %0s, bit-exact\", n, "
+       "blk); "
        "$finish; end\n"
     << "      else begin $display(\"FAIL: %0d errors\", errors); $fatal(1); end\n    end\n"
     << "    if (cycle > n + 200) begin $display(\"FAIL: timeout, %0d of %0d outputs\", oc, n); "

@@ -14,14 +14,18 @@ namespace magfx::hdl::detail {
 
 /// "signed [w-1:0]"
 // (strings are built by appending: GCC 12 warns falsely on literal + temporary, -Wrestrict)
-inline std::string sw(int w) { return std::string("signed [").append(std::to_string(w - 1)).append(":0]"); }
+inline std::string sw(int w) {
+  return std::string("signed [").append(std::to_string(w - 1)).append(":0]");
+}
 /// "[w-1:0]"
-inline std::string uw(int w) { return std::string("[").append(std::to_string(w - 1)).append(":0]"); }
+inline std::string uw(int w) {
+  return std::string("[").append(std::to_string(w - 1)).append(":0]");
+}
 
 /// A sized signed decimal literal of width w: 12'sd5 or -12'sd5.
 inline std::string slit(int w, std::int64_t v) {
-  const std::string mag = std::to_string(v < 0 ? -static_cast<std::uint64_t>(v)
-                                               : static_cast<std::uint64_t>(v));
+  const std::string mag =
+      std::to_string(v < 0 ? -static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v));
   return std::string(v < 0 ? "-" : "").append(std::to_string(w)).append("'sd").append(mag);
 }
 /// A sized unsigned decimal literal.
@@ -30,8 +34,12 @@ inline std::string ulit(int w, std::uint64_t v) {
 }
 
 /// Verilog encodings of the modes, as magfx_requant's RND and OVF parameters.
-inline int code(fixed::rounding r) { return static_cast<int>(r); }
-inline int code(fixed::overflow o) { return static_cast<int>(o); }
+inline int code(fixed::rounding r) {
+  return static_cast<int>(r);
+}
+inline int code(fixed::overflow o) {
+  return static_cast<int>(o);
+}
 
 /// Text of a module body, with a counter for unique instance names.
 class body {
@@ -46,7 +54,8 @@ class body {
         << "));\n";
   }
   /// Requantise into a spec format (its rounding and overflow).
-  void requant(const std::string& y, const std::string& v, int wi, int sh, const fixed::qformat& f) {
+  void requant(const std::string& y, const std::string& v, int wi, int sh,
+               const fixed::qformat& f) {
     requant(y, v, wi, sh, f.width, f.round, f.ovf);
   }
   /// out = in delayed by `depth` clocks (depth 0: a wire). Declares `out`.

@@ -6,7 +6,7 @@ int main() {
 #ifdef MAGFX_COMPILE_FAIL
   const mf::sq<3, 4> narrow = wide;
 #else
-  const auto narrow = static_cast<mf::sq<3, 4>>(wide);
+  const auto narrow = static_cast<mf::sq<3, 4> >(wide);
 #endif
   return static_cast<int>(narrow.raw());
 }

@@ -7,7 +7,7 @@ int main() {
 #ifdef MAGFX_COMPILE_FAIL
   narrow = wide;
 #else
-  narrow = mf::requantize<mf::sq<4, 2>>(wide);
+  narrow = mf::requantize<mf::sq<4, 2> >(wide);
 #endif
   return static_cast<int>(narrow.raw());
 }

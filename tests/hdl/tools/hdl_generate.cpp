@@ -1,11 +1,12 @@
 // hdl_generate: the library call behind `magfx hdl`, as a small tool for the HDL tests (so they
-// depend only on magfx::hdl and magfx::analysis).   hdl_generate SPEC ARCH OUTDIR [SMALL_ATAN2_BITS]
+// depend only on magfx::hdl and magfx::analysis).   hdl_generate SPEC ARCH OUTDIR
+// [SMALL_ATAN2_BITS]
 #include <cstdio>
 #include <exception>
 #include <string>
 
-#include "magfx/hdl/generator.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/hdl/generator.hpp"
 
 int main(int argc, char** argv) try {
   if (argc != 4 && argc != 5) {

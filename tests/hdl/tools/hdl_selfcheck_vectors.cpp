@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 
 namespace mf = magfx::fixed;
 
@@ -76,13 +76,13 @@ int main(int argc, char** argv) try {
   const int mb = spec.mag_bits, ab = spec.attitude_bits;
   const std::int64_t mlo = -(std::int64_t{1} << (mb - 1)), mhi = (std::int64_t{1} << (mb - 1)) - 1;
   const std::int64_t amax = (std::int64_t{1} << ab) - 1;
-  std::vector<column> in = {{"mag_x", mb, {}}, {"mag_y", mb, {}}, {"mag_z", mb, {}},
-                            {"pitch", ab, {}}, {"roll", ab, {}}};
+  std::vector<column> in = {
+      {"mag_x", mb, {}}, {"mag_y", mb, {}}, {"mag_z", mb, {}}, {"pitch", ab, {}}, {"roll", ab, {}}};
   const int cw = spec.calibrated.width, lw = spec.level.width, hw = spec.heading_bits;
   std::vector<column> ex = {{"calibrated_x", cw, {}}, {"calibrated_y", cw, {}},
-                            {"calibrated_z", cw, {}}, {"level_x", lw, {}}, {"level_y", lw, {}},
-                            {"magnetic_heading", hw, {}}, {"correction", 64, {}},
-                            {"heading", hw, {}}};
+                            {"calibrated_z", cw, {}}, {"level_x", lw, {}},
+                            {"level_y", lw, {}},      {"magnetic_heading", hw, {}},
+                            {"correction", 64, {}},   {"heading", hw, {}}};
   const std::int64_t corners[] = {0, 1, -1, mlo, mhi, mhi / 2, mlo / 2};
   for (long r = 0; r < count; ++r) {
     mf::pipeline_input x;
@@ -97,7 +97,8 @@ int main(int argc, char** argv) try {
     for (std::size_t i = 0; i < 3; ++i) in[i].v.push_back(static_cast<std::uint64_t>(x.mag[0][i]));
     in[3].v.push_back(x.pitch);
     in[4].v.push_back(x.roll);
-    for (std::size_t i = 0; i < 3; ++i) ex[i].v.push_back(static_cast<std::uint64_t>(st.calibrated[i]));
+    for (std::size_t i = 0; i < 3; ++i)
+      ex[i].v.push_back(static_cast<std::uint64_t>(st.calibrated[i]));
     ex[3].v.push_back(static_cast<std::uint64_t>(st.level_x));
     ex[4].v.push_back(static_cast<std::uint64_t>(st.level_y));
     ex[5].v.push_back(st.magnetic_heading);

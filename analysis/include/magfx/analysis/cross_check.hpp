@@ -1,7 +1,8 @@
 // The cross-check of the bit-exact pipeline against the reference, side by side:
 //   datapath:       fixed vs ref on the same quantised inputs and the same (dequantised) constants;
 //   implementation: fixed vs ref with the exact constants on the same quantised inputs;
-//   end to end:     fixed, and ref with exact constants and attitude, against the simulator's truth.
+//   end to end:     fixed, and ref with exact constants and attitude, against the simulator's
+//   truth.
 // Each stage by stage (calibrated and level field in counts, magnetic and final heading in LSB),
 // over a seeded envelope of simulated samples (multi-threaded, deterministic for any thread count,
 // splittable into shards that merge exactly) or over a real recording.
@@ -18,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "magfx/fixed/pipeline_spec.hpp"
 #include "magfx/analysis/error_budget.hpp"
 #include "magfx/analysis/error_stats.hpp"
+#include "magfx/fixed/pipeline_spec.hpp"
 #include "magfx/ref/attitude.hpp"
 #include "magfx/ref/calibration.hpp"
 #include "magfx/ref/deviation.hpp"
@@ -34,10 +35,10 @@ struct envelope {
   double max_inclination_deg = 75.0;  ///< dip uniform in +-this
   double min_field_counts = 300.0;    ///< |B| log-uniform between these (counts)
   double max_field_counts = 30000.0;
-  double corner_fraction = 0.125;     ///< share of samples at |B| min, |dip|, |pitch|, |roll| max
-  double noise_counts = 0.5;          ///< magnetometer noise sd per axis (counts)
-  double max_offset_frac = 0.02;      ///< hard iron per axis, +-this * max_field_counts
-  double max_soft_offdiag = 0.01;     ///< sensor model (ref::RandomSensorSpec)
+  double corner_fraction = 0.125;  ///< share of samples at |B| min, |dip|, |pitch|, |roll| max
+  double noise_counts = 0.5;       ///< magnetometer noise sd per axis (counts)
+  double max_offset_frac = 0.02;   ///< hard iron per axis, +-this * max_field_counts
+  double max_soft_offdiag = 0.01;  ///< sensor model (ref::RandomSensorSpec)
   double max_scale_dev = 0.01;
   double max_misalignment_deg = 1.0;
   ref::DeviationModel deviation{0.5, -1.0, 0.7, 0.2, -0.3};  ///< eq. 4, degrees
@@ -75,7 +76,7 @@ struct cross_check_options {
   std::uint64_t samples = 200000;
   std::uint64_t seed = 1;
   int threads = 2;
-  int shard_index = 0;            ///< this run computes the chunks c with c % shard_count == index
+  int shard_index = 0;  ///< this run computes the chunks c with c % shard_count == index
   int shard_count = 1;
   std::uint64_t chunk_size = 1024;  ///< samples per chunk (one sensor model and seed per chunk)
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;  ///< from one thread
@@ -84,20 +85,20 @@ struct cross_check_options {
 /// The result; every field merges exactly (see merge()).
 struct cross_check_result {
   std::string spec_name;
-  std::string source;               ///< "simulation" or the recording's name
+  std::string source;  ///< "simulation" or the recording's name
   int heading_bits = 0;
   std::uint64_t seed = 0, samples = 0, chunk_size = 0;
   int shard_count = 1;
-  std::vector<int> shards;          ///< shard indices included (sorted)
-  std::uint64_t evaluated = 0;      ///< samples compared
-  std::uint64_t clipped = 0;        ///< simulated samples skipped: an ADC axis clipped
+  std::vector<int> shards;      ///< shard indices included (sorted)
+  std::uint64_t evaluated = 0;  ///< samples compared
+  std::uint64_t clipped = 0;    ///< simulated samples skipped: an ADC axis clipped
   stage_errors datapath, implementation, fixed_truth, ref_truth;
   std::uint64_t bound_violations = 0;  ///< samples whose datapath heading error > own bound
   double worst_bound_ratio = 0;        ///< max over samples of error / own datapath bound
-  std::map<std::string, site_counts> overflow;  ///< per telemetry site
+  std::map<std::string, site_counts> overflow;    ///< per telemetry site
   std::array<double, 360> datapath_by_heading{};  ///< max datapath error (LSB) per degree of truth
   std::array<double, 360> truth_by_heading{};     ///< max fixed-vs-truth error (LSB) per degree
-  std::uint64_t output_hash = 0;    ///< order-independent hash of every raw stage output
+  std::uint64_t output_hash = 0;  ///< order-independent hash of every raw stage output
   friend bool operator==(const cross_check_result&, const cross_check_result&) = default;
 };
 

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <boost/json.hpp>
-
 #include <string>
 
 #include "magfx/analysis/cross_check.hpp"

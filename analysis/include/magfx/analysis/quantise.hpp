@@ -22,10 +22,10 @@ struct reference_constants {
 
 /// Largest quantisation error of each coefficient group, in the units named.
 struct quantisation_report {
-  double offset_counts = 0.0;     ///< max |MR0 - quantised|, raw counts
-  double matrix_abs = 0.0;        ///< max |MR_ij - quantised| (MR is dimensionless)
-  double deviation_lsb = 0.0;     ///< max over A..E and declination, heading LSBs
-  std::string text() const;       ///< one line per group, for the command line
+  double offset_counts = 0.0;  ///< max |MR0 - quantised|, raw counts
+  double matrix_abs = 0.0;     ///< max |MR_ij - quantised| (MR is dimensionless)
+  double deviation_lsb = 0.0;  ///< max over A..E and declination, heading LSBs
+  std::string text() const;    ///< one line per group, for the command line
 };
 
 /// Rounds every constant to its format with the format's rounding. A constant that does not
@@ -36,6 +36,7 @@ fixed::pipeline_constants quantise(const fixed::pipeline_spec& spec, const refer
 
 /// The constants back as the reference sees them (exact): what the datapath cross-check feeds to
 /// the reference so that it isolates the datapath's own error.
-reference_constants dequantise(const fixed::pipeline_spec& spec, const fixed::pipeline_constants& k);
+reference_constants dequantise(const fixed::pipeline_spec& spec,
+                               const fixed::pipeline_constants& k);
 
 }  // namespace magfx::analysis

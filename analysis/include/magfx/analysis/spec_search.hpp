@@ -1,14 +1,15 @@
 // Search for the cheapest spec meeting a heading-accuracy target, by the analytic budget (which
 // prunes) and a cost model; and the Pareto front of cost against the bound. The measured
-// cross-check confirms a choice (cmd_budget reruns it). docs/error-budget.md documents the cost model.
+// cross-check confirms a choice (cmd_budget reruns it). docs/error-budget.md documents the cost
+// model.
 #pragma once
 
 #include <array>
 #include <string>
 #include <vector>
 
-#include "magfx/fixed/pipeline_spec.hpp"
 #include "magfx/analysis/cross_check.hpp"
+#include "magfx/fixed/pipeline_spec.hpp"
 
 namespace magfx::analysis {
 
@@ -26,11 +27,11 @@ enum class cost_model { bits, area };
 /// from the magnetometer width and the ranges, docs/error-budget.md).
 struct spec_knobs {
   int heading_bits = 16;
-  int field_frac = 8;    ///< calibrated.frac = level.frac
+  int field_frac = 8;  ///< calibrated.frac = level.frac
   int offset_frac = 4;
   int matrix_frac = 16;
-  int trig_frac = 18;    ///< trig and trig_product fraction bits
-  std::array<int, 3> tilt_cordic{20, 4, 6};     ///< iterations, guard, angle guard
+  int trig_frac = 18;                        ///< trig and trig_product fraction bits
+  std::array<int, 3> tilt_cordic{20, 4, 6};  ///< iterations, guard, angle guard
   std::array<int, 3> heading_cordic{20, 4, 8};
   int deviation_trig_frac = 14;
   std::array<int, 3> deviation_cordic{16, 3, 3};
@@ -44,13 +45,13 @@ fixed::pipeline_spec spec_from_knobs(const spec_knobs& k, int mag_bits, int atti
 
 /// What to search for.
 struct search_options {
-  double target_deg = 0.01;   ///< implementation heading error bound (datapath + coefficients)
-  double h_min_counts = 0;    ///< weakest horizontal field; 0: the envelope's
+  double target_deg = 0.01;  ///< implementation heading error bound (datapath + coefficients)
+  double h_min_counts = 0;   ///< weakest horizontal field; 0: the envelope's
   int mag_bits = 16;
   int attitude_bits = 16;
   cost_model model = cost_model::area;
-  double margin = 1.0;        ///< accept a spec when bound * margin <= target
-  envelope env{};             ///< ranges, deviation model, noise (max_field_counts as given)
+  double margin = 1.0;  ///< accept a spec when bound * margin <= target
+  envelope env{};       ///< ranges, deviation model, noise (max_field_counts as given)
 };
 
 /// One evaluated spec.

@@ -1,5 +1,6 @@
 // Binary angles: W unsigned bits = one turn (raw k means k * 360 / 2^W degrees). Wrap, negate,
-// signed view, conversion to/from degrees (floating point, for I/O only) and to radians in Q format.
+// signed view, conversion to/from degrees (floating point, for I/O only) and to radians in Q
+// format.
 #pragma once
 
 #include <cmath>
@@ -38,7 +39,8 @@ constexpr std::uint64_t negate_angle(std::uint64_t a, int bits) noexcept {
   return (std::uint64_t{0} - a) & ((std::uint64_t{1} << bits) - 1U);
 }
 
-/// The angle read as signed, in [-2^(bits-1), 2^(bits-1)): -180 degrees inclusive to +180 exclusive.
+/// The angle read as signed, in [-2^(bits-1), 2^(bits-1)): -180 degrees inclusive to +180
+/// exclusive.
 constexpr std::int64_t signed_angle(std::uint64_t a, int bits) noexcept {
   const std::uint64_t sign = std::uint64_t{1} << (bits - 1);
   const std::uint64_t u = a & ((std::uint64_t{1} << bits) - 1U);

@@ -30,7 +30,9 @@ namespace magfx::fixed {
 /// Bound on |error_lsb_double - exact error| for W <= 40: double atan2 (glibc, <= 1 ulp) times
 /// 2^W / (2 pi) (one more rounding) is within 4 ulp of a value < 2^(W-1) LSB, 4 * 2^(W-53) LSB;
 /// the subtraction from an integer < 2^W adds <= 2^(W-53). Rounded up to 2^(W-48).
-inline double reference_margin_lsb(int angle_bits) { return std::ldexp(1.0, angle_bits - 48); }
+inline double reference_margin_lsb(int angle_bits) {
+  return std::ldexp(1.0, angle_bits - 48);
+}
 
 /// Signed error (output LSB, in [-2^(W-1), 2^(W-1))) of binary angle `angle` against the exact
 /// atan2(y, x), from double atan2: accurate to reference_margin_lsb(W).
@@ -68,11 +70,13 @@ inline bool atan2_error_exceeds(double err, double bound, std::uint64_t angle, i
 
 /// Error statistics of the inputs whose length is in [2^octave, 2^(octave+1)).
 struct cordic_octave_stats {
-  std::uint64_t count = 0;   ///< pairs in the bin
-  double max_abs_lsb = 0.0;  ///< max |error|, output LSB
-  double sum_sq_lsb = 0.0;   ///< sum of squared errors (RMS = sqrt(sum / count))
+  std::uint64_t count = 0;                ///< pairs in the bin
+  double max_abs_lsb = 0.0;               ///< max |error|, output LSB
+  double sum_sq_lsb = 0.0;                ///< sum of squared errors (RMS = sqrt(sum / count))
   std::int64_t worst_y = 0, worst_x = 0;  ///< an input attaining max_abs_lsb
-  [[nodiscard]] double rms_lsb() const { return count ? std::sqrt(sum_sq_lsb / static_cast<double>(count)) : 0.0; }
+  [[nodiscard]] double rms_lsb() const {
+    return count ? std::sqrt(sum_sq_lsb / static_cast<double>(count)) : 0.0;
+  }
   void add(double err, std::int64_t y, std::int64_t x) {
     ++count;
     sum_sq_lsb += err * err;
@@ -102,12 +106,12 @@ inline int magnitude_octave(std::int64_t y, std::int64_t x) {
 
 /// Result of a sweep.
 struct cordic_sweep_result {
-  std::vector<cordic_octave_stats> octaves;  ///< index = octave; (0, 0) is excluded
-  std::uint64_t pairs = 0;                   ///< pairs evaluated (including (0, 0))
-  std::uint64_t batch_mismatches = 0;        ///< batch() != operator() (must be 0)
-  std::uint64_t budget_violations = 0;       ///< |error| > cordic_atan2_error_bound_lsb
+  std::vector<cordic_octave_stats> octaves;       ///< index = octave; (0, 0) is excluded
+  std::uint64_t pairs = 0;                        ///< pairs evaluated (including (0, 0))
+  std::uint64_t batch_mismatches = 0;             ///< batch() != operator() (must be 0)
+  std::uint64_t budget_violations = 0;            ///< |error| > cordic_atan2_error_bound_lsb
   std::int64_t first_bad_y = 0, first_bad_x = 0;  ///< an offending pair, if any
-  double seconds = 0.0;                      ///< wall time
+  double seconds = 0.0;                           ///< wall time
 
   /// Max |error| over octaves >= min_octave.
   [[nodiscard]] double max_error_from(int min_octave) const {
@@ -131,8 +135,8 @@ struct cordic_sweep_result {
 /// thread 0 (may be empty).
 inline cordic_sweep_result cordic_sweep_rows(
     const cordic_atan2& atan2, std::uint64_t rows, std::size_t row_length,
-    const std::function<void(std::uint64_t, std::vector<std::int32_t>&, std::vector<std::int32_t>&)>&
-        make_row,
+    const std::function<void(std::uint64_t, std::vector<std::int32_t>&,
+                             std::vector<std::int32_t>&)>& make_row,
     unsigned threads, const std::function<void(std::uint64_t)>& progress = {}) {
   const auto& cfg = atan2.config();
   const auto t0 = std::chrono::steady_clock::now();
@@ -165,7 +169,8 @@ inline cordic_sweep_result cordic_sweep_rows(
         const double err = atan2_error_lsb(s.angle, cfg.angle_bits, y[k], x[k]);
         // |v| from the exact integer x^2 + y^2 (one rounding in sqrt); the budget is
         // fixed + path_at_1 / |v| with the same terms as cordic_atan2_error_bound_lsb.
-        const double r2 = static_cast<double>(std::int64_t{x[k]} * x[k] + std::int64_t{y[k]} * y[k]);
+        const double r2 =
+            static_cast<double>(std::int64_t{x[k]} * x[k] + std::int64_t{y[k]} * y[k]);
         const double bound = bound_fixed + bound_path_at_1 / std::sqrt(r2);
         const bool bad = atan2_error_exceeds(err, bound, s.angle, cfg.angle_bits, y[k], x[k]);
         local.budget_violations += bad ? 1U : 0U;
@@ -201,7 +206,8 @@ inline cordic_sweep_result cordic_sweep_rows(
 inline std::string format_octave_table(const cordic_sweep_result& r, int angle_bits) {
   std::ostringstream os;
   const double deg = 360.0 / std::ldexp(1.0, angle_bits);
-  os << "| length of (x, y) | pairs | max error (LSB) | max error (deg) | RMS (LSB) | worst (y, x) |\n"
+  os << "| length of (x, y) | pairs | max error (LSB) | max error (deg) | RMS (LSB) | worst (y, x) "
+        "|\n"
      << "|---|---:|---:|---:|---:|---|\n";
   char line[256];
   for (std::size_t b = 0; b < r.octaves.size(); ++b) {
@@ -220,8 +226,9 @@ inline std::string format_octave_table(const cordic_sweep_result& r, int angle_b
 }
 
 /// Every pair of input_bits-bit inputs (one row per y value). input_bits <= 16.
-inline cordic_sweep_result cordic_sweep_exhaustive(const cordic_atan2& atan2, unsigned threads,
-                                                   const std::function<void(std::uint64_t)>& progress = {}) {
+inline cordic_sweep_result cordic_sweep_exhaustive(
+    const cordic_atan2& atan2, unsigned threads,
+    const std::function<void(std::uint64_t)>& progress = {}) {
   const int n = atan2.config().input_bits;
   if (n > 16) throw std::invalid_argument("cordic_sweep_exhaustive: input_bits above 16");
   const std::int32_t lo = -(1 << (n - 1));

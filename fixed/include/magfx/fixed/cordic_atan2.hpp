@@ -73,14 +73,14 @@ struct cordic_atan2_result {
 
 /// Register contents between micro-steps.
 struct cordic_atan2_state {
-  std::int64_t x;  ///< x register (G guard bits), >= 0 after pre_rotate
-  std::int64_t y;  ///< y register, driven toward 0
-  std::int64_t z;  ///< angle accumulator, 2^-(W+Ga) turn units
-  bool swapped;    ///< octant fold: |y| > |x|, so x and y were exchanged
-  bool x_negative; ///< x < 0 (reflected about the y axis)
-  bool y_negative; ///< y < 0 (reflected about the x axis)
-  bool on_axis;    ///< min(|x|, |y|) == 0: first-octant angle exactly 0
-  bool diagonal;   ///< |x| == |y| != 0: first-octant angle exactly 45 degrees
+  std::int64_t x;   ///< x register (G guard bits), >= 0 after pre_rotate
+  std::int64_t y;   ///< y register, driven toward 0
+  std::int64_t z;   ///< angle accumulator, 2^-(W+Ga) turn units
+  bool swapped;     ///< octant fold: |y| > |x|, so x and y were exchanged
+  bool x_negative;  ///< x < 0 (reflected about the y axis)
+  bool y_negative;  ///< y < 0 (reflected about the x axis)
+  bool on_axis;     ///< min(|x|, |y|) == 0: first-octant angle exactly 0
+  bool diagonal;    ///< |x| == |y| != 0: first-octant angle exactly 45 degrees
   friend bool operator==(const cordic_atan2_state&, const cordic_atan2_state&) = default;
 };
 
@@ -251,11 +251,11 @@ inline void cordic_atan2::batch(std::span<const std::int32_t> y, std::span<const
                                 std::span<std::uint32_t> angle) const {
   if (y.size() != x.size() || y.size() != angle.size())
     throw std::invalid_argument("cordic_atan2::batch: y, x and angle sizes differ (" +
-                                std::to_string(y.size()) + ", " + std::to_string(x.size()) +
-                                ", " + std::to_string(angle.size()) + ")");
+                                std::to_string(y.size()) + ", " + std::to_string(x.size()) + ", " +
+                                std::to_string(angle.size()) + ")");
   if (cfg_.angle_bits > 32)
-    throw std::invalid_argument("cordic_atan2::batch: angle_bits = " +
-                                std::to_string(cfg_.angle_bits) + " above 32");
+    throw std::invalid_argument(
+        "cordic_atan2::batch: angle_bits = " + std::to_string(cfg_.angle_bits) + " above 32");
   // Range check first (a vectorisable min/max pass), then name the first offender.
   const std::int64_t lim = std::int64_t{1} << (cfg_.input_bits - 1);
   std::int32_t lo = 0, hi = 0;

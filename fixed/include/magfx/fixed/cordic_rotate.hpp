@@ -26,11 +26,11 @@ namespace magfx::fixed {
 
 /// Configuration of a CORDIC rotation unit (docs/cordic.md, "Rotation").
 struct cordic_rotate_config {
-  int vector_bits = 16;       ///< B: input x, y signed B bits; sin/cos output Q2.(B-2), B bits
-  int angle_bits = 16;        ///< W: input binary angle, 2^W = one turn
-  int iterations = 20;        ///< micro-rotations i = 0 .. iterations-1
-  int xy_guard_bits = 8;      ///< G: fraction bits added to the x/y registers
-  int angle_guard_bits = 9;   ///< Ga: extra fraction bits of the angle register and table
+  int vector_bits = 16;      ///< B: input x, y signed B bits; sin/cos output Q2.(B-2), B bits
+  int angle_bits = 16;       ///< W: input binary angle, 2^W = one turn
+  int iterations = 20;       ///< micro-rotations i = 0 .. iterations-1
+  int xy_guard_bits = 8;     ///< G: fraction bits added to the x/y registers
+  int angle_guard_bits = 9;  ///< Ga: extra fraction bits of the angle register and table
   rounding final_rounding = rounding::half_to_even;  ///< output rounding
 
   /// Sizing (docs/cordic.md): n = B + 4, G = ceil(log2(10 n)),
@@ -162,8 +162,8 @@ class cordic_rotate {
   [[nodiscard]] cordic_rotate_state start_sincos(std::uint64_t angle) const noexcept {
     const int g = cfg_.xy_guard_bits, f = cfg_.sincos_frac_bits();
     const i128 scaled = static_cast<i128>(inverse_gain_) << (f + g);
-    const auto x0 = static_cast<std::int64_t>(
-        shift_right(scaled, inverse_gain_bits, rounding::half_to_even));
+    const auto x0 =
+        static_cast<std::int64_t>(shift_right(scaled, inverse_gain_bits, rounding::half_to_even));
     return pre_rotate(x0, 0, angle);
   }
 
@@ -227,7 +227,6 @@ class cordic_rotate {
   std::int64_t inverse_gain_ = 0;
 };
 
-
 template <class T>
 void cordic_rotate::sincos_lanes(const std::uint64_t* angle, std::int64_t* c, std::int64_t* s,
                                  std::size_t count) const noexcept {
@@ -236,8 +235,7 @@ void cordic_rotate::sincos_lanes(const std::uint64_t* angle, std::int64_t* c, st
   constexpr auto block = static_cast<std::size_t>(detail::cordic_lanes);
   const int n = cfg_.iterations;
   T table[48];
-  for (int i = 0; i < n; ++i)
-    table[i] = static_cast<T>(table_[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < n; ++i) table[i] = static_cast<T>(table_[static_cast<std::size_t>(i)]);
   const std::int64_t x0 = start_sincos(0).x;
   const int w = cfg_.angle_bits, g = cfg_.xy_guard_bits;
   const std::uint64_t wmask = (std::uint64_t{1} << w) - 1U, eighth = std::uint64_t{1} << (w - 3);

@@ -56,7 +56,8 @@ struct cordic_sizing {
 ///   Ga = ceil(log2(n / (2 * 0.1 d)))
 ///   G  = max(0, ceil(log2(2 n / (0.5 d 2^m LSB))))
 /// taking the maximum of each over the targets.
-inline cordic_sizing size_cordic_atan2(int angle_bits, std::span<const cordic_accuracy_target> targets,
+inline cordic_sizing size_cordic_atan2(int angle_bits,
+                                       std::span<const cordic_accuracy_target> targets,
                                        rounding final) {
   if (angle_bits < 3 || angle_bits > 60)
     throw std::invalid_argument("size_cordic_atan2: angle_bits = " + std::to_string(angle_bits) +

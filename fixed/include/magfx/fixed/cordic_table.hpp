@@ -43,10 +43,14 @@ constexpr i128 atan_inv_pow2(int i) {
 }
 
 /// pi * 2^series_bits by Machin's formula pi = 16 atan(1/5) - 4 atan(1/239).
-constexpr i128 pi_scaled() { return 16 * atan_inv_int(5) - 4 * atan_inv_int(239); }
+constexpr i128 pi_scaled() {
+  return 16 * atan_inv_int(5) - 4 * atan_inv_int(239);
+}
 
 /// atan(2^-i) * 2^series_bits; i = 0 is pi/4.
-constexpr i128 atan_pow2_scaled(int i) { return i == 0 ? pi_scaled() / 4 : atan_inv_pow2(i); }
+constexpr i128 atan_pow2_scaled(int i) {
+  return i == 0 ? pi_scaled() / 4 : atan_inv_pow2(i);
+}
 
 /// round(num / den * 2^bits), ties up, by long division; num, den > 0, num < 8 den.
 constexpr i128 round_ratio(i128 num, i128 den, int bits) {
@@ -120,10 +124,13 @@ constexpr std::int64_t inverse_gain(int n) {
   auto solve = [&](i128 pv) {
     const i128 limit = i128{1} << (2 * c + 2 + pf);
     i128 lo = 0, hi = i128{1} << (c + 1);  // m < 2^C since K >= 1
-    while (hi - lo > 1) {  // invariant: lo satisfies, hi does not
+    while (hi - lo > 1) {                  // invariant: lo satisfies, hi does not
       const i128 m = (lo + hi) / 2;
       const i128 t = 2 * m - 1;
-      if (t * t * pv <= limit) lo = m; else hi = m;
+      if (t * t * pv <= limit)
+        lo = m;
+      else
+        hi = m;
     }
     return lo;
   };

@@ -52,11 +52,11 @@ struct pipeline_stages {
   std::uint64_t pitch = 0, roll = 0;         ///< attitude_bits binary angles
   std::int64_t cos_pitch = 0, sin_pitch = 0, cos_roll = 0, sin_roll = 0;  ///< trig
   std::int64_t sin_roll_sin_pitch = 0, sin_roll_cos_pitch = 0;  ///< trig_product (eq5_sincos)
-  std::int64_t rotated_z = 0;          ///< cordic_rotation: z after the pitch rotation (calibrated.frac)
+  std::int64_t rotated_z = 0;  ///< cordic_rotation: z after the pitch rotation (calibrated.frac)
   std::int64_t level_x = 0, level_y = 0;  ///< Mx2, My2: level format
-  std::uint64_t magnetic_heading = 0;  ///< CK = -atan2(My2, Mx2): heading_bits binary angle
-  std::int64_t correction = 0;         ///< round(Delta(CK) + declination): signed heading LSBs
-  std::uint64_t heading = 0;           ///< CK + correction mod 2^heading_bits
+  std::uint64_t magnetic_heading = 0;     ///< CK = -atan2(My2, Mx2): heading_bits binary angle
+  std::int64_t correction = 0;            ///< round(Delta(CK) + declination): signed heading LSBs
+  std::uint64_t heading = 0;              ///< CK + correction mod 2^heading_bits
   friend bool operator==(const pipeline_stages&, const pipeline_stages&) = default;
 };
 
@@ -126,9 +126,11 @@ class heading_pipeline {
   /// eq5_sincos: level_x, level_y from calibrated, the trig fields and the trig products.
   void tilt_level(pipeline_stages& st) const noexcept;
   /// cordic_rotation: rotated_z, level_x, level_y from r1 = R(-pitch)(x, z), r2 = R(roll)(y, z').
-  void tilt_level_rotated(pipeline_stages& st, const cordic_vec2& r1, const cordic_vec2& r2) const noexcept;
+  void tilt_level_rotated(pipeline_stages& st, const cordic_vec2& r1,
+                          const cordic_vec2& r2) const noexcept;
   /// deviation: correction and heading from t1 = (cos, sin) CK and t2 = (cos, sin) 2CK.
-  void correct_sum(pipeline_stages& st, const cordic_vec2& t1, const cordic_vec2& t2) const noexcept;
+  void correct_sum(pipeline_stages& st, const cordic_vec2& t1,
+                   const cordic_vec2& t2) const noexcept;
 
   /// Format of the centred field: exact, offset.frac fraction bits.
   [[nodiscard]] const qformat& centred_format() const noexcept { return centred_fmt_; }
@@ -139,14 +141,20 @@ class heading_pipeline {
   /// deviation: deviation enabled).
   [[nodiscard]] const cordic_rotate& tilt_sincos_unit() const noexcept { return *tilt_sincos_; }
   [[nodiscard]] const cordic_atan2& heading_unit() const noexcept { return heading_atan2_; }
-  [[nodiscard]] const cordic_atan2* attitude_pitch_unit() const noexcept { return opt(pitch_atan2_); }
+  [[nodiscard]] const cordic_atan2* attitude_pitch_unit() const noexcept {
+    return opt(pitch_atan2_);
+  }
   [[nodiscard]] const cordic_atan2* attitude_roll_unit() const noexcept { return opt(roll_atan2_); }
   [[nodiscard]] const cordic_rotate* tilt_pitch_unit() const noexcept { return opt(pitch_rotate_); }
   [[nodiscard]] const cordic_rotate* tilt_roll_unit() const noexcept { return opt(roll_rotate_); }
-  [[nodiscard]] const cordic_rotate* deviation_unit() const noexcept { return opt(deviation_sincos_); }
+  [[nodiscard]] const cordic_rotate* deviation_unit() const noexcept {
+    return opt(deviation_sincos_);
+  }
   /// The sin/cos tables in use (null when not memoised).
   [[nodiscard]] const sincos_table* tilt_sincos_table() const noexcept { return tilt_table_.get(); }
-  [[nodiscard]] const sincos_table* deviation_sincos_table() const noexcept { return deviation_table_.get(); }
+  [[nodiscard]] const sincos_table* deviation_sincos_table() const noexcept {
+    return deviation_table_.get();
+  }
 
  private:
   pipeline_spec spec_;
@@ -154,9 +162,9 @@ class heading_pipeline {
   qformat centred_fmt_;
   mac_config mac_;  // matrix x centred -> calibrated (dual: 6-long dot with halved coefficients)
   cordic_atan2 heading_atan2_;
-  std::optional<cordic_atan2> pitch_atan2_, roll_atan2_;       // accelerometer source
-  std::optional<cordic_rotate> tilt_sincos_;                   // eq5_sincos (always built)
-  std::optional<cordic_rotate> pitch_rotate_, roll_rotate_;    // cordic_rotation
+  std::optional<cordic_atan2> pitch_atan2_, roll_atan2_;     // accelerometer source
+  std::optional<cordic_rotate> tilt_sincos_;                 // eq5_sincos (always built)
+  std::optional<cordic_rotate> pitch_rotate_, roll_rotate_;  // cordic_rotation
   std::optional<cordic_rotate> deviation_sincos_;
   std::shared_ptr<const sincos_table> tilt_table_, deviation_table_;
   /// int64 forms of the multiply-accumulate stages, chosen once from the spec's widths: each
@@ -180,7 +188,9 @@ class heading_pipeline {
     std::memcpy(&st, &zero, sizeof st);
   }
   template <class T>
-  static const T* opt(const std::optional<T>& o) noexcept { return o ? &*o : nullptr; }
+  static const T* opt(const std::optional<T>& o) noexcept {
+    return o ? &*o : nullptr;
+  }
   struct sites {
     overflow_site *calibrated = nullptr, *trig_product = nullptr, *level = nullptr;
   } sites_;
@@ -188,5 +198,5 @@ class heading_pipeline {
 
 }  // namespace magfx::fixed
 
-#include "magfx/fixed/heading_pipeline_impl.hpp"
 #include "magfx/fixed/heading_pipeline_batch.hpp"
+#include "magfx/fixed/heading_pipeline_impl.hpp"

@@ -96,7 +96,8 @@ inline void heading_pipeline::run_block(const pipeline_input* in, pipeline_stage
         }
       if (s.attitude == attitude_source::angles) amax = std::max({amax, in[k].pitch, in[k].roll});
     }
-    bool bad = lo < -(std::int64_t{1} << (s.mag_bits - 1)) || hi >= (std::int64_t{1} << (s.mag_bits - 1));
+    bool bad =
+        lo < -(std::int64_t{1} << (s.mag_bits - 1)) || hi >= (std::int64_t{1} << (s.mag_bits - 1));
     if (s.attitude == attitude_source::angles) {
       bad = bad || amax >= (std::uint64_t{1} << s.attitude_bits);
     } else {
@@ -156,7 +157,8 @@ inline void heading_pipeline::run_block(const pipeline_input* in, pipeline_stage
   }
   // heading(): pre_rotate and finish scalar, the micro-rotations in lanes.
   std::array<cordic_atan2_state, B> hs;
-  for (std::size_t k = 0; k < n; ++k) hs[k] = heading_atan2_.pre_rotate(out[k].level_y, out[k].level_x);
+  for (std::size_t k = 0; k < n; ++k)
+    hs[k] = heading_atan2_.pre_rotate(out[k].level_y, out[k].level_x);
   detail::atan2_iterate_states(heading_atan2_, hs.data(), n);
   const int w = s.heading_bits;
   for (std::size_t k = 0; k < n; ++k)

@@ -57,14 +57,16 @@ inline const pipeline_spec& validated(const pipeline_spec& s) {
 /// requantize(raw, raw_frac, to, site) with shift = raw_frac - to.frac in [0, 63): the same
 /// rounding, telemetry observation and fit, in 64-bit arithmetic.
 [[gnu::always_inline]] constexpr std::int64_t rq64(std::int64_t raw, int shift, const qformat& to,
-                            overflow_site* site) noexcept {
+                                                   overflow_site* site) noexcept {
   const std::int64_t v = shift > 0 ? shift_right(raw, shift, to.round) : raw;
   if (site != nullptr) site->observe(v, to.width, to.is_signed, to.ovf);
   return fit_to_width64(v, to.width, to.is_signed, to.ovf);
 }
 
 /// True if a shift of a requantisation may take the 64-bit path.
-constexpr bool shift64(int shift) noexcept { return shift >= 0 && shift < 63; }
+constexpr bool shift64(int shift) noexcept {
+  return shift >= 0 && shift < 63;
+}
 
 }  // namespace detail
 
@@ -94,7 +96,8 @@ inline heading_pipeline::heading_pipeline(const pipeline_spec& spec,
   }
   if (s.deviation) {
     for (std::size_t i = 0; i < 5; ++i)
-      detail::check_constant(std::string("deviation.") + "ABCDE"[i], k_.deviation[i], s.deviation_coef);
+      detail::check_constant(std::string("deviation.") + "ABCDE"[i], k_.deviation[i],
+                             s.deviation_coef);
     detail::check_constant("declination", k_.declination, s.deviation_coef);
     deviation_sincos_.emplace(detail::rotate_config(s.deviation_cordic, s.deviation_trig.width,
                                                     s.heading_bits, s.deviation_trig.round));
@@ -140,8 +143,8 @@ inline heading_pipeline::heading_pipeline(const pipeline_spec& spec,
   plan_.tilt = 2 * tw <= 63 && cw + tw <= 63 && cw + std::max(pw + f - pf, tw + f - tf) <= 63 &&
                shift64(plan_.prod_shift) && shift64(plan_.x_shift) && shift64(plan_.y_shift);
   plan_.dev_shift = s.deviation_coef.frac + s.deviation_trig.frac;
-  plan_.correct = s.deviation_coef.width + s.deviation_trig.width + 1 <= 63 &&
-                  shift64(plan_.dev_shift);
+  plan_.correct =
+      s.deviation_coef.width + s.deviation_trig.width + 1 <= 63 && shift64(plan_.dev_shift);
 }
 
 inline void heading_pipeline::attach_telemetry(overflow_telemetry* t) {
@@ -178,7 +181,8 @@ inline void heading_pipeline::centre(const pipeline_input& in, pipeline_stages& 
   for (int n = 0; n < spec_.sensors; ++n) {
     const auto s = static_cast<std::size_t>(n);
     for (std::size_t i = 0; i < 3; ++i)
-      st.centred[s][i] = in.mag[s][i] * (std::int64_t{1} << spec_.offset.frac) - k_.sensor[s].offset[i];
+      st.centred[s][i] =
+          in.mag[s][i] * (std::int64_t{1} << spec_.offset.frac) - k_.sensor[s].offset[i];
   }
 }
 
@@ -197,7 +201,8 @@ inline void heading_pipeline::calibrate(pipeline_stages& st) const noexcept {
   }
   if (spec_.sensors == 1) {
     for (std::size_t j = 0; j < 3; ++j)
-      st.calibrated[j] = dot(m0.data() + 3 * j, 1, st.centred[0].data(), 1, 3, mac_, sites_.calibrated);
+      st.calibrated[j] =
+          dot(m0.data() + 3 * j, 1, st.centred[0].data(), 1, 3, mac_, sites_.calibrated);
     return;
   }
   const auto& m1 = k_.sensor[1].matrix;
@@ -216,7 +221,8 @@ inline void heading_pipeline::attitude(const pipeline_input& in, pipeline_stages
     st.roll = in.roll;
     return;
   }
-  // Gravity g = -a (docs/conventions.md): pitch = atan2(-g_x, g_z), roll = atan2(g_y, |(g_x, g_z)|).
+  // Gravity g = -a (docs/conventions.md): pitch = atan2(-g_x, g_z), roll = atan2(g_y, |(g_x,
+  // g_z)|).
   const cordic_atan2_result p = (*pitch_atan2_)(in.accel[0], -in.accel[2]);
   st.pitch = p.angle;
   st.roll = (*roll_atan2_)(-in.accel[1], p.magnitude).angle;
@@ -226,7 +232,8 @@ inline void heading_pipeline::tilt(pipeline_stages& st) const {
   const auto& c = st.calibrated;
   if (spec_.tilt == tilt_form::cordic_rotation) {
     // (Mx2, z') = R(-pitch) (x, z); (My2, Mz2) = R(roll) (y, z'): eq. 5 as two rotations.
-    const cordic_vec2 r1 = pitch_rotate_->rotate(c[0], c[2], negate_angle(st.pitch, spec_.attitude_bits));
+    const cordic_vec2 r1 =
+        pitch_rotate_->rotate(c[0], c[2], negate_angle(st.pitch, spec_.attitude_bits));
     const cordic_vec2 r2 = roll_rotate_->rotate(c[1], r1.y, st.roll);
     tilt_level_rotated(st, r1, r2);
     return;
@@ -267,8 +274,8 @@ inline void heading_pipeline::tilt_products(pipeline_stages& st) const noexcept 
 inline void heading_pipeline::tilt_level(pipeline_stages& st) const noexcept {
   const auto& c = st.calibrated;
   if (plan_.tilt) {  // the same exact sums in int64
-    st.level_x = detail::rq64(c[0] * st.cos_pitch + c[2] * st.sin_pitch, plan_.x_shift,
-                              spec_.level, sites_.level);
+    st.level_x = detail::rq64(c[0] * st.cos_pitch + c[2] * st.sin_pitch, plan_.x_shift, spec_.level,
+                              sites_.level);
     const std::int64_t my2 =
         (c[0] * st.sin_roll_sin_pitch - c[2] * st.sin_roll_cos_pitch) * plan_.align_product +
         c[1] * st.cos_roll * plan_.align_trig;
@@ -284,7 +291,8 @@ inline void heading_pipeline::tilt_level(pipeline_stages& st) const noexcept {
   // My2 = Mx1 sin(roll)sin(pitch) + My1 cos(roll) - Mz1 sin(roll)cos(pitch), terms aligned exactly.
   const int f = std::max(tf, pf);
   const i128 my2 = (static_cast<i128>(c[0]) * st.sin_roll_sin_pitch -
-                    static_cast<i128>(c[2]) * st.sin_roll_cos_pitch) * (i128{1} << (f - pf)) +
+                    static_cast<i128>(c[2]) * st.sin_roll_cos_pitch) *
+                       (i128{1} << (f - pf)) +
                    static_cast<i128>(c[1]) * r.x * (i128{1} << (f - tf));
   st.level_y = requantize(my2, cf + f, spec_.level, sites_.level);
 }
@@ -305,8 +313,8 @@ inline void heading_pipeline::correct(pipeline_stages& st) const noexcept {
   // Delta = A + B sin CK + C cos CK + D sin 2CK + E cos 2CK (eq. 4) plus declination, exact in
   // coef.frac + trig.frac fraction bits, rounded once to whole heading LSBs.
   const cordic_vec2 t1 = deviation_trig(st.magnetic_heading);
-  const cordic_vec2 t2 = deviation_trig(wrap_angle(
-      static_cast<std::int64_t>(st.magnetic_heading << 1), w));
+  const cordic_vec2 t2 =
+      deviation_trig(wrap_angle(static_cast<std::int64_t>(st.magnetic_heading << 1), w));
   correct_sum(st, t1, t2);
 }
 

@@ -25,10 +25,10 @@ namespace magfx::fixed {
 ///    narrower hardware accumulator that wraps or saturates at every addition.
 ///  - y = requantize(s, accumulator frac, out): the single rounding at the output.
 struct accumulation {
-  bool round_products = false;       ///< round each product to `product` before summing
-  qformat product{};                 ///< product format (only when round_products)
-  int acc_width = 0;                 ///< accumulator width in bits, 0 = full precision
-  overflow acc_ovf = overflow::wrap; ///< accumulator overflow mode (only when acc_width > 0)
+  bool round_products = false;        ///< round each product to `product` before summing
+  qformat product{};                  ///< product format (only when round_products)
+  int acc_width = 0;                  ///< accumulator width in bits, 0 = full precision
+  overflow acc_ovf = overflow::wrap;  ///< accumulator overflow mode (only when acc_width > 0)
 
   /// Full precision, exact products (the default).
   static constexpr accumulation full() noexcept { return {}; }
@@ -92,7 +92,8 @@ constexpr i128 mac_accumulate(i128 s, i128 p, const mac_config& c) noexcept {
 }
 
 /// The single output rounding of an accumulated sum into c.out.
-constexpr std::int64_t mac_result(i128 s, const mac_config& c, overflow_site* site = nullptr) noexcept {
+constexpr std::int64_t mac_result(i128 s, const mac_config& c,
+                                  overflow_site* site = nullptr) noexcept {
   return requantize(s, c.acc_frac(), c.out, site);
 }
 
@@ -127,12 +128,13 @@ constexpr std::int64_t dot(const std::int64_t* a, std::ptrdiff_t a_stride, const
 /// y = M x with M rows x cols, row-major.
 constexpr void matvec(const std::int64_t* m, const std::int64_t* x, std::int64_t* y, int rows,
                       int cols, const mac_config& c, overflow_site* site = nullptr) noexcept {
-  for (int i = 0; i < rows; ++i) y[i] = dot(m + static_cast<std::ptrdiff_t>(i) * cols, 1, x, 1, cols, c, site);
+  for (int i = 0; i < rows; ++i)
+    y[i] = dot(m + static_cast<std::ptrdiff_t>(i) * cols, 1, x, 1, cols, c, site);
 }
 
 /// C = A B with A n x k, B k x m, C n x m, all row-major.
-constexpr void matmul(const std::int64_t* a, const std::int64_t* b, std::int64_t* out, int n,
-                      int k, int m, const mac_config& c, overflow_site* site = nullptr) noexcept {
+constexpr void matmul(const std::int64_t* a, const std::int64_t* b, std::int64_t* out, int n, int k,
+                      int m, const mac_config& c, overflow_site* site = nullptr) noexcept {
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < m; ++j) {
       out[static_cast<std::ptrdiff_t>(i) * m + j] =
@@ -155,10 +157,9 @@ constexpr std::array<std::int64_t, R> matvec(const std::array<std::int64_t, R * 
 /// Typed y = M x: entries of M are TA, of x TB, the result TOut (its rounding and overflow
 /// apply once at the output). Same kernel as the runtime functions.
 template <class TOut, class TA, class TB, std::size_t R, std::size_t C>
-  requires(is_qfixed_v<TOut> && is_qfixed_v<TA> && is_qfixed_v<TB>)
-constexpr std::array<TOut, R> matvec(const std::array<std::array<TA, C>, R>& m,
-                                     const std::array<TB, C>& x, accumulation acc = {},
-                                     overflow_site* site = nullptr) noexcept {
+requires(is_qfixed_v<TOut>&& is_qfixed_v<TA>&& is_qfixed_v<TB>) constexpr std::array<
+    TOut, R> matvec(const std::array<std::array<TA, C>, R>& m, const std::array<TB, C>& x,
+                    accumulation acc = {}, overflow_site* site = nullptr) noexcept {
   const mac_config c{TA::format, TB::format, TOut::format, acc};
   std::array<TOut, R> y{};
   for (std::size_t i = 0; i < R; ++i) {
@@ -171,11 +172,10 @@ constexpr std::array<TOut, R> matvec(const std::array<std::array<TA, C>, R>& m,
 
 /// Typed C = A B (A is N x K of TA, B is K x M of TB, C is N x M of TOut).
 template <class TOut, class TA, class TB, std::size_t N, std::size_t K, std::size_t M>
-  requires(is_qfixed_v<TOut> && is_qfixed_v<TA> && is_qfixed_v<TB>)
-constexpr std::array<std::array<TOut, M>, N> matmul(const std::array<std::array<TA, K>, N>& a,
-                                                    const std::array<std::array<TB, M>, K>& b,
-                                                    accumulation acc = {},
-                                                    overflow_site* site = nullptr) noexcept {
+requires(is_qfixed_v<TOut>&& is_qfixed_v<TA>&& is_qfixed_v<TB>) constexpr std::array<
+    std::array<TOut, M>, N> matmul(const std::array<std::array<TA, K>, N>& a,
+                                   const std::array<std::array<TB, M>, K>& b, accumulation acc = {},
+                                   overflow_site* site = nullptr) noexcept {
   const mac_config c{TA::format, TB::format, TOut::format, acc};
   std::array<std::array<TOut, M>, N> out{};
   for (std::size_t i = 0; i < N; ++i) {

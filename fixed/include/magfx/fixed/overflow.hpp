@@ -26,10 +26,14 @@ inline constexpr std::array<overflow, 4> all_overflows = {
 /// The mode's name as spelled in the enum, e.g. "saturate".
 constexpr std::string_view name(overflow mode) noexcept {
   switch (mode) {
-    case overflow::wrap: return "wrap";
-    case overflow::saturate: return "saturate";
-    case overflow::saturate_to_zero: return "saturate_to_zero";
-    case overflow::saturate_symmetric: return "saturate_symmetric";
+    case overflow::wrap:
+      return "wrap";
+    case overflow::saturate:
+      return "saturate";
+    case overflow::saturate_to_zero:
+      return "saturate_to_zero";
+    case overflow::saturate_symmetric:
+      return "saturate_symmetric";
   }
   return "?";
 }
@@ -98,7 +102,8 @@ constexpr std::int64_t fit_to_width(i128 v, int width, bool is_signed, overflow 
 /// fit_to_width for a 64-bit v, in 64-bit arithmetic: the same limits and modes (every limit of a
 /// 1..63-bit width fits int64). Always inlined: it is the tail of every hot requantisation.
 [[gnu::always_inline]] constexpr std::int64_t fit_to_width64(std::int64_t v, int width,
-                                                             bool is_signed, overflow mode) noexcept {
+                                                             bool is_signed,
+                                                             overflow mode) noexcept {
   const int w = width < 1 ? 1 : (width > 63 ? 63 : width);
   const std::int64_t lo = is_signed ? -(std::int64_t{1} << (w - 1)) : 0;
   const std::int64_t hi = is_signed ? (std::int64_t{1} << (w - 1)) - 1
@@ -110,8 +115,10 @@ constexpr std::int64_t fit_to_width(i128 v, int width, bool is_signed, overflow 
       const std::uint64_t sign = std::uint64_t{1} << (w - 1);
       return static_cast<std::int64_t>(u ^ sign) - static_cast<std::int64_t>(sign);
     }
-    case overflow::saturate: break;
-    case overflow::saturate_to_zero: return (v < lo || v > hi) ? 0 : v;
+    case overflow::saturate:
+      break;
+    case overflow::saturate_to_zero:
+      return (v < lo || v > hi) ? 0 : v;
     case overflow::saturate_symmetric:
       if (is_signed) return v > hi ? hi : (v < -hi ? -hi : v);
       break;

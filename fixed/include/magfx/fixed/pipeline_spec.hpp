@@ -23,9 +23,9 @@ class spec_error : public std::invalid_argument {
 /// Sizing of one CORDIC unit. Its input and output widths and its output rounding follow from
 /// the stage it serves (e.g. sin/cos take the trig format's width and rounding).
 struct cordic_spec {
-  int iterations = 16;        ///< micro-rotations
-  int guard_bits = 2;         ///< fraction bits added to the x/y registers
-  int angle_guard_bits = 4;   ///< fraction bits added to the angle accumulator and table
+  int iterations = 16;       ///< micro-rotations
+  int guard_bits = 2;        ///< fraction bits added to the x/y registers
+  int angle_guard_bits = 4;  ///< fraction bits added to the angle accumulator and table
   friend bool operator==(const cordic_spec&, const cordic_spec&) = default;
 };
 
@@ -51,8 +51,8 @@ struct pipeline_spec {
   int mag_bits = 16;  ///< raw magnetometer: signed counts
 
   attitude_source attitude = attitude_source::angles;
-  int attitude_bits = 16;       ///< pitch and roll binary angles (inputs, or CORDIC outputs)
-  int accel_bits = 16;          ///< accelerometer counts, signed (attitude_source::accelerometer)
+  int attitude_bits = 16;  ///< pitch and roll binary angles (inputs, or CORDIC outputs)
+  int accel_bits = 16;     ///< accelerometer counts, signed (attitude_source::accelerometer)
   cordic_spec attitude_cordic{18, 4, 4};  ///< accelerometer to pitch and roll (vectoring)
   rounding attitude_rounding = rounding::half_to_even;  ///< of the pitch and roll angles
 
@@ -62,8 +62,10 @@ struct pipeline_spec {
   qformat calibrated{18, 0, true, rounding::half_to_even, overflow::saturate};  ///< M1
 
   tilt_form tilt = tilt_form::eq5_sincos;
-  qformat trig{18, 16, true, rounding::half_to_even, overflow::saturate};  ///< sin, cos: Q2.(width-2)
-  qformat trig_product{18, 16, true, rounding::half_to_even, overflow::saturate};  ///< sin*sin, sin*cos
+  qformat trig{18, 16, true, rounding::half_to_even,
+               overflow::saturate};  ///< sin, cos: Q2.(width-2)
+  qformat trig_product{18, 16, true, rounding::half_to_even,
+                       overflow::saturate};  ///< sin*sin, sin*cos
   cordic_spec tilt_cordic{18, 3, 4};
   qformat level{19, 0, true, rounding::half_to_even, overflow::saturate};  ///< Mx2, My2
 
@@ -72,10 +74,13 @@ struct pipeline_spec {
   rounding heading_rounding = rounding::half_to_even;  ///< of the CORDIC's magnetic heading
 
   bool deviation = true;  ///< apply eq. 4 and declination
-  qformat deviation_coef{20, 4, true, rounding::half_to_even, overflow::saturate};  ///< A..E, heading LSB
-  qformat deviation_trig{14, 12, true, rounding::half_to_even, overflow::saturate};  ///< sin/cos of CK, 2CK
+  qformat deviation_coef{20, 4, true, rounding::half_to_even,
+                         overflow::saturate};  ///< A..E, heading LSB
+  qformat deviation_trig{14, 12, true, rounding::half_to_even,
+                         overflow::saturate};  ///< sin/cos of CK, 2CK
   cordic_spec deviation_cordic{14, 2, 3};
-  rounding deviation_rounding = rounding::half_to_even;  ///< the one rounding of Delta + declination
+  rounding deviation_rounding =
+      rounding::half_to_even;  ///< the one rounding of Delta + declination
 
   /// Throws spec_error naming the first field that is out of range or inconsistent.
   void validate() const;
@@ -88,7 +93,8 @@ inline void check_range(const char* field, int v, int lo, int hi) {
                      std::to_string(lo) + ".." + std::to_string(hi));
 }
 inline void check_format(const char* field, const qformat& f, bool must_be_signed = true) {
-  if (const std::string e = f.validate(); !e.empty()) throw spec_error(std::string(field) + ": " + e);
+  if (const std::string e = f.validate(); !e.empty())
+    throw spec_error(std::string(field) + ": " + e);
   check_range((std::string(field) + ".width").c_str(), f.width, 2, 40);
   if (must_be_signed && !f.is_signed) throw spec_error(std::string(field) + " must be signed");
 }
@@ -140,7 +146,8 @@ inline void pipeline_spec::validate() const {
     check_range("deviation.coef.frac", deviation_coef.frac, 0, 24);
     check_format("deviation.trig", deviation_trig);
     if (deviation_trig.int_bits() != 2)
-      throw spec_error("deviation.trig = " + deviation_trig.name() + ": CORDIC sin/cos are Q2.(width-2)");
+      throw spec_error("deviation.trig = " + deviation_trig.name() +
+                       ": CORDIC sin/cos are Q2.(width-2)");
     check_cordic("deviation.cordic", deviation_cordic);
   }
 }

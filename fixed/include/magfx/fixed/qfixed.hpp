@@ -31,12 +31,12 @@ class qfixed {
   static_assert(W >= 1 && W <= 63, "qfixed: width W must be 1..63 (64-bit raw storage)");
 
  public:
-  static constexpr int width = W;              ///< total bits
-  static constexpr int int_bits = I;           ///< integer bits including sign
-  static constexpr int frac_bits = W - I;      ///< fraction bits F
-  static constexpr bool is_signed = S;         ///< two's complement?
-  static constexpr rounding round_mode = R;    ///< rounding on conversion into this type
-  static constexpr overflow overflow_mode = O; ///< overflow handling on conversion into this type
+  static constexpr int width = W;               ///< total bits
+  static constexpr int int_bits = I;            ///< integer bits including sign
+  static constexpr int frac_bits = W - I;       ///< fraction bits F
+  static constexpr bool is_signed = S;          ///< two's complement?
+  static constexpr rounding round_mode = R;     ///< rounding on conversion into this type
+  static constexpr overflow overflow_mode = O;  ///< overflow handling on conversion into this type
   /// The equivalent runtime format.
   static constexpr qformat format{W, W - I, S, R, O};
 
@@ -110,15 +110,15 @@ constexpr std::int64_t aligned_raw(const A& a, int f) noexcept {
 
 /// Result type of a + b.
 template <class A, class B>
-using sum_t = qfixed<detail::sum_rules<A, B>::W, detail::sum_rules<A, B>::I,
-                     A::is_signed || B::is_signed>;
+using sum_t =
+    qfixed<detail::sum_rules<A, B>::W, detail::sum_rules<A, B>::I, A::is_signed || B::is_signed>;
 /// Result type of a - b.
 template <class A, class B>
 using difference_t = qfixed<detail::sum_rules<A, B>::W, detail::sum_rules<A, B>::I, true>;
 /// Result type of a * b.
 template <class A, class B>
-using product_t = qfixed<A::width + B::width, A::int_bits + B::int_bits,
-                         A::is_signed || B::is_signed>;
+using product_t =
+    qfixed<A::width + B::width, A::int_bits + B::int_bits, A::is_signed || B::is_signed>;
 /// Result type of -a.
 template <class A>
 using negate_t = qfixed<A::width + 1, A::int_bits + 1, true>;
@@ -128,31 +128,31 @@ using negate_t = qfixed<A::width + 1, A::int_bits + 1, true>;
 
 /// Exact sum, of type sum_t<A, B> (see the result-type rules on qfixed).
 template <class A, class B>
-  requires(is_qfixed_v<A> && is_qfixed_v<B>)
-constexpr auto operator+(const A& a, const B& b) noexcept {
+requires(is_qfixed_v<A>&& is_qfixed_v<B>) constexpr auto operator+(const A& a,
+                                                                   const B& b) noexcept {
   constexpr int f = detail::sum_rules<A, B>::F;
   return sum_t<A, B>::from_raw(detail::aligned_raw(a, f) + detail::aligned_raw(b, f));
 }
 
 /// Exact difference, of type difference_t<A, B>.
 template <class A, class B>
-  requires(is_qfixed_v<A> && is_qfixed_v<B>)
-constexpr auto operator-(const A& a, const B& b) noexcept {
+requires(is_qfixed_v<A>&& is_qfixed_v<B>) constexpr auto operator-(const A& a,
+                                                                   const B& b) noexcept {
   constexpr int f = detail::sum_rules<A, B>::F;
   return difference_t<A, B>::from_raw(detail::aligned_raw(a, f) - detail::aligned_raw(b, f));
 }
 
 /// Exact product, of type product_t<A, B> (W1 + W2 <= 63, so the int64 product cannot overflow).
 template <class A, class B>
-  requires(is_qfixed_v<A> && is_qfixed_v<B>)
-constexpr auto operator*(const A& a, const B& b) noexcept {
+requires(is_qfixed_v<A>&& is_qfixed_v<B>) constexpr auto operator*(const A& a,
+                                                                   const B& b) noexcept {
   static_assert(A::width + B::width <= 63, "qfixed: product wider than 63 bits");
   return product_t<A, B>::from_raw(a.raw() * b.raw());
 }
 
 /// Exact negation, of type negate_t<A> (one bit wider, so -min is representable).
 template <class A>
-  requires is_qfixed_v<A>
+requires is_qfixed_v<A>
 constexpr auto operator-(const A& a) noexcept {
   static_assert(A::width + 1 <= 63, "qfixed: negation wider than 63 bits");
   return negate_t<A>::from_raw(-a.raw());
@@ -160,39 +160,39 @@ constexpr auto operator-(const A& a) noexcept {
 
 /// Exact comparison of values (any two qfixed types).
 template <class A, class B>
-  requires(is_qfixed_v<A> && is_qfixed_v<B>)
-constexpr std::strong_ordering operator<=>(const A& a, const B& b) noexcept {
+requires(is_qfixed_v<A>&& is_qfixed_v<B>) constexpr std::strong_ordering operator<=>(
+    const A& a, const B& b) noexcept {
   constexpr int f = std::max(A::frac_bits, B::frac_bits);
-  const i128 x = static_cast<i128>(static_cast<u128>(static_cast<i128>(a.raw())) << (f - A::frac_bits));
-  const i128 y = static_cast<i128>(static_cast<u128>(static_cast<i128>(b.raw())) << (f - B::frac_bits));
+  const i128 x =
+      static_cast<i128>(static_cast<u128>(static_cast<i128>(a.raw())) << (f - A::frac_bits));
+  const i128 y =
+      static_cast<i128>(static_cast<u128>(static_cast<i128>(b.raw())) << (f - B::frac_bits));
   return x <=> y;
 }
 
 /// Exact equality of values.
 template <class A, class B>
-  requires(is_qfixed_v<A> && is_qfixed_v<B>)
-constexpr bool operator==(const A& a, const B& b) noexcept {
+requires(is_qfixed_v<A>&& is_qfixed_v<B>) constexpr bool operator==(const A& a,
+                                                                    const B& b) noexcept {
   return (a <=> b) == std::strong_ordering::equal;
 }
 
 /// x converted to T with T's rounding and overflow; records into `site` if given.
 template <class T, class A>
-  requires(is_qfixed_v<T> && is_qfixed_v<A>)
-constexpr T requantize(const A& x, overflow_site* site = nullptr) noexcept {
+requires(is_qfixed_v<T>&& is_qfixed_v<A>) constexpr T
+    requantize(const A& x, overflow_site* site = nullptr) noexcept {
   return T::from_raw(requantize(static_cast<i128>(x.raw()), A::frac_bits, T::format, site));
 }
 
 /// "value (0xRAW, Qi.f)", e.g. "-1.5 (0xE8, Q4.4)".
 template <class A>
-  requires is_qfixed_v<A>
-std::string to_string(const A& x) {
+requires is_qfixed_v<A> std::string to_string(const A& x) {
   return to_string(x.raw(), A::format);
 }
 
 /// Prints to_string(x).
 template <class A>
-  requires is_qfixed_v<A>
-std::ostream& operator<<(std::ostream& os, const A& x) {
+requires is_qfixed_v<A> std::ostream& operator<<(std::ostream& os, const A& x) {
   return os << to_string(x);
 }
 

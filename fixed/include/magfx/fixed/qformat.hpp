@@ -20,11 +20,11 @@ namespace magfx::fixed {
 /// `frac` may be negative (LSB weight > 1) or exceed `width` (all bits fractional). Rounding and
 /// overflow apply when a value is requantised into this format.
 struct qformat {
-  int width = 16;                       ///< total bits, 1..63
-  int frac = 15;                        ///< fraction bits (may be < 0 or > width)
-  bool is_signed = true;                ///< two's complement if true
+  int width = 16;                               ///< total bits, 1..63
+  int frac = 15;                                ///< fraction bits (may be < 0 or > width)
+  bool is_signed = true;                        ///< two's complement if true
   rounding round = rounding::trunc_to_neg_inf;  ///< applied when fraction bits are dropped
-  overflow ovf = overflow::wrap;        ///< applied when the value leaves the range
+  overflow ovf = overflow::wrap;                ///< applied when the value leaves the range
 
   /// Integer bits including the sign bit (ac_fixed's I): width - frac.
   [[nodiscard]] constexpr int int_bits() const noexcept { return width - frac; }
@@ -119,7 +119,8 @@ constexpr std::int64_t requantize_general(i128 raw, int raw_frac, const qformat&
   const int shift = raw_frac - to.frac;
   // 64-bit fast path, inlined (the formats are often constants, and then it folds to a few
   // instructions); same result: shift_right's 64-bit and 128-bit forms agree on every value.
-  if (site == nullptr && shift >= 0 && shift < 63 && raw >= std::numeric_limits<std::int64_t>::min() &&
+  if (site == nullptr && shift >= 0 && shift < 63 &&
+      raw >= std::numeric_limits<std::int64_t>::min() &&
       raw <= std::numeric_limits<std::int64_t>::max()) {
     const auto r64 = static_cast<std::int64_t>(raw);
     return fit_to_width64(shift > 0 ? shift_right(r64, shift, to.round) : r64, to.width,
@@ -162,7 +163,8 @@ constexpr std::int64_t requantize(std::int64_t raw, const qformat& from, const q
 /// intermediate rounding happens. Throws std::invalid_argument for NaN, and for infinity under
 /// wrap (no low bits to keep); infinities saturate under the saturating modes.
 inline std::int64_t from_double(double x, const qformat& fmt, overflow_site* site = nullptr) {
-  if (std::isnan(x)) throw std::invalid_argument("from_double: NaN cannot be quantised to " + fmt.name());
+  if (std::isnan(x))
+    throw std::invalid_argument("from_double: NaN cannot be quantised to " + fmt.name());
   if (std::isinf(x)) {
     if (fmt.ovf == overflow::wrap) {
       throw std::invalid_argument("from_double: infinity cannot be wrapped into " + fmt.name());
@@ -172,7 +174,7 @@ inline std::int64_t from_double(double x, const qformat& fmt, overflow_site* sit
     return fit_to_width(big, fmt.width, fmt.is_signed, fmt.ovf);
   }
   int exp = 0;
-  const double m = std::frexp(x, &exp);  // x = m * 2^exp, 0.5 <= |m| < 1
+  const double m = std::frexp(x, &exp);                        // x = m * 2^exp, 0.5 <= |m| < 1
   constexpr int digits = std::numeric_limits<double>::digits;  // 53
   const auto mant = static_cast<std::int64_t>(std::ldexp(m, digits));  // exact integer
   // x = mant * 2^(exp - 53), i.e. a raw value with frac = 53 - exp.

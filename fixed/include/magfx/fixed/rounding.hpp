@@ -32,14 +32,22 @@ inline constexpr std::array<rounding, 8> all_roundings = {
 /// The mode's name as spelled in the enum, e.g. "half_to_even".
 constexpr std::string_view name(rounding mode) noexcept {
   switch (mode) {
-    case rounding::trunc_to_neg_inf: return "trunc_to_neg_inf";
-    case rounding::trunc_to_zero: return "trunc_to_zero";
-    case rounding::half_to_pos_inf: return "half_to_pos_inf";
-    case rounding::half_to_zero: return "half_to_zero";
-    case rounding::half_away_from_zero: return "half_away_from_zero";
-    case rounding::half_to_neg_inf: return "half_to_neg_inf";
-    case rounding::half_to_even: return "half_to_even";
-    case rounding::half_to_odd: return "half_to_odd";
+    case rounding::trunc_to_neg_inf:
+      return "trunc_to_neg_inf";
+    case rounding::trunc_to_zero:
+      return "trunc_to_zero";
+    case rounding::half_to_pos_inf:
+      return "half_to_pos_inf";
+    case rounding::half_to_zero:
+      return "half_to_zero";
+    case rounding::half_away_from_zero:
+      return "half_away_from_zero";
+    case rounding::half_to_neg_inf:
+      return "half_to_neg_inf";
+    case rounding::half_to_even:
+      return "half_to_even";
+    case rounding::half_to_odd:
+      return "half_to_odd";
   }
   return "?";
 }
@@ -57,11 +65,11 @@ namespace detail {
 /// How a mode rounds up, as the terms of bias = [half] + k0 + cn neg + co odd + [mask if
 /// neg and tz] (neg: v < 0, odd: q odd); see shift_right_impl.
 struct rounding_terms {
-  bool half;        ///< adds half = 2^(shift-1)
-  std::int8_t k0;   ///< constant
-  std::int8_t cn;   ///< times neg
-  std::int8_t co;   ///< times odd
-  bool tz;          ///< adds the mask (2^shift - 1) when negative (toward zero)
+  bool half;       ///< adds half = 2^(shift-1)
+  std::int8_t k0;  ///< constant
+  std::int8_t cn;  ///< times neg
+  std::int8_t co;  ///< times odd
+  bool tz;         ///< adds the mask (2^shift - 1) when negative (toward zero)
 };
 /// Indexed by the mode's value, in declaration order.
 inline constexpr std::array<rounding_terms, 8> rounding_table = {{
@@ -94,22 +102,24 @@ template <class S, class U>
   // Unsigned arithmetic wraps by definition; the sum lands in [0, mask].
   const U bias = ((U{1} << (shift - 1)) & (U{0} - static_cast<U>(t.half))) +
                  static_cast<U>(static_cast<S>(t.k0)) + neg * static_cast<U>(static_cast<S>(t.cn)) +
-                 odd * static_cast<U>(static_cast<S>(t.co)) + (mask & (U{0} - (neg & static_cast<U>(t.tz))));
+                 odd * static_cast<U>(static_cast<S>(t.co)) +
+                 (mask & (U{0} - (neg & static_cast<U>(t.tz))));
   return static_cast<S>(q + static_cast<S>((r + bias) >> shift));
 }
 
 // rounding_table follows the enum's declaration order: ties of +-2.5 and +-1.5 pin every row.
-static_assert(shift_right_impl<std::int64_t, std::uint64_t>(5, 1, rounding::trunc_to_neg_inf) == 2 &&
-              shift_right_impl<std::int64_t, std::uint64_t>(-5, 1, rounding::trunc_to_zero) == -2 &&
-              shift_right_impl<std::int64_t, std::uint64_t>(-5, 1, rounding::half_to_pos_inf) == -2 &&
-              shift_right_impl<std::int64_t, std::uint64_t>(-5, 1, rounding::half_to_zero) == -2 &&
-              shift_right_impl<std::int64_t, std::uint64_t>(5, 1, rounding::half_to_zero) == 2 &&
-              shift_right_impl<std::int64_t, std::uint64_t>(-5, 1, rounding::half_away_from_zero) == -3 &&
-              shift_right_impl<std::int64_t, std::uint64_t>(5, 1, rounding::half_to_neg_inf) == 2 &&
-              shift_right_impl<std::int64_t, std::uint64_t>(3, 1, rounding::half_to_even) == 2 &&
-              shift_right_impl<std::int64_t, std::uint64_t>(5, 1, rounding::half_to_even) == 2 &&
-              shift_right_impl<std::int64_t, std::uint64_t>(3, 1, rounding::half_to_odd) == 1 &&
-              shift_right_impl<std::int64_t, std::uint64_t>(5, 1, rounding::half_to_odd) == 3);
+static_assert(
+    shift_right_impl<std::int64_t, std::uint64_t>(5, 1, rounding::trunc_to_neg_inf) == 2 &&
+    shift_right_impl<std::int64_t, std::uint64_t>(-5, 1, rounding::trunc_to_zero) == -2 &&
+    shift_right_impl<std::int64_t, std::uint64_t>(-5, 1, rounding::half_to_pos_inf) == -2 &&
+    shift_right_impl<std::int64_t, std::uint64_t>(-5, 1, rounding::half_to_zero) == -2 &&
+    shift_right_impl<std::int64_t, std::uint64_t>(5, 1, rounding::half_to_zero) == 2 &&
+    shift_right_impl<std::int64_t, std::uint64_t>(-5, 1, rounding::half_away_from_zero) == -3 &&
+    shift_right_impl<std::int64_t, std::uint64_t>(5, 1, rounding::half_to_neg_inf) == 2 &&
+    shift_right_impl<std::int64_t, std::uint64_t>(3, 1, rounding::half_to_even) == 2 &&
+    shift_right_impl<std::int64_t, std::uint64_t>(5, 1, rounding::half_to_even) == 2 &&
+    shift_right_impl<std::int64_t, std::uint64_t>(3, 1, rounding::half_to_odd) == 1 &&
+    shift_right_impl<std::int64_t, std::uint64_t>(5, 1, rounding::half_to_odd) == 3);
 
 }  // namespace detail
 
@@ -139,14 +149,22 @@ template <class F>
 constexpr decltype(auto) with_rounding(rounding mode, F&& f) {
   using R = rounding;
   switch (mode) {
-    case R::trunc_to_neg_inf: return f.template operator()<R::trunc_to_neg_inf>();
-    case R::trunc_to_zero: return f.template operator()<R::trunc_to_zero>();
-    case R::half_to_pos_inf: return f.template operator()<R::half_to_pos_inf>();
-    case R::half_to_zero: return f.template operator()<R::half_to_zero>();
-    case R::half_away_from_zero: return f.template operator()<R::half_away_from_zero>();
-    case R::half_to_neg_inf: return f.template operator()<R::half_to_neg_inf>();
-    case R::half_to_even: return f.template operator()<R::half_to_even>();
-    case R::half_to_odd: break;
+    case R::trunc_to_neg_inf:
+      return f.template operator()<R::trunc_to_neg_inf>();
+    case R::trunc_to_zero:
+      return f.template operator()<R::trunc_to_zero>();
+    case R::half_to_pos_inf:
+      return f.template operator()<R::half_to_pos_inf>();
+    case R::half_to_zero:
+      return f.template operator()<R::half_to_zero>();
+    case R::half_away_from_zero:
+      return f.template operator()<R::half_away_from_zero>();
+    case R::half_to_neg_inf:
+      return f.template operator()<R::half_to_neg_inf>();
+    case R::half_to_even:
+      return f.template operator()<R::half_to_even>();
+    case R::half_to_odd:
+      break;
   }
   return f.template operator()<R::half_to_odd>();
 }

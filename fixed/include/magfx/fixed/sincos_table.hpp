@@ -87,7 +87,8 @@ class sincos_table {
   /// the last cache_entries used.
   [[nodiscard]] static std::shared_ptr<const sincos_table> shared(const cordic_rotate& unit) {
     const cordic_rotate_config& c = unit.config();
-    const std::array<int, 6> key{c.vector_bits, c.angle_bits, c.iterations, c.xy_guard_bits,
+    const std::array<int, 6> key{c.vector_bits,      c.angle_bits,
+                                 c.iterations,       c.xy_guard_bits,
                                  c.angle_guard_bits, static_cast<int>(c.final_rounding)};
     struct entry {
       std::array<int, 6> key;

@@ -24,16 +24,16 @@ constexpr int bits_needed(i128 lo, i128 hi, bool is_signed) noexcept {
 /// One quantisation point (a signal) being watched. Pass a pointer to it to requantize(); a null
 /// pointer means telemetry is off and costs one predictable branch.
 struct overflow_site {
-  std::string name;                 ///< the signal's name, e.g. "tilt.my2"
-  std::uint64_t samples = 0;        ///< values observed
-  std::uint64_t saturations = 0;    ///< out-of-range values clamped (or zeroed) by a saturate mode
-  std::uint64_t wraps = 0;          ///< out-of-range values wrapped
+  std::string name;               ///< the signal's name, e.g. "tilt.my2"
+  std::uint64_t samples = 0;      ///< values observed
+  std::uint64_t saturations = 0;  ///< out-of-range values clamped (or zeroed) by a saturate mode
+  std::uint64_t wraps = 0;        ///< out-of-range values wrapped
   i128 min_seen = std::numeric_limits<i128>::max();  ///< smallest pre-overflow value (raw LSBs)
   i128 max_seen = std::numeric_limits<i128>::min();  ///< largest pre-overflow value (raw LSBs)
-  int width = 0;                    ///< destination width of the last observation
-  bool is_signed = true;            ///< destination signedness of the last observation
-  i128 range_lo = 0;                ///< destination minimum (raw) of the last observation
-  i128 range_hi = 0;                ///< destination maximum (raw) of the last observation
+  int width = 0;                                     ///< destination width of the last observation
+  bool is_signed = true;  ///< destination signedness of the last observation
+  i128 range_lo = 0;      ///< destination minimum (raw) of the last observation
+  i128 range_hi = 0;      ///< destination maximum (raw) of the last observation
 
   overflow_site() = default;
   /// A site named `site_name`.

@@ -31,10 +31,12 @@ Mat3 rot_x(double angle);
 Mat3 rot_y(double angle);
 Mat3 rot_z(double angle);
 
-/// Rx(roll) Ry(pitch): the tilt part of the body-to-level rotation; eq. 5 is M2 = tilt_rotation * M1.
+/// Rx(roll) Ry(pitch): the tilt part of the body-to-level rotation; eq. 5 is M2 = tilt_rotation *
+/// M1.
 Mat3 tilt_rotation(const Attitude& attitude);
 
-/// R = Rz(heading) Rx(roll) Ry(pitch): body axes to the local level frame (x north, y east, z down).
+/// R = Rz(heading) Rx(roll) Ry(pitch): body axes to the local level frame (x north, y east, z
+/// down).
 Mat3 body_to_level(const Pose& pose);
 
 /// Inverse of body_to_level for a proper rotation: heading in (-pi, pi], roll in [-pi/2, pi/2],
@@ -63,7 +65,11 @@ Vec3 accel_at_rest(const Attitude& attitude, double g = 1.0);
 Attitude attitude_from_accel(const Vec3& specific_force);
 
 /// Degrees to radians and back.
-constexpr double deg2rad(double deg) { return deg * 0.017453292519943295769; }
-constexpr double rad2deg(double rad) { return rad * 57.295779513082320877; }
+constexpr double deg2rad(double deg) {
+  return deg * 0.017453292519943295769;
+}
+constexpr double rad2deg(double rad) {
+  return rad * 57.295779513082320877;
+}
 
 }  // namespace magfx::ref

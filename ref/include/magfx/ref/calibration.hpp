@@ -13,9 +13,9 @@ namespace magfx::ref {
 /// the geometric mean of the ellipsoid's semi-axes. The paper's unit-sphere form is
 /// MR / field_radius.
 struct Calibration {
-  Vec3 offset = Vec3::Zero();       ///< MR0: hard-iron offset, raw units.
-  Mat3 matrix = Mat3::Identity();   ///< MR: maps centred readings onto the sphere, det = 1.
-  double field_radius = 1.0;        ///< Radius of that sphere, raw units.
+  Vec3 offset = Vec3::Zero();      ///< MR0: hard-iron offset, raw units.
+  Mat3 matrix = Mat3::Identity();  ///< MR: maps centred readings onto the sphere, det = 1.
+  double field_radius = 1.0;       ///< Radius of that sphere, raw units.
 
   /// Calibrated reading M1 = MR (raw - MR0), raw units.
   Vec3 apply(const Vec3& raw) const { return matrix * (raw - offset); }
@@ -23,7 +23,8 @@ struct Calibration {
   Vec3 apply_unit(const Vec3& raw) const { return apply(raw) / field_radius; }
 };
 
-/// MR written as the product of eq. 7, MR = rotation * symmetric, symmetric = diag(scale) * soft_iron.
+/// MR written as the product of eq. 7, MR = rotation * symmetric, symmetric = diag(scale) *
+/// soft_iron.
 ///
 /// What is identifiable: a sphere fit sees only MR^T MR (a rotation Q of the calibrated frame
 /// leaves every |MR (M - MR0)| unchanged), so `rotation` (the misalignment Mm, the rotation factor
@@ -38,7 +39,7 @@ struct CalibrationDecomposition {
   Mat3 symmetric = Mat3::Identity();  ///< P = Q^T MR: symmetric positive definite.
   Vec3 scale = Vec3::Ones();          ///< Diagonal of P.
   Mat3 soft_iron = Mat3::Identity();  ///< diag(scale)^-1 P: unit diagonal.
-  Vec3 semi_axes = Vec3::Ones();      ///< Ellipsoid semi-axes R / sigma_i, largest first (raw units).
+  Vec3 semi_axes = Vec3::Ones();  ///< Ellipsoid semi-axes R / sigma_i, largest first (raw units).
 };
 
 /// Polar decomposition of calibration.matrix (via SVD) split as described above.

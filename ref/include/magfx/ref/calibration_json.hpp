@@ -13,7 +13,7 @@
 
 namespace magfx::ref {
 
-std::string calibration_to_json(const FitResult& result);   // pretty-printed, ends in a newline
+std::string calibration_to_json(const FitResult& result);  // pretty-printed, ends in a newline
 void write_calibration_json(const FitResult& result, const std::string& path);
 
 // Parses and validates: JSON syntax, keys method/offset/matrix/field_radius present, method known,

@@ -1,5 +1,5 @@
-// Deviation model files (JSON, Boost.JSON): {"A": .., "B": .., "C": .., "D": .., "E": ..} in degrees
-// (eq. 4, Delta = A + B sin CK + C cos CK + D sin 2CK + E cos 2CK); other keys are ignored.
+// Deviation model files (JSON, Boost.JSON): {"A": .., "B": .., "C": .., "D": .., "E": ..} in
+// degrees (eq. 4, Delta = A + B sin CK + C cos CK + D sin 2CK + E cos 2CK); other keys are ignored.
 #pragma once
 
 #include <string>

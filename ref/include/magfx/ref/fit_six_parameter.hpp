@@ -1,9 +1,8 @@
 // The paper's axis-aligned 6-parameter least-squares calibration, eq. 10-19.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "magfx/ref/fit.hpp"
 
@@ -14,8 +13,8 @@ struct SixParameterSolution {
   /// X of eq. 10, x^2 = [x, y, z, -y^2, -z^2, 1] X, raw units; X1..X6 are X[0]..X[5].
   Eigen::Matrix<double, 6, 1> X = Eigen::Matrix<double, 6, 1>::Zero();
   Vec3 offset = Vec3::Zero();  ///< (x0, y0, z0) = (X1/2, X2/(2 X4), X3/(2 X5)), eq. 13-15.
-  Vec3 abc = Vec3::Ones();     ///< (A, B, C), A = X6 + x0^2 + X4 y0^2 + X5 z0^2, B = A/X4, C = A/X5.
-  Vec3 scale = Vec3::Ones();   ///< (SCx, SCy, SCz) = sqrt(A, B, C), eq. 18-19.
+  Vec3 abc = Vec3::Ones();    ///< (A, B, C), A = X6 + x0^2 + X4 y0^2 + X5 z0^2, B = A/X4, C = A/X5.
+  Vec3 scale = Vec3::Ones();  ///< (SCx, SCy, SCz) = sqrt(A, B, C), eq. 18-19.
   double condition_number = 0;  ///< sigma_max / sigma_min of the centred, scaled 6-column H.
 };
 

@@ -20,9 +20,9 @@ namespace magfx::ref {
 
 /// What the pipeline needs besides the sample.
 struct PipelineConfig {
-  Calibration calibration;      ///< eq. 7
-  DeviationModel deviation;     ///< eq. 4 (zero model: no correction)
-  double declination_deg = 0.0; ///< east positive
+  Calibration calibration;       ///< eq. 7
+  DeviationModel deviation;      ///< eq. 4 (zero model: no correction)
+  double declination_deg = 0.0;  ///< east positive
   /// Dual-sensor mode: sensor 2's calibration, mapping its raw reading into body axes (its
   /// mounting rotation folded into the matrix); run_dual() averages the two calibrated fields.
   std::optional<Calibration> second_sensor;

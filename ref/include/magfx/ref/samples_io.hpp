@@ -2,11 +2,11 @@
 //
 // Format: fields separated by commas and/or blanks; '#' starts a comment to the end of the line;
 // blank lines are skipped. The first non-blank line is a header if every field is a non-empty
-// non-number (a name). Columns: if the header names fields x, y and z (case-insensitive), those columns are read
-// and the others ignored (so "t_s,x,y,z" reads the last three); a header without those names must
-// have exactly 3 fields; without a header every line has exactly 3 fields. Every data line must have
-// as many fields as the header (or the first line). Values must be finite numbers.
-// Errors throw std::runtime_error naming file, line, field (1-based) and value:
+// non-number (a name). Columns: if the header names fields x, y and z (case-insensitive), those
+// columns are read and the others ignored (so "t_s,x,y,z" reads the last three); a header without
+// those names must have exactly 3 fields; without a header every line has exactly 3 fields. Every
+// data line must have as many fields as the header (or the first line). Values must be finite
+// numbers. Errors throw std::runtime_error naming file, line, field (1-based) and value:
 //   "mag.csv:17: field 2: 'nan': not a finite number"
 //   "mag.csv:9: expected 3 fields, found 2"
 //   "mag.csv: no samples (empty file)"

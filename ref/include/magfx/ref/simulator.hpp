@@ -48,14 +48,14 @@ struct EarthField {
 
 /// The magnetometer's errors (see the file comment for the exact formula).
 struct SensorModel {
-  Vec3 hard_iron = Vec3::Zero();     ///< field units, sensor axes
-  Mat3 soft_iron = Mat3::Identity(); ///< symmetric positive definite, dimensionless
-  Mat3 misalignment = Mat3::Identity(); ///< proper rotation, body axes -> sensor axes
-  Vec3 scale = Vec3::Ones();         ///< per-axis gain, > 0
-  double noise_sd = 0.0;             ///< Gaussian noise per axis, field units, before the ADC
-  int adc_bits = 0;                  ///< 0: no ADC; else 2..31-bit signed counts
-  double full_scale = 0.0;           ///< field units that map to 2^(N-1) counts (adc_bits > 0)
-  double accel_noise_sd = 0.0;       ///< Gaussian accelerometer noise per axis, in g
+  Vec3 hard_iron = Vec3::Zero();         ///< field units, sensor axes
+  Mat3 soft_iron = Mat3::Identity();     ///< symmetric positive definite, dimensionless
+  Mat3 misalignment = Mat3::Identity();  ///< proper rotation, body axes -> sensor axes
+  Vec3 scale = Vec3::Ones();             ///< per-axis gain, > 0
+  double noise_sd = 0.0;                 ///< Gaussian noise per axis, field units, before the ADC
+  int adc_bits = 0;                      ///< 0: no ADC; else 2..31-bit signed counts
+  double full_scale = 0.0;               ///< field units that map to 2^(N-1) counts (adc_bits > 0)
+  double accel_noise_sd = 0.0;           ///< Gaussian accelerometer noise per axis, in g
 
   /// Field units per count (1 when adc_bits == 0).
   double lsb() const;
@@ -74,14 +74,14 @@ struct SensorModel {
 
 /// Ranges for random_sensor, as fractions of the field strength where not stated.
 struct RandomSensorSpec {
-  double max_offset_frac = 0.3;        ///< hard iron per axis uniform in +-this * strength
-  double max_soft_offdiag = 0.1;       ///< soft-iron off-diagonals uniform in +-this (diagonal 1)
-  double max_scale_dev = 0.1;          ///< scale per axis uniform in 1 +- this
-  double max_misalignment_deg = 2.0;   ///< rotation about a random axis, angle uniform up to this
-  double noise_frac = 0.005;           ///< noise_sd = this * strength
-  int adc_bits = 16;                   ///< 0 for none
-  double full_scale_frac = 2.5;        ///< full_scale = this * strength (no clipping at defaults)
-  double accel_noise_sd = 0.0;         ///< in g
+  double max_offset_frac = 0.3;       ///< hard iron per axis uniform in +-this * strength
+  double max_soft_offdiag = 0.1;      ///< soft-iron off-diagonals uniform in +-this (diagonal 1)
+  double max_scale_dev = 0.1;         ///< scale per axis uniform in 1 +- this
+  double max_misalignment_deg = 2.0;  ///< rotation about a random axis, angle uniform up to this
+  double noise_frac = 0.005;          ///< noise_sd = this * strength
+  int adc_bits = 16;                  ///< 0 for none
+  double full_scale_frac = 2.5;       ///< full_scale = this * strength (no clipping at defaults)
+  double accel_noise_sd = 0.0;        ///< in g
 };
 
 /// A random SensorModel within `spec` (seeded, reproducible).
@@ -90,19 +90,19 @@ SensorModel random_sensor(const RandomSensorSpec& spec, const EarthField& earth,
 
 /// One simulated sample and its truth.
 struct SimSample {
-  Vec3 raw;                       ///< magnetometer reading, counts (field units if adc_bits == 0)
-  Vec3 accel;                     ///< accelerometer specific force, g, body axes
-  Pose truth;                     ///< magnetic heading and attitude, radians
-  double magnetic_heading_deg;    ///< truth.heading in [0, 360)
-  double true_heading_deg;        ///< magnetic + declination in [0, 360)
-  Vec3 body_field;                ///< the true field in body axes, field units
-  bool clipped = false;           ///< an axis hit the ADC limit
+  Vec3 raw;                     ///< magnetometer reading, counts (field units if adc_bits == 0)
+  Vec3 accel;                   ///< accelerometer specific force, g, body axes
+  Pose truth;                   ///< magnetic heading and attitude, radians
+  double magnetic_heading_deg;  ///< truth.heading in [0, 360)
+  double true_heading_deg;      ///< magnetic + declination in [0, 360)
+  Vec3 body_field;              ///< the true field in body axes, field units
+  bool clipped = false;         ///< an axis hit the ADC limit
 };
 
 /// A simulated run: samples, the true calibration, and the ADC clip count.
 struct SimRun {
   std::vector<SimSample> samples;
-  Calibration calibration;        ///< SensorModel::true_calibration
+  Calibration calibration;  ///< SensorModel::true_calibration
   std::size_t clipped_samples = 0;
   std::uint64_t seed = 0;
 };
@@ -136,7 +136,8 @@ double gaussian(std::mt19937_64& rng);
 /// n rotations uniform on SO(3) (Shoemake's random quaternion), as poses.
 std::vector<Pose> random_rotations(std::size_t n, std::uint64_t seed);
 /// n poses on a deterministic full-sphere spiral: heading turns `turns` times while pitch runs
-/// once from -180 to +180 degrees and roll swings +-30 degrees, so the body field covers the sphere.
+/// once from -180 to +180 degrees and roll swings +-30 degrees, so the body field covers the
+/// sphere.
 std::vector<Pose> spiral_rotations(std::size_t n, double turns = 8.0);
 /// The classic 8-heading swing: magnetic headings 0, 45, ..., 315 degrees at `attitude`,
 /// `per_heading` samples each.

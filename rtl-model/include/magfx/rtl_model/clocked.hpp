@@ -36,8 +36,8 @@ constexpr std::optional<architecture> parse_architecture(std::string_view s) noe
 
 /// What the environment drives into the model before a clock edge.
 struct input_port {
-  bool valid = false;              ///< in_valid: `data` holds a sample
-  fixed::pipeline_input data{};    ///< the sample (raw counts / binary angles)
+  bool valid = false;            ///< in_valid: `data` holds a sample
+  fixed::pipeline_input data{};  ///< the sample (raw counts / binary angles)
 };
 
 /// What the model drives after a clock edge (registered outputs).

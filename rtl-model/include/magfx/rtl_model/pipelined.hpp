@@ -17,9 +17,9 @@ namespace magfx::rtl_model {
 /// One pipeline stage: its register name prefix and the operations that load it.
 struct stage_info {
   int index = 0;
-  std::string name;                 ///< e.g. "s25_heading_pre"
-  std::vector<std::string> ops;     ///< operations computed between stage index-1 and index
-  long register_bits = 0;           ///< live registers of the stage, valid bit included
+  std::string name;              ///< e.g. "s25_heading_pre"
+  std::vector<std::string> ops;  ///< operations computed between stage index-1 and index
+  long register_bits = 0;        ///< live registers of the stage, valid bit included
 };
 
 /// Cycle-accurate model of the fully pipelined datapath of one spec.
@@ -55,7 +55,8 @@ class pipelined_model {
   [[nodiscard]] std::uint64_t cycle() const noexcept { return cycle_; }
 
   [[nodiscard]] const std::vector<stage_info>& stages() const noexcept { return stages_; }
-  /// Every live register (stage scope, field, width), valid bits included: what VCD and activity see.
+  /// Every live register (stage scope, field, width), valid bits included: what VCD and activity
+  /// see.
   [[nodiscard]] std::span<const register_info> registers() const noexcept { return regs_; }
   /// Operators, register bits and constants of this architecture, from its stage list.
   [[nodiscard]] resource_report resources() const;

@@ -10,9 +10,9 @@ namespace magfx::rtl_model {
 
 /// A kind of arithmetic operator.
 enum class op_kind : std::uint8_t {
-  add_sub,      ///< adder, subtractor, negator, comparator or rounding incrementer
-  multiplier,   ///< two-operand multiplier
-  const_mult,   ///< multiplier by a constant (CORDIC gain compensation)
+  add_sub,     ///< adder, subtractor, negator, comparator or rounding incrementer
+  multiplier,  ///< two-operand multiplier
+  const_mult,  ///< multiplier by a constant (CORDIC gain compensation)
 };
 
 /// "add/sub", "multiplier", "const multiplier".
@@ -30,9 +30,9 @@ struct operator_group {
 /// Everything one architecture instantiates.
 struct resource_report {
   std::vector<operator_group> operators;  ///< merged by (kind, widths), widest first
-  long register_bits = 0;  ///< flip-flops of the datapath and control
-  long rom_bits = 0;       ///< CORDIC angle tables stored as ROM (serial: muxed per step)
-  long constant_bits = 0;  ///< hard-wired constants (pipelined table entries, gain constants)
+  long register_bits = 0;                 ///< flip-flops of the datapath and control
+  long rom_bits = 0;          ///< CORDIC angle tables stored as ROM (serial: muxed per step)
+  long constant_bits = 0;     ///< hard-wired constants (pipelined table entries, gain constants)
   long coefficient_bits = 0;  ///< calibration and deviation coefficients (configuration registers)
 
   /// Adds n operators (merged with an existing group of the same kind and widths).

@@ -43,15 +43,15 @@ struct serial_step {
 
 /// The registers of the serial datapath (all of them; registers() lists those a spec uses).
 struct serial_registers {
-  bool busy = false;        ///< processing a sample: in_ready = !busy
-  bool out_valid = false;   ///< one-clock pulse: the output registers were loaded at this edge
-  std::uint32_t pc = 0;     ///< address of the next microcode word
-  fixed::pipeline_input in{};          ///< input register (loaded on acceptance)
-  fixed::pipeline_stages st{};         ///< result registers of the steps, `heading` is the output
-  fixed::cordic_atan2_state cordic{};  ///< the CORDIC stage: x, y, z and the vectoring flags
-  fixed::i128 acc = 0;                 ///< multiply-accumulate register
-  std::int64_t att_mag = 0;            ///< |(a_x, -a_z)| from the pitch vectoring
-  fixed::cordic_vec2 res_a{}, res_b{}; ///< held CORDIC results: tilt r1, r2 or deviation t1, t2
+  bool busy = false;            ///< processing a sample: in_ready = !busy
+  bool out_valid = false;       ///< one-clock pulse: the output registers were loaded at this edge
+  std::uint32_t pc = 0;         ///< address of the next microcode word
+  fixed::pipeline_input in{};   ///< input register (loaded on acceptance)
+  fixed::pipeline_stages st{};  ///< result registers of the steps, `heading` is the output
+  fixed::cordic_atan2_state cordic{};   ///< the CORDIC stage: x, y, z and the vectoring flags
+  fixed::i128 acc = 0;                  ///< multiply-accumulate register
+  std::int64_t att_mag = 0;             ///< |(a_x, -a_z)| from the pitch vectoring
+  fixed::cordic_vec2 res_a{}, res_b{};  ///< held CORDIC results: tilt r1, r2 or deviation t1, t2
 };
 
 /// Cycle-accurate model of the word-serial datapath of one spec.

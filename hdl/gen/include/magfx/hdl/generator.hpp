@@ -39,12 +39,12 @@ struct file {
 
 /// A generated design and the timing facts the testbenches and docs rely on.
 struct design {
-  std::string top;            ///< top module name: magfx_heading
-  architecture arch{};        ///< architecture generated
-  int latency = 0;            ///< clock edges from accepting a sample to its heading out_valid
-  int interval = 1;           ///< clocks between accepted samples at full rate
-  std::vector<file> files;    ///< magfx_prims.v, magfx_heading.v, tb_magfx_heading.sv (and
-                              ///< tb_magfx_blocks.sv for the pipelined blocks)
+  std::string top;          ///< top module name: magfx_heading
+  architecture arch{};      ///< architecture generated
+  int latency = 0;          ///< clock edges from accepting a sample to its heading out_valid
+  int interval = 1;         ///< clocks between accepted samples at full rate
+  std::vector<file> files;  ///< magfx_prims.v, magfx_heading.v, tb_magfx_heading.sv (and
+                            ///< tb_magfx_blocks.sv for the pipelined blocks)
   std::vector<std::string> sources;  ///< the synthesizable files (no testbench), in order
 };
 
