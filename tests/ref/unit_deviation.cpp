@@ -1,6 +1,9 @@
-// Unit tests of the eq. 4 deviation model, its fit from a swing, and declination.
+// Unit tests of the eq. 4 deviation model, its fit from a swing (with standard errors, the
+// residual-deviation table and the refusal of degenerate swings), and declination.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -38,6 +41,40 @@ std::vector<SwingPoint> swing(const DeviationModel& m, int per_heading = 1) {
   for (int k = 0; k < 8; ++k)
     for (int j = 0; j < per_heading; ++j) out.push_back({compass_for(m, 45.0 * k), 45.0 * k});
   return out;
+}
+
+// A swing over the given known headings, `per_heading` readings each, with Gaussian noise of
+// `sigma` degrees on every compass reading.
+std::vector<SwingPoint> noisy_swing(const DeviationModel& m, const std::vector<double>& headings,
+                                    int per_heading, double sigma, std::mt19937_64& rng) {
+  std::vector<SwingPoint> out;
+  for (double mk : headings)
+    for (int j = 0; j < per_heading; ++j)
+      out.push_back({wrap_deg(compass_for(m, mk) + sigma * gaussian(rng)), mk});
+  return out;
+}
+
+std::vector<SwingPoint> swing_at(const std::vector<double>& headings) {
+  std::vector<SwingPoint> out;
+  for (double mk : headings) out.push_back({compass_for(truth, mk), mk});
+  return out;
+}
+
+std::string refusal(const std::vector<SwingPoint>& pts) {
+  try {
+    fit_deviation(pts);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::array<double, 5> coefficients(const DeviationModel& m) {
+  return {m.A, m.B, m.C, m.D, m.E};
+}
+
+std::array<double, 5> coefficients(const DeviationStandardErrors& e) {
+  return {e.A, e.B, e.C, e.D, e.E};
 }
 }  // namespace
 
@@ -179,4 +216,83 @@ TEST(Deviation, json_errors_name_file_and_key) {
             "dev.json: key 'C': not a number: \"x\"");
   EXPECT_NE(message("{\"A\":").find("dev.json: not valid JSON"), std::string::npos);
   EXPECT_THROW(read_deviation_json("/nonexistent/dev.json"), std::runtime_error);
+}
+
+// The standard errors follow from s^2 (H^T H)^-1: with 8 equal steps x n repeats that is
+// sigma / sqrt(8n) for A and sigma / sqrt(4n) for B..E. Each known coefficient is recovered within
+// 3 of its standard errors on an uneven 12-heading swing.
+TEST(Deviation, fit_recovers_known_coefficients_within_three_standard_errors) {
+  const auto s = seed();
+  std::mt19937_64 rng(s);
+  const double sigma = 0.3;
+  const int n = 6;
+  const DeviationFit even = fit_deviation(
+      noisy_swing(truth, {kSwingHeadingsDeg.begin(), kSwingHeadingsDeg.end()}, n, sigma, rng));
+  EXPECT_EQ(even.degrees_of_freedom, 8 * n - 5);
+  EXPECT_NEAR(even.standard_error.A, sigma / std::sqrt(8.0 * n), 0.3 * sigma / std::sqrt(8.0 * n));
+  EXPECT_NEAR(even.standard_error.E, sigma / std::sqrt(4.0 * n), 0.3 * sigma / std::sqrt(4.0 * n));
+  const std::vector<double> uneven = {3, 31, 62, 95, 118, 152, 181, 209, 244, 268, 301, 333};
+  for (const DeviationFit& f : {even, fit_deviation(noisy_swing(truth, uneven, 4, sigma, rng))}) {
+    const auto fitted = coefficients(f.model), known = coefficients(truth);
+    const auto se = coefficients(f.standard_error);
+    for (int k = 0; k < 5; ++k) {
+      EXPECT_GT(se[k], 0.0);
+      EXPECT_LE(std::abs(fitted[k] - known[k]), 3.0 * se[k]) << "coefficient "
+                                                             << "ABCDE"[k];
+    }
+  }
+}
+
+// Over many seeded swings the errors, in units of their reported standard error, fall within one
+// standard error about 68% of the time (t distribution on 43 degrees of freedom: 67.7%).
+TEST(Deviation, standard_errors_have_the_nominal_coverage) {
+  const auto s = seed();
+  std::mt19937_64 rng(s);
+  int inside = 0, total = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const DeviationFit f = fit_deviation(
+        noisy_swing(truth, {kSwingHeadingsDeg.begin(), kSwingHeadingsDeg.end()}, 6, 0.3, rng));
+    const auto fitted = coefficients(f.model), known = coefficients(truth);
+    const auto se = coefficients(f.standard_error);
+    for (int k = 0; k < 5; ++k, ++total) inside += std::abs(fitted[k] - known[k]) <= se[k];
+  }
+  const double coverage = static_cast<double>(inside) / total;
+  std::printf("coverage of +-1 standard error: %.3f over %d coefficients\n", coverage, total);
+  EXPECT_NEAR(coverage, 0.677, 0.06);
+}
+
+TEST(Deviation, table_gives_delta_at_the_eight_swing_headings) {
+  const DeviationFit f = fit_deviation(swing(truth, 2));
+  for (std::size_t k = 0; k < f.table.size(); ++k) {
+    EXPECT_EQ(f.table[k].compass_deg, 45.0 * static_cast<double>(k));
+    EXPECT_NEAR(f.table[k].delta_deg, truth.delta(45.0 * static_cast<double>(k)), 1e-9);
+    EXPECT_LT(f.table[k].standard_error_deg, 1e-9);  // a noiseless swing: no residual variance
+  }
+}
+
+TEST(Deviation, five_points_fit_exactly_with_unknown_standard_errors) {
+  const DeviationFit f = fit_deviation(swing_at({10.0, 80.0, 150.0, 230.0, 300.0}));
+  EXPECT_EQ(f.degrees_of_freedom, 0);
+  EXPECT_TRUE(std::isnan(f.standard_error.A) && std::isnan(f.standard_error.E));
+  EXPECT_TRUE(std::isnan(f.table[3].standard_error_deg));
+  EXPECT_NEAR(f.table[3].delta_deg, truth.delta(135.0), 1e-8);
+}
+
+TEST(Deviation, fit_refuses_fewer_than_five_distinct_headings_by_name) {
+  EXPECT_EQ(refusal(swing_at({0, 90, 180, 270, 0, 90, 180, 270})),
+            "fit_deviation: the swing has 4 distinct known heading(s) (0, 90, 180, 270 degrees); "
+            "eq. 4 needs at least 5 distinct headings to determine A..E");
+  // Headings within kDistinctHeadingDeg are one, also across north.
+  EXPECT_NE(refusal(swing_at({359.7, 0.2, 90, 180, 270, 90.5})).find("4 distinct known heading"),
+            std::string::npos);
+  EXPECT_EQ(refusal(swing_at({0, 0.5, 90, 180, 270, 45})), "no error");  // 0 and 0.5: one
+}
+
+TEST(Deviation, fit_refuses_headings_within_a_half_circle_by_name) {
+  EXPECT_EQ(refusal(swing_at({0, 45, 90, 135, 180})),
+            "fit_deviation: the known headings lie within a half-circle (0 to 180 degrees "
+            "clockwise, leaving a gap of 180 degrees); eq. 4 needs headings all round the circle");
+  EXPECT_NE(refusal(swing_at({300, 330, 0, 30, 60, 90, 110})).find("half-circle (300 to 110"),
+            std::string::npos);
+  EXPECT_EQ(refusal(swing_at({0, 45, 90, 135, 181})), "no error");  // just over half the circle
 }
