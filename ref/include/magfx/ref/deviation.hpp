@@ -50,7 +50,7 @@ struct ResidualDeviation {
 /// The paper's swing and table headings: 0, 45, ..., 315 degrees.
 inline constexpr std::array<double, 8> kSwingHeadingsDeg = {0, 45, 90, 135, 180, 225, 270, 315};
 
-/// Known headings closer than this (degrees, around the circle) count as one distinct heading.
+/// Known headings at most this far apart (degrees, around the circle) count as one heading.
 inline constexpr double kDistinctHeadingDeg = 1.0;
 
 /// A fitted model and its quality.
