@@ -9,15 +9,18 @@
 #include <sstream>
 #include <string>
 
+#include "magfx/analysis/marked_section.hpp"
+#include "magfx/analysis/text_file.hpp"
 #include "magfx/fixed/overflow.hpp"
 #include "magfx/fixed/rounding.hpp"
 
 namespace mf = magfx::fixed;
+namespace analysis = magfx::analysis;
 
 namespace {
 
-const std::string begin_marker = "<!-- BEGIN GENERATED: golden_rounding_table.cpp -->";
-const std::string end_marker = "<!-- END GENERATED: golden_rounding_table.cpp -->";
+// The section between <!-- rounding-table:begin --> and <!-- rounding-table:end -->.
+const std::string section = "rounding-table";
 const std::string doc_path = std::string(MAGFX_SOURCE_DIR) + "/docs/rounding-and-overflow.md";
 
 // Value of raw r with 2 fraction bits, as a decimal ("-2.25").
@@ -62,32 +65,17 @@ std::string generate() {
   return os.str();
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
 TEST(GoldenRoundingTable, doc_tables_match_the_implementation) {
-  std::string doc = read_file(doc_path);
-  ASSERT_FALSE(doc.empty()) << "cannot read " << doc_path;
-  const auto b = doc.find(begin_marker);
-  const auto e = doc.find(end_marker);
-  ASSERT_NE(b, std::string::npos) << doc_path << ": missing marker " << begin_marker;
-  ASSERT_NE(e, std::string::npos) << doc_path << ": missing marker " << end_marker;
-  ASSERT_LT(b, e);
-  const auto start = b + begin_marker.size() + 1;  // after the marker's newline
+  const std::string doc = analysis::read_text_file(doc_path);
   const std::string generated = generate();
   if (const char* regen = std::getenv("MAGFX_REGENERATE_DOCS"); regen != nullptr && *regen == '1') {
-    doc.replace(start, e - start, generated);
-    std::ofstream(doc_path) << doc;
+    analysis::update_marked_section(doc_path, section, generated);
     std::cout << "regenerated " << doc_path << '\n';
     return;
   }
-  EXPECT_EQ(doc.substr(start, e - start), generated)
+  EXPECT_EQ(analysis::marked_section(doc, section, doc_path), generated)
       << doc_path << " is stale; regenerate with MAGFX_REGENERATE_DOCS=1 and this test binary";
 }
 

@@ -1,0 +1,14 @@
+// Whole text files read and written in one call, with errors that name the file.
+#pragma once
+
+#include <string>
+
+namespace magfx::analysis {
+
+/// The bytes of `path`; throws std::runtime_error("PATH: cannot open").
+std::string read_text_file(const std::string& path);
+
+/// Replaces `path` with `text`; throws std::runtime_error("PATH: cannot write").
+void write_text_file(const std::string& path, const std::string& text);
+
+}  // namespace magfx::analysis
