@@ -1,12 +1,24 @@
-# The magfx command: a thin layer of subcommands over the libraries.
+# The magfx command: a thin layer of subcommands over the libraries. The option parsing shared by
+# the commands (options.cpp) and the `magfx vectors` parser are an object library of their own,
+# magfx_cli, so that the golden vector tests parse the recorded command lines exactly as the
+# command does; Boost.Program_options stays out of the magfx:: libraries.
+set(magfx_cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/magfx/options.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/magfx/vectors_options.cpp)
+add_library(magfx_cli OBJECT ${magfx_cli_sources})
+magfx_set_warnings(magfx_cli)
+target_include_directories(magfx_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/magfx)
+target_link_libraries(magfx_cli PUBLIC Boost::program_options magfx::vectors)
+
 file(GLOB magfx_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/magfx/*.cpp)
+list(REMOVE_ITEM magfx_app_sources ${magfx_cli_sources})
 add_executable(magfx ${magfx_app_sources})
 magfx_set_warnings(magfx)
-target_link_libraries(magfx PRIVATE magfx::ref magfx::fixed Boost::program_options Boost::json)
+target_link_libraries(magfx PRIVATE magfx_cli magfx::ref magfx::fixed Boost::json)
 foreach(optional analysis rtl_model vectors hdl)
   if(TARGET magfx::${optional})
     target_link_libraries(magfx PRIVATE magfx::${optional})
   endif()
 endforeach()
-target_compile_definitions(magfx PRIVATE MAGFX_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(magfx PRIVATE MAGFX_VERSION="${PROJECT_VERSION}"
+                           MAGFX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 install(TARGETS magfx)

@@ -3,8 +3,7 @@
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of every file (libssl-dev)
 find_package(Threads REQUIRED)  # generate() computes the next chunk while writing this one
 file(GLOB vectors_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-set(vectors_depends magfx::fixed magfx::ref magfx::analysis Boost::json Boost::program_options
-    OpenSSL::Crypto Threads::Threads)
+set(vectors_depends magfx::fixed magfx::ref magfx::analysis Boost::json OpenSSL::Crypto Threads::Threads)
 if(TARGET magfx::rtl_model)
   list(APPEND vectors_depends magfx::rtl_model)
 endif()

@@ -1,43 +1,34 @@
 // magfx calibrate: fit a calibration (eq. 7) to raw magnetometer samples; summary and JSON.
-#include <boost/program_options.hpp>
 #include <cstdio>
-#include <iostream>
 #include <stdexcept>
 #include <string>
 
 #include "magfx/ref/calibration_json.hpp"
 #include "magfx/ref/fit.hpp"
 #include "magfx/ref/samples_io.hpp"
-
-namespace po = boost::program_options;
+#include "options.hpp"
 
 namespace magfx::app {
 
 int cmd_calibrate(int argc, char** argv) {
-  po::options_description opts(
+  command_options opts(
       "magfx calibrate: fit offset, 3x3 matrix and field radius (eq. 7, M1 = MR (M - MR0)) to raw\n"
       "magnetometer samples (x y z per line, comma or blank separated, '#' comments, optional\n"
       "header; a header naming x, y, z selects those columns, e.g. t_s,x,y,z)");
   std::string in, out, method_name = "ellipsoid-lm";
-  opts.add_options()("help,h", "show this help")("in", po::value(&in)->required(), "samples file")(
+  opts.add()("in", po::value(&in)->required(), "samples file")(
       "method", po::value(&method_name)->default_value(method_name),
       "six (the paper's eq. 10-19), ellipsoid (algebraic), ellipsoid-lm (refined)")(
-      "out", po::value(&out), "write the calibration JSON here")(
       "allow-poor-coverage", "fit even if the samples lie nearly in a plane");
-  po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, opts), vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return 0;
-  }
-  po::notify(vm);
+  opts.out(&out, "write the calibration JSON here", false);
+  if (!opts.parse(argc, argv)) return 0;
 
-  const auto method = ref::parse_fit_method(method_name);
+  const auto method = ref::parse_fit_method(cli_value("method", method_name));
   if (!method)
     throw std::invalid_argument("--method '" + method_name +
                                 "': expected six, ellipsoid or ellipsoid-lm");
   ref::FitOptions options;
-  options.allow_poor_coverage = vm.count("allow-poor-coverage") > 0;
+  options.allow_poor_coverage = opts.has("allow-poor-coverage");
   const auto raw = ref::read_samples(in);
   ref::FitResult r;
   try {

@@ -1,46 +1,37 @@
 // magfx hdl: writes the synthesizable Verilog of a pipeline spec (pipelined or word-serial) and
 // its $readmemh testbench into a folder (docs/hdl.md).
-#include <boost/program_options.hpp>
 #include <cstdio>
-#include <iostream>
 #include <string>
 
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/hdl/generator.hpp"
-
-namespace po = boost::program_options;
+#include "options.hpp"
 
 namespace magfx::app {
 
 int cmd_hdl(int argc, char** argv) {
   std::string spec_name, arch_name, out;
   int small_bits = 0;
-  po::options_description opts(
+  command_options opts(
       "magfx hdl --spec SPEC --arch pipelined|serial --out DIR\n"
       "Generates magfx_prims.v, magfx_heading.v (top module magfx_heading),\n"
       "tb_magfx_heading.sv and, pipelined, tb_magfx_blocks.sv (docs/hdl.md);\n"
       "prints latency and interval");
-  opts.add_options()("help,h", "show this help")("spec", po::value(&spec_name)->required(),
-                                                 "shipped spec name (default-16) or JSON file")(
-      "arch", po::value(&arch_name)->default_value("pipelined"), "pipelined or serial")(
-      "out", po::value(&out)->required(), "output folder (created if missing)")(
+  opts.spec(&spec_name, "shipped spec name (default-16) or JSON file")
+      .out(&out, "output folder (created if missing)");
+  opts.add()("arch", po::value(&arch_name)->default_value("pipelined"), "pipelined or serial")(
       "small-atan2-bits", po::value(&small_bits)->default_value(0),
       "pipelined: also put magfx_atan2_small (the heading CORDIC with inputs this wide) into\n"
       "tb_magfx_blocks.sv, for `magfx vectors --scenario exhaustive --bits N` sets");
-  po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, opts), vm);
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return 0;
-  }
-  po::notify(vm);
+  if (!opts.parse(argc, argv)) return 0;
   const fixed::pipeline_spec spec = analysis::load_spec(spec_name);
   hdl::options o;
   o.version = MAGFX_VERSION;
   o.command_line = "magfx hdl --spec " + spec_name + " --arch " + arch_name + " --out " + out;
   if (small_bits != 0) o.command_line += " --small-atan2-bits " + std::to_string(small_bits);
   o.small_atan2_bits = small_bits;
-  const hdl::design d = hdl::generate(spec, hdl::parse_architecture(arch_name), o);
+  const hdl::design d =
+      hdl::generate(spec, hdl::parse_architecture(cli_value("arch", arch_name)), o);
   hdl::write_design(d, out);
   for (const auto& f : d.files) std::printf("wrote %s/%s\n", out.c_str(), f.name.c_str());
   std::printf("spec %s, architecture %s: latency %d clocks, one sample every %d clocks\n",

@@ -48,8 +48,10 @@ int main(int argc, char** argv) {
     print_usage();
     return argc < 2 ? 2 : 0;
   }
+  // `magfx --version` is the version command.
+  const std::string_view name = std::strcmp(argv[1], "--version") == 0 ? "version" : argv[1];
   for (const auto& c : magfx::app::all_commands()) {
-    if (c.name == argv[1]) {
+    if (c.name == name) {
       try {
         return c.run(argc - 1, argv + 1);
       } catch (const std::exception& e) {

@@ -8,3 +8,11 @@ if(MAGFX_CLANGXX AND MAGFX_GXX AND TARGET magfx::vectors)
   set_tests_properties(vectors_golden_determinism_gcc_O0_clang_O3 PROPERTIES
                        LABELS "golden;vectors" TIMEOUT 400)
 endif()
+
+# The tests that regenerate vector sets from command lines parse them with the magfx command's own
+# parser (apps/magfx/vectors_options.hpp).
+if(TARGET magfx_cli)
+  foreach(t vectors_golden_vectors vectors_unit_generate_replay)
+    target_link_libraries(${t} PRIVATE magfx_cli)
+  endforeach()
+endif()

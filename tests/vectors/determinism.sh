@@ -7,12 +7,13 @@ src=$1
 work=$2
 rm -rf "$work"
 mkdir -p "$work"
-sources=("$src"/tests/vectors/tool/vectors_gen.cpp "$src"/analysis/src/spec_json.cpp)
-for f in sha256 hex_io blocks envelope scenarios generate manifest json_text provenance cli; do
+sources=("$src"/tests/vectors/tool/vectors_gen.cpp "$src"/analysis/src/spec_json.cpp
+         "$src"/apps/magfx/options.cpp "$src"/apps/magfx/vectors_options.cpp)
+for f in sha256 hex_io blocks envelope scenarios generate manifest json_text provenance args; do
   sources+=("$src/vectors/src/$f.cpp")
 done
 flags=(-std=c++20 -ffp-contract=off -I"$src"/fixed/include -I"$src"/analysis/include
-       -I"$src"/vectors/include -DMAGFX_SPECS_DIR=\""$src"/specs\"
+       -I"$src"/vectors/include -I"$src"/apps/magfx -DMAGFX_SPECS_DIR=\""$src"/specs\"
        -DMAGFX_INSTALLED_SPECS_DIR=\"/nonexistent\" -DMAGFX_VECTORS_VERSION=\"check\")
 libs=(-lboost_json -lboost_program_options -lcrypto)
 build() {  # compiler opt output

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "magfx/vectors/cli.hpp"
 #include "magfx/vectors/replay.hpp"
+#include "vectors_options.hpp"
 
 namespace {
 
@@ -68,7 +68,7 @@ TEST(GoldenVectors, regenerated_sets_equal_the_committed_files) {
   for (const golden_set& g : sets()) {
     const fs::path rel = fs::path("vectors/golden") / g.spec / g.scenario;
     ASSERT_TRUE(fs::exists(src / rel / "manifest.json")) << rel << ": run scripts/regen-golden.sh";
-    const generate_result r = run_vectors(parse_vectors_args(g.args), nullptr);
+    const generate_result r = run_vectors(*magfx::app::parse_vectors_args(g.args), nullptr);
     std::size_t files = 0;
     for (const auto& e : fs::directory_iterator(src / rel)) {
       const std::string name = e.path().filename().string();

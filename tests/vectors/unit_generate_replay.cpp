@@ -6,11 +6,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "magfx/vectors/cli.hpp"
 #include "magfx/vectors/hex_io.hpp"
 #include "magfx/vectors/manifest.hpp"
 #include "magfx/vectors/replay.hpp"
 #include "magfx/vectors/rtl_timing.hpp"
+#include "vectors_options.hpp"
 
 namespace {
 
@@ -24,7 +24,7 @@ fs::path scratch(const std::string& name) {
 }
 
 generate_result gen(const std::vector<std::string>& args) {
-  return run_vectors(parse_vectors_args(args), nullptr);
+  return run_vectors(*magfx::app::parse_vectors_args(args), nullptr);
 }
 
 std::string slurp(const fs::path& p) {

@@ -1,9 +1,10 @@
 // The `magfx vectors` command as a library call (the command, the golden tests and the
 // benchmark all go through it).
+#include "magfx/vectors/run.hpp"
+
 #include <cstdio>
 #include <stdexcept>
 
-#include "magfx/vectors/cli.hpp"
 #include "magfx/vectors/inputs_io.hpp"
 #include "magfx/vectors/rtl_timing.hpp"
 

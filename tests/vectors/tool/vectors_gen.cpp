@@ -1,18 +1,19 @@
 // A minimal vectors generator for the cross-compiler determinism check (tests/vectors/
-// determinism.sh): the `magfx vectors` command line and generator with the default constants,
-// built from vectors/src without Eigen, the rtl-model or the error budget.
+// determinism.sh): the `magfx vectors` command line (apps/magfx) and generator with the default
+// constants, built from vectors/src without Eigen, the rtl-model or the error budget.
 #include <cstdio>
 #include <exception>
 #include <string>
 #include <vector>
 
-#include "magfx/vectors/cli.hpp"
 #include "magfx/vectors/generate.hpp"
+#include "vectors_options.hpp"
 
 int main(int argc, char** argv) {
   try {
-    const magfx::vectors::vectors_args a =
-        magfx::vectors::parse_vectors_args(std::vector<std::string>(argv + 1, argv + argc));
+    const auto parsed = magfx::app::parse_vectors_args({argv + 1, argv + argc});
+    if (!parsed) return 0;
+    const magfx::vectors::vectors_args& a = *parsed;
     if (!a.calib.empty() || a.scenario == "replay") {
       std::fputs("vectors_gen: --calib and replay need magfx::ref; use magfx vectors\n", stderr);
       return 2;

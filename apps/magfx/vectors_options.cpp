@@ -1,0 +1,63 @@
+// `magfx vectors` option parsing (vectors_options.hpp).
+#include "vectors_options.hpp"
+
+#include <charconv>
+#include <stdexcept>
+
+#include "options.hpp"
+
+namespace magfx::app {
+
+namespace {
+
+std::uint64_t whole_number(const std::string& option, const std::string& text) {
+  std::uint64_t n = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (r.ec != std::errc{} || r.ptr != text.data() + text.size())
+    throw std::invalid_argument("--" + option + " '" + text + "': not a whole number");
+  return n;
+}
+
+}  // namespace
+
+std::optional<vectors::vectors_args> parse_vectors_args(const std::vector<std::string>& args) {
+  vectors::vectors_args a;
+  std::string count;
+  double declination = 0.0;
+  command_options opts(
+      "magfx vectors: golden test vectors for RTL testbenches ($readmemh hex + manifest.json)\n"
+      "Scenarios: random, sweep, corners, replay, cordic-atan2, cordic-sincos, matvec, exhaustive\n"
+      "(docs/vectors.md describes every file). Options");
+  opts.spec(&a.spec, "pipeline spec: shipped name (default-16) or JSON file");
+  opts.add()("scenario", po::value(&a.scenario)->required(), "which inputs (see above)");
+  opts.count(&count,
+             "records (required for random, sweep, cordic-*, matvec; "
+             "others default to their own size)");
+  opts.seed(&a.seed, 1, "seed of the random records").out(&a.out, "output folder (created)");
+  opts.shard("i/n: write only part i (0-based) of n; parts concatenate to the set");
+  opts.add()("bits", po::value(&a.bits)->default_value(8),
+             "exhaustive: input width of the atan2 unit (2..12)")(
+      "calib", po::value(&a.calib), "calibration JSON (magfx calibrate); default: docs/vectors.md")(
+      "deviation", po::value(&a.deviation), "deviation JSON, A..E in degrees (with --calib)")(
+      "declination", po::value(&declination), "declination, degrees east (with --calib)")(
+      "in", po::value(&a.in),
+      "replay: magnetometer counts x y z per line (default: the shipped "
+      "sunsided full-sphere recording)")(
+      "accel", po::value(&a.accel), "replay: accelerometer counts x y z per line, one per sample")(
+      "no-rtl", "do not write the rtl-model cycle files");
+  std::vector<std::string> argv{"vectors"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  if (!opts.parse(argv)) return std::nullopt;
+  a.scenario = cli_value("scenario", a.scenario);
+  a.no_rtl = opts.has("no-rtl");
+  if (opts.has("declination")) a.declination = declination;
+  if (!count.empty()) a.count = whole_number("count", count);
+  const shard s = opts.get_shard();
+  a.shard_index = s.index;
+  a.shard_count = s.count;
+  a.command_line = "magfx vectors";
+  for (const auto& w : args) a.command_line += " " + w;
+  return a;
+}
+
+}  // namespace magfx::app
