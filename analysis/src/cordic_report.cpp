@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
+#include "appendf.hpp"
 #include "magfx/fixed/cordic_accuracy.hpp"
 #include "magfx/fixed/cordic_sizing.hpp"
 
@@ -69,18 +69,18 @@ void table_rows(std::ostream& os, int bits, const cordic_table_options& o) {
     const double bound = mf::cordic_atan2_error_bound_lsb(
         c.angle_bits, c.iterations, c.xy_guard_bits, c.angle_guard_bits, c.final_rounding,
         std::ldexp(1.0, bits - 2));
-    char line[400];
     const bool is_def = c.iterations == def.iterations && c.xy_guard_bits == def.xy_guard_bits &&
                         c.angle_guard_bits == def.angle_guard_bits;
-    std::snprintf(line, sizeof line,
-                  "| %d%s | %d | %d | %.4f | %.6f | %.4f | %.6f | %.4f | %.4f | %llu |\n",
-                  c.iterations, is_def ? " (default)" : "", c.xy_guard_bits, c.angle_guard_bits,
-                  big, big * deg, small, small * deg, r.merged_from(bits - 6).rms_lsb(), bound,
-                  static_cast<ull>(r.budget_violations));
+    std::string line;
+    appendf(line, "| %d%s | %d | %d | %.4f | %.6f | %.4f | %.6f | %.4f | %.4f | %llu |\n",
+            c.iterations, is_def ? " (default)" : "", c.xy_guard_bits, c.angle_guard_bits, big,
+            big * deg, small, small * deg, r.merged_from(bits - 6).rms_lsb(), bound,
+            static_cast<ull>(r.budget_violations));
     os << line;
     if (o.log) {
-      std::snprintf(line, sizeof line, "%d-bit n=%d G=%d Ga=%d done (%.1f s)", bits, c.iterations,
-                    c.xy_guard_bits, c.angle_guard_bits, r.seconds);
+      line.clear();
+      appendf(line, "%d-bit n=%d G=%d Ga=%d done (%.1f s)", bits, c.iterations, c.xy_guard_bits,
+              c.angle_guard_bits, r.seconds);
       o.log(line);
     }
   }
@@ -108,26 +108,19 @@ cordic_sweep_report cordic_sweep(
     if (progress) progress(done, total);
   });
   if (progress) progress(total, total);
-  char buf[256];
-  std::ostringstream os;
-  std::snprintf(buf, sizeof buf, "%llu pairs in %.1f s\n\n", static_cast<ull>(r.pairs), r.seconds);
-  os << buf << mf::format_octave_table(r, cfg.angle_bits) << "\n";
+  cordic_sweep_report rep{r.batch_mismatches == 0 && r.budget_violations == 0, ""};
+  appendf(rep.text, "%llu pairs in %.1f s\n\n", static_cast<ull>(r.pairs), r.seconds);
+  rep.text += mf::format_octave_table(r, cfg.angle_bits) + "\n";
   const auto all = r.merged_from(0);
-  std::snprintf(buf, sizeof buf, "all nonzero inputs: max %.4f LSB, RMS %.4f LSB\n",
-                all.max_abs_lsb, all.rms_lsb());
-  os << buf;
-  std::snprintf(buf, sizeof buf, "max error for |v| >= 2^%d: %.4f LSB; for |v| >= 2^%d: %.4f LSB\n",
-                n - 2, r.max_error_from(n - 2), n - 6, r.max_error_from(n - 6));
-  os << buf;
-  std::snprintf(buf, sizeof buf, "batch != scalar: %llu; error above the budget: %llu\n",
-                static_cast<ull>(r.batch_mismatches), static_cast<ull>(r.budget_violations));
-  os << buf;
-  cordic_sweep_report rep{r.batch_mismatches == 0 && r.budget_violations == 0, os.str()};
-  if (!rep.ok) {
-    std::snprintf(buf, sizeof buf, "first offending pair: y=%lld x=%lld\n",
-                  static_cast<long long>(r.first_bad_y), static_cast<long long>(r.first_bad_x));
-    rep.text += buf;
-  }
+  appendf(rep.text, "all nonzero inputs: max %.4f LSB, RMS %.4f LSB\n", all.max_abs_lsb,
+          all.rms_lsb());
+  appendf(rep.text, "max error for |v| >= 2^%d: %.4f LSB; for |v| >= 2^%d: %.4f LSB\n", n - 2,
+          r.max_error_from(n - 2), n - 6, r.max_error_from(n - 6));
+  appendf(rep.text, "batch != scalar: %llu; error above the budget: %llu\n",
+          static_cast<ull>(r.batch_mismatches), static_cast<ull>(r.budget_violations));
+  if (!rep.ok)
+    appendf(rep.text, "first offending pair: y=%lld x=%lld\n",
+            static_cast<long long>(r.first_bad_y), static_cast<long long>(r.first_bad_x));
   return rep;
 }
 

@@ -2,22 +2,12 @@
 #include "magfx/analysis/search_report.hpp"
 
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
+
+#include "appendf.hpp"
 
 namespace magfx::analysis {
 
 namespace {
-
-/// printf into `out`.
-[[gnu::format(printf, 2, 3)]] void appendf(std::string& out, const char* format, ...) {
-  char buf[512];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buf, sizeof buf, format, args);
-  va_end(args);
-  out += buf;
-}
 
 search_options options_of(const search_request& q) {
   search_options so;
