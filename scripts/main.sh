@@ -21,4 +21,4 @@ rm -rf "$out/vectors"
 "$magfx" replay --vectors "$out/vectors"
 echo
 echo "== magfx budget: default-16"
-"$magfx" budget --spec default-16 --samples 200000
+"$magfx" budget --spec default-16 --count 200000
