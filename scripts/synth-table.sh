@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Yosys synthesis of the generated Verilog of every shipped spec and architecture for the generic
 # gate library and the iCE40, ECP5 and Xilinx 7-series flows; writes the LUT / FF / carry / DSP
-# table into README.md between <!-- synth-table:begin --> and <!-- synth-table:end -->.
+# table into README.md between <!-- synth-table:begin --> and <!-- synth-table:end --> (the one
+# marker convention of generated sections, magfx::analysis::replace_marked_section).
 #
 #   scripts/synth-table.sh [BUILD_DIR]          # default build/release; needs target hdl_generate
 #   MAGFX_SYNTH_JOBS=2 MAGFX_SYNTH_SPECS="default-16" MAGFX_SYNTH_TARGETS="ice40" scripts/synth-table.sh

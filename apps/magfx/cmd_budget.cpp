@@ -61,9 +61,9 @@ int cmd_budget(int argc, char** argv) {
     if (!table) std::cout << mp::budget_run_text(e);
     ok = ok && mp::within_bound(e);
   }
-  if (table) std::cout << mp::budget_readme_table(runs);
-  if (table && !readme.empty())
-    mp::update_marked_section(readme, "budget-table", mp::budget_readme_table(runs));
+  const std::string readme_table = table ? mp::budget_readme_table(runs) : "";
+  std::cout << readme_table;
+  if (table && !readme.empty()) mp::update_marked_section(readme, "budget-table", readme_table);
   if (!json.empty()) mp::write_text_file(json, mp::budget_runs_json(runs));
   for (const auto& e : runs)
     if (!plot.empty())

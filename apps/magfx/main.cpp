@@ -35,7 +35,9 @@ std::span<const command> all_commands() {
 
 namespace {
 void print_usage() {
-  std::puts("usage: magfx <command> [options]   (magfx <command> --help for its options)\n");
+  std::puts(
+      "usage: magfx <command> [options]   (magfx <command> --help for its options)\n"
+      "       magfx --version\n");
   std::puts("commands:");
   for (const auto& c : magfx::app::all_commands())
     std::printf("  %-12.*s %.*s\n", static_cast<int>(c.name.size()), c.name.data(),
