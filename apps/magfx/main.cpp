@@ -35,7 +35,9 @@ std::span<const command> all_commands() {
 
 namespace {
 void print_usage() {
-  std::puts("usage: magfx <command> [options]   (magfx <command> --help for its options)\n");
+  std::puts(
+      "usage: magfx <command> [options]   (magfx <command> --help for its options)\n"
+      "       magfx --version\n");
   std::puts("commands:");
   for (const auto& c : magfx::app::all_commands())
     std::printf("  %-12.*s %.*s\n", static_cast<int>(c.name.size()), c.name.data(),
@@ -48,8 +50,10 @@ int main(int argc, char** argv) {
     print_usage();
     return argc < 2 ? 2 : 0;
   }
+  // `magfx --version` is the version command.
+  const std::string_view name = std::strcmp(argv[1], "--version") == 0 ? "version" : argv[1];
   for (const auto& c : magfx::app::all_commands()) {
-    if (c.name == argv[1]) {
+    if (c.name == name) {
       try {
         return c.run(argc - 1, argv + 1);
       } catch (const std::exception& e) {
