@@ -46,14 +46,65 @@ constexpr std::optional<overflow> parse_overflow(std::string_view text) noexcept
   return std::nullopt;
 }
 
+namespace detail {
+
+// The range and fitting rules below are written once, for a signed integer type S (i128, or
+// std::int64_t in the hot paths) and its unsigned twin U; every limit of a width of at most
+// 63 bits fits both.
+
+/// Smallest raw value of a `width`-bit integer in S: -2^(width-1) or 0.
+template <class S, class U>
+constexpr S min_raw_in(int width, bool is_signed) noexcept {
+  return is_signed ? static_cast<S>(U{0} - (U{1} << (width - 1))) : S{0};
+}
+
+/// Largest raw value of a `width`-bit integer in S: 2^(width-1) - 1 or 2^width - 1.
+template <class S, class U>
+constexpr S max_raw_in(int width, bool is_signed) noexcept {
+  return static_cast<S>((U{1} << (is_signed ? width - 1 : width)) - U{1});
+}
+
+/// Two's complement wrap of v to `width` bits: mask through unsigned, then sign-extend by
+/// (u ^ s) - s with s the sign bit, so no signed overflow occurs.
+template <class S, class U>
+[[gnu::always_inline]] constexpr S wrap_in(S v, int width, bool is_signed) noexcept {
+  const U u = static_cast<U>(v) & ((U{1} << width) - U{1});
+  if (!is_signed) return static_cast<S>(u);
+  const U sign = U{1} << (width - 1);
+  return static_cast<S>(u ^ sign) - static_cast<S>(sign);
+}
+
+/// fit_to_width in S arithmetic (see there).
+template <class S, class U>
+[[gnu::always_inline]] constexpr std::int64_t fit_in(S v, int width, bool is_signed,
+                                                     overflow mode) noexcept {
+  const int w = width < 1 ? 1 : (width > 63 ? 63 : width);
+  const S lo = min_raw_in<S, U>(w, is_signed);
+  const S hi = max_raw_in<S, U>(w, is_signed);
+  switch (mode) {
+    case overflow::wrap:
+      return static_cast<std::int64_t>(wrap_in<S, U>(v, w, is_signed));
+    case overflow::saturate:
+      break;
+    case overflow::saturate_to_zero:
+      return static_cast<std::int64_t>((v < lo || v > hi) ? S{0} : v);
+    case overflow::saturate_symmetric:
+      if (is_signed) return static_cast<std::int64_t>(v > hi ? hi : (v < -hi ? -hi : v));
+      break;
+  }
+  return static_cast<std::int64_t>(v < lo ? lo : (v > hi ? hi : v));
+}
+
+}  // namespace detail
+
 /// Smallest raw value of a `width`-bit integer (1 <= width <= 127): -2^(width-1) or 0.
 constexpr i128 min_raw_of(int width, bool is_signed) noexcept {
-  return is_signed ? -(i128{1} << (width - 1)) : i128{0};
+  return detail::min_raw_in<i128, u128>(width, is_signed);
 }
 
 /// Largest raw value of a `width`-bit integer (1 <= width <= 127): 2^(width-1) - 1 or 2^width - 1.
 constexpr i128 max_raw_of(int width, bool is_signed) noexcept {
-  return is_signed ? (i128{1} << (width - 1)) - 1 : (i128{1} << width) - 1;
+  return detail::max_raw_in<i128, u128>(width, is_signed);
 }
 
 /// True if v is representable in `width` bits.
@@ -61,69 +112,24 @@ constexpr bool fits_width(i128 v, int width, bool is_signed) noexcept {
   return v >= min_raw_of(width, is_signed) && v <= max_raw_of(width, is_signed);
 }
 
-/// Two's complement wrap of v to `width` bits: mask through unsigned, then sign-extend by
-/// (u ^ s) - s with s the sign bit, so no signed overflow occurs.
+/// Two's complement wrap of v to `width` bits (1 <= width <= 127).
 constexpr i128 wrap_to_width(i128 v, int width, bool is_signed) noexcept {
-  const u128 mask = (u128{1} << width) - 1U;
-  const u128 u = static_cast<u128>(v) & mask;
-  if (!is_signed) return static_cast<i128>(u);
-  const u128 sign = u128{1} << (width - 1);
-  return static_cast<i128>(u ^ sign) - static_cast<i128>(sign);
+  return detail::wrap_in<i128, u128>(v, width, is_signed);
 }
 
 /// Fit v into `width` bits (1..63; signed two's complement or unsigned) by `mode`. In-range
 /// values are returned unchanged (except the signed minimum under saturate_symmetric, which
 /// becomes -max). Out-of-range width is clamped to 1..63, never UB.
 constexpr std::int64_t fit_to_width(i128 v, int width, bool is_signed, overflow mode) noexcept {
-  if (width < 1) width = 1;
-  if (width > 63) width = 63;
-  const i128 lo = min_raw_of(width, is_signed);
-  const i128 hi = max_raw_of(width, is_signed);
-  switch (mode) {
-    case overflow::wrap:
-      return static_cast<std::int64_t>(wrap_to_width(v, width, is_signed));
-    case overflow::saturate:
-      break;
-    case overflow::saturate_to_zero:
-      return (v < lo || v > hi) ? 0 : static_cast<std::int64_t>(v);
-    case overflow::saturate_symmetric:
-      if (is_signed) {
-        if (v > hi) return static_cast<std::int64_t>(hi);
-        if (v < -hi) return static_cast<std::int64_t>(-hi);
-        return static_cast<std::int64_t>(v);
-      }
-      break;
-  }
-  if (v < lo) return static_cast<std::int64_t>(lo);
-  if (v > hi) return static_cast<std::int64_t>(hi);
-  return static_cast<std::int64_t>(v);
+  return detail::fit_in<i128, u128>(v, width, is_signed, mode);
 }
 
-/// fit_to_width for a 64-bit v, in 64-bit arithmetic: the same limits and modes (every limit of a
-/// 1..63-bit width fits int64). Always inlined: it is the tail of every hot requantisation.
+/// fit_to_width for a 64-bit v, the same rule in 64-bit arithmetic. Always inlined: it is the
+/// tail of every hot requantisation.
 [[gnu::always_inline]] constexpr std::int64_t fit_to_width64(std::int64_t v, int width,
                                                              bool is_signed,
                                                              overflow mode) noexcept {
-  const int w = width < 1 ? 1 : (width > 63 ? 63 : width);
-  const std::int64_t lo = is_signed ? -(std::int64_t{1} << (w - 1)) : 0;
-  const std::int64_t hi = is_signed ? (std::int64_t{1} << (w - 1)) - 1
-                                    : static_cast<std::int64_t>((std::uint64_t{1} << w) - 1U);
-  switch (mode) {
-    case overflow::wrap: {
-      const std::uint64_t u = static_cast<std::uint64_t>(v) & ((std::uint64_t{1} << w) - 1U);
-      if (!is_signed) return static_cast<std::int64_t>(u);
-      const std::uint64_t sign = std::uint64_t{1} << (w - 1);
-      return static_cast<std::int64_t>(u ^ sign) - static_cast<std::int64_t>(sign);
-    }
-    case overflow::saturate:
-      break;
-    case overflow::saturate_to_zero:
-      return (v < lo || v > hi) ? 0 : v;
-    case overflow::saturate_symmetric:
-      if (is_signed) return v > hi ? hi : (v < -hi ? -hi : v);
-      break;
-  }
-  return v < lo ? lo : (v > hi ? hi : v);
+  return detail::fit_in<std::int64_t, std::uint64_t>(v, width, is_signed, mode);
 }
 
 /// Same as fit_to_width(v, width, is_signed, O) with the mode fixed at compile time.

@@ -106,9 +106,28 @@ constexpr i128 shift_right_any(i128 v, int shift, rounding mode) noexcept {
 }  // namespace detail
 
 namespace detail {
-/// requantize() beyond its 64-bit fast path: 128-bit values, left shifts, telemetry.
+
+/// requantize() of a 64-bit value whose shift = raw_frac - to.frac lies in [0, 63): the one
+/// 64-bit form of the rule, requantize()'s fast path, and the whole of it for callers that checked
+/// the shift once per configuration (the pipeline's int64 stages). Same result as the 128-bit
+/// path: shift_right's 64-bit and 128-bit forms agree on every value.
+[[gnu::always_inline]] constexpr std::int64_t requantize_int64(std::int64_t raw, int shift,
+                                                               const qformat& to,
+                                                               overflow_site* site) noexcept {
+  const std::int64_t v = shift > 0 ? shift_right(raw, shift, to.round) : raw;
+  if (site != nullptr) site->observe(v, to.width, to.is_signed, to.ovf);
+  return fit_to_width64(v, to.width, to.is_signed, to.ovf);
+}
+
+/// True if requantize() may take requantize_int64: the shift is in [0, 63).
+constexpr bool int64_shift(int shift) noexcept {
+  return shift >= 0 && shift < 63;
+}
+
+/// requantize() beyond its 64-bit fast path: 128-bit values, long shifts, left shifts.
 constexpr std::int64_t requantize_general(i128 raw, int raw_frac, const qformat& to,
                                           overflow_site* site) noexcept;
+
 }  // namespace detail
 
 /// Requantise `raw` (a value raw * 2^-raw_frac) into format `to`: shift by raw_frac - to.frac with
@@ -118,14 +137,10 @@ constexpr std::int64_t requantize_general(i128 raw, int raw_frac, const qformat&
                                                          overflow_site* site = nullptr) noexcept {
   const int shift = raw_frac - to.frac;
   // 64-bit fast path, inlined (the formats are often constants, and then it folds to a few
-  // instructions); same result: shift_right's 64-bit and 128-bit forms agree on every value.
-  if (site == nullptr && shift >= 0 && shift < 63 &&
-      raw >= std::numeric_limits<std::int64_t>::min() &&
-      raw <= std::numeric_limits<std::int64_t>::max()) {
-    const auto r64 = static_cast<std::int64_t>(raw);
-    return fit_to_width64(shift > 0 ? shift_right(r64, shift, to.round) : r64, to.width,
-                          to.is_signed, to.ovf);
-  }
+  // instructions).
+  if (detail::int64_shift(shift) && raw >= std::numeric_limits<std::int64_t>::min() &&
+      raw <= std::numeric_limits<std::int64_t>::max())
+    return detail::requantize_int64(static_cast<std::int64_t>(raw), shift, to, site);
   return detail::requantize_general(raw, raw_frac, to, site);
 }
 
@@ -133,10 +148,7 @@ constexpr std::int64_t detail::requantize_general(i128 raw, int raw_frac, const 
                                                   overflow_site* site) noexcept {
   const int shift = raw_frac - to.frac;
   i128 v = raw;
-  if (shift > 0 && shift < 63 && raw >= INT64_MIN && raw <= INT64_MAX) {
-    // Common case on 64-bit registers: the same rounding rule, cheaper instructions.
-    v = shift_right(static_cast<std::int64_t>(raw), shift, to.round);
-  } else if (shift > 0) {
+  if (shift > 0) {
     v = detail::shift_right_any(raw, shift, to.round);
   } else if (shift < 0) {
     bool exact = true;
