@@ -167,20 +167,39 @@ class heading_pipeline {
   std::optional<cordic_rotate> pitch_rotate_, roll_rotate_;  // cordic_rotation
   std::optional<cordic_rotate> deviation_sincos_;
   std::shared_ptr<const sincos_table> tilt_table_, deviation_table_;
-  /// int64 forms of the multiply-accumulate stages, chosen once from the spec's widths: each
-  /// flag holds when every exact intermediate of that stage fits 63 bits for every input.
+  /// Accumulator of each multiply-accumulate stage, chosen once from the spec's widths: true
+  /// selects std::int64_t (every exact intermediate of that stage fits 63 bits for every input),
+  /// false i128. Each stage is one template over the accumulator (calibrate_in, ...).
   struct int64_plan {
     bool calibrate = false, tilt = false, correct = false;
-    int cal_shift = 0, prod_shift = 0, x_shift = 0, y_shift = 0, dev_shift = 0;
-    std::int64_t align_product = 1, align_trig = 1;  // 2^(f - pf), 2^(f - tf) in tilt_level
   } plan_;
+  // Construction steps, in order.
+  void build_calibration();
+  void check_constants() const;
+  void build_cordic_units(const pipeline_options& options);
+  void choose_accumulators() noexcept;
+  // The multiply-accumulate stages in accumulator type Acc (std::int64_t or i128).
+  template <class Acc>
+  void calibrate_in(pipeline_stages& st) const noexcept;
+  template <class Acc>
+  void tilt_products_in(pipeline_stages& st) const noexcept;
+  template <class Acc>
+  void tilt_level_in(pipeline_stages& st) const noexcept;
+  template <class Acc>
+  void correct_sum_in(pipeline_stages& st, const cordic_vec2& t1,
+                      const cordic_vec2& t2) const noexcept;
   [[nodiscard]] cordic_vec2 tilt_trig(std::uint64_t angle) const noexcept {
     return tilt_table_ ? (*tilt_table_)(angle) : tilt_sincos_->sincos(angle);
   }
   [[nodiscard]] cordic_vec2 deviation_trig(std::uint64_t angle) const noexcept {
     return deviation_table_ ? (*deviation_table_)(angle) : deviation_sincos_->sincos(angle);
   }
+  // run_batch's steps over one block of n <= detail::pipeline_batch_block samples.
   void run_block(const pipeline_input* in, pipeline_stages* out, std::size_t n) const;
+  void check_block(const pipeline_input* in, std::size_t n) const;
+  void tilt_block(pipeline_stages* out, std::size_t n) const;
+  void heading_block(pipeline_stages* out, std::size_t n) const;
+  void correct_block(pipeline_stages* out, std::size_t n) const;
   /// st = {} as a copy of a zero constant: GCC turns the value-initialisation of this 184-byte
   /// struct into `rep stos`, which cost a tenth of the whole pipeline; the copy is plain stores.
   static void clear(pipeline_stages& st) noexcept {

@@ -77,42 +77,121 @@ inline void atan2_iterate_states(const cordic_atan2& u, cordic_atan2_state* st,
   }
 }
 
+/// (c[k], s[k]) = (cos, sin) of a[k] for k < a.size(): table lookups in one tight loop (their
+/// cache misses overlap), or the unit's lanes when there is no table.
+inline void sincos_block(const cordic_rotate& u, const sincos_table* t,
+                         std::span<const std::uint64_t> a, std::span<std::int64_t> c,
+                         std::span<std::int64_t> s) {
+  if (t == nullptr) return u.sincos_batch(a, c, s);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const cordic_vec2 v = (*t)(a[k]);
+    c[k] = v.x;
+    s[k] = v.y;
+  }
+}
+
+/// Lowest and highest value of the given fields over samples in[0..n).
+template <class Fields>
+inline std::array<std::int64_t, 2> block_range(const pipeline_input* in, std::size_t n,
+                                               Fields fields) {
+  std::int64_t lo = 0, hi = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    fields(in[k], [&](std::int64_t v) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    });
+  return {lo, hi};
+}
+
+/// True if [lo, hi] lies inside the signed `bits`-bit range.
+inline bool fits_signed(const std::array<std::int64_t, 2>& range, int bits) noexcept {
+  const std::int64_t lim = std::int64_t{1} << (bits - 1);
+  return range[0] >= -lim && range[1] < lim;
+}
+
 }  // namespace detail
+
+inline void heading_pipeline::check_block(const pipeline_input* in, std::size_t n) const {
+  // Input ranges once per block (a min/max pass); on a failure, check_input in sample order
+  // throws run()'s error for the first offending sample.
+  const pipeline_spec& s = spec_;
+  const auto mag = detail::block_range(in, n, [&](const pipeline_input& x, auto&& see) {
+    for (int sn = 0; sn < s.sensors; ++sn)
+      for (const std::int64_t v : x.mag[static_cast<std::size_t>(sn)]) see(v);
+  });
+  bool ok = detail::fits_signed(mag, s.mag_bits);
+  if (s.attitude == attitude_source::angles) {
+    std::uint64_t amax = 0;
+    for (std::size_t k = 0; k < n; ++k) amax = std::max({amax, in[k].pitch, in[k].roll});
+    ok = ok && amax < (std::uint64_t{1} << s.attitude_bits);
+  } else {
+    const auto accel = detail::block_range(in, n, [](const pipeline_input& x, auto&& see) {
+      for (const std::int64_t v : x.accel) see(v);
+    });
+    ok = ok && detail::fits_signed(accel, s.accel_bits);
+  }
+  if (!ok)
+    for (std::size_t k = 0; k < n; ++k) check_input(in[k]);
+}
+
+inline void heading_pipeline::tilt_block(pipeline_stages* out, std::size_t n) const {
+  if (spec_.tilt == tilt_form::cordic_rotation) {
+    for (std::size_t k = 0; k < n; ++k) tilt(out[k]);
+    return;
+  }
+  constexpr std::size_t B = detail::pipeline_batch_block;
+  std::array<std::uint64_t, B> pitch, roll;
+  std::array<std::int64_t, B> cp, sp, cr, sr;
+  for (std::size_t k = 0; k < n; ++k) {
+    pitch[k] = out[k].pitch;
+    roll[k] = out[k].roll;
+  }
+  const auto upto = [n](auto& a) { return std::span(a.data(), n); };
+  detail::sincos_block(*tilt_sincos_, tilt_table_.get(), upto(pitch), upto(cp), upto(sp));
+  detail::sincos_block(*tilt_sincos_, tilt_table_.get(), upto(roll), upto(cr), upto(sr));
+  for (std::size_t k = 0; k < n; ++k) {
+    pipeline_stages& st = out[k];
+    st.cos_pitch = cp[k];
+    st.sin_pitch = sp[k];
+    st.cos_roll = cr[k];
+    st.sin_roll = sr[k];
+    tilt_products(st);
+    tilt_level(st);
+  }
+}
+
+inline void heading_pipeline::heading_block(pipeline_stages* out, std::size_t n) const {
+  // heading(): pre_rotate and finish scalar, the micro-rotations in lanes.
+  std::array<cordic_atan2_state, detail::pipeline_batch_block> hs;
+  for (std::size_t k = 0; k < n; ++k)
+    hs[k] = heading_atan2_.pre_rotate(out[k].level_y, out[k].level_x);
+  detail::atan2_iterate_states(heading_atan2_, hs.data(), n);
+  for (std::size_t k = 0; k < n; ++k)
+    out[k].magnetic_heading = negate_angle(heading_atan2_.finish(hs[k]).angle, spec_.heading_bits);
+}
+
+inline void heading_pipeline::correct_block(pipeline_stages* out, std::size_t n) const {
+  if (!spec_.deviation) {
+    for (std::size_t k = 0; k < n; ++k) correct(out[k]);
+    return;
+  }
+  constexpr std::size_t B = detail::pipeline_batch_block;
+  std::array<std::uint64_t, B> a1, a2;
+  std::array<std::int64_t, B> c1, s1, c2, s2;
+  for (std::size_t k = 0; k < n; ++k) {
+    a1[k] = out[k].magnetic_heading;
+    a2[k] = wrap_angle(static_cast<std::int64_t>(out[k].magnetic_heading << 1), spec_.heading_bits);
+  }
+  const auto upto = [n](auto& a) { return std::span(a.data(), n); };
+  detail::sincos_block(*deviation_sincos_, deviation_table_.get(), upto(a1), upto(c1), upto(s1));
+  detail::sincos_block(*deviation_sincos_, deviation_table_.get(), upto(a2), upto(c2), upto(s2));
+  for (std::size_t k = 0; k < n; ++k)
+    correct_sum(out[k], cordic_vec2{c1[k], s1[k]}, cordic_vec2{c2[k], s2[k]});
+}
 
 inline void heading_pipeline::run_block(const pipeline_input* in, pipeline_stages* out,
                                         std::size_t n) const {
-  constexpr std::size_t B = detail::pipeline_batch_block;
-  const pipeline_spec& s = spec_;
-  // Input ranges once per block (a min/max pass); on a failure, check_input in sample order
-  // throws run()'s error for the first offending sample.
-  {
-    std::int64_t lo = 0, hi = 0;
-    std::uint64_t amax = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      for (int sn = 0; sn < s.sensors; ++sn)
-        for (const std::int64_t v : in[k].mag[static_cast<std::size_t>(sn)]) {
-          lo = std::min(lo, v);
-          hi = std::max(hi, v);
-        }
-      if (s.attitude == attitude_source::angles) amax = std::max({amax, in[k].pitch, in[k].roll});
-    }
-    bool bad =
-        lo < -(std::int64_t{1} << (s.mag_bits - 1)) || hi >= (std::int64_t{1} << (s.mag_bits - 1));
-    if (s.attitude == attitude_source::angles) {
-      bad = bad || amax >= (std::uint64_t{1} << s.attitude_bits);
-    } else {
-      std::int64_t alo = 0, ahi = 0;
-      for (std::size_t k = 0; k < n; ++k)
-        for (const std::int64_t v : in[k].accel) {
-          alo = std::min(alo, v);
-          ahi = std::max(ahi, v);
-        }
-      bad = bad || alo < -(std::int64_t{1} << (s.accel_bits - 1)) ||
-            ahi >= (std::int64_t{1} << (s.accel_bits - 1));
-    }
-    if (bad)
-      for (std::size_t k = 0; k < n; ++k) check_input(in[k]);
-  }
+  check_block(in, n);
   for (std::size_t k = 0; k < n; ++k) {
     pipeline_stages& st = out[k];
     clear(st);
@@ -120,61 +199,9 @@ inline void heading_pipeline::run_block(const pipeline_input* in, pipeline_stage
     calibrate(st);
     attitude(in[k], st);
   }
-  std::array<std::uint64_t, B> a1, a2;
-  std::array<std::int64_t, B> c1, s1, c2, s2;
-  const auto span_u = [n](std::array<std::uint64_t, B>& a) { return std::span(a.data(), n); };
-  const auto span_i = [n](std::array<std::int64_t, B>& a) { return std::span(a.data(), n); };
-  // (cos, sin) of a block of angles: table lookups in one tight loop (their cache misses
-  // overlap), or the unit's lanes.
-  const auto sincos_block = [&](const cordic_rotate& u, const sincos_table* t,
-                                std::array<std::uint64_t, B>& a, std::array<std::int64_t, B>& c,
-                                std::array<std::int64_t, B>& sn) {
-    if (t == nullptr) return u.sincos_batch(span_u(a), span_i(c), span_i(sn));
-    for (std::size_t k = 0; k < n; ++k) {
-      const cordic_vec2 v = (*t)(a[k]);
-      c[k] = v.x;
-      sn[k] = v.y;
-    }
-  };
-  if (s.tilt == tilt_form::cordic_rotation) {
-    for (std::size_t k = 0; k < n; ++k) tilt(out[k]);
-  } else {
-    for (std::size_t k = 0; k < n; ++k) {
-      a1[k] = out[k].pitch;
-      a2[k] = out[k].roll;
-    }
-    sincos_block(*tilt_sincos_, tilt_table_.get(), a1, c1, s1);
-    sincos_block(*tilt_sincos_, tilt_table_.get(), a2, c2, s2);
-    for (std::size_t k = 0; k < n; ++k) {
-      pipeline_stages& st = out[k];
-      st.cos_pitch = c1[k];
-      st.sin_pitch = s1[k];
-      st.cos_roll = c2[k];
-      st.sin_roll = s2[k];
-      tilt_products(st);
-      tilt_level(st);
-    }
-  }
-  // heading(): pre_rotate and finish scalar, the micro-rotations in lanes.
-  std::array<cordic_atan2_state, B> hs;
-  for (std::size_t k = 0; k < n; ++k)
-    hs[k] = heading_atan2_.pre_rotate(out[k].level_y, out[k].level_x);
-  detail::atan2_iterate_states(heading_atan2_, hs.data(), n);
-  const int w = s.heading_bits;
-  for (std::size_t k = 0; k < n; ++k)
-    out[k].magnetic_heading = negate_angle(heading_atan2_.finish(hs[k]).angle, w);
-  if (!s.deviation) {
-    for (std::size_t k = 0; k < n; ++k) correct(out[k]);
-    return;
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    a1[k] = out[k].magnetic_heading;
-    a2[k] = wrap_angle(static_cast<std::int64_t>(out[k].magnetic_heading << 1), w);
-  }
-  sincos_block(*deviation_sincos_, deviation_table_.get(), a1, c1, s1);
-  sincos_block(*deviation_sincos_, deviation_table_.get(), a2, c2, s2);
-  for (std::size_t k = 0; k < n; ++k)
-    correct_sum(out[k], cordic_vec2{c1[k], s1[k]}, cordic_vec2{c2[k], s2[k]});
+  tilt_block(out, n);
+  heading_block(out, n);
+  correct_block(out, n);
 }
 
 inline void heading_pipeline::run_batch(std::span<const pipeline_input> in,

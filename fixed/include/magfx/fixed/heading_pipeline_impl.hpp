@@ -54,18 +54,15 @@ inline const pipeline_spec& validated(const pipeline_spec& s) {
   return s;
 }
 
-/// requantize(raw, raw_frac, to, site) with shift = raw_frac - to.frac in [0, 63): the same
-/// rounding, telemetry observation and fit, in 64-bit arithmetic.
-[[gnu::always_inline]] constexpr std::int64_t rq64(std::int64_t raw, int shift, const qformat& to,
-                                                   overflow_site* site) noexcept {
-  const std::int64_t v = shift > 0 ? shift_right(raw, shift, to.round) : raw;
-  if (site != nullptr) site->observe(v, to.width, to.is_signed, to.ovf);
-  return fit_to_width64(v, to.width, to.is_signed, to.ovf);
-}
-
-/// True if a shift of a requantisation may take the 64-bit path.
-constexpr bool shift64(int shift) noexcept {
-  return shift >= 0 && shift < 63;
+/// requantize for an accumulator of type Acc: an int64 one takes the 64-bit form directly (the
+/// pipeline's plan checked its shift once), an i128 one the general requantize.
+template <class Acc>
+[[gnu::always_inline]] constexpr std::int64_t requantize_acc(Acc v, int raw_frac, const qformat& to,
+                                                             overflow_site* site) noexcept {
+  if constexpr (is_int64_accumulator<Acc>)
+    return requantize_int64(v, raw_frac - to.frac, to, site);
+  else
+    return requantize(v, raw_frac, to, site);
 }
 
 }  // namespace detail
@@ -77,6 +74,13 @@ inline heading_pipeline::heading_pipeline(const pipeline_spec& spec,
       k_(constants),
       heading_atan2_(detail::atan2_config(spec.heading_cordic, spec.level.width, spec.heading_bits,
                                           spec.heading_rounding, false)) {
+  build_calibration();
+  check_constants();
+  build_cordic_units(options);
+  choose_accumulators();
+}
+
+inline void heading_pipeline::build_calibration() {
   const pipeline_spec& s = spec_;
   // The centred field is exact: one bit more than the wider of the shifted reading and the offset.
   centred_fmt_ = {std::max(s.mag_bits + s.offset.frac, s.offset.width) + 1, s.offset.frac, true,
@@ -85,7 +89,10 @@ inline heading_pipeline::heading_pipeline(const pipeline_spec& spec,
   if (s.sensors == 2) ++mac_.a.frac;  // averaging two sensors: coefficients weigh one half each
   if (const std::string e = mac_.validate(3 * s.sensors); !e.empty())
     throw spec_error("matrix: " + e);
+}
 
+inline void heading_pipeline::check_constants() const {
+  const pipeline_spec& s = spec_;
   for (int n = 0; n < s.sensors; ++n) {
     const auto& sc = k_.sensor[static_cast<std::size_t>(n)];
     const std::string p = "sensor[" + std::to_string(n) + "].";
@@ -94,14 +101,18 @@ inline heading_pipeline::heading_pipeline(const pipeline_spec& spec,
     for (std::size_t i = 0; i < 9; ++i)
       detail::check_constant(p + "matrix[" + std::to_string(i) + "]", sc.matrix[i], s.matrix);
   }
-  if (s.deviation) {
-    for (std::size_t i = 0; i < 5; ++i)
-      detail::check_constant(std::string("deviation.") + "ABCDE"[i], k_.deviation[i],
-                             s.deviation_coef);
-    detail::check_constant("declination", k_.declination, s.deviation_coef);
+  if (!s.deviation) return;
+  for (std::size_t i = 0; i < 5; ++i)
+    detail::check_constant(std::string("deviation.") + "ABCDE"[i], k_.deviation[i],
+                           s.deviation_coef);
+  detail::check_constant("declination", k_.declination, s.deviation_coef);
+}
+
+inline void heading_pipeline::build_cordic_units(const pipeline_options& options) {
+  const pipeline_spec& s = spec_;
+  if (s.deviation)
     deviation_sincos_.emplace(detail::rotate_config(s.deviation_cordic, s.deviation_trig.width,
                                                     s.heading_bits, s.deviation_trig.round));
-  }
   if (s.attitude == attitude_source::accelerometer) {
     // pitch = atan2(a_x, -a_z): -a_z needs one more bit; roll = atan2(-a_y, r) with
     // r = |(a_x, -a_z)| < 2^(accel_bits + 1/2), so two more bits.
@@ -124,27 +135,25 @@ inline heading_pipeline::heading_pipeline(const pipeline_spec& spec,
     if (deviation_sincos_ && sincos_table::fits(deviation_sincos_->config()))
       deviation_table_ = sincos_table::shared(*deviation_sincos_);
   }
+}
 
-  // int64 plan. Matrix: the exact accumulator width bounds every sum. Tilt: |c| < 2^(cw-1),
-  // |trig| < 2^(tw-1), |product| < 2^(pw-1), so each aligned sum stays below 2^62. Deviation:
-  // |sum| < 5 2^(coef.width + dtrig.width - 2).
-  using detail::shift64;
-  plan_.cal_shift = mac_.acc_frac() - s.calibrated.frac;
-  plan_.calibrate = !mac_.acc.round_products && mac_.acc.acc_width == 0 &&
-                    mac_.full_acc_width(3 * s.sensors) <= 63 && shift64(plan_.cal_shift);
+inline void heading_pipeline::choose_accumulators() noexcept {
+  // A stage takes the int64 accumulator when every exact intermediate fits 63 bits for every
+  // input and each of its requantisation shifts lies in [0, 63). Matrix: the exact accumulator
+  // width bounds every sum. Tilt: |c| < 2^(cw-1), |trig| < 2^(tw-1), |product| < 2^(pw-1), so
+  // each aligned sum stays below 2^62. Deviation: |sum| < 5 2^(coef.width + dtrig.width - 2).
+  const pipeline_spec& s = spec_;
+  using detail::int64_shift;
+  plan_.calibrate =
+      mac_.exact_in_int64(3 * s.sensors) && int64_shift(mac_.acc_frac() - s.calibrated.frac);
   const int tf = s.trig.frac, pf = s.trig_product.frac, cf = s.calibrated.frac;
   const int f = std::max(tf, pf);
   const int cw = s.calibrated.width, tw = s.trig.width, pw = s.trig_product.width;
-  plan_.prod_shift = 2 * tf - pf;
-  plan_.x_shift = cf + tf - s.level.frac;
-  plan_.y_shift = cf + f - s.level.frac;
-  plan_.align_product = std::int64_t{1} << (f - pf);
-  plan_.align_trig = std::int64_t{1} << (f - tf);
   plan_.tilt = 2 * tw <= 63 && cw + tw <= 63 && cw + std::max(pw + f - pf, tw + f - tf) <= 63 &&
-               shift64(plan_.prod_shift) && shift64(plan_.x_shift) && shift64(plan_.y_shift);
-  plan_.dev_shift = s.deviation_coef.frac + s.deviation_trig.frac;
-  plan_.correct =
-      s.deviation_coef.width + s.deviation_trig.width + 1 <= 63 && shift64(plan_.dev_shift);
+               int64_shift(2 * tf - pf) && int64_shift(cf + tf - s.level.frac) &&
+               int64_shift(cf + f - s.level.frac);
+  plan_.correct = s.deviation_coef.width + s.deviation_trig.width + 1 <= 63 &&
+                  int64_shift(s.deviation_coef.frac + s.deviation_trig.frac);
 }
 
 inline void heading_pipeline::attach_telemetry(overflow_telemetry* t) {
@@ -187,31 +196,27 @@ inline void heading_pipeline::centre(const pipeline_input& in, pipeline_stages& 
 }
 
 inline void heading_pipeline::calibrate(pipeline_stages& st) const noexcept {
-  const auto& m0 = k_.sensor[0].matrix;
-  if (plan_.calibrate) {
-    for (std::size_t j = 0; j < 3; ++j) {
-      std::int64_t acc = 0;
-      for (std::size_t sn = 0; sn < static_cast<std::size_t>(spec_.sensors); ++sn) {
-        const auto& m = k_.sensor[sn].matrix;
-        for (std::size_t i = 0; i < 3; ++i) acc += m[3 * j + i] * st.centred[sn][i];
-      }
-      st.calibrated[j] = detail::rq64(acc, plan_.cal_shift, spec_.calibrated, sites_.calibrated);
-    }
-    return;
-  }
-  if (spec_.sensors == 1) {
-    for (std::size_t j = 0; j < 3; ++j)
-      st.calibrated[j] =
-          dot(m0.data() + 3 * j, 1, st.centred[0].data(), 1, 3, mac_, sites_.calibrated);
-    return;
-  }
-  const auto& m1 = k_.sensor[1].matrix;
+  if (plan_.calibrate)
+    calibrate_in<std::int64_t>(st);
+  else
+    calibrate_in<i128>(st);
+}
+
+template <class Acc>
+inline void heading_pipeline::calibrate_in(pipeline_stages& st) const noexcept {
+  // c_j = rq(sum over sensors and axes of MR_ji d_i), the products in sensor-major order (the
+  // order matters to a narrow accumulator).
+  const auto sensors = static_cast<std::size_t>(spec_.sensors);
+  const int acc_frac = mac_.acc_frac();
   for (std::size_t j = 0; j < 3; ++j) {
-    const std::array<std::int64_t, 6> a{m0[3 * j], m0[3 * j + 1], m0[3 * j + 2],
-                                        m1[3 * j], m1[3 * j + 1], m1[3 * j + 2]};
-    const std::array<std::int64_t, 6> b{st.centred[0][0], st.centred[0][1], st.centred[0][2],
-                                        st.centred[1][0], st.centred[1][1], st.centred[1][2]};
-    st.calibrated[j] = dot(a.data(), 1, b.data(), 1, 6, mac_, sites_.calibrated);
+    Acc acc = 0;
+    for (std::size_t sn = 0; sn < sensors; ++sn) {
+      const auto& m = k_.sensor[sn].matrix;
+      for (std::size_t i = 0; i < 3; ++i)
+        acc =
+            mac_accumulate<Acc>(acc, mac_product<Acc>(m[3 * j + i], st.centred[sn][i], mac_), mac_);
+    }
+    st.calibrated[j] = detail::requantize_acc(acc, acc_frac, mac_.out, sites_.calibrated);
   }
 }
 
@@ -257,44 +262,41 @@ inline void heading_pipeline::tilt_level_rotated(pipeline_stages& st, const cord
 }
 
 inline void heading_pipeline::tilt_products(pipeline_stages& st) const noexcept {
-  if (plan_.tilt) {
-    st.sin_roll_sin_pitch = detail::rq64(st.sin_roll * st.sin_pitch, plan_.prod_shift,
-                                         spec_.trig_product, sites_.trig_product);
-    st.sin_roll_cos_pitch = detail::rq64(st.sin_roll * st.cos_pitch, plan_.prod_shift,
-                                         spec_.trig_product, sites_.trig_product);
-    return;
-  }
-  const int tf = spec_.trig.frac;
-  st.sin_roll_sin_pitch = requantize(static_cast<i128>(st.sin_roll) * st.sin_pitch, 2 * tf,
-                                     spec_.trig_product, sites_.trig_product);
-  st.sin_roll_cos_pitch = requantize(static_cast<i128>(st.sin_roll) * st.cos_pitch, 2 * tf,
-                                     spec_.trig_product, sites_.trig_product);
+  if (plan_.tilt)
+    tilt_products_in<std::int64_t>(st);
+  else
+    tilt_products_in<i128>(st);
+}
+
+template <class Acc>
+inline void heading_pipeline::tilt_products_in(pipeline_stages& st) const noexcept {
+  const int tf2 = 2 * spec_.trig.frac;
+  st.sin_roll_sin_pitch = detail::requantize_acc(Acc{st.sin_roll} * st.sin_pitch, tf2,
+                                                 spec_.trig_product, sites_.trig_product);
+  st.sin_roll_cos_pitch = detail::requantize_acc(Acc{st.sin_roll} * st.cos_pitch, tf2,
+                                                 spec_.trig_product, sites_.trig_product);
 }
 
 inline void heading_pipeline::tilt_level(pipeline_stages& st) const noexcept {
+  if (plan_.tilt)
+    tilt_level_in<std::int64_t>(st);
+  else
+    tilt_level_in<i128>(st);
+}
+
+template <class Acc>
+inline void heading_pipeline::tilt_level_in(pipeline_stages& st) const noexcept {
   const auto& c = st.calibrated;
-  if (plan_.tilt) {  // the same exact sums in int64
-    st.level_x = detail::rq64(c[0] * st.cos_pitch + c[2] * st.sin_pitch, plan_.x_shift, spec_.level,
-                              sites_.level);
-    const std::int64_t my2 =
-        (c[0] * st.sin_roll_sin_pitch - c[2] * st.sin_roll_cos_pitch) * plan_.align_product +
-        c[1] * st.cos_roll * plan_.align_trig;
-    st.level_y = detail::rq64(my2, plan_.y_shift, spec_.level, sites_.level);
-    return;
-  }
-  const int cf = spec_.calibrated.frac;
-  const cordic_vec2 p{st.cos_pitch, st.sin_pitch}, r{st.cos_roll, st.sin_roll};
-  const int tf = spec_.trig.frac, pf = spec_.trig_product.frac;
+  const int cf = spec_.calibrated.frac, tf = spec_.trig.frac, pf = spec_.trig_product.frac;
   // Mx2 = Mx1 cos(pitch) + Mz1 sin(pitch), exact, one rounding.
-  const i128 mx2 = static_cast<i128>(c[0]) * p.x + static_cast<i128>(c[2]) * p.y;
-  st.level_x = requantize(mx2, cf + tf, spec_.level, sites_.level);
+  const Acc mx2 = Acc{c[0]} * st.cos_pitch + Acc{c[2]} * st.sin_pitch;
+  st.level_x = detail::requantize_acc(mx2, cf + tf, spec_.level, sites_.level);
   // My2 = Mx1 sin(roll)sin(pitch) + My1 cos(roll) - Mz1 sin(roll)cos(pitch), terms aligned exactly.
   const int f = std::max(tf, pf);
-  const i128 my2 = (static_cast<i128>(c[0]) * st.sin_roll_sin_pitch -
-                    static_cast<i128>(c[2]) * st.sin_roll_cos_pitch) *
-                       (i128{1} << (f - pf)) +
-                   static_cast<i128>(c[1]) * r.x * (i128{1} << (f - tf));
-  st.level_y = requantize(my2, cf + f, spec_.level, sites_.level);
+  const Acc my2 = (Acc{c[0]} * st.sin_roll_sin_pitch - Acc{c[2]} * st.sin_roll_cos_pitch) *
+                      (Acc{1} << (f - pf)) +
+                  Acc{c[1]} * st.cos_roll * (Acc{1} << (f - tf));
+  st.level_y = detail::requantize_acc(my2, cf + f, spec_.level, sites_.level);
 }
 
 inline void heading_pipeline::heading(pipeline_stages& st) const {
@@ -320,22 +322,23 @@ inline void heading_pipeline::correct(pipeline_stages& st) const noexcept {
 
 inline void heading_pipeline::correct_sum(pipeline_stages& st, const cordic_vec2& t1,
                                           const cordic_vec2& t2) const noexcept {
-  const int w = spec_.heading_bits;
+  if (plan_.correct)
+    correct_sum_in<std::int64_t>(st, t1, t2);
+  else
+    correct_sum_in<i128>(st, t1, t2);
+}
+
+template <class Acc>
+inline void heading_pipeline::correct_sum_in(pipeline_stages& st, const cordic_vec2& t1,
+                                             const cordic_vec2& t2) const noexcept {
   const auto& d = k_.deviation;
   const int tf = spec_.deviation_trig.frac;
-  if (plan_.correct) {  // shift_right's 64-bit and 128-bit forms agree for shifts below 63
-    const std::int64_t sum = (d[0] + k_.declination) * (std::int64_t{1} << tf) + d[1] * t1.y +
-                             d[2] * t1.x + d[3] * t2.y + d[4] * t2.x;
-    st.correction = shift_right(sum, plan_.dev_shift, spec_.deviation_rounding);
-    st.heading = wrap_angle(static_cast<std::int64_t>(st.magnetic_heading) + st.correction, w);
-    return;
-  }
-  const i128 sum = static_cast<i128>(d[0] + k_.declination) * (i128{1} << tf) +
-                   static_cast<i128>(d[1]) * t1.y + static_cast<i128>(d[2]) * t1.x +
-                   static_cast<i128>(d[3]) * t2.y + static_cast<i128>(d[4]) * t2.x;
+  const Acc sum = Acc{d[0] + k_.declination} * (Acc{1} << tf) + Acc{d[1]} * t1.y +
+                  Acc{d[2]} * t1.x + Acc{d[3]} * t2.y + Acc{d[4]} * t2.x;
   st.correction = static_cast<std::int64_t>(
       shift_right(sum, spec_.deviation_coef.frac + tf, spec_.deviation_rounding));
-  st.heading = wrap_angle(static_cast<std::int64_t>(st.magnetic_heading) + st.correction, w);
+  st.heading = wrap_angle(static_cast<std::int64_t>(st.magnetic_heading) + st.correction,
+                          spec_.heading_bits);
 }
 
 }  // namespace magfx::fixed

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include "magfx/fixed/int128.hpp"
 #include "magfx/fixed/overflow.hpp"
@@ -56,6 +57,11 @@ struct mac_config {
     const int pw = acc.round_products ? acc.product.width : a.width + b.width;
     return pw + lg;
   }
+  /// True if a std::int64_t accumulator gives the same sums for dot products of length n: the
+  /// products are exact and summed at full precision, and that sum fits 63 bits.
+  [[nodiscard]] constexpr bool exact_in_int64(int n) const noexcept {
+    return !acc.round_products && acc.acc_width == 0 && full_acc_width(n) <= 63;
+  }
   /// Empty if usable for dot products of length n, else a message naming the problem.
   [[nodiscard]] std::string validate(int n) const {
     if (auto e = a.validate(); !e.empty()) return "a: " + e;
@@ -76,18 +82,35 @@ struct mac_config {
   }
 };
 
+// The multiply-accumulate rule, written once for an accumulator type Acc: i128 (any
+// mac_config), or std::int64_t where c.exact_in_int64(n) holds, whose instances leave out the
+// steps that configuration turns off (so no test on c runs in the 64-bit inner loops).
+
+/// True if Acc is the 64-bit accumulator (exact accumulation only).
+template <class Acc>
+inline constexpr bool is_int64_accumulator = std::is_same_v<Acc, std::int64_t>;
+
 /// One product of a dot product as the accumulator receives it: exact (fa + fb fraction bits),
 /// or rounded to c.acc.product when round_products (a multiply-accumulate unit's first step).
-constexpr i128 mac_product(std::int64_t a, std::int64_t b, const mac_config& c) noexcept {
-  i128 p = static_cast<i128>(a) * static_cast<i128>(b);  // exact: <= 126 bits
-  if (c.acc.round_products) p = requantize(p, c.a.frac + c.b.frac, c.acc.product);
+template <class Acc = i128>
+[[gnu::always_inline]] constexpr Acc mac_product(std::int64_t a, std::int64_t b,
+                                                 const mac_config& c) noexcept {
+  Acc p = static_cast<Acc>(a) * static_cast<Acc>(b);  // exact: <= 126 bits (i128)
+  if constexpr (!is_int64_accumulator<Acc>) {
+    if (c.acc.round_products) p = requantize(p, c.a.frac + c.b.frac, c.acc.product);
+  }
   return p;
 }
 
 /// Accumulator update s + p: full precision, or fitted to acc_width by acc_ovf at every addition.
-constexpr i128 mac_accumulate(i128 s, i128 p, const mac_config& c) noexcept {
-  s += p;  // full precision: |s| < 2^126 by validate()
-  if (c.acc.acc_width > 0) s = fit_to_width(s, c.acc.acc_width, true, c.acc.acc_ovf);
+template <class Acc = i128>
+[[gnu::always_inline]] constexpr Acc mac_accumulate(std::type_identity_t<Acc> s,
+                                                    std::type_identity_t<Acc> p,
+                                                    const mac_config& c) noexcept {
+  s += p;  // full precision: |s| < 2^126 by validate() (i128), < 2^63 by exact_in_int64
+  if constexpr (!is_int64_accumulator<Acc>) {
+    if (c.acc.acc_width > 0) s = fit_to_width(s, c.acc.acc_width, true, c.acc.acc_ovf);
+  }
   return s;
 }
 
@@ -99,20 +122,23 @@ constexpr std::int64_t mac_result(i128 s, const mac_config& c,
 
 namespace detail {
 
-/// The one dot-product kernel: get_a(k), get_b(k) return raw entries, k = 0..n-1.
+/// sum_k a_k b_k for k < n (get_a(k), get_b(k) return raw entries) by the rule of c, in Acc.
+template <class Acc, class GetA, class GetB>
+[[gnu::always_inline]] constexpr Acc dot_sum(int n, GetA get_a, GetB get_b,
+                                             const mac_config& c) noexcept {
+  Acc s = 0;
+  for (int k = 0; k < n; ++k)
+    s = mac_accumulate<Acc>(s, mac_product<Acc>(get_a(k), get_b(k), c), c);
+  return s;
+}
+
+/// The one dot-product kernel: the sum in 64 bits where that is exact (only faster), then the
+/// output rounding.
 template <class GetA, class GetB>
 constexpr std::int64_t dot_kernel(int n, GetA get_a, GetB get_b, const mac_config& c,
                                   overflow_site* site) noexcept {
-  const int pfrac = c.a.frac + c.b.frac;
-  if (!c.acc.round_products && c.acc.acc_width == 0 && c.full_acc_width(n) <= 63) {
-    // Same arithmetic with a 64-bit sum: the exact sum fits, so this is only faster.
-    std::int64_t s64 = 0;
-    for (int k = 0; k < n; ++k) s64 += get_a(k) * get_b(k);
-    return requantize(static_cast<i128>(s64), pfrac, c.out, site);
-  }
-  i128 s = 0;
-  for (int k = 0; k < n; ++k) s = mac_accumulate(s, mac_product(get_a(k), get_b(k), c), c);
-  return mac_result(s, c, site);
+  if (c.exact_in_int64(n)) return mac_result(dot_sum<std::int64_t>(n, get_a, get_b, c), c, site);
+  return mac_result(dot_sum<i128>(n, get_a, get_b, c), c, site);
 }
 
 }  // namespace detail

@@ -1,4 +1,11 @@
 // Static Q-format type qfixed<W, I, S, R, O> (ac_fixed-like) with full-precision + - * results.
+//
+// The typed front end for datapaths whose formats are fixed at compile time: the format is in the
+// type, results grow exactly, and a lossy conversion must be spelled out (narrowing does not
+// compile). Every operation forwards to the runtime primitives (requantize, fit_to_width), so it
+// gives the same bits as the qformat layer. heading_pipeline does not use it: its formats come
+// from a spec read at run time, so it works on raw integers with qformat descriptors
+// (docs/fixed-point-types.md).
 #pragma once
 
 #include <algorithm>
