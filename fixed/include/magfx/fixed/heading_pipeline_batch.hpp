@@ -90,6 +90,24 @@ inline void sincos_block(const cordic_rotate& u, const sincos_table* t,
   }
 }
 
+/// (cos, sin) of two angles of every sample of a block, angle1(st) and angle2(st).
+struct block_sincos {
+  std::array<std::int64_t, pipeline_batch_block> c1, s1, c2, s2;
+
+  template <class Angle1, class Angle2>
+  block_sincos(const cordic_rotate& u, const sincos_table* t, const pipeline_stages* st,
+               std::size_t n, Angle1 angle1, Angle2 angle2) {
+    std::array<std::uint64_t, pipeline_batch_block> a1, a2;
+    for (std::size_t k = 0; k < n; ++k) {
+      a1[k] = angle1(st[k]);
+      a2[k] = angle2(st[k]);
+    }
+    const auto upto = [n](auto& a) { return std::span(a.data(), n); };
+    sincos_block(u, t, upto(a1), upto(c1), upto(s1));
+    sincos_block(u, t, upto(a2), upto(c2), upto(s2));
+  }
+};
+
 /// Lowest and highest value of the given fields over samples in[0..n).
 template <class Fields>
 inline std::array<std::int64_t, 2> block_range(const pipeline_input* in, std::size_t n,
@@ -139,22 +157,15 @@ inline void heading_pipeline::tilt_block(pipeline_stages* out, std::size_t n) co
     for (std::size_t k = 0; k < n; ++k) tilt(out[k]);
     return;
   }
-  constexpr std::size_t B = detail::pipeline_batch_block;
-  std::array<std::uint64_t, B> pitch, roll;
-  std::array<std::int64_t, B> cp, sp, cr, sr;
-  for (std::size_t k = 0; k < n; ++k) {
-    pitch[k] = out[k].pitch;
-    roll[k] = out[k].roll;
-  }
-  const auto upto = [n](auto& a) { return std::span(a.data(), n); };
-  detail::sincos_block(*tilt_sincos_, tilt_table_.get(), upto(pitch), upto(cp), upto(sp));
-  detail::sincos_block(*tilt_sincos_, tilt_table_.get(), upto(roll), upto(cr), upto(sr));
+  const detail::block_sincos trig(
+      *tilt_sincos_, tilt_table_.get(), out, n, [](const pipeline_stages& st) { return st.pitch; },
+      [](const pipeline_stages& st) { return st.roll; });
   for (std::size_t k = 0; k < n; ++k) {
     pipeline_stages& st = out[k];
-    st.cos_pitch = cp[k];
-    st.sin_pitch = sp[k];
-    st.cos_roll = cr[k];
-    st.sin_roll = sr[k];
+    st.cos_pitch = trig.c1[k];
+    st.sin_pitch = trig.s1[k];
+    st.cos_roll = trig.c2[k];
+    st.sin_roll = trig.s2[k];
     tilt_products(st);
     tilt_level(st);
   }
@@ -175,18 +186,15 @@ inline void heading_pipeline::correct_block(pipeline_stages* out, std::size_t n)
     for (std::size_t k = 0; k < n; ++k) correct(out[k]);
     return;
   }
-  constexpr std::size_t B = detail::pipeline_batch_block;
-  std::array<std::uint64_t, B> a1, a2;
-  std::array<std::int64_t, B> c1, s1, c2, s2;
-  for (std::size_t k = 0; k < n; ++k) {
-    a1[k] = out[k].magnetic_heading;
-    a2[k] = wrap_angle(static_cast<std::int64_t>(out[k].magnetic_heading << 1), spec_.heading_bits);
-  }
-  const auto upto = [n](auto& a) { return std::span(a.data(), n); };
-  detail::sincos_block(*deviation_sincos_, deviation_table_.get(), upto(a1), upto(c1), upto(s1));
-  detail::sincos_block(*deviation_sincos_, deviation_table_.get(), upto(a2), upto(c2), upto(s2));
+  const int w = spec_.heading_bits;
+  const detail::block_sincos trig(
+      *deviation_sincos_, deviation_table_.get(), out, n,
+      [](const pipeline_stages& st) { return st.magnetic_heading; },
+      [w](const pipeline_stages& st) {
+        return wrap_angle(static_cast<std::int64_t>(st.magnetic_heading << 1), w);
+      });
   for (std::size_t k = 0; k < n; ++k)
-    correct_sum(out[k], cordic_vec2{c1[k], s1[k]}, cordic_vec2{c2[k], s2[k]});
+    correct_sum(out[k], cordic_vec2{trig.c1[k], trig.s1[k]}, cordic_vec2{trig.c2[k], trig.s2[k]});
 }
 
 inline void heading_pipeline::run_block(const pipeline_input* in, pipeline_stages* out,

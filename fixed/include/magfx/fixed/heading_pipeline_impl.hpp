@@ -24,10 +24,11 @@ inline void check_constant(const std::string& field, std::int64_t raw, const qfo
                      f.name() + " (" + std::to_string(f.width) + " bits)");
 }
 
-inline cordic_rotate_config rotate_config(const cordic_spec& c, int vector_bits, int angle_bits,
-                                          rounding r) {
-  cordic_rotate_config cfg;
-  cfg.vector_bits = vector_bits;
+/// The fields every CORDIC unit's config shares, from the spec's sizing and the stage's angle
+/// width and output rounding.
+template <class Config>
+inline Config cordic_config(const cordic_spec& c, int angle_bits, rounding r) {
+  Config cfg;
   cfg.angle_bits = angle_bits;
   cfg.iterations = c.iterations;
   cfg.xy_guard_bits = c.guard_bits;
@@ -36,15 +37,17 @@ inline cordic_rotate_config rotate_config(const cordic_spec& c, int vector_bits,
   return cfg;
 }
 
+inline cordic_rotate_config rotate_config(const cordic_spec& c, int vector_bits, int angle_bits,
+                                          rounding r) {
+  auto cfg = cordic_config<cordic_rotate_config>(c, angle_bits, r);
+  cfg.vector_bits = vector_bits;
+  return cfg;
+}
+
 inline cordic_atan2_config atan2_config(const cordic_spec& c, int input_bits, int angle_bits,
                                         rounding r, bool compensate_gain) {
-  cordic_atan2_config cfg;
+  auto cfg = cordic_config<cordic_atan2_config>(c, angle_bits, r);
   cfg.input_bits = input_bits;
-  cfg.angle_bits = angle_bits;
-  cfg.iterations = c.iterations;
-  cfg.xy_guard_bits = c.guard_bits;
-  cfg.angle_guard_bits = c.angle_guard_bits;
-  cfg.final_rounding = r;
   cfg.compensate_gain = compensate_gain;
   return cfg;
 }
@@ -63,6 +66,16 @@ template <class Acc>
     return requantize_int64(v, raw_frac - to.frac, to, site);
   else
     return requantize(v, raw_frac, to, site);
+}
+
+/// f.template operator()<Acc>() with Acc = std::int64_t if `int64`, else i128: one test that
+/// turns the plan's choice into the accumulator type of a whole stage.
+template <class F>
+[[gnu::always_inline]] inline void with_accumulator(bool int64, F&& f) {
+  if (int64)
+    f.template operator()<std::int64_t>();
+  else
+    f.template operator()<i128>();
 }
 
 }  // namespace detail
@@ -196,10 +209,7 @@ inline void heading_pipeline::centre(const pipeline_input& in, pipeline_stages& 
 }
 
 inline void heading_pipeline::calibrate(pipeline_stages& st) const noexcept {
-  if (plan_.calibrate)
-    calibrate_in<std::int64_t>(st);
-  else
-    calibrate_in<i128>(st);
+  detail::with_accumulator(plan_.calibrate, [&]<class Acc> { calibrate_in<Acc>(st); });
 }
 
 template <class Acc>
@@ -262,10 +272,7 @@ inline void heading_pipeline::tilt_level_rotated(pipeline_stages& st, const cord
 }
 
 inline void heading_pipeline::tilt_products(pipeline_stages& st) const noexcept {
-  if (plan_.tilt)
-    tilt_products_in<std::int64_t>(st);
-  else
-    tilt_products_in<i128>(st);
+  detail::with_accumulator(plan_.tilt, [&]<class Acc> { tilt_products_in<Acc>(st); });
 }
 
 template <class Acc>
@@ -278,10 +285,7 @@ inline void heading_pipeline::tilt_products_in(pipeline_stages& st) const noexce
 }
 
 inline void heading_pipeline::tilt_level(pipeline_stages& st) const noexcept {
-  if (plan_.tilt)
-    tilt_level_in<std::int64_t>(st);
-  else
-    tilt_level_in<i128>(st);
+  detail::with_accumulator(plan_.tilt, [&]<class Acc> { tilt_level_in<Acc>(st); });
 }
 
 template <class Acc>
@@ -322,10 +326,7 @@ inline void heading_pipeline::correct(pipeline_stages& st) const noexcept {
 
 inline void heading_pipeline::correct_sum(pipeline_stages& st, const cordic_vec2& t1,
                                           const cordic_vec2& t2) const noexcept {
-  if (plan_.correct)
-    correct_sum_in<std::int64_t>(st, t1, t2);
-  else
-    correct_sum_in<i128>(st, t1, t2);
+  detail::with_accumulator(plan_.correct, [&]<class Acc> { correct_sum_in<Acc>(st, t1, t2); });
 }
 
 template <class Acc>
