@@ -1,4 +1,4 @@
-// Reading magnetometer samples (x y z per line), with errors naming file, line, field, value.
+// Reading samples (x y z per line, or t_s,x,y,z), with errors naming file, line, field, value.
 #include "magfx/ref/samples_io.hpp"
 
 #include <algorithm>
@@ -59,11 +59,76 @@ std::string lower(std::string s) {
   return s;
 }
 
-}  // namespace
+/// The columns a header names, in the order of `wanted`; nullopt if one is missing.
+std::optional<std::vector<std::size_t>> named_columns(const std::vector<std::string>& fields,
+                                                      const std::vector<std::string>& wanted) {
+  std::vector<std::size_t> columns;
+  for (const std::string& w : wanted) {
+    const auto it = std::find_if(fields.begin(), fields.end(),
+                                 [&w](const std::string& f) { return lower(f) == w; });
+    if (it == fields.end()) return std::nullopt;
+    columns.push_back(static_cast<std::size_t>(it - fields.begin()));
+  }
+  return columns;
+}
 
-std::vector<Vec3> parse_samples(std::istream& in, const std::string& name) {
-  std::vector<Vec3> out;
-  std::array<std::size_t, 3> columns{0, 1, 2};
+bool is_header(const std::vector<std::string>& fields) {
+  // A header has only names: a line mixing numbers and junk ("1 2x 3", "1,,3") is a malformed
+  // data line and must be reported, not skipped.
+  return std::all_of(fields.begin(), fields.end(),
+                     [](const std::string& f) { return !f.empty() && !to_number(f); });
+}
+
+/// The columns of the first line, or throws. Headerless files hold just x y z (time_column false).
+std::vector<std::size_t> first_line_columns(const std::vector<std::string>& fields, bool header,
+                                            bool time_column, const std::string& where) {
+  const std::vector<std::string> wanted = time_column
+                                              ? std::vector<std::string>{"t_s", "x", "y", "z"}
+                                              : std::vector<std::string>{"x", "y", "z"};
+  if (header) {
+    if (auto found = named_columns(fields, wanted)) return *found;
+    if (time_column)
+      throw std::runtime_error(where + ": header does not name columns t_s, x, y and z");
+    if (fields.size() != 3)
+      throw std::runtime_error(where + ": header has " + std::to_string(fields.size()) +
+                               " fields but does not name columns x, y and z");
+    return {0, 1, 2};
+  }
+  if (time_column)
+    throw std::runtime_error(where + ": expected a header naming columns t_s, x, y and z");
+  if (fields.size() != 3)
+    throw std::runtime_error(where + ": expected 3 fields (x y z), found " +
+                             std::to_string(fields.size()) +
+                             " (more columns need a header naming x, y and z)");
+  return {0, 1, 2};
+}
+
+/// One data line: the values of `columns` (every field checked to be a number).
+std::vector<double> data_values(const std::vector<std::string>& fields,
+                                const std::vector<std::size_t>& columns, std::size_t expected,
+                                const std::string& where) {
+  if (fields.size() != expected)
+    throw std::runtime_error(where + ": expected " + std::to_string(expected) + " fields, found " +
+                             std::to_string(fields.size()));
+  std::vector<double> values(columns.size());
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    const auto column = std::find(columns.begin(), columns.end(), k);
+    const std::optional<double> x = to_number(fields[k]);
+    const std::string field =
+        where + ": field " + std::to_string(k + 1) + ": '" + fields[k] + "': ";
+    if (!x) throw std::runtime_error(field + "not a number");
+    if (column == columns.end()) continue;  // a column we do not read (e.g. t_s), still checked
+    if (!std::isfinite(*x)) throw std::runtime_error(field + "not a finite number");
+    values[static_cast<std::size_t>(column - columns.begin())] = *x;
+  }
+  return values;
+}
+
+/// Rows of the wanted columns ([t_s,] x, y, z) of a samples file.
+std::vector<std::vector<double>> parse_rows(std::istream& in, const std::string& name,
+                                            bool time_column) {
+  std::vector<std::vector<double>> out;
+  std::vector<std::size_t> columns;
   std::size_t expected = 0;  // fields per line, fixed by the header or the first data line
   bool first = true;
   std::string line;
@@ -75,46 +140,11 @@ std::vector<Vec3> parse_samples(std::istream& in, const std::string& name) {
     if (first) {
       first = false;
       expected = fields.size();
-      // A header has only names: a line mixing numbers and junk ("1 2x 3", "1,,3") is a
-      // malformed data line and must be reported, not skipped.
-      const bool header = std::all_of(fields.begin(), fields.end(), [](const std::string& f) {
-        return !f.empty() && !to_number(f);
-      });
-      if (header) {
-        std::array<std::optional<std::size_t>, 3> found;
-        for (std::size_t k = 0; k < fields.size(); ++k) {
-          const std::string f = lower(fields[k]);
-          for (std::size_t axis = 0; axis < 3; ++axis)
-            if (f == std::string(1, "xyz"[axis])) found[axis] = k;
-        }
-        if (found[0] && found[1] && found[2]) {
-          columns = {*found[0], *found[1], *found[2]};
-        } else if (fields.size() != 3) {
-          throw std::runtime_error(where + ": header has " + std::to_string(fields.size()) +
-                                   " fields but does not name columns x, y and z");
-        }
-        continue;
-      }
-      if (expected != 3)
-        throw std::runtime_error(where + ": expected 3 fields (x y z), found " +
-                                 std::to_string(expected) +
-                                 " (more columns need a header naming x, y and z)");
+      const bool header = is_header(fields);
+      columns = first_line_columns(fields, header, time_column, where);
+      if (header) continue;
     }
-    if (fields.size() != expected)
-      throw std::runtime_error(where + ": expected " + std::to_string(expected) +
-                               " fields, found " + std::to_string(fields.size()));
-    Vec3 v;
-    for (std::size_t k = 0; k < fields.size(); ++k) {
-      const auto axis = std::find(columns.begin(), columns.end(), k);
-      const std::optional<double> x = to_number(fields[k]);
-      const std::string field =
-          where + ": field " + std::to_string(k + 1) + ": '" + fields[k] + "': ";
-      if (!x) throw std::runtime_error(field + "not a number");
-      if (axis == columns.end()) continue;  // a column we do not read (e.g. t_s), still checked
-      if (!std::isfinite(*x)) throw std::runtime_error(field + "not a finite number");
-      v(static_cast<Eigen::Index>(axis - columns.begin())) = *x;
-    }
-    out.push_back(v);
+    out.push_back(data_values(fields, columns, expected, where));
   }
   if (in.bad()) throw std::runtime_error(name + ": read error");
   if (out.empty())
@@ -123,9 +153,35 @@ std::vector<Vec3> parse_samples(std::istream& in, const std::string& name) {
   return out;
 }
 
-std::vector<Vec3> read_samples(const std::string& path) {
+std::ifstream open(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
+  return in;
+}
+
+}  // namespace
+
+std::vector<Vec3> parse_samples(std::istream& in, const std::string& name) {
+  std::vector<Vec3> out;
+  for (const std::vector<double>& r : parse_rows(in, name, false))
+    out.emplace_back(r[0], r[1], r[2]);
+  return out;
+}
+
+std::vector<stamped_sample> parse_stamped_samples(std::istream& in, const std::string& name) {
+  std::vector<stamped_sample> out;
+  for (const std::vector<double>& r : parse_rows(in, name, true))
+    out.push_back({r[0], Vec3(r[1], r[2], r[3])});
+  return out;
+}
+
+std::vector<stamped_sample> read_stamped_samples(const std::string& path) {
+  std::ifstream in = open(path);
+  return parse_stamped_samples(in, path);
+}
+
+std::vector<Vec3> read_samples(const std::string& path) {
+  std::ifstream in = open(path);
   return parse_samples(in, path);
 }
 

@@ -1,4 +1,5 @@
-// Reading magnetometer samples: x y z per line.
+// Reading magnetometer samples: x y z per line (read_samples), or with their time stamps from a
+// file whose header names t_s, x, y and z (read_stamped_samples).
 //
 // Format: fields separated by commas and/or blanks; '#' starts a comment to the end of the line;
 // blank lines are skipped. The first non-blank line is a header if every field is a non-empty
@@ -23,5 +24,15 @@ namespace magfx::ref {
 std::vector<Vec3> read_samples(const std::string& path);
 // The same from a stream; `name` is used in messages in place of the path.
 std::vector<Vec3> parse_samples(std::istream& in, const std::string& name);
+
+/// A sample and its time stamp (column t_s, seconds).
+struct stamped_sample {
+  double time_s = 0.0;
+  Vec3 value = Vec3::Zero();
+};
+/// Samples of a file whose header names t_s, x, y and z (other columns ignored), under the same
+/// rules and messages as read_samples; a file without such a header is refused by line.
+std::vector<stamped_sample> read_stamped_samples(const std::string& path);
+std::vector<stamped_sample> parse_stamped_samples(std::istream& in, const std::string& name);
 
 }  // namespace magfx::ref
