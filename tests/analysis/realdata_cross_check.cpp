@@ -6,18 +6,19 @@
 
 #include "magfx/analysis/cross_check.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/ref/datasets.hpp"
 
 namespace {
 
 using namespace magfx::analysis;
 
-void check(const recording& rec) {
+void check(const magfx::ref::recording& rec) {
   for (const std::string& name : shipped_spec_names()) {
     const auto spec = load_spec(name);
     const envelope env = default_envelope(spec);
     const cross_check_result r = cross_check_recording(spec, rec, env);
     std::printf("%s", cross_check_table(spec, analyse(spec, conditions_for(env)), r).c_str());
-    EXPECT_EQ(r.evaluated, rec.mag.size());
+    EXPECT_EQ(r.evaluated, rec.samples.size());
     EXPECT_EQ(r.bound_violations, 0U)
         << name << ": worst error / own bound " << r.worst_bound_ratio;
     EXPECT_GT(r.datapath.heading.max, 0.0) << name << ": a datapath with no rounding at all?";
@@ -27,14 +28,16 @@ void check(const recording& rec) {
 }
 
 TEST(RealDataCrossCheck, sunsided_full_sphere_is_within_the_datapath_bound) {
-  const recording rec = load_sunsided(std::string(MAGFX_DATA_DIR) + "/sunsided-fullsphere");
-  EXPECT_GT(rec.mag.size(), 5000U);
+  const magfx::ref::recording rec =
+      magfx::ref::load_sunsided(std::string(MAGFX_DATA_DIR) + "/sunsided-fullsphere");
+  EXPECT_EQ(rec.samples.size(), 7741U);  // paired within 10 ms (magfx/ref/datasets.hpp)
   check(rec);
 }
 
 TEST(RealDataCrossCheck, bazhin_is_within_the_datapath_bound) {
-  const recording rec = load_bazhin(std::string(MAGFX_DATA_DIR) + "/bazhin/mag_out.txt");
-  EXPECT_EQ(rec.mag.size(), 347U);
+  const magfx::ref::recording rec =
+      magfx::ref::load_bazhin(std::string(MAGFX_DATA_DIR) + "/bazhin/mag_out.txt");
+  EXPECT_EQ(rec.samples.size(), 347U);
   check(rec);
 }
 

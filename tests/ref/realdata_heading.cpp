@@ -1,24 +1,17 @@
 // Real-data test of tilt compensation and heading on the sunsided full-sphere recording
 // (HMC5883L magnetometer at 75 Hz, MPU6050 accelerometer at 100 Hz, separate time stamps).
 //
-// Axes. The recording's README (data/sunsided-fullsphere/SET2_README.md) gives x forward, y left,
-// z up for both parts, and its accelerometer reads the gravity direction, not the specific force:
-// level it reads (0, 0, -1) with z up, nose up (x up) it reads (-1, 0, 0). The data agree: whenever
-// gravity lies along an axis, the magnetometer's large downward field component lies along the same
-// axis with the same sign, so both parts share the axes. Mapped to ours (x forward, y right, z
-// down) that is a 180-degree rotation about x:
-//   magnetometer: ours = ( x, -y, -z)
-//   accelerometer: gravity in our axes = (x, -y, -z), so specific force = (-x, y, z)
-// Samples are paired by nearest time stamp (|dt| <= 10 ms).
+// The recording, its axis mapping to ours and its pairing rule (nearest accelerometer sample within
+// 10 ms) come from the one loader, magfx/ref/datasets.hpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "magfx/ref/attitude.hpp"
+#include "magfx/ref/datasets.hpp"
 #include "magfx/ref/fit.hpp"
 #include "magfx/ref/heading.hpp"
 #include "magfx/ref/tilt.hpp"
@@ -26,24 +19,6 @@
 using namespace magfx::ref;
 
 namespace {
-struct Stamped {
-  double t;
-  Vec3 v;
-};
-
-std::vector<Stamped> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::vector<Stamped> out;
-  std::string line;
-  std::getline(in, line);  // header t_s,x,y,z
-  double t, x, y, z;
-  while (std::getline(in, line))
-    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t, &x, &y, &z) == 4)
-      out.push_back({t, {x, y, z}});
-  return out;
-}
-
 struct Paired {
   double t;
   Vec3 mag;    // raw, our axes
@@ -55,24 +30,15 @@ struct Recording {
   Calibration cal;
 };
 
-const Recording& recording() {
+const Recording& shipped_recording() {
   static const Recording r = [] {
-    const std::string dir = std::string(MAGFX_DATA_DIR) + "/sunsided-fullsphere/";
-    const auto mag = read_csv(dir + "hmc5883l_compass.csv");
-    const auto acc = read_csv(dir + "mpu6050_accelerometer.csv");
+    const magfx::ref::recording rec =
+        load_sunsided(std::string(MAGFX_DATA_DIR) + "/sunsided-fullsphere");
     Recording out;
-    std::size_t j = 0;
-    for (const Stamped& m : mag) {
-      while (j + 1 < acc.size() && std::abs(acc[j + 1].t - m.t) <= std::abs(acc[j].t - m.t)) ++j;
-      if (std::abs(acc[j].t - m.t) > 0.010) continue;
-      const Vec3& a = acc[j].v;
-      out.samples.push_back({m.t, {m.v.x(), -m.v.y(), -m.v.z()}, {-a.x(), a.y(), a.z()}});
-    }
-    std::vector<Vec3> raw;
-    for (const Paired& p : out.samples) raw.push_back(p.mag);
-    out.cal = fit(raw, FitMethod::ellipsoid_lm).calibration;
-    std::printf("%zu of %zu magnetometer samples paired with the accelerometer\n",
-                out.samples.size(), mag.size());
+    for (const recorded_sample& s : rec.samples)
+      out.samples.push_back({s.time_s, s.mag_vector(), s.accel_g(rec.accel_counts_per_g)});
+    out.cal = fit(rec.mag_vectors(), FitMethod::ellipsoid_lm).calibration;
+    std::printf("%zu magnetometer samples paired with the accelerometer\n", out.samples.size());
     return out;
   }();
   return r;
@@ -111,7 +77,7 @@ double sd(const std::vector<double>& v) {
 // orientation. Through eq. 5 with the accelerometer's pitch and roll it must stay steady over the
 // whole full-sphere recording; with the magnetometer's axes left unmapped it does not.
 TEST(RealDataHeading, dip_angle_is_steady_in_every_orientation) {
-  const Recording& r = recording();
+  const Recording& r = shipped_recording();
   std::vector<double> dip, dip_unmapped;
   for (const Paired& p : r.samples) {
     if (!quasi_static(p)) continue;
@@ -138,7 +104,7 @@ TEST(RealDataHeading, dip_angle_is_steady_in_every_orientation) {
 // Y'left" in the recording's README) with the heading held: in the Z-X-Y convention a pitch loop
 // keeps the heading, so tilt-compensated heading stays put while the raw heading sweeps round.
 TEST(RealDataHeading, tilt_compensated_heading_is_steady_through_a_pitch_loop) {
-  const Recording& r = recording();
+  const Recording& r = shipped_recording();
   std::vector<double> comp, uncomp;
   double pmin = 1e9, pmax = -1e9;
   for (const Paired& p : r.samples) {
@@ -166,7 +132,7 @@ TEST(RealDataHeading, tilt_compensated_heading_is_steady_through_a_pitch_loop) {
 // the heading by up to tan(dip) e ~ 2 e, so the per-sample compensated heading jitters by several
 // degrees; averaging the accelerometer over +-12 samples (+-0.16 s) must make it steady.
 TEST(RealDataHeading, level_still_period_gives_a_stable_heading_with_averaged_accelerometer) {
-  const Recording& r = recording();
+  const Recording& r = shipped_recording();
   std::vector<double> raw_accel, averaged;
   const std::size_t half = 12;
   for (std::size_t i = half; i + half < r.samples.size() && r.samples[i].t < 3.6; ++i) {

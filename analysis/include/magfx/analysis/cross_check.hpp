@@ -5,7 +5,7 @@
 //   truth.
 // Each stage by stage (calibrated and level field in counts, magnetic and final heading in LSB),
 // over a seeded envelope of simulated samples (multi-threaded, deterministic for any thread count,
-// splittable into shards that merge exactly) or over a real recording.
+// splittable into shards that merge exactly) or over a real recording (magfx/ref/recording.hpp).
 //
 //   auto env = default_envelope(spec);
 //   cross_check_result r = run_cross_check(spec, env, {.samples = 200000, .seed = 1});
@@ -24,6 +24,7 @@
 #include "magfx/fixed/pipeline_spec.hpp"
 #include "magfx/ref/attitude.hpp"
 #include "magfx/ref/calibration.hpp"
+#include "magfx/ref/datasets.hpp"
 #include "magfx/ref/deviation.hpp"
 
 namespace magfx::analysis {
@@ -75,7 +76,7 @@ struct site_counts {
 struct cross_check_options {
   std::uint64_t samples = 200000;
   std::uint64_t seed = 1;
-  int threads = 2;
+  int threads = 2;      ///< 1..max_parallel_threads (parallel_for.hpp)
   int shard_index = 0;  ///< this run computes the chunks c with c % shard_count == index
   int shard_count = 1;
   std::uint64_t chunk_size = 1024;  ///< samples per chunk (one sensor model and seed per chunk)
@@ -111,24 +112,21 @@ cross_check_result run_cross_check(const fixed::pipeline_spec& spec, const envel
 /// Throws std::invalid_argument naming the mismatch.
 void merge(cross_check_result& into, const cross_check_result& part);
 
-/// A real recording in our axes (docs/conventions.md), counts, with attitude where known.
-struct recording {
-  std::string name;
-  std::vector<std::array<std::int64_t, 3>> mag;  ///< raw counts
-  std::vector<ref::Attitude> attitude;           ///< one per sample (level if unknown)
-  ref::Calibration calibration;                  ///< fitted (ellipsoid, Levenberg-Marquardt)
-};
+// The shipped recordings' loaders live in ref/ (magfx/ref/datasets.hpp); these names stay for
+// callers that reach them through the analysis library.
+using ref::load_bazhin;
+using ref::load_sunsided;
 
-/// data/sunsided-fullsphere: HMC5883L (gauss x 1090 counts/gauss, checked integral) paired with
-/// the MPU6050 by nearest time stamp (<= 10 ms), axes mapped as tests/ref/realdata_heading.cpp.
-recording load_sunsided(const std::string& dir);
-/// data/bazhin/mag_out.txt: counts, `x y z` per line, no attitude (level).
-recording load_bazhin(const std::string& path);
+/// The calibration the cross-check of a recording uses: an ellipsoid fit (Levenberg-Marquardt) to
+/// its magnetometer samples.
+ref::Calibration fit_recording(const ref::recording& rec);
 
-/// Datapath and implementation comparison over a recording (no truth: end-to-end stays empty).
-/// Samples outside spec.mag_bits are refused with std::out_of_range naming sample and value.
-cross_check_result cross_check_recording(const fixed::pipeline_spec& spec, const recording& rec,
-                                         const envelope& env);
+/// Datapath and implementation comparison over a recording, with the calibration of
+/// fit_recording and each sample's attitude from its accelerometer sample (level without one); no
+/// truth, so end-to-end stays empty. Samples outside spec.mag_bits are refused with
+/// std::out_of_range naming sample and value.
+cross_check_result cross_check_recording(const fixed::pipeline_spec& spec,
+                                         const ref::recording& rec, const envelope& env);
 
 /// A readable table: analytic bound beside measured max / p99.9 / RMS, per stage and comparison.
 std::string cross_check_table(const fixed::pipeline_spec& spec, const error_budget& b,
