@@ -205,7 +205,7 @@ class replay_scenario final : public listed_scenario {
     const pipeline_spec& s = p.spec;
     // Attitude from the accelerometer like the pipeline's accelerometer stage (docs/pipeline.md):
     // pitch = atan2(a_x, -a_z), roll = atan2(-a_y, |(a_x, a_z)|), 32-bit angles.
-    const int ab = rec.accel_counts_bits;
+    const int ab = rec.accel_bits;
     fixed::cordic_atan2_config c1;
     c1.input_bits = ab + 1;
     c1.angle_bits = 32;

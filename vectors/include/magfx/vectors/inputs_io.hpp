@@ -19,11 +19,12 @@ fixed::pipeline_constants constants_from_files(const fixed::pipeline_spec& spec,
                                                double declination_deg);
 
 /// The replay recording. With `in` empty: the shipped data/sunsided-fullsphere recording
-/// (HMC5883L in gauss at 1090 counts/G, 12-bit counts, scaled by 2^(mag_bits - 12); MPU-6050 in g
-/// at 16384 counts/g, each magnetometer sample paired with the accelerometer sample nearest in
-/// time). Otherwise `in` holds magnetometer counts x y z per line (whole numbers that fit
-/// mag_bits, used as they are) and `accel` (optional, same number of lines) 16-bit accelerometer
-/// counts; without it the attitude is level. Errors name file, line and value.
+/// (magfx/ref/datasets.hpp: axes mapped to ours, each magnetometer sample paired with the
+/// accelerometer sample nearest in time within 10 ms; MPU-6050 at 16384 counts/g), its 12-bit
+/// HMC5883L counts scaled by 2^(mag_bits - 12). Otherwise `in` holds magnetometer counts x y z per
+/// line (whole numbers that fit mag_bits, used as they are) and `accel` (optional, same number of
+/// lines) 16-bit accelerometer counts; without it the attitude is level. Errors name file, line
+/// and value.
 recording load_recording(const fixed::pipeline_spec& spec, const std::string& in,
                          const std::string& accel);
 

@@ -9,23 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "magfx/ref/recording.hpp"
 #include "magfx/vectors/blocks.hpp"
 
 namespace magfx::vectors {
 
-/// One sample of a recording, already in counts.
-struct recorded_sample {
-  std::array<std::int64_t, 3> mag{};    ///< magnetometer counts at the spec's mag_bits
-  std::array<std::int64_t, 3> accel{};  ///< accelerometer counts (accel_counts_bits wide)
-  bool has_accel = false;               ///< false: level attitude (pitch = roll = 0)
-};
-
-/// A recording for the replay scenario.
-struct recording {
-  std::vector<recorded_sample> samples;
-  int accel_counts_bits = 16;  ///< width of the accelerometer counts (MPU-6050: 16, 1 g = 2^14)
-  std::string source;          ///< file names and scaling, for the manifest
-};
+/// The replay scenario's input: a recording (magfx/ref/recording.hpp) whose magnetometer counts
+/// are at the spec's mag_bits (load_recording, inputs_io.hpp).
+using ref::recorded_sample;
+using ref::recording;
 
 /// Generates the input columns of one block, record by record.
 class scenario {
