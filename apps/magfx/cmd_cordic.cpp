@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "magfx/fixed/cordic_accuracy.hpp"
+#include "magfx/analysis/cordic_accuracy.hpp"
 #include "magfx/fixed/cordic_atan2.hpp"
 #include "magfx/fixed/cordic_sizing.hpp"
 
@@ -34,12 +34,13 @@ std::string describe(const mf::cordic_atan2_config& c) {
 }
 
 // Exhaustive when input_bits <= 16, else a seeded sample of `rows` x 4096 pairs.
-mf::cordic_sweep_result run(const mf::cordic_atan2& atan2, unsigned threads, bool exhaustive,
-                            std::uint64_t rows, std::uint64_t seed, bool progress) {
-  if (!exhaustive) return mf::cordic_sweep_sample(atan2, rows, seed, threads);
+magfx::analysis::cordic_sweep_result run(const mf::cordic_atan2& atan2, unsigned threads,
+                                         bool exhaustive, std::uint64_t rows, std::uint64_t seed,
+                                         bool progress) {
+  if (!exhaustive) return magfx::analysis::cordic_sweep_sample(atan2, rows, seed, threads);
   const std::uint64_t total = std::uint64_t{1} << atan2.config().input_bits;
   std::uint64_t shown = 0;
-  return mf::cordic_sweep_exhaustive(atan2, threads, [&](std::uint64_t done) {
+  return magfx::analysis::cordic_sweep_exhaustive(atan2, threads, [&](std::uint64_t done) {
     if (!progress || done * 100 / total == shown) return;
     shown = done * 100 / total;
     std::fprintf(stderr, "\r  %3llu %% (%llu / %llu rows)", static_cast<unsigned long long>(shown),
@@ -55,7 +56,7 @@ int sweep(const mf::cordic_atan2_config& cfg, unsigned threads) {
   std::fprintf(stderr, "\n");
   const int n = cfg.input_bits;
   std::printf("%llu pairs in %.1f s\n\n%s\n", static_cast<unsigned long long>(r.pairs), r.seconds,
-              mf::format_octave_table(r, cfg.angle_bits).c_str());
+              magfx::analysis::format_octave_table(r, cfg.angle_bits).c_str());
   const auto all = r.merged_from(0);
   std::printf("all nonzero inputs: max %.4f LSB, RMS %.4f LSB\n", all.max_abs_lsb, all.rms_lsb());
   std::printf("max error for |v| >= 2^%d: %.4f LSB; for |v| >= 2^%d: %.4f LSB\n", n - 2,

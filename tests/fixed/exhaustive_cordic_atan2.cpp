@@ -8,8 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include "magfx/analysis/cordic_accuracy.hpp"
 #include "magfx/fixed/binary_angle.hpp"
-#include "magfx/fixed/cordic_accuracy.hpp"
 #include "magfx/fixed/cordic_atan2.hpp"
 
 namespace mf = magfx::fixed;
@@ -28,11 +28,11 @@ TEST_P(CordicExhaustive, every_pair_is_within_budget_and_meets_the_sizing_target
   const int n = GetParam();
   const mf::cordic_atan2 atan2{mf::cordic_atan2_config::sized(n, n)};
   const auto& c = atan2.config();
-  const auto r = mf::cordic_sweep_exhaustive(atan2, threads());
+  const auto r = magfx::analysis::cordic_sweep_exhaustive(atan2, threads());
   std::printf("input_bits=%d angle_bits=%d iterations=%d G=%d Ga=%d: %llu pairs in %.2f s\n%s", n,
               c.angle_bits, c.iterations, c.xy_guard_bits, c.angle_guard_bits,
               static_cast<unsigned long long>(r.pairs), r.seconds,
-              mf::format_octave_table(r, c.angle_bits).c_str());
+              magfx::analysis::format_octave_table(r, c.angle_bits).c_str());
   EXPECT_EQ(r.pairs, std::uint64_t{1} << (2 * n));
   EXPECT_EQ(r.batch_mismatches, 0U) << "first at y=" << r.first_bad_y << " x=" << r.first_bad_x;
   EXPECT_EQ(r.budget_violations, 0U) << "first at y=" << r.first_bad_y << " x=" << r.first_bad_x;

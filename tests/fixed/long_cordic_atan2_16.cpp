@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <thread>
 
-#include "magfx/fixed/cordic_accuracy.hpp"
+#include "magfx/analysis/cordic_accuracy.hpp"
 #include "magfx/fixed/cordic_atan2.hpp"
 
 namespace mf = magfx::fixed;
@@ -15,14 +15,15 @@ TEST(CordicAtan2Long, all_16_bit_pairs_meet_the_accuracy_requirements) {
   const mf::cordic_atan2 atan2{mf::cordic_atan2_config::sized(16, 16)};
   const unsigned threads = std::max(std::thread::hardware_concurrency(), 1U);
   std::uint64_t shown = 0;
-  const auto r = mf::cordic_sweep_exhaustive(atan2, threads, [&shown](std::uint64_t rows) {
-    if (rows / 8192 == shown) return;
-    shown = rows / 8192;
-    std::printf("  %llu / 65536 rows\n", static_cast<unsigned long long>(rows));
-    std::fflush(stdout);
-  });
+  const auto r =
+      magfx::analysis::cordic_sweep_exhaustive(atan2, threads, [&shown](std::uint64_t rows) {
+        if (rows / 8192 == shown) return;
+        shown = rows / 8192;
+        std::printf("  %llu / 65536 rows\n", static_cast<unsigned long long>(rows));
+        std::fflush(stdout);
+      });
   std::printf("%llu pairs in %.1f s (%u threads)\n%s", static_cast<unsigned long long>(r.pairs),
-              r.seconds, threads, mf::format_octave_table(r, 16).c_str());
+              r.seconds, threads, magfx::analysis::format_octave_table(r, 16).c_str());
   EXPECT_EQ(r.pairs, std::uint64_t{1} << 32);
   EXPECT_EQ(r.batch_mismatches, 0U) << "first at y=" << r.first_bad_y << " x=" << r.first_bad_x;
   EXPECT_EQ(r.budget_violations, 0U) << "first at y=" << r.first_bad_y << " x=" << r.first_bad_x;

@@ -1,6 +1,7 @@
 // Verification support for cordic_atan2 (not part of the bit-exact datapath): error against a
 // reference (double atan2, Boost.Multiprecision near decision thresholds), statistics by input
-// magnitude octave, and a threaded sweep over all pairs or a seeded sample (docs/cordic.md).
+// magnitude octave, and a threaded sweep over all pairs or a seeded sample (docs/cordic.md). In
+// analysis/, not fixed/: it needs Boost.Multiprecision and threads, which the datapath does not.
 #pragma once
 
 #include <algorithm>
@@ -14,18 +15,20 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
-#include <mutex>
 #include <numbers>
 #include <random>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "magfx/analysis/parallel_for.hpp"
 #include "magfx/fixed/binary_angle.hpp"
 #include "magfx/fixed/cordic_atan2.hpp"
 
-namespace magfx::fixed {
+namespace magfx::analysis {
+
+using fixed::cordic_atan2;
+using fixed::cordic_atan2_result;
 
 /// Bound on |error_lsb_double - exact error| for W <= 40: double atan2 (glibc, <= 1 ulp) times
 /// 2^W / (2 pi) (one more rounding) is within 4 ulp of a value < 2^(W-1) LSB, 4 * 2^(W-53) LSB;
@@ -129,75 +132,99 @@ struct cordic_sweep_result {
   }
 };
 
+namespace detail {
+
+/// The error budget of a pair as fixed + path_at_1 / |v| (the terms of
+/// cordic_atan2_error_bound_lsb), checked exactly against each pair's error.
+struct sweep_budget {
+  double fixed_lsb, path_at_1_lsb;
+  explicit sweep_budget(const fixed::cordic_atan2_config& cfg)
+      : fixed_lsb(fixed::cordic_atan2_error_bound_lsb(
+            cfg.angle_bits, cfg.iterations, cfg.xy_guard_bits, cfg.angle_guard_bits,
+            cfg.final_rounding, std::numeric_limits<double>::infinity())),
+        path_at_1_lsb(fixed::cordic_atan2_error_bound_lsb(cfg.angle_bits, cfg.iterations,
+                                                          cfg.xy_guard_bits, cfg.angle_guard_bits,
+                                                          cfg.final_rounding, 1.0) -
+                      fixed_lsb) {}
+  /// The bound at (x, y): |v| from the exact integer x^2 + y^2 (one rounding in sqrt).
+  [[nodiscard]] double at(std::int32_t y, std::int32_t x) const {
+    const double r2 = static_cast<double>(std::int64_t{x} * x + std::int64_t{y} * y);
+    return fixed_lsb + path_at_1_lsb / std::sqrt(r2);
+  }
+};
+
+/// One worker's part of a sweep, with its buffers.
+struct sweep_part {
+  cordic_sweep_result result;
+  bool have_bad = false;
+  std::vector<std::int32_t> y, x;
+  std::vector<std::uint32_t> angles;
+  sweep_part(std::size_t octaves, std::size_t row_length)
+      : y(row_length), x(row_length), angles(row_length) {
+    result.octaves.resize(octaves);
+  }
+
+  /// One pair: batch against scalar, error binned and checked against the budget.
+  void add(const cordic_atan2& atan2, const sweep_budget& budget, std::size_t k) {
+    const int w = atan2.config().angle_bits;
+    const cordic_atan2_result s = atan2(y[k], x[k]);
+    ++result.pairs;
+    const bool mismatch = s.angle != angles[k];
+    result.batch_mismatches += mismatch ? 1U : 0U;
+    if (y[k] == 0 && x[k] == 0) return;
+    const double err = atan2_error_lsb(s.angle, w, y[k], x[k]);
+    const bool bad = atan2_error_exceeds(err, budget.at(y[k], x[k]), s.angle, w, y[k], x[k]);
+    result.budget_violations += bad ? 1U : 0U;
+    if ((bad || mismatch) && !have_bad) {
+      have_bad = true;
+      result.first_bad_y = y[k];
+      result.first_bad_x = x[k];
+    }
+    result.octaves[static_cast<std::size_t>(magnitude_octave(y[k], x[k]))].add(err, y[k], x[k]);
+  }
+
+  /// Adds this part into `total` (the first offending pair of the first part that has one).
+  void merge_into(cordic_sweep_result& total) const {
+    total.pairs += result.pairs;
+    if (have_bad && total.batch_mismatches + total.budget_violations == 0) {
+      total.first_bad_y = result.first_bad_y;
+      total.first_bad_x = result.first_bad_x;
+    }
+    total.batch_mismatches += result.batch_mismatches;
+    total.budget_violations += result.budget_violations;
+    for (std::size_t b = 0; b < total.octaves.size(); ++b)
+      total.octaves[b].merge(result.octaves[b]);
+  }
+};
+
+}  // namespace detail
+
 /// Evaluate rows of pairs: `rows` calls of make_row(r, y, x) fill equal-length y/x buffers; each
 /// pair is run through batch() and operator(), compared, and its error binned and checked against
-/// the budget. Threads take rows from a shared counter; progress(done_rows) is called from
-/// thread 0 (may be empty).
+/// the budget. Rows are spread over `threads` workers (1..max_parallel_threads, parallel_for.hpp);
+/// progress(done_rows) is called from worker 0 (may be empty).
 inline cordic_sweep_result cordic_sweep_rows(
     const cordic_atan2& atan2, std::uint64_t rows, std::size_t row_length,
     const std::function<void(std::uint64_t, std::vector<std::int32_t>&,
                              std::vector<std::int32_t>&)>& make_row,
     unsigned threads, const std::function<void(std::uint64_t)>& progress = {}) {
-  const auto& cfg = atan2.config();
   const auto t0 = std::chrono::steady_clock::now();
-  std::atomic<std::uint64_t> next{0};
-  std::mutex mu;
+  const int workers = checked_thread_count(threads);
   cordic_sweep_result total;
-  total.octaves.resize(static_cast<std::size_t>(cfg.input_bits + 1));
-  const double bound_fixed = cordic_atan2_error_bound_lsb(
-      cfg.angle_bits, cfg.iterations, cfg.xy_guard_bits, cfg.angle_guard_bits, cfg.final_rounding,
-      std::numeric_limits<double>::infinity());
-  const double bound_path_at_1 =
-      cordic_atan2_error_bound_lsb(cfg.angle_bits, cfg.iterations, cfg.xy_guard_bits,
-                                   cfg.angle_guard_bits, cfg.final_rounding, 1.0) -
-      bound_fixed;
-  auto work = [&](unsigned id) {
-    cordic_sweep_result local;
-    local.octaves.resize(total.octaves.size());
-    std::vector<std::int32_t> y(row_length), x(row_length);
-    std::vector<std::uint32_t> a(row_length);
-    bool have_bad = false;
-    for (std::uint64_t r; (r = next.fetch_add(1)) < rows;) {
-      make_row(r, y, x);
-      atan2.batch(y, x, a);
-      for (std::size_t k = 0; k < row_length; ++k) {
-        const cordic_atan2_result s = atan2(y[k], x[k]);
-        ++local.pairs;
-        const bool mismatch = s.angle != a[k];
-        local.batch_mismatches += mismatch ? 1U : 0U;
-        if (y[k] == 0 && x[k] == 0) continue;
-        const double err = atan2_error_lsb(s.angle, cfg.angle_bits, y[k], x[k]);
-        // |v| from the exact integer x^2 + y^2 (one rounding in sqrt); the budget is
-        // fixed + path_at_1 / |v| with the same terms as cordic_atan2_error_bound_lsb.
-        const double r2 =
-            static_cast<double>(std::int64_t{x[k]} * x[k] + std::int64_t{y[k]} * y[k]);
-        const double bound = bound_fixed + bound_path_at_1 / std::sqrt(r2);
-        const bool bad = atan2_error_exceeds(err, bound, s.angle, cfg.angle_bits, y[k], x[k]);
-        local.budget_violations += bad ? 1U : 0U;
-        if ((bad || mismatch) && !have_bad) {
-          have_bad = true;
-          local.first_bad_y = y[k];
-          local.first_bad_x = x[k];
-        }
-        local.octaves[static_cast<std::size_t>(magnitude_octave(y[k], x[k]))].add(err, y[k], x[k]);
-      }
-      if (id == 0 && progress) progress(std::min(next.load(), rows));
-    }
-    const std::lock_guard<std::mutex> lock(mu);
-    total.pairs += local.pairs;
-    if (have_bad && total.batch_mismatches + total.budget_violations == 0) {
-      total.first_bad_y = local.first_bad_y;
-      total.first_bad_x = local.first_bad_x;
-    }
-    total.batch_mismatches += local.batch_mismatches;
-    total.budget_violations += local.budget_violations;
-    for (std::size_t b = 0; b < total.octaves.size(); ++b) total.octaves[b].merge(local.octaves[b]);
-  };
-  threads = std::max(threads, 1U);
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& t : pool) t.join();
+  total.octaves.resize(static_cast<std::size_t>(atan2.config().input_bits + 1));
+  const detail::sweep_budget budget(atan2.config());
+  std::vector<detail::sweep_part> parts(static_cast<std::size_t>(workers),
+                                        detail::sweep_part(total.octaves.size(), row_length));
+  std::atomic<std::uint64_t> done{0};
+  parallel_for(rows, workers, [&](std::size_t r, int worker) {
+    detail::sweep_part& p = parts[static_cast<std::size_t>(worker)];
+    make_row(r, p.y, p.x);
+    atan2.batch(p.y, p.x, p.angles);
+    for (std::size_t k = 0; k < row_length; ++k) p.add(atan2, budget, k);
+    ++done;
+    if (worker == 0 && progress) progress(done.load());
+  });
+  for (const detail::sweep_part& p : parts) p.merge_into(total);
   total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return total;
 }
@@ -280,4 +307,4 @@ inline cordic_sweep_result cordic_sweep_sample(const cordic_atan2& atan2, std::u
       threads);
 }
 
-}  // namespace magfx::fixed
+}  // namespace magfx::analysis
