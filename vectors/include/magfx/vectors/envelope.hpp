@@ -10,6 +10,7 @@
 #include "magfx/fixed/cordic_rotate.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/fixed/int128.hpp"
+#include "magfx/ref/splitmix64.hpp"
 
 namespace magfx::vectors {
 
@@ -21,18 +22,14 @@ class counter_rng {
   counter_rng(std::uint64_t seed, std::uint64_t record) noexcept
       : state_(mix(seed ^ mix(record + 0x632BE59BD9B4E019ULL))) {}
   /// Next 64 random bits.
-  std::uint64_t next() noexcept { return mix(state_ += 0x9E3779B97F4A7C15ULL); }
+  std::uint64_t next() noexcept { return mix(state_ += ref::splitmix64_gamma); }
   /// Uniform integer in [lo, hi] (multiply-shift: bias below 2^-64 * (hi - lo + 1)).
   std::int64_t uniform(std::int64_t lo, std::int64_t hi) noexcept {
     const auto range = static_cast<std::uint64_t>(hi) - static_cast<std::uint64_t>(lo) + 1U;
     const auto r = static_cast<std::uint64_t>((static_cast<fixed::u128>(next()) * range) >> 64);
     return static_cast<std::int64_t>(static_cast<std::uint64_t>(lo) + r);
   }
-  static constexpr std::uint64_t mix(std::uint64_t z) noexcept {
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
+  static constexpr std::uint64_t mix(std::uint64_t z) noexcept { return ref::splitmix64_mix(z); }
 
  private:
   std::uint64_t state_;
