@@ -10,6 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include "magfx/ref/json_text.hpp"
+
 namespace magfx::analysis {
 namespace {
 
@@ -175,27 +177,6 @@ json::object cordic_json(const fixed::cordic_spec& c) {
           {"angle_guard_bits", c.angle_guard_bits}};
 }
 
-/// Canonical JSON text: keys in insertion order, two-space indentation.
-void pretty(std::ostream& os, const json::value& v, int indent) {
-  const std::string pad(static_cast<std::size_t>(indent), ' ');
-  if (v.is_object() && !v.as_object().empty()) {
-    const auto& o = v.as_object();
-    bool flat =
-        std::all_of(o.begin(), o.end(), [](const auto& kv) { return !kv.value().is_object(); });
-    os << '{';
-    bool first = true;
-    for (const auto& kv : o) {
-      os << (first ? "" : ",") << (flat ? (first ? "" : " ") : "\n" + pad + "  ")
-         << json::serialize(json::value(kv.key())) << ": ";
-      pretty(os, kv.value(), indent + 2);
-      first = false;
-    }
-    os << (flat ? "" : "\n" + pad) << '}';
-  } else {
-    os << json::serialize(v);
-  }
-}
-
 }  // namespace
 
 fixed::pipeline_spec parse_spec(std::string_view text, const std::string& origin) {
@@ -352,10 +333,8 @@ std::string spec_to_json(const fixed::pipeline_spec& s) {
     dev["rounding"] = std::string(fixed::name(s.deviation_rounding));
   }
   o["deviation"] = std::move(dev);
-  std::ostringstream os;
-  pretty(os, o, 0);
-  os << '\n';
-  return os.str();
+  // Canonical text: keys in insertion order, two-space indentation, leaf objects on one line.
+  return ref::pretty_json(o, ref::json_layout::leaf_objects_flat);
 }
 
 }  // namespace magfx::analysis

@@ -11,7 +11,7 @@
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/vectors/hex_io.hpp"
 #include "magfx/vectors/manifest.hpp"
-#include "magfx/vectors/provenance.hpp"
+#include "provenance.hpp"
 
 namespace magfx::vectors {
 

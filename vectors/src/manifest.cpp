@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "magfx/vectors/json_text.hpp"
-#include "magfx/vectors/provenance.hpp"
+#include "magfx/ref/json_text.hpp"
+#include "provenance.hpp"
 
 namespace magfx::vectors {
 
@@ -155,7 +155,7 @@ void write_manifest(const manifest& m, const std::string& path) {
   o["sha256"] = std::move(f);
   std::ofstream os(path, std::ios::binary);
   if (!os) throw std::runtime_error(path + ": cannot open for writing");
-  os << pretty_json(o);
+  os << ref::pretty_json(o);
   if (!os) throw std::runtime_error(path + ": write failed");
 }
 

@@ -1,5 +1,5 @@
 // Build-time provenance (the macros come from vectors/CMakeLists.txt).
-#include "magfx/vectors/provenance.hpp"
+#include "provenance.hpp"
 
 #ifndef MAGFX_VECTORS_VERSION
 #define MAGFX_VECTORS_VERSION "unknown"

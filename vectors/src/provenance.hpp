@@ -1,4 +1,4 @@
-// Generator version and git revision, fixed at build time, for manifests.
+// Generator version and git revision, fixed at build time, for manifests (private to vectors/).
 #pragma once
 
 #include <string>
