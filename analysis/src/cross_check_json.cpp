@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "magfx/ref/json_reader.hpp"
+
 namespace magfx::analysis {
 namespace json = boost::json;
 namespace {
@@ -16,55 +18,32 @@ std::string hexf(double v) {
   return buf;
 }
 
-struct reader {
-  const std::string& origin;
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw std::invalid_argument(origin + ": " + key + ": " + what);
+using reader = ref::json_reader;
+
+/// A double written by hexf ("%a"), exactly.
+double hex(const reader& rd, const json::value& v, const std::string& key) {
+  const std::string s = rd.string(v, key);
+  char* end = nullptr;
+  const double d = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0') rd.fail(key, "'" + s + "' is not a number");
+  return d;
+}
+
+/// A decimal integer up to 2^120 written as a string (fixed::to_string).
+fixed::i128 i128(const reader& rd, const json::value& v, const std::string& key) {
+  const std::string s = rd.string(v, key);
+  fixed::i128 r = 0;
+  std::size_t i = 0;
+  const bool neg = !s.empty() && s[0] == '-';
+  if (neg) i = 1;
+  if (i == s.size()) rd.fail(key, "'" + s + "' is not an integer");
+  for (; i < s.size(); ++i) {
+    if (s[i] < '0' || s[i] > '9' || r > (fixed::i128{1} << 120))
+      rd.fail(key, "'" + s + "' is not an integer");
+    r = r * 10 + (s[i] - '0');
   }
-  const json::value& at(const json::object& o, const std::string& key) const {
-    const json::value* v = o.if_contains(key);
-    if (v == nullptr) fail(key, "missing");
-    return *v;
-  }
-  const json::object& obj(const json::value& v, const std::string& key) const {
-    if (!v.is_object()) fail(key, "not an object");
-    return v.as_object();
-  }
-  const json::array& arr(const json::value& v, const std::string& key) const {
-    if (!v.is_array()) fail(key, "not an array");
-    return v.as_array();
-  }
-  std::uint64_t u64(const json::value& v, const std::string& key) const {
-    if (v.is_uint64()) return v.as_uint64();
-    if (v.is_int64() && v.as_int64() >= 0) return static_cast<std::uint64_t>(v.as_int64());
-    fail(key, "not a non-negative integer");
-  }
-  std::string str(const json::value& v, const std::string& key) const {
-    if (!v.is_string()) fail(key, "not a string");
-    return std::string(v.as_string());
-  }
-  double hex(const json::value& v, const std::string& key) const {
-    const std::string s = str(v, key);
-    char* end = nullptr;
-    const double d = std::strtod(s.c_str(), &end);
-    if (end == s.c_str() || *end != '\0') fail(key, "'" + s + "' is not a number");
-    return d;
-  }
-  fixed::i128 i128(const json::value& v, const std::string& key) const {
-    const std::string s = str(v, key);
-    fixed::i128 r = 0;
-    std::size_t i = 0;
-    const bool neg = !s.empty() && s[0] == '-';
-    if (neg) i = 1;
-    if (i == s.size()) fail(key, "'" + s + "' is not an integer");
-    for (; i < s.size(); ++i) {
-      if (s[i] < '0' || s[i] > '9' || r > (fixed::i128{1} << 120))
-        fail(key, "'" + s + "' is not an integer");
-      r = r * 10 + (s[i] - '0');
-    }
-    return neg ? -r : r;
-  }
-};
+  return neg ? -r : r;
+}
 
 json::object stats_json(const error_stats& e) {
   json::object o;
@@ -80,19 +59,19 @@ json::object stats_json(const error_stats& e) {
 }
 
 error_stats stats_from(const reader& rd, const json::value& v, const std::string& key) {
-  const json::object& o = rd.obj(v, key);
+  const json::object& o = rd.object(v, key);
   error_stats e;
-  e.count = rd.u64(rd.at(o, "count"), key + ".count");
-  e.max = rd.hex(rd.at(o, "max"), key + ".max");
-  e.sum_sq = rd.i128(rd.at(o, "sum_sq"), key + ".sum_sq");
-  const json::array& h = rd.arr(rd.at(o, "hist"), key + ".hist");
+  e.count = rd.unsigned_integer(rd.at(o, "count"), key + ".count");
+  e.max = hex(rd, rd.at(o, "max"), key + ".max");
+  e.sum_sq = i128(rd, rd.at(o, "sum_sq"), key + ".sum_sq");
+  const json::array& h = rd.array(rd.at(o, "hist"), key + ".hist");
   if (e.count != 0) e.hist.assign(error_stats::bin_count, 0);
   for (const json::value& p : h) {
-    const json::array& pair = rd.arr(p, key + ".hist[]");
+    const json::array& pair = rd.array(p, key + ".hist[]");
     if (pair.size() != 2) rd.fail(key + ".hist[]", "not a [bin, count] pair");
-    const std::uint64_t b = rd.u64(pair[0], key + ".hist[].bin");
+    const std::uint64_t b = rd.unsigned_integer(pair[0], key + ".hist[].bin");
     if (b >= e.hist.size()) rd.fail(key + ".hist[]", "bin " + std::to_string(b) + " out of range");
-    e.hist[b] = rd.u64(pair[1], key + ".hist[].count");
+    e.hist[b] = rd.unsigned_integer(pair[1], key + ".hist[].count");
   }
   return e;
 }
@@ -105,7 +84,7 @@ json::object stages_json(const stage_errors& s) {
 }
 
 stage_errors stages_from(const reader& rd, const json::value& v, const std::string& key) {
-  const json::object& o = rd.obj(v, key);
+  const json::object& o = rd.object(v, key);
   stage_errors s;
   s.calibrated = stats_from(rd, rd.at(o, "calibrated_counts"), key + ".calibrated_counts");
   s.level = stats_from(rd, rd.at(o, "level_counts"), key + ".level_counts");
@@ -159,41 +138,42 @@ json::object to_json(const cross_check_result& r) {
 }
 
 cross_check_result result_from_json(const json::value& v, const std::string& origin) {
-  const reader rd{origin};
-  const json::object& o = rd.obj(v, "(top)");
+  const reader rd(origin);
+  const json::object& o = rd.object(v, "(top)");
   cross_check_result r;
-  r.spec_name = rd.str(rd.at(o, "spec"), "spec");
-  r.source = rd.str(rd.at(o, "source"), "source");
-  r.heading_bits = static_cast<int>(rd.u64(rd.at(o, "heading_bits"), "heading_bits"));
-  r.seed = rd.u64(rd.at(o, "seed"), "seed");
-  r.samples = rd.u64(rd.at(o, "samples"), "samples");
-  r.chunk_size = rd.u64(rd.at(o, "chunk_size"), "chunk_size");
-  r.shard_count = static_cast<int>(rd.u64(rd.at(o, "shard_count"), "shard_count"));
-  for (const json::value& s : rd.arr(rd.at(o, "shards"), "shards"))
-    r.shards.push_back(static_cast<int>(rd.u64(s, "shards[]")));
-  r.evaluated = rd.u64(rd.at(o, "evaluated"), "evaluated");
-  r.clipped = rd.u64(rd.at(o, "clipped"), "clipped");
+  r.spec_name = rd.string(rd.at(o, "spec"), "spec");
+  r.source = rd.string(rd.at(o, "source"), "source");
+  r.heading_bits = static_cast<int>(rd.unsigned_integer(rd.at(o, "heading_bits"), "heading_bits"));
+  r.seed = rd.unsigned_integer(rd.at(o, "seed"), "seed");
+  r.samples = rd.unsigned_integer(rd.at(o, "samples"), "samples");
+  r.chunk_size = rd.unsigned_integer(rd.at(o, "chunk_size"), "chunk_size");
+  r.shard_count = static_cast<int>(rd.unsigned_integer(rd.at(o, "shard_count"), "shard_count"));
+  for (const json::value& s : rd.array(rd.at(o, "shards"), "shards"))
+    r.shards.push_back(static_cast<int>(rd.unsigned_integer(s, "shards[]")));
+  r.evaluated = rd.unsigned_integer(rd.at(o, "evaluated"), "evaluated");
+  r.clipped = rd.unsigned_integer(rd.at(o, "clipped"), "clipped");
   r.datapath = stages_from(rd, rd.at(o, "datapath"), "datapath");
   r.implementation = stages_from(rd, rd.at(o, "implementation"), "implementation");
   r.fixed_truth = stages_from(rd, rd.at(o, "fixed_truth"), "fixed_truth");
   r.ref_truth = stages_from(rd, rd.at(o, "ref_truth"), "ref_truth");
-  r.bound_violations = rd.u64(rd.at(o, "bound_violations"), "bound_violations");
-  r.worst_bound_ratio = rd.hex(rd.at(o, "worst_bound_ratio"), "worst_bound_ratio");
-  for (const auto& kv : rd.obj(rd.at(o, "overflow"), "overflow")) {
+  r.bound_violations = rd.unsigned_integer(rd.at(o, "bound_violations"), "bound_violations");
+  r.worst_bound_ratio = hex(rd, rd.at(o, "worst_bound_ratio"), "worst_bound_ratio");
+  for (const auto& kv : rd.object(rd.at(o, "overflow"), "overflow")) {
     const std::string key = "overflow." + std::string(kv.key());
-    const json::object& s = rd.obj(kv.value(), key);
-    r.overflow[std::string(kv.key())] = {rd.u64(rd.at(s, "samples"), key + ".samples"),
-                                         rd.u64(rd.at(s, "saturations"), key + ".saturations"),
-                                         rd.u64(rd.at(s, "wraps"), key + ".wraps")};
+    const json::object& s = rd.object(kv.value(), key);
+    r.overflow[std::string(kv.key())] = {
+        rd.unsigned_integer(rd.at(s, "samples"), key + ".samples"),
+        rd.unsigned_integer(rd.at(s, "saturations"), key + ".saturations"),
+        rd.unsigned_integer(rd.at(s, "wraps"), key + ".wraps")};
   }
   auto by_heading = [&](const char* key, std::array<double, 360>& out) {
-    const json::array& a = rd.arr(rd.at(o, key), key);
+    const json::array& a = rd.array(rd.at(o, key), key);
     if (a.size() != 360) rd.fail(key, "needs 360 entries, has " + std::to_string(a.size()));
-    for (std::size_t i = 0; i < 360; ++i) out[i] = rd.hex(a[i], key);
+    for (std::size_t i = 0; i < 360; ++i) out[i] = hex(rd, a[i], key);
   };
   by_heading("datapath_by_heading_lsb", r.datapath_by_heading);
   by_heading("truth_by_heading_lsb", r.truth_by_heading);
-  const std::string hash = rd.str(rd.at(o, "output_hash"), "output_hash");
+  const std::string hash = rd.string(rd.at(o, "output_hash"), "output_hash");
   char* end = nullptr;
   r.output_hash = std::strtoull(hash.c_str(), &end, 16);
   if (hash.empty() || *end != '\0') rd.fail("output_hash", "'" + hash + "' is not hexadecimal");

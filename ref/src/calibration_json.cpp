@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "magfx/ref/json_reader.hpp"
+
 namespace magfx::ref {
 
 namespace {
@@ -17,23 +19,6 @@ std::string num(double v) {
   return buf;
 }
 
-[[noreturn]] void fail(const std::string& name, const std::string& key, const std::string& what) {
-  throw std::runtime_error(name + ": key '" + key + "': " + what);
-}
-
-double number(const boost::json::value& v, const std::string& name, const std::string& key) {
-  if (!v.is_number()) fail(name, key, "expected a number, found " + boost::json::serialize(v));
-  const double d = v.to_number<double>();
-  if (!std::isfinite(d)) fail(name, key, "not a finite number");
-  return d;
-}
-
-const boost::json::value& member(const boost::json::object& o, const std::string& name,
-                                 const char* key) {
-  const auto* v = o.if_contains(key);
-  if (!v) fail(name, key, "missing");
-  return *v;
-}
 }  // namespace
 
 std::string calibration_to_json(const FitResult& r) {
@@ -68,51 +53,45 @@ void write_calibration_json(const FitResult& result, const std::string& path) {
 }
 
 Calibration parse_calibration_json(const std::string& text, const std::string& name) {
-  boost::system::error_code ec;
-  const boost::json::value doc = boost::json::parse(text, ec);
-  if (ec) throw std::runtime_error(name + ": not valid JSON: " + ec.message());
+  const boost::json::value doc = parse_json(text, name);
   if (!doc.is_object()) throw std::runtime_error(name + ": expected a JSON object");
   const auto& o = doc.as_object();
+  const json_reader rd(name);
 
-  const auto& method = member(o, name, "method");
+  const auto& method = rd.at(o, "method");
   if (!method.is_string() || !parse_fit_method(std::string(method.as_string())))
-    fail(name, "method",
-         "expected \"six\", \"ellipsoid\" or \"ellipsoid-lm\", found " +
-             boost::json::serialize(method));
+    rd.fail("method", "expected \"six\", \"ellipsoid\" or \"ellipsoid-lm\", found " +
+                          boost::json::serialize(method));
 
   Calibration c;
-  const auto& offset = member(o, name, "offset");
+  const auto& offset = rd.at(o, "offset");
   if (!offset.is_array() || offset.as_array().size() != 3)
-    fail(name, "offset", "expected an array of 3 numbers");
+    rd.fail("offset", "expected an array of 3 numbers");
   for (std::size_t i = 0; i < 3; ++i)
-    c.offset(static_cast<Eigen::Index>(i)) = number(offset.as_array()[i], name, "offset");
+    c.offset(static_cast<Eigen::Index>(i)) = rd.finite_number(offset.as_array()[i], "offset");
 
-  const auto& matrix = member(o, name, "matrix");
+  const auto& matrix = rd.at(o, "matrix");
   if (!matrix.is_array() || matrix.as_array().size() != 3)
-    fail(name, "matrix", "expected 3 rows of 3 numbers");
+    rd.fail("matrix", "expected 3 rows of 3 numbers");
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& row = matrix.as_array()[i];
     if (!row.is_array() || row.as_array().size() != 3)
-      fail(name, "matrix", "row " + std::to_string(i + 1) + ": expected 3 numbers");
+      rd.fail("matrix", "row " + std::to_string(i + 1) + ": expected 3 numbers");
     for (std::size_t k = 0; k < 3; ++k)
       c.matrix(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) =
-          number(row.as_array()[k], name, "matrix");
+          rd.finite_number(row.as_array()[k], "matrix");
   }
 
-  c.field_radius = number(member(o, name, "field_radius"), name, "field_radius");
-  if (!(c.field_radius > 0)) fail(name, "field_radius", "must be positive");
+  c.field_radius = rd.finite_number(o, "field_radius");
+  if (!(c.field_radius > 0)) rd.fail("field_radius", "must be positive");
   for (const char* key : {"residual_spread_pct", "fit_error_pct", "coverage", "condition_number",
                           "samples", "iterations"})
-    if (const auto* v = o.if_contains(key)) number(*v, name, key);
+    if (const auto* v = o.if_contains(key)) rd.finite_number(*v, key);
   return c;
 }
 
 Calibration read_calibration_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_calibration_json(text.str(), path);
+  return parse_calibration_json(read_text_file(path), path);
 }
 
 }  // namespace magfx::ref

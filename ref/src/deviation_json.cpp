@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "magfx/ref/json_reader.hpp"
+
 namespace magfx::ref {
 
 namespace {
@@ -22,31 +24,16 @@ std::string deviation_to_json(const DeviationModel& m) {
 }
 
 DeviationModel parse_deviation_json(const std::string& text, const std::string& name) {
-  boost::system::error_code ec;
-  const boost::json::value v = boost::json::parse(text, ec);
-  if (ec) throw std::runtime_error(name + ": not valid JSON: " + ec.message());
+  const boost::json::value v = parse_json(text, name);
   if (!v.is_object()) throw std::runtime_error(name + ": expected a JSON object with keys A..E");
-  const boost::json::object& o = v.as_object();
+  const json_reader rd(name);
   double c[5];
-  for (int i = 0; i < 5; ++i) {
-    const boost::json::value* x = o.if_contains(keys[i]);
-    if (x == nullptr) throw std::runtime_error(name + ": key '" + keys[i] + "': missing");
-    if (!x->is_number())
-      throw std::runtime_error(name + ": key '" + keys[i] +
-                               "': not a number: " + boost::json::serialize(*x));
-    c[i] = x->to_number<double>();
-    if (!std::isfinite(c[i]))
-      throw std::runtime_error(name + ": key '" + keys[i] + "': not a finite number");
-  }
+  for (int i = 0; i < 5; ++i) c[i] = rd.finite_number(v.as_object(), keys[i]);
   return {c[0], c[1], c[2], c[3], c[4]};
 }
 
 DeviationModel read_deviation_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_deviation_json(ss.str(), path);
+  return parse_deviation_json(read_text_file(path), path);
 }
 
 }  // namespace magfx::ref

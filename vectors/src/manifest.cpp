@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "magfx/ref/json_reader.hpp"
 #include "magfx/ref/json_text.hpp"
 #include "provenance.hpp"
 
@@ -21,58 +22,18 @@ json::array ints(const std::int64_t* p, std::size_t n) {
   return a;
 }
 
-struct reader {
-  std::string path;
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw std::runtime_error(path + ": key '" + key + "': " + what);
-  }
-  const json::value& at(const json::object& o, const std::string& key) const {
-    const auto* v = o.if_contains(key);
-    if (v == nullptr) fail(key, "missing");
-    return *v;
-  }
-  const json::object& obj(const json::object& o, const std::string& key) const {
-    const auto& v = at(o, key);
-    if (!v.is_object()) fail(key, "not an object");
-    return v.as_object();
-  }
-  const json::array& arr(const json::object& o, const std::string& key) const {
-    const auto& v = at(o, key);
-    if (!v.is_array()) fail(key, "not an array");
-    return v.as_array();
-  }
-  std::string str(const json::object& o, const std::string& key) const {
-    const auto& v = at(o, key);
-    if (!v.is_string()) fail(key, "not a string");
-    return std::string(v.as_string());
-  }
-  std::int64_t integer(const json::value& v, const std::string& key) const {
-    if (v.is_int64()) return v.as_int64();
-    if (v.is_uint64() && v.as_uint64() <= static_cast<std::uint64_t>(INT64_MAX))
-      return static_cast<std::int64_t>(v.as_uint64());
-    fail(key, "not an integer: " + json::serialize(v));
-  }
-  std::int64_t integer(const json::object& o, const std::string& key) const {
-    return integer(at(o, key), key);
-  }
-  bool boolean(const json::object& o, const std::string& key) const {
-    const auto& v = at(o, key);
-    if (!v.is_bool()) fail(key, "not true/false");
-    return v.as_bool();
-  }
-  double number(const json::object& o, const std::string& key) const {
-    const auto& v = at(o, key);
-    if (!v.is_number()) fail(key, "not a number");
-    return v.to_number<double>();
-  }
-  template <std::size_t N>
-  void fill(const json::object& o, const std::string& key, std::array<std::int64_t, N>& out) const {
-    const auto& a = arr(o, key);
-    if (a.size() != N)
-      fail(key, "expected " + std::to_string(N) + " integers, found " + std::to_string(a.size()));
-    for (std::size_t i = 0; i < N; ++i) out[i] = integer(a[i], key + "[" + std::to_string(i) + "]");
-  }
-};
+using reader = ref::json_reader;
+
+/// Member `key` of `o`: exactly N integers.
+template <std::size_t N>
+void fill(const reader& rd, const json::object& o, const std::string& key,
+          std::array<std::int64_t, N>& out) {
+  const auto& a = rd.array(o, key);
+  if (a.size() != N)
+    rd.fail(key, "expected " + std::to_string(N) + " integers, found " + std::to_string(a.size()));
+  for (std::size_t i = 0; i < N; ++i)
+    out[i] = rd.integer(a[i], key + "[" + std::to_string(i) + "]");
+}
 
 }  // namespace
 
@@ -160,80 +121,71 @@ void write_manifest(const manifest& m, const std::string& path) {
 }
 
 manifest read_manifest(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  json::value v;
-  try {
-    v = json::parse(ss.str());
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": not valid JSON: " + e.what());
-  }
+  const json::value v = ref::parse_json(ref::read_text_file(path), path);
   if (!v.is_object()) throw std::runtime_error(path + ": not a JSON object");
-  const reader rd{path};
+  const reader rd(path);
   const json::object& o = v.as_object();
   manifest m;
-  m.format = rd.str(o, "format");
+  m.format = rd.string(o, "format");
   if (m.format != "magfx-vectors/1") rd.fail("format", "'" + m.format + "' is not magfx-vectors/1");
-  const auto& g = rd.obj(o, "generator");
-  m.generator_version = rd.str(g, "version");
-  m.git_revision = rd.str(g, "git_revision");
-  m.command = rd.str(o, "command");
+  const auto& g = rd.object(o, "generator");
+  m.generator_version = rd.string(g, "version");
+  m.git_revision = rd.string(g, "git_revision");
+  m.command = rd.string(o, "command");
   const auto& spec = rd.at(o, "spec");
   if (!spec.is_object()) rd.fail("spec", "not an object");
   m.spec_json = json::serialize(spec);
-  m.scenario = rd.str(o, "scenario");
-  m.block = rd.str(o, "block");
+  m.scenario = rd.string(o, "scenario");
+  m.block = rd.string(o, "block");
   m.seed = static_cast<std::uint64_t>(rd.integer(o, "seed"));
   if (o.contains("exhaustive_bits"))
     m.exhaustive_bits = static_cast<int>(rd.integer(o, "exhaustive_bits"));
-  const auto& r = rd.obj(o, "records");
+  const auto& r = rd.object(o, "records");
   m.total = static_cast<std::uint64_t>(rd.integer(r, "total"));
   m.first = static_cast<std::uint64_t>(rd.integer(r, "first"));
   m.count = static_cast<std::uint64_t>(rd.integer(r, "count"));
   m.shard_index = static_cast<int>(rd.integer(r, "shard_index"));
   m.shard_count = static_cast<int>(rd.integer(r, "shard_count"));
-  const auto& c = rd.obj(o, "constants");
-  m.constants_source = rd.str(c, "source");
-  const auto& sensors = rd.arr(c, "sensors");
+  const auto& c = rd.object(o, "constants");
+  m.constants_source = rd.string(c, "source");
+  const auto& sensors = rd.array(c, "sensors");
   if (sensors.size() != 2) rd.fail("constants.sensors", "expected 2 entries");
   for (std::size_t n = 0; n < 2; ++n) {
     if (!sensors[n].is_object()) rd.fail("constants.sensors", "entry is not an object");
-    rd.fill(sensors[n].as_object(), "offset", m.constants.sensor[n].offset);
-    rd.fill(sensors[n].as_object(), "matrix", m.constants.sensor[n].matrix);
+    fill(rd, sensors[n].as_object(), "offset", m.constants.sensor[n].offset);
+    fill(rd, sensors[n].as_object(), "matrix", m.constants.sensor[n].matrix);
   }
-  rd.fill(c, "deviation", m.constants.deviation);
+  fill(rd, c, "deviation", m.constants.deviation);
   m.constants.declination = rd.integer(c, "declination");
-  if (o.contains("recording")) m.recording_source = rd.str(o, "recording");
-  for (const auto& cv : rd.arr(o, "columns")) {
+  if (o.contains("recording")) m.recording_source = rd.string(o, "recording");
+  for (const auto& cv : rd.array(o, "columns")) {
     if (!cv.is_object()) rd.fail("columns", "entry is not an object");
     const auto& co = cv.as_object();
     column col;
-    col.name = rd.str(co, "name");
-    const std::string dir = rd.str(co, "direction");
+    col.name = rd.string(co, "name");
+    const std::string dir = rd.string(co, "direction");
     if (dir != "input" && dir != "output")
       rd.fail("columns." + col.name + ".direction", "'" + dir + "'");
     col.dir = dir == "input" ? direction::input : direction::output;
-    col.stage = rd.str(co, "stage");
+    col.stage = rd.string(co, "stage");
     col.width = static_cast<int>(rd.integer(co, "width"));
     if (col.width < 1 || col.width > 63) rd.fail("columns." + col.name + ".width", "outside 1..63");
     col.frac = static_cast<int>(rd.integer(co, "frac"));
     col.is_signed = rd.boolean(co, "signed");
-    col.units = rd.str(co, "units");
-    col.description = rd.str(co, "description");
+    col.units = rd.string(co, "units");
+    col.description = rd.string(co, "description");
     m.columns.push_back(col);
   }
-  const auto& b = rd.obj(o, "error_bound");
+  const auto& b = rd.object(o, "error_bound");
   m.bound.known = rd.boolean(b, "known");
   if (m.bound.known) {
     m.bound.lsb = rd.number(b, "lsb");
     m.bound.degrees = rd.number(b, "degrees");
   }
-  m.bound.output = rd.str(b, "output");
-  m.bound.source = rd.str(b, "source");
-  m.bound.note = rd.str(b, "note");
-  for (const auto& [name, hash] : rd.obj(o, "sha256")) {
+  m.bound.output = rd.string(b, "output");
+  m.bound.source = rd.string(b, "source");
+  m.bound.note = rd.string(b, "note");
+  for (const auto& [name, hash] : rd.object(o, "sha256")) {
     if (!hash.is_string()) rd.fail("sha256." + std::string(name), "not a string");
     m.files[std::string(name)] = std::string(hash.as_string());
   }

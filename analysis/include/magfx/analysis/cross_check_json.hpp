@@ -13,7 +13,8 @@ namespace magfx::analysis {
 
 /// Lossless JSON of a result (with readable summaries beside the exact fields).
 boost::json::object to_json(const cross_check_result& r);
-/// Inverse of to_json; `origin` names the file in errors ("origin: key: problem").
+/// Inverse of to_json; `origin` names the file in errors (std::runtime_error
+/// "origin: key 'key': problem", ref/json_reader.hpp).
 cross_check_result result_from_json(const boost::json::value& v, const std::string& origin);
 /// The budget's terms and stage bounds (for reports; not read back).
 boost::json::object to_json(const error_budget& b);
