@@ -177,6 +177,67 @@ json::object cordic_json(const fixed::cordic_spec& c) {
           {"angle_guard_bits", c.angle_guard_bits}};
 }
 
+/// The spec's sections, each refusing keys it does not know.
+void read_attitude(object_reader& top, fixed::pipeline_spec& s) {
+  object_reader a = top.child("attitude");
+  s.attitude = a.choice("source", {"angles", "accelerometer"}) == 0
+                   ? fixed::attitude_source::angles
+                   : fixed::attitude_source::accelerometer;
+  s.attitude_bits = a.integer("bits");
+  if (s.attitude == fixed::attitude_source::accelerometer) {
+    s.accel_bits = a.integer("accelerometer_bits");
+    s.attitude_cordic = read_cordic(a, "cordic");
+    s.attitude_rounding = read_rounding(a, "rounding");
+  }
+  a.finish();
+}
+
+void read_matrix(object_reader& top, fixed::pipeline_spec& s) {
+  object_reader m = top.child("matrix");
+  s.matrix = read_format(m, "coef");
+  if (m.has("accumulation")) {
+    object_reader a = m.child("accumulation");
+    auto& acc = s.matrix_accumulation;
+    acc.round_products = a.boolean("round_products");
+    if (acc.round_products) acc.product = read_format(a, "product");
+    acc.acc_width = a.integer("accumulator_bits");
+    if (acc.acc_width != 0) acc.acc_ovf = read_overflow(a, "accumulator_overflow");
+    a.finish();
+  }
+  m.finish();
+}
+
+void read_tilt(object_reader& top, fixed::pipeline_spec& s) {
+  object_reader t = top.child("tilt");
+  s.tilt = t.choice("form", {"eq5_sincos", "cordic_rotation"}) == 0
+               ? fixed::tilt_form::eq5_sincos
+               : fixed::tilt_form::cordic_rotation;
+  s.trig = read_format(t, "trig");
+  if (s.tilt == fixed::tilt_form::eq5_sincos) s.trig_product = read_format(t, "trig_product");
+  s.tilt_cordic = read_cordic(t, "cordic");
+  t.finish();
+}
+
+void read_heading(object_reader& top, fixed::pipeline_spec& s) {
+  object_reader h = top.child("heading");
+  s.heading_bits = h.integer("bits");
+  s.heading_rounding = read_rounding(h, "rounding");
+  s.heading_cordic = read_cordic(h, "cordic");
+  h.finish();
+}
+
+void read_deviation(object_reader& top, fixed::pipeline_spec& s) {
+  object_reader d = top.child("deviation");
+  s.deviation = d.boolean("enabled");
+  if (s.deviation) {
+    s.deviation_coef = read_format(d, "coef");
+    s.deviation_trig = read_format(d, "trig");
+    s.deviation_cordic = read_cordic(d, "cordic");
+    s.deviation_rounding = read_rounding(d, "rounding");
+  }
+  d.finish();
+}
+
 }  // namespace
 
 fixed::pipeline_spec parse_spec(std::string_view text, const std::string& origin) {
@@ -200,64 +261,14 @@ fixed::pipeline_spec parse_spec(std::string_view text, const std::string& origin
     s.mag_bits = m.integer("bits");
     m.finish();
   }
-  {
-    object_reader a = top.child("attitude");
-    s.attitude = a.choice("source", {"angles", "accelerometer"}) == 0
-                     ? fixed::attitude_source::angles
-                     : fixed::attitude_source::accelerometer;
-    s.attitude_bits = a.integer("bits");
-    if (s.attitude == fixed::attitude_source::accelerometer) {
-      s.accel_bits = a.integer("accelerometer_bits");
-      s.attitude_cordic = read_cordic(a, "cordic");
-      s.attitude_rounding = read_rounding(a, "rounding");
-    }
-    a.finish();
-  }
+  read_attitude(top, s);
   s.offset = read_format(top, "offset");
-  {
-    object_reader m = top.child("matrix");
-    s.matrix = read_format(m, "coef");
-    if (m.has("accumulation")) {
-      object_reader a = m.child("accumulation");
-      auto& acc = s.matrix_accumulation;
-      acc.round_products = a.boolean("round_products");
-      if (acc.round_products) acc.product = read_format(a, "product");
-      acc.acc_width = a.integer("accumulator_bits");
-      if (acc.acc_width != 0) acc.acc_ovf = read_overflow(a, "accumulator_overflow");
-      a.finish();
-    }
-    m.finish();
-  }
+  read_matrix(top, s);
   s.calibrated = read_format(top, "calibrated");
-  {
-    object_reader t = top.child("tilt");
-    s.tilt = t.choice("form", {"eq5_sincos", "cordic_rotation"}) == 0
-                 ? fixed::tilt_form::eq5_sincos
-                 : fixed::tilt_form::cordic_rotation;
-    s.trig = read_format(t, "trig");
-    if (s.tilt == fixed::tilt_form::eq5_sincos) s.trig_product = read_format(t, "trig_product");
-    s.tilt_cordic = read_cordic(t, "cordic");
-    t.finish();
-  }
+  read_tilt(top, s);
   s.level = read_format(top, "level");
-  {
-    object_reader h = top.child("heading");
-    s.heading_bits = h.integer("bits");
-    s.heading_rounding = read_rounding(h, "rounding");
-    s.heading_cordic = read_cordic(h, "cordic");
-    h.finish();
-  }
-  {
-    object_reader d = top.child("deviation");
-    s.deviation = d.boolean("enabled");
-    if (s.deviation) {
-      s.deviation_coef = read_format(d, "coef");
-      s.deviation_trig = read_format(d, "trig");
-      s.deviation_cordic = read_cordic(d, "cordic");
-      s.deviation_rounding = read_rounding(d, "rounding");
-    }
-    d.finish();
-  }
+  read_heading(top, s);
+  read_deviation(top, s);
   top.finish();
   try {
     s.validate();
