@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "appendf.hpp"
-#include "magfx/fixed/cordic_accuracy.hpp"
+#include "magfx/analysis/cordic_accuracy.hpp"
 #include "magfx/fixed/cordic_sizing.hpp"
 
 namespace mf = magfx::fixed;
@@ -63,8 +63,8 @@ void table_rows(std::ostream& os, int bits, const cordic_table_options& o) {
   const double deg = 360.0 / std::ldexp(1.0, bits);
   for (const auto& c : table_configs(def)) {
     const mf::cordic_atan2 atan2{c};
-    const auto r = exhaustive ? mf::cordic_sweep_exhaustive(atan2, o.threads)
-                              : mf::cordic_sweep_sample(atan2, o.sample_rows, o.seed, o.threads);
+    const auto r = exhaustive ? cordic_sweep_exhaustive(atan2, o.threads)
+                              : cordic_sweep_sample(atan2, o.sample_rows, o.seed, o.threads);
     const double big = r.max_error_from(bits - 2), small = r.max_error_from(bits - 6);
     const double bound = mf::cordic_atan2_error_bound_lsb(
         c.angle_bits, c.iterations, c.xy_guard_bits, c.angle_guard_bits, c.final_rounding,
@@ -104,13 +104,13 @@ cordic_sweep_report cordic_sweep(
   const int n = cfg.input_bits;
   const mf::cordic_atan2 atan2{cfg};
   const std::uint64_t total = std::uint64_t{1} << n;
-  const auto r = mf::cordic_sweep_exhaustive(atan2, threads, [&](std::uint64_t done) {
+  const auto r = cordic_sweep_exhaustive(atan2, threads, [&](std::uint64_t done) {
     if (progress) progress(done, total);
   });
   if (progress) progress(total, total);
   cordic_sweep_report rep{r.batch_mismatches == 0 && r.budget_violations == 0, ""};
   appendf(rep.text, "%llu pairs in %.1f s\n\n", static_cast<ull>(r.pairs), r.seconds);
-  rep.text += mf::format_octave_table(r, cfg.angle_bits) + "\n";
+  rep.text += format_octave_table(r, cfg.angle_bits) + "\n";
   const auto all = r.merged_from(0);
   appendf(rep.text, "all nonzero inputs: max %.4f LSB, RMS %.4f LSB\n", all.max_abs_lsb,
           all.rms_lsb());

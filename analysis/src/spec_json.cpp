@@ -10,6 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include "magfx/ref/json_text.hpp"
+
 namespace magfx::analysis {
 namespace {
 
@@ -175,25 +177,65 @@ json::object cordic_json(const fixed::cordic_spec& c) {
           {"angle_guard_bits", c.angle_guard_bits}};
 }
 
-/// Canonical JSON text: keys in insertion order, two-space indentation.
-void pretty(std::ostream& os, const json::value& v, int indent) {
-  const std::string pad(static_cast<std::size_t>(indent), ' ');
-  if (v.is_object() && !v.as_object().empty()) {
-    const auto& o = v.as_object();
-    bool flat =
-        std::all_of(o.begin(), o.end(), [](const auto& kv) { return !kv.value().is_object(); });
-    os << '{';
-    bool first = true;
-    for (const auto& kv : o) {
-      os << (first ? "" : ",") << (flat ? (first ? "" : " ") : "\n" + pad + "  ")
-         << json::serialize(json::value(kv.key())) << ": ";
-      pretty(os, kv.value(), indent + 2);
-      first = false;
-    }
-    os << (flat ? "" : "\n" + pad) << '}';
-  } else {
-    os << json::serialize(v);
+/// The spec's sections, each refusing keys it does not know.
+void read_attitude(object_reader& top, fixed::pipeline_spec& s) {
+  object_reader a = top.child("attitude");
+  s.attitude = a.choice("source", {"angles", "accelerometer"}) == 0
+                   ? fixed::attitude_source::angles
+                   : fixed::attitude_source::accelerometer;
+  s.attitude_bits = a.integer("bits");
+  if (s.attitude == fixed::attitude_source::accelerometer) {
+    s.accel_bits = a.integer("accelerometer_bits");
+    s.attitude_cordic = read_cordic(a, "cordic");
+    s.attitude_rounding = read_rounding(a, "rounding");
   }
+  a.finish();
+}
+
+void read_matrix(object_reader& top, fixed::pipeline_spec& s) {
+  object_reader m = top.child("matrix");
+  s.matrix = read_format(m, "coef");
+  if (m.has("accumulation")) {
+    object_reader a = m.child("accumulation");
+    auto& acc = s.matrix_accumulation;
+    acc.round_products = a.boolean("round_products");
+    if (acc.round_products) acc.product = read_format(a, "product");
+    acc.acc_width = a.integer("accumulator_bits");
+    if (acc.acc_width != 0) acc.acc_ovf = read_overflow(a, "accumulator_overflow");
+    a.finish();
+  }
+  m.finish();
+}
+
+void read_tilt(object_reader& top, fixed::pipeline_spec& s) {
+  object_reader t = top.child("tilt");
+  s.tilt = t.choice("form", {"eq5_sincos", "cordic_rotation"}) == 0
+               ? fixed::tilt_form::eq5_sincos
+               : fixed::tilt_form::cordic_rotation;
+  s.trig = read_format(t, "trig");
+  if (s.tilt == fixed::tilt_form::eq5_sincos) s.trig_product = read_format(t, "trig_product");
+  s.tilt_cordic = read_cordic(t, "cordic");
+  t.finish();
+}
+
+void read_heading(object_reader& top, fixed::pipeline_spec& s) {
+  object_reader h = top.child("heading");
+  s.heading_bits = h.integer("bits");
+  s.heading_rounding = read_rounding(h, "rounding");
+  s.heading_cordic = read_cordic(h, "cordic");
+  h.finish();
+}
+
+void read_deviation(object_reader& top, fixed::pipeline_spec& s) {
+  object_reader d = top.child("deviation");
+  s.deviation = d.boolean("enabled");
+  if (s.deviation) {
+    s.deviation_coef = read_format(d, "coef");
+    s.deviation_trig = read_format(d, "trig");
+    s.deviation_cordic = read_cordic(d, "cordic");
+    s.deviation_rounding = read_rounding(d, "rounding");
+  }
+  d.finish();
 }
 
 }  // namespace
@@ -219,64 +261,14 @@ fixed::pipeline_spec parse_spec(std::string_view text, const std::string& origin
     s.mag_bits = m.integer("bits");
     m.finish();
   }
-  {
-    object_reader a = top.child("attitude");
-    s.attitude = a.choice("source", {"angles", "accelerometer"}) == 0
-                     ? fixed::attitude_source::angles
-                     : fixed::attitude_source::accelerometer;
-    s.attitude_bits = a.integer("bits");
-    if (s.attitude == fixed::attitude_source::accelerometer) {
-      s.accel_bits = a.integer("accelerometer_bits");
-      s.attitude_cordic = read_cordic(a, "cordic");
-      s.attitude_rounding = read_rounding(a, "rounding");
-    }
-    a.finish();
-  }
+  read_attitude(top, s);
   s.offset = read_format(top, "offset");
-  {
-    object_reader m = top.child("matrix");
-    s.matrix = read_format(m, "coef");
-    if (m.has("accumulation")) {
-      object_reader a = m.child("accumulation");
-      auto& acc = s.matrix_accumulation;
-      acc.round_products = a.boolean("round_products");
-      if (acc.round_products) acc.product = read_format(a, "product");
-      acc.acc_width = a.integer("accumulator_bits");
-      if (acc.acc_width != 0) acc.acc_ovf = read_overflow(a, "accumulator_overflow");
-      a.finish();
-    }
-    m.finish();
-  }
+  read_matrix(top, s);
   s.calibrated = read_format(top, "calibrated");
-  {
-    object_reader t = top.child("tilt");
-    s.tilt = t.choice("form", {"eq5_sincos", "cordic_rotation"}) == 0
-                 ? fixed::tilt_form::eq5_sincos
-                 : fixed::tilt_form::cordic_rotation;
-    s.trig = read_format(t, "trig");
-    if (s.tilt == fixed::tilt_form::eq5_sincos) s.trig_product = read_format(t, "trig_product");
-    s.tilt_cordic = read_cordic(t, "cordic");
-    t.finish();
-  }
+  read_tilt(top, s);
   s.level = read_format(top, "level");
-  {
-    object_reader h = top.child("heading");
-    s.heading_bits = h.integer("bits");
-    s.heading_rounding = read_rounding(h, "rounding");
-    s.heading_cordic = read_cordic(h, "cordic");
-    h.finish();
-  }
-  {
-    object_reader d = top.child("deviation");
-    s.deviation = d.boolean("enabled");
-    if (s.deviation) {
-      s.deviation_coef = read_format(d, "coef");
-      s.deviation_trig = read_format(d, "trig");
-      s.deviation_cordic = read_cordic(d, "cordic");
-      s.deviation_rounding = read_rounding(d, "rounding");
-    }
-    d.finish();
-  }
+  read_heading(top, s);
+  read_deviation(top, s);
   top.finish();
   try {
     s.validate();
@@ -352,10 +344,8 @@ std::string spec_to_json(const fixed::pipeline_spec& s) {
     dev["rounding"] = std::string(fixed::name(s.deviation_rounding));
   }
   o["deviation"] = std::move(dev);
-  std::ostringstream os;
-  pretty(os, o, 0);
-  os << '\n';
-  return os.str();
+  // Canonical text: keys in insertion order, two-space indentation, leaf objects on one line.
+  return ref::pretty_json(o, ref::json_layout::leaf_objects_flat);
 }
 
 }  // namespace magfx::analysis
