@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "magfx/analysis/spec_json.hpp"
-#include "magfx/vectors/envelope.hpp"
+#include "magfx/vectors/reading_synthesis.hpp"
 #include "magfx/vectors/generate.hpp"
 
 namespace {

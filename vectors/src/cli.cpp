@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "magfx/analysis/spec_json.hpp"
-#include "magfx/vectors/envelope.hpp"
+#include "magfx/vectors/reading_synthesis.hpp"
 
 namespace magfx::vectors {
 

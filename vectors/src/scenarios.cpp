@@ -6,7 +6,7 @@
 
 #include "magfx/fixed/binary_angle.hpp"
 #include "magfx/fixed/cordic_atan2.hpp"
-#include "magfx/vectors/envelope.hpp"
+#include "magfx/vectors/reading_synthesis.hpp"
 
 namespace magfx::vectors {
 

@@ -1,5 +1,5 @@
 // Integer synthesis of readings: default constants, exact inverse calibration, CORDIC rotations.
-#include "magfx/vectors/envelope.hpp"
+#include "magfx/vectors/reading_synthesis.hpp"
 
 #include <algorithm>
 #include <stdexcept>
