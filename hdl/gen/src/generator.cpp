@@ -13,13 +13,8 @@
 
 namespace magfx::hdl {
 
-const char* name(architecture a) noexcept {
-  return a == architecture::pipelined ? "pipelined" : "serial";
-}
-
 architecture parse_architecture(const std::string& text) {
-  if (text == "pipelined") return architecture::pipelined;
-  if (text == "serial") return architecture::serial;
+  if (const auto a = fixed::parse_architecture(text)) return *a;
   throw std::invalid_argument("--arch = '" + text + "': expected pipelined or serial");
 }
 

@@ -8,31 +8,17 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
-#include <string_view>
 
+#include "magfx/fixed/architecture.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
 
 namespace magfx::rtl_model {
 
-/// The architectures of the datapath.
-enum class architecture : std::uint8_t {
-  pipelined,  ///< one sample per clock, every operation its own hardware
-  serial,     ///< one CORDIC stage and one multiplier reused over many clocks (low power)
-};
-
-/// "pipelined" or "serial".
-constexpr std::string_view name(architecture a) noexcept {
-  return a == architecture::pipelined ? "pipelined" : "serial";
-}
-
-/// Inverse of name(architecture); nullopt for an unknown name.
-constexpr std::optional<architecture> parse_architecture(std::string_view s) noexcept {
-  if (s == "pipelined") return architecture::pipelined;
-  if (s == "serial") return architecture::serial;
-  return std::nullopt;
-}
+/// The architectures (one enum for the model and the Verilog generator), by their fixed/ names.
+using fixed::architecture;
+using fixed::name;
+using fixed::parse_architecture;
 
 /// What the environment drives into the model before a clock edge.
 struct input_port {

@@ -8,17 +8,18 @@
 #include <string>
 #include <vector>
 
+#include "magfx/fixed/architecture.hpp"
 #include "magfx/fixed/pipeline_spec.hpp"
 
 namespace magfx::hdl {
 
 /// The two architectures of docs/hdl.md (one sample per clock, or one shared CORDIC stage and
-/// one shared multiplier).
-enum class architecture { pipelined, serial };
+/// one shared multiplier): the enum the rtl-model uses too.
+using fixed::architecture;
+using fixed::name;
 
-/// "pipelined" or "serial".
-const char* name(architecture a) noexcept;
-/// Inverse of name(); throws std::invalid_argument naming the text.
+/// fixed::parse_architecture for a command-line value: throws std::invalid_argument naming the
+/// text if it is not an architecture name.
 architecture parse_architecture(const std::string& text);
 
 /// What goes into the provenance header of every generated file.
