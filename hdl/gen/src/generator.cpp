@@ -99,8 +99,57 @@ std::string top_ports(const fixed::pipeline_spec& s, const widths& w, bool regis
 
 namespace {
 
+// Clocks from acceptance to the calibrated outputs (stage 0 register, centre, matvec).
+constexpr int calibration_latency = 3;
+
+// eq5_sincos tilt: sin/cos of pitch and roll, the calibrated field delayed to meet them, then
+// eq. 5; returns the level outputs' latency.
+int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w) {
+  const int cw = s.calibrated.width, cal_t = calibration_latency;
+  const int bt = s.trig.width, trig_t = rotation_latency(w.tilt_sincos);
+  b.out << "  wire vp, vr;\n  wire " << sw(bt) << " cp, sp, cr, sr;\n"
+        << "  magfx_sincos_tilt u_sp (.clk(clk), .rst(rst), .in_valid(v0), .angle(in_p),"
+           " .out_valid(vp), .cos_o(cp), .sin_o(sp));\n"
+        << "  magfx_sincos_tilt u_sr (.clk(clk), .rst(rst), .in_valid(v0), .angle(in_r),"
+           " .out_valid(vr), .cos_o(cr), .sin_o(sr));\n";
+  b.delay("cxd", "cal_x", sw(cw), trig_t - cal_t);
+  b.delay("cyd", "cal_y", sw(cw), trig_t - cal_t);
+  b.delay("czd", "cal_z", sw(cw), trig_t - cal_t);
+  b.out << "  magfx_tilt u_tilt (.clk(clk), .rst(rst), .in_valid(vp), .c0(cxd), .c1(cyd), .c2(czd),"
+           " .cp(cp), .sp(sp), .cr(cr), .sr(sr),\n    .out_valid(lvl_valid), .lx(lvl_x), "
+           ".ly(lvl_y));\n";
+  return trig_t + 2;
+}
+
+// Two gain-compensated rotations: (Mx2, z') = R(-pitch)(x, z), (My2, .) = R(roll)(y, z');
+// returns the level outputs' latency.
+int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w) {
+  const int cw = s.calibrated.width, lw = s.level.width, cal_t = calibration_latency;
+  const int r_t = rotation_latency(w.pitch_rot);
+  b.delay("pd", "in_p", uw(w.att), cal_t);
+  b.delay("rd", "in_r", uw(w.att), cal_t);
+  b.out << "  wire " << uw(w.att) << " negp = -pd;\n  wire v1, v2;\n  wire " << sw(cw + 2)
+        << " r1x, r1y;\n  wire " << sw(cw + 3) << " r2x, r2y;\n"
+        << "  magfx_rotate_pitch u_rp (.clk(clk), .rst(rst), .in_valid(cal_valid), .angle(negp),"
+           " .x_i(cal_x), .y_i(cal_z), .out_valid(v1), .x_o(r1x), .y_o(r1y));\n";
+  b.delay("cyd", "cal_y", sw(cw), r_t);
+  b.delay("rdd", "rd", uw(w.att), r_t);
+  b.out << "  wire " << sw(cw + 1) << " cye = cyd;\n  wire " << sw(cw + 1) << " zr = r1y[" << cw
+        << ":0];\n"
+        << "  magfx_rotate_roll u_rr (.clk(clk), .rst(rst), .in_valid(v1), .angle(rdd),"
+           " .x_i(cye), .y_i(zr), .out_valid(v2), .x_o(r2x), .y_o(r2y));\n";
+  b.delay("r1xd", "r1x", sw(cw + 2), r_t);
+  const int sh = s.calibrated.frac - s.level.frac;
+  b.requant("lx_w", "r1xd", cw + 2, sh, s.level);
+  b.requant("ly_w", "r2x", cw + 3, sh, s.level);
+  b.out << "  reg " << sw(lw) << " lx_r, ly_r;\n  reg lv_r;\n"
+        << "  always @(posedge clk) if (v2) begin lx_r <= lx_w; ly_r <= ly_w; end\n"
+        << "  always @(posedge clk) lv_r <= rst ? 1'b0 : v2;\n"
+        << "  assign lvl_x = lx_r;\n  assign lvl_y = ly_r;\n  assign lvl_valid = lv_r;\n";
+  return cal_t + 2 * r_t + 1;
+}
+
 std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& latency) {
-  const int cw = s.calibrated.width, lw = s.level.width;
   const int of = s.offset.frac, dw = w.centred;
   body b;
   b.out << "// Top level, fully pipelined: one sample per clock, in_ready always 1, no "
@@ -129,48 +178,8 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
         << "  magfx_matvec u_mv (.clk(clk), .rst(rst), .in_valid(dvld), .d0(d0), .d1(d1), .d2(d2)";
   for (int i = 0; i < 9; ++i) b.out << ", .m" << i << "(mr" << i << ")";
   b.out << ",\n    .out_valid(cal_valid), .c0(cal_x), .c1(cal_y), .c2(cal_z));\n";
-  const int cal_t = 3;
-  int level_t = 0;
-  if (s.tilt == fixed::tilt_form::eq5_sincos) {
-    const int bt = s.trig.width, trig_t = rotation_latency(w.tilt_sincos);
-    b.out << "  wire vp, vr;\n  wire " << sw(bt) << " cp, sp, cr, sr;\n"
-          << "  magfx_sincos_tilt u_sp (.clk(clk), .rst(rst), .in_valid(v0), .angle(in_p),"
-             " .out_valid(vp), .cos_o(cp), .sin_o(sp));\n"
-          << "  magfx_sincos_tilt u_sr (.clk(clk), .rst(rst), .in_valid(v0), .angle(in_r),"
-             " .out_valid(vr), .cos_o(cr), .sin_o(sr));\n";
-    b.delay("cxd", "cal_x", sw(cw), trig_t - cal_t);
-    b.delay("cyd", "cal_y", sw(cw), trig_t - cal_t);
-    b.delay("czd", "cal_z", sw(cw), trig_t - cal_t);
-    b.out
-        << "  magfx_tilt u_tilt (.clk(clk), .rst(rst), .in_valid(vp), .c0(cxd), .c1(cyd), .c2(czd),"
-           " .cp(cp), .sp(sp), .cr(cr), .sr(sr),\n    .out_valid(lvl_valid), .lx(lvl_x), "
-           ".ly(lvl_y));\n";
-    level_t = trig_t + 2;
-  } else {
-    // Two gain-compensated rotations: (Mx2, z') = R(-pitch)(x, z), (My2, .) = R(roll)(y, z').
-    const int r_t = rotation_latency(w.pitch_rot);
-    b.delay("pd", "in_p", uw(w.att), cal_t);
-    b.delay("rd", "in_r", uw(w.att), cal_t);
-    b.out << "  wire " << uw(w.att) << " negp = -pd;\n  wire v1, v2;\n  wire " << sw(cw + 2)
-          << " r1x, r1y;\n  wire " << sw(cw + 3) << " r2x, r2y;\n"
-          << "  magfx_rotate_pitch u_rp (.clk(clk), .rst(rst), .in_valid(cal_valid), .angle(negp),"
-             " .x_i(cal_x), .y_i(cal_z), .out_valid(v1), .x_o(r1x), .y_o(r1y));\n";
-    b.delay("cyd", "cal_y", sw(cw), r_t);
-    b.delay("rdd", "rd", uw(w.att), r_t);
-    b.out << "  wire " << sw(cw + 1) << " cye = cyd;\n  wire " << sw(cw + 1) << " zr = r1y[" << cw
-          << ":0];\n"
-          << "  magfx_rotate_roll u_rr (.clk(clk), .rst(rst), .in_valid(v1), .angle(rdd),"
-             " .x_i(cye), .y_i(zr), .out_valid(v2), .x_o(r2x), .y_o(r2y));\n";
-    b.delay("r1xd", "r1x", sw(cw + 2), r_t);
-    const int sh = s.calibrated.frac - s.level.frac;
-    b.requant("lx_w", "r1xd", cw + 2, sh, s.level);
-    b.requant("ly_w", "r2x", cw + 3, sh, s.level);
-    b.out << "  reg " << sw(lw) << " lx_r, ly_r;\n  reg lv_r;\n"
-          << "  always @(posedge clk) if (v2) begin lx_r <= lx_w; ly_r <= ly_w; end\n"
-          << "  always @(posedge clk) lv_r <= rst ? 1'b0 : v2;\n"
-          << "  assign lvl_x = lx_r;\n  assign lvl_y = ly_r;\n  assign lvl_valid = lv_r;\n";
-    level_t = cal_t + 2 * r_t + 1;
-  }
+  const int level_t = s.tilt == fixed::tilt_form::eq5_sincos ? emit_tilt_eq5(b, s, w)
+                                                             : emit_tilt_rotations(b, s, w);
   // Heading: CK = -atan2(My2, Mx2) modulo one turn.
   b.out << "  wire " << uw(w.head) << " ha;\n"
         << "  magfx_atan2_heading u_h (.clk(clk), .rst(rst), .in_valid(lvl_valid), .y_i(lvl_y),"

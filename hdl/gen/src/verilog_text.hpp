@@ -22,6 +22,12 @@ inline std::string uw(int w) {
   return std::string("[").append(std::to_string(w - 1)).append(":0]");
 }
 
+/// prefix + decimal v + suffix, e.g. numbered("u", 2, "_") = "u2_". Built by appending, because
+/// `"literal" + std::to_string(v)` trips GCC 12's false -Wrestrict (GCC PR105329).
+inline std::string numbered(std::string prefix, long long v, const char* suffix = "") {
+  return prefix.append(std::to_string(v)).append(suffix);
+}
+
 /// A sized signed decimal literal of width w: 12'sd5 or -12'sd5.
 inline std::string slit(int w, std::int64_t v) {
   const std::string mag =
