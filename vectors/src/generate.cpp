@@ -61,16 +61,9 @@ std::string write_constants(const std::string& path, const column& c,
   return w.finish();
 }
 
-}  // namespace
-
-generate_result generate(const generate_options& o) {
-  if (o.out_dir.empty()) throw std::invalid_argument("--out: no output folder given");
-  block_params bp{o.spec, o.constants, o.exhaustive_bits};
-  const std::unique_ptr<block> blk = make_block(block_kind_of(o.scenario), bp);
-  const std::unique_ptr<scenario> sc = make_scenario(o.scenario, bp, *blk, o.seed, o.rec);
-
-  generate_result res;
-  const std::optional<std::uint64_t> natural = sc->natural_count();
+/// The set's record count (the scenario's own, or --count) and this shard's records.
+void size_the_set(const generate_options& o, const scenario& sc, generate_result& res) {
+  const std::optional<std::uint64_t> natural = sc.natural_count();
   if (natural) {
     res.total = o.count.value_or(*natural);
     if (res.total > *natural)
@@ -84,45 +77,61 @@ generate_result generate(const generate_options& o) {
   }
   if (res.total == 0) throw std::invalid_argument("--count 0: a vector set needs records");
   std::tie(res.first, res.count) = shard_range(res.total, o.shard_index, o.shard_count);
+}
 
-  std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (ec) throw std::runtime_error(o.out_dir + ": cannot create folder: " + ec.message());
-
-  const auto& ins = blk->inputs();
-  const auto& outs = blk->outputs();
-  std::vector<column> cols = ins;
+/// The block's input and output columns, then one cycle column per rtl-model architecture
+/// when `timed`.
+std::vector<column> set_columns(const generate_options& o, const block& blk, bool timed) {
+  const auto& outs = blk.outputs();
+  std::vector<column> cols = blk.inputs();
   cols.insert(cols.end(), outs.begin(), outs.end());
-  const bool timed = blk->kind() == "pipeline" && !o.cycles.empty();
   for (const cycle_source& cs : (timed ? o.cycles : std::vector<cycle_source>{}))
     cols.push_back({"cycle_" + cs.arch, "cycle", direction::output, 48, 0, false,
                     "clock cycles after reset", "rtl-model " + cs.arch + ": " + cs.description});
+  return cols;
+}
 
-  const auto common = common_header(o, res.first, res.count, res.total);
-  std::vector<std::unique_ptr<hex_writer>> writers;
-  for (const column& c : cols) {
-    writers.push_back(
-        std::make_unique<hex_writer>((fs::path(o.out_dir) / (c.name + ".hex")).string(), c));
-    write_header(*writers.back(), c, common);
+using writer_list = std::vector<std::unique_ptr<hex_writer>>;
+
+/// Writes the cycle columns (writers from `first_writer` on) of the records `inputs`.
+void write_cycles(const generate_options& o, std::uint64_t first,
+                  const std::vector<fixed::pipeline_input>& inputs, writer_list& writers,
+                  std::size_t first_writer) {
+  for (std::size_t a = 0; a < o.cycles.size(); ++a) {
+    const std::vector<std::uint64_t> cyc = o.cycles[a].cycles(inputs);
+    if (cyc.size() != inputs.size())
+      throw std::logic_error("rtl-model " + o.cycles[a].arch + ": " + std::to_string(cyc.size()) +
+                             " cycles for " + std::to_string(inputs.size()) + " records");
+    // Cycles count from reset of the whole set, records offered back to back from record 0;
+    // the architectures' timing does not depend on the data, so a shard is offset exactly.
+    const std::uint64_t offset = first * o.cycles[a].cycles_per_sample;
+    for (const std::uint64_t c : cyc)
+      writers[first_writer + a]->put(static_cast<std::int64_t>(c + offset));
   }
+}
+
+/// Every record of the shard into the block's columns (and the cycle columns when `timed`).
+void write_records(const generate_options& o, const scenario& sc, const block& blk,
+                   const generate_result& res, writer_list& writers, bool timed) {
+  const auto& ins = blk.inputs();
   // Records in chunks: a worker makes and computes chunk c + 1 (scenario, then the block's
   // batch form) while this thread formats, hashes and writes chunk c. Only the worker touches
   // the scenario and the block, one chunk after another in record order, so the files are the
   // same bytes as a one-thread loop's.
-  const std::size_t nin = ins.size(), nout = outs.size(), width = nin + nout;
+  const std::size_t nin = ins.size(), nout = blk.outputs().size(), width = nin + nout;
   constexpr std::uint64_t chunk = 4096;
   const auto produce = [&](std::uint64_t k0, std::uint64_t n, std::vector<std::int64_t>& rows) {
     rows.resize(static_cast<std::size_t>(n) * width);
     for (std::uint64_t r = 0; r < n; ++r) {
       std::int64_t* row = rows.data() + r * width;
-      sc->inputs(k0 + r, res.total, row);
+      sc.inputs(k0 + r, res.total, row);
       for (std::size_t i = 0; i < nin; ++i)
         if (!ins[i].contains(row[i]))
           throw std::logic_error("vectors: scenario " + o.scenario + " record " +
                                  std::to_string(k0 + r) + ": input " + ins[i].name + " = " +
                                  std::to_string(row[i]) + " outside its column");
     }
-    blk->compute_rows(rows.data(), static_cast<std::size_t>(n), width);
+    blk.compute_rows(rows.data(), static_cast<std::size_t>(n), width);
   };
   std::vector<fixed::pipeline_input> timed_inputs;
   const std::uint64_t end = res.first + res.count;
@@ -147,63 +156,47 @@ generate_result generate(const generate_options& o) {
     if (worker.valid()) worker.get();  // rethrows the worker's error
     std::swap(ready, next);
   }
-  if (timed) {
-    for (std::size_t a = 0; a < o.cycles.size(); ++a) {
-      const std::vector<std::uint64_t> cyc = o.cycles[a].cycles(timed_inputs);
-      if (cyc.size() != timed_inputs.size())
-        throw std::logic_error("rtl-model " + o.cycles[a].arch + ": " + std::to_string(cyc.size()) +
-                               " cycles for " + std::to_string(timed_inputs.size()) + " records");
-      // Cycles count from reset of the whole set, records offered back to back from record 0;
-      // the architectures' timing does not depend on the data, so a shard is offset exactly.
-      const std::uint64_t offset = res.first * o.cycles[a].cycles_per_sample;
-      for (const std::uint64_t c : cyc)
-        writers[nin + nout + a]->put(static_cast<std::int64_t>(c + offset));
-    }
+  if (timed) write_cycles(o, res.first, timed_inputs, writers, width);
+}
+
+/// Constants the testbench loads as parameters (pipeline block only).
+void write_pipeline_constants(const generate_options& o, const std::vector<std::string>& common,
+                              generate_result& res) {
+  const auto& s = o.spec;
+  std::vector<std::int64_t> off, mat, dev;
+  for (std::size_t n = 0; n < static_cast<std::size_t>(s.sensors); ++n) {
+    off.insert(off.end(), o.constants.sensor[n].offset.begin(), o.constants.sensor[n].offset.end());
+    mat.insert(mat.end(), o.constants.sensor[n].matrix.begin(), o.constants.sensor[n].matrix.end());
   }
-  for (std::size_t i = 0; i < cols.size(); ++i)
-    res.files[cols[i].name + ".hex"] = writers[i]->finish();
-  writers.clear();
+  dev.assign(o.constants.deviation.begin(), o.constants.deviation.end());
+  dev.push_back(o.constants.declination);
+  const auto path = [&](const char* f) { return (fs::path(o.out_dir) / f).string(); };
+  res.files["const_offset.hex"] = write_constants(
+      path("const_offset.hex"),
+      {"const_offset", "constant", direction::input, s.offset.width, s.offset.frac, true,
+       "magnetometer counts", "MR0, hard-iron offset (eq. 7)"},
+      off, common, "sensor 1 x, y, z" + std::string(s.sensors == 2 ? ", sensor 2 x, y, z" : ""));
+  res.files["const_matrix.hex"] = write_constants(
+      path("const_matrix.hex"),
+      {"const_matrix", "constant", direction::input, s.matrix.width, s.matrix.frac, true,
+       "dimensionless", "MR, calibration matrix (eq. 7)"},
+      mat, common,
+      "row-major m00 m01 m02 m10 .. m22" + std::string(s.sensors == 2 ? ", sensor 1 then 2" : ""));
+  res.files["const_deviation.hex"] = write_constants(
+      path("const_deviation.hex"),
+      {"const_deviation", "constant", direction::input, s.deviation_coef.width,
+       s.deviation_coef.frac, true, "heading LSBs", "eq. 4 coefficients and declination"},
+      dev, common, "A, B, C, D, E, declination (east positive)");
+}
 
-  // Constants the testbench loads as parameters (pipeline block only).
-  if (blk->kind() == "pipeline") {
-    const auto& s = o.spec;
-    std::vector<std::int64_t> off, mat, dev;
-    for (std::size_t n = 0; n < static_cast<std::size_t>(s.sensors); ++n) {
-      off.insert(off.end(), o.constants.sensor[n].offset.begin(),
-                 o.constants.sensor[n].offset.end());
-      mat.insert(mat.end(), o.constants.sensor[n].matrix.begin(),
-                 o.constants.sensor[n].matrix.end());
-    }
-    dev.assign(o.constants.deviation.begin(), o.constants.deviation.end());
-    dev.push_back(o.constants.declination);
-    const auto path = [&](const char* f) { return (fs::path(o.out_dir) / f).string(); };
-    res.files["const_offset.hex"] = write_constants(
-        path("const_offset.hex"),
-        {"const_offset", "constant", direction::input, s.offset.width, s.offset.frac, true,
-         "magnetometer counts", "MR0, hard-iron offset (eq. 7)"},
-        off, common, "sensor 1 x, y, z" + std::string(s.sensors == 2 ? ", sensor 2 x, y, z" : ""));
-    res.files["const_matrix.hex"] =
-        write_constants(path("const_matrix.hex"),
-                        {"const_matrix", "constant", direction::input, s.matrix.width,
-                         s.matrix.frac, true, "dimensionless", "MR, calibration matrix (eq. 7)"},
-                        mat, common,
-                        "row-major m00 m01 m02 m10 .. m22" +
-                            std::string(s.sensors == 2 ? ", sensor 1 then 2" : ""));
-    res.files["const_deviation.hex"] = write_constants(
-        path("const_deviation.hex"),
-        {"const_deviation", "constant", direction::input, s.deviation_coef.width,
-         s.deviation_coef.frac, true, "heading LSBs", "eq. 4 coefficients and declination"},
-        dev, common, "A, B, C, D, E, declination (east positive)");
-  }
-
-  res.bound = blk->kind() == "pipeline" && o.pipeline_bound ? *o.pipeline_bound : blk->bound();
-  if (const fixed::overflow_telemetry* t = blk->telemetry()) res.telemetry_text = t->report();
-
+/// manifest.json of the written set.
+void write_set_manifest(const generate_options& o, const block& blk,
+                        const std::vector<column>& cols, const generate_result& res) {
   manifest m;
   m.command = o.command_line;
   m.spec_json = analysis::spec_to_json(o.spec);
   m.scenario = o.scenario;
-  m.block = blk->kind();
+  m.block = blk.kind();
   m.seed = o.seed;
   m.exhaustive_bits = o.exhaustive_bits;
   m.total = res.total;
@@ -217,10 +210,46 @@ generate_result generate(const generate_options& o) {
   m.columns = cols;
   m.files = res.files;
   m.bound = res.bound;
-  if (const fixed::overflow_telemetry* t = blk->telemetry())
+  if (const fixed::overflow_telemetry* t = blk.telemetry())
     for (const auto& site : t->sites())
       m.telemetry.push_back({site->name, site->samples, site->saturations, site->wraps});
   write_manifest(m, (fs::path(o.out_dir) / "manifest.json").string());
+}
+
+}  // namespace
+
+generate_result generate(const generate_options& o) {
+  if (o.out_dir.empty()) throw std::invalid_argument("--out: no output folder given");
+  block_params bp{o.spec, o.constants, o.exhaustive_bits};
+  const std::unique_ptr<block> blk = make_block(block_kind_of(o.scenario), bp);
+  const std::unique_ptr<scenario> sc = make_scenario(o.scenario, bp, *blk, o.seed, o.rec);
+
+  generate_result res;
+  size_the_set(o, *sc, res);
+
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec) throw std::runtime_error(o.out_dir + ": cannot create folder: " + ec.message());
+
+  const bool timed = blk->kind() == "pipeline" && !o.cycles.empty();
+  const std::vector<column> cols = set_columns(o, *blk, timed);
+  const auto common = common_header(o, res.first, res.count, res.total);
+  writer_list writers;
+  for (const column& c : cols) {
+    writers.push_back(
+        std::make_unique<hex_writer>((fs::path(o.out_dir) / (c.name + ".hex")).string(), c));
+    write_header(*writers.back(), c, common);
+  }
+  write_records(o, *sc, *blk, res, writers, timed);
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    res.files[cols[i].name + ".hex"] = writers[i]->finish();
+  writers.clear();
+
+  if (blk->kind() == "pipeline") write_pipeline_constants(o, common, res);
+
+  res.bound = blk->kind() == "pipeline" && o.pipeline_bound ? *o.pipeline_bound : blk->bound();
+  if (const fixed::overflow_telemetry* t = blk->telemetry()) res.telemetry_text = t->report();
+  write_set_manifest(o, *blk, cols, res);
   return res;
 }
 
