@@ -114,7 +114,8 @@ bool pipelined_model::step(const input_port& in) {
   return in.valid;
 }
 
-void pipelined_model::exec(const op& o, token& t) const {
+// Centre, matrix product and sum; the accelerometer attitude CORDICs.
+void pipelined_model::exec_calibration_attitude(const op& o, token& t) const {
   const pipeline_spec& s = pl_.spec();
   switch (o.kind) {
     case pk::centre:
@@ -157,6 +158,15 @@ void pipelined_model::exec(const op& o, token& t) const {
     case pk::att_roll_finish:
       t.st.roll = pl_.attitude_roll_unit()->finish(t.att).angle;
       return;
+    default:
+      return;
+  }
+}
+
+// Tilt compensation: eq. 5 with CORDIC sin/cos, or the two vector rotations.
+void pipelined_model::exec_tilt(const op& o, token& t) const {
+  const pipeline_spec& s = pl_.spec();
+  switch (o.kind) {
     case pk::sc_start:
       t.ra = pl_.tilt_sincos_unit().start_sincos(t.st.pitch);
       t.rb = pl_.tilt_sincos_unit().start_sincos(t.st.roll);
@@ -201,6 +211,15 @@ void pipelined_model::exec(const op& o, token& t) const {
     case pk::level_rot:
       pl_.tilt_level_rotated(t.st, t.r1, t.r2);
       return;
+    default:
+      return;
+  }
+}
+
+// Heading vectoring, then the deviation sin/cos and correction sum.
+void pipelined_model::exec_heading_deviation(const op& o, token& t) const {
+  const pipeline_spec& s = pl_.spec();
+  switch (o.kind) {
     case pk::hd_pre:
       t.hd = pl_.heading_unit().pre_rotate(t.st.level_y, t.st.level_x);
       return;
@@ -223,7 +242,19 @@ void pipelined_model::exec(const op& o, token& t) const {
     case pk::dev_sum:
       pl_.correct_sum(t.st, t.t1, t.t2);
       return;
+    default:
+      return;
   }
+}
+
+void pipelined_model::exec(const op& o, token& t) const {
+  // The op kinds are declared in datapath order (pipelined_detail.hpp).
+  if (o.kind < pk::sc_start)
+    exec_calibration_attitude(o, t);
+  else if (o.kind < pk::hd_pre)
+    exec_tilt(o, t);
+  else
+    exec_heading_deviation(o, t);
 }
 
 }  // namespace magfx::rtl_model

@@ -129,7 +129,9 @@ inline std::uint64_t flags_of(const cordic_atan2_state& s) {
 }
 }  // namespace pdetail
 
-/// Operation kinds of the pipelined datapath (docs/rtl-model.md, "Pipelined").
+/// Operation kinds of the pipelined datapath (docs/rtl-model.md, "Pipelined"), in datapath order:
+/// calibration and attitude, tilt from sc_start, heading and deviation from hd_pre (exec
+/// dispatches on these ranges).
 enum class pk : std::uint8_t {
   centre,
   mat_mul,

@@ -74,202 +74,248 @@ int rot_z_bits(const cordic_rotate& u) {
 
 namespace pdetail {
 
-// What each operation reads and writes, element by element, with the written widths.
-io op_io(const pipelined_model::op& o, const heading_pipeline& pl) {
-  const pipeline_spec& s = pl.spec();
-  const int n3 = 3 * s.sensors;
-  const mac_config& m = pl.calibration_mac();
-  io x;
-  auto att_unit = [&](int u) -> const cordic_atan2& {
-    return u == 0   ? *pl.attitude_pitch_unit()
-           : u == 1 ? *pl.attitude_roll_unit()
-                    : pl.heading_unit();
-  };
-  auto rot_unit = [&](int u) -> const cordic_rotate& {
-    return u == 0   ? pl.tilt_sincos_unit()
-           : u == 1 ? *pl.tilt_pitch_unit()
-           : u == 2 ? *pl.tilt_roll_unit()
-                    : *pl.deviation_unit();
-  };
-  auto vec_w = [&](grp gx, grp gy, grp gz, grp gf, const cordic_atan2& u) {
-    x.w(gx, u.config().datapath_bits());
-    x.w(gy, u.config().datapath_bits());
-    x.w(gz, u.config().accumulator_bits());
-    x.w(gf, 5);
-  };
-  auto vec_r = [&](grp gx, grp gy, grp gz, grp gf) {
-    x.r(gx);
-    x.r(gy);
-    x.r(gz);
-    x.r(gf);
-  };
-  auto rot_w = [&](bool b, const cordic_rotate& u) {
-    x.w(b ? grp::rb_x : grp::ra_x, u.config().datapath_bits());
-    x.w(b ? grp::rb_y : grp::ra_y, u.config().datapath_bits());
-    x.w(b ? grp::rb_z : grp::ra_z, rot_z_bits(u));
-  };
-  auto rot_r = [&](bool b) {
-    x.r(b ? grp::rb_x : grp::ra_x);
-    x.r(b ? grp::rb_y : grp::ra_y);
-    x.r(b ? grp::rb_z : grp::ra_z);
-  };
-  const int pw = m.acc.round_products ? m.acc.product.width : m.a.width + m.b.width;
-  switch (o.kind) {
-    case pk::centre:
-      x.r(grp::mag, n3);
-      x.w(grp::centred, pl.centred_format().width, n3);
-      break;
-    case pk::mat_mul:
-      x.r(grp::centred, n3);
-      x.w(grp::product, pw, 3 * n3);
-      break;
-    case pk::mat_add:
-      x.r(grp::product, 3 * n3);
-      x.w(grp::calibrated, s.calibrated.width, 3);
-      break;
-    case pk::att_pitch_pre:
-      x.r1(grp::accel, 0);
-      x.r1(grp::accel, 2);
-      vec_w(grp::att_x, grp::att_y, grp::att_z, grp::att_flags, att_unit(0));
-      break;
-    case pk::att_iter:
-      vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
-      vec_w(grp::att_x, grp::att_y, grp::att_z, grp::att_flags, att_unit(o.unit));
-      break;
-    case pk::att_pitch_finish:
-      vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
-      x.w(grp::pitch, s.attitude_bits);
-      x.w(grp::att_mag, s.accel_bits + 2);
-      break;
-    case pk::att_roll_pre:
-      x.r1(grp::accel, 1);
-      x.r(grp::att_mag);
-      vec_w(grp::att_x, grp::att_y, grp::att_z, grp::att_flags, att_unit(1));
-      break;
-    case pk::att_roll_finish:
-      vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
-      x.w(grp::roll, s.attitude_bits);
-      break;
-    case pk::sc_start:
-      x.r(grp::pitch);
-      x.r(grp::roll);
-      rot_w(false, rot_unit(0));
-      rot_w(true, rot_unit(0));
-      break;
-    case pk::rot_iter_ab:
-      rot_r(false);
-      rot_r(true);
-      rot_w(false, rot_unit(o.unit));
-      rot_w(true, rot_unit(o.unit));
-      break;
-    case pk::sc_finish:
-      rot_r(false);
-      rot_r(true);
-      for (grp g : {grp::cos_pitch, grp::sin_pitch, grp::cos_roll, grp::sin_roll})
-        x.w(g, s.trig.width);
-      break;
-    case pk::tilt_products:
-      x.r(grp::cos_pitch);
-      x.r(grp::sin_pitch);
-      x.r(grp::sin_roll);
-      x.w(grp::srsp, s.trig_product.width);
-      x.w(grp::srcp, s.trig_product.width);
-      break;
-    case pk::tilt_level:
-      x.r(grp::calibrated, 3);
-      x.r(grp::cos_pitch);
-      x.r(grp::sin_pitch);
-      x.r(grp::cos_roll);
-      x.r(grp::srsp);
-      x.r(grp::srcp);
-      x.w(grp::level_x, s.level.width);
-      x.w(grp::level_y, s.level.width);
-      break;
-    case pk::rot1_start:
-      x.r1(grp::calibrated, 0);
-      x.r1(grp::calibrated, 2);
-      x.r(grp::pitch);
-      rot_w(false, rot_unit(1));
-      break;
-    case pk::rot_iter_a:
-      rot_r(false);
-      rot_w(false, rot_unit(o.unit));
-      break;
-    case pk::rot1_finish:
-      rot_r(false);
-      x.w(grp::r1_x, s.calibrated.width + 1);
-      x.w(grp::r1_y, s.calibrated.width + 1);
-      break;
-    case pk::rot2_start:
-      x.r1(grp::calibrated, 1);
-      x.r(grp::r1_y);
-      x.r(grp::roll);
-      rot_w(false, rot_unit(2));
-      break;
-    case pk::rot2_finish:
-      rot_r(false);
-      x.w(grp::r2_x, s.calibrated.width + 2);
-      break;
-    case pk::level_rot:
-      x.r(grp::r1_x);
-      x.r(grp::r2_x);
-      x.w(grp::level_x, s.level.width);
-      x.w(grp::level_y, s.level.width);
-      break;
-    case pk::hd_pre:
-      x.r(grp::level_x);
-      x.r(grp::level_y);
-      vec_w(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags, pl.heading_unit());
-      break;
-    case pk::hd_iter:
-      vec_r(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags);
-      vec_w(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags, pl.heading_unit());
-      break;
-    case pk::hd_finish:
-      vec_r(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags);
-      x.w(grp::ck, s.heading_bits);
-      if (!s.deviation) x.w(grp::heading, s.heading_bits);
-      break;
-    case pk::dev_start:
-      x.r(grp::ck);
-      rot_w(false, rot_unit(3));
-      rot_w(true, rot_unit(3));
-      break;
-    case pk::dev_finish:
-      rot_r(false);
-      rot_r(true);
-      for (grp g : {grp::t1_x, grp::t1_y, grp::t2_x, grp::t2_y}) x.w(g, s.deviation_trig.width);
-      break;
-    case pk::dev_sum:
-      x.r(grp::ck);
-      x.r(grp::t1_x);
-      x.r(grp::t1_y);
-      x.r(grp::t2_x);
-      x.r(grp::t2_y);
-      x.w(grp::correction, s.deviation_coef.width - s.deviation_coef.frac + 3);
-      x.w(grp::heading, s.heading_bits);
-      break;
+namespace {
+
+// Collects what each operation reads and writes, element by element, with the written widths;
+// one method per section of the datapath.
+class io_builder {
+ public:
+  explicit io_builder(const heading_pipeline& pl) : pl_(pl), s_(pl.spec()) {}
+
+  // Centre, matrix products, matrix sums.
+  void calibration(const pipelined_model::op& o) {
+    const int n3 = 3 * s_.sensors;
+    const mac_config& m = pl_.calibration_mac();
+    const int pw = m.acc.round_products ? m.acc.product.width : m.a.width + m.b.width;
+    switch (o.kind) {
+      case pk::centre:
+        x_.r(grp::mag, n3);
+        x_.w(grp::centred, pl_.centred_format().width, n3);
+        break;
+      case pk::mat_mul:
+        x_.r(grp::centred, n3);
+        x_.w(grp::product, pw, 3 * n3);
+        break;
+      case pk::mat_add:
+        x_.r(grp::product, 3 * n3);
+        x_.w(grp::calibrated, s_.calibrated.width, 3);
+        break;
+      default:
+        break;
+    }
   }
-  return x;
+
+  // The accelerometer attitude CORDICs.
+  void attitude(const pipelined_model::op& o) {
+    switch (o.kind) {
+      case pk::att_pitch_pre:
+        x_.r1(grp::accel, 0);
+        x_.r1(grp::accel, 2);
+        vec_w(grp::att_x, grp::att_y, grp::att_z, grp::att_flags, atan2_unit(0));
+        break;
+      case pk::att_iter:
+        vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
+        vec_w(grp::att_x, grp::att_y, grp::att_z, grp::att_flags, atan2_unit(o.unit));
+        break;
+      case pk::att_pitch_finish:
+        vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
+        x_.w(grp::pitch, s_.attitude_bits);
+        x_.w(grp::att_mag, s_.accel_bits + 2);
+        break;
+      case pk::att_roll_pre:
+        x_.r1(grp::accel, 1);
+        x_.r(grp::att_mag);
+        vec_w(grp::att_x, grp::att_y, grp::att_z, grp::att_flags, atan2_unit(1));
+        break;
+      case pk::att_roll_finish:
+        vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
+        x_.w(grp::roll, s_.attitude_bits);
+        break;
+      default:
+        break;
+    }
+  }
+
+  // Tilt compensation (eq. 5 or two rotations).
+  void tilt(const pipelined_model::op& o) {
+    switch (o.kind) {
+      case pk::sc_start:
+        x_.r(grp::pitch);
+        x_.r(grp::roll);
+        rot_w(false, rotate_unit(0));
+        rot_w(true, rotate_unit(0));
+        break;
+      case pk::rot_iter_ab:
+        rot_r(false);
+        rot_r(true);
+        rot_w(false, rotate_unit(o.unit));
+        rot_w(true, rotate_unit(o.unit));
+        break;
+      case pk::sc_finish:
+        rot_r(false);
+        rot_r(true);
+        for (grp g : {grp::cos_pitch, grp::sin_pitch, grp::cos_roll, grp::sin_roll})
+          x_.w(g, s_.trig.width);
+        break;
+      case pk::tilt_products:
+        x_.r(grp::cos_pitch);
+        x_.r(grp::sin_pitch);
+        x_.r(grp::sin_roll);
+        x_.w(grp::srsp, s_.trig_product.width);
+        x_.w(grp::srcp, s_.trig_product.width);
+        break;
+      case pk::tilt_level:
+        x_.r(grp::calibrated, 3);
+        x_.r(grp::cos_pitch);
+        x_.r(grp::sin_pitch);
+        x_.r(grp::cos_roll);
+        x_.r(grp::srsp);
+        x_.r(grp::srcp);
+        x_.w(grp::level_x, s_.level.width);
+        x_.w(grp::level_y, s_.level.width);
+        break;
+      case pk::rot1_start:
+        x_.r1(grp::calibrated, 0);
+        x_.r1(grp::calibrated, 2);
+        x_.r(grp::pitch);
+        rot_w(false, rotate_unit(1));
+        break;
+      case pk::rot_iter_a:
+        rot_r(false);
+        rot_w(false, rotate_unit(o.unit));
+        break;
+      case pk::rot1_finish:
+        rot_r(false);
+        x_.w(grp::r1_x, s_.calibrated.width + 1);
+        x_.w(grp::r1_y, s_.calibrated.width + 1);
+        break;
+      case pk::rot2_start:
+        x_.r1(grp::calibrated, 1);
+        x_.r(grp::r1_y);
+        x_.r(grp::roll);
+        rot_w(false, rotate_unit(2));
+        break;
+      case pk::rot2_finish:
+        rot_r(false);
+        x_.w(grp::r2_x, s_.calibrated.width + 2);
+        break;
+      case pk::level_rot:
+        x_.r(grp::r1_x);
+        x_.r(grp::r2_x);
+        x_.w(grp::level_x, s_.level.width);
+        x_.w(grp::level_y, s_.level.width);
+        break;
+      default:
+        break;
+    }
+  }
+
+  // Heading vectoring, deviation sin/cos and sum.
+  void heading_deviation(const pipelined_model::op& o) {
+    switch (o.kind) {
+      case pk::hd_pre:
+        x_.r(grp::level_x);
+        x_.r(grp::level_y);
+        vec_w(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags, pl_.heading_unit());
+        break;
+      case pk::hd_iter:
+        vec_r(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags);
+        vec_w(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags, pl_.heading_unit());
+        break;
+      case pk::hd_finish:
+        vec_r(grp::hd_x, grp::hd_y, grp::hd_z, grp::hd_flags);
+        x_.w(grp::ck, s_.heading_bits);
+        if (!s_.deviation) x_.w(grp::heading, s_.heading_bits);
+        break;
+      case pk::dev_start:
+        x_.r(grp::ck);
+        rot_w(false, rotate_unit(3));
+        rot_w(true, rotate_unit(3));
+        break;
+      case pk::dev_finish:
+        rot_r(false);
+        rot_r(true);
+        for (grp g : {grp::t1_x, grp::t1_y, grp::t2_x, grp::t2_y}) x_.w(g, s_.deviation_trig.width);
+        break;
+      case pk::dev_sum:
+        x_.r(grp::ck);
+        x_.r(grp::t1_x);
+        x_.r(grp::t1_y);
+        x_.r(grp::t2_x);
+        x_.r(grp::t2_y);
+        x_.w(grp::correction, s_.deviation_coef.width - s_.deviation_coef.frac + 3);
+        x_.w(grp::heading, s_.heading_bits);
+        break;
+      default:
+        break;
+    }
+  }
+
+  [[nodiscard]] const io& result() const noexcept { return x_; }
+
+ private:
+  const cordic_atan2& atan2_unit(int u) const {
+    return u == 0   ? *pl_.attitude_pitch_unit()
+           : u == 1 ? *pl_.attitude_roll_unit()
+                    : pl_.heading_unit();
+  }
+  const cordic_rotate& rotate_unit(int u) const {
+    return u == 0   ? pl_.tilt_sincos_unit()
+           : u == 1 ? *pl_.tilt_pitch_unit()
+           : u == 2 ? *pl_.tilt_roll_unit()
+                    : *pl_.deviation_unit();
+  }
+  // Writes / reads of a vectoring CORDIC's registers (x, y, z, octant flags).
+  void vec_w(grp gx, grp gy, grp gz, grp gf, const cordic_atan2& u) {
+    x_.w(gx, u.config().datapath_bits());
+    x_.w(gy, u.config().datapath_bits());
+    x_.w(gz, u.config().accumulator_bits());
+    x_.w(gf, 5);
+  }
+  void vec_r(grp gx, grp gy, grp gz, grp gf) {
+    x_.r(gx);
+    x_.r(gy);
+    x_.r(gz);
+    x_.r(gf);
+  }
+  // Writes / reads of rotation lane a or b (b).
+  void rot_w(bool b, const cordic_rotate& u) {
+    x_.w(b ? grp::rb_x : grp::ra_x, u.config().datapath_bits());
+    x_.w(b ? grp::rb_y : grp::ra_y, u.config().datapath_bits());
+    x_.w(b ? grp::rb_z : grp::ra_z, rot_z_bits(u));
+  }
+  void rot_r(bool b) {
+    x_.r(b ? grp::rb_x : grp::ra_x);
+    x_.r(b ? grp::rb_y : grp::ra_y);
+    x_.r(b ? grp::rb_z : grp::ra_z);
+  }
+
+  const heading_pipeline& pl_;
+  const pipeline_spec& s_;
+  io x_;
+};
+
+}  // namespace
+
+io op_io(const pipelined_model::op& o, const heading_pipeline& pl) {
+  io_builder b(pl);
+  // The op kinds are declared in datapath order (pipelined_detail.hpp).
+  if (o.kind < pk::att_pitch_pre)
+    b.calibration(o);
+  else if (o.kind < pk::sc_start)
+    b.attitude(o);
+  else if (o.kind < pk::hd_pre)
+    b.tilt(o);
+  else
+    b.heading_deviation(o);
+  return b.result();
 }
 
-i128 read_signal(const pipelined_model::token& t, grp g, int i) {
-  const auto u = static_cast<std::size_t>(i);
+namespace {
+
+// The CORDIC working registers and rotation results of a token (no element index).
+i128 read_cordic_register(const pipelined_model::token& t, grp g) {
   switch (g) {
-    case grp::mag:
-      return t.in.mag[u / 3][u % 3];
-    case grp::accel:
-      return t.in.accel[u];
-    case grp::pitch:
-      return static_cast<i128>(t.st.pitch);
-    case grp::roll:
-      return static_cast<i128>(t.st.roll);
-    case grp::centred:
-      return t.st.centred[u / 3][u % 3];
-    case grp::product:
-      return t.prod[u];
-    case grp::calibrated:
-      return t.st.calibrated[u];
     case grp::att_x:
       return t.att.x;
     case grp::att_y:
@@ -292,6 +338,53 @@ i128 read_signal(const pipelined_model::token& t, grp g, int i) {
       return t.rb.y;
     case grp::rb_z:
       return t.rb.z;
+    case grp::r1_x:
+      return t.r1.x;
+    case grp::r1_y:
+      return t.r1.y;
+    case grp::r2_x:
+      return t.r2.x;
+    case grp::hd_x:
+      return t.hd.x;
+    case grp::hd_y:
+      return t.hd.y;
+    case grp::hd_z:
+      return t.hd.z;
+    case grp::hd_flags:
+      return static_cast<i128>(flags_of(t.hd));
+    case grp::t1_x:
+      return t.t1.x;
+    case grp::t1_y:
+      return t.t1.y;
+    case grp::t2_x:
+      return t.t2.x;
+    case grp::t2_y:
+      return t.t2.y;
+    default:
+      break;
+  }
+  return 0;
+}
+
+}  // namespace
+
+i128 read_signal(const pipelined_model::token& t, grp g, int i) {
+  const auto u = static_cast<std::size_t>(i);
+  switch (g) {
+    case grp::mag:
+      return t.in.mag[u / 3][u % 3];
+    case grp::accel:
+      return t.in.accel[u];
+    case grp::pitch:
+      return static_cast<i128>(t.st.pitch);
+    case grp::roll:
+      return static_cast<i128>(t.st.roll);
+    case grp::centred:
+      return t.st.centred[u / 3][u % 3];
+    case grp::product:
+      return t.prod[u];
+    case grp::calibrated:
+      return t.st.calibrated[u];
     case grp::cos_pitch:
       return t.st.cos_pitch;
     case grp::sin_pitch:
@@ -304,42 +397,19 @@ i128 read_signal(const pipelined_model::token& t, grp g, int i) {
       return t.st.sin_roll_sin_pitch;
     case grp::srcp:
       return t.st.sin_roll_cos_pitch;
-    case grp::r1_x:
-      return t.r1.x;
-    case grp::r1_y:
-      return t.r1.y;
-    case grp::r2_x:
-      return t.r2.x;
     case grp::level_x:
       return t.st.level_x;
     case grp::level_y:
       return t.st.level_y;
-    case grp::hd_x:
-      return t.hd.x;
-    case grp::hd_y:
-      return t.hd.y;
-    case grp::hd_z:
-      return t.hd.z;
-    case grp::hd_flags:
-      return static_cast<i128>(flags_of(t.hd));
     case grp::ck:
       return static_cast<i128>(t.st.magnetic_heading);
-    case grp::t1_x:
-      return t.t1.x;
-    case grp::t1_y:
-      return t.t1.y;
-    case grp::t2_x:
-      return t.t2.x;
-    case grp::t2_y:
-      return t.t2.y;
     case grp::correction:
       return t.st.correction;
     case grp::heading:
       return static_cast<i128>(t.st.heading);
-    case grp::count_:
-      break;
+    default:
+      return read_cordic_register(t, g);
   }
-  return 0;
 }
 
 }  // namespace pdetail
@@ -442,41 +512,95 @@ void pipelined_model::capture() {
   record(*probe_, cycle_, values_.data(), values_.size());
 }
 
-resource_report pipelined_model::resources() const {
-  const pipeline_spec& s = pl_.spec();
-  const mac_config& m = pl_.calibration_mac();
-  const int n3 = 3 * s.sensors;
-  resource_report rep;
-  using K = op_kind;
-  auto rz = [&](const cordic_rotate& u) {
-    return u.config().angle_bits + u.config().angle_guard_bits;
-  };
-  for (const op& o : ops_) {
+namespace {
+
+// Adds up the operators and constants of the stage list, one method per kind of hardware.
+class cost_counter {
+ public:
+  explicit cost_counter(const heading_pipeline& pl) : pl_(pl), s_(pl.spec()) {}
+
+  void add(const pipelined_model::op& o) {
     const std::string where = op_name(o.kind);
     switch (o.kind) {
       case pk::centre:
-        rep.add(K::add_sub, pl_.centred_format().width, 0, n3, where);
+      case pk::mat_mul:
+      case pk::mat_add:
+        calibration(o, where);
+        break;
+      case pk::att_pitch_pre:
+      case pk::att_roll_pre:
+      case pk::hd_pre:
+      case pk::att_iter:
+      case pk::hd_iter:
+      case pk::att_pitch_finish:
+      case pk::att_roll_finish:
+      case pk::hd_finish:
+        vectoring(o);
+        break;
+      case pk::sc_start:
+      case pk::dev_start:
+      case pk::rot1_start:
+      case pk::rot2_start:
+      case pk::rot_iter_ab:
+      case pk::rot_iter_a:
+      case pk::sc_finish:
+      case pk::dev_finish:
+      case pk::rot1_finish:
+      case pk::rot2_finish:
+        rotation(o);
+        break;
+      case pk::tilt_products:
+      case pk::tilt_level:
+      case pk::level_rot:
+      case pk::dev_sum:
+        products(o, where);
+        break;
+    }
+  }
+  resource_report& report() noexcept { return rep_; }
+
+ private:
+  using K = op_kind;
+  static int rz(const cordic_rotate& u) {
+    return u.config().angle_bits + u.config().angle_guard_bits;
+  }
+
+  // Centre, matrix products and their sums.
+  void calibration(const pipelined_model::op& o, const std::string& where) {
+    const mac_config& m = pl_.calibration_mac();
+    const int n3 = 3 * s_.sensors;
+    switch (o.kind) {
+      case pk::centre:
+        rep_.add(K::add_sub, pl_.centred_format().width, 0, n3, where);
         break;
       case pk::mat_mul:
-        rep.add(K::multiplier, m.a.width, m.b.width, 3L * n3, where);
-        if (m.acc.round_products) rep.add(K::add_sub, m.acc.product.width, 0, 3L * n3, where);
+        rep_.add(K::multiplier, m.a.width, m.b.width, 3L * n3, where);
+        if (m.acc.round_products) rep_.add(K::add_sub, m.acc.product.width, 0, 3L * n3, where);
         break;
       case pk::mat_add: {
         const int aw = m.acc.acc_width > 0 ? m.acc.acc_width : m.full_acc_width(n3);
-        rep.add(K::add_sub, aw, 0, 3L * (n3 - 1), where);
-        rep.add(K::add_sub, s.calibrated.width, 0, 3, where + " rounding");
+        rep_.add(K::add_sub, aw, 0, 3L * (n3 - 1), where);
+        rep_.add(K::add_sub, s_.calibrated.width, 0, 3, where + " rounding");
         break;
       }
+      default:
+        break;
+    }
+  }
+
+  // The vectoring CORDICs (attitude pitch and roll, heading): pre-rotation, iterations, finish.
+  void vectoring(const pipelined_model::op& o) {
+    switch (o.kind) {
       case pk::att_pitch_pre:
       case pk::att_roll_pre:
       case pk::hd_pre: {
         const cordic_atan2& u = o.kind == pk::hd_pre          ? pl_.heading_unit()
                                 : o.kind == pk::att_pitch_pre ? *pl_.attitude_pitch_unit()
                                                               : *pl_.attitude_roll_unit();
-        rep.add(K::add_sub, u.config().input_bits, 0, 3,
-                "vectoring pre-rotation (|x|, |y|, compare)");
-        if (o.kind == pk::att_pitch_pre) rep.add(K::add_sub, s.accel_bits + 1, 0, 1, "-a_z");
-        if (o.kind == pk::att_roll_pre) rep.add(K::add_sub, s.accel_bits, 0, 1, "-a_y");
+        rep_.add(K::add_sub, u.config().input_bits, 0, 3,
+                 "vectoring pre-rotation (|x|, |y|, compare)");
+        if (o.kind == pk::att_pitch_pre) rep_.add(K::add_sub, s_.accel_bits + 1, 0, 1, "-a_z");
+        if (o.kind == pk::att_roll_pre) rep_.add(K::add_sub, s_.accel_bits, 0, 1, "-a_y");
         break;
       }
       case pk::att_iter:
@@ -484,9 +608,9 @@ resource_report pipelined_model::resources() const {
         const cordic_atan2& u = o.kind == pk::hd_iter ? pl_.heading_unit()
                                 : o.unit == 0         ? *pl_.attitude_pitch_unit()
                                                       : *pl_.attitude_roll_unit();
-        rep.add(K::add_sub, u.config().datapath_bits(), 0, 2, "vectoring iteration x, y");
-        rep.add(K::add_sub, u.config().accumulator_bits(), 0, 1, "vectoring iteration z");
-        rep.constant_bits += u.config().accumulator_bits();
+        rep_.add(K::add_sub, u.config().datapath_bits(), 0, 2, "vectoring iteration x, y");
+        rep_.add(K::add_sub, u.config().accumulator_bits(), 0, 1, "vectoring iteration z");
+        rep_.constant_bits += u.config().accumulator_bits();
         break;
       }
       case pk::att_pitch_finish:
@@ -495,32 +619,40 @@ resource_report pipelined_model::resources() const {
         const cordic_atan2& u = o.kind == pk::hd_finish          ? pl_.heading_unit()
                                 : o.kind == pk::att_pitch_finish ? *pl_.attitude_pitch_unit()
                                                                  : *pl_.attitude_roll_unit();
-        rep.add(K::add_sub, u.config().angle_bits, 0, o.kind == pk::hd_finish ? 5 : 4,
-                "vectoring finish (round, unfold octant)");
+        rep_.add(K::add_sub, u.config().angle_bits, 0, o.kind == pk::hd_finish ? 5 : 4,
+                 "vectoring finish (round, unfold octant)");
         if (o.kind == pk::att_pitch_finish) {
-          rep.add(K::const_mult, u.config().datapath_bits(), inverse_gain_bits + 1, 1,
-                  "magnitude gain");
-          rep.add(K::add_sub, u.config().input_bits + 1, 0, 1, "magnitude rounding");
-          rep.constant_bits += inverse_gain_bits;
+          rep_.add(K::const_mult, u.config().datapath_bits(), inverse_gain_bits + 1, 1,
+                   "magnitude gain");
+          rep_.add(K::add_sub, u.config().input_bits + 1, 0, 1, "magnitude rounding");
+          rep_.constant_bits += inverse_gain_bits;
         }
         break;
       }
+      default:
+        break;
+    }
+  }
+
+  // The rotation CORDICs (tilt sin/cos or rotations, deviation sin/cos).
+  void rotation(const pipelined_model::op& o) {
+    switch (o.kind) {
       case pk::sc_start:
       case pk::dev_start: {
         const cordic_rotate& u =
             o.kind == pk::sc_start ? pl_.tilt_sincos_unit() : *pl_.deviation_unit();
-        rep.add(K::add_sub, u.config().angle_bits, 0, 2,
-                "rotation pre-rotation (angle - k/4 turn)");
-        rep.constant_bits += u.config().datapath_bits();  // the start vector 2^(B-2+G)/K
+        rep_.add(K::add_sub, u.config().angle_bits, 0, 2,
+                 "rotation pre-rotation (angle - k/4 turn)");
+        rep_.constant_bits += u.config().datapath_bits();  // the start vector 2^(B-2+G)/K
         break;
       }
       case pk::rot1_start:
       case pk::rot2_start: {
         const cordic_rotate& u =
             o.kind == pk::rot1_start ? *pl_.tilt_pitch_unit() : *pl_.tilt_roll_unit();
-        rep.add(K::add_sub, u.config().angle_bits, 0, o.kind == pk::rot1_start ? 2 : 1,
-                "rotation pre-rotation (angle - k/4 turn)");
-        rep.add(K::add_sub, u.config().datapath_bits(), 0, 2, "rotation pre-rotation (negate)");
+        rep_.add(K::add_sub, u.config().angle_bits, 0, o.kind == pk::rot1_start ? 2 : 1,
+                 "rotation pre-rotation (angle - k/4 turn)");
+        rep_.add(K::add_sub, u.config().datapath_bits(), 0, 2, "rotation pre-rotation (negate)");
         break;
       }
       case pk::rot_iter_ab:
@@ -530,51 +662,74 @@ resource_report pipelined_model::resources() const {
                                  : o.unit == 2 ? *pl_.tilt_roll_unit()
                                                : *pl_.deviation_unit();
         const long lanes = o.kind == pk::rot_iter_ab ? 2 : 1;
-        rep.add(K::add_sub, u.config().datapath_bits(), 0, 2 * lanes, "rotation iteration x, y");
-        rep.add(K::add_sub, rz(u), 0, lanes, "rotation iteration z");
-        rep.constant_bits += rz(u);
+        rep_.add(K::add_sub, u.config().datapath_bits(), 0, 2 * lanes, "rotation iteration x, y");
+        rep_.add(K::add_sub, rz(u), 0, lanes, "rotation iteration z");
+        rep_.constant_bits += rz(u);
         break;
       }
       case pk::sc_finish:
-        rep.add(K::add_sub, s.trig.width, 0, 4, "sin/cos rounding");
+        rep_.add(K::add_sub, s_.trig.width, 0, 4, "sin/cos rounding");
         break;
       case pk::dev_finish:
-        rep.add(K::add_sub, s.deviation_trig.width, 0, 4, "sin/cos rounding");
+        rep_.add(K::add_sub, s_.deviation_trig.width, 0, 4, "sin/cos rounding");
         break;
       case pk::rot1_finish:
       case pk::rot2_finish: {
         const cordic_rotate& u =
             o.kind == pk::rot1_finish ? *pl_.tilt_pitch_unit() : *pl_.tilt_roll_unit();
-        rep.add(K::const_mult, u.config().datapath_bits(), inverse_gain_bits + 1, 2,
-                "rotation gain");
-        rep.add(K::add_sub, u.config().vector_bits + 1, 0, 2, "rotation rounding");
-        rep.constant_bits += inverse_gain_bits;
+        rep_.add(K::const_mult, u.config().datapath_bits(), inverse_gain_bits + 1, 2,
+                 "rotation gain");
+        rep_.add(K::add_sub, u.config().vector_bits + 1, 0, 2, "rotation rounding");
+        rep_.constant_bits += inverse_gain_bits;
         break;
       }
+      default:
+        break;
+    }
+  }
+
+  // The multiplier stages: tilt products and level, rotated level rounding, deviation sum.
+  void products(const pipelined_model::op& o, const std::string& where) {
+    switch (o.kind) {
       case pk::tilt_products:
-        rep.add(K::multiplier, s.trig.width, s.trig.width, 2, where);
-        rep.add(K::add_sub, s.trig_product.width, 0, 2, where + " rounding");
+        rep_.add(K::multiplier, s_.trig.width, s_.trig.width, 2, where);
+        rep_.add(K::add_sub, s_.trig_product.width, 0, 2, where + " rounding");
         break;
       case pk::tilt_level: {
-        rep.add(K::multiplier, s.calibrated.width, s.trig.width, 3, where);
-        rep.add(K::multiplier, s.calibrated.width, s.trig_product.width, 2, where);
-        const int sw = s.calibrated.width + std::max(s.trig.width, s.trig_product.width) + 2;
-        rep.add(K::add_sub, sw, 0, 3, where + " sums");
-        rep.add(K::add_sub, s.level.width, 0, 2, where + " rounding");
+        rep_.add(K::multiplier, s_.calibrated.width, s_.trig.width, 3, where);
+        rep_.add(K::multiplier, s_.calibrated.width, s_.trig_product.width, 2, where);
+        const int sw = s_.calibrated.width + std::max(s_.trig.width, s_.trig_product.width) + 2;
+        rep_.add(K::add_sub, sw, 0, 3, where + " sums");
+        rep_.add(K::add_sub, s_.level.width, 0, 2, where + " rounding");
         break;
       }
       case pk::level_rot:
-        rep.add(K::add_sub, s.level.width, 0, 2, "tilt_level rounding");
+        rep_.add(K::add_sub, s_.level.width, 0, 2, "tilt_level rounding");
         break;
       case pk::dev_sum: {
-        rep.add(K::multiplier, s.deviation_coef.width, s.deviation_trig.width, 4, where);
-        const int sw = s.deviation_coef.width + s.deviation_trig.width + 3;
-        rep.add(K::add_sub, sw, 0, 5, where + " sums");
-        rep.add(K::add_sub, s.heading_bits, 0, 2, where + " rounding, heading add");
+        rep_.add(K::multiplier, s_.deviation_coef.width, s_.deviation_trig.width, 4, where);
+        const int sw = s_.deviation_coef.width + s_.deviation_trig.width + 3;
+        rep_.add(K::add_sub, sw, 0, 5, where + " sums");
+        rep_.add(K::add_sub, s_.heading_bits, 0, 2, where + " rounding, heading add");
         break;
       }
+      default:
+        break;
     }
   }
+
+  const heading_pipeline& pl_;
+  const pipeline_spec& s_;
+  resource_report rep_;
+};
+
+}  // namespace
+
+resource_report pipelined_model::resources() const {
+  const pipeline_spec& s = pl_.spec();
+  cost_counter c(pl_);
+  for (const op& o : ops_) c.add(o);
+  resource_report rep = c.report();
   for (const auto& st : stages_) rep.register_bits += st.register_bits;
   rep.coefficient_bits =
       static_cast<long>(s.sensors) * (3L * s.offset.width + 9L * s.matrix.width) +

@@ -193,6 +193,51 @@ bool serial_model::step(const input_port& in) {
   return accept;
 }
 
+// The end of a vectoring run: pitch (and the accelerometer magnitude), roll, or the heading.
+void serial_model::finish_vectoring(const serial_step& w) {
+  const pipeline_spec& s = pl_.spec();
+  auto& st = r_.st;
+  const cordic_atan2_result r = vec_unit(w.unit).finish(r_.cordic);
+  if (w.unit == 0) {
+    st.pitch = r.angle;
+    r_.att_mag = r.magnitude;
+  } else if (w.unit == 1) {
+    st.roll = r.angle;
+  } else {
+    st.magnetic_heading = negate_angle(r.angle, s.heading_bits);
+    if (!s.deviation) pl_.correct(st);  // heading = magnetic heading (wiring)
+  }
+}
+
+// The start of a sin/cos run: pitch, roll, the magnetic heading or twice it.
+void serial_model::start_sincos(const serial_step& w) {
+  const pipeline_spec& s = pl_.spec();
+  const auto& st = r_.st;
+  const std::uint64_t a =
+      w.unit == 0   ? st.pitch
+      : w.unit == 1 ? st.roll
+      : w.unit == 2
+          ? st.magnetic_heading
+          : wrap_angle(static_cast<std::int64_t>(st.magnetic_heading << 1), s.heading_bits);
+  set_rot(r_.cordic, rot_unit(w.unit < 2 ? 0 : 3).start_sincos(a));
+}
+
+// The end of a sin/cos run: the tilt trig registers, or the deviation sin/cos results.
+void serial_model::finish_sincos(const serial_step& w) {
+  auto& st = r_.st;
+  const cordic_vec2 v = rot_unit(w.unit < 2 ? 0 : 3).finish_sincos(rot_of(r_.cordic));
+  if (w.unit == 0) {
+    st.cos_pitch = v.x;
+    st.sin_pitch = v.y;
+  } else if (w.unit == 1) {
+    st.cos_roll = v.x;
+    st.sin_roll = v.y;
+  } else if (w.unit == 2)
+    r_.res_a = v;
+  else
+    r_.res_b = v;
+}
+
 void serial_model::exec(const serial_step& w) {
   const pipeline_spec& s = pl_.spec();
   auto& st = r_.st;
@@ -221,29 +266,12 @@ void serial_model::exec(const serial_step& w) {
     case serial_op::vec_iter:
       r_.cordic = vec_unit(w.unit).iterate(r_.cordic, w.arg);
       return;
-    case serial_op::vec_finish: {
-      const cordic_atan2_result r = vec_unit(w.unit).finish(r_.cordic);
-      if (w.unit == 0) {
-        st.pitch = r.angle;
-        r_.att_mag = r.magnitude;
-      } else if (w.unit == 1) {
-        st.roll = r.angle;
-      } else {
-        st.magnetic_heading = negate_angle(r.angle, s.heading_bits);
-        if (!s.deviation) pl_.correct(st);  // heading = magnetic heading (wiring)
-      }
+    case serial_op::vec_finish:
+      finish_vectoring(w);
       return;
-    }
-    case serial_op::sincos_start: {
-      const std::uint64_t a =
-          w.unit == 0   ? st.pitch
-          : w.unit == 1 ? st.roll
-          : w.unit == 2
-              ? st.magnetic_heading
-              : wrap_angle(static_cast<std::int64_t>(st.magnetic_heading << 1), s.heading_bits);
-      set_rot(r_.cordic, rot_unit(w.unit < 2 ? 0 : 3).start_sincos(a));
+    case serial_op::sincos_start:
+      start_sincos(w);
       return;
-    }
     case serial_op::rot_start:
       if (w.unit == 1)
         set_rot(r_.cordic, rot_unit(1).start_rotate(st.calibrated[0], st.calibrated[2],
@@ -254,20 +282,9 @@ void serial_model::exec(const serial_step& w) {
     case serial_op::rot_iter:
       set_rot(r_.cordic, rot_unit(w.unit).iterate(rot_of(r_.cordic), w.arg));
       return;
-    case serial_op::sincos_finish: {
-      const cordic_vec2 v = rot_unit(w.unit < 2 ? 0 : 3).finish_sincos(rot_of(r_.cordic));
-      if (w.unit == 0) {
-        st.cos_pitch = v.x;
-        st.sin_pitch = v.y;
-      } else if (w.unit == 1) {
-        st.cos_roll = v.x;
-        st.sin_roll = v.y;
-      } else if (w.unit == 2)
-        r_.res_a = v;
-      else
-        r_.res_b = v;
+    case serial_op::sincos_finish:
+      finish_sincos(w);
       return;
-    }
     case serial_op::rot_finish_x:
       (w.unit == 1 ? r_.res_a : r_.res_b).x = rot_unit(w.unit).finish_rotate(rot_of(r_.cordic)).x;
       return;

@@ -43,6 +43,42 @@ const cordic_rotate& rot_unit(const heading_pipeline& pl, int u) {
                   : *pl.deviation_unit();
 }
 
+// A vectoring word: the shared CORDIC registers, its input fold and angle, tables and gain.
+void measure_vectoring(unit_widths& u, const heading_pipeline& pl, const serial_step& w) {
+  const auto& c = vec_unit(pl, w.unit).config();
+  u.vectoring = true;
+  widen(u.cordic_xy, c.datapath_bits());
+  widen(u.cordic_z, c.accumulator_bits());
+  widen(u.vec_in, c.input_bits + (w.unit == 0 ? 1 : 0));
+  widen(u.vec_angle, c.angle_bits);
+  if (w.op == serial_op::vec_iter) u.tables.insert({c.iterations, c.accumulator_bits()});
+  if (w.op == serial_op::vec_finish && c.compensate_gain) {
+    widen(u.mul_a, c.datapath_bits());
+    widen(u.mul_b, inverse_gain_bits + 1);
+    u.gains.insert({c.iterations, 0});
+  }
+}
+
+// A rotation word: the shared CORDIC registers, angle, rounding, tables, start vector and gain.
+void measure_rotation(unit_widths& u, const heading_pipeline& pl, const serial_step& w) {
+  const int unit = (w.op == serial_op::sincos_start || w.op == serial_op::sincos_finish)
+                       ? (w.unit < 2 ? 0 : 3)
+                       : w.unit;
+  const cordic_rotate& r = rot_unit(pl, unit);
+  u.rotation = true;
+  widen(u.cordic_xy, r.config().datapath_bits());
+  widen(u.cordic_z, rot_z_bits(r));
+  widen(u.rot_angle, r.config().angle_bits);
+  widen(u.rot_round, r.config().vector_bits + 2);
+  if (w.op == serial_op::rot_iter) u.tables.insert({r.config().iterations, rot_z_bits(r) + 1});
+  if (w.op == serial_op::sincos_start) u.start_vectors.insert(r.start_sincos(0).x);
+  if (w.op == serial_op::rot_finish_x) {
+    widen(u.mul_a, r.config().datapath_bits());
+    widen(u.mul_b, inverse_gain_bits + 1);
+    u.gains.insert({r.config().iterations, 1});
+  }
+}
+
 // One pass over the program: the width every shared unit needs for its widest use.
 unit_widths measure(const heading_pipeline& pl, const std::vector<serial_step>& program) {
   const pipeline_spec& s = pl.spec();
@@ -53,46 +89,17 @@ unit_widths measure(const heading_pipeline& pl, const std::vector<serial_step>& 
     switch (w.op) {
       case serial_op::vec_pre:
       case serial_op::vec_iter:
-      case serial_op::vec_finish: {
-        const auto& c = vec_unit(pl, w.unit).config();
-        u.vectoring = true;
-        widen(u.cordic_xy, c.datapath_bits());
-        widen(u.cordic_z, c.accumulator_bits());
-        widen(u.vec_in, c.input_bits + (w.unit == 0 ? 1 : 0));
-        widen(u.vec_angle, c.angle_bits);
-        if (w.op == serial_op::vec_iter) u.tables.insert({c.iterations, c.accumulator_bits()});
-        if (w.op == serial_op::vec_finish && c.compensate_gain) {
-          widen(u.mul_a, c.datapath_bits());
-          widen(u.mul_b, inverse_gain_bits + 1);
-          u.gains.insert({c.iterations, 0});
-        }
+      case serial_op::vec_finish:
+        measure_vectoring(u, pl, w);
         break;
-      }
       case serial_op::sincos_start:
       case serial_op::rot_start:
       case serial_op::rot_iter:
       case serial_op::sincos_finish:
       case serial_op::rot_finish_x:
-      case serial_op::rot_finish_y: {
-        const int unit = (w.op == serial_op::sincos_start || w.op == serial_op::sincos_finish)
-                             ? (w.unit < 2 ? 0 : 3)
-                             : w.unit;
-        const cordic_rotate& r = rot_unit(pl, unit);
-        u.rotation = true;
-        widen(u.cordic_xy, r.config().datapath_bits());
-        widen(u.cordic_z, rot_z_bits(r));
-        widen(u.rot_angle, r.config().angle_bits);
-        widen(u.rot_round, r.config().vector_bits + 2);
-        if (w.op == serial_op::rot_iter)
-          u.tables.insert({r.config().iterations, rot_z_bits(r) + 1});
-        if (w.op == serial_op::sincos_start) u.start_vectors.insert(r.start_sincos(0).x);
-        if (w.op == serial_op::rot_finish_x) {
-          widen(u.mul_a, r.config().datapath_bits());
-          widen(u.mul_b, inverse_gain_bits + 1);
-          u.gains.insert({r.config().iterations, 1});
-        }
+      case serial_op::rot_finish_y:
+        measure_rotation(u, pl, w);
         break;
-      }
       case serial_op::mac: {
         widen(u.mul_a, pl.calibration_mac().a.width);
         widen(u.mul_b, pl.calibration_mac().b.width);

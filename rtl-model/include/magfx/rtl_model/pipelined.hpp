@@ -71,6 +71,9 @@ class pipelined_model {
 
  private:
   void exec(const op& o, token& t) const;
+  void exec_calibration_attitude(const op& o, token& t) const;
+  void exec_tilt(const op& o, token& t) const;
+  void exec_heading_deviation(const op& o, token& t) const;
   void capture();
   void build_schedule();
   void build_registers();

@@ -94,6 +94,9 @@ class serial_model {
 
  private:
   void exec(const serial_step& s);
+  void finish_vectoring(const serial_step& s);
+  void start_sincos(const serial_step& s);
+  void finish_sincos(const serial_step& s);
   void build_program();
   void build_registers();
   void capture();
