@@ -30,6 +30,8 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/provenance.cpp APPEND PROPER
   COMPILE_DEFINITIONS MAGFX_VECTORS_VERSION="${PROJECT_VERSION}"
                       MAGFX_VECTORS_GIT_REVISION="${magfx_git_revision}")
 # GCC 12 reports false -Wrestrict positives on operator+(const char*, std::string&&) (GCC PR105329).
-target_compile_options(magfx_vectors PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# The other sources build such strings by appending; json_text.cpp still has two such lines.
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/json_text.cpp APPEND PROPERTY
+  COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 # The shipped recordings, for the replay scenario's default input.
 target_compile_definitions(magfx_vectors PRIVATE MAGFX_VECTORS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -279,9 +279,10 @@ class matvec_block final : public block {
         "Q" + std::to_string(p.spec.matrix.int_bits()) + "." + std::to_string(p.spec.matrix.frac);
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
-        in_.push_back(col(
-            "m" + std::to_string(r) + std::to_string(c), "input", direction::input, p.spec.matrix,
-            mu, "matrix coefficient row " + std::to_string(r) + " column " + std::to_string(c)));
+        in_.push_back(
+            col(std::string("m").append(std::to_string(r)).append(std::to_string(c)), "input",
+                direction::input, p.spec.matrix, mu,
+                "matrix coefficient row " + std::to_string(r) + " column " + std::to_string(c)));
     for (const char* a : xyz)
       in_.push_back(col(std::string("v_") + a, "input", direction::input, cf, "magnetometer counts",
                         std::string("centred reading, axis ") + a));

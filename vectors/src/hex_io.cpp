@@ -10,6 +10,14 @@ namespace magfx::vectors {
 
 namespace {
 constexpr std::size_t buffer_bytes = std::size_t{1} << 18;
+
+// Value of a hex digit, -1 for any other character.
+int hexval(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
 }  // namespace
 
 hex_writer::hex_writer(const std::string& path, const column& col)
@@ -60,12 +68,6 @@ hex_file read_hex_file(const std::string& path, int max_digits) {
   auto fail = [&](const std::string& what) {
     throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
   };
-  auto hexval = [](char c) -> int {
-    if (c >= '0' && c <= '9') return c - '0';
-    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-    return -1;
-  };
   std::size_t i = 0;
   const std::size_t n = text.size();
   while (i < n) {
@@ -101,12 +103,18 @@ hex_file read_hex_file(const std::string& path, int max_digits) {
           if (h < 0) {
             std::size_t e = start;
             while (e < n && text[e] != '\n' && text[e] != ' ' && text[e] != '\t') ++e;
-            fail("'" + text.substr(start, e - start) + "' is not a hex word (digit '" +
-                 std::string(1, d) + "')");
+            fail(std::string("'")
+                     .append(text, start, e - start)
+                     .append("' is not a hex word (digit '")
+                     .append(1, d)
+                     .append("')"));
           }
           if (++digits > max_digits)
-            fail("'" + text.substr(start, static_cast<std::size_t>(digits)) +
-                 "...' has more than " + std::to_string(max_digits) + " hex digits");
+            fail(std::string("'")
+                     .append(text, start, static_cast<std::size_t>(digits))
+                     .append("...' has more than ")
+                     .append(std::to_string(max_digits))
+                     .append(" hex digits"));
           v = (v << 4) | static_cast<std::uint64_t>(h);
         }
         ++i;
