@@ -74,6 +74,42 @@ struct reader {
   }
 };
 
+// The "constants" object: raw integers of every sensor, the deviation and the declination.
+json::object constants_json(const manifest& m) {
+  json::object c;
+  c["source"] = m.constants_source;
+  json::array sensors;
+  for (const auto& s : m.constants.sensor) {
+    json::object so;
+    so["offset"] = ints(s.offset.data(), 3);
+    so["matrix"] = ints(s.matrix.data(), 9);
+    sensors.emplace_back(std::move(so));
+  }
+  c["sensors"] = std::move(sensors);
+  c["deviation"] = ints(m.constants.deviation.data(), 5);
+  c["declination"] = m.constants.declination;
+  c["note"] =
+      "raw integers in the spec's offset, matrix and deviation.coef formats; "
+      "sensors[1] is used only by dual-sensor specs";
+  return c;
+}
+
+// One entry of "columns".
+json::object column_json(const column& col) {
+  json::object co;
+  co["name"] = col.name;
+  co["file"] = col.name + ".hex";
+  co["direction"] = col.dir == direction::input ? "input" : "output";
+  co["stage"] = col.stage;
+  co["width"] = col.width;
+  co["frac"] = col.frac;
+  co["signed"] = col.is_signed;
+  co["hex_digits"] = col.hex_digits();
+  co["units"] = col.units;
+  co["description"] = col.description;
+  return co;
+}
+
 }  // namespace
 
 void write_manifest(const manifest& m, const std::string& path) {
@@ -97,38 +133,10 @@ void write_manifest(const manifest& m, const std::string& path) {
   r["shard_index"] = m.shard_index;
   r["shard_count"] = m.shard_count;
   o["records"] = std::move(r);
-  json::object c;
-  c["source"] = m.constants_source;
-  json::array sensors;
-  for (const auto& s : m.constants.sensor) {
-    json::object so;
-    so["offset"] = ints(s.offset.data(), 3);
-    so["matrix"] = ints(s.matrix.data(), 9);
-    sensors.emplace_back(std::move(so));
-  }
-  c["sensors"] = std::move(sensors);
-  c["deviation"] = ints(m.constants.deviation.data(), 5);
-  c["declination"] = m.constants.declination;
-  c["note"] =
-      "raw integers in the spec's offset, matrix and deviation.coef formats; "
-      "sensors[1] is used only by dual-sensor specs";
-  o["constants"] = std::move(c);
+  o["constants"] = constants_json(m);
   if (!m.recording_source.empty()) o["recording"] = m.recording_source;
   json::array cols;
-  for (const column& col : m.columns) {
-    json::object co;
-    co["name"] = col.name;
-    co["file"] = col.name + ".hex";
-    co["direction"] = col.dir == direction::input ? "input" : "output";
-    co["stage"] = col.stage;
-    co["width"] = col.width;
-    co["frac"] = col.frac;
-    co["signed"] = col.is_signed;
-    co["hex_digits"] = col.hex_digits();
-    co["units"] = col.units;
-    co["description"] = col.description;
-    cols.emplace_back(std::move(co));
-  }
+  for (const column& col : m.columns) cols.emplace_back(column_json(col));
   o["columns"] = std::move(cols);
   json::object b;
   b["known"] = m.bound.known;
