@@ -8,8 +8,8 @@
 #include <filesystem>
 
 #include "magfx/analysis/spec_json.hpp"
-#include "magfx/vectors/reading_synthesis.hpp"
 #include "magfx/vectors/generate.hpp"
+#include "magfx/vectors/reading_synthesis.hpp"
 
 namespace {
 
