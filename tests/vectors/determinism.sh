@@ -8,7 +8,7 @@ work=$2
 rm -rf "$work"
 mkdir -p "$work"
 sources=("$src"/tests/vectors/tool/vectors_gen.cpp "$src"/analysis/src/spec_json.cpp)
-for f in sha256 hex_io blocks envelope scenarios generate manifest json_text provenance cli; do
+for f in sha256 hex_io blocks reading_synthesis scenarios generate manifest json_text provenance cli; do
   sources+=("$src/vectors/src/$f.cpp")
 done
 flags=(-std=c++20 -ffp-contract=off -I"$src"/fixed/include -I"$src"/analysis/include
