@@ -1,7 +1,7 @@
 // The generate options that the `magfx vectors` arguments stand for (run.hpp); apart from run.cpp
 // so that the cross-compiler determinism check builds it without magfx::ref and the rtl-model.
 #include "magfx/analysis/spec_json.hpp"
-#include "magfx/vectors/envelope.hpp"
+#include "magfx/vectors/reading_synthesis.hpp"
 #include "magfx/vectors/run.hpp"
 
 namespace magfx::vectors {
