@@ -37,7 +37,7 @@ for spec in pipeline/specs/*.json specs/*.json; do
 done
 "$magfx" hdl --spec default-16 --arch pipelined --small-atan2-bits 6 --out "$out/hdl/default-16-small6" \
   >"$out/hdl/default-16-small6.stdout"
-"$magfx" budget --readme-table --samples 100000 >"$out/readme/budget-table.md"
+"$magfx" budget --readme-table --count 100000 >"$out/readme/budget-table.md"
 sed -n '/<!-- synth-table:begin -->/,/<!-- synth-table:end -->/p' README.md >"$out/readme/synth-table.md"
 mv "$out" "$final"
 echo "snapshot written to $final"
