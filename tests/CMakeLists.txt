@@ -4,10 +4,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # magfx_add_test(<name> LABELS <tier>... SOURCES <files>... DEPENDS <targets>...)
+# Test sources include shared helpers as "support/seed.hpp" (tests/ is on the include path).
 function(magfx_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "LABELS;SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   magfx_set_warnings(${name})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     MAGFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MAGFX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -18,16 +20,24 @@ function(magfx_add_test name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# Every tests/<dir>/<tier>_<what>.cpp is one test executable <dir>_<tier>_<what>,
-# labelled with its tier (the file-name prefix) and its folder, and linked with
-# every magfx library; realdata_ gives the label real-data.
+# What the tests of each folder link: their own component, plus what they honestly need (so an
+# include in the wrong direction fails to link). The shipped specs are read with
+# analysis::load_spec, which is why rtl-model and hdl tests name magfx::analysis.
+set(magfx_test_depends_fixed magfx::fixed)
+set(magfx_test_depends_ref magfx::ref)
+set(magfx_test_depends_analysis magfx::analysis)
+set(magfx_test_depends_rtl_model magfx::rtl_model magfx::analysis)
+set(magfx_test_depends_vectors magfx::vectors)
+set(magfx_test_depends_hdl magfx::hdl magfx::rtl_model magfx::analysis)
+set(magfx_test_depends_support "")  # tests of tests/support: GoogleTest only
+# Single test files that need more than their folder: <dir>_<stem> -> targets.
+set(magfx_test_depends_fixed_unit_heading_pipeline_batch magfx::analysis)  # shipped specs
+set(magfx_test_depends_fixed_unit_sincos_table magfx::analysis)  # shipped specs
+
+# Every tests/<dir>/<tier>_<what>.cpp is one test executable <dir>_<tier>_<what>, labelled with
+# its tier (the file-name prefix) and its folder; realdata_ gives the label real-data. A folder
+# whose components are not built (optional components) is skipped.
 set(magfx_test_tiers unit exhaustive equivalence golden realdata hdl long)
-set(magfx_test_libs magfx::fixed magfx::ref)
-foreach(optional analysis rtl_model vectors)
-  if(TARGET magfx::${optional})
-    list(APPEND magfx_test_libs magfx::${optional})
-  endif()
-endforeach()
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 foreach(source ${test_sources})
   get_filename_component(stem ${source} NAME_WE)
@@ -41,7 +51,19 @@ foreach(source ${test_sources})
     set(tier real-data)
   endif()
   string(REPLACE "-" "_" dir_id ${dir})
-  magfx_add_test(${dir_id}_${stem} LABELS ${tier} ${dir} SOURCES ${source} DEPENDS ${magfx_test_libs})
+  if(NOT DEFINED magfx_test_depends_${dir_id})
+    message(FATAL_ERROR "tests/${dir}/: no magfx_test_depends_${dir_id} in tests/CMakeLists.txt")
+  endif()
+  set(depends ${magfx_test_depends_${dir_id}} ${magfx_test_depends_${dir_id}_${stem}})
+  set(missing FALSE)
+  foreach(target ${depends})
+    if(NOT TARGET ${target})
+      set(missing TRUE)
+    endif()
+  endforeach()
+  if(NOT missing)
+    magfx_add_test(${dir_id}_${stem} LABELS ${tier} ${dir} SOURCES ${source} DEPENDS ${depends})
+  endif()
 endforeach()
 
 # Directories with extra test targets (compile-fail checks, HDL runs) add them here.

@@ -220,14 +220,4 @@ std::vector<Pose> level_flight(std::size_t n, double roll_amp, double pitch_amp,
   return out;
 }
 
-std::uint64_t seed_from_env(std::uint64_t fallback) {
-  const char* s = std::getenv("MAGFX_SEED");
-  if (s == nullptr || *s == '\0') return fallback;
-  char* end = nullptr;
-  const unsigned long long v = std::strtoull(s, &end, 10);
-  if (*end != '\0' || *s == '-')
-    throw std::invalid_argument(std::string("MAGFX_SEED='") + s + "' is not a decimal number");
-  return static_cast<std::uint64_t>(v);
-}
-
 }  // namespace magfx::ref

@@ -10,6 +10,7 @@
 #include "magfx/analysis/error_budget.hpp"
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/ref/simulator.hpp"
+#include "support/seed.hpp"
 
 namespace magfx::analysis::test {
 
@@ -18,10 +19,10 @@ namespace magfx::analysis::test {
 /// over its own bound, no overflow telemetry event.
 inline void check_spec_against_budget(const fixed::pipeline_spec& spec, std::uint64_t samples) {
   const std::string name = spec.name;
-  const std::uint64_t seed = ref::seed_from_env(20261213);
-  std::printf("spec %s (%d sensor%s), %llu samples, seed %llu (MAGFX_SEED overrides)\n",
-              name.c_str(), spec.sensors, spec.sensors == 2 ? "s" : "",
-              static_cast<unsigned long long>(samples), static_cast<unsigned long long>(seed));
+  const std::uint64_t seed = magfx::test_support::test_seed(20261213);
+  std::printf("spec %s (%d sensor%s), %llu samples, seed %llu\n", name.c_str(), spec.sensors,
+              spec.sensors == 2 ? "s" : "", static_cast<unsigned long long>(samples),
+              static_cast<unsigned long long>(seed));
   const envelope env = default_envelope(spec);
   const error_budget b = analyse(spec, conditions_for(env));
   cross_check_options opt;

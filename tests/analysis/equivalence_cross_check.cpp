@@ -10,6 +10,7 @@
 #include "magfx/analysis/cross_check_json.hpp"
 #include "magfx/analysis/quantise.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
+#include "support/seed.hpp"
 
 namespace {
 
@@ -33,7 +34,7 @@ cross_check_result small_run(int threads, int shard = 0, int shards = 1) {
   cross_check_options o;
   o.samples = 9000;
   o.chunk_size = 1000;
-  o.seed = ref::seed_from_env(7);
+  o.seed = magfx::test_support::test_seed(7);
   o.threads = threads;
   o.shard_index = shard;
   o.shard_count = shards;

@@ -13,6 +13,7 @@
 #include "magfx/analysis/spec_search.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/ref/simulator.hpp"
+#include "support/seed.hpp"
 
 namespace {
 
@@ -28,7 +29,7 @@ std::vector<double> random_errors(std::uint64_t seed, std::size_t n) {
 }
 
 TEST(ErrorStats, merge_is_exact_in_any_order) {
-  const std::uint64_t seed = ref::seed_from_env(11);
+  const std::uint64_t seed = magfx::test_support::test_seed(11);
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
   const auto v = random_errors(seed, 5000);
   error_stats all, a, b, c;
@@ -44,7 +45,7 @@ TEST(ErrorStats, merge_is_exact_in_any_order) {
 }
 
 TEST(ErrorStats, quantile_is_within_one_bin_above_the_exact_quantile) {
-  const std::uint64_t seed = ref::seed_from_env(12);
+  const std::uint64_t seed = magfx::test_support::test_seed(12);
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
   auto v = random_errors(seed, 20000);
   error_stats s;
@@ -142,7 +143,7 @@ TEST(SpecSearch, target_of_a_hundredth_degree_is_met_when_rerun_through_the_cros
   // Confirmation: the measured implementation error of the chosen spec meets the target.
   cross_check_options c;
   c.samples = 20000;
-  c.seed = ref::seed_from_env(5);
+  c.seed = magfx::test_support::test_seed(5);
   std::printf("confirmation seed %llu\n", static_cast<unsigned long long>(c.seed));
   const cross_check_result m = run_cross_check(r.best.spec, o.env, c);
   const double lsb_deg = 360.0 / std::ldexp(1.0, r.best.spec.heading_bits);

@@ -9,6 +9,7 @@
 #include "fixed_test_support.hpp"
 #include "magfx/fixed/overflow.hpp"
 #include "magfx/fixed/rounding.hpp"
+#include "support/seed.hpp"
 
 namespace mf = magfx::fixed;
 using mf::i128;
@@ -134,7 +135,7 @@ TEST(ExhaustiveRounding, shift_right_matches_floor_division_reference_for_8_to_1
 }
 
 TEST(ExhaustiveRounding, shift_right_is_exact_at_extremes_of_int64_and_int128) {
-  const std::uint64_t seed = mf::test::test_seed(20261213, "shift_right extremes");
+  const std::uint64_t seed = magfx::test_support::test_seed(20261213, "shift_right extremes");
   std::mt19937_64 rng(seed);
   std::vector<i128> values = {0, 1, -1, 2, -2, 3, -3};
   const i128 max128 = std::numeric_limits<i128>::max();

@@ -1,10 +1,9 @@
-// Shared helpers for the fixed/ tests: seeded RNG (MAGFX_SEED override) and big-integer references.
+// Shared helpers for the fixed/ tests: big-integer references and random wide integers (the
+// seeds come from tests/support/seed.hpp).
 #pragma once
 
 #include <boost/multiprecision/cpp_int.hpp>
 #include <cstdint>
-#include <cstdlib>
-#include <iostream>
 #include <random>
 #include <string>
 
@@ -13,17 +12,6 @@
 namespace magfx::fixed::test {
 
 using big = boost::multiprecision::cpp_int;
-
-/// The seed for a randomized test: MAGFX_SEED if set, else `fallback`; printed so a failure can
-/// be reproduced with MAGFX_SEED=<seed>.
-inline std::uint64_t test_seed(std::uint64_t fallback, const char* test_name) {
-  std::uint64_t seed = fallback;
-  if (const char* env = std::getenv("MAGFX_SEED"); env != nullptr && *env != '\0') {
-    seed = std::stoull(env, nullptr, 0);
-  }
-  std::cout << "[seed] " << test_name << ": " << seed << " (override with MAGFX_SEED)\n";
-  return seed;
-}
 
 /// i128 -> cpp_int, through two 64-bit halves (no cpp_int constructor for __int128 assumed).
 inline big to_big(i128 v) {

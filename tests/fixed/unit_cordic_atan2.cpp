@@ -11,17 +11,14 @@
 
 #include "magfx/fixed/binary_angle.hpp"
 #include "magfx/fixed/cordic_atan2.hpp"
+#include "support/seed.hpp"
 
 namespace mf = magfx::fixed;
 
 namespace {
 
 std::uint64_t test_seed() {
-  const char* env = std::getenv("MAGFX_SEED");
-  const std::uint64_t seed = env ? std::strtoull(env, nullptr, 0) : 20261213ULL;
-  std::printf("MAGFX_SEED=%llu (set MAGFX_SEED to override)\n",
-              static_cast<unsigned long long>(seed));
-  return seed;
+  return magfx::test_support::test_seed(20261213);
 }
 
 struct pair {

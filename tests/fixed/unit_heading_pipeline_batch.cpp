@@ -14,6 +14,7 @@
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/fixed/cordic_rotate.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
+#include "support/seed.hpp"
 
 namespace {
 
@@ -95,7 +96,7 @@ class PipelineBatch : public ::testing::TestWithParam<variant> {};
 TEST_P(PipelineBatch, run_batch_equals_run_on_every_stage) {
   const auto spec = load_variant(GetParam());
   const std::uint64_t seed =
-      fixed::test::test_seed(20261213, "run_batch_equals_run_on_every_stage");
+      magfx::test_support::test_seed(20261213, "run_batch_equals_run_on_every_stage");
   std::mt19937_64 rng(seed);
   const auto constants = random_constants(spec, rng);
   // want: run() with every sin/cos by its micro-rotations; both forms of both models must match.
@@ -141,7 +142,8 @@ TEST_P(PipelineBatch, sincos_tables_are_used_exactly_where_they_fit) {
 
 TEST_P(PipelineBatch, run_batch_equals_run_for_odd_block_sizes) {
   const auto spec = load_variant(GetParam());
-  const std::uint64_t seed = fixed::test::test_seed(77, "run_batch_equals_run_for_odd_block_sizes");
+  const std::uint64_t seed =
+      magfx::test_support::test_seed(77, "run_batch_equals_run_for_odd_block_sizes");
   std::mt19937_64 rng(seed);
   const heading_pipeline p(spec, random_constants(spec, rng));
   for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{63},
@@ -164,7 +166,8 @@ TEST_P(PipelineBatch, run_batch_equals_run_on_input_extremes) {
   // Every combination of extreme field components (min, max, 0) with extreme angles: the
   // calibrated and level formats saturate here, and the heading CORDIC sees its widest inputs.
   const auto spec = load_variant(GetParam());
-  const std::uint64_t seed = fixed::test::test_seed(5, "run_batch_equals_run_on_input_extremes");
+  const std::uint64_t seed =
+      magfx::test_support::test_seed(5, "run_batch_equals_run_on_input_extremes");
   std::mt19937_64 rng(seed);
   const heading_pipeline p(spec, random_constants(spec, rng));
   const std::int64_t lim = std::int64_t{1} << (spec.mag_bits - 1);
@@ -260,7 +263,7 @@ TEST(SincosBatch, sincos_batch_equals_sincos_on_every_16_bit_angle) {
 
 TEST(SincosBatch, sincos_batch_equals_sincos_on_random_wide_angles) {
   const std::uint64_t seed =
-      fixed::test::test_seed(99, "sincos_batch_equals_sincos_on_random_wide_angles");
+      magfx::test_support::test_seed(99, "sincos_batch_equals_sincos_on_random_wide_angles");
   std::mt19937_64 rng(seed);
   // precise-24's tilt (int64 lanes: W + Ga = 34) and deviation units, a 30-bit angle with
   // W + Ga = 32 (int32), a 40-bit angle (int64).

@@ -9,6 +9,7 @@
 
 #include "fixed_test_support.hpp"
 #include "magfx/fixed/matrix.hpp"
+#include "support/seed.hpp"
 
 namespace mf = magfx::fixed;
 using mf::accumulation;
@@ -87,7 +88,7 @@ accumulation random_accumulation(std::mt19937_64& rng, const qformat& a, const q
 }  // namespace
 
 TEST(Matrix, matvec_is_bit_exact_against_big_integer_reference_on_random_formats) {
-  const std::uint64_t seed = mf::test::test_seed(42, "matvec random");
+  const std::uint64_t seed = magfx::test_support::test_seed(42, "matvec random");
   std::mt19937_64 rng(seed);
   int saturated = 0;
   for (int trial = 0; trial < 3000; ++trial) {
@@ -116,7 +117,7 @@ TEST(Matrix, matvec_is_bit_exact_against_big_integer_reference_on_random_formats
 }
 
 TEST(Matrix, matmul_is_bit_exact_against_big_integer_reference) {
-  const std::uint64_t seed = mf::test::test_seed(43, "matmul random");
+  const std::uint64_t seed = magfx::test_support::test_seed(43, "matmul random");
   std::mt19937_64 rng(seed);
   for (int trial = 0; trial < 500; ++trial) {
     mac_config c{random_format(rng, 32), random_format(rng, 32), random_format(rng, 48)};
@@ -166,7 +167,7 @@ TEST(Matrix, full_precision_sum_of_most_negative_values_is_exact_before_output_r
 TEST(Matrix, rounded_products_differ_from_full_precision_by_at_most_n_half_lsb) {
   // Rounding each of N products to the output LSB before summing adds up to N/2 LSB of error
   // (nearest modes); full precision has one rounding, at most 1/2 LSB.
-  const std::uint64_t seed = mf::test::test_seed(44, "rounded products bound");
+  const std::uint64_t seed = magfx::test_support::test_seed(44, "rounded products bound");
   std::mt19937_64 rng(seed);
   const qformat q{16, 14, true, rounding::half_to_even, overflow::saturate};
   const qformat out{24, 14, true, rounding::half_to_even, overflow::saturate};
@@ -193,7 +194,7 @@ TEST(Matrix, rounded_products_differ_from_full_precision_by_at_most_n_half_lsb) 
 
 TEST(Matrix, narrow_wrapping_accumulator_equals_wrapping_the_exact_sum) {
   // Wrap is modular, so wrapping at every addition equals wrapping once at the end.
-  const std::uint64_t seed = mf::test::test_seed(45, "wrap accumulator");
+  const std::uint64_t seed = magfx::test_support::test_seed(45, "wrap accumulator");
   std::mt19937_64 rng(seed);
   const qformat q{16, 15, true, rounding::trunc_to_neg_inf, overflow::wrap};
   const qformat out{20, 30, true, rounding::trunc_to_neg_inf, overflow::wrap};
@@ -216,7 +217,7 @@ TEST(Matrix, narrow_wrapping_accumulator_equals_wrapping_the_exact_sum) {
 TEST(Matrix, typed_wrapper_equals_runtime_kernel) {
   using T = mf::sq<2, 14>;
   using O = mf::sq<4, 12, rounding::half_to_even, overflow::saturate>;
-  const std::uint64_t seed = mf::test::test_seed(46, "typed matvec");
+  const std::uint64_t seed = magfx::test_support::test_seed(46, "typed matvec");
   std::mt19937_64 rng(seed);
   const mac_config c{T::format, T::format, O::format};
   for (int t = 0; t < 2000; ++t) {

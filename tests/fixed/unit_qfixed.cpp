@@ -9,6 +9,7 @@
 
 #include "fixed_test_support.hpp"
 #include "magfx/fixed/qfixed.hpp"
+#include "support/seed.hpp"
 
 namespace mf = magfx::fixed;
 using mf::overflow;
@@ -87,7 +88,7 @@ TEST(QFixed, construction_from_double_uses_the_type_rounding) {
 }
 
 TEST(QFixed, widening_conversion_preserves_value) {
-  const std::uint64_t seed = mf::test::test_seed(5, "qfixed widening");
+  const std::uint64_t seed = magfx::test_support::test_seed(5, "qfixed widening");
   std::mt19937_64 rng(seed);
   for (int i = 0; i < 1000; ++i) {
     const auto a = sq<6, 10>::from_raw(static_cast<std::int64_t>(rng() % 65536) - 32768);

@@ -10,6 +10,7 @@
 
 #include "fixed_test_support.hpp"
 #include "magfx/fixed/qformat.hpp"
+#include "support/seed.hpp"
 
 namespace mf = magfx::fixed;
 using mf::i128;
@@ -117,7 +118,7 @@ TEST(QFormat, min_and_max_raw_span_the_width) {
 }
 
 TEST(QFormat, requantize_equals_shift_right_then_fit_to_width) {
-  const std::uint64_t seed = mf::test::test_seed(7, "requantize composition");
+  const std::uint64_t seed = magfx::test_support::test_seed(7, "requantize composition");
   std::mt19937_64 rng(seed);
   for (int i = 0; i < 20000; ++i) {
     qformat to{static_cast<int>(1 + rng() % 63), static_cast<int>(rng() % 80) - 20,
@@ -134,7 +135,7 @@ TEST(QFormat, requantize_equals_shift_right_then_fit_to_width) {
 }
 
 TEST(QFormat, requantize_left_shift_is_exact_or_overflows_like_the_big_integer) {
-  const std::uint64_t seed = mf::test::test_seed(11, "requantize left shift");
+  const std::uint64_t seed = magfx::test_support::test_seed(11, "requantize left shift");
   std::mt19937_64 rng(seed);
   for (int i = 0; i < 20000; ++i) {
     qformat to{static_cast<int>(1 + rng() % 63), static_cast<int>(rng() % 40), (rng() & 1U) != 0U,
@@ -200,7 +201,7 @@ TEST(QFormat, requantize_sticky_bit_keeps_near_ties_beyond_126_bit_shifts) {
 }
 
 TEST(QFormat, requantize_matches_big_integer_reference_for_shifts_up_to_300) {
-  const std::uint64_t seed = mf::test::test_seed(13, "requantize big shifts");
+  const std::uint64_t seed = magfx::test_support::test_seed(13, "requantize big shifts");
   std::mt19937_64 rng(seed);
   for (int i = 0; i < 20000; ++i) {
     const qformat to{static_cast<int>(1 + rng() % 63), static_cast<int>(rng() % 60) - 20,
@@ -218,7 +219,7 @@ TEST(QFormat, requantize_matches_big_integer_reference_for_shifts_up_to_300) {
 }
 
 TEST(QFormat, from_double_is_exact_for_every_mode_against_big_integer_reference) {
-  const std::uint64_t seed = mf::test::test_seed(3, "from_double exact");
+  const std::uint64_t seed = magfx::test_support::test_seed(3, "from_double exact");
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int i = 0; i < 20000; ++i) {

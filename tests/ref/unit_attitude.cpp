@@ -14,14 +14,13 @@
 #include "magfx/ref/attitude.hpp"
 #include "magfx/ref/attitude_io.hpp"
 #include "magfx/ref/simulator.hpp"
+#include "support/seed.hpp"
 
 using namespace magfx::ref;
 
 namespace {
 std::uint64_t seed() {
-  const std::uint64_t s = seed_from_env(4242);
-  std::printf("seed %llu (override with MAGFX_SEED)\n", static_cast<unsigned long long>(s));
-  return s;
+  return magfx::test_support::test_seed(4242);
 }
 constexpr double pi = std::numbers::pi;
 }  // namespace

@@ -10,6 +10,7 @@
 #include "magfx/ref/heading.hpp"
 #include "magfx/ref/simulator.hpp"
 #include "magfx/ref/tilt.hpp"
+#include "support/seed.hpp"
 
 namespace {
 
@@ -49,10 +50,10 @@ double heading_rms_deg(const SensorModel& sensor, std::uint64_t seed, FitMethod 
 // bound is on what the calibration contributes: offset error ~2e-4 R and matrix error ~5e-4
 // (unit_fit_simulated) rotate the horizontal field by at most ~1e-3 rad = 0.06 deg.
 TEST(CalibratedHeading, full_fit_heading_error_at_most_0_2_deg_rms) {
-  const std::uint64_t seed = seed_from_env(31);
+  const std::uint64_t seed = magfx::test_support::test_seed(31);
   const EarthField earth{50.0, 60.0, 0.0};
   for (std::uint64_t k = 0; k < 3; ++k) {
-    SCOPED_TRACE("seed " + std::to_string(seed + k) + " (override with MAGFX_SEED)");
+    SCOPED_TRACE("seed " + std::to_string(seed + k));
     RandomSensorSpec spec;
     spec.max_misalignment_deg = 0.0;
     spec.max_scale_dev = 0.0;
@@ -66,7 +67,7 @@ TEST(CalibratedHeading, full_fit_heading_error_at_most_0_2_deg_rms) {
 
 // With the paper's six-parameter fit, soft iron leaves degrees of heading error.
 TEST(CalibratedHeading, six_parameter_fit_heading_error_is_larger_with_soft_iron) {
-  const std::uint64_t seed = seed_from_env(41);
+  const std::uint64_t seed = magfx::test_support::test_seed(41);
   SCOPED_TRACE("seed " + std::to_string(seed));
   const EarthField earth{50.0, 60.0, 0.0};
   RandomSensorSpec spec;

@@ -9,6 +9,7 @@
 #include "magfx/ref/calibration_json.hpp"
 #include "magfx/ref/fit.hpp"
 #include "magfx/ref/simulator.hpp"
+#include "support/seed.hpp"
 
 namespace {
 
@@ -16,7 +17,7 @@ using namespace magfx::ref;
 
 FitResult some_fit() {
   const EarthField earth{50.0, 60.0, 0.0};
-  const std::uint64_t seed = seed_from_env(21);
+  const std::uint64_t seed = magfx::test_support::test_seed(21);
   Simulator sim(earth, random_sensor(RandomSensorSpec{}, earth, seed), seed);
   std::vector<Vec3> raw;
   for (const auto& s : sim.run(random_rotations(300, seed + 1)).samples) raw.push_back(s.raw);

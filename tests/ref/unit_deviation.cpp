@@ -13,14 +13,13 @@
 #include "magfx/ref/heading_pipeline.hpp"
 #include "magfx/ref/simulator.hpp"
 #include "magfx/ref/tilt.hpp"
+#include "support/seed.hpp"
 
 using namespace magfx::ref;
 
 namespace {
 std::uint64_t seed() {
-  const std::uint64_t s = seed_from_env(31337);
-  std::printf("seed %llu (override with MAGFX_SEED)\n", static_cast<unsigned long long>(s));
-  return s;
+  return magfx::test_support::test_seed(31337);
 }
 
 const DeviationModel truth{1.5, -2.0, 3.0, 0.8, -1.2};

@@ -10,14 +10,13 @@
 #include "magfx/ref/heading.hpp"
 #include "magfx/ref/simulator.hpp"
 #include "magfx/ref/tilt.hpp"
+#include "support/seed.hpp"
 
 using namespace magfx::ref;
 
 namespace {
 std::uint64_t seed() {
-  const std::uint64_t s = seed_from_env(99);
-  std::printf("seed %llu (override with MAGFX_SEED)\n", static_cast<unsigned long long>(s));
-  return s;
+  return magfx::test_support::test_seed(99);
 }
 const EarthField earth{50.0, 60.0, 0.0};
 const Vec3 disturbance(4.0, -3.0, 2.0);  // body axes, field units, as seen by sensor 1

@@ -7,6 +7,7 @@
 
 #include "magfx/ref/fit.hpp"
 #include "magfx/ref/simulator.hpp"
+#include "support/seed.hpp"
 
 namespace {
 
@@ -36,7 +37,7 @@ constexpr FitMethod all_methods[] = {FitMethod::six_parameter, FitMethod::ellips
                                      FitMethod::ellipsoid_lm};
 
 TEST(FitRefusals, planar_spin_is_refused_as_poor_coverage) {
-  const std::uint64_t seed = seed_from_env(3);
+  const std::uint64_t seed = magfx::test_support::test_seed(3);
   SCOPED_TRACE("seed " + std::to_string(seed));
   const auto raw = simulate(level_flight(500, 0.0, 0.0, 2.0), seed);  // sensor flat on a table
   for (FitMethod m : all_methods) {
@@ -47,7 +48,7 @@ TEST(FitRefusals, planar_spin_is_refused_as_poor_coverage) {
 }
 
 TEST(FitRefusals, planar_spin_with_override_is_still_refused_by_a_later_check) {
-  const auto raw = simulate(level_flight(500, 0.0, 0.0, 2.0), seed_from_env(3));
+  const auto raw = simulate(level_flight(500, 0.0, 0.0, 2.0), magfx::test_support::test_seed(3));
   FitOptions o;
   o.allow_poor_coverage = true;
   for (FitMethod m : {FitMethod::ellipsoid, FitMethod::ellipsoid_lm}) {
@@ -59,7 +60,7 @@ TEST(FitRefusals, planar_spin_with_override_is_still_refused_by_a_later_check) {
 TEST(FitRefusals, override_accepts_a_thick_partial_sphere) {
   // Half the sphere of attitudes (pitch within +-40 deg, roll within +-40 deg) is a weak but
   // honest fit: with the override the coverage check is skipped and numbers come back.
-  const auto raw = simulate(level_flight(2000, 0.7, 0.7, 6.0), seed_from_env(4));
+  const auto raw = simulate(level_flight(2000, 0.7, 0.7, 6.0), magfx::test_support::test_seed(4));
   FitOptions o;
   o.allow_poor_coverage = true;
   const FitResult r = fit(raw, FitMethod::ellipsoid_lm, o);

@@ -8,6 +8,7 @@
 #include "magfx/ref/fit.hpp"
 #include "magfx/ref/fit_six_parameter.hpp"
 #include "magfx/ref/simulator.hpp"
+#include "support/seed.hpp"
 
 namespace {
 
@@ -43,10 +44,10 @@ Mat3 gram(const Calibration& c) {
 class FitSimulated : public ::testing::TestWithParam<FitMethod> {};
 
 TEST_P(FitSimulated, full_fit_recovers_offset_and_gram_matrix_within_noise_budget) {
-  const std::uint64_t seed = seed_from_env(20261213);
+  const std::uint64_t seed = magfx::test_support::test_seed(20261213);
   const EarthField earth{50.0, 60.0, 0.0};
   for (std::uint64_t k = 0; k < 5; ++k) {
-    SCOPED_TRACE("seed " + std::to_string(seed + 10 * k) + " (override with MAGFX_SEED)");
+    SCOPED_TRACE("seed " + std::to_string(seed + 10 * k));
     const SensorModel sensor = random_sensor(RandomSensorSpec{}, earth, seed + 10 * k);
     const SimRun run = simulate(sensor, seed + 10 * k);
     const FitResult r = fit(raws(run), GetParam());
@@ -90,7 +91,7 @@ SensorModel hand_sensor(double offdiag) {
 }
 
 TEST(FitSixParameter, fails_with_soft_iron_spread_clearly_above_full_fit) {
-  const std::uint64_t seed = seed_from_env(7);
+  const std::uint64_t seed = magfx::test_support::test_seed(7);
   SCOPED_TRACE("seed " + std::to_string(seed));
   const auto raw = raws(simulate(hand_sensor(0.1), seed));
   const double six = fit(raw, FitMethod::six_parameter).quality.residual_spread_pct;
@@ -100,7 +101,7 @@ TEST(FitSixParameter, fails_with_soft_iron_spread_clearly_above_full_fit) {
 }
 
 TEST(FitSixParameter, works_without_soft_iron) {
-  const std::uint64_t seed = seed_from_env(8);
+  const std::uint64_t seed = magfx::test_support::test_seed(8);
   SCOPED_TRACE("seed " + std::to_string(seed));
   const SimRun run = simulate(hand_sensor(0.0), seed);
   const auto raw = raws(run);
@@ -119,7 +120,7 @@ TEST(FitSixParameter, works_without_soft_iron) {
 // The scaled QR solution is the paper's X: compare with eq. 12's normal equations solved in
 // long double on the same (moderately sized) raw counts.
 TEST(FitSixParameter, qr_solution_equals_normal_equations_of_eq_12) {
-  const auto raw = raws(simulate(hand_sensor(0.0), seed_from_env(9)));
+  const auto raw = raws(simulate(hand_sensor(0.0), magfx::test_support::test_seed(9)));
   Eigen::Matrix<long double, 6, 6> hth = Eigen::Matrix<long double, 6, 6>::Zero();
   Eigen::Matrix<long double, 6, 1> htw = Eigen::Matrix<long double, 6, 1>::Zero();
   for (const Vec3& p : raw) {
@@ -142,7 +143,7 @@ TEST(FitSixParameter, qr_solution_equals_normal_equations_of_eq_12) {
 
 // The fitted matrix is the symmetric one (the rotation is not observable).
 TEST(FitDecomposition, full_fit_matrix_is_symmetric_and_decomposes_with_identity_rotation) {
-  const auto raw = raws(simulate(hand_sensor(0.1), seed_from_env(11)));
+  const auto raw = raws(simulate(hand_sensor(0.1), magfx::test_support::test_seed(11)));
   const FitResult r = fit(raw, FitMethod::ellipsoid_lm);
   EXPECT_LT((r.calibration.matrix - r.calibration.matrix.transpose()).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_NEAR(r.calibration.matrix.determinant(), 1.0, 1e-12);

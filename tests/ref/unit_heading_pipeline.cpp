@@ -11,14 +11,13 @@
 #include "magfx/ref/heading_pipeline.hpp"
 #include "magfx/ref/simulator.hpp"
 #include "magfx/ref/tilt.hpp"
+#include "support/seed.hpp"
 
 using namespace magfx::ref;
 
 namespace {
 std::uint64_t seed() {
-  const std::uint64_t s = seed_from_env(2013);
-  std::printf("seed %llu (override with MAGFX_SEED)\n", static_cast<unsigned long long>(s));
-  return s;
+  return magfx::test_support::test_seed(2013);
 }
 const EarthField earth{50.0, 60.0, 4.0};
 
@@ -50,7 +49,7 @@ TEST(HeadingPipeline, stages_match_the_individual_functions) {
   const SensorModel sensor = random_sensor(RandomSensorSpec{}, earth, s);
   Simulator sim(earth, sensor, s);
   PipelineConfig cfg{
-      sensor.true_calibration(earth), {1.0, -0.5, 0.3, 0.2, -0.1}, earth.declination_deg};
+      sensor.true_calibration(earth), {1.0, -0.5, 0.3, 0.2, -0.1}, earth.declination_deg, {}};
   const HeadingPipeline p(cfg);
   for (const Pose& pose : random_rotations(200, s + 1)) {
     const SimSample x = sim.sample(pose);

@@ -11,14 +11,13 @@
 
 #include "magfx/ref/heading.hpp"
 #include "magfx/ref/simulator.hpp"
+#include "support/seed.hpp"
 
 using namespace magfx::ref;
 
 namespace {
 std::uint64_t seed() {
-  const std::uint64_t s = seed_from_env(20261213);
-  std::printf("seed %llu (override with MAGFX_SEED)\n", static_cast<unsigned long long>(s));
-  return s;
+  return magfx::test_support::test_seed(20261213);
 }
 const EarthField earth{50.0, 60.0, 3.0};
 }  // namespace
@@ -195,18 +194,6 @@ TEST(Simulator, random_sensor_respects_its_ranges) {
     const double angle = Eigen::AngleAxisd(m.misalignment).angle();
     EXPECT_LE(angle, deg2rad(spec.max_misalignment_deg) + 1e-12);
   }
-}
-
-TEST(Simulator, seed_from_env_rejects_garbage) {
-  const char* old = std::getenv("MAGFX_SEED");
-  const std::string saved = old ? old : "";
-  ::setenv("MAGFX_SEED", "12x", 1);
-  EXPECT_THROW(seed_from_env(1), std::invalid_argument);
-  ::setenv("MAGFX_SEED", "42", 1);
-  EXPECT_EQ(seed_from_env(1), 42u);
-  ::unsetenv("MAGFX_SEED");
-  EXPECT_EQ(seed_from_env(1), 1u);
-  if (old) ::setenv("MAGFX_SEED", saved.c_str(), 1);
 }
 
 TEST(Simulator, fit_equivalent_calibration_is_symmetric_and_keeps_magnitudes) {

@@ -7,14 +7,13 @@
 #include "magfx/ref/heading.hpp"
 #include "magfx/ref/simulator.hpp"
 #include "magfx/ref/tilt.hpp"
+#include "support/seed.hpp"
 
 using namespace magfx::ref;
 
 namespace {
 std::uint64_t seed() {
-  const std::uint64_t s = seed_from_env(777);
-  std::printf("seed %llu (override with MAGFX_SEED)\n", static_cast<unsigned long long>(s));
-  return s;
+  return magfx::test_support::test_seed(777);
 }
 const EarthField earth{48.0, 65.0, 0.0};
 

@@ -2,6 +2,7 @@
 // ==) on MAGFX_EQUIV_SAMPLES (default 10^6) random samples per shipped spec and variant.
 #include "magfx/rtl_model/serial.hpp"
 #include "rtl_test_support.hpp"
+#include "support/seed.hpp"
 
 namespace {
 
@@ -12,7 +13,7 @@ TEST_P(SerialEquivalence, outputs_equal_fixed_pipeline_sample_for_sample) {
   const std::uint64_t n = rtl_test::equivalence_samples();
   std::uint64_t cycles = 0;
   EXPECT_EQ(rtl_test::run_equivalence<magfx::rtl_model::serial_model>(
-                s, n, rtl_test::seed(0x5eed0002), &cycles),
+                s, n, magfx::test::test_seed(0x5eed0002), &cycles),
             0U);
   std::printf("%s: %llu samples in %llu clocks\n", s.name.c_str(),
               static_cast<unsigned long long>(n), static_cast<unsigned long long>(cycles));

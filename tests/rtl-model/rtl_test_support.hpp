@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <random>
@@ -18,14 +18,6 @@
 namespace rtl_test {
 
 using namespace magfx;
-
-/// MAGFX_SEED if set, else `fallback`; printed so that a failure can be replayed.
-inline std::uint64_t seed(std::uint64_t fallback) {
-  std::uint64_t s = fallback;
-  if (const char* e = std::getenv("MAGFX_SEED")) s = std::strtoull(e, nullptr, 0);
-  std::printf("seed %llu (override with MAGFX_SEED)\n", static_cast<unsigned long long>(s));
-  return s;
-}
 
 /// MAGFX_EQUIV_SAMPLES if set, else 10^6.
 inline std::uint64_t equivalence_samples() {

@@ -10,6 +10,7 @@
 #include "magfx/rtl_model/serial.hpp"
 #include "magfx/rtl_model/vcd_writer.hpp"
 #include "rtl_test_support.hpp"
+#include "support/seed.hpp"
 
 namespace {
 
@@ -93,7 +94,7 @@ class Probe : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Probe, vcd_is_well_formed_with_value_changes_only_and_toggles_match_it) {
   const auto s = rtl_test::spec(GetParam());
-  std::mt19937_64 g(rtl_test::seed(21));
+  std::mt19937_64 g(magfx::test_support::test_seed(21));
   const auto k = rtl_test::constants(s, g);
   auto check = [&](auto& m, const char* arch) {
     rtl_model::activity_counter act(m.registers());
@@ -119,7 +120,7 @@ TEST_P(Probe, vcd_is_well_formed_with_value_changes_only_and_toggles_match_it) {
 
 TEST_P(Probe, every_register_value_fits_its_declared_width) {
   const auto s = rtl_test::spec(GetParam());
-  std::mt19937_64 g(rtl_test::seed(22));
+  std::mt19937_64 g(magfx::test_support::test_seed(22));
   for (int round = 0; round < 4; ++round) {
     const auto k = rtl_test::constants(s, g);
     rtl_model::probe p;

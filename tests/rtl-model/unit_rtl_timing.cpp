@@ -6,6 +6,7 @@
 #include "magfx/rtl_model/pipelined.hpp"
 #include "magfx/rtl_model/serial.hpp"
 #include "rtl_test_support.hpp"
+#include "support/seed.hpp"
 
 namespace {
 
@@ -41,7 +42,7 @@ class Timing : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Timing, pipelined_first_output_is_valid_exactly_at_latency) {
   const auto s = rtl_test::spec(GetParam());
-  std::mt19937_64 g(rtl_test::seed(11));
+  std::mt19937_64 g(magfx::test_support::test_seed(11));
   const auto k = rtl_test::constants(s, g);
   pipelined_model m(s, k);
   ASSERT_EQ(m.latency(), pipelined_latency_formula(s));
@@ -60,7 +61,7 @@ TEST_P(Timing, pipelined_first_output_is_valid_exactly_at_latency) {
 
 TEST_P(Timing, pipelined_accepts_one_sample_per_clock_and_keeps_bubbles) {
   const auto s = rtl_test::spec(GetParam());
-  std::mt19937_64 g(rtl_test::seed(12));
+  std::mt19937_64 g(magfx::test_support::test_seed(12));
   const auto k = rtl_test::constants(s, g);
   pipelined_model m(s, k);
   const fixed::heading_pipeline ref(s, k);
@@ -85,7 +86,7 @@ TEST_P(Timing, pipelined_accepts_one_sample_per_clock_and_keeps_bubbles) {
 
 TEST_P(Timing, serial_cycles_per_sample_are_exact_and_ready_drops_while_busy) {
   const auto s = rtl_test::spec(GetParam());
-  std::mt19937_64 g(rtl_test::seed(13));
+  std::mt19937_64 g(magfx::test_support::test_seed(13));
   const auto k = rtl_test::constants(s, g);
   serial_model m(s, k);
   const fixed::heading_pipeline ref(s, k);
@@ -118,7 +119,7 @@ TEST_P(Timing, serial_cycles_per_sample_are_exact_and_ready_drops_while_busy) {
 
 TEST_P(Timing, reset_mid_stream_clears_valid) {
   const auto s = rtl_test::spec(GetParam());
-  std::mt19937_64 g(rtl_test::seed(14));
+  std::mt19937_64 g(magfx::test_support::test_seed(14));
   const auto k = rtl_test::constants(s, g);
   const fixed::heading_pipeline ref(s, k);
   pipelined_model p(s, k);

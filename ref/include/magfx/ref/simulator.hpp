@@ -147,8 +147,4 @@ std::vector<Pose> swing_8(const Attitude& attitude = {}, std::size_t per_heading
 std::vector<Pose> level_flight(std::size_t n, double roll_amp, double pitch_amp,
                                double turns = 1.0);
 
-/// The seed a test should use: MAGFX_SEED from the environment if set (decimal), else `fallback`.
-/// Throws std::invalid_argument if MAGFX_SEED is not a decimal number.
-std::uint64_t seed_from_env(std::uint64_t fallback);
-
 }  // namespace magfx::ref
