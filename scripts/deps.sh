@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build g++ clang           # build; clang++ for the cross-compiler determinism test
+  clang-format clang-tidy               # scripts/lint.sh (style checks, run by .ci/run)
   libeigen3-dev                         # ref/: double-precision reference model
   libboost1.81-dev libboost-json1.81-dev libboost-program-options1.81-dev
   libmpfr-dev libgmp-dev                # correctly rounded references (Boost.Multiprecision mpfr_float)
