@@ -41,7 +41,7 @@ void bm_std(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pairs));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(pairs));
 }
 
 void bm_cordic16(benchmark::State& state) {
@@ -53,7 +53,7 @@ void bm_cordic16(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pairs));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(pairs));
 }
 
 void bm_cordic16_scalar(benchmark::State& state) {
@@ -66,7 +66,7 @@ void bm_cordic16_scalar(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pairs));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(pairs));
 }
 
 }  // namespace

@@ -28,8 +28,15 @@ function(magfx_add_library name)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
-# High warnings on our own code; Eigen and Boost come in as system headers.
+option(MAGFX_WERROR "Turn warnings into errors on every magfx target (on in the presets)" OFF)
+
+# High warnings on our own code; Eigen and Boost come in as system headers. -Wsign-conversion is
+# named on its own: in C++, -Wconversion does not imply it. GCC 12 gives false -Wrestrict
+# warnings inside libstdc++'s string insert at -O2 and above (GCC bugs 105329 and 105651, fixed
+# in GCC 13) on plain `"literal" + std::string`: silenced for that compiler only.
 function(magfx_set_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
-                         -Wconversion -Wsign-conversion -Wno-sign-conversion)
+  set(gcc12 $<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                         -Wsign-conversion $<${gcc12}:-Wno-restrict>
+                         $<$<BOOL:${MAGFX_WERROR}>:-Werror>)
 endfunction()
