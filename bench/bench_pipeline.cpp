@@ -26,9 +26,9 @@ struct fixed_data {
 
 const fixed_data& data() {
   static const fixed_data d = [] {
-    const ref::EarthField earth{50.0, 60.0, 3.0};
-    ref::Simulator sim(earth, ref::random_sensor(ref::RandomSensorSpec{}, earth, 1), 2);
-    const ref::SimRun run = sim.run(ref::random_rotations(10000, 3));
+    const ref::earth_field earth{50.0, 60.0, 3.0};
+    ref::sensor_simulator sim(earth, ref::random_sensor(ref::random_sensor_spec{}, earth, 1), 2);
+    const ref::sim_run run = sim.run(ref::random_rotations(10000, 3));
     fixed_data out;
     out.spec = analysis::load_spec("default-16");
     analysis::reference_constants rc;
@@ -36,7 +36,7 @@ const fixed_data& data() {
     rc.deviation = {0.5, -1.0, 0.7, 0.2, -0.3};
     rc.declination_deg = earth.declination_deg;
     out.constants = analysis::quantise(out.spec, rc);
-    for (const ref::SimSample& s : run.samples) {
+    for (const ref::sim_sample& s : run.samples) {
       fixed::pipeline_input in;
       for (int i = 0; i < 3; ++i) in.mag[0][static_cast<std::size_t>(i)] = std::llround(s.raw[i]);
       in.pitch = fixed::angle_from_degrees(s.truth.attitude.pitch * 57.29577951308232,

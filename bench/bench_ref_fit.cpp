@@ -6,16 +6,16 @@
 
 namespace {
 
-std::vector<magfx::ref::Vec3> samples_1e4() {
+std::vector<magfx::ref::vec3> samples_1e4() {
   using namespace magfx::ref;
-  const EarthField earth{50.0, 60.0, 0.0};
-  Simulator sim(earth, random_sensor(RandomSensorSpec{}, earth, 1), 1);
-  std::vector<Vec3> raw;
+  const earth_field earth{50.0, 60.0, 0.0};
+  sensor_simulator sim(earth, random_sensor(random_sensor_spec{}, earth, 1), 1);
+  std::vector<vec3> raw;
   for (const auto& s : sim.run(random_rotations(10000, 2)).samples) raw.push_back(s.raw);
   return raw;
 }
 
-void fit_bench(benchmark::State& state, magfx::ref::FitMethod method) {
+void fit_bench(benchmark::State& state, magfx::ref::fit_method method) {
   const auto raw = samples_1e4();
   for (auto _ : state) benchmark::DoNotOptimize(magfx::ref::fit(raw, method));
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(raw.size()));
@@ -23,13 +23,13 @@ void fit_bench(benchmark::State& state, magfx::ref::FitMethod method) {
 
 // ref/six_parameter is the baseline the other two are compared with (same run).
 void six(benchmark::State& s) {
-  fit_bench(s, magfx::ref::FitMethod::six_parameter);
+  fit_bench(s, magfx::ref::fit_method::six_parameter);
 }
 void ellipsoid(benchmark::State& s) {
-  fit_bench(s, magfx::ref::FitMethod::ellipsoid);
+  fit_bench(s, magfx::ref::fit_method::ellipsoid);
 }
 void ellipsoid_lm(benchmark::State& s) {
-  fit_bench(s, magfx::ref::FitMethod::ellipsoid_lm);
+  fit_bench(s, magfx::ref::fit_method::ellipsoid_lm);
 }
 
 }  // namespace

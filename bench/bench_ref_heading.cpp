@@ -1,5 +1,5 @@
 // Benchmarks of the reference heading path per sample: "ref/heading" (the stages called directly)
-// and "ref/pipeline" (the same through HeadingPipeline, with its stage struct).
+// and "ref/pipeline" (the same through heading_pipeline, with its stage struct).
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -13,19 +13,19 @@ namespace {
 using namespace magfx::ref;
 
 struct Data {
-  std::vector<Vec3> raw;
-  std::vector<Attitude> attitude;
-  PipelineConfig config;
+  std::vector<vec3> raw;
+  std::vector<attitude_angles> attitude;
+  pipeline_config config;
 };
 
 // 10^4 samples of a random 16-bit sensor over uniform random rotations (fixed seed).
 const Data& data() {
   static const Data d = [] {
-    const EarthField earth{50.0, 60.0, 3.0};
-    Simulator sim(earth, random_sensor(RandomSensorSpec{}, earth, 1), 2);
-    const SimRun run = sim.run(random_rotations(10000, 3));
+    const earth_field earth{50.0, 60.0, 3.0};
+    sensor_simulator sim(earth, random_sensor(random_sensor_spec{}, earth, 1), 2);
+    const sim_run run = sim.run(random_rotations(10000, 3));
     Data out;
-    for (const SimSample& s : run.samples) {
+    for (const sim_sample& s : run.samples) {
       out.raw.push_back(s.raw);
       out.attitude.push_back(s.truth.attitude);
     }
@@ -39,8 +39,8 @@ const Data& data() {
 
 void ref_heading(benchmark::State& state) {
   const Data& d = data();
-  const Calibration& cal = d.config.calibration;
-  const DeviationModel& dev = d.config.deviation;
+  const sensor_calibration& cal = d.config.calibration;
+  const deviation_model& dev = d.config.deviation;
   for (auto _ : state) {
     for (std::size_t i = 0; i < d.raw.size(); ++i) {
       const double ck = heading_deg(tilt_compensate(cal.apply(d.raw[i]), d.attitude[i]));
@@ -53,10 +53,10 @@ BENCHMARK(ref_heading)->Name("ref/heading");
 
 void ref_pipeline(benchmark::State& state) {
   const Data& d = data();
-  const HeadingPipeline p(d.config);
+  const heading_pipeline p(d.config);
   for (auto _ : state) {
     for (std::size_t i = 0; i < d.raw.size(); ++i) {
-      StageOutputs s = p.run(d.raw[i], d.attitude[i]);
+      stage_outputs s = p.run(d.raw[i], d.attitude[i]);
       benchmark::DoNotOptimize(s);
     }
   }

@@ -33,6 +33,11 @@ set(magfx_test_depends_support "")  # tests of tests/support: GoogleTest only
 # Single test files that need more than their folder: <dir>_<stem> -> targets.
 set(magfx_test_depends_fixed_unit_heading_pipeline_batch magfx::analysis)  # shipped specs
 set(magfx_test_depends_fixed_unit_sincos_table magfx::analysis)  # shipped specs
+# The accuracy sweeps and the generated rounding table use analysis/'s verification tooling
+# (cordic_accuracy.hpp with Boost.Multiprecision, the marked-section rewriter).
+set(magfx_test_depends_fixed_exhaustive_cordic_atan2 magfx::analysis)
+set(magfx_test_depends_fixed_long_cordic_atan2_16 magfx::analysis)
+set(magfx_test_depends_fixed_golden_rounding_table magfx::analysis)
 
 # Every tests/<dir>/<tier>_<what>.cpp is one test executable <dir>_<tier>_<what>, labelled with
 # its tier (the file-name prefix) and its folder; realdata_ gives the label real-data. A folder

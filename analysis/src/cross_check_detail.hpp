@@ -17,33 +17,33 @@ inline constexpr std::uint64_t output_hash_basis = 0xCBF29CE484222325ULL;
 /// One sample as both models see it, with the truth where there is one.
 struct sample_case {
   fixed::pipeline_input in;
-  ref::Vec3 raw;        // the same integers as in.mag[0]
-  ref::Vec3 raw2;       // dual-sensor specs: the same integers as in.mag[1]
-  ref::Attitude att_q;  // the attitude the fixed pipeline sees, in radians (exact)
-  bool accel = false;   // attitude from the accelerometer counts in in.accel
+  ref::vec3 raw;               // the same integers as in.mag[0]
+  ref::vec3 raw2;              // dual-sensor specs: the same integers as in.mag[1]
+  ref::attitude_angles att_q;  // the attitude the fixed pipeline sees, in radians (exact)
+  bool accel = false;          // attitude from the accelerometer counts in in.accel
   bool has_truth = false;
-  ref::Attitude att_true;
-  ref::Vec3 body;  // true M1 (counts)
+  ref::attitude_angles att_true;
+  ref::vec3 body;  // true M1 (counts)
   double h_true = 0, ck_true_deg = 0, heading_true_deg = 0;
 };
 
 /// Quantised attitude (angles source): nearest binary angles, and their exact value in radians.
-void set_attitude(const fixed::pipeline_spec& s, const ref::Attitude& a, sample_case& c);
+void set_attitude(const fixed::pipeline_spec& s, const ref::attitude_angles& a, sample_case& c);
 /// Accelerometer source: specific force in g to counts (1 g = 2^(accel_bits-2)).
-void set_accel(const fixed::pipeline_spec& s, const ref::Vec3& f, sample_case& c);
+void set_accel(const fixed::pipeline_spec& s, const ref::vec3& f, sample_case& c);
 
 /// The models of one calibration: fixed, reference with dequantised and with exact constants.
 struct models {
   fixed::heading_pipeline fixed;
-  ref::HeadingPipeline ref_dq, ref_exact;
+  ref::heading_pipeline ref_dq, ref_exact;
   fixed::overflow_telemetry telemetry;
   models(const fixed::pipeline_spec& s, const reference_constants& rc);
   models(const models&) = delete;
   models& operator=(const models&) = delete;
-  [[nodiscard]] ref::PipelineConfig to_config(const reference_constants& r) const;
+  [[nodiscard]] ref::pipeline_config to_config(const reference_constants& r) const;
   /// The reference of either mode on a sample's raw readings.
-  static ref::StageOutputs run(const ref::HeadingPipeline& p, const sample_case& c,
-                               const ref::Attitude& att);
+  static ref::stage_outputs run(const ref::heading_pipeline& p, const sample_case& c,
+                                const ref::attitude_angles& att);
 };
 
 /// Accumulates one sample's comparisons into `r`; `hash` chains the raw outputs.

@@ -22,13 +22,13 @@ constexpr std::uint64_t second_sensor_salt = 0x5E2;
 
 /// The sensors of one chunk and the exact constants that calibrate them.
 struct chunk_sensors {
-  ref::EarthField nominal;
-  ref::SensorModel first, second;  // second = first for single-sensor specs
+  ref::earth_field nominal;
+  ref::sensor_model first, second;  // second = first for single-sensor specs
   reference_constants constants;
 };
 
 chunk_sensors draw_sensors(const pipeline_spec& s, const envelope& env, std::uint64_t cs) {
-  ref::RandomSensorSpec rs;
+  ref::random_sensor_spec rs;
   rs.max_offset_frac = env.max_offset_frac;
   rs.max_soft_offdiag = env.max_soft_offdiag;
   rs.max_scale_dev = env.max_scale_dev;
@@ -60,14 +60,14 @@ chunk_sensors draw_sensors(const pipeline_spec& s, const envelope& env, std::uin
 /// clipped.
 bool simulate_sample(const pipeline_spec& s, const envelope& env, const chunk_sensors& sensors,
                      std::uint64_t sample_seed, double field, double incl, double ck,
-                     const ref::Attitude& att, detail::sample_case& c) {
+                     const ref::attitude_angles& att, detail::sample_case& c) {
   const bool dual = s.sensors == 2;
-  ref::Simulator sim({field, incl, env.declination_deg}, sensors.first, sample_seed);
-  const ref::SimSample ss = sim.sample({ck * deg, att});
-  ref::SimSample ss2;
+  ref::sensor_simulator sim({field, incl, env.declination_deg}, sensors.first, sample_seed);
+  const ref::sim_sample ss = sim.sample({ck * deg, att});
+  ref::sim_sample ss2;
   if (dual) {
-    ref::Simulator sim2({field, incl, env.declination_deg}, sensors.second,
-                        sample_seed ^ second_sensor_salt);
+    ref::sensor_simulator sim2({field, incl, env.declination_deg}, sensors.second,
+                               sample_seed ^ second_sensor_salt);
     ss2 = sim2.sample({ck * deg, att});
   }
   if (ss.clipped || (dual && ss2.clipped)) return false;
@@ -147,7 +147,7 @@ void detail::simulate_chunk(const pipeline_spec& s, const envelope& env, const b
         corner ? env.min_field_counts
                : env.min_field_counts * std::pow(env.max_field_counts / env.min_field_counts, u());
     const double incl = sym(env.max_inclination_deg);
-    const ref::Attitude att{sym(env.max_pitch_deg) * deg, sym(env.max_roll_deg) * deg};
+    const ref::attitude_angles att{sym(env.max_pitch_deg) * deg, sym(env.max_roll_deg) * deg};
     // Deviation as a heading-dependent field rotation: the sensor sees compass heading CK with
     // CK + Delta(CK) = psi, so the reference's correction of CK recovers psi.
     const double psi = 360.0 * u();

@@ -18,10 +18,10 @@ double angle_err_lsb(std::uint64_t a, int bits, double ref_deg) {
          360.0;
 }
 
-void compare(const pipeline_spec& s, const fixed::pipeline_stages& st, const ref::Vec3& cal,
+void compare(const pipeline_spec& s, const fixed::pipeline_stages& st, const ref::vec3& cal,
              double lx, double ly, double ck_deg, double hd_deg, stage_errors& e) {
   const double cu = std::ldexp(1.0, -s.calibrated.frac), lu = std::ldexp(1.0, -s.level.frac);
-  const ref::Vec3 fc(static_cast<double>(st.calibrated[0]) * cu,
+  const ref::vec3 fc(static_cast<double>(st.calibrated[0]) * cu,
                      static_cast<double>(st.calibrated[1]) * cu,
                      static_cast<double>(st.calibrated[2]) * cu);
   e.calibrated.add((fc - cal).norm());
@@ -54,7 +54,7 @@ void compare_with_truth(const pipeline_spec& s, const models& m, const sample_ca
   const double ck = c.ck_true_deg * deg;
   const double lx = c.h_true * std::cos(ck), ly = -c.h_true * std::sin(ck);
   compare(s, st, c.body, lx, ly, c.ck_true_deg, c.heading_true_deg, r.fixed_truth);
-  const ref::StageOutputs t = models::run(m.ref_exact, c, c.att_true);
+  const ref::stage_outputs t = models::run(m.ref_exact, c, c.att_true);
   stage_errors& e = r.ref_truth;
   e.calibrated.add((t.calibrated - c.body).norm());
   e.level.add(std::hypot(t.level[0] - lx, t.level[1] - ly));
@@ -71,7 +71,7 @@ void compare_with_truth(const pipeline_spec& s, const models& m, const sample_ca
 
 }  // namespace
 
-void set_attitude(const pipeline_spec& s, const ref::Attitude& a, sample_case& c) {
+void set_attitude(const pipeline_spec& s, const ref::attitude_angles& a, sample_case& c) {
   const int w = s.attitude_bits;
   c.in.pitch = fixed::angle_from_degrees(ref::rad2deg(a.pitch), w);
   c.in.roll = fixed::angle_from_degrees(ref::rad2deg(a.roll), w);
@@ -80,11 +80,11 @@ void set_attitude(const pipeline_spec& s, const ref::Attitude& a, sample_case& c
              std::ldexp(static_cast<double>(fixed::signed_angle(c.in.roll, w)) * turn, -w)};
 }
 
-void set_accel(const pipeline_spec& s, const ref::Vec3& f, sample_case& c) {
+void set_accel(const pipeline_spec& s, const ref::vec3& f, sample_case& c) {
   c.accel = true;
   for (int i = 0; i < 3; ++i)
     c.in.accel[static_cast<std::size_t>(i)] = std::llround(std::ldexp(f[i], s.accel_bits - 2));
-  const ref::Vec3 counts(static_cast<double>(c.in.accel[0]), static_cast<double>(c.in.accel[1]),
+  const ref::vec3 counts(static_cast<double>(c.in.accel[0]), static_cast<double>(c.in.accel[1]),
                          static_cast<double>(c.in.accel[2]));
   c.att_q = ref::attitude_from_accel(counts);
 }
@@ -96,14 +96,14 @@ models::models(const pipeline_spec& s, const reference_constants& rc)
   fixed.attach_telemetry(&telemetry);
 }
 
-ref::PipelineConfig models::to_config(const reference_constants& r) const {
-  ref::PipelineConfig c{r.calibration[0], r.deviation, r.declination_deg, std::nullopt};
+ref::pipeline_config models::to_config(const reference_constants& r) const {
+  ref::pipeline_config c{r.calibration[0], r.deviation, r.declination_deg, std::nullopt};
   if (fixed.spec().sensors == 2) c.second_sensor = r.calibration[1];
   return c;
 }
 
-ref::StageOutputs models::run(const ref::HeadingPipeline& p, const sample_case& c,
-                              const ref::Attitude& att) {
+ref::stage_outputs models::run(const ref::heading_pipeline& p, const sample_case& c,
+                               const ref::attitude_angles& att) {
   return p.config().second_sensor ? p.run_dual(c.raw, c.raw2, att) : p.run(c.raw, att);
 }
 
@@ -111,8 +111,8 @@ void evaluate(const pipeline_spec& s, const models& m, const budget_model& bm, c
               cross_check_result& r, std::uint64_t& hash) {
   const fixed::pipeline_stages st = m.fixed.run(c.in);
   hash = hash_stages(hash, st);
-  const ref::StageOutputs a = models::run(m.ref_dq, c, c.att_q);
-  const ref::StageOutputs b = models::run(m.ref_exact, c, c.att_q);
+  const ref::stage_outputs a = models::run(m.ref_dq, c, c.att_q);
+  const ref::stage_outputs b = models::run(m.ref_exact, c, c.att_q);
   compare(s, st, a.calibrated, a.level[0], a.level[1], a.compass_heading_deg, a.true_heading_deg,
           r.datapath);
   compare(s, st, b.calibrated, b.level[0], b.level[1], b.compass_heading_deg, b.true_heading_deg,

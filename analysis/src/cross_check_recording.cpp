@@ -29,8 +29,8 @@ detail::sample_case recorded_case(const fixed::pipeline_spec& spec, const ref::r
 
 }  // namespace
 
-ref::Calibration fit_recording(const ref::recording& rec) {
-  return ref::fit(rec.mag_vectors(), ref::FitMethod::ellipsoid_lm).calibration;
+ref::sensor_calibration fit_recording(const ref::recording& rec) {
+  return ref::fit(rec.mag_vectors(), ref::fit_method::ellipsoid_lm).calibration;
 }
 
 cross_check_result cross_check_recording(const fixed::pipeline_spec& spec,

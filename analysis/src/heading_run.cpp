@@ -28,7 +28,7 @@ std::int64_t raw_count(double v, int bits, const std::string& file, std::size_t 
 
 /// The quantised constants of `config` for `spec` (the deviation only if the spec corrects it).
 fixed::pipeline_constants constants_for(const fixed::pipeline_spec& spec,
-                                        const ref::PipelineConfig& config) {
+                                        const ref::pipeline_config& config) {
   reference_constants rc;
   rc.calibration[0] = config.calibration;
   rc.deviation = config.deviation;
@@ -49,7 +49,7 @@ fixed::pipeline_input raw_input(const fixed::pipeline_spec& spec, const heading_
       x.accel[static_cast<std::size_t>(a)] =
           raw_count(s.accel[i][a], spec.accel_bits, s.tilt_file, i + 1, a);
   } else {
-    const ref::Attitude t =
+    const ref::attitude_angles t =
         s.attitude.empty() ? ref::attitude_from_accel(s.accel[i]) : s.attitude[i];
     x.pitch = fixed::angle_from_degrees(ref::rad2deg(t.pitch), spec.attitude_bits);
     x.roll = fixed::angle_from_degrees(ref::rad2deg(t.roll), spec.attitude_bits);
@@ -79,15 +79,15 @@ heading_samples read_heading_samples(const std::string& mag_file, const std::str
   return s;
 }
 
-void write_reference_headings(const ref::PipelineConfig& config, const heading_samples& s,
+void write_reference_headings(const ref::pipeline_config& config, const heading_samples& s,
                               bool stages, std::ostream& out) {
-  const ref::HeadingPipeline pipeline(config);
+  const ref::heading_pipeline pipeline(config);
   out << (stages ? "# heading_deg magnetic_deg compass_deg pitch_deg roll_deg m1x m1y m1z m2x m2y "
                    "m2z\n"
                  : "# heading_deg\n");
   char buf[512];
   for (std::size_t i = 0; i < s.mag.size(); ++i) {
-    ref::StageOutputs o;
+    ref::stage_outputs o;
     try {
       o = s.attitude.empty() ? pipeline.run_accel(s.mag[i], s.accel[i])
                              : pipeline.run(s.mag[i], s.attitude[i]);
@@ -105,7 +105,7 @@ void write_reference_headings(const ref::PipelineConfig& config, const heading_s
   }
 }
 
-void write_bit_exact_headings(const fixed::pipeline_spec& spec, const ref::PipelineConfig& config,
+void write_bit_exact_headings(const fixed::pipeline_spec& spec, const ref::pipeline_config& config,
                               const heading_samples& s, bool stages, std::ostream& out) {
   if (spec.sensors != 1)
     throw std::invalid_argument(spec.name + ": dual-sensor specs need two inputs");

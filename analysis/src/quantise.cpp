@@ -49,7 +49,7 @@ fixed::pipeline_constants quantise(const fixed::pipeline_spec& spec, const refer
   fixed::pipeline_constants k;
   for (int n = 0; n < spec.sensors; ++n) {
     const auto s = static_cast<std::size_t>(n);
-    const ref::Calibration& c = r.calibration[s];
+    const ref::sensor_calibration& c = r.calibration[s];
     const std::string p = "sensor[" + std::to_string(n) + "].";
     for (int i = 0; i < 3; ++i)
       k.sensor[s].offset[static_cast<std::size_t>(i)] = quantise_one(

@@ -27,17 +27,17 @@ int cmd_calibrate(int argc, char** argv) {
   if (!method)
     throw std::invalid_argument("--method '" + method_name +
                                 "': expected six, ellipsoid or ellipsoid-lm");
-  ref::FitOptions options;
+  ref::fit_options options;
   options.allow_poor_coverage = opts.has("allow-poor-coverage");
   const auto raw = ref::read_samples(in);
-  ref::FitResult r;
+  ref::fit_result r;
   try {
     r = ref::fit(raw, *method, options);
-  } catch (const ref::FitError& e) {
+  } catch (const ref::fit_error& e) {
     throw std::runtime_error(in + ": " + e.what());
   }
 
-  const ref::Calibration& c = r.calibration;
+  const ref::sensor_calibration& c = r.calibration;
   std::printf("calibration of %s (%zu samples), method %s\n", in.c_str(), r.quality.samples,
               std::string(ref::to_string(r.method)).c_str());
   std::printf("  M1 = matrix * (raw - offset), |M1| = field_radius on the sphere\n");
@@ -51,7 +51,7 @@ int cmd_calibrate(int argc, char** argv) {
       "condition number %.3g",
       r.quality.residual_spread_pct, r.quality.fit_error_pct, 100 * r.quality.coverage,
       ref::coverage_cells, r.quality.condition_number);
-  if (r.method == ref::FitMethod::ellipsoid_lm) std::printf(", %d LM iterations", r.iterations);
+  if (r.method == ref::fit_method::ellipsoid_lm) std::printf(", %d LM iterations", r.iterations);
   std::printf("\n");
   if (!out.empty()) {
     ref::write_calibration_json(r, out);

@@ -38,7 +38,7 @@ int cmd_heading(int argc, char** argv) {
          false);
   if (!o.parse(argc, argv)) return 0;
   const analysis::heading_samples s = analysis::read_heading_samples(in, attitude, accel);
-  ref::PipelineConfig cfg;
+  ref::pipeline_config cfg;
   cfg.calibration = ref::read_calibration_json(calib);
   if (!deviation.empty()) cfg.deviation = ref::read_deviation_json(deviation);
   cfg.declination_deg = declination;

@@ -34,8 +34,8 @@ bool to_double(const std::string& s, double& v) {
 }
 }  // namespace
 
-std::vector<Attitude> parse_attitudes_deg(std::istream& in, const std::string& name) {
-  std::vector<Attitude> out;
+std::vector<attitude_angles> parse_attitudes_deg(std::istream& in, const std::string& name) {
+  std::vector<attitude_angles> out;
   std::string line;
   std::size_t n = 0;
   bool first = true;
@@ -70,7 +70,7 @@ std::vector<Attitude> parse_attitudes_deg(std::istream& in, const std::string& n
   return out;
 }
 
-std::vector<Attitude> read_attitudes_deg(const std::string& path) {
+std::vector<attitude_angles> read_attitudes_deg(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
   return parse_attitudes_deg(in, path);

@@ -7,21 +7,21 @@
 
 namespace magfx::ref {
 
-Mat3 symmetric_sqrt(const Mat3& spd) {
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(spd);
+mat3 symmetric_sqrt(const mat3& spd) {
+  Eigen::SelfAdjointEigenSolver<mat3> eig(spd);
   if (eig.info() != Eigen::Success || !(eig.eigenvalues().minCoeff() > 0))
     throw std::invalid_argument("symmetric_sqrt: matrix is not positive definite");
   return eig.eigenvectors() * eig.eigenvalues().cwiseSqrt().asDiagonal() *
          eig.eigenvectors().transpose();
 }
 
-CalibrationDecomposition decompose(const Calibration& calibration) {
-  const Mat3& m = calibration.matrix;
+calibration_decomposition decompose(const sensor_calibration& calibration) {
+  const mat3& m = calibration.matrix;
   if (!m.allFinite()) throw std::invalid_argument("decompose: matrix is not finite");
-  Eigen::JacobiSVD<Mat3> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Vec3 sigma = svd.singularValues();  // descending
+  Eigen::JacobiSVD<mat3> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const vec3 sigma = svd.singularValues();  // descending
   if (!(sigma(2) > 1e-12 * sigma(0))) throw std::invalid_argument("decompose: matrix is singular");
-  CalibrationDecomposition d;
+  calibration_decomposition d;
   d.rotation = svd.matrixU() * svd.matrixV().transpose();
   if (d.rotation.determinant() < 0)
     throw std::invalid_argument("decompose: matrix has a negative determinant (a reflection)");

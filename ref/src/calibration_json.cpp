@@ -21,8 +21,8 @@ std::string num(double v) {
 
 }  // namespace
 
-std::string calibration_to_json(const FitResult& r) {
-  const Calibration& c = r.calibration;
+std::string calibration_to_json(const fit_result& r) {
+  const sensor_calibration& c = r.calibration;
   std::ostringstream s;
   s << "{\n";
   s << "  \"method\": \"" << to_string(r.method) << "\",\n";
@@ -44,7 +44,7 @@ std::string calibration_to_json(const FitResult& r) {
   return s.str();
 }
 
-void write_calibration_json(const FitResult& result, const std::string& path) {
+void write_calibration_json(const fit_result& result, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot open for writing");
   out << calibration_to_json(result);
@@ -52,7 +52,7 @@ void write_calibration_json(const FitResult& result, const std::string& path) {
   if (!out) throw std::runtime_error(path + ": write failed");
 }
 
-Calibration parse_calibration_json(const std::string& text, const std::string& name) {
+sensor_calibration parse_calibration_json(const std::string& text, const std::string& name) {
   const boost::json::value doc = parse_json(text, name);
   if (!doc.is_object()) throw std::runtime_error(name + ": expected a JSON object");
   const auto& o = doc.as_object();
@@ -63,7 +63,7 @@ Calibration parse_calibration_json(const std::string& text, const std::string& n
     rd.fail("method", "expected \"six\", \"ellipsoid\" or \"ellipsoid-lm\", found " +
                           boost::json::serialize(method));
 
-  Calibration c;
+  sensor_calibration c;
   const auto& offset = rd.at(o, "offset");
   if (!offset.is_array() || offset.as_array().size() != 3)
     rd.fail("offset", "expected an array of 3 numbers");
@@ -90,7 +90,7 @@ Calibration parse_calibration_json(const std::string& text, const std::string& n
   return c;
 }
 
-Calibration read_calibration_json(const std::string& path) {
+sensor_calibration read_calibration_json(const std::string& path) {
   return parse_calibration_json(read_text_file(path), path);
 }
 

@@ -20,7 +20,7 @@ std::int64_t whole_count(double v, double scale, const std::string& where) {
 }
 
 /// The three axes of `v` (already in our axes) as whole counts at `scale` counts per unit.
-std::array<std::int64_t, 3> counts(const Vec3& v, double scale, const std::string& where) {
+std::array<std::int64_t, 3> counts(const vec3& v, double scale, const std::string& where) {
   std::array<std::int64_t, 3> c{};
   for (int a = 0; a < 3; ++a)
     c[static_cast<std::size_t>(a)] =
@@ -57,13 +57,13 @@ recording load_sunsided(const std::string& dir) {
     const stamped_sample& m = mag[i];
     j = nearest_from(acc, j, m.time_s);
     if (std::abs(acc[j].time_s - m.time_s) > max_pairing_gap_s) continue;
-    const Vec3& a = acc[j].value;
+    const vec3& a = acc[j].value;
     recorded_sample s;
     s.time_s = m.time_s;
     // Line numbers: the header is line 1 (read_stamped_samples refuses a file without one).
-    s.mag = counts(Vec3(m.value.x(), -m.value.y(), -m.value.z()), mag_counts_per_gauss,
+    s.mag = counts(vec3(m.value.x(), -m.value.y(), -m.value.z()), mag_counts_per_gauss,
                    mag_path + ":" + std::to_string(i + 2));
-    s.accel = counts(Vec3(-a.x(), a.y(), a.z()), r.accel_counts_per_g,
+    s.accel = counts(vec3(-a.x(), a.y(), a.z()), r.accel_counts_per_g,
                      accel_path + ":" + std::to_string(j + 2));
     s.has_accel = true;
     r.samples.push_back(s);
@@ -81,8 +81,8 @@ recording load_bazhin(const std::string& path) {
 
 recording load_count_files(const std::string& mag_path, const std::string& accel_path, int mag_bits,
                            int accel_bits) {
-  const std::vector<Vec3> mag = read_samples(mag_path);
-  std::vector<Vec3> acc;
+  const std::vector<vec3> mag = read_samples(mag_path);
+  std::vector<vec3> acc;
   if (!accel_path.empty()) {
     acc = read_samples(accel_path);
     if (acc.size() != mag.size())

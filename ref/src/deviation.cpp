@@ -24,12 +24,12 @@ Eigen::Matrix<double, 1, 5> regressors(double compass_deg) {
 }
 }  // namespace
 
-double DeviationModel::delta(double ck) const {
+double deviation_model::delta(double ck) const {
   const Eigen::Matrix<double, 5, 1> c(A, B, C, D, E);
   return regressors(ck) * c;
 }
 
-double DeviationModel::apply(double ck) const {
+double deviation_model::apply(double ck) const {
   return wrap_deg(ck + delta(ck));
 }
 
@@ -38,9 +38,9 @@ namespace {
   throw std::invalid_argument("fit_deviation: " + why);
 }
 
-void check_finite(std::span<const SwingPoint> swing) {
+void check_finite(std::span<const swing_point> swing) {
   for (std::size_t i = 0; i < swing.size(); ++i) {
-    const SwingPoint& p = swing[i];
+    const swing_point& p = swing[i];
     if (!std::isfinite(p.compass_deg) || !std::isfinite(p.magnetic_deg)) {
       std::ostringstream os;
       os << "swing point " << i << " (" << p.compass_deg << ", " << p.magnetic_deg
@@ -55,9 +55,9 @@ struct HeadingGaps {
   std::vector<double> sorted, gap_after;
 };
 
-HeadingGaps heading_gaps(std::span<const SwingPoint> swing) {
+HeadingGaps heading_gaps(std::span<const swing_point> swing) {
   HeadingGaps g;
-  for (const SwingPoint& p : swing) g.sorted.push_back(wrap_deg(p.magnetic_deg));
+  for (const swing_point& p : swing) g.sorted.push_back(wrap_deg(p.magnetic_deg));
   std::sort(g.sorted.begin(), g.sorted.end());
   for (std::size_t i = 0; i < g.sorted.size(); ++i)
     g.gap_after.push_back(i + 1 < g.sorted.size() ? g.sorted[i + 1] - g.sorted[i]
@@ -67,7 +67,7 @@ HeadingGaps heading_gaps(std::span<const SwingPoint> swing) {
 
 // Five coefficients need five distinct headings (a degree-2 trigonometric polynomial has at most
 // four zeros, so five distinct headings make H of full rank), spread beyond a half-circle.
-void check_heading_coverage(std::span<const SwingPoint> swing) {
+void check_heading_coverage(std::span<const swing_point> swing) {
   const HeadingGaps g = heading_gaps(swing);
   std::vector<double> distinct;
   for (std::size_t i = 0; i < g.sorted.size(); ++i)
@@ -105,12 +105,12 @@ double condition_number(const Eigen::MatrixXd& h) {
 }
 
 // Standard errors of A..E and the residual-deviation table, from s^2 (H^T H)^-1.
-void add_uncertainty(DeviationFit& fit, const Eigen::MatrixXd& h, double residual_ss) {
+void add_uncertainty(deviation_fit& fit, const Eigen::MatrixXd& h, double residual_ss) {
   const Eigen::Matrix<double, 5, 5> hth = h.transpose() * h;
   const Eigen::Matrix<double, 5, 5> cov =
       hth.ldlt().solve(Eigen::Matrix<double, 5, 5>::Identity()) *
       (fit.degrees_of_freedom > 0 ? residual_ss / fit.degrees_of_freedom
-                                  : DeviationStandardErrors::kUnknown);
+                                  : deviation_standard_errors::kUnknown);
   fit.standard_error = {std::sqrt(cov(0, 0)), std::sqrt(cov(1, 1)), std::sqrt(cov(2, 2)),
                         std::sqrt(cov(3, 3)), std::sqrt(cov(4, 4))};
   for (std::size_t k = 0; k < kSwingHeadingsDeg.size(); ++k) {
@@ -121,7 +121,7 @@ void add_uncertainty(DeviationFit& fit, const Eigen::MatrixXd& h, double residua
 }
 }  // namespace
 
-DeviationFit fit_deviation(std::span<const SwingPoint> swing) {
+deviation_fit fit_deviation(std::span<const swing_point> swing) {
   const auto n = static_cast<Eigen::Index>(swing.size());
   if (n < 5) {
     std::ostringstream os;
@@ -133,17 +133,17 @@ DeviationFit fit_deviation(std::span<const SwingPoint> swing) {
   Eigen::MatrixXd h(n, 5);
   Eigen::VectorXd w(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const SwingPoint& p = swing[static_cast<std::size_t>(i)];
+    const swing_point& p = swing[static_cast<std::size_t>(i)];
     h.row(i) = regressors(p.compass_deg);
     w[i] = wrap_deg_signed(p.magnetic_deg - p.compass_deg);
   }
-  DeviationFit fit;
+  deviation_fit fit;
   fit.condition = condition_number(h);
   const Eigen::VectorXd x = h.colPivHouseholderQr().solve(w);
   fit.model = {x[0], x[1], x[2], x[3], x[4]};
   double ss = 0.0, worst = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
-    const SwingPoint& p = swing[static_cast<std::size_t>(i)];
+    const swing_point& p = swing[static_cast<std::size_t>(i)];
     const double r = wrap_deg_signed(p.magnetic_deg - fit.model.apply(p.compass_deg));
     ss += r * r;
     worst = std::max(worst, std::abs(r));

@@ -15,7 +15,7 @@ namespace {
 constexpr const char* keys[5] = {"A", "B", "C", "D", "E"};
 }
 
-std::string deviation_to_json(const DeviationModel& m) {
+std::string deviation_to_json(const deviation_model& m) {
   std::ostringstream os;
   os.precision(17);
   os << "{\n  \"A\": " << m.A << ",\n  \"B\": " << m.B << ",\n  \"C\": " << m.C
@@ -23,7 +23,7 @@ std::string deviation_to_json(const DeviationModel& m) {
   return os.str();
 }
 
-DeviationModel parse_deviation_json(const std::string& text, const std::string& name) {
+deviation_model parse_deviation_json(const std::string& text, const std::string& name) {
   const boost::json::value v = parse_json(text, name);
   if (!v.is_object()) throw std::runtime_error(name + ": expected a JSON object with keys A..E");
   const json_reader rd(name);
@@ -32,7 +32,7 @@ DeviationModel parse_deviation_json(const std::string& text, const std::string& 
   return {c[0], c[1], c[2], c[3], c[4]};
 }
 
-DeviationModel read_deviation_json(const std::string& path) {
+deviation_model read_deviation_json(const std::string& path) {
   return parse_deviation_json(read_text_file(path), path);
 }
 

@@ -3,11 +3,11 @@
 
 namespace magfx::ref {
 
-Vec3 DualSensor::combine(const Vec3& m1, const Vec3& m2) const {
+vec3 dual_sensor::combine(const vec3& m1, const vec3& m2) const {
   return 0.5 * (m1 + mount2 * m2);
 }
 
-Vec3 DualSensor::disturbance(const Vec3& m1, const Vec3& m2) const {
+vec3 dual_sensor::disturbance(const vec3& m1, const vec3& m2) const {
   return 0.5 * (m1 - mount2 * m2);
 }
 

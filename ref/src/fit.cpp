@@ -13,35 +13,35 @@
 
 namespace magfx::ref {
 
-std::string_view to_string(FitMethod method) {
+std::string_view to_string(fit_method method) {
   switch (method) {
-    case FitMethod::six_parameter:
+    case fit_method::six_parameter:
       return "six";
-    case FitMethod::ellipsoid:
+    case fit_method::ellipsoid:
       return "ellipsoid";
-    case FitMethod::ellipsoid_lm:
+    case fit_method::ellipsoid_lm:
       return "ellipsoid-lm";
   }
   return "?";
 }
 
-std::optional<FitMethod> parse_fit_method(std::string_view name) {
-  for (FitMethod m : {FitMethod::six_parameter, FitMethod::ellipsoid, FitMethod::ellipsoid_lm})
+std::optional<fit_method> parse_fit_method(std::string_view name) {
+  for (fit_method m : {fit_method::six_parameter, fit_method::ellipsoid, fit_method::ellipsoid_lm})
     if (name == to_string(m)) return m;
   return std::nullopt;
 }
 
-std::size_t min_samples(FitMethod method) {
-  return method == FitMethod::six_parameter ? 12 : 18;
+std::size_t min_samples(fit_method method) {
+  return method == fit_method::six_parameter ? 12 : 18;
 }
 
-FitResult fit(const std::vector<Vec3>& raw, FitMethod method, const FitOptions& options) {
+fit_result fit(const std::vector<vec3>& raw, fit_method method, const fit_options& options) {
   switch (method) {
-    case FitMethod::six_parameter:
+    case fit_method::six_parameter:
       return fit_six_parameter(raw, options);
-    case FitMethod::ellipsoid:
+    case fit_method::ellipsoid:
       return fit_ellipsoid(raw, options);
-    case FitMethod::ellipsoid_lm:
+    case fit_method::ellipsoid_lm:
       return fit_ellipsoid_lm(raw, options);
   }
   throw std::invalid_argument("fit: unknown method");
@@ -49,83 +49,85 @@ FitResult fit(const std::vector<Vec3>& raw, FitMethod method, const FitOptions& 
 
 namespace detail {
 
-Frame check_and_frame(const std::vector<Vec3>& raw, FitMethod method, const FitOptions& options) {
+Frame check_and_frame(const std::vector<vec3>& raw, fit_method method, const fit_options& options) {
   for (std::size_t i = 0; i < raw.size(); ++i)
     if (!raw[i].allFinite())
-      throw FitError(FitRefusal::not_finite, "sample " + std::to_string(i + 1) + " is NaN or Inf");
+      throw fit_error(fit_refusal::not_finite,
+                      "sample " + std::to_string(i + 1) + " is NaN or Inf");
   if (raw.size() < min_samples(method))
-    throw FitError(FitRefusal::too_few_samples,
-                   std::to_string(raw.size()) + " samples; the " + std::string(to_string(method)) +
-                       " fit needs at least " + std::to_string(min_samples(method)));
+    throw fit_error(fit_refusal::too_few_samples,
+                    std::to_string(raw.size()) + " samples; the " + std::string(to_string(method)) +
+                        " fit needs at least " + std::to_string(min_samples(method)));
   Frame f;
   f.centre.setZero();
-  for (const Vec3& m : raw) f.centre += m;
+  for (const vec3& m : raw) f.centre += m;
   f.centre /= static_cast<double>(raw.size());
-  Mat3 cov = Mat3::Zero();
-  for (const Vec3& m : raw) cov += (m - f.centre) * (m - f.centre).transpose();
+  mat3 cov = mat3::Zero();
+  for (const vec3& m : raw) cov += (m - f.centre) * (m - f.centre).transpose();
   cov /= static_cast<double>(raw.size());
   f.scale = std::sqrt(cov.trace());
   if (!(f.scale > 0))
-    throw FitError(FitRefusal::poor_coverage, "all samples are equal: the sensor did not move");
-  const Vec3 lambda =
-      Eigen::SelfAdjointEigenSolver<Mat3>(cov, Eigen::EigenvaluesOnly).eigenvalues();
+    throw fit_error(fit_refusal::poor_coverage, "all samples are equal: the sensor did not move");
+  const vec3 lambda =
+      Eigen::SelfAdjointEigenSolver<mat3>(cov, Eigen::EigenvaluesOnly).eigenvalues();
   const double ratio = lambda(0) / lambda(2);
   if (!options.allow_poor_coverage && !(ratio >= options.min_spread_ratio))
-    throw FitError(FitRefusal::poor_coverage,
-                   fmt("samples lie nearly in a plane (smallest/largest covariance eigenvalue "
-                       "%.3g < %.3g): rotate the sensor through all orientations, not only flat",
-                       ratio, options.min_spread_ratio));
+    throw fit_error(fit_refusal::poor_coverage,
+                    fmt("samples lie nearly in a plane (smallest/largest covariance eigenvalue "
+                        "%.3g < %.3g): rotate the sensor through all orientations, not only flat",
+                        ratio, options.min_spread_ratio));
   return f;
 }
 
-std::vector<Vec3> to_unit(const std::vector<Vec3>& raw, const Frame& frame) {
-  std::vector<Vec3> u;
+std::vector<vec3> to_unit(const std::vector<vec3>& raw, const Frame& frame) {
+  std::vector<vec3> u;
   u.reserve(raw.size());
-  for (const Vec3& m : raw) u.push_back(frame.to_unit(m));
+  for (const vec3& m : raw) u.push_back(frame.to_unit(m));
   return u;
 }
 
-Calibration from_unit_frame(const Vec3& o, const Mat3& w, const Frame& frame) {
-  Calibration c;
+sensor_calibration from_unit_frame(const vec3& o, const mat3& w, const Frame& frame) {
+  sensor_calibration c;
   c.offset = frame.centre + frame.scale * o;
-  const Mat3 w_raw = 0.5 * (w + w.transpose()) / frame.scale;  // |w_raw (m - offset)| = 1
+  const mat3 w_raw = 0.5 * (w + w.transpose()) / frame.scale;  // |w_raw (m - offset)| = 1
   const double det = w_raw.determinant();
   if (!(det > 0) || !std::isfinite(det))
-    throw FitError(FitRefusal::not_positive_definite,
-                   fmt("calibration matrix has determinant %.3g", det));
+    throw fit_error(fit_refusal::not_positive_definite,
+                    fmt("calibration matrix has determinant %.3g", det));
   c.field_radius = std::cbrt(1.0 / det);
   c.matrix = c.field_radius * w_raw;
   return c;
 }
 
-void require_positive_definite(const Mat3& m, const char* what) {
+void require_positive_definite(const mat3& m, const char* what) {
   if (!m.allFinite())
-    throw FitError(FitRefusal::not_positive_definite, std::string(what) + " is not finite");
-  const Vec3 l = Eigen::SelfAdjointEigenSolver<Mat3>(m, Eigen::EigenvaluesOnly).eigenvalues();
+    throw fit_error(fit_refusal::not_positive_definite, std::string(what) + " is not finite");
+  const vec3 l = Eigen::SelfAdjointEigenSolver<mat3>(m, Eigen::EigenvaluesOnly).eigenvalues();
   if (!(l(0) > 0))
-    throw FitError(FitRefusal::not_positive_definite,
-                   std::string(what) + fmt(" has eigenvalues %.3g, %.3g, %.3g", l(0), l(1), l(2)));
+    throw fit_error(fit_refusal::not_positive_definite,
+                    std::string(what) + fmt(" has eigenvalues %.3g, %.3g, %.3g", l(0), l(1), l(2)));
 }
 
-FitResult finish(const std::vector<Vec3>& raw, FitMethod method, const Calibration& calibration,
-                 double condition_number, const Frame& frame, const FitOptions& options) {
+fit_result finish(const std::vector<vec3>& raw, fit_method method,
+                  const sensor_calibration& calibration, double condition_number,
+                  const Frame& frame, const fit_options& options) {
   if (!calibration.offset.allFinite())
-    throw FitError(FitRefusal::not_an_ellipsoid, "offset is not finite");
+    throw fit_error(fit_refusal::not_an_ellipsoid, "offset is not finite");
   require_positive_definite(calibration.matrix, "calibration matrix");
-  const Vec3 l =
-      Eigen::SelfAdjointEigenSolver<Mat3>(calibration.matrix, Eigen::EigenvaluesOnly).eigenvalues();
+  const vec3 l =
+      Eigen::SelfAdjointEigenSolver<mat3>(calibration.matrix, Eigen::EigenvaluesOnly).eigenvalues();
   const double axis_ratio = l(2) / l(0);  // semi-axes are R / eigenvalue
   if (!(axis_ratio <= options.max_axis_ratio))
-    throw FitError(FitRefusal::implausible_radius, fmt("ellipsoid axis ratio %.3g exceeds %.3g",
-                                                       axis_ratio, options.max_axis_ratio));
+    throw fit_error(fit_refusal::implausible_radius, fmt("ellipsoid axis ratio %.3g exceeds %.3g",
+                                                         axis_ratio, options.max_axis_ratio));
   const double ratio = calibration.field_radius / frame.scale;
   if (!std::isfinite(ratio) || ratio < options.min_radius_ratio || ratio > options.max_radius_ratio)
-    throw FitError(
-        FitRefusal::implausible_radius,
+    throw fit_error(
+        fit_refusal::implausible_radius,
         fmt("field radius %.6g is %.3g times the samples' RMS distance from their mean "
             "(accepted %.3g to %.3g)",
             calibration.field_radius, ratio, options.min_radius_ratio, options.max_radius_ratio));
-  FitResult r;
+  fit_result r;
   r.method = method;
   r.calibration = calibration;
   r.quality = measure_quality(raw, calibration);

@@ -8,13 +8,13 @@
 
 namespace magfx::ref {
 
-FitResult fit_ellipsoid(const std::vector<Vec3>& raw, const FitOptions& options) {
-  const detail::Frame frame = detail::check_and_frame(raw, FitMethod::ellipsoid, options);
-  const std::vector<Vec3> u = detail::to_unit(raw, frame);
+fit_result fit_ellipsoid(const std::vector<vec3>& raw, const fit_options& options) {
+  const detail::Frame frame = detail::check_and_frame(raw, fit_method::ellipsoid, options);
+  const std::vector<vec3> u = detail::to_unit(raw, frame);
   const Eigen::Index n = static_cast<Eigen::Index>(u.size());
   Eigen::Matrix<double, Eigen::Dynamic, 10> d(n, 10);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const Vec3& p = u[static_cast<std::size_t>(i)];
+    const vec3& p = u[static_cast<std::size_t>(i)];
     const double x = p.x(), y = p.y(), z = p.z();
     d.row(i) << x * x, y * y, z * z, 2 * x * y, 2 * x * z, 2 * y * z, x, y, z, 1.0;
   }
@@ -23,30 +23,30 @@ FitResult fit_ellipsoid(const std::vector<Vec3>& raw, const FitOptions& options)
   const auto& sv = svd.singularValues();  // descending
   const double condition_number = sv(8) > 0 ? sv(0) / sv(8) : INFINITY;
   Eigen::Matrix<double, 10, 1> v = svd.matrixV().col(9);
-  Mat3 q;
+  mat3 q;
   q << v(0), v(3), v(4), v(3), v(1), v(5), v(4), v(5), v(2);
-  Vec3 b(v(6), v(7), v(8));
+  vec3 b(v(6), v(7), v(8));
   double k0 = v(9);
-  Vec3 l = Eigen::SelfAdjointEigenSolver<Mat3>(q, Eigen::EigenvaluesOnly).eigenvalues();
+  vec3 l = Eigen::SelfAdjointEigenSolver<mat3>(q, Eigen::EigenvaluesOnly).eigenvalues();
   if (l(2) < 0) {  // the fit's sign is arbitrary: make the quadratic part positive
     q = -q;
     b = -b;
     k0 = -k0;
-    l = Vec3(-l(2), -l(1), -l(0));
+    l = vec3(-l(2), -l(1), -l(0));
   }
   if (!(l(0) > 1e-9 * l(2)))
-    throw FitError(FitRefusal::not_an_ellipsoid,
-                   detail::fmt("quadric eigenvalues %.3g, %.3g, %.3g are not all of one sign "
-                               "(a hyperboloid or cylinder, not an ellipsoid)",
-                               l(0), l(1), l(2)));
-  const Vec3 o = -0.5 * q.ldlt().solve(b);
+    throw fit_error(fit_refusal::not_an_ellipsoid,
+                    detail::fmt("quadric eigenvalues %.3g, %.3g, %.3g are not all of one sign "
+                                "(a hyperboloid or cylinder, not an ellipsoid)",
+                                l(0), l(1), l(2)));
+  const vec3 o = -0.5 * q.ldlt().solve(b);
   const double k = o.dot(q * o) - k0;
   if (!(k > 0))
-    throw FitError(FitRefusal::not_an_ellipsoid,
-                   detail::fmt("quadric is imaginary (o^T Q o - d = %.3g)", k));
-  const Mat3 w = symmetric_sqrt(q / k);
-  const Calibration c = detail::from_unit_frame(o, w, frame);
-  return detail::finish(raw, FitMethod::ellipsoid, c, condition_number, frame, options);
+    throw fit_error(fit_refusal::not_an_ellipsoid,
+                    detail::fmt("quadric is imaginary (o^T Q o - d = %.3g)", k));
+  const mat3 w = symmetric_sqrt(q / k);
+  const sensor_calibration c = detail::from_unit_frame(o, w, frame);
+  return detail::finish(raw, fit_method::ellipsoid, c, condition_number, frame, options);
 }
 
 }  // namespace magfx::ref

@@ -3,21 +3,21 @@
 
 namespace magfx::ref {
 
-std::string_view to_string(FitRefusal r) {
+std::string_view to_string(fit_refusal r) {
   switch (r) {
-    case FitRefusal::too_few_samples:
+    case fit_refusal::too_few_samples:
       return "too few samples";
-    case FitRefusal::not_finite:
+    case fit_refusal::not_finite:
       return "non-finite sample";
-    case FitRefusal::poor_coverage:
+    case fit_refusal::poor_coverage:
       return "poor coverage";
-    case FitRefusal::not_an_ellipsoid:
+    case fit_refusal::not_an_ellipsoid:
       return "quadric is not an ellipsoid";
-    case FitRefusal::not_positive_definite:
+    case fit_refusal::not_positive_definite:
       return "matrix is not positive definite";
-    case FitRefusal::implausible_radius:
+    case fit_refusal::implausible_radius:
       return "implausible radius";
-    case FitRefusal::no_convergence:
+    case fit_refusal::no_convergence:
       return "no convergence";
   }
   return "unknown refusal";

@@ -12,34 +12,34 @@ namespace magfx::ref {
 namespace {
 using Params = Eigen::Matrix<double, 9, 1>;  // o0 o1 o2 w00 w11 w22 w01 w02 w12
 
-Mat3 w_of(const Params& p) {
-  Mat3 w;
+mat3 w_of(const Params& p) {
+  mat3 w;
   w << p(3), p(6), p(7), p(6), p(4), p(8), p(7), p(8), p(5);
   return w;
 }
 
-double cost(const std::vector<Vec3>& u, const Params& p) {
-  const Mat3 w = w_of(p);
-  const Vec3 o = p.head<3>();
+double cost(const std::vector<vec3>& u, const Params& p) {
+  const mat3 w = w_of(p);
+  const vec3 o = p.head<3>();
   double c = 0;
-  for (const Vec3& x : u) {
+  for (const vec3& x : u) {
     const double r = (w * (x - o)).norm() - 1.0;
     c += r * r;
   }
   return c;
 }
 
-void residuals(const std::vector<Vec3>& u, const Params& p, Eigen::VectorXd& r,
+void residuals(const std::vector<vec3>& u, const Params& p, Eigen::VectorXd& r,
                Eigen::Matrix<double, Eigen::Dynamic, 9>& j) {
-  const Mat3 w = w_of(p);
-  const Vec3 o = p.head<3>();
+  const mat3 w = w_of(p);
+  const vec3 o = p.head<3>();
   for (std::size_t i = 0; i < u.size(); ++i) {
     const Eigen::Index row = static_cast<Eigen::Index>(i);
-    const Vec3 v = u[i] - o;
-    const Vec3 e = w * v;
+    const vec3 v = u[i] - o;
+    const vec3 e = w * v;
     const double n = e.norm();
     r(row) = n - 1.0;
-    const Vec3 g = e / n;                          // d|e|/de
+    const vec3 g = e / n;                          // d|e|/de
     j.block<1, 3>(row, 0) = -(w * g).transpose();  // W symmetric: d|e|/do = -W^T g
     j(row, 3) = g(0) * v(0);
     j(row, 4) = g(1) * v(1);
@@ -51,12 +51,12 @@ void residuals(const std::vector<Vec3>& u, const Params& p, Eigen::VectorXd& r,
 }
 }  // namespace
 
-FitResult refine_geometric(const std::vector<Vec3>& raw, const Calibration& start,
-                           const FitOptions& options) {
-  const detail::Frame frame = detail::check_and_frame(raw, FitMethod::ellipsoid_lm, options);
-  const std::vector<Vec3> u = detail::to_unit(raw, frame);
+fit_result refine_geometric(const std::vector<vec3>& raw, const sensor_calibration& start,
+                            const fit_options& options) {
+  const detail::Frame frame = detail::check_and_frame(raw, fit_method::ellipsoid_lm, options);
+  const std::vector<vec3> u = detail::to_unit(raw, frame);
   // Start: |S (m - offset)| = R with S the symmetric polar factor (a rotation does not change |.|).
-  const Mat3 w0 = decompose(start).symmetric / start.field_radius * frame.scale;
+  const mat3 w0 = decompose(start).symmetric / start.field_radius * frame.scale;
   Params p;
   p.head<3>() = frame.to_unit(start.offset);
   p.tail<6>() << w0(0, 0), w0(1, 1), w0(2, 2), w0(0, 1), w0(0, 2), w0(1, 2);
@@ -103,24 +103,24 @@ FitResult refine_geometric(const std::vector<Vec3>& raw, const Calibration& star
     }
   }
   if (!converged)
-    throw FitError(
-        FitRefusal::no_convergence,
+    throw fit_error(
+        fit_refusal::no_convergence,
         detail::fmt("Levenberg-Marquardt did not converge in %d iterations (cost %.3g)", it, c));
   residuals(u, p, r, j);
   const Eigen::VectorXd sv = j.jacobiSvd().singularValues();
   condition_number = sv(8) > 0 ? sv(0) / sv(8) : INFINITY;
-  const Mat3 w = w_of(p);
+  const mat3 w = w_of(p);
   detail::require_positive_definite(w, "refined calibration matrix");
-  const Calibration cal = detail::from_unit_frame(p.head<3>(), w, frame);
-  FitResult result =
-      detail::finish(raw, FitMethod::ellipsoid_lm, cal, condition_number, frame, options);
+  const sensor_calibration cal = detail::from_unit_frame(p.head<3>(), w, frame);
+  fit_result result =
+      detail::finish(raw, fit_method::ellipsoid_lm, cal, condition_number, frame, options);
   result.iterations = it;
   result.converged = converged;
   return result;
 }
 
-FitResult fit_ellipsoid_lm(const std::vector<Vec3>& raw, const FitOptions& options) {
-  const FitResult start = fit_ellipsoid(raw, options);
+fit_result fit_ellipsoid_lm(const std::vector<vec3>& raw, const fit_options& options) {
+  const fit_result start = fit_ellipsoid(raw, options);
   return refine_geometric(raw, start.calibration, options);
 }
 

@@ -7,7 +7,7 @@
 
 namespace magfx::ref {
 
-int coverage_cell(const Vec3& d) {
+int coverage_cell(const vec3& d) {
   // Bands uniform in z (Archimedes: equal area), sectors uniform in longitude.
   const double z = std::clamp(d.z(), -1.0, 1.0);
   int band = static_cast<int>(std::floor((z + 1.0) * 0.5 * coverage_bands));
@@ -19,18 +19,18 @@ int coverage_cell(const Vec3& d) {
   return band * coverage_sectors + sector;
 }
 
-double sphere_coverage(const std::vector<Vec3>& raw, const Calibration& calibration) {
+double sphere_coverage(const std::vector<vec3>& raw, const sensor_calibration& calibration) {
   std::array<bool, coverage_cells> hit{};
-  for (const Vec3& m : raw) {
-    const Vec3 c = calibration.apply(m);
+  for (const vec3& m : raw) {
+    const vec3 c = calibration.apply(m);
     const double n = c.norm();
     if (n > 0 && std::isfinite(n)) hit[static_cast<std::size_t>(coverage_cell(c / n))] = true;
   }
   return static_cast<double>(std::count(hit.begin(), hit.end(), true)) / coverage_cells;
 }
 
-FitQuality measure_quality(const std::vector<Vec3>& raw, const Calibration& calibration) {
-  FitQuality q;
+fit_quality measure_quality(const std::vector<vec3>& raw, const sensor_calibration& calibration) {
+  fit_quality q;
   q.samples = raw.size();
   if (raw.empty()) return q;
   const double n = static_cast<double>(raw.size());

@@ -10,52 +10,53 @@ namespace magfx::ref {
 
 namespace {
 // Eq. 10-19 on (already centred and scaled) u; fills everything in the frame of u.
-SixParameterSolution solve_in_frame(const std::vector<Vec3>& u) {
+six_parameter_solution solve_in_frame(const std::vector<vec3>& u) {
   const Eigen::Index n = static_cast<Eigen::Index>(u.size());
   Eigen::MatrixXd h(n, 6);
   Eigen::VectorXd w(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const Vec3& p = u[static_cast<std::size_t>(i)];
+    const vec3& p = u[static_cast<std::size_t>(i)];
     h.row(i) << p.x(), p.y(), p.z(), -p.y() * p.y(), -p.z() * p.z(), 1.0;  // eq. 10
     w(i) = p.x() * p.x();
   }
-  SixParameterSolution s;
+  six_parameter_solution s;
   const Eigen::VectorXd x = h.colPivHouseholderQr().solve(w);  // eq. 12, without (H^T H)^-1
   const Eigen::VectorXd sv = h.jacobiSvd().singularValues();
   s.condition_number = sv(5) > 0 ? sv(0) / sv(5) : INFINITY;
   for (int k = 0; k < 6; ++k) s.X[k] = x(k);
   const double x4 = x(3), x5 = x(4);
   if (!(x4 > 0) || !(x5 > 0))
-    throw FitError(FitRefusal::not_an_ellipsoid,
-                   detail::fmt("six-parameter fit: X4 = %.3g, X5 = %.3g must be positive", x4, x5));
-  s.offset = Vec3(x(0) / 2, x(1) / (2 * x4), x(2) / (2 * x5));  // eq. 13-15
+    throw fit_error(
+        fit_refusal::not_an_ellipsoid,
+        detail::fmt("six-parameter fit: X4 = %.3g, X5 = %.3g must be positive", x4, x5));
+  s.offset = vec3(x(0) / 2, x(1) / (2 * x4), x(2) / (2 * x5));  // eq. 13-15
   const double a = x(5) + s.offset.x() * s.offset.x() + x4 * s.offset.y() * s.offset.y() +
                    x5 * s.offset.z() * s.offset.z();  // eq. 16
-  s.abc = Vec3(a, a / x4, a / x5);                    // eq. 17
+  s.abc = vec3(a, a / x4, a / x5);                    // eq. 17
   if (!(a > 0))
-    throw FitError(FitRefusal::not_an_ellipsoid,
-                   detail::fmt("six-parameter fit: A = %.3g must be positive", a));
+    throw fit_error(fit_refusal::not_an_ellipsoid,
+                    detail::fmt("six-parameter fit: A = %.3g must be positive", a));
   s.scale = s.abc.cwiseSqrt();  // eq. 18-19
   return s;
 }
 }  // namespace
 
-SixParameterSolution solve_six_parameter(const std::vector<Vec3>& raw) {
+six_parameter_solution solve_six_parameter(const std::vector<vec3>& raw) {
   detail::Frame f;  // centre and scale, without the checks of fit()
   f.centre.setZero();
-  for (const Vec3& m : raw) f.centre += m;
+  for (const vec3& m : raw) f.centre += m;
   f.centre /= static_cast<double>(raw.size());
   double ss = 0;
-  for (const Vec3& m : raw) ss += (m - f.centre).squaredNorm();
+  for (const vec3& m : raw) ss += (m - f.centre).squaredNorm();
   f.scale = std::sqrt(ss / static_cast<double>(raw.size()));
-  if (!(f.scale > 0)) throw FitError(FitRefusal::poor_coverage, "all samples are equal");
-  SixParameterSolution s = solve_in_frame(detail::to_unit(raw, f));
+  if (!(f.scale > 0)) throw fit_error(fit_refusal::poor_coverage, "all samples are equal");
+  six_parameter_solution s = solve_in_frame(detail::to_unit(raw, f));
   // Back to raw units: OS = c + s * o_u, SC = s * SC_u, and X of eq. 10 from them.
   s.offset = f.centre + f.scale * s.offset;
   s.scale *= f.scale;
   s.abc = s.scale.cwiseProduct(s.scale);
   const double x4 = s.abc.x() / s.abc.y(), x5 = s.abc.x() / s.abc.z();
-  const Vec3& o = s.offset;
+  const vec3& o = s.offset;
   s.X[0] = 2 * o.x();
   s.X[1] = 2 * x4 * o.y();
   s.X[2] = 2 * x5 * o.z();
@@ -65,14 +66,14 @@ SixParameterSolution solve_six_parameter(const std::vector<Vec3>& raw) {
   return s;
 }
 
-FitResult fit_six_parameter(const std::vector<Vec3>& raw, const FitOptions& options) {
-  const detail::Frame frame = detail::check_and_frame(raw, FitMethod::six_parameter, options);
-  const SixParameterSolution s = solve_six_parameter(raw);
-  Calibration c;
+fit_result fit_six_parameter(const std::vector<vec3>& raw, const fit_options& options) {
+  const detail::Frame frame = detail::check_and_frame(raw, fit_method::six_parameter, options);
+  const six_parameter_solution s = solve_six_parameter(raw);
+  sensor_calibration c;
   c.offset = s.offset;
   c.field_radius = std::cbrt(s.scale.prod());
   c.matrix = (c.field_radius * s.scale.cwiseInverse()).asDiagonal();
-  return detail::finish(raw, FitMethod::six_parameter, c, s.condition_number, frame, options);
+  return detail::finish(raw, fit_method::six_parameter, c, s.condition_number, frame, options);
 }
 
 }  // namespace magfx::ref

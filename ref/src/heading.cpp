@@ -19,7 +19,7 @@ double wrap_deg_signed(double deg) {
   return r + 0.0;
 }
 
-double heading_deg(const Vec3& m2) {
+double heading_deg(const vec3& m2) {
   if (m2.x() == 0.0 && m2.y() == 0.0) return 0.0;
   return wrap_deg(rad2deg(std::atan2(-m2.y(), m2.x())));
 }

@@ -9,22 +9,22 @@
 
 namespace magfx::ref {
 
-StageOutputs HeadingPipeline::run(const Vec3& raw, const Attitude& attitude) const {
+stage_outputs heading_pipeline::run(const vec3& raw, const attitude_angles& attitude) const {
   return from_calibrated(config_.calibration.apply(raw), attitude);
 }
 
-StageOutputs HeadingPipeline::run_dual(const Vec3& raw1, const Vec3& raw2,
-                                       const Attitude& attitude) const {
+stage_outputs heading_pipeline::run_dual(const vec3& raw1, const vec3& raw2,
+                                         const attitude_angles& attitude) const {
   if (!config_.second_sensor)
-    throw std::logic_error("HeadingPipeline::run_dual: no second_sensor calibration configured");
-  const DualSensor dual;  // identity mount: cal2 already maps into body axes
+    throw std::logic_error("heading_pipeline::run_dual: no second_sensor calibration configured");
+  const dual_sensor dual;  // identity mount: cal2 already maps into body axes
   return from_calibrated(
       dual.combine(config_.calibration.apply(raw1), config_.second_sensor->apply(raw2)), attitude);
 }
 
-StageOutputs HeadingPipeline::from_calibrated(const Vec3& calibrated,
-                                              const Attitude& attitude) const {
-  StageOutputs s;
+stage_outputs heading_pipeline::from_calibrated(const vec3& calibrated,
+                                                const attitude_angles& attitude) const {
+  stage_outputs s;
   s.calibrated = calibrated;
   s.attitude = attitude;
   s.level = tilt_compensate(s.calibrated, attitude);
@@ -34,7 +34,7 @@ StageOutputs HeadingPipeline::from_calibrated(const Vec3& calibrated,
   return s;
 }
 
-StageOutputs HeadingPipeline::run_accel(const Vec3& raw, const Vec3& accel) const {
+stage_outputs heading_pipeline::run_accel(const vec3& raw, const vec3& accel) const {
   return run(raw, attitude_from_accel(accel));
 }
 

@@ -161,8 +161,8 @@ std::ifstream open(const std::string& path) {
 
 }  // namespace
 
-std::vector<Vec3> parse_samples(std::istream& in, const std::string& name) {
-  std::vector<Vec3> out;
+std::vector<vec3> parse_samples(std::istream& in, const std::string& name) {
+  std::vector<vec3> out;
   for (const std::vector<double>& r : parse_rows(in, name, false))
     out.emplace_back(r[0], r[1], r[2]);
   return out;
@@ -171,7 +171,7 @@ std::vector<Vec3> parse_samples(std::istream& in, const std::string& name) {
 std::vector<stamped_sample> parse_stamped_samples(std::istream& in, const std::string& name) {
   std::vector<stamped_sample> out;
   for (const std::vector<double>& r : parse_rows(in, name, true))
-    out.push_back({r[0], Vec3(r[1], r[2], r[3])});
+    out.push_back({r[0], vec3(r[1], r[2], r[3])});
   return out;
 }
 
@@ -180,7 +180,7 @@ std::vector<stamped_sample> read_stamped_samples(const std::string& path) {
   return parse_stamped_samples(in, path);
 }
 
-std::vector<Vec3> read_samples(const std::string& path) {
+std::vector<vec3> read_samples(const std::string& path) {
   std::ifstream in = open(path);
   return parse_samples(in, path);
 }

@@ -5,7 +5,7 @@
 
 namespace magfx::ref {
 
-Vec3 tilt_compensate(const Vec3& m1, const Attitude& a) {
+vec3 tilt_compensate(const vec3& m1, const attitude_angles& a) {
   const double cr = std::cos(a.pitch), sr = std::sin(a.pitch);
   const double cg = std::cos(a.roll), sg = std::sin(a.roll);
   return {m1.x() * cr + m1.z() * sr, m1.x() * sg * sr + m1.y() * cg - m1.z() * sg * cr,

@@ -20,7 +20,7 @@ constexpr double kReferenceRadiusKm = 6371.2;  // the model's geomagnetic refere
 constexpr double kMinAltitudeKm = -10.0, kMaxAltitudeKm = 1000.0;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
-void check_site(const GeodeticSite& s) {
+void check_site(const geodetic_site& s) {
   auto fail = [](const char* what, double value, const char* range) {
     char text[160];
     std::snprintf(text, sizeof text, "wmm_field: %s %g is not in %s", what, value, range);
@@ -34,7 +34,7 @@ void check_site(const GeodeticSite& s) {
 }
 
 // A model built by hand (not parsed) could hold fewer coefficients than its degree needs.
-void check_model(const WmmModel& m) {
+void check_model(const wmm_model& m) {
   const bool degree_ok = 1 <= m.n_max && m.n_max <= 20;
   const std::size_t count = degree_ok ? wmm_index(m.n_max + 1, 0) : 0;
   if (!degree_ok || m.g.size() != count || m.h.size() != count || m.g_dot.size() != count ||
@@ -44,7 +44,7 @@ void check_model(const WmmModel& m) {
                                 " does not hold (n_max + 1)(n_max + 2) / 2 coefficients per set");
 }
 
-void check_window(const WmmModel& model, double year, const std::string& when) {
+void check_window(const wmm_model& model, double year, const std::string& when) {
   if (model.covers(year)) return;
   throw std::invalid_argument("wmm_field: date " + when + " is outside the validity window of " +
                               model.describe());
@@ -62,7 +62,7 @@ struct GeocentricPosition {
 };
 
 // The WGS-84 ellipsoid's prime vertical radius gives the point's cylindrical coordinates p, z.
-GeocentricPosition geocentric(const GeodeticSite& s) {
+GeocentricPosition geocentric(const geodetic_site& s) {
   const double lat = s.latitude_deg * kRadPerDeg;
   const double sin_lat = std::sin(lat);
   const double rc = kWgs84SemiMajorKm / std::sqrt(1.0 - kWgs84EccentricitySq * sin_lat * sin_lat);
@@ -109,7 +109,7 @@ struct SphericalField {
 //   X' = -sum (a/r)^(n+2) (g cos m lon + h sin m lon) dP/dphi'
 //   Y' =  sum (a/r)^(n+2) m (g sin m lon - h cos m lon) P / cos phi'
 //   Z' = -sum (n+1) (a/r)^(n+2) (g cos m lon + h sin m lon) P
-SphericalField spherical_field(const WmmModel& model, double dt_years, GeocentricPosition pos,
+SphericalField spherical_field(const wmm_model& model, double dt_years, GeocentricPosition pos,
                                double longitude_rad) {
   const double t = std::sin(pos.latitude_rad), u = std::cos(pos.latitude_rad);
   const ReducedLegendre l = reduced_legendre(model.n_max, t);
@@ -138,8 +138,8 @@ SphericalField spherical_field(const WmmModel& model, double dt_years, Geocentri
 
 // Rotates the spherical components by psi = phi' - phi into the geodetic frame and derives H, F,
 // D, I and the compass zone.
-GeomagneticField geodetic_field(SphericalField b, double psi) {
-  GeomagneticField f;
+geomagnetic_field geodetic_field(SphericalField b, double psi) {
+  geomagnetic_field f;
   f.x_nt = b.north * std::cos(psi) - b.down * std::sin(psi);
   f.y_nt = b.east;
   f.z_nt = b.north * std::sin(psi) + b.down * std::cos(psi);
@@ -147,11 +147,11 @@ GeomagneticField geodetic_field(SphericalField b, double psi) {
   f.total_nt = std::hypot(f.horizontal_nt, f.z_nt);
   f.declination_deg = std::atan2(f.y_nt, f.x_nt) / kRadPerDeg;
   f.inclination_deg = std::atan2(f.z_nt, f.horizontal_nt) / kRadPerDeg;
-  f.zone = compass_zone(f.horizontal_nt);
+  f.zone = compass_zone_of(f.horizontal_nt);
   return f;
 }
 
-GeomagneticField synthesise(const WmmModel& model, const GeodeticSite& site, double year) {
+geomagnetic_field synthesise(const wmm_model& model, const geodetic_site& site, double year) {
   const GeocentricPosition pos = geocentric(site);
   const SphericalField b =
       spherical_field(model, year - model.epoch, pos, site.longitude_deg * kRadPerDeg);
@@ -159,25 +159,25 @@ GeomagneticField synthesise(const WmmModel& model, const GeodeticSite& site, dou
 }
 }  // namespace
 
-CompassZone compass_zone(double horizontal_nt) {
-  if (horizontal_nt < kBlackoutHorizontalNt) return CompassZone::blackout;
-  if (horizontal_nt < kCautionHorizontalNt) return CompassZone::caution;
-  return CompassZone::usable;
+compass_zone compass_zone_of(double horizontal_nt) {
+  if (horizontal_nt < kBlackoutHorizontalNt) return compass_zone::blackout;
+  if (horizontal_nt < kCautionHorizontalNt) return compass_zone::caution;
+  return compass_zone::usable;
 }
 
-const char* to_string(CompassZone zone) {
+const char* to_string(compass_zone zone) {
   switch (zone) {
-    case CompassZone::usable:
+    case compass_zone::usable:
       return "usable";
-    case CompassZone::caution:
+    case compass_zone::caution:
       return "caution";
-    case CompassZone::blackout:
+    case compass_zone::blackout:
       return "blackout";
   }
   return "unknown";
 }
 
-GeomagneticField wmm_field(const WmmModel& model, const GeodeticSite& site, double year) {
+geomagnetic_field wmm_field(const wmm_model& model, const geodetic_site& site, double year) {
   check_model(model);
   check_site(site);
   if (!std::isfinite(year))
@@ -186,8 +186,8 @@ GeomagneticField wmm_field(const WmmModel& model, const GeodeticSite& site, doub
   return synthesise(model, site, year);
 }
 
-GeomagneticField wmm_field(const WmmModel& model, const GeodeticSite& site,
-                           const CalendarDate& date) {
+geomagnetic_field wmm_field(const wmm_model& model, const geodetic_site& site,
+                            const calendar_date& date) {
   check_model(model);
   check_site(site);
   const double year = decimal_year(date);

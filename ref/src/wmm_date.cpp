@@ -31,7 +31,7 @@ int digits(std::string_view text, std::size_t from, std::size_t count) {
   return value;
 }
 
-void check(const CalendarDate& date, std::string_view text) {
+void check(const calendar_date& date, std::string_view text) {
   if (date.year < kFirstYear || date.year > kLastYear)
     reject(text, "year outside " + std::to_string(kFirstYear) + ".." + std::to_string(kLastYear));
   if (date.month < 1 || date.month > 12) reject(text, "month must be 01..12");
@@ -41,20 +41,20 @@ void check(const CalendarDate& date, std::string_view text) {
 }
 }  // namespace
 
-CalendarDate parse_date(std::string_view text) {
+calendar_date parse_date(std::string_view text) {
   if (text.size() != 10 || text[4] != '-' || text[7] != '-') reject(text, "expected YYYY-MM-DD");
-  const CalendarDate date{digits(text, 0, 4), digits(text, 5, 2), digits(text, 8, 2)};
+  const calendar_date date{digits(text, 0, 4), digits(text, 5, 2), digits(text, 8, 2)};
   check(date, text);
   return date;
 }
 
-std::string to_string(const CalendarDate& date) {
+std::string to_string(const calendar_date& date) {
   char text[32];
   std::snprintf(text, sizeof text, "%04d-%02d-%02d", date.year, date.month, date.day);
   return text;
 }
 
-double decimal_year(const CalendarDate& date) {
+double decimal_year(const calendar_date& date) {
   check(date, to_string(date));
   int day_of_year = date.day;
   for (int month = 1; month < date.month; ++month) day_of_year += days_in_month(date.year, month);

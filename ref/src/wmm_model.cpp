@@ -37,7 +37,7 @@ std::string text(const boost::json::object& o, const std::string& name, const ch
   return std::string(v.as_string());
 }
 
-CalendarDate date_part(const boost::json::object& o, const std::string& name, const char* key) {
+calendar_date date_part(const boost::json::object& o, const std::string& name, const char* key) {
   const std::string iso = text(o, name, key);
   try {
     return parse_date(std::string_view(iso).substr(0, 10));
@@ -60,28 +60,28 @@ std::vector<double> coefficients(const boost::json::object& o, const std::string
   return out;
 }
 
-void check_zonal_h_is_zero(const WmmModel& m, const std::string& name) {
+void check_zonal_h_is_zero(const wmm_model& m, const std::string& name) {
   for (int n = 0; n <= m.n_max; ++n)
     if (m.h[wmm_index(n, 0)] != 0.0 || m.h_dot[wmm_index(n, 0)] != 0.0)
       throw std::runtime_error(name + ": h(" + std::to_string(n) + ", 0) is not 0");
 }
 }  // namespace
 
-bool WmmModel::covers(double year) const {
+bool wmm_model::covers(double year) const {
   return decimal_year(valid_from) <= year && year <= decimal_year(valid_until);
 }
 
-std::string WmmModel::describe() const {
+std::string wmm_model::describe() const {
   return name + " (valid " + to_string(valid_from) + " .. " + to_string(valid_until) + ")";
 }
 
-WmmModel parse_wmm_model(const std::string& json_text, const std::string& name) {
+wmm_model parse_wmm_model(const std::string& json_text, const std::string& name) {
   boost::system::error_code ec;
   const boost::json::value doc = boost::json::parse(json_text, ec);
   if (ec) throw std::runtime_error(name + ": not valid JSON: " + ec.message());
   if (!doc.is_object()) throw std::runtime_error(name + ": expected a JSON object");
   const auto& o = doc.as_object();
-  WmmModel m;
+  wmm_model m;
   m.name = text(o, name, "name");
   m.epoch = number(o, name, "epoch");
   const double n_max = number(o, name, "n_max");
@@ -104,7 +104,7 @@ WmmModel parse_wmm_model(const std::string& json_text, const std::string& name) 
   return m;
 }
 
-WmmModel read_wmm_model(const std::filesystem::path& path) {
+wmm_model read_wmm_model(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path.string() + ": cannot open");
   std::ostringstream ss;
@@ -112,7 +112,7 @@ WmmModel read_wmm_model(const std::filesystem::path& path) {
   return parse_wmm_model(ss.str(), path.string());
 }
 
-std::vector<WmmModel> load_wmm_models(const std::filesystem::path& directory) {
+std::vector<wmm_model> load_wmm_models(const std::filesystem::path& directory) {
   std::vector<std::filesystem::path> files;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(directory, ec)) {
@@ -121,20 +121,20 @@ std::vector<WmmModel> load_wmm_models(const std::filesystem::path& directory) {
   }
   if (ec) throw std::runtime_error(directory.string() + ": cannot list: " + ec.message());
   if (files.empty()) throw std::runtime_error(directory.string() + ": no wmm-*.json model files");
-  std::vector<WmmModel> models;
+  std::vector<wmm_model> models;
   for (const auto& file : files) models.push_back(read_wmm_model(file));
   std::sort(models.begin(), models.end(),
-            [](const WmmModel& a, const WmmModel& b) { return a.epoch < b.epoch; });
+            [](const wmm_model& a, const wmm_model& b) { return a.epoch < b.epoch; });
   return models;
 }
 
-const WmmModel& model_covering(std::span<const WmmModel> models, double year) {
+const wmm_model& model_covering(std::span<const wmm_model> models, double year) {
   for (auto it = models.rbegin(); it != models.rend(); ++it)
     if (it->covers(year)) return *it;
   char when[32];
   std::snprintf(when, sizeof when, "%.3f", year);
   std::string windows;
-  for (const WmmModel& m : models) windows += (windows.empty() ? "" : ", ") + m.describe();
+  for (const wmm_model& m : models) windows += (windows.empty() ? "" : ", ") + m.describe();
   throw std::invalid_argument(
       std::string("decimal year ") + when +
       " is outside every World Magnetic Model loaded: " + (windows.empty() ? "none" : windows));

@@ -84,7 +84,7 @@ TEST(CrossCheck, out_of_range_field_saturates_calibrated_as_documented) {
   auto spec = load_spec("default-16");
   spec.calibrated.width = 16 + spec.calibrated.frac;
   reference_constants rc;
-  rc.calibration[0].matrix = ref::Mat3::Identity() * 1.9;
+  rc.calibration[0].matrix = ref::mat3::Identity() * 1.9;
   fixed::heading_pipeline p(spec, quantise(spec, rc));
   fixed::overflow_telemetry t;
   p.attach_telemetry(&t);

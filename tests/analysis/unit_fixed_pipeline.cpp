@@ -22,14 +22,14 @@ constexpr double deg = std::numbers::pi / 180.0;
 /// Body-frame field of a vehicle with heading psi, pitch, roll (paper's order, docs/conventions.md)
 /// in a field of horizontal strength h and down component v: M1 = R^T (h cos psi, -h sin psi, v)
 /// in level axes, i.e. body = (Rx(roll) Ry(pitch))^T level.
-ref::Vec3 body_field(double psi_deg, double pitch_deg, double roll_deg, double h, double v) {
-  const ref::Vec3 level(h * std::cos(psi_deg * deg), -h * std::sin(psi_deg * deg), v);
-  const ref::Mat3 r = ref::rot_x(roll_deg * deg) * ref::rot_y(pitch_deg * deg);
+ref::vec3 body_field(double psi_deg, double pitch_deg, double roll_deg, double h, double v) {
+  const ref::vec3 level(h * std::cos(psi_deg * deg), -h * std::sin(psi_deg * deg), v);
+  const ref::mat3 r = ref::rot_x(roll_deg * deg) * ref::rot_y(pitch_deg * deg);
   return r.transpose() * level;
 }
 
-pipeline_input input_for(const fixed::pipeline_spec& s, const ref::Vec3& field, double pitch_deg,
-                         double roll_deg, const ref::Vec3& offset = ref::Vec3::Zero()) {
+pipeline_input input_for(const fixed::pipeline_spec& s, const ref::vec3& field, double pitch_deg,
+                         double roll_deg, const ref::vec3& offset = ref::vec3::Zero()) {
   pipeline_input in;
   for (int i = 0; i < 3; ++i)
     in.mag[0][static_cast<std::size_t>(i)] = std::llround(field[i] + offset[i]);
@@ -78,7 +78,7 @@ TEST_P(FixedPipeline, offset_is_removed) {
   const auto spec = analysis::load_spec(GetParam());
   const double h = std::ldexp(1.0, spec.mag_bits - 4);
   analysis::reference_constants rc;
-  rc.calibration[0].offset = ref::Vec3(0.3 * h, -0.2 * h, 0.25 * h);
+  rc.calibration[0].offset = ref::vec3(0.3 * h, -0.2 * h, 0.25 * h);
   const heading_pipeline p(spec, analysis::quantise(spec, rc));
   const heading_pipeline p0(spec, analysis::quantise(spec, {}));
   const auto with =

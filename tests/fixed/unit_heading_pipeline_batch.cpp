@@ -31,7 +31,7 @@ fixed::pipeline_constants random_constants(const fixed::pipeline_spec& spec, std
   const double fs = std::ldexp(1.0, spec.mag_bits - 1);
   analysis::reference_constants rc;
   for (auto& cal : rc.calibration) {
-    cal.offset = ref::Vec3(0.3 * fs * u(rng), 0.3 * fs * u(rng), 0.3 * fs * u(rng));
+    cal.offset = ref::vec3(0.3 * fs * u(rng), 0.3 * fs * u(rng), 0.3 * fs * u(rng));
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) cal.matrix(i, j) = (i == j ? 1.0 : 0.0) + 0.15 * u(rng);
   }

@@ -21,13 +21,13 @@ using namespace magfx::ref;
 namespace {
 struct Paired {
   double t;
-  Vec3 mag;    // raw, our axes
-  Vec3 accel;  // specific force in g, our axes
+  vec3 mag;    // raw, our axes
+  vec3 accel;  // specific force in g, our axes
 };
 
 struct Recording {
   std::vector<Paired> samples;
-  Calibration cal;
+  sensor_calibration cal;
 };
 
 const Recording& shipped_recording() {
@@ -37,7 +37,7 @@ const Recording& shipped_recording() {
     Recording out;
     for (const recorded_sample& s : rec.samples)
       out.samples.push_back({s.time_s, s.mag_vector(), s.accel_g(rec.accel_counts_per_g)});
-    out.cal = fit(rec.mag_vectors(), FitMethod::ellipsoid_lm).calibration;
+    out.cal = fit(rec.mag_vectors(), fit_method::ellipsoid_lm).calibration;
     std::printf("%zu magnetometer samples paired with the accelerometer\n", out.samples.size());
     return out;
   }();
@@ -81,12 +81,12 @@ TEST(RealDataHeading, dip_angle_is_steady_in_every_orientation) {
   std::vector<double> dip, dip_unmapped;
   for (const Paired& p : r.samples) {
     if (!quasi_static(p)) continue;
-    const Attitude a = attitude_from_accel(p.accel);
-    const Vec3 m2 = tilt_compensate(r.cal.apply(p.mag), a);
+    const attitude_angles a = attitude_from_accel(p.accel);
+    const vec3 m2 = tilt_compensate(r.cal.apply(p.mag), a);
     dip.push_back(rad2deg(std::asin(m2.z() / m2.norm())));
     // The file's magnetometer axes taken as ours: calibrating the unmapped samples gives the
     // mapped calibrated field with y and z negated.
-    const Vec3 u2 = tilt_compensate(r.cal.apply(p.mag).cwiseProduct(Vec3(1, -1, -1)), a);
+    const vec3 u2 = tilt_compensate(r.cal.apply(p.mag).cwiseProduct(vec3(1, -1, -1)), a);
     dip_unmapped.push_back(rad2deg(std::asin(u2.z() / u2.norm())));
   }
   std::printf(
@@ -109,8 +109,8 @@ TEST(RealDataHeading, tilt_compensated_heading_is_steady_through_a_pitch_loop) {
   double pmin = 1e9, pmax = -1e9;
   for (const Paired& p : r.samples) {
     if (p.t < 25.5 || p.t > 33.5) continue;
-    const Attitude a = attitude_from_accel(p.accel);
-    const Vec3 m1 = r.cal.apply(p.mag);
+    const attitude_angles a = attitude_from_accel(p.accel);
+    const vec3 m1 = r.cal.apply(p.mag);
     comp.push_back(heading_deg(tilt_compensate(m1, a)));
     uncomp.push_back(heading_deg(m1));
     pmin = std::min(pmin, rad2deg(a.pitch));
@@ -136,9 +136,9 @@ TEST(RealDataHeading, level_still_period_gives_a_stable_heading_with_averaged_ac
   std::vector<double> raw_accel, averaged;
   const std::size_t half = 12;
   for (std::size_t i = half; i + half < r.samples.size() && r.samples[i].t < 3.6; ++i) {
-    Vec3 mean_accel = Vec3::Zero();
+    vec3 mean_accel = vec3::Zero();
     for (std::size_t j = i - half; j <= i + half; ++j) mean_accel += r.samples[j].accel;
-    const Vec3 m1 = r.cal.apply(r.samples[i].mag);
+    const vec3 m1 = r.cal.apply(r.samples[i].mag);
     raw_accel.push_back(heading_deg(tilt_compensate(m1, attitude_from_accel(r.samples[i].accel))));
     averaged.push_back(heading_deg(tilt_compensate(m1, attitude_from_accel(mean_accel))));
   }

@@ -15,13 +15,13 @@ namespace {
 
 using namespace magfx::ref;
 
-FitResult some_fit() {
-  const EarthField earth{50.0, 60.0, 0.0};
+fit_result some_fit() {
+  const earth_field earth{50.0, 60.0, 0.0};
   const std::uint64_t seed = magfx::test_support::test_seed(21);
-  Simulator sim(earth, random_sensor(RandomSensorSpec{}, earth, seed), seed);
-  std::vector<Vec3> raw;
+  sensor_simulator sim(earth, random_sensor(random_sensor_spec{}, earth, seed), seed);
+  std::vector<vec3> raw;
   for (const auto& s : sim.run(random_rotations(300, seed + 1)).samples) raw.push_back(s.raw);
-  return fit(raw, FitMethod::ellipsoid_lm);
+  return fit(raw, fit_method::ellipsoid_lm);
 }
 
 std::string error_of(const std::string& text) {
@@ -44,10 +44,10 @@ bool within_one_ulp(double a, double b) {
 }
 
 TEST(CalibrationJson, write_then_read_round_trips_within_one_ulp) {
-  const FitResult r = some_fit();
+  const fit_result r = some_fit();
   const std::string path = ::testing::TempDir() + "magfx_calib_roundtrip.json";
   write_calibration_json(r, path);
-  const Calibration c = read_calibration_json(path);
+  const sensor_calibration c = read_calibration_json(path);
   std::remove(path.c_str());
   for (int i = 0; i < 3; ++i) {
     EXPECT_TRUE(within_one_ulp(c.offset(i), r.calibration.offset(i))) << i;
@@ -66,8 +66,8 @@ TEST(CalibrationJson, written_file_holds_the_required_keys) {
 }
 
 TEST(CalibrationJson, reads_a_minimal_file) {
-  const Calibration c = parse_calibration_json(good, "c.json");
-  EXPECT_EQ(c.offset, Vec3(1, 2, 3));
+  const sensor_calibration c = parse_calibration_json(good, "c.json");
+  EXPECT_EQ(c.offset, vec3(1, 2, 3));
   EXPECT_EQ(c.field_radius, 5.0);
 }
 

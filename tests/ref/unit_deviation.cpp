@@ -25,18 +25,18 @@ std::uint64_t seed() {
   return magfx::test_support::test_seed(31337);
 }
 
-const DeviationModel truth{1.5, -2.0, 3.0, 0.8, -1.2};
+const deviation_model truth{1.5, -2.0, 3.0, 0.8, -1.2};
 
 // The compass heading CK a compass with deviation `m` shows on magnetic heading MK: solves
 // CK + Delta(CK) = MK by fixed-point iteration (|dDelta/dCK| < 1 for these coefficients).
-double compass_for(const DeviationModel& m, double mk) {
+double compass_for(const deviation_model& m, double mk) {
   double ck = mk;
   for (int i = 0; i < 200; ++i) ck = wrap_deg(mk - m.delta(ck));
   return ck;
 }
 
-std::vector<SwingPoint> swing(const DeviationModel& m, int per_heading = 1) {
-  std::vector<SwingPoint> out;
+std::vector<swing_point> swing(const deviation_model& m, int per_heading = 1) {
+  std::vector<swing_point> out;
   for (int k = 0; k < 8; ++k)
     for (int j = 0; j < per_heading; ++j) out.push_back({compass_for(m, 45.0 * k), 45.0 * k});
   return out;
@@ -44,22 +44,22 @@ std::vector<SwingPoint> swing(const DeviationModel& m, int per_heading = 1) {
 
 // A swing over the given known headings, `per_heading` readings each, with Gaussian noise of
 // `sigma` degrees on every compass reading.
-std::vector<SwingPoint> noisy_swing(const DeviationModel& m, const std::vector<double>& headings,
-                                    int per_heading, double sigma, std::mt19937_64& rng) {
-  std::vector<SwingPoint> out;
+std::vector<swing_point> noisy_swing(const deviation_model& m, const std::vector<double>& headings,
+                                     int per_heading, double sigma, std::mt19937_64& rng) {
+  std::vector<swing_point> out;
   for (double mk : headings)
     for (int j = 0; j < per_heading; ++j)
       out.push_back({wrap_deg(compass_for(m, mk) + sigma * gaussian(rng)), mk});
   return out;
 }
 
-std::vector<SwingPoint> swing_at(const std::vector<double>& headings) {
-  std::vector<SwingPoint> out;
+std::vector<swing_point> swing_at(const std::vector<double>& headings) {
+  std::vector<swing_point> out;
   for (double mk : headings) out.push_back({compass_for(truth, mk), mk});
   return out;
 }
 
-std::string refusal(const std::vector<SwingPoint>& pts) {
+std::string refusal(const std::vector<swing_point>& pts) {
   try {
     fit_deviation(pts);
   } catch (const std::invalid_argument& e) {
@@ -68,17 +68,17 @@ std::string refusal(const std::vector<SwingPoint>& pts) {
   return "no error";
 }
 
-std::array<double, 5> coefficients(const DeviationModel& m) {
+std::array<double, 5> coefficients(const deviation_model& m) {
   return {m.A, m.B, m.C, m.D, m.E};
 }
 
-std::array<double, 5> coefficients(const DeviationStandardErrors& e) {
+std::array<double, 5> coefficients(const deviation_standard_errors& e) {
   return {e.A, e.B, e.C, e.D, e.E};
 }
 }  // namespace
 
 TEST(Deviation, fit_recovers_coefficients_exactly_without_noise) {
-  const DeviationFit f = fit_deviation(swing(truth));
+  const deviation_fit f = fit_deviation(swing(truth));
   EXPECT_NEAR(f.model.A, truth.A, 1e-9);
   EXPECT_NEAR(f.model.B, truth.B, 1e-9);
   EXPECT_NEAR(f.model.C, truth.C, 1e-9);
@@ -95,9 +95,9 @@ TEST(Deviation, fit_is_within_noise_derived_tolerance) {
   std::mt19937_64 rng(s);
   const double sigma = 0.3;
   const int n = 10;
-  std::vector<SwingPoint> pts = swing(truth, n);
-  for (SwingPoint& p : pts) p.compass_deg = wrap_deg(p.compass_deg + sigma * gaussian(rng));
-  const DeviationFit f = fit_deviation(pts);
+  std::vector<swing_point> pts = swing(truth, n);
+  for (swing_point& p : pts) p.compass_deg = wrap_deg(p.compass_deg + sigma * gaussian(rng));
+  const deviation_fit f = fit_deviation(pts);
   const double sd_a = sigma / std::sqrt(8.0 * n), sd_b = sigma / std::sqrt(4.0 * n);
   EXPECT_NEAR(f.model.A, truth.A, 5 * sd_a);
   EXPECT_NEAR(f.model.B, truth.B, 5 * sd_b);
@@ -108,43 +108,43 @@ TEST(Deviation, fit_is_within_noise_derived_tolerance) {
 }
 
 TEST(Deviation, fit_works_on_five_unequal_headings) {
-  std::vector<SwingPoint> pts;
+  std::vector<swing_point> pts;
   for (double mk : {10.0, 80.0, 150.0, 230.0, 300.0}) pts.push_back({compass_for(truth, mk), mk});
-  const DeviationFit f = fit_deviation(pts);
+  const deviation_fit f = fit_deviation(pts);
   EXPECT_NEAR(f.model.D, truth.D, 1e-8);
   EXPECT_NEAR(f.model.E, truth.E, 1e-8);
 }
 
 TEST(Deviation, fit_refuses_fewer_than_five_points) {
-  std::vector<SwingPoint> pts = swing(truth);
+  std::vector<swing_point> pts = swing(truth);
   pts.resize(4);
   EXPECT_THROW(fit_deviation(pts), std::invalid_argument);
 }
 
 TEST(Deviation, fit_refuses_ill_conditioned_headings) {
-  std::vector<SwingPoint> same(8, {10.0, 12.0});
+  std::vector<swing_point> same(8, {10.0, 12.0});
   EXPECT_THROW(fit_deviation(same), std::invalid_argument);
-  std::vector<SwingPoint> opposite;  // sin CK = 0 and sin 2CK = 0 everywhere: B and D unknown
+  std::vector<swing_point> opposite;  // sin CK = 0 and sin 2CK = 0 everywhere: B and D unknown
   for (int k = 0; k < 8; ++k) opposite.push_back({k % 2 ? 180.0 : 0.0, k % 2 ? 181.0 : 1.0});
   EXPECT_THROW(fit_deviation(opposite), std::invalid_argument);
 }
 
 TEST(Deviation, fit_refuses_nan) {
-  std::vector<SwingPoint> pts = swing(truth);
+  std::vector<swing_point> pts = swing(truth);
   pts[3].magnetic_deg = NAN;
   EXPECT_THROW(fit_deviation(pts), std::invalid_argument);
 }
 
 TEST(Deviation, apply_and_declination_wrap_to_0_360) {
-  const DeviationModel a{10.0, 0, 0, 0, 0};
+  const deviation_model a{10.0, 0, 0, 0, 0};
   EXPECT_DOUBLE_EQ(a.apply(355.0), 5.0);
   EXPECT_DOUBLE_EQ(true_heading_deg(350.0, 15.0), 5.0);
   EXPECT_DOUBLE_EQ(true_heading_deg(5.0, -10.0), 355.0);
-  EXPECT_DOUBLE_EQ(DeviationModel{}.apply(123.0), 123.0);
+  EXPECT_DOUBLE_EQ(deviation_model{}.apply(123.0), 123.0);
 }
 
 TEST(Deviation, delta_uses_e_cos_2ck_not_the_printed_typo) {
-  const DeviationModel e{0, 0, 0, 0, 1.0};
+  const deviation_model e{0, 0, 0, 0, 1.0};
   EXPECT_NEAR(e.delta(90.0), -1.0, 1e-15);  // cos(180) = -1; the typo cos(E) cos(MK) gives 0
   EXPECT_NEAR(e.delta(45.0), 0.0, 1e-15);
 }
@@ -152,16 +152,16 @@ TEST(Deviation, delta_uses_e_cos_2ck_not_the_printed_typo) {
 // A body-fixed residual field (left after calibration) produces semicircular deviation; a swing fit
 // and eq. 4 correction removes most of it at headings the swing did not visit.
 TEST(Deviation, swing_fit_reduces_residual_hard_iron_error) {
-  const EarthField earth{50.0, 60.0, 0.0};
-  const Vec3 residual(3.0, -2.0, 1.0);  // body axes, field units
+  const earth_field earth{50.0, 60.0, 0.0};
+  const vec3 residual(3.0, -2.0, 1.0);  // body axes, field units
   auto compass = [&](double mk) {
-    const Vec3 m1 =
+    const vec3 m1 =
         body_to_level({deg2rad(mk), {}}).transpose() * earth.level_magnetic() + residual;
     return heading_deg(tilt_compensate(m1, {}));
   };
-  std::vector<SwingPoint> pts;
+  std::vector<swing_point> pts;
   for (int k = 0; k < 8; ++k) pts.push_back({compass(45.0 * k), 45.0 * k});
-  const DeviationFit f = fit_deviation(pts);
+  const deviation_fit f = fit_deviation(pts);
   double before = 0.0, after = 0.0;
   for (double mk = 22.5; mk < 360.0; mk += 45.0) {
     const double ck = compass(mk);
@@ -174,26 +174,26 @@ TEST(Deviation, swing_fit_reduces_residual_hard_iron_error) {
 }
 
 TEST(Deviation, pipeline_applies_deviation_then_declination) {
-  const EarthField earth{50.0, 60.0, 0.0};
-  PipelineConfig cfg;
+  const earth_field earth{50.0, 60.0, 0.0};
+  pipeline_config cfg;
   cfg.deviation = {2.0, 0, 0, 0, 0};
   cfg.declination_deg = -5.0;
   cfg.calibration.field_radius = earth.strength;
-  const HeadingPipeline p(cfg);
-  const Attitude att{0.2, -0.3};
-  const Vec3 raw = body_to_level({deg2rad(100.0), att}).transpose() * earth.level_magnetic();
-  const StageOutputs s = p.run(raw, att);
+  const heading_pipeline p(cfg);
+  const attitude_angles att{0.2, -0.3};
+  const vec3 raw = body_to_level({deg2rad(100.0), att}).transpose() * earth.level_magnetic();
+  const stage_outputs s = p.run(raw, att);
   EXPECT_NEAR(s.compass_heading_deg, 100.0, 1e-10);
   EXPECT_NEAR(s.magnetic_heading_deg, 102.0, 1e-10);
   EXPECT_NEAR(s.true_heading_deg, 97.0, 1e-10);
   EXPECT_LT((s.level - tilt_compensate(s.calibrated, att)).norm(), 1e-15);
-  const StageOutputs t = p.run_accel(raw, accel_at_rest(att, 9.81));
+  const stage_outputs t = p.run_accel(raw, accel_at_rest(att, 9.81));
   EXPECT_NEAR(t.true_heading_deg, 97.0, 1e-10);
-  EXPECT_THROW(p.run_accel(raw, Vec3::Zero()), std::invalid_argument);
+  EXPECT_THROW(p.run_accel(raw, vec3::Zero()), std::invalid_argument);
 }
 
 TEST(Deviation, json_round_trips_exactly) {
-  const DeviationModel m = parse_deviation_json(deviation_to_json(truth), "mem");
+  const deviation_model m = parse_deviation_json(deviation_to_json(truth), "mem");
   EXPECT_EQ(m.A, truth.A);
   EXPECT_EQ(m.B, truth.B);
   EXPECT_EQ(m.C, truth.C);
@@ -225,16 +225,16 @@ TEST(Deviation, fit_recovers_known_coefficients_within_three_standard_errors) {
   std::mt19937_64 rng(s);
   const double sigma = 0.3;
   const int n = 6;
-  const DeviationFit even = fit_deviation(
+  const deviation_fit even = fit_deviation(
       noisy_swing(truth, {kSwingHeadingsDeg.begin(), kSwingHeadingsDeg.end()}, n, sigma, rng));
   EXPECT_EQ(even.degrees_of_freedom, 8 * n - 5);
   EXPECT_NEAR(even.standard_error.A, sigma / std::sqrt(8.0 * n), 0.3 * sigma / std::sqrt(8.0 * n));
   EXPECT_NEAR(even.standard_error.E, sigma / std::sqrt(4.0 * n), 0.3 * sigma / std::sqrt(4.0 * n));
   const std::vector<double> uneven = {3, 31, 62, 95, 118, 152, 181, 209, 244, 268, 301, 333};
-  for (const DeviationFit& f : {even, fit_deviation(noisy_swing(truth, uneven, 4, sigma, rng))}) {
+  for (const deviation_fit& f : {even, fit_deviation(noisy_swing(truth, uneven, 4, sigma, rng))}) {
     const auto fitted = coefficients(f.model), known = coefficients(truth);
     const auto se = coefficients(f.standard_error);
-    for (int k = 0; k < 5; ++k) {
+    for (std::size_t k = 0; k < 5; ++k) {
       EXPECT_GT(se[k], 0.0);
       EXPECT_LE(std::abs(fitted[k] - known[k]), 3.0 * se[k]) << "coefficient "
                                                              << "ABCDE"[k];
@@ -249,11 +249,11 @@ TEST(Deviation, standard_errors_have_the_nominal_coverage) {
   std::mt19937_64 rng(s);
   int inside = 0, total = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    const DeviationFit f = fit_deviation(
+    const deviation_fit f = fit_deviation(
         noisy_swing(truth, {kSwingHeadingsDeg.begin(), kSwingHeadingsDeg.end()}, 6, 0.3, rng));
     const auto fitted = coefficients(f.model), known = coefficients(truth);
     const auto se = coefficients(f.standard_error);
-    for (int k = 0; k < 5; ++k, ++total) inside += std::abs(fitted[k] - known[k]) <= se[k];
+    for (std::size_t k = 0; k < 5; ++k, ++total) inside += std::abs(fitted[k] - known[k]) <= se[k];
   }
   const double coverage = static_cast<double>(inside) / total;
   std::printf("coverage of +-1 standard error: %.3f over %d coefficients\n", coverage, total);
@@ -261,7 +261,7 @@ TEST(Deviation, standard_errors_have_the_nominal_coverage) {
 }
 
 TEST(Deviation, table_gives_delta_at_the_eight_swing_headings) {
-  const DeviationFit f = fit_deviation(swing(truth, 2));
+  const deviation_fit f = fit_deviation(swing(truth, 2));
   for (std::size_t k = 0; k < f.table.size(); ++k) {
     EXPECT_EQ(f.table[k].compass_deg, 45.0 * static_cast<double>(k));
     EXPECT_NEAR(f.table[k].delta_deg, truth.delta(45.0 * static_cast<double>(k)), 1e-9);
@@ -270,7 +270,7 @@ TEST(Deviation, table_gives_delta_at_the_eight_swing_headings) {
 }
 
 TEST(Deviation, five_points_fit_exactly_with_unknown_standard_errors) {
-  const DeviationFit f = fit_deviation(swing_at({10.0, 80.0, 150.0, 230.0, 300.0}));
+  const deviation_fit f = fit_deviation(swing_at({10.0, 80.0, 150.0, 230.0, 300.0}));
   EXPECT_EQ(f.degrees_of_freedom, 0);
   EXPECT_TRUE(std::isnan(f.standard_error.A) && std::isnan(f.standard_error.E));
   EXPECT_TRUE(std::isnan(f.table[3].standard_error_deg));

@@ -19,22 +19,22 @@ namespace {
 std::uint64_t seed() {
   return magfx::test_support::test_seed(2013);
 }
-const EarthField earth{50.0, 60.0, 4.0};
+const earth_field earth{50.0, 60.0, 4.0};
 
 // RMS heading error (degrees) of `cal` over noise-free samples of `sensor` at random attitudes
 // away from gimbal lock (|roll| < 80 deg).
-double rms_heading_error(const Calibration& cal, SensorModel sensor, std::uint64_t s) {
+double rms_heading_error(const sensor_calibration& cal, sensor_model sensor, std::uint64_t s) {
   sensor.noise_sd = 0.0;
-  Simulator sim(earth, sensor, s);
-  PipelineConfig cfg;
+  sensor_simulator sim(earth, sensor, s);
+  pipeline_config cfg;
   cfg.calibration = cal;
   cfg.declination_deg = earth.declination_deg;
-  const HeadingPipeline p(cfg);
+  const heading_pipeline p(cfg);
   double ss = 0.0;
   int n = 0;
-  for (const Pose& pose : random_rotations(2000, s)) {
+  for (const body_pose& pose : random_rotations(2000, s)) {
     if (std::abs(pose.attitude.roll) > deg2rad(80.0)) continue;
-    const SimSample x = sim.sample(pose);
+    const sim_sample x = sim.sample(pose);
     const double e =
         wrap_deg_signed(p.run_accel(x.raw, x.accel).true_heading_deg - x.true_heading_deg);
     ss += e * e;
@@ -44,16 +44,16 @@ double rms_heading_error(const Calibration& cal, SensorModel sensor, std::uint64
 }
 }  // namespace
 
-TEST(HeadingPipeline, stages_match_the_individual_functions) {
+TEST(heading_pipeline, stages_match_the_individual_functions) {
   const auto s = seed();
-  const SensorModel sensor = random_sensor(RandomSensorSpec{}, earth, s);
-  Simulator sim(earth, sensor, s);
-  PipelineConfig cfg{
+  const sensor_model sensor = random_sensor(random_sensor_spec{}, earth, s);
+  sensor_simulator sim(earth, sensor, s);
+  pipeline_config cfg{
       sensor.true_calibration(earth), {1.0, -0.5, 0.3, 0.2, -0.1}, earth.declination_deg, {}};
-  const HeadingPipeline p(cfg);
-  for (const Pose& pose : random_rotations(200, s + 1)) {
-    const SimSample x = sim.sample(pose);
-    const StageOutputs o = p.run(x.raw, pose.attitude);
+  const heading_pipeline p(cfg);
+  for (const body_pose& pose : random_rotations(200, s + 1)) {
+    const sim_sample x = sim.sample(pose);
+    const stage_outputs o = p.run(x.raw, pose.attitude);
     EXPECT_EQ(o.calibrated, cfg.calibration.apply(x.raw));
     EXPECT_EQ(o.level, tilt_compensate(o.calibrated, pose.attitude));
     EXPECT_EQ(o.compass_heading_deg, heading_deg(o.level));
@@ -65,10 +65,10 @@ TEST(HeadingPipeline, stages_match_the_individual_functions) {
 // With the true calibration only the ADC's 16-bit rounding remains: the heading error is a few
 // lsb over the horizontal field, ~ (0.5 lsb / H) rad = 0.5 * 2.5 F / 2^15 / (F cos 60) = 4.4e-3
 // deg.
-TEST(HeadingPipeline, true_calibration_gives_the_true_heading) {
+TEST(heading_pipeline, true_calibration_gives_the_true_heading) {
   const auto s = seed();
-  RandomSensorSpec spec;
-  const SensorModel sensor = random_sensor(spec, earth, s);
+  random_sensor_spec spec;
+  const sensor_model sensor = random_sensor(spec, earth, s);
   const double rms = rms_heading_error(sensor.true_calibration(earth), sensor, s + 1);
   std::printf("true calibration: heading error %.5f deg RMS\n", rms);
   EXPECT_LT(rms, 0.01);
@@ -79,22 +79,22 @@ TEST(HeadingPipeline, true_calibration_gives_the_true_heading) {
 // and a sphere fit can match it with no rotation ambiguity). Fitted from 2000 noisy samples, the
 // calibration is evaluated on noise-free ones, so the figure is the calibration's own error; the
 // bound is 0.2 deg RMS.
-TEST(HeadingPipeline, full_fit_heading_error_is_within_0_2_deg_rms) {
+TEST(heading_pipeline, full_fit_heading_error_is_within_0_2_deg_rms) {
   const auto s = seed();
-  RandomSensorSpec spec;
+  random_sensor_spec spec;
   spec.max_misalignment_deg = 0.0;
   spec.max_scale_dev = 0.0;
   for (std::uint64_t k = 0; k < 3; ++k) {
-    const SensorModel sensor = random_sensor(spec, earth, s + 10 * k);
-    ASSERT_LT((sensor.unobservable_rotation() - Mat3::Identity()).norm(), 1e-12);
-    Simulator sim(earth, sensor, s + 10 * k + 1);
-    const SimRun run = sim.run(random_rotations(2000, s + 10 * k + 2));
-    std::vector<Vec3> raw;
-    for (const SimSample& x : run.samples) raw.push_back(x.raw);
+    const sensor_model sensor = random_sensor(spec, earth, s + 10 * k);
+    ASSERT_LT((sensor.unobservable_rotation() - mat3::Identity()).norm(), 1e-12);
+    sensor_simulator sim(earth, sensor, s + 10 * k + 1);
+    const sim_run run = sim.run(random_rotations(2000, s + 10 * k + 2));
+    std::vector<vec3> raw;
+    for (const sim_sample& x : run.samples) raw.push_back(x.raw);
     const double full =
-        rms_heading_error(fit(raw, FitMethod::ellipsoid_lm).calibration, sensor, s + 3);
+        rms_heading_error(fit(raw, fit_method::ellipsoid_lm).calibration, sensor, s + 3);
     const double six =
-        rms_heading_error(fit(raw, FitMethod::six_parameter).calibration, sensor, s + 3);
+        rms_heading_error(fit(raw, fit_method::six_parameter).calibration, sensor, s + 3);
     std::printf(
         "sensor %llu: heading error full fit %.4f deg RMS, six-parameter fit %.3f deg RMS\n",
         static_cast<unsigned long long>(k), full, six);
@@ -106,22 +106,22 @@ TEST(HeadingPipeline, full_fit_heading_error_is_within_0_2_deg_rms) {
 // With per-axis scale errors and misalignment the true MR = Q P is not symmetric: the fit finds P,
 // and the heading is right once the unobservable rotation Q (from an attitude reference in
 // practice, from the simulator's truth here) is applied.
-TEST(HeadingPipeline, full_fit_matches_truth_up_to_the_unobservable_rotation) {
+TEST(heading_pipeline, full_fit_matches_truth_up_to_the_unobservable_rotation) {
   const auto s = seed();
-  const SensorModel sensor = random_sensor(RandomSensorSpec{}, earth, s);
-  Simulator sim(earth, sensor, s + 1);
-  const SimRun run = sim.run(random_rotations(2000, s + 2));
-  std::vector<Vec3> raw;
-  for (const SimSample& x : run.samples) raw.push_back(x.raw);
-  const Calibration fitted = fit(raw, FitMethod::ellipsoid_lm).calibration;
-  Calibration aligned = fitted;
+  const sensor_model sensor = random_sensor(random_sensor_spec{}, earth, s);
+  sensor_simulator sim(earth, sensor, s + 1);
+  const sim_run run = sim.run(random_rotations(2000, s + 2));
+  std::vector<vec3> raw;
+  for (const sim_sample& x : run.samples) raw.push_back(x.raw);
+  const sensor_calibration fitted = fit(raw, fit_method::ellipsoid_lm).calibration;
+  sensor_calibration aligned = fitted;
   aligned.matrix = sensor.unobservable_rotation() * fitted.matrix;
   const double before = rms_heading_error(fitted, sensor, s + 3);
   const double after = rms_heading_error(aligned, sensor, s + 3);
   std::printf("random sensor: heading error %.3f deg RMS as fitted, %.4f deg RMS rotated by Q\n",
               before, after);
   EXPECT_LT(after, 0.2);
-  const Calibration eq = sensor.fit_equivalent_calibration(earth);
+  const sensor_calibration eq = sensor.fit_equivalent_calibration(earth);
   EXPECT_LT((fitted.offset - eq.offset).norm(), 0.01 * eq.field_radius);
   // Same unit-sphere matrix MR / R (the split of scale between MR and R is a normalisation choice).
   EXPECT_LT(
@@ -131,16 +131,16 @@ TEST(HeadingPipeline, full_fit_matches_truth_up_to_the_unobservable_rotation) {
 
 // Misalignment is invisible to a sphere fit: the heading error it leaves equals the rotation's
 // effect, which only the true calibration (or an attitude reference) removes.
-TEST(HeadingPipeline, misalignment_is_not_recovered_by_a_sphere_fit) {
+TEST(heading_pipeline, misalignment_is_not_recovered_by_a_sphere_fit) {
   const auto s = seed();
-  SensorModel sensor;
+  sensor_model sensor;
   sensor.misalignment = rot_z(deg2rad(3.0));
-  Simulator sim(earth, sensor, s);
-  const SimRun run = sim.run(random_rotations(2000, s + 1));
-  std::vector<Vec3> raw;
-  for (const SimSample& x : run.samples) raw.push_back(x.raw);
+  sensor_simulator sim(earth, sensor, s);
+  const sim_run run = sim.run(random_rotations(2000, s + 1));
+  std::vector<vec3> raw;
+  for (const sim_sample& x : run.samples) raw.push_back(x.raw);
   const double fitted =
-      rms_heading_error(fit(raw, FitMethod::ellipsoid_lm).calibration, sensor, s + 2);
+      rms_heading_error(fit(raw, fit_method::ellipsoid_lm).calibration, sensor, s + 2);
   const double truth = rms_heading_error(run.calibration, sensor, s + 2);
   std::printf("3 deg yaw misalignment: fitted %.3f deg RMS, true calibration %.5f deg RMS\n",
               fitted, truth);

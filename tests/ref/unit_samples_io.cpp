@@ -11,7 +11,7 @@ namespace {
 
 using magfx::ref::parse_samples;
 
-std::vector<magfx::ref::Vec3> parse(const std::string& text) {
+std::vector<magfx::ref::vec3> parse(const std::string& text) {
   std::istringstream in(text);
   return parse_samples(in, "t.txt");
 }
@@ -29,17 +29,17 @@ std::string error_of(const std::string& text) {
 TEST(SamplesIo, reads_space_and_comma_separated_with_comments) {
   const auto v = parse("# a comment\n1 2 3\n\n4,5,6  # trailing\n 7 , 8 ,9\n-1e3\t+2.5 0\n");
   ASSERT_EQ(v.size(), 4u);
-  EXPECT_EQ(v[1], magfx::ref::Vec3(4, 5, 6));
-  EXPECT_EQ(v[2], magfx::ref::Vec3(7, 8, 9));
-  EXPECT_EQ(v[3], magfx::ref::Vec3(-1000, 2.5, 0));
+  EXPECT_EQ(v[1], magfx::ref::vec3(4, 5, 6));
+  EXPECT_EQ(v[2], magfx::ref::vec3(7, 8, 9));
+  EXPECT_EQ(v[3], magfx::ref::vec3(-1000, 2.5, 0));
 }
 
 TEST(SamplesIo, header_naming_xyz_selects_those_columns) {
   const auto v = parse("t_s,x,y,z\n0.1,1,2,3\n0.2,4,5,6\n");
   ASSERT_EQ(v.size(), 2u);
-  EXPECT_EQ(v[0], magfx::ref::Vec3(1, 2, 3));
+  EXPECT_EQ(v[0], magfx::ref::vec3(1, 2, 3));
   const auto w = parse("Z Y X\n3 2 1\n");  // any order, any case
-  EXPECT_EQ(w[0], magfx::ref::Vec3(1, 2, 3));
+  EXPECT_EQ(w[0], magfx::ref::vec3(1, 2, 3));
 }
 
 TEST(SamplesIo, three_field_header_without_names_is_skipped) {

@@ -15,11 +15,11 @@ namespace {
 std::uint64_t seed() {
   return magfx::test_support::test_seed(777);
 }
-const EarthField earth{48.0, 65.0, 0.0};
+const earth_field earth{48.0, 65.0, 0.0};
 
 // The calibrated body-axis field a perfect sensor sees at `pose`.
-Vec3 body_field(double heading_deg_, double pitch_deg, double roll_deg) {
-  const Pose p{deg2rad(heading_deg_), {deg2rad(pitch_deg), deg2rad(roll_deg)}};
+vec3 body_field(double heading_deg_, double pitch_deg, double roll_deg) {
+  const body_pose p{deg2rad(heading_deg_), {deg2rad(pitch_deg), deg2rad(roll_deg)}};
   return body_to_level(p).transpose() * earth.level_magnetic();
 }
 
@@ -31,18 +31,18 @@ double heading_at(double h, double pitch, double roll) {
 TEST(TiltHeading, eq5_equals_the_rotation_rx_ry) {
   const auto s = seed();
   std::mt19937_64 rng(s);
-  for (const Pose& p : random_rotations(1000, s)) {
-    const Vec3 m(gaussian(rng), gaussian(rng), gaussian(rng));
+  for (const body_pose& p : random_rotations(1000, s)) {
+    const vec3 m(gaussian(rng), gaussian(rng), gaussian(rng));
     EXPECT_LT((tilt_compensate(m, p.attitude) - tilt_rotation(p.attitude) * m).norm(), 1e-14);
   }
 }
 
 TEST(TiltHeading, level_cardinal_headings_have_the_conventional_sign) {
   const double h = earth.level_magnetic().x();
-  EXPECT_DOUBLE_EQ(heading_deg(Vec3(h, 0.0, 1.0)), 0.0);     // north
-  EXPECT_DOUBLE_EQ(heading_deg(Vec3(0.0, -h, 1.0)), 90.0);   // east: My2 = -H
-  EXPECT_DOUBLE_EQ(heading_deg(Vec3(-h, 0.0, 1.0)), 180.0);  // south
-  EXPECT_DOUBLE_EQ(heading_deg(Vec3(0.0, h, 1.0)), 270.0);   // west
+  EXPECT_DOUBLE_EQ(heading_deg(vec3(h, 0.0, 1.0)), 0.0);     // north
+  EXPECT_DOUBLE_EQ(heading_deg(vec3(0.0, -h, 1.0)), 90.0);   // east: My2 = -H
+  EXPECT_DOUBLE_EQ(heading_deg(vec3(-h, 0.0, 1.0)), 180.0);  // south
+  EXPECT_DOUBLE_EQ(heading_deg(vec3(0.0, h, 1.0)), 270.0);   // west
   for (double psi : {0.0, 90.0, 180.0, 270.0}) EXPECT_NEAR(heading_at(psi, 0, 0), psi, 1e-12);
 }
 
@@ -67,9 +67,9 @@ TEST(TiltHeading, pitch_only_is_compensated) {
 
 TEST(TiltHeading, combined_pitch_and_roll_are_compensated) {
   const auto s = seed();
-  for (const Pose& p : random_rotations(2000, s)) {
+  for (const body_pose& p : random_rotations(2000, s)) {
     if (std::abs(std::cos(p.attitude.roll)) < 1e-3) continue;  // near gimbal lock
-    const Vec3 m1 = body_to_level(p).transpose() * earth.level_magnetic();
+    const vec3 m1 = body_to_level(p).transpose() * earth.level_magnetic();
     const double psi = heading_deg(tilt_compensate(m1, p.attitude));
     EXPECT_NEAR(wrap_deg_signed(psi - rad2deg(p.heading)), 0.0, 1e-8);
   }
@@ -78,12 +78,12 @@ TEST(TiltHeading, combined_pitch_and_roll_are_compensated) {
 TEST(TiltHeading, uncompensated_heading_is_wrong_under_tilt) {
   // Without eq. 5, 30 degrees of roll at heading 90 with 65 degrees of dip is off by tens of
   // degrees.
-  const Vec3 m1 = body_field(90.0, 0.0, 30.0);
+  const vec3 m1 = body_field(90.0, 0.0, 30.0);
   EXPECT_GT(std::abs(wrap_deg_signed(heading_deg(m1) - 90.0)), 20.0);
 }
 
 TEST(TiltHeading, tilt_keeps_the_field_magnitude) {
-  const Vec3 m(3.0, -4.0, 12.0);
+  const vec3 m(3.0, -4.0, 12.0);
   EXPECT_NEAR(tilt_compensate(m, {0.7, -1.1}).norm(), 13.0, 1e-13);
 }
 
@@ -108,6 +108,6 @@ TEST(TiltHeading, wrap_deg_signed_lands_in_minus_180_180) {
 }
 
 TEST(TiltHeading, no_horizontal_field_gives_zero) {
-  EXPECT_EQ(heading_deg(Vec3(0.0, 0.0, 40.0)), 0.0);
-  EXPECT_EQ(heading_deg(Vec3(0.0, -0.0, 40.0)), 0.0);
+  EXPECT_EQ(heading_deg(vec3(0.0, 0.0, 40.0)), 0.0);
+  EXPECT_EQ(heading_deg(vec3(0.0, -0.0, 40.0)), 0.0);
 }

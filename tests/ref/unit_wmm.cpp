@@ -17,13 +17,13 @@
 using namespace magfx::ref;
 
 namespace {
-const std::vector<WmmModel>& models() {
-  static const std::vector<WmmModel> loaded = load_wmm_models(MAGFX_DATA_DIR "/wmm");
+const std::vector<wmm_model>& models() {
+  static const std::vector<wmm_model> loaded = load_wmm_models(MAGFX_DATA_DIR "/wmm");
   return loaded;
 }
 
-const WmmModel& model_named(const std::string& name) {
-  for (const WmmModel& m : models())
+const wmm_model& model_named(const std::string& name) {
+  for (const wmm_model& m : models())
     if (m.name == name) return m;
   throw std::runtime_error("no model " + name);
 }
@@ -66,7 +66,7 @@ TEST(Wmm, ships_wmm_2020_and_wmm_2025_with_their_windows) {
   ASSERT_EQ(models().size(), 2u);
   EXPECT_EQ(models()[0].describe(), "WMM-2020 (valid 2019-12-10 .. 2024-12-10)");
   EXPECT_EQ(models()[1].describe(), "WMM-2025 (valid 2024-11-13 .. 2029-11-13)");
-  for (const WmmModel& m : models()) EXPECT_EQ(m.n_max, 12);
+  for (const wmm_model& m : models()) EXPECT_EQ(m.n_max, 12);
 }
 
 // Each row is checked against the newest shipped model covering its year; the WMM-2015 rows
@@ -88,12 +88,12 @@ TEST(Wmm, agrees_with_every_official_test_value_to_its_printed_rounding) {
       ++skipped_wmm2015;
       continue;
     }
-    const GeodeticSite site{std::stod(c[kLat]), std::stod(c[kLon]), std::stod(c[kAlt])};
-    const GeomagneticField b = wmm_field(model_covering(models(), year), site, year);
+    const geodetic_site site{std::stod(c[kLat]), std::stod(c[kLon]), std::stod(c[kAlt])};
+    const geomagnetic_field b = wmm_field(model_covering(models(), year), site, year);
     const double field[5] = {b.x_nt, b.y_nt, b.z_nt, b.horizontal_nt, b.total_nt};
     const char* names[5] = {"X", "Y", "Z", "H", "F"};
     for (int k = 0; k < 5; ++k) {
-      const std::string& printed = c[kX + k];
+      const std::string& printed = c[static_cast<std::size_t>(kX + k)];
       const double error = std::abs(field[k] - std::stod(printed));
       EXPECT_LE(error, printed_tolerance(printed, 0.1)) << names[k] << ": " << line;
       worst_nt = std::max(worst_nt, error);
@@ -117,8 +117,8 @@ TEST(Wmm, agrees_with_every_official_test_value_to_its_printed_rounding) {
 }
 
 TEST(Wmm, refuses_dates_outside_the_validity_window_naming_date_and_window) {
-  const WmmModel& wmm2025 = model_named("WMM-2025");
-  const GeodeticSite site{45.0, 10.0, 0.0};
+  const wmm_model& wmm2025 = model_named("WMM-2025");
+  const geodetic_site site{45.0, 10.0, 0.0};
   EXPECT_EQ(error_of([&] { wmm_field(wmm2025, site, parse_date("2030-01-01")); }),
             "wmm_field: date 2030-01-01 is outside the validity window of WMM-2025 (valid "
             "2024-11-13 .. 2029-11-13)");
@@ -159,7 +159,7 @@ TEST(Wmm, refuses_malformed_dates_naming_the_problem) {
   EXPECT_EQ(error_of([] { parse_date("1899-12-31"); }),
             "date '1899-12-31': year outside 1900..2100");
   EXPECT_EQ(error_of([] {
-              decimal_year(CalendarDate{2026, 0, 1});
+              decimal_year(calendar_date{2026, 0, 1});
             }),
             "date '2026-00-01': month must be 01..12");
   EXPECT_NO_THROW(parse_date("2028-02-29"));
@@ -175,7 +175,7 @@ TEST(Wmm, decimal_year_counts_days_from_1_january) {
 }
 
 TEST(Wmm, refuses_sites_out_of_range_naming_the_coordinate) {
-  const WmmModel& m = model_named("WMM-2025");
+  const wmm_model& m = model_named("WMM-2025");
   EXPECT_EQ(error_of([&] {
               wmm_field(m, {91.0, 0.0, 0.0}, 2026.0);
             }),
@@ -196,7 +196,7 @@ TEST(Wmm, refuses_sites_out_of_range_naming_the_coordinate) {
               wmm_field(m, {0.0, 0.0, 2000.0}, 2026.0);
             }).find("altitude 2000"),
             std::string::npos);
-  WmmModel truncated = m;
+  wmm_model truncated = m;
   truncated.h_dot.pop_back();
   EXPECT_THROW(wmm_field(truncated, {0.0, 0.0, 0.0}, 2026.0), std::invalid_argument);
 }
@@ -205,28 +205,29 @@ TEST(Wmm, refuses_sites_out_of_range_naming_the_coordinate) {
 // test points at 89N 121W (H 1504 nT) and 80N 96W (H 2164 nT) for 2025.0 fall in NOAA's blackout
 // and caution zones; an equatorial site is usable.
 TEST(Wmm, flags_blackout_and_caution_zones_near_the_magnetic_pole) {
-  const WmmModel& m = model_named("WMM-2025");
-  const GeomagneticField pole = wmm_field(m, {89.0, -121.0, 28.0}, 2025.0);
+  const wmm_model& m = model_named("WMM-2025");
+  const geomagnetic_field pole = wmm_field(m, {89.0, -121.0, 28.0}, 2025.0);
   EXPECT_LT(pole.horizontal_nt, 2000.0);
-  EXPECT_EQ(pole.zone, CompassZone::blackout);
-  const GeomagneticField arctic = wmm_field(m, {80.0, -96.0, 48.0}, 2025.0);
+  EXPECT_EQ(pole.zone, compass_zone::blackout);
+  const geomagnetic_field arctic = wmm_field(m, {80.0, -96.0, 48.0}, 2025.0);
   EXPECT_GT(arctic.horizontal_nt, 2000.0);
-  EXPECT_EQ(arctic.zone, CompassZone::caution);
-  EXPECT_EQ(wmm_field(m, {0.0, 120.0, 0.0}, 2025.0).zone, CompassZone::usable);
-  EXPECT_EQ(compass_zone(1999.9), CompassZone::blackout);
-  EXPECT_EQ(compass_zone(2000.0), CompassZone::caution);
-  EXPECT_EQ(compass_zone(5999.9), CompassZone::caution);
-  EXPECT_EQ(compass_zone(6000.0), CompassZone::usable);
-  EXPECT_STREQ(to_string(CompassZone::blackout), "blackout");
+  EXPECT_EQ(arctic.zone, compass_zone::caution);
+  EXPECT_EQ(wmm_field(m, {0.0, 120.0, 0.0}, 2025.0).zone, compass_zone::usable);
+  EXPECT_EQ(compass_zone_of(1999.9), compass_zone::blackout);
+  EXPECT_EQ(compass_zone_of(2000.0), compass_zone::caution);
+  EXPECT_EQ(compass_zone_of(5999.9), compass_zone::caution);
+  EXPECT_EQ(compass_zone_of(6000.0), compass_zone::usable);
+  EXPECT_STREQ(to_string(compass_zone::blackout), "blackout");
 }
 
 // The Legendre functions carry cos^m phi' factored out, so the geographic pole itself is finite
 // and continuous with its neighbourhood (the 1 / cos phi' of Y' never divides by zero).
 TEST(Wmm, is_finite_and_continuous_at_the_geographic_poles) {
-  const WmmModel& m = model_named("WMM-2025");
+  const wmm_model& m = model_named("WMM-2025");
   for (double lat : {90.0, -90.0}) {
-    const GeomagneticField at = wmm_field(m, {lat, 30.0, 0.0}, 2026.0);
-    const GeomagneticField near = wmm_field(m, {lat - std::copysign(1e-7, lat), 30.0, 0.0}, 2026.0);
+    const geomagnetic_field at = wmm_field(m, {lat, 30.0, 0.0}, 2026.0);
+    const geomagnetic_field near =
+        wmm_field(m, {lat - std::copysign(1e-7, lat), 30.0, 0.0}, 2026.0);
     EXPECT_TRUE(std::isfinite(at.x_nt) && std::isfinite(at.y_nt) && std::isfinite(at.z_nt));
     EXPECT_NEAR(at.x_nt, near.x_nt, 1e-3);
     EXPECT_NEAR(at.y_nt, near.y_nt, 1e-3);

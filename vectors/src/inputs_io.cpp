@@ -65,10 +65,10 @@ error_bound pipeline_error_bound(const fixed::pipeline_spec& spec,
   c.max_field_counts = 30000.0 * scale;
   double norm = 0, inv_norm = 0;
   for (int n = 0; n < spec.sensors; ++n) {
-    const ref::Mat3& m = rc.calibration[static_cast<std::size_t>(n)].matrix;
+    const ref::mat3& m = rc.calibration[static_cast<std::size_t>(n)].matrix;
     // Singular values are the square roots of the eigenvalues of M^T M (ascending).
-    const Eigen::SelfAdjointEigenSolver<ref::Mat3> eig(m.transpose() * m, Eigen::EigenvaluesOnly);
-    const ref::Vec3 ev = eig.eigenvalues();
+    const Eigen::SelfAdjointEigenSolver<ref::mat3> eig(m.transpose() * m, Eigen::EigenvaluesOnly);
+    const ref::vec3 ev = eig.eigenvalues();
     norm = std::max(norm, std::sqrt(ev(2)));
     inv_norm = std::max(inv_norm, 1.0 / std::sqrt(ev(0)));
   }

@@ -39,10 +39,10 @@ struct envelope {
   double corner_fraction = 0.125;  ///< share of samples at |B| min, |dip|, |pitch|, |roll| max
   double noise_counts = 0.5;       ///< magnetometer noise sd per axis (counts)
   double max_offset_frac = 0.02;   ///< hard iron per axis, +-this * max_field_counts
-  double max_soft_offdiag = 0.01;  ///< sensor model (ref::RandomSensorSpec)
+  double max_soft_offdiag = 0.01;  ///< sensor model (ref::random_sensor_spec)
   double max_scale_dev = 0.01;
   double max_misalignment_deg = 1.0;
-  ref::DeviationModel deviation{0.5, -1.0, 0.7, 0.2, -0.3};  ///< eq. 4, degrees
+  ref::deviation_model deviation{0.5, -1.0, 0.7, 0.2, -0.3};  ///< eq. 4, degrees
   double declination_deg = 3.0;
   /// Weakest horizontal field: min_field_counts cos(max_inclination_deg).
   [[nodiscard]] double h_min() const;
@@ -119,7 +119,7 @@ using ref::load_sunsided;
 
 /// The calibration the cross-check of a recording uses: an ellipsoid fit (Levenberg-Marquardt) to
 /// its magnetometer samples.
-ref::Calibration fit_recording(const ref::recording& rec);
+ref::sensor_calibration fit_recording(const ref::recording& rec);
 
 /// Datapath and implementation comparison over a recording, with the calibration of
 /// fit_recording and each sample's attitude from its accelerometer sample (level without one); no

@@ -21,9 +21,9 @@ struct budget_conditions {
   double h_min_counts = 300.0 * 0.2588190451;  ///< weakest horizontal field (counts): 300 cos 75
   double max_field_counts = 30000.0;           ///< largest |M1| (counts)
   double max_inclination_deg = 75.0;           ///< |M1| <= H / cos(this)
-  double matrix_norm = 1.1;         ///< bound on ||MR||_2 (maps a centred-reading error onto M1)
-  double matrix_inv_norm = 1.1;     ///< bound on ||MR^-1||_2 (|M - MR0| <= this |M1|)
-  ref::DeviationModel deviation{};  ///< coefficient magnitudes drive the deviation terms (degrees)
+  double matrix_norm = 1.1;          ///< bound on ||MR||_2 (maps a centred-reading error onto M1)
+  double matrix_inv_norm = 1.1;      ///< bound on ||MR^-1||_2 (|M - MR0| <= this |M1|)
+  ref::deviation_model deviation{};  ///< coefficient magnitudes drive the deviation terms (degrees)
   double declination_deg = 0.0;
   double noise_counts = 0.0;  ///< magnetometer noise sd per axis, counts (end to end)
   double noise_sigmas = 6.0;  ///< noise is bounded at this many sd of its 3-D norm

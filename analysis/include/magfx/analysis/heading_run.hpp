@@ -20,9 +20,9 @@ namespace magfx::analysis {
 /// The inputs of a run; exactly one of attitude and accel is filled, one entry per mag sample.
 struct heading_samples {
   std::string mag_file, tilt_file;  ///< named in errors
-  std::vector<ref::Vec3> mag;
-  std::vector<ref::Attitude> attitude;  ///< pitch, roll (radians)
-  std::vector<ref::Vec3> accel;         ///< specific force (level = 0 0 -g)
+  std::vector<ref::vec3> mag;
+  std::vector<ref::attitude_angles> attitude;  ///< pitch, roll (radians)
+  std::vector<ref::vec3> accel;                ///< specific force (level = 0 0 -g)
 };
 
 /// Reads `mag_file` and one of `attitude_file` (pitch roll in degrees per line) and `accel_file`
@@ -33,7 +33,7 @@ heading_samples read_heading_samples(const std::string& mag_file, const std::str
 
 /// The reference pipeline: a column header, then per sample the heading in degrees (with
 /// `stages`: magnetic and compass heading, pitch, roll, M1, M2).
-void write_reference_headings(const ref::PipelineConfig& config, const heading_samples& s,
+void write_reference_headings(const ref::pipeline_config& config, const heading_samples& s,
                               bool stages, std::ostream& out);
 
 /// The bit-exact pipeline of a single-sensor `spec`, constants quantised from `config` (deviation
@@ -41,7 +41,7 @@ void write_reference_headings(const ref::PipelineConfig& config, const heading_s
 /// degrees and raw (with `stages`: every stage's raw value). Samples must be integer counts of
 /// the spec's widths (std::invalid_argument naming file, sample and field); attitude in degrees
 /// is rounded to the spec's binary angles.
-void write_bit_exact_headings(const fixed::pipeline_spec& spec, const ref::PipelineConfig& config,
+void write_bit_exact_headings(const fixed::pipeline_spec& spec, const ref::pipeline_config& config,
                               const heading_samples& s, bool stages, std::ostream& out);
 
 }  // namespace magfx::analysis

@@ -15,9 +15,9 @@ namespace magfx::analysis {
 
 /// The reference constants that a fixed pipeline needs.
 struct reference_constants {
-  std::array<ref::Calibration, 2> calibration{};  ///< [1] only for dual-sensor specs
-  ref::DeviationModel deviation{};                ///< degrees
-  double declination_deg = 0.0;                   ///< east positive
+  std::array<ref::sensor_calibration, 2> calibration{};  ///< [1] only for dual-sensor specs
+  ref::deviation_model deviation{};                      ///< degrees
+  double declination_deg = 0.0;                          ///< east positive
 };
 
 /// Largest quantisation error of each coefficient group, in the units named.

@@ -1,8 +1,8 @@
 // Attitude of the vehicle: pitch and roll (radians) in the project's Z-X-Y convention, rotation
 // matrices, conversion from aerospace Z-Y-X angles, and pitch/roll from an accelerometer vector.
 //
-//   Attitude a = attitude_from_accel(Vec3(0.0, 0.5, -0.8));  // specific force, any unit
-//   Mat3 r = body_to_level(a, heading_rad);                   // R = Rz(psi) Rx(roll) Ry(pitch)
+//   attitude_angles a = attitude_from_accel(vec3(0.0, 0.5, -0.8));  // specific force, any unit
+//   mat3 r = body_to_level(a, heading_rad);                   // R = Rz(psi) Rx(roll) Ry(pitch)
 //
 // Conventions (docs/conventions.md): body axes x forward, y right, z down; pitch positive nose up
 // (about body y), roll positive right wing down (about body x); the body-to-local-level rotation is
@@ -15,54 +15,54 @@
 namespace magfx::ref {
 
 /// Pitch (rho) and roll (gamma) in radians, Z-X-Y convention (see file comment).
-struct Attitude {
+struct attitude_angles {
   double pitch = 0.0;  ///< rho, positive nose up
   double roll = 0.0;   ///< gamma, positive right wing down
 };
 
 /// Full orientation: magnetic heading psi (radians, clockwise from north seen from above) and tilt.
-struct Pose {
+struct body_pose {
   double heading = 0.0;  ///< psi, radians
-  Attitude attitude;
+  attitude_angles attitude;
 };
 
 /// Right-handed elementary rotations (docs/conventions.md).
-Mat3 rot_x(double angle);
-Mat3 rot_y(double angle);
-Mat3 rot_z(double angle);
+mat3 rot_x(double angle);
+mat3 rot_y(double angle);
+mat3 rot_z(double angle);
 
 /// Rx(roll) Ry(pitch): the tilt part of the body-to-level rotation; eq. 5 is M2 = tilt_rotation *
 /// M1.
-Mat3 tilt_rotation(const Attitude& attitude);
+mat3 tilt_rotation(const attitude_angles& attitude);
 
 /// R = Rz(heading) Rx(roll) Ry(pitch): body axes to the local level frame (x north, y east, z
 /// down).
-Mat3 body_to_level(const Pose& pose);
+mat3 body_to_level(const body_pose& pose);
 
 /// Inverse of body_to_level for a proper rotation: heading in (-pi, pi], roll in [-pi/2, pi/2],
 /// pitch in (-pi, pi]. Throws std::invalid_argument if `r` is not a rotation (|R^T R - I| > 1e-9).
-Pose pose_from_rotation(const Mat3& r);
+body_pose pose_from_rotation(const mat3& r);
 
 /// Aerospace Z-Y-X rotation Rz(yaw) Ry(pitch) Rx(roll) (what most AHRS units report), radians.
-Mat3 rotation_zyx(double yaw, double pitch, double roll);
+mat3 rotation_zyx(double yaw, double pitch, double roll);
 
 /// The same physical orientation as aerospace Z-Y-X (yaw, pitch, roll), in this project's Z-X-Y
 /// convention. The two agree when either tilt angle is zero.
-Pose pose_from_zyx(double yaw, double pitch, double roll);
+body_pose pose_from_zyx(double yaw, double pitch, double roll);
 
 /// Tilt only: aerospace Z-Y-X (pitch, roll) to this convention. The tilt does not depend on yaw.
-Attitude attitude_from_zyx(double pitch, double roll);
+attitude_angles attitude_from_zyx(double pitch, double roll);
 
 /// Unit gravity direction in body axes: (-sin rho cos gamma, sin gamma, cos rho cos gamma).
-Vec3 gravity_body(const Attitude& attitude);
+vec3 gravity_body(const attitude_angles& attitude);
 
 /// What an ideal accelerometer reads at rest (specific force, -g * gravity_body), in units of g.
-Vec3 accel_at_rest(const Attitude& attitude, double g = 1.0);
+vec3 accel_at_rest(const attitude_angles& attitude, double g = 1.0);
 
 /// Pitch and roll from an accelerometer's specific force f (any unit; vehicle unaccelerated):
 /// with g_b = -f/|f|, roll = atan2(g_by, hypot(g_bx, g_bz)), pitch = atan2(-g_bx, g_bz).
 /// Throws std::invalid_argument for a zero, NaN or infinite vector.
-Attitude attitude_from_accel(const Vec3& specific_force);
+attitude_angles attitude_from_accel(const vec3& specific_force);
 
 /// Degrees to radians and back.
 constexpr double deg2rad(double deg) {

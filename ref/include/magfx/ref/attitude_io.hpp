@@ -14,8 +14,8 @@
 namespace magfx::ref {
 
 /// Attitudes (converted to radians) from a file of pitch and roll in degrees.
-std::vector<Attitude> read_attitudes_deg(const std::string& path);
+std::vector<attitude_angles> read_attitudes_deg(const std::string& path);
 /// The same from a stream; `name` stands for the path in messages.
-std::vector<Attitude> parse_attitudes_deg(std::istream& in, const std::string& name);
+std::vector<attitude_angles> parse_attitudes_deg(std::istream& in, const std::string& name);
 
 }  // namespace magfx::ref

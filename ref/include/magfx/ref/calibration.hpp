@@ -12,15 +12,15 @@ namespace magfx::ref {
 /// fix the remaining freedom by det(MR) = 1, so MR is close to the identity and field_radius is
 /// the geometric mean of the ellipsoid's semi-axes. The paper's unit-sphere form is
 /// MR / field_radius.
-struct Calibration {
-  Vec3 offset = Vec3::Zero();      ///< MR0: hard-iron offset, raw units.
-  Mat3 matrix = Mat3::Identity();  ///< MR: maps centred readings onto the sphere, det = 1.
+struct sensor_calibration {
+  vec3 offset = vec3::Zero();      ///< MR0: hard-iron offset, raw units.
+  mat3 matrix = mat3::Identity();  ///< MR: maps centred readings onto the sphere, det = 1.
   double field_radius = 1.0;       ///< Radius of that sphere, raw units.
 
   /// Calibrated reading M1 = MR (raw - MR0), raw units.
-  Vec3 apply(const Vec3& raw) const { return matrix * (raw - offset); }
+  vec3 apply(const vec3& raw) const { return matrix * (raw - offset); }
   /// Calibrated reading on the unit sphere: MR (raw - MR0) / field_radius.
-  Vec3 apply_unit(const Vec3& raw) const { return apply(raw) / field_radius; }
+  vec3 apply_unit(const vec3& raw) const { return apply(raw) / field_radius; }
 };
 
 /// MR written as the product of eq. 7, MR = rotation * symmetric, symmetric = diag(scale) *
@@ -34,20 +34,20 @@ struct Calibration {
 /// P = diag(P_11, P_22, P_33) * S, with `scale` the diagonal (the paper's diag(1/SC) up to the
 /// det normalisation) and `soft_iron` S = diag(scale)^-1 P, which has a unit diagonal and carries
 /// the cross-axis (soft-iron) coupling.
-struct CalibrationDecomposition {
-  Mat3 rotation = Mat3::Identity();   ///< Q: proper rotation (det +1), the misalignment.
-  Mat3 symmetric = Mat3::Identity();  ///< P = Q^T MR: symmetric positive definite.
-  Vec3 scale = Vec3::Ones();          ///< Diagonal of P.
-  Mat3 soft_iron = Mat3::Identity();  ///< diag(scale)^-1 P: unit diagonal.
-  Vec3 semi_axes = Vec3::Ones();  ///< Ellipsoid semi-axes R / sigma_i, largest first (raw units).
+struct calibration_decomposition {
+  mat3 rotation = mat3::Identity();   ///< Q: proper rotation (det +1), the misalignment.
+  mat3 symmetric = mat3::Identity();  ///< P = Q^T MR: symmetric positive definite.
+  vec3 scale = vec3::Ones();          ///< Diagonal of P.
+  mat3 soft_iron = mat3::Identity();  ///< diag(scale)^-1 P: unit diagonal.
+  vec3 semi_axes = vec3::Ones();  ///< Ellipsoid semi-axes R / sigma_i, largest first (raw units).
 };
 
 /// Polar decomposition of calibration.matrix (via SVD) split as described above.
 /// Throws std::invalid_argument if the matrix is not finite, singular or a reflection.
-CalibrationDecomposition decompose(const Calibration& calibration);
+calibration_decomposition decompose(const sensor_calibration& calibration);
 
 /// Symmetric positive definite square root of a symmetric positive definite matrix.
 /// Throws std::invalid_argument if `m` is not symmetric positive definite.
-Mat3 symmetric_sqrt(const Mat3& m);
+mat3 symmetric_sqrt(const mat3& m);
 
 }  // namespace magfx::ref

@@ -13,13 +13,13 @@
 
 namespace magfx::ref {
 
-std::string calibration_to_json(const FitResult& result);  // pretty-printed, ends in a newline
-void write_calibration_json(const FitResult& result, const std::string& path);
+std::string calibration_to_json(const fit_result& result);  // pretty-printed, ends in a newline
+void write_calibration_json(const fit_result& result, const std::string& path);
 
 // Parses and validates: JSON syntax, keys method/offset/matrix/field_radius present, method known,
 // offset 3 numbers, matrix 3 rows of 3 numbers, all finite, field_radius > 0. Throws
 // std::runtime_error "<name>: key 'matrix': <problem>". Quality keys are optional on reading.
-Calibration parse_calibration_json(const std::string& text, const std::string& name);
-Calibration read_calibration_json(const std::string& path);
+sensor_calibration parse_calibration_json(const std::string& text, const std::string& name);
+sensor_calibration read_calibration_json(const std::string& path);
 
 }  // namespace magfx::ref

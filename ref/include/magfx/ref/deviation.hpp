@@ -1,8 +1,8 @@
 // Residual compass deviation, the paper's eq. 4 with its typo fixed (E cos 2MK), its least-squares
 // fit from a swing, and declination.
 //
-//   std::vector<SwingPoint> swing = {{ck0, 0.0}, {ck45, 45.0}, ...};   // compass vs known heading
-//   DeviationFit f = fit_deviation(swing);
+//   std::vector<swing_point> swing = {{ck0, 0.0}, {ck45, 45.0}, ...};   // compass vs known heading
+//   deviation_fit f = fit_deviation(swing);
 //   double mk = f.model.apply(ck);                  // magnetic heading, [0, 360)
 //   double sd_b = f.standard_error.B;               // degrees; f.table: Delta at 0, 45, .., 315
 //   double th = true_heading_deg(mk, 3.5);          // + declination (east positive)
@@ -18,7 +18,7 @@
 namespace magfx::ref {
 
 /// Eq. 4 coefficients in degrees: A constant, B/C semicircular, D/E quadrantal.
-struct DeviationModel {
+struct deviation_model {
   double A = 0.0, B = 0.0, C = 0.0, D = 0.0, E = 0.0;
   /// Delta(CK) in degrees.
   double delta(double compass_deg) const;
@@ -27,7 +27,7 @@ struct DeviationModel {
 };
 
 /// One swing observation: the compass reading and the known magnetic heading, degrees.
-struct SwingPoint {
+struct swing_point {
   double compass_deg;
   double magnetic_deg;
 };
@@ -35,13 +35,13 @@ struct SwingPoint {
 /// Standard errors of the fitted A..E in degrees: sqrt of the diagonal of s^2 (H^T H)^-1, with
 /// s^2 the residual variance on n - 5 degrees of freedom. NaN when n = 5 (nothing to estimate
 /// s from).
-struct DeviationStandardErrors {
+struct deviation_standard_errors {
   static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
   double A = kUnknown, B = kUnknown, C = kUnknown, D = kUnknown, E = kUnknown;
 };
 
 /// One entry of the paper's residual-deviation table: the fitted Delta at a compass heading.
-struct ResidualDeviation {
+struct residual_deviation {
   double compass_deg;
   double delta_deg;
   double standard_error_deg;  ///< of delta_deg, from the coefficients' covariance (NaN as above)
@@ -54,13 +54,13 @@ inline constexpr std::array<double, 8> kSwingHeadingsDeg = {0, 45, 90, 135, 180,
 inline constexpr double kDistinctHeadingDeg = 1.0;
 
 /// A fitted model and its quality.
-struct DeviationFit {
-  DeviationModel model;
+struct deviation_fit {
+  deviation_model model;
   double rms_residual_deg = 0.0;  ///< RMS of (MK - model.apply(CK)) wrapped to [-180, 180)
   double condition = 0.0;         ///< 2-norm condition number of the design matrix
   int degrees_of_freedom = 0;     ///< swing points - 5
-  DeviationStandardErrors standard_error;
-  std::array<ResidualDeviation, 8> table{};  ///< Delta at kSwingHeadingsDeg
+  deviation_standard_errors standard_error;
+  std::array<residual_deviation, 8> table{};  ///< Delta at kSwingHeadingsDeg
 };
 
 /// Least squares (Householder QR with column pivoting) of wrap_signed(MK - CK) on
@@ -69,7 +69,7 @@ struct DeviationFit {
 /// known headings all within a half-circle (any closed 180-degree arc: the fit would extrapolate
 /// over the other half), an ill-conditioned heading set (condition > 1e6), and for a |Delta|
 /// residual over 90 degrees (a swing whose pairs do not belong together).
-DeviationFit fit_deviation(std::span<const SwingPoint> swing);
+deviation_fit fit_deviation(std::span<const swing_point> swing);
 
 /// True heading = wrap(MK + declination), declination east positive, degrees.
 double true_heading_deg(double magnetic_deg, double declination_deg);

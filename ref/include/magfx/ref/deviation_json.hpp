@@ -9,11 +9,11 @@
 namespace magfx::ref {
 
 /// Pretty-printed JSON object with keys A..E, ending in a newline.
-std::string deviation_to_json(const DeviationModel& model);
+std::string deviation_to_json(const deviation_model& model);
 /// Parses and validates (all five keys present, finite numbers). Throws std::runtime_error
 /// "<name>: key 'C': <problem>" or "<name>: <JSON syntax error>".
-DeviationModel parse_deviation_json(const std::string& text, const std::string& name);
+deviation_model parse_deviation_json(const std::string& text, const std::string& name);
 /// Reads a file; throws std::runtime_error naming the path if it cannot be read.
-DeviationModel read_deviation_json(const std::string& path);
+deviation_model read_deviation_json(const std::string& path);
 
 }  // namespace magfx::ref

@@ -13,23 +13,23 @@
 namespace magfx::ref {
 
 /// The calibration fits.
-enum class FitMethod {
+enum class fit_method {
   six_parameter,  ///< The paper's axis-aligned eq. 10-19 (no soft iron, no misalignment).
   ellipsoid,      ///< Algebraic 10-element ellipsoid with a symmetric soft-iron matrix.
   ellipsoid_lm,   ///< The ellipsoid refined by Levenberg-Marquardt on |MR (M - o)| - R.
 };
 
 /// "six", "ellipsoid", "ellipsoid-lm".
-std::string_view to_string(FitMethod method);
+std::string_view to_string(fit_method method);
 /// Inverse of to_string; nullopt for any other name.
-std::optional<FitMethod> parse_fit_method(std::string_view name);
+std::optional<fit_method> parse_fit_method(std::string_view name);
 
 /// Fewest samples each method accepts: 12 for six_parameter (6 unknowns, twice over), 18 for
-/// the full fits (9 unknowns, twice over); fewer is FitRefusal::too_few_samples.
-std::size_t min_samples(FitMethod method);
+/// the full fits (9 unknowns, twice over); fewer is fit_refusal::too_few_samples.
+std::size_t min_samples(fit_method method);
 
 /// Thresholds of the refusal checks (all documented where they are applied, in fit()).
-struct FitOptions {
+struct fit_options {
   /// Fit even if the coverage check fails (every other check still applies).
   bool allow_poor_coverage = false;
   /// Coverage check, before any fit: the ratio smallest / largest eigenvalue of the covariance
@@ -50,19 +50,19 @@ struct FitOptions {
 };
 
 /// A calibration and how it was obtained.
-struct FitResult {
-  FitMethod method = FitMethod::ellipsoid;
-  Calibration calibration;
-  FitQuality quality;
-  CalibrationDecomposition decomposition;  ///< Of calibration (misalignment = identity).
-  int iterations = 0;                      ///< LM iterations (ellipsoid_lm), else 0.
-  bool converged = true;                   ///< LM met its stopping rule (always true if returned).
+struct fit_result {
+  fit_method method = fit_method::ellipsoid;
+  sensor_calibration calibration;
+  fit_quality quality;
+  calibration_decomposition decomposition;  ///< Of calibration (misalignment = identity).
+  int iterations = 0;                       ///< LM iterations (ellipsoid_lm), else 0.
+  bool converged = true;                    ///< LM met its stopping rule (always true if returned).
 };
 
-/// Fits `raw` by `method` and checks the result. Throws FitError with the reason for: a NaN or
+/// Fits `raw` by `method` and checks the result. Throws fit_error with the reason for: a NaN or
 /// Inf (sample number named), fewer than min_samples(method) samples, poor coverage (unless
 /// options.allow_poor_coverage), a quadric that is not an ellipsoid, a matrix that is not
 /// positive definite, an implausible radius or axis ratio, no convergence.
-FitResult fit(const std::vector<Vec3>& raw, FitMethod method, const FitOptions& options = {});
+fit_result fit(const std::vector<vec3>& raw, fit_method method, const fit_options& options = {});
 
 }  // namespace magfx::ref

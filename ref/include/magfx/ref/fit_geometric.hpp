@@ -15,12 +15,12 @@ namespace magfx::ref {
 /// multiplied by 10 after a rejected one. Stopping rule: an accepted step lowering the cost by at
 /// most lm_relative_tolerance * cost, or with |d| <= lm_relative_tolerance * (1 + |p|), or no step
 /// lowering the cost for lambda up to 1e16 (a minimum to working precision). Throws
-/// FitError(no_convergence) if that does not happen in lm_max_iterations accepted steps.
+/// fit_error(no_convergence) if that does not happen in lm_max_iterations accepted steps.
 /// condition_number is that of the final Jacobian.
-FitResult refine_geometric(const std::vector<Vec3>& raw, const Calibration& start,
-                           const FitOptions& options = {});
+fit_result refine_geometric(const std::vector<vec3>& raw, const sensor_calibration& start,
+                            const fit_options& options = {});
 
-/// fit() for FitMethod::ellipsoid_lm: fit_ellipsoid, then refine_geometric.
-FitResult fit_ellipsoid_lm(const std::vector<Vec3>& raw, const FitOptions& options = {});
+/// fit() for fit_method::ellipsoid_lm: fit_ellipsoid, then refine_geometric.
+fit_result fit_ellipsoid_lm(const std::vector<vec3>& raw, const fit_options& options = {});
 
 }  // namespace magfx::ref

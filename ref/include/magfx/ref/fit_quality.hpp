@@ -9,7 +9,7 @@
 namespace magfx::ref {
 
 /// Quality figures reported by every fit.
-struct FitQuality {
+struct fit_quality {
   /// 100 * std / mean of |M1| over the samples (population std, two-pass).
   double residual_spread_pct = 0;
   /// NXP AN4246 style: 100 * sqrt(sum_i (|M1_i|^2 - B^2)^2 / n) / (2 B^2), B = field_radius.
@@ -29,13 +29,13 @@ inline constexpr int coverage_bands = 6;
 inline constexpr int coverage_cells = coverage_sectors * coverage_bands;
 
 /// Cell index in [0, coverage_cells) of a unit direction d: band * coverage_sectors + sector.
-int coverage_cell(const Vec3& d);
+int coverage_cell(const vec3& d);
 
 /// Fraction of cells holding at least one calibrated direction calibration.apply(raw_i).
-double sphere_coverage(const std::vector<Vec3>& raw, const Calibration& calibration);
+double sphere_coverage(const std::vector<vec3>& raw, const sensor_calibration& calibration);
 
 /// Residual spread, fit error, coverage and sample count of `calibration` on `raw`;
 /// condition_number is left 0 for the fit to fill in.
-FitQuality measure_quality(const std::vector<Vec3>& raw, const Calibration& calibration);
+fit_quality measure_quality(const std::vector<vec3>& raw, const sensor_calibration& calibration);
 
 }  // namespace magfx::ref

@@ -18,6 +18,6 @@ double wrap_deg_signed(double deg);
 
 /// Eq. 6: heading in degrees, [0, 360), from the tilt-compensated field M2 (only x and y are used).
 /// With no horizontal component (Mx2 = My2 = 0) the heading is undefined; this returns 0.
-double heading_deg(const Vec3& level_field);
+double heading_deg(const vec3& level_field);
 
 }  // namespace magfx::ref

@@ -21,9 +21,9 @@ struct recorded_sample {
   bool has_accel = false;               ///< false: attitude unknown, taken as level
 
   /// The magnetometer counts as a vector.
-  [[nodiscard]] Vec3 mag_vector() const;
+  [[nodiscard]] vec3 mag_vector() const;
   /// The specific force in g (accel / counts_per_g); zero without an accelerometer sample.
-  [[nodiscard]] Vec3 accel_g(double counts_per_g) const;
+  [[nodiscard]] vec3 accel_g(double counts_per_g) const;
 };
 
 /// A recording: its samples and the widths and scale of their counts.
@@ -36,9 +36,9 @@ struct recording {
   std::vector<recorded_sample> samples;
 
   /// The attitude of sample i: from its accelerometer sample, level without one.
-  [[nodiscard]] Attitude attitude(std::size_t i) const;
+  [[nodiscard]] attitude_angles attitude(std::size_t i) const;
   /// Every magnetometer sample as a vector (for fitting a calibration).
-  [[nodiscard]] std::vector<Vec3> mag_vectors() const;
+  [[nodiscard]] std::vector<vec3> mag_vectors() const;
 };
 
 }  // namespace magfx::ref

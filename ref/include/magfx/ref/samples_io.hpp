@@ -21,14 +21,14 @@
 
 namespace magfx::ref {
 
-std::vector<Vec3> read_samples(const std::string& path);
+std::vector<vec3> read_samples(const std::string& path);
 // The same from a stream; `name` is used in messages in place of the path.
-std::vector<Vec3> parse_samples(std::istream& in, const std::string& name);
+std::vector<vec3> parse_samples(std::istream& in, const std::string& name);
 
 /// A sample and its time stamp (column t_s, seconds).
 struct stamped_sample {
   double time_s = 0.0;
-  Vec3 value = Vec3::Zero();
+  vec3 value = vec3::Zero();
 };
 /// Samples of a file whose header names t_s, x, y and z (other columns ignored), under the same
 /// rules and messages as read_samples; a file without such a header is refused by line.

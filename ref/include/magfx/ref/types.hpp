@@ -5,7 +5,7 @@
 
 namespace magfx::ref {
 
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
+using vec3 = Eigen::Vector3d;
+using mat3 = Eigen::Matrix3d;
 
 }  // namespace magfx::ref

@@ -1,8 +1,8 @@
 // World Magnetic Model coefficient sets: loading NOAA's coefficients from JSON (data/wmm/) and
 // choosing the model whose validity window covers a date.
 //
-//   std::vector<WmmModel> models = load_wmm_models(MAGFX_DATA_DIR "/wmm");   // WMM-2020, -2025
-//   const WmmModel& m = model_covering(models, decimal_year("2026-03-01"));  // WMM-2025
+//   std::vector<wmm_model> models = load_wmm_models(MAGFX_DATA_DIR "/wmm");   // WMM-2020, -2025
+//   const wmm_model& m = model_covering(models, decimal_year("2026-03-01"));  // WMM-2025
 //
 // The JSON holds the Gauss coefficients g, h (nT) and their secular variation (nT/year) as four
 // arrays in the order n = 0..N, m = 0..n (entry 0 is the unused n = 0 term), with "epoch",
@@ -19,11 +19,11 @@
 namespace magfx::ref {
 
 /// One WMM release: degree n_max spherical harmonic coefficients at the epoch and their rates.
-struct WmmModel {
+struct wmm_model {
   std::string name;    ///< e.g. "WMM-2025"
   double epoch = 0.0;  ///< decimal year t0 of g, h
   int n_max = 0;
-  CalendarDate valid_from, valid_until;  ///< the release's validity window, inclusive
+  calendar_date valid_from, valid_until;  ///< the release's validity window, inclusive
   /// Indexed by wmm_index(n, m); g_dot, h_dot in nT per year.
   std::vector<double> g, h, g_dot, h_dot;
 
@@ -41,14 +41,14 @@ constexpr std::size_t wmm_index(int n, int m) {
 /// Parses and validates a model (all keys present, four arrays of (n_max + 1)(n_max + 2) / 2
 /// finite numbers, h = 0 for m = 0, a window that contains the epoch). Throws std::runtime_error
 /// "<name>: key '<key>': <problem>" or "<name>: <problem>".
-WmmModel parse_wmm_model(const std::string& text, const std::string& name);
+wmm_model parse_wmm_model(const std::string& text, const std::string& name);
 /// Reads one file; throws std::runtime_error naming the path if it cannot be read.
-WmmModel read_wmm_model(const std::filesystem::path& path);
+wmm_model read_wmm_model(const std::filesystem::path& path);
 /// Every wmm-*.json in a directory, oldest epoch first; throws if there is none.
-std::vector<WmmModel> load_wmm_models(const std::filesystem::path& directory);
+std::vector<wmm_model> load_wmm_models(const std::filesystem::path& directory);
 
 /// The newest model whose window covers the decimal year. Throws std::invalid_argument naming the
 /// year and every model's window when none does.
-const WmmModel& model_covering(std::span<const WmmModel> models, double year);
+const wmm_model& model_covering(std::span<const wmm_model> models, double year);
 
 }  // namespace magfx::ref
