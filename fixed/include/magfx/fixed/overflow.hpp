@@ -6,6 +6,7 @@
 #include <optional>
 #include <string_view>
 
+#include "magfx/fixed/enum_names.hpp"
 #include "magfx/fixed/int128.hpp"
 
 namespace magfx::fixed {
@@ -23,27 +24,21 @@ enum class overflow : std::uint8_t {
 inline constexpr std::array<overflow, 4> all_overflows = {
     overflow::wrap, overflow::saturate, overflow::saturate_to_zero, overflow::saturate_symmetric};
 
+namespace detail {
+/// The modes' names as spelled in the enum, in declaration order.
+inline constexpr std::array<std::string_view, 4> overflow_names = {
+    "wrap", "saturate", "saturate_to_zero", "saturate_symmetric"};
+static_assert(overflow_names.size() == all_overflows.size());
+}  // namespace detail
+
 /// The mode's name as spelled in the enum, e.g. "saturate".
 constexpr std::string_view name(overflow mode) noexcept {
-  switch (mode) {
-    case overflow::wrap:
-      return "wrap";
-    case overflow::saturate:
-      return "saturate";
-    case overflow::saturate_to_zero:
-      return "saturate_to_zero";
-    case overflow::saturate_symmetric:
-      return "saturate_symmetric";
-  }
-  return "?";
+  return detail::name_in(detail::overflow_names, mode);
 }
 
 /// Inverse of name(overflow); nullopt for an unknown name.
 constexpr std::optional<overflow> parse_overflow(std::string_view text) noexcept {
-  for (const overflow o : all_overflows) {
-    if (name(o) == text) return o;
-  }
-  return std::nullopt;
+  return detail::parse_in<overflow>(detail::overflow_names, text);
 }
 
 namespace detail {

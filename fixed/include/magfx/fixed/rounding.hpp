@@ -6,6 +6,7 @@
 #include <optional>
 #include <string_view>
 
+#include "magfx/fixed/enum_names.hpp"
 #include "magfx/fixed/int128.hpp"
 
 namespace magfx::fixed {
@@ -29,35 +30,22 @@ inline constexpr std::array<rounding, 8> all_roundings = {
     rounding::half_to_zero,     rounding::half_away_from_zero, rounding::half_to_neg_inf,
     rounding::half_to_even,     rounding::half_to_odd};
 
+namespace detail {
+/// The modes' names as spelled in the enum, in declaration order.
+inline constexpr std::array<std::string_view, 8> rounding_names = {
+    "trunc_to_neg_inf",    "trunc_to_zero",   "half_to_pos_inf", "half_to_zero",
+    "half_away_from_zero", "half_to_neg_inf", "half_to_even",    "half_to_odd"};
+static_assert(rounding_names.size() == all_roundings.size());
+}  // namespace detail
+
 /// The mode's name as spelled in the enum, e.g. "half_to_even".
 constexpr std::string_view name(rounding mode) noexcept {
-  switch (mode) {
-    case rounding::trunc_to_neg_inf:
-      return "trunc_to_neg_inf";
-    case rounding::trunc_to_zero:
-      return "trunc_to_zero";
-    case rounding::half_to_pos_inf:
-      return "half_to_pos_inf";
-    case rounding::half_to_zero:
-      return "half_to_zero";
-    case rounding::half_away_from_zero:
-      return "half_away_from_zero";
-    case rounding::half_to_neg_inf:
-      return "half_to_neg_inf";
-    case rounding::half_to_even:
-      return "half_to_even";
-    case rounding::half_to_odd:
-      return "half_to_odd";
-  }
-  return "?";
+  return detail::name_in(detail::rounding_names, mode);
 }
 
 /// Inverse of name(rounding); nullopt for an unknown name.
 constexpr std::optional<rounding> parse_rounding(std::string_view text) noexcept {
-  for (const rounding r : all_roundings) {
-    if (name(r) == text) return r;
-  }
-  return std::nullopt;
+  return detail::parse_in<rounding>(detail::rounding_names, text);
 }
 
 namespace detail {
