@@ -3,6 +3,7 @@
 // by the same microcode program as magfx::rtl_model::serial_model (docs/rtl-model.md): one word per
 // clock, busy while it runs, in_ready = !busy, out_valid one clock after the last word's edge.
 #include <algorithm>
+#include <array>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -146,17 +147,31 @@ void add_calibration(program& p, const fixed::pipeline_spec& sp) {
   }
 }
 
+// One rotation on the shared CORDIC unit: the word loading its start vector (`load`, angle
+// `asel`), then one word per iteration.
+void add_rotation(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
+                  int asel) {
+  word st{load, "", ""};
+  st.asel = asel;
+  p.add(st);
+  p.iterate(c, false, c.angle_bits + c.angle_guard_bits);
+}
+
+// cos and sin of both angles of a sin/cos unit: a rotation per angle, its result stored by
+// stores[angle].
+void add_sincos_pair(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
+                     const std::array<std::string, 2>& stores) {
+  for (int u = 0; u < 2; ++u) {
+    add_rotation(p, c, load, u);
+    p.add({stores[static_cast<std::size_t>(u)], "", ""});
+  }
+}
+
 // Tilt compensation: eq. 5 with the sin/cos of pitch and roll, or two vector rotations.
 void add_tilt(program& p, const widths& w, const serial_dims& d) {
-  const auto& ts = w.tilt_sincos;
   if (d.eq5) {
-    for (int u = 0; u < 2; ++u) {
-      word st{"X <= ts_x; Y <= ts_y; Z <= ts_z;", "", ""};
-      st.asel = u;
-      p.add(st);
-      p.iterate(ts, false, ts.angle_bits + ts.angle_guard_bits);
-      p.add({u == 0 ? "cp <= tcx_w; sp <= tcy_w;" : "cr <= tcx_w; sr <= tcy_w;", "", ""});
-    }
+    add_sincos_pair(p, w.tilt_sincos, "X <= ts_x; Y <= ts_y; Z <= ts_z;",
+                    {"cp <= tcx_w; sp <= tcy_w;", "cr <= tcx_w; sr <= tcy_w;"});
     p.add({"srsp <= tp_w;", "sr", "sp"});
     p.add({"srcp <= tp_w;", "sr", "cp"});
     p.add({"acc <= P;", "c0", "cp"});
@@ -166,14 +181,10 @@ void add_tilt(program& p, const widths& w, const serial_dims& d) {
     p.add({std::string("acc <= acc - (P <<< ").append(al).append(");"), "c2c", "srcp"});
     p.add({"ly <= ly_w; lvl_valid <= 1'b1;", "c1c", "cr"});
   } else {
-    const auto& r1 = w.pitch_rot;
-    p.add({"X <= r1_x; Y <= r1_y; Z <= r1_z;", "", ""});
-    p.iterate(r1, false, r1.angle_bits + r1.angle_guard_bits);
+    add_rotation(p, w.pitch_rot, "X <= r1_x; Y <= r1_y; Z <= r1_z;", 0);
     p.add({"r1x <= rf1_w;", "X", "IG1"});
     p.add({"r1y <= rf1_w;", "Y", "IG1"});
-    const auto& r2 = w.roll_rot;
-    p.add({"X <= r2_x; Y <= r2_y; Z <= r2_z;", "", ""});
-    p.iterate(r2, false, r2.angle_bits + r2.angle_guard_bits);
+    add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z;", 0);
     p.add({"r2x <= rf2_w;", "X", "IG2"});
     p.add({"lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;", "", ""});
   }
@@ -193,14 +204,8 @@ void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const
              (sp.deviation ? "" : " heading <= ck_w; corr <= " + slit(w.corr, 0) + ";"),
          "", ""});
   if (!sp.deviation) return;
-  const auto& dv = w.dev_sincos;
-  for (int u = 0; u < 2; ++u) {
-    word st{"X <= dv_x; Y <= dv_y; Z <= dv_z;", "", ""};
-    st.asel = u;
-    p.add(st);
-    p.iterate(dv, false, dv.angle_bits + dv.angle_guard_bits);
-    p.add({u == 0 ? "c1 <= dcx_w; s1 <= dcy_w;" : "c2 <= dcx_w; s2 <= dcy_w;", "", ""});
-  }
+  add_sincos_pair(p, w.dev_sincos, "X <= dv_x; Y <= dv_y; Z <= dv_z;",
+                  {"c1 <= dcx_w; s1 <= dcy_w;", "c2 <= dcx_w; s2 <= dcy_w;"});
   p.add({"acc <= q0 + P;", "dev_b", "s1"});
   p.add({"acc <= acc + P;", "dev_c", "c1"});
   p.add({"acc <= acc + P;", "dev_d", "s2"});
