@@ -32,6 +32,23 @@ void table(body& b, int n, int bits, int zw) {
           << slit(zw, t[static_cast<std::size_t>(i)]) << ";\n";
 }
 
+// The stage i -> i + 1 register updates of a CORDIC micro-rotation by atan(2^-i):
+// counter-clockwise x - (y >>> i), y + (x >>> i), z - T_i; clockwise the signs swapped.
+std::string micro_step(int i, bool counter_clockwise) {
+  const std::string a = s(i), nx = s(i + 1);
+  const char* sub = counter_clockwise ? " - " : " + ";
+  const char* add = counter_clockwise ? " + " : " - ";
+  return "begin x" + nx + " <= x" + a + sub + "(y" + a + " >>> " + a + "); y" + nx + " <= y" + a +
+         add + "(x" + a + " >>> " + a + "); z" + nx + " <= z" + a + sub + "T" + a + "; end\n";
+}
+
+// Micro-rotation i: the direction `ccw_when_clear` while the sign bit `sign` is clear (a
+// rotation tests z, a vectoring y), the other one when it is set.
+std::string micro_rotation(int i, const std::string& sign, bool ccw_when_clear) {
+  return "      if (!" + sign + ") " + micro_step(i, ccw_when_clear) + "      else " +
+         micro_step(i, !ccw_when_clear);
+}
+
 }  // namespace
 
 std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotate_config& c,
@@ -96,16 +113,9 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
   b.out << "  always @(posedge clk) begin\n    if (in_valid) begin x0 <= px; y0 <= py; z0 <= zpre; "
            "end\n";
   // Micro-rotation i: z >= 0 rotates counter-clockwise by atan(2^-i); floor (arithmetic) shifts.
-  for (int i = 0; i < n; ++i) {
-    const std::string a = s(i), nx = s(i + 1);
+  for (int i = 0; i < n; ++i)
     b.out << "    if (vld[" << i << "]) begin\n"
-          << "      if (!z" << a << "[" << zw - 1 << "]) begin x" << nx << " <= x" << a << " - (y"
-          << a << " >>> " << i << "); y" << nx << " <= y" << a << " + (x" << a << " >>> " << i
-          << "); z" << nx << " <= z" << a << " - T" << a << "; end\n"
-          << "      else begin x" << nx << " <= x" << a << " + (y" << a << " >>> " << i << "); y"
-          << nx << " <= y" << a << " - (x" << a << " >>> " << i << "); z" << nx << " <= z" << a
-          << " + T" << a << "; end\n    end\n";
-  }
+          << micro_rotation(i, cat("z", i) + "[" + s(zw - 1) + "]", true) << "    end\n";
   if (sincos)
     b.out << "    if (vld[" << n << "]) begin cos_o <= cos_w; sin_o <= sin_w; end\n";
   else
@@ -145,16 +155,9 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
   b.out << "  always @(posedge clk) begin\n    if (in_valid) begin x0 <= hx; y0 <= ly; z0 <= "
         << slit(zw, 0) << "; f0 <= fpre; end\n";
   // Micro-rotation i: y >= 0 rotates clockwise (drives y toward 0), accumulating the angle.
-  for (int i = 0; i < n; ++i) {
-    const std::string a = s(i), nx = s(i + 1);
-    b.out << "    if (vld[" << i << "]) begin\n      f" << nx << " <= f" << a << ";\n"
-          << "      if (!y" << a << "[" << dw - 1 << "]) begin x" << nx << " <= x" << a << " + (y"
-          << a << " >>> " << i << "); y" << nx << " <= y" << a << " - (x" << a << " >>> " << i
-          << "); z" << nx << " <= z" << a << " + T" << a << "; end\n"
-          << "      else begin x" << nx << " <= x" << a << " - (y" << a << " >>> " << i << "); y"
-          << nx << " <= y" << a << " + (x" << a << " >>> " << i << "); z" << nx << " <= z" << a
-          << " - T" << a << "; end\n    end\n";
-  }
+  for (int i = 0; i < n; ++i)
+    b.out << "    if (vld[" << i << "]) begin\n      f" << i + 1 << " <= f" << i << ";\n"
+          << micro_rotation(i, cat("y", i) + "[" + s(dw - 1) + "]", false) << "    end\n";
   b.out << "  end\n";
   // Finish: round the first-octant angle once, exact axis/diagonal values, unfold modulo 2^W.
   const std::string zn = cat("z", n), fn = cat("f", n);
