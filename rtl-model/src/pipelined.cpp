@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "coefficients.hpp"
 #include "pipelined_detail.hpp"
 
 namespace magfx::rtl_model {
@@ -12,11 +13,7 @@ using pdetail::op_name;
 
 pipelined_model::pipelined_model(const pipeline_spec& spec, const pipeline_constants& constants)
     : pl_(spec, constants) {
-  const int n3 = 3 * spec.sensors;
-  for (std::size_t j = 0; j < 3; ++j)
-    for (int k = 0; k < n3; ++k)
-      coef_[j][static_cast<std::size_t>(k)] = constants.sensor[static_cast<std::size_t>(k / 3)]
-                                                  .matrix[3 * j + static_cast<std::size_t>(k % 3)];
+  coef_ = detail::matrix_operands(spec, constants);
   build_schedule();
   std::size_t cap = 1;
   while (cap < static_cast<std::size_t>(last_) + 1) cap <<= 1;

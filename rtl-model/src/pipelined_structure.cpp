@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 
+#include "coefficients.hpp"
 #include "pipelined_detail.hpp"
 
 namespace magfx::rtl_model {
@@ -731,9 +732,7 @@ resource_report pipelined_model::resources() const {
   for (const op& o : ops_) c.add(o);
   resource_report rep = c.report();
   for (const auto& st : stages_) rep.register_bits += st.register_bits;
-  rep.coefficient_bits =
-      static_cast<long>(s.sensors) * (3L * s.offset.width + 9L * s.matrix.width) +
-      (s.deviation ? 6L * s.deviation_coef.width : 0L);
+  rep.coefficient_bits = detail::coefficient_bits(s);
   return rep;
 }
 

@@ -7,6 +7,8 @@
 #include <set>
 #include <utility>
 
+#include "coefficients.hpp"
+
 namespace magfx::rtl_model {
 
 using namespace magfx::fixed;
@@ -61,11 +63,7 @@ const char* op_name(serial_op op) noexcept {
 
 serial_model::serial_model(const pipeline_spec& spec, const pipeline_constants& constants)
     : pl_(spec, constants) {
-  const int n3 = 3 * spec.sensors;
-  for (std::size_t j = 0; j < 3; ++j)
-    for (int k = 0; k < n3; ++k)
-      coef_[j][static_cast<std::size_t>(k)] = constants.sensor[static_cast<std::size_t>(k / 3)]
-                                                  .matrix[3 * j + static_cast<std::size_t>(k % 3)];
+  coef_ = detail::matrix_operands(spec, constants);
   build_program();
   build_registers();
   reset();

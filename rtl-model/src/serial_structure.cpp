@@ -5,6 +5,7 @@
 #include <set>
 #include <utility>
 
+#include "coefficients.hpp"
 #include "magfx/rtl_model/serial.hpp"
 
 namespace magfx::rtl_model {
@@ -261,9 +262,7 @@ resource_report serial_model::resources() const {
   rep.constant_bits = static_cast<long>(u.gains.size()) * inverse_gain_bits +
                       static_cast<long>(u.start_vectors.size()) * u.cordic_xy;
   for (const auto& r : regs_) rep.register_bits += r.width;
-  rep.coefficient_bits =
-      static_cast<long>(s.sensors) * (3L * s.offset.width + 9L * s.matrix.width) +
-      (s.deviation ? 6L * s.deviation_coef.width : 0L);
+  rep.coefficient_bits = detail::coefficient_bits(s);
   return rep;
 }
 
