@@ -2,17 +2,15 @@
 #include "magfx/analysis/text_file.hpp"
 
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
+
+#include "magfx/ref/json_reader.hpp"
 
 namespace magfx::analysis {
 
+// ref's reader, so that analysis and ref read files (and word their errors) alike.
 std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+  return ref::read_text_file(path);
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
