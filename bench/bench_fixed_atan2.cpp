@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "bench_loop.hpp"
 #include "magfx/fixed/cordic_atan2.hpp"
 
 namespace {
@@ -36,37 +37,26 @@ const inputs& data() {
 void bm_std(benchmark::State& state) {
   const auto& in = data();
   std::vector<double> out(pairs);
-  for (auto _ : state) {
+  magfx::bench::time_batch(state, out, pairs, [&] {
     for (std::size_t k = 0; k < pairs; ++k) out[k] = std::atan2(in.yd[k], in.xd[k]);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pairs));
+  });
 }
 
 void bm_cordic16(benchmark::State& state) {
   const auto& in = data();
   const magfx::fixed::cordic_atan2 atan2{magfx::fixed::cordic_atan2_config::sized(16, 16)};
   std::vector<std::uint32_t> out(pairs);
-  for (auto _ : state) {
-    atan2.batch(in.y, in.x, out);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pairs));
+  magfx::bench::time_batch(state, out, pairs, [&] { atan2.batch(in.y, in.x, out); });
 }
 
 void bm_cordic16_scalar(benchmark::State& state) {
   const auto& in = data();
   const magfx::fixed::cordic_atan2 atan2{magfx::fixed::cordic_atan2_config::sized(16, 16)};
   std::vector<std::uint32_t> out(pairs);
-  for (auto _ : state) {
+  magfx::bench::time_batch(state, out, pairs, [&] {
     for (std::size_t k = 0; k < pairs; ++k)
       out[k] = static_cast<std::uint32_t>(atan2(in.y[k], in.x[k]).angle);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pairs));
+  });
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "bench_loop.hpp"
 #include "magfx/analysis/quantise.hpp"
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/fixed/binary_angle.hpp"
@@ -69,12 +70,7 @@ void fixed_pipeline_default16_batch(benchmark::State& state, bool memoise) {
   const fixed_data& d = data();
   const fixed::heading_pipeline p(d.spec, d.constants, fixed::pipeline_options{memoise});
   std::vector<fixed::pipeline_stages> out(d.inputs.size());
-  for (auto _ : state) {
-    p.run_batch(d.inputs, out);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
+  bench::time_batch(state, out, d.inputs.size(), [&] { p.run_batch(d.inputs, out); });
 }
 BENCHMARK_CAPTURE(fixed_pipeline_default16_batch, memo, true)
     ->Name("fixed/pipeline/default-16/batch");
@@ -85,12 +81,7 @@ void fixed_pipeline_default16_batch_headings(benchmark::State& state) {
   const fixed_data& d = data();
   const fixed::heading_pipeline p(d.spec, d.constants);
   std::vector<std::uint64_t> out(d.inputs.size());
-  for (auto _ : state) {
-    p.run_batch(d.inputs, out);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(d.inputs.size()));
+  bench::time_batch(state, out, d.inputs.size(), [&] { p.run_batch(d.inputs, out); });
 }
 BENCHMARK(fixed_pipeline_default16_batch_headings)
     ->Name("fixed/pipeline/default-16/batch-headings");
