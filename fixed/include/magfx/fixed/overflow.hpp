@@ -20,25 +20,19 @@ enum class overflow : std::uint8_t {
   saturate_symmetric,  ///< signed: clamp to [-max, max], so min itself becomes -max (AC_SAT_SYM)
 };
 
+/// The modes' names (name(), parse_overflow()), in declaration order.
+template <>
+struct detail::enum_names<overflow> {
+  static constexpr std::array<std::string_view, 4> names = {"wrap", "saturate", "saturate_to_zero",
+                                                            "saturate_symmetric"};
+};
+
 /// Every overflow mode, in declaration order.
-inline constexpr std::array<overflow, 4> all_overflows = {
-    overflow::wrap, overflow::saturate, overflow::saturate_to_zero, overflow::saturate_symmetric};
-
-namespace detail {
-/// The modes' names as spelled in the enum, in declaration order.
-inline constexpr std::array<std::string_view, 4> overflow_names = {
-    "wrap", "saturate", "saturate_to_zero", "saturate_symmetric"};
-static_assert(overflow_names.size() == all_overflows.size());
-}  // namespace detail
-
-/// The mode's name as spelled in the enum, e.g. "saturate".
-constexpr std::string_view name(overflow mode) noexcept {
-  return detail::name_in(detail::overflow_names, mode);
-}
+inline constexpr auto all_overflows = all_values_of<overflow>;
 
 /// Inverse of name(overflow); nullopt for an unknown name.
 constexpr std::optional<overflow> parse_overflow(std::string_view text) noexcept {
-  return detail::parse_in<overflow>(detail::overflow_names, text);
+  return parse_enum<overflow>(text);
 }
 
 namespace detail {

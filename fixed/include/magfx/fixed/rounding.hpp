@@ -24,28 +24,20 @@ enum class rounding : std::uint8_t {
   half_to_odd,          ///< nearest, ties to odd (AC_RND_CONV_ODD)
 };
 
+/// The modes' names (name(), parse_rounding()), in declaration order.
+template <>
+struct detail::enum_names<rounding> {
+  static constexpr std::array<std::string_view, 8> names = {
+      "trunc_to_neg_inf",    "trunc_to_zero",   "half_to_pos_inf", "half_to_zero",
+      "half_away_from_zero", "half_to_neg_inf", "half_to_even",    "half_to_odd"};
+};
+
 /// Every rounding mode, in declaration order (for sweeps and parsing).
-inline constexpr std::array<rounding, 8> all_roundings = {
-    rounding::trunc_to_neg_inf, rounding::trunc_to_zero,       rounding::half_to_pos_inf,
-    rounding::half_to_zero,     rounding::half_away_from_zero, rounding::half_to_neg_inf,
-    rounding::half_to_even,     rounding::half_to_odd};
-
-namespace detail {
-/// The modes' names as spelled in the enum, in declaration order.
-inline constexpr std::array<std::string_view, 8> rounding_names = {
-    "trunc_to_neg_inf",    "trunc_to_zero",   "half_to_pos_inf", "half_to_zero",
-    "half_away_from_zero", "half_to_neg_inf", "half_to_even",    "half_to_odd"};
-static_assert(rounding_names.size() == all_roundings.size());
-}  // namespace detail
-
-/// The mode's name as spelled in the enum, e.g. "half_to_even".
-constexpr std::string_view name(rounding mode) noexcept {
-  return detail::name_in(detail::rounding_names, mode);
-}
+inline constexpr auto all_roundings = all_values_of<rounding>;
 
 /// Inverse of name(rounding); nullopt for an unknown name.
 constexpr std::optional<rounding> parse_rounding(std::string_view text) noexcept {
-  return detail::parse_in<rounding>(detail::rounding_names, text);
+  return parse_enum<rounding>(text);
 }
 
 namespace detail {
