@@ -1,4 +1,5 @@
-// Calibration JSON files: writing (hand-formatted, round-trip exact numbers) and validated reading.
+// sensor_calibration JSON files: writing (hand-formatted, round-trip exact numbers) and validated
+// reading.
 #include "magfx/ref/calibration_json.hpp"
 
 #include <boost/json.hpp>

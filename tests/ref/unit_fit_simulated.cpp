@@ -1,4 +1,5 @@
-// Calibration fits against H2's simulator: recovery of offset and matrix, six-parameter limits.
+// sensor_calibration fits against H2's simulator: recovery of offset and matrix, six-parameter
+// limits.
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>

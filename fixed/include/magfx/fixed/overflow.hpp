@@ -6,6 +6,7 @@
 #include <optional>
 #include <string_view>
 
+#include "magfx/fixed/enum_names.hpp"
 #include "magfx/fixed/int128.hpp"
 
 namespace magfx::fixed {
@@ -19,31 +20,19 @@ enum class overflow : std::uint8_t {
   saturate_symmetric,  ///< signed: clamp to [-max, max], so min itself becomes -max (AC_SAT_SYM)
 };
 
-/// Every overflow mode, in declaration order.
-inline constexpr std::array<overflow, 4> all_overflows = {
-    overflow::wrap, overflow::saturate, overflow::saturate_to_zero, overflow::saturate_symmetric};
+/// The modes' names (name(), parse_overflow()), in declaration order.
+template <>
+struct detail::enum_names<overflow> {
+  static constexpr std::array<std::string_view, 4> names = {"wrap", "saturate", "saturate_to_zero",
+                                                            "saturate_symmetric"};
+};
 
-/// The mode's name as spelled in the enum, e.g. "saturate".
-constexpr std::string_view name(overflow mode) noexcept {
-  switch (mode) {
-    case overflow::wrap:
-      return "wrap";
-    case overflow::saturate:
-      return "saturate";
-    case overflow::saturate_to_zero:
-      return "saturate_to_zero";
-    case overflow::saturate_symmetric:
-      return "saturate_symmetric";
-  }
-  return "?";
-}
+/// Every overflow mode, in declaration order.
+inline constexpr auto all_overflows = all_values_of<overflow>;
 
 /// Inverse of name(overflow); nullopt for an unknown name.
 constexpr std::optional<overflow> parse_overflow(std::string_view text) noexcept {
-  for (const overflow o : all_overflows) {
-    if (name(o) == text) return o;
-  }
-  return std::nullopt;
+  return parse_enum<overflow>(text);
 }
 
 namespace detail {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string_view>
 
+#include "magfx/fixed/enum_names.hpp"
 #include "magfx/fixed/int128.hpp"
 
 namespace magfx::fixed {
@@ -23,41 +24,20 @@ enum class rounding : std::uint8_t {
   half_to_odd,          ///< nearest, ties to odd (AC_RND_CONV_ODD)
 };
 
-/// Every rounding mode, in declaration order (for sweeps and parsing).
-inline constexpr std::array<rounding, 8> all_roundings = {
-    rounding::trunc_to_neg_inf, rounding::trunc_to_zero,       rounding::half_to_pos_inf,
-    rounding::half_to_zero,     rounding::half_away_from_zero, rounding::half_to_neg_inf,
-    rounding::half_to_even,     rounding::half_to_odd};
+/// The modes' names (name(), parse_rounding()), in declaration order.
+template <>
+struct detail::enum_names<rounding> {
+  static constexpr std::array<std::string_view, 8> names = {
+      "trunc_to_neg_inf",    "trunc_to_zero",   "half_to_pos_inf", "half_to_zero",
+      "half_away_from_zero", "half_to_neg_inf", "half_to_even",    "half_to_odd"};
+};
 
-/// The mode's name as spelled in the enum, e.g. "half_to_even".
-constexpr std::string_view name(rounding mode) noexcept {
-  switch (mode) {
-    case rounding::trunc_to_neg_inf:
-      return "trunc_to_neg_inf";
-    case rounding::trunc_to_zero:
-      return "trunc_to_zero";
-    case rounding::half_to_pos_inf:
-      return "half_to_pos_inf";
-    case rounding::half_to_zero:
-      return "half_to_zero";
-    case rounding::half_away_from_zero:
-      return "half_away_from_zero";
-    case rounding::half_to_neg_inf:
-      return "half_to_neg_inf";
-    case rounding::half_to_even:
-      return "half_to_even";
-    case rounding::half_to_odd:
-      return "half_to_odd";
-  }
-  return "?";
-}
+/// Every rounding mode, in declaration order (for sweeps and parsing).
+inline constexpr auto all_roundings = all_values_of<rounding>;
 
 /// Inverse of name(rounding); nullopt for an unknown name.
 constexpr std::optional<rounding> parse_rounding(std::string_view text) noexcept {
-  for (const rounding r : all_roundings) {
-    if (name(r) == text) return r;
-  }
-  return std::nullopt;
+  return parse_enum<rounding>(text);
 }
 
 namespace detail {

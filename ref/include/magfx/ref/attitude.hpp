@@ -1,5 +1,6 @@
-// Attitude of the vehicle: pitch and roll (radians) in the project's Z-X-Y convention, rotation
-// matrices, conversion from aerospace Z-Y-X angles, and pitch/roll from an accelerometer vector.
+// attitude_angles of the vehicle: pitch and roll (radians) in the project's Z-X-Y convention,
+// rotation matrices, conversion from aerospace Z-Y-X angles, and pitch/roll from an accelerometer
+// vector.
 //
 //   attitude_angles a = attitude_from_accel(vec3(0.0, 0.5, -0.8));  // specific force, any unit
 //   mat3 r = body_to_level(a, heading_rad);                   // R = Rz(psi) Rx(roll) Ry(pitch)

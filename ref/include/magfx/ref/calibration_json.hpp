@@ -1,4 +1,4 @@
-// Calibration files (JSON, Boost.JSON).
+// sensor_calibration files (JSON, Boost.JSON).
 //
 // {"method": "ellipsoid-lm", "offset": [x, y, z], "matrix": [[..],[..],[..]] (row major),
 //  "field_radius": R, "residual_spread_pct": .., "fit_error_pct": .., "coverage": ..,
