@@ -152,7 +152,7 @@ spec_cost cost_of(const pipeline_spec& s) {
   spec_cost c;
   const int centred = std::max(s.mag_bits + s.offset.frac, s.offset.width) + 1;
   const int mac_sum = s.matrix.width + centred + 2;
-  // sensor_calibration: 3 offset subtractions, 9 multipliers, 6 adders, the three outputs.
+  // Calibration: 3 offset subtractions, 9 multipliers, 6 adders, the three outputs.
   c.area +=
       3.0 * centred + 9.0 * s.matrix.width * centred + 6.0 * mac_sum + 3.0 * s.calibrated.width;
   c.bits += 3.0 * s.offset.width + 9.0 * s.matrix.width + 3.0 * centred + 3.0 * s.calibrated.width;

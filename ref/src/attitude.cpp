@@ -1,4 +1,4 @@
-// attitude_angles conversions: rotation matrices, Z-Y-X to Z-X-Y, pitch/roll from gravity.
+// Attitude conversions: rotation matrices, Z-Y-X to Z-X-Y, pitch/roll from gravity.
 #include "magfx/ref/attitude.hpp"
 
 #include <Eigen/LU>

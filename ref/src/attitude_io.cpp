@@ -1,4 +1,4 @@
-// attitude_angles file reader (pitch roll in degrees per line).
+// Attitude file reader (pitch roll in degrees per line).
 #include "magfx/ref/attitude_io.hpp"
 
 #include <charconv>

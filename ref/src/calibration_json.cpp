@@ -1,4 +1,4 @@
-// sensor_calibration JSON files: writing (hand-formatted, round-trip exact numbers) and validated
+// Calibration JSON files: writing (hand-formatted, round-trip exact numbers) and validated
 // reading.
 #include "magfx/ref/calibration_json.hpp"
 

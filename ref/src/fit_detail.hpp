@@ -31,7 +31,7 @@ Frame check_and_frame(const std::vector<vec3>& raw, fit_method method, const fit
 /// Every sample in the frame.
 std::vector<vec3> to_unit(const std::vector<vec3>& raw, const Frame& frame);
 
-/// sensor_calibration (det(matrix) = 1, raw units) from a unit-sphere map |w (u - o)| = 1 in the
+/// Calibration (det(matrix) = 1, raw units) from a unit-sphere map |w (u - o)| = 1 in the
 /// frame. Throws fit_error(not_positive_definite) if det(w) <= 0.
 sensor_calibration from_unit_frame(const vec3& o, const mat3& w, const Frame& frame);
 

@@ -1,4 +1,4 @@
-// sensor_calibration JSON: exact round trip, and validation errors that name the key.
+// Calibration JSON: exact round trip, and validation errors that name the key.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// sensor_calibration fits against H2's simulator: recovery of offset and matrix, six-parameter
+// Calibration fits against H2's simulator: recovery of offset and matrix, six-parameter
 // limits.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// sensor_calibration, recording and error-bound inputs of `magfx vectors` (through magfx::ref and
+// Calibration, recording and error-bound inputs of `magfx vectors` (through magfx::ref and
 // magfx::analysis).
 #include "magfx/vectors/inputs_io.hpp"
 

@@ -182,7 +182,7 @@ class corners_scenario final : public listed_scenario {
           raw[n] = {levels[c % 3], levels[(c / 3) % 3], levels[c / 9]};
         rows.raw_row(add(), raw, att[0], att[1]);
       }
-    // attitude_angles codes at their extremes and boundaries with an ordinary field.
+    // Attitude codes at their extremes and boundaries with an ordinary field.
     const std::uint32_t one =
         s.attitude == attitude_source::angles ? std::uint32_t{1} << (32 - s.attitude_bits) : 1U;
     const std::uint32_t codes[7] = {0,          one, deg32(90), deg32(180), deg32(180) + one,
@@ -203,7 +203,7 @@ class replay_scenario final : public listed_scenario {
       : listed_scenario(b.inputs().size()) {
     const pipeline_rows rows(p);
     const pipeline_spec& s = p.spec;
-    // attitude_angles from the accelerometer like the pipeline's accelerometer stage
+    // Attitude from the accelerometer like the pipeline's accelerometer stage
     // (docs/pipeline.md): pitch = atan2(a_x, -a_z), roll = atan2(-a_y, |(a_x, a_z)|), 32-bit
     // angles.
     const int ab = rec.accel_bits;

@@ -182,7 +182,7 @@ std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec&
   const int dw = w.centred, cw = sp.matrix.width, pw = cw + dw, ow = sp.calibrated.width;
   const int sh = sp.matrix.frac + sp.offset.frac - sp.calibrated.frac;
   body b;
-  b.out << "// sensor_calibration matrix x centred field (eq. 7): exact products, exact sum, one "
+  b.out << "// Calibration matrix x centred field (eq. 7): exact products, exact sum, one "
            "rounding "
            "to "
         << sp.calibrated.name() << "; latency 2.\n"

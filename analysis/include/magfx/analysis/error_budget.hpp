@@ -82,7 +82,7 @@ class budget_model {
 /// output format `trig` over every angle of angle_bits, by enumeration (2 threads, cached).
 double sincos_max_error(const fixed::cordic_spec& c, const fixed::qformat& trig, int angle_bits);
 
-/// attitude_angles widths up to this use the enumerated tilt sin/cos error (tighter than the unit's
+/// Attitude widths up to this use the enumerated tilt sin/cos error (tighter than the unit's
 /// analytic bound, and still a worst case); wider ones use cordic_rotate::error_bound_lsb.
 inline constexpr int max_enumerated_angle_bits = 24;
 

@@ -1,4 +1,4 @@
-// attitude_angles of the vehicle: pitch and roll (radians) in the project's Z-X-Y convention,
+// Attitude of the vehicle: pitch and roll (radians) in the project's Z-X-Y convention,
 // rotation matrices, conversion from aerospace Z-Y-X angles, and pitch/roll from an accelerometer
 // vector.
 //

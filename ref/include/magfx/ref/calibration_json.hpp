@@ -1,4 +1,4 @@
-// sensor_calibration files (JSON, Boost.JSON).
+// Calibration files (JSON, Boost.JSON).
 //
 // {"method": "ellipsoid-lm", "offset": [x, y, z], "matrix": [[..],[..],[..]] (row major),
 //  "field_radius": R, "residual_spread_pct": .., "fit_error_pct": .., "coverage": ..,
