@@ -1,6 +1,25 @@
 # magfx::analysis: the analysis of the heading pipeline around fixed/ and ref/: spec JSON, quantisation of a
 # reference calibration, the cross-check of fixed against ref, and the error budget.
-file(GLOB analysis_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(analysis_sources
+  src/budget_plots.cpp
+  src/budget_report.cpp
+  src/cordic_report.cpp
+  src/cross_check.cpp
+  src/cross_check_envelope.cpp
+  src/cross_check_evaluate.cpp
+  src/cross_check_json.cpp
+  src/cross_check_merge.cpp
+  src/cross_check_recording.cpp
+  src/cross_check_table.cpp
+  src/error_budget.cpp
+  src/error_stats.cpp
+  src/heading_run.cpp
+  src/marked_section.cpp
+  src/quantise.cpp
+  src/search_report.cpp
+  src/spec_json.cpp
+  src/spec_search.cpp
+  src/text_file.cpp)
 magfx_add_library(analysis SOURCES ${analysis_sources}
                   DEPENDS magfx::fixed magfx::ref Boost::json)
 target_compile_definitions(magfx_analysis PRIVATE

@@ -9,8 +9,19 @@ magfx_set_warnings(magfx_cli)
 target_include_directories(magfx_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/magfx)
 target_link_libraries(magfx_cli PUBLIC Boost::program_options magfx::vectors)
 
-file(GLOB magfx_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/magfx/*.cpp)
-list(REMOVE_ITEM magfx_app_sources ${magfx_cli_sources})
+set(magfx_app_sources
+  magfx/budget_search.cpp
+  magfx/cmd_budget.cpp
+  magfx/cmd_calibrate.cpp
+  magfx/cmd_cordic.cpp
+  magfx/cmd_hdl.cpp
+  magfx/cmd_heading.cpp
+  magfx/cmd_replay.cpp
+  magfx/cmd_rtl.cpp
+  magfx/cmd_vectors.cpp
+  magfx/cmd_version.cpp
+  magfx/main.cpp
+  magfx/progress.cpp)
 add_executable(magfx ${magfx_app_sources})
 magfx_set_warnings(magfx)
 target_link_libraries(magfx PRIVATE magfx_cli magfx::ref magfx::fixed Boost::json)

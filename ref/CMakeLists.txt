@@ -1,3 +1,28 @@
 # magfx::ref: double-precision reference model of the heading pipeline (Eigen).
-file(GLOB ref_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(ref_sources
+  src/attitude.cpp
+  src/attitude_io.cpp
+  src/calibration.cpp
+  src/calibration_json.cpp
+  src/datasets.cpp
+  src/deviation.cpp
+  src/deviation_json.cpp
+  src/dual_sensor.cpp
+  src/fit.cpp
+  src/fit_ellipsoid.cpp
+  src/fit_error.cpp
+  src/fit_geometric.cpp
+  src/fit_quality.cpp
+  src/fit_six_parameter.cpp
+  src/heading.cpp
+  src/heading_pipeline.cpp
+  src/json_reader.cpp
+  src/json_text.cpp
+  src/recording.cpp
+  src/samples_io.cpp
+  src/simulator.cpp
+  src/tilt.cpp
+  src/wmm.cpp
+  src/wmm_date.cpp
+  src/wmm_model.cpp)
 magfx_add_library(ref SOURCES ${ref_sources} DEPENDS Eigen3::Eigen Boost::json)

@@ -8,7 +8,6 @@ packages=(
   clang-format clang-tidy               # scripts/lint.sh (style checks, run by .ci/run)
   libeigen3-dev                         # ref/: double-precision reference model
   libboost1.81-dev libboost-json1.81-dev libboost-program-options1.81-dev
-  libmpfr-dev libgmp-dev                # correctly rounded references (Boost.Multiprecision mpfr_float)
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # bench/magfx_bench
   libssl-dev                            # vectors/: SHA-256 of every vector file (OpenSSL EVP)

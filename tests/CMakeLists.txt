@@ -43,6 +43,8 @@ set(magfx_test_depends_fixed_golden_rounding_table magfx::analysis)
 # its tier (the file-name prefix) and its folder; realdata_ gives the label real-data. A folder
 # whose components are not built (optional components) is skipped.
 set(magfx_test_tiers unit exhaustive equivalence golden realdata hdl long)
+# Test files are found by name on purpose (unlike the libraries' listed sources): the name is the
+# registration, so a test file can never be left out of the suite.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 foreach(source ${test_sources})
   get_filename_component(stem ${source} NAME_WE)

@@ -2,7 +2,20 @@
 # generated from the bit-exact fixed/ pipeline and checked back by `magfx replay`.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of every file (libssl-dev)
 find_package(Threads REQUIRED)  # generate() computes the next chunk while writing this one
-file(GLOB vectors_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(vectors_sources
+  src/args.cpp
+  src/blocks.cpp
+  src/generate.cpp
+  src/hex_io.cpp
+  src/inputs_io.cpp
+  src/manifest.cpp
+  src/provenance.cpp
+  src/reading_synthesis.cpp
+  src/replay.cpp
+  src/rtl_timing.cpp
+  src/run.cpp
+  src/scenarios.cpp
+  src/sha256.cpp)
 set(vectors_depends magfx::fixed magfx::ref magfx::analysis Boost::json OpenSSL::Crypto Threads::Threads)
 if(TARGET magfx::rtl_model)
   list(APPEND vectors_depends magfx::rtl_model)

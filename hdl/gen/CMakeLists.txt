@@ -5,6 +5,11 @@ set(prims ${CMAKE_CURRENT_SOURCE_DIR}/../rtl/magfx_prims.v)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${prims})
 file(READ ${prims} MAGFX_PRIMS_TEXT)
 configure_file(prims_embed.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/prims_embed.cpp @ONLY)
-file(GLOB hdl_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(hdl_sources
+  src/blocks_pipelined.cpp
+  src/generator.cpp
+  src/serial.cpp
+  src/testbench.cpp
+  src/testbench_blocks.cpp)
 magfx_add_library(hdl SOURCES ${hdl_sources} ${CMAKE_CURRENT_BINARY_DIR}/prims_embed.cpp
                   DEPENDS magfx::fixed)
