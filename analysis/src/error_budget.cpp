@@ -103,16 +103,41 @@ budget_model::budget_model(const pipeline_spec& spec, const budget_conditions& c
   }
 }
 
+namespace {
+
+/// Collects the named terms of a bound when they are wanted: the names are built only then (the
+/// per-sample bound skips them).
+class term_sink {
+ public:
+  explicit term_sink(std::vector<budget_term>* out) : out_(out) {}
+  template <class Name>
+  double operator()(const char* stage, const char* sc, Name&& name, double v,
+                    const char* unit) const {
+    if (out_ != nullptr) out_->push_back({stage, sc, name(), v, unit});
+    return v;
+  }
+
+ private:
+  std::vector<budget_term>* out_;
+};
+
+}  // namespace
+
 stage_bounds budget_model::at(double h, double m, budget_scope scope,
                               std::vector<budget_term>* out) const {
-  // Names are built only when the terms are wanted (the per-sample bound skips them).
-  auto term = [&](const char* stage, const char* sc, auto&& name, double v, const char* unit) {
-    if (out != nullptr) out->push_back({stage, sc, name(), v, unit});
-    return v;
-  };
+  stage_bounds r;
+  r.calibrated_counts = calibrated_bound(m, scope, out);
+  r.level_counts = level_bound(r.calibrated_counts, m, scope, out);
+  r.magnetic_lsb = magnetic_bound(h, r.level_counts, out);
+  r.heading_lsb = heading_bound(r.magnetic_lsb, scope, out);
+  return r;
+}
+
+double budget_model::calibrated_bound(double m, budget_scope scope,
+                                      std::vector<budget_term>* out) const {
+  const term_sink term(out);
   const bool impl = scope != budget_scope::datapath;
   const bool e2e = scope == budget_scope::end_to_end;
-  stage_bounds r;
   // --- calibrated: M1 = round(MR (M - MR0)), one rounding per component (exact products) ---
   double comp = round_err(s_.calibrated);
   if (s_.matrix_accumulation.round_products)
@@ -147,7 +172,13 @@ stage_bounds budget_model::at(double h, double m, budget_scope scope,
         },
         c_.matrix_norm * c_.noise_sigmas * c_.noise_counts, "counts");
   }
-  r.calibrated_counts = cal;
+  return cal;
+}
+
+double budget_model::level_bound(double cal, double m, budget_scope scope,
+                                 std::vector<budget_term>* out) const {
+  const term_sink term(out);
+  const bool e2e = scope == budget_scope::end_to_end;
   // --- level: the calibrated error rotates (norm kept); tilt adds its own ---
   double lev = cal;
   if (s_.tilt == fixed::tilt_form::eq5_sincos) {
@@ -194,7 +225,11 @@ stage_bounds budget_model::at(double h, double m, budget_scope scope,
         [&] { return std::string("attitude quantisation (1/2 LSB of pitch and roll) x |M1|"); },
         2.0 * da * m, "counts");
   }
-  r.level_counts = lev;
+  return lev;
+}
+
+double budget_model::magnetic_bound(double h, double lev, std::vector<budget_term>* out) const {
+  const term_sink term(out);
   // --- magnetic heading: the level error turns the vector by at most asin(e / H) ---
   const double turn = std::asin(std::min(1.0, lev / h)) / lsb_rad_;
   double ck = term(
@@ -207,12 +242,15 @@ stage_bounds budget_model::at(double h, double m, budget_scope scope,
       fixed::cordic_atan2_error_bound_lsb(s_.heading_bits, hc.iterations, hc.guard_bits,
                                           hc.angle_guard_bits, s_.heading_rounding, mag),
       "LSB");
-  r.magnetic_lsb = ck;
+  return ck;
+}
+
+double budget_model::heading_bound(double ck, budget_scope scope,
+                                   std::vector<budget_term>* out) const {
+  const term_sink term(out);
+  const bool impl = scope != budget_scope::datapath;
   // --- heading: CK error through Delta, Delta's own sin/cos, one rounding ---
-  if (!s_.deviation) {
-    r.heading_lsb = ck;
-    return r;
-  }
+  if (!s_.deviation) return ck;
   const auto& d = c_.deviation;
   const double slope = std::numbers::pi / 180.0 *
                        (std::abs(d.B) + std::abs(d.C) + 2.0 * std::abs(d.D) + 2.0 * std::abs(d.E));
@@ -238,8 +276,7 @@ stage_bounds budget_model::at(double h, double m, budget_scope scope,
         "heading", "coefficients",
         [&] { return std::string("A..E and declination " + s_.deviation_coef.name()); },
         (2.0 + 2.0 * std::sqrt(2.0)) * round_err(s_.deviation_coef), "LSB");
-  r.heading_lsb = hd;
-  return r;
+  return hd;
 }
 
 error_budget analyse(const pipeline_spec& spec, const budget_conditions& c) {

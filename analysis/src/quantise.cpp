@@ -56,9 +56,10 @@ fixed::pipeline_constants quantise(const fixed::pipeline_spec& spec, const refer
           c.offset[i], spec.offset, p + "offset[" + std::to_string(i) + "]", rep.offset_counts);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
-        k.sensor[s].matrix[static_cast<std::size_t>(3 * i + j)] = quantise_one(
-            c.matrix(i, j), spec.matrix,
-            p + "matrix[" + std::to_string(i) + "][" + std::to_string(j) + "]", rep.matrix_abs);
+        k.sensor[s].matrix[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(j)] =
+            quantise_one(c.matrix(i, j), spec.matrix,
+                         p + "matrix[" + std::to_string(i) + "][" + std::to_string(j) + "]",
+                         rep.matrix_abs);
   }
   if (spec.deviation) {
     const double unit = 1.0 / lsb_per_degree(spec.heading_bits);  // degrees per heading LSB
@@ -89,8 +90,9 @@ reference_constants dequantise(const fixed::pipeline_spec& spec,
       r.calibration[s].offset[i] =
           fixed::to_double(k.sensor[s].offset[static_cast<std::size_t>(i)], spec.offset);
       for (int j = 0; j < 3; ++j)
-        r.calibration[s].matrix(i, j) =
-            fixed::to_double(k.sensor[s].matrix[static_cast<std::size_t>(3 * i + j)], spec.matrix);
+        r.calibration[s].matrix(i, j) = fixed::to_double(
+            k.sensor[s].matrix[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(j)],
+            spec.matrix);
     }
   }
   if (spec.deviation) {

@@ -91,8 +91,9 @@ reading_synth::reading_synth(const fixed::pipeline_spec& spec,
     const auto& m = k_.sensor[n].matrix;
     const int drop = std::max(0, spec.matrix.frac - synth_frac);
     auto a = [&](int r, int c) {
-      return static_cast<i128>(fixed::shift_right(m[static_cast<std::size_t>(3 * r + c)], drop,
-                                                  fixed::rounding::half_to_even));
+      return static_cast<i128>(
+          fixed::shift_right(m[3 * static_cast<std::size_t>(r) + static_cast<std::size_t>(c)], drop,
+                             fixed::rounding::half_to_even));
     };
     auto& j = adj_[n];
     // adj(m)_rc = cofactor_cr.

@@ -39,7 +39,7 @@ generate_result run_vectors(const vectors_args& a, std::string* report) {
                   "magfx vectors: %s, scenario %s: records %llu..%llu of %llu -> %s (%zu files + "
                   "manifest.json)\n",
                   o.spec.name.c_str(), a.scenario.c_str(), static_cast<unsigned long long>(r.first),
-                  static_cast<unsigned long long>(r.first + r.count),
+                  static_cast<unsigned long long>(r.first) + r.count,
                   static_cast<unsigned long long>(r.total), a.out.c_str(), r.files.size());
     *report = buf;
     if (r.bound.known) {

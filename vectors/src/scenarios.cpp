@@ -375,7 +375,7 @@ class matvec_scenario final : public scenario {
         std::array<std::int64_t, 12> r{};
         std::copy(m.begin(), m.end(), r.begin());
         for (int i = 0; i < 3; ++i)
-          r[static_cast<std::size_t>(9 + i)] = (sgn >> i) & 1 ? smin(vw_) : smax(vw_);
+          r[9 + static_cast<std::size_t>(i)] = (sgn >> i) & 1 ? smin(vw_) : smax(vw_);
         corners_.push_back(r);
       }
     corners_.push_back({});  // zero matrix, zero vector

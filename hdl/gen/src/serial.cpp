@@ -366,7 +366,7 @@ void emit_sequencer(body& b, const std::vector<word>& prog, int pcw) {
   for (int a = 0; a < np;) {
     int e = a;
     const std::string& act = prog[static_cast<std::size_t>(a)].action;
-    while (e + 1 < np && prog[static_cast<std::size_t>(e + 1)].action == act) ++e;
+    while (e + 1 < np && prog[static_cast<std::size_t>(e) + 1].action == act) ++e;
     b.out << "          ";
     for (int i = a; i <= e; ++i)
       b.out << (i > a ? ", " : "") << ulit(pcw, static_cast<std::uint64_t>(i));

@@ -211,7 +211,7 @@ inline cordic_sweep_result cordic_sweep_rows(
   const auto t0 = std::chrono::steady_clock::now();
   const int workers = checked_thread_count(threads);
   cordic_sweep_result total;
-  total.octaves.resize(static_cast<std::size_t>(atan2.config().input_bits + 1));
+  total.octaves.resize(static_cast<std::size_t>(atan2.config().input_bits) + 1);
   const detail::sweep_budget budget(atan2.config());
   std::vector<detail::sweep_part> parts(static_cast<std::size_t>(workers),
                                         detail::sweep_part(total.octaves.size(), row_length));

@@ -71,6 +71,12 @@ class budget_model {
   [[nodiscard]] const fixed::pipeline_spec& spec() const noexcept { return s_; }
 
  private:
+  // The stages of at(), in pipeline order: each takes the previous stage's bound.
+  double calibrated_bound(double m, budget_scope scope, std::vector<budget_term>* out) const;
+  double level_bound(double cal, double m, budget_scope scope, std::vector<budget_term>* out) const;
+  double magnetic_bound(double h, double lev, std::vector<budget_term>* out) const;
+  double heading_bound(double ck, budget_scope scope, std::vector<budget_term>* out) const;
+
   fixed::pipeline_spec s_;
   budget_conditions c_;
   double lsb_rad_ = 0, lsb_per_deg_ = 0;

@@ -35,7 +35,8 @@ struct wmm_model {
 
 /// Position of (n, m) in the coefficient arrays: n (n + 1) / 2 + m.
 constexpr std::size_t wmm_index(int n, int m) {
-  return static_cast<std::size_t>(n * (n + 1) / 2 + m);
+  const auto un = static_cast<std::size_t>(n);
+  return un * (un + 1) / 2 + static_cast<std::size_t>(m);
 }
 
 /// Parses and validates a model (all keys present, four arrays of (n_max + 1)(n_max + 2) / 2
