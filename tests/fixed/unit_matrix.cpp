@@ -104,7 +104,8 @@ TEST(Matrix, matvec_is_bit_exact_against_big_integer_reference_on_random_formats
     for (auto& v : x) v = random_entry(rng, c.b);
     mf::matvec(m.data(), x.data(), y.data(), rows, cols, c);
     for (int i = 0; i < rows; ++i) {
-      const std::vector<std::int64_t> row(m.begin() + i * cols, m.begin() + (i + 1) * cols);
+      const auto first = m.begin() + std::ptrdiff_t{i} * cols;
+      const std::vector<std::int64_t> row(first, first + cols);
       const std::int64_t want = ref_dot(row, x, c);
       ASSERT_EQ(y[static_cast<std::size_t>(i)], want)
           << "trial " << trial << " row " << i << " a " << c.a.name() << " b " << c.b.name()
@@ -136,8 +137,10 @@ TEST(Matrix, matmul_is_bit_exact_against_big_integer_reference) {
         std::vector<std::int64_t> row;
         std::vector<std::int64_t> col;
         for (int t = 0; t < k; ++t) {
-          row.push_back(a[static_cast<std::size_t>(i * k + t)]);
-          col.push_back(b[static_cast<std::size_t>(t * m + j)]);
+          row.push_back(a[static_cast<std::size_t>(i) * static_cast<std::size_t>(k) +
+                          static_cast<std::size_t>(t)]);
+          col.push_back(b[static_cast<std::size_t>(t) * static_cast<std::size_t>(m) +
+                          static_cast<std::size_t>(j)]);
         }
         ASSERT_EQ(out[static_cast<std::size_t>(i * m + j)], ref_dot(row, col, c))
             << "trial " << trial << " (" << i << ", " << j << ")";

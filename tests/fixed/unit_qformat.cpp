@@ -40,6 +40,8 @@ big ref_quantize(double x, const qformat& f) {
     const big fl = (bn - r) / d;
     const big c = fl + 1;
     auto mag = [](const big& a) { return a < 0 ? big(-a) : a; };
+    // One branch per rule of the reference, even where two rules give the same value.
+    // NOLINTBEGIN(bugprone-branch-clone)
     if (r == 0) {
       v = fl;
     } else if (f.round == rounding::trunc_to_neg_inf) {
@@ -72,6 +74,7 @@ big ref_quantize(double x, const qformat& f) {
           break;
       }
     }
+    // NOLINTEND(bugprone-branch-clone)
   }
   const big span = big(1) << f.width;
   const big lo = f.is_signed ? big(-(span / 2)) : big(0);

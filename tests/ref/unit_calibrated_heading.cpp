@@ -60,7 +60,7 @@ TEST(CalibratedHeading, full_fit_heading_error_at_most_0_2_deg_rms) {
     const sensor_model sensor = random_sensor(spec, earth, seed + k);
     const double rms = heading_rms_deg(sensor, seed + k, fit_method::ellipsoid_lm);
     std::printf("seed %llu: calibrated heading error %.4f deg RMS\n",
-                static_cast<unsigned long long>(seed + k), rms);
+                static_cast<unsigned long long>(seed) + k, rms);
     EXPECT_LE(rms, 0.2);
   }
 }

@@ -63,7 +63,7 @@ TEST_P(FitSimulated, full_fit_recovers_offset_and_gram_matrix_within_noise_budge
     std::printf(
         "seed %llu %s: offset err %.3g R, gram err %.3g, radius err %.3g (tol %.3g), "
         "spread %.3f %%\n",
-        static_cast<unsigned long long>(seed + 10 * k), std::string(to_string(GetParam())).c_str(),
+        static_cast<unsigned long long>(seed) + 10 * k, std::string(to_string(GetParam())).c_str(),
         offset_err, gram_err, radius_err, tol, r.quality.residual_spread_pct);
     EXPECT_LT(offset_err, tol);
     EXPECT_LT(gram_err, 2 * tol);  // entries of MR^T MR carry two factors of MR's error

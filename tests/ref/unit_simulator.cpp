@@ -118,7 +118,8 @@ TEST(sensor_simulator, swing_has_eight_headings_45_degrees_apart) {
   const auto poses = swing_8({0.1, -0.2}, 3);
   ASSERT_EQ(poses.size(), 24u);
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    EXPECT_DOUBLE_EQ(poses[i].heading, deg2rad(45.0 * static_cast<double>(i / 3)));
+    const std::size_t heading_index = i / 3;  // three poses per heading
+    EXPECT_DOUBLE_EQ(poses[i].heading, deg2rad(45.0 * static_cast<double>(heading_index)));
     EXPECT_EQ(poses[i].attitude.pitch, 0.1);
     EXPECT_EQ(poses[i].attitude.roll, -0.2);
   }

@@ -93,7 +93,7 @@ TEST(Wmm, agrees_with_every_official_test_value_to_its_printed_rounding) {
     const double field[5] = {b.x_nt, b.y_nt, b.z_nt, b.horizontal_nt, b.total_nt};
     const char* names[5] = {"X", "Y", "Z", "H", "F"};
     for (int k = 0; k < 5; ++k) {
-      const std::string& printed = c[static_cast<std::size_t>(kX + k)];
+      const std::string& printed = c[static_cast<std::size_t>(kX) + static_cast<std::size_t>(k)];
       const double error = std::abs(field[k] - std::stod(printed));
       EXPECT_LE(error, printed_tolerance(printed, 0.1)) << names[k] << ": " << line;
       worst_nt = std::max(worst_nt, error);
