@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ clang           # build; clang++ for the cross-compiler determinism test
   clang-format clang-tidy               # scripts/lint.sh (style checks, run by .ci/run)
+  python3                               # lint.sh reads the compile database; snapshot-outputs.sh
   libeigen3-dev                         # ref/: double-precision reference model
   libboost1.81-dev libboost-json1.81-dev libboost-program-options1.81-dev
   libgtest-dev libgmock-dev             # tests
