@@ -2,6 +2,7 @@
 set(magfx_rtl_sources
   src/activity.cpp
   src/pipelined.cpp
+  src/pipelined_resources.cpp
   src/pipelined_structure.cpp
   src/random_check.cpp
   src/resources.cpp
