@@ -99,10 +99,10 @@ std::vector<budget_run> run_budgets(const budget_request& q) {
     e.budget = analyse(e.spec, conditions_for(env));
     e.sim = simulate(e.spec, env, q.simulation, q.progress);
     if (q.recordings) {
+      e.recordings.push_back(cross_check_recording(
+          e.spec, ref::load_sunsided(q.data_dir + "/sunsided-fullsphere"), env));
       e.recordings.push_back(
-          cross_check_recording(e.spec, load_sunsided(q.data_dir + "/sunsided-fullsphere"), env));
-      e.recordings.push_back(
-          cross_check_recording(e.spec, load_bazhin(q.data_dir + "/bazhin/mag_out.txt"), env));
+          cross_check_recording(e.spec, ref::load_bazhin(q.data_dir + "/bazhin/mag_out.txt"), env));
     }
     runs.push_back(std::move(e));
   }

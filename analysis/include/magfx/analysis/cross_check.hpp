@@ -112,11 +112,6 @@ cross_check_result run_cross_check(const fixed::pipeline_spec& spec, const envel
 /// Throws std::invalid_argument naming the mismatch.
 void merge(cross_check_result& into, const cross_check_result& part);
 
-// The shipped recordings' loaders live in ref/ (magfx/ref/datasets.hpp); these names stay for
-// callers that reach them through the analysis library.
-using ref::load_bazhin;
-using ref::load_sunsided;
-
 /// The calibration the cross-check of a recording uses: an ellipsoid fit (Levenberg-Marquardt) to
 /// its magnetometer samples.
 ref::sensor_calibration fit_recording(const ref::recording& rec);
