@@ -19,6 +19,7 @@ set(analysis_sources
   src/search_report.cpp
   src/spec_json.cpp
   src/spec_search.cpp
+  src/swing_report.cpp
   src/text_file.cpp)
 magfx_add_library(analysis SOURCES ${analysis_sources}
                   DEPENDS magfx::fixed magfx::ref Boost::json)

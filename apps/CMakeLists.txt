@@ -3,11 +3,14 @@
 # magfx_cli, so that the golden vector tests parse the recorded command lines exactly as the
 # command does; Boost.Program_options stays out of the magfx:: libraries.
 set(magfx_cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/magfx/options.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/magfx/site_options.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/magfx/vectors_options.cpp)
 add_library(magfx_cli OBJECT ${magfx_cli_sources})
 magfx_set_warnings(magfx_cli)
 target_include_directories(magfx_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/magfx)
 target_link_libraries(magfx_cli PUBLIC Boost::program_options magfx::vectors)
+# --site/--date read the shipped World Magnetic Model (site_options.cpp).
+target_compile_definitions(magfx_cli PRIVATE MAGFX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 set(magfx_app_sources
   magfx/budget_search.cpp
@@ -18,8 +21,10 @@ set(magfx_app_sources
   magfx/cmd_heading.cpp
   magfx/cmd_replay.cpp
   magfx/cmd_rtl.cpp
+  magfx/cmd_swing.cpp
   magfx/cmd_vectors.cpp
   magfx/cmd_version.cpp
+  magfx/cmd_wmm.cpp
   magfx/main.cpp
   magfx/progress.cpp)
 add_executable(magfx ${magfx_app_sources})

@@ -21,8 +21,10 @@ set(ref_sources
   src/recording.cpp
   src/samples_io.cpp
   src/simulator.cpp
+  src/swing_io.cpp
   src/tilt.cpp
   src/wmm.cpp
   src/wmm_date.cpp
-  src/wmm_model.cpp)
+  src/wmm_model.cpp
+  src/wmm_site.cpp)
 magfx_add_library(ref SOURCES ${ref_sources} DEPENDS Eigen3::Eigen Boost::json)

@@ -79,3 +79,11 @@ foreach(dir fixed hdl vectors)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The command-line tests run the magfx command itself (tests/analysis/unit_cli_*.cpp).
+foreach(cli_test analysis_unit_cli_swing)
+  if(TARGET ${cli_test} AND TARGET magfx)
+    target_compile_definitions(${cli_test} PRIVATE MAGFX_CLI="$<TARGET_FILE:magfx>")
+    add_dependencies(${cli_test} magfx)
+  endif()
+endforeach()

@@ -2,12 +2,12 @@
 #include "magfx/analysis/budget_plots.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "gnuplot.hpp"
 #include "magfx/analysis/text_file.hpp"
 
 namespace magfx::analysis {
@@ -85,8 +85,7 @@ std::vector<std::string> write_budget_plots(const std::string& dir, const budget
   write_word_length_data(stem + "-vs-wordlength.dat",
                          word_length_sweep(e.spec, default_envelope(e.spec), base));
   write_text_file(stem + ".gp", gnuplot_script(stem, e.spec.name));
-  const std::string cmd = "gnuplot '" + stem + ".gp'";
-  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("gnuplot failed on " + stem + ".gp");
+  run_gnuplot(stem + ".gp");
   return {stem + "-vs-heading.png", stem + "-vs-wordlength.png"};
 }
 

@@ -9,13 +9,20 @@
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/ref/calibration_json.hpp"
 #include "magfx/ref/deviation_json.hpp"
-#include "options.hpp"
+#include "site_options.hpp"
 
 namespace magfx::app {
 
+namespace {
+/// " (WMM at SITE on DATE)" when --site gave the declination.
+std::string site_note(const command_options& o) {
+  if (!o.has("site")) return "";
+  return " (WMM at " + o.get<std::string>("site") + " on " + o.get<std::string>("date") + ")";
+}
+}  // namespace
+
 int cmd_heading(int argc, char** argv) {
   std::string calib, in, attitude, accel, out, deviation, spec_name;
-  double declination = 0.0;
   command_options o(
       "magfx heading: heading per sample through the reference pipeline\n"
       "  raw -> calibration (eq. 7) -> tilt (eq. 5) -> heading (eq. 6) -> deviation (eq. 4) + "
@@ -27,8 +34,8 @@ int cmd_heading(int argc, char** argv) {
       "attitude", po::value(&attitude), "pitch roll in degrees per line, one per sample")(
       "accel", po::value(&accel), "accelerometer x y z per line (specific force, level = 0 0 -g)");
   o.out(&out, "output file, one line per sample");
-  o.add()("declination", po::value(&declination)->default_value(0.0),
-          "magnetic declination in degrees, east positive")(
+  o.add()("declination", po::value<double>(),
+          "magnetic declination in degrees, east positive (default 0)")(
       "deviation", po::value(&deviation), "deviation JSON with keys A..E in degrees (eq. 4)")(
       "stages", "also write every stage: magnetic and compass heading, pitch, roll, M1, M2");
   o.spec(&spec_name,
@@ -36,7 +43,9 @@ int cmd_heading(int argc, char** argv) {
          "reference: samples must be integer counts; attitude in degrees is rounded to the spec's "
          "binary angles; output adds the raw heading",
          false);
+  add_site_options(o, "whose WMM declination replaces --declination");
   if (!o.parse(argc, argv)) return 0;
+  const double declination = declination_of(o).value_or(0.0);
   const analysis::heading_samples s = analysis::read_heading_samples(in, attitude, accel);
   ref::pipeline_config cfg;
   cfg.calibration = ref::read_calibration_json(calib);
@@ -55,7 +64,8 @@ int cmd_heading(int argc, char** argv) {
   } else {
     os << "# magfx heading --calib " << calib << " --in " << in
        << (s.attitude.empty() ? " --accel " : " --attitude ") << s.tilt_file << " --declination "
-       << declination << (deviation.empty() ? "" : " --deviation " + deviation) << "\n";
+       << declination << site_note(o) << (deviation.empty() ? "" : " --deviation " + deviation)
+       << "\n";
     analysis::write_reference_headings(cfg, s, stages, os);
   }
   if (!os) throw std::runtime_error(out + ": write failed");

@@ -16,6 +16,8 @@ int cmd_budget(int argc, char** argv);
 int cmd_rtl(int argc, char** argv);
 int cmd_vectors(int argc, char** argv);
 int cmd_replay(int argc, char** argv);
+int cmd_swing(int argc, char** argv);
+int cmd_wmm(int argc, char** argv);
 
 std::span<const command> all_commands() {
   static constexpr command table[] = {
@@ -28,6 +30,8 @@ std::span<const command> all_commands() {
       {"rtl", "cycle-accurate rtl-model: latency, resources, activity, VCD", cmd_rtl},
       {"vectors", "golden test vectors ($readmemh + manifest) for RTL testbenches", cmd_vectors},
       {"replay", "check a vector folder (hashes, models) and RTL results", cmd_replay},
+      {"swing", "fit the deviation (eq. 4) to a compass swing, residual table", cmd_swing},
+      {"wmm", "World Magnetic Model field, declination and compass zone at a site", cmd_wmm},
   };
   return table;
 }

@@ -4,7 +4,7 @@
 #include <charconv>
 #include <stdexcept>
 
-#include "options.hpp"
+#include "site_options.hpp"
 
 namespace magfx::app {
 
@@ -23,7 +23,6 @@ std::uint64_t whole_number(const std::string& option, const std::string& text) {
 std::optional<vectors::vectors_args> parse_vectors_args(const std::vector<std::string>& args) {
   vectors::vectors_args a;
   std::string count;
-  double declination = 0.0;
   command_options opts(
       "magfx vectors: golden test vectors for RTL testbenches ($readmemh hex + manifest.json)\n"
       "Scenarios: random, sweep, corners, replay, cordic-atan2, cordic-sincos, matvec, exhaustive\n"
@@ -39,18 +38,19 @@ std::optional<vectors::vectors_args> parse_vectors_args(const std::vector<std::s
              "exhaustive: input width of the atan2 unit (2..12)")(
       "calib", po::value(&a.calib), "calibration JSON (magfx calibrate); default: docs/vectors.md")(
       "deviation", po::value(&a.deviation), "deviation JSON, A..E in degrees (with --calib)")(
-      "declination", po::value(&declination), "declination, degrees east (with --calib)")(
+      "declination", po::value<double>(), "declination, degrees east (with --calib)")(
       "in", po::value(&a.in),
       "replay: magnetometer counts x y z per line (default: the shipped "
       "sunsided full-sphere recording)")(
       "accel", po::value(&a.accel), "replay: accelerometer counts x y z per line, one per sample")(
       "no-rtl", "do not write the rtl-model cycle files");
+  add_site_options(opts, "whose WMM declination replaces --declination (with --calib)");
   std::vector<std::string> argv{"vectors"};
   argv.insert(argv.end(), args.begin(), args.end());
   if (!opts.parse(argv)) return std::nullopt;
   a.scenario = cli_value("scenario", a.scenario);
   a.no_rtl = opts.has("no-rtl");
-  if (opts.has("declination")) a.declination = declination;
+  if (const auto d = declination_of(opts)) a.declination = *d;
   if (!count.empty()) a.count = whole_number("count", count);
   const shard s = opts.get_shard();
   a.shard_index = s.index;

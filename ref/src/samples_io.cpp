@@ -159,7 +159,52 @@ std::ifstream open(const std::string& path) {
   return in;
 }
 
+/// The header of a column table: every field a name, lower-cased.
+std::vector<std::string> table_header(const std::vector<std::string>& fields,
+                                      const std::string& where) {
+  if (!is_header(fields))
+    throw std::runtime_error(where + ": expected a header naming the columns, found data");
+  std::vector<std::string> names;
+  for (const std::string& f : fields) names.push_back(lower(f));
+  return names;
+}
+
 }  // namespace
+
+std::size_t column_table::find(const std::string& column) const {
+  return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), column) -
+                                  columns.begin());
+}
+
+column_table parse_column_table(std::istream& in, const std::string& name) {
+  column_table t;
+  t.name = name;
+  std::vector<std::size_t> all;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    const std::string where = name + ":" + std::to_string(number);
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    const std::vector<std::string> fields = split(line);
+    if (fields.empty()) continue;
+    if (t.columns.empty()) {
+      t.columns = table_header(fields, where);
+      for (std::size_t k = 0; k < fields.size(); ++k) all.push_back(k);
+      continue;
+    }
+    t.rows.push_back(data_values(fields, all, t.columns.size(), where));
+    t.lines.push_back(number);
+  }
+  if (in.bad()) throw std::runtime_error(name + ": read error");
+  if (t.rows.empty())
+    throw std::runtime_error(
+        name + (t.columns.empty() ? ": no samples (empty file)" : ": no samples (header only)"));
+  return t;
+}
+
+column_table read_column_table(const std::string& path) {
+  std::ifstream in = open(path);
+  return parse_column_table(in, path);
+}
 
 std::vector<vec3> parse_samples(std::istream& in, const std::string& name) {
   std::vector<vec3> out;

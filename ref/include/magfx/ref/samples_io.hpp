@@ -35,4 +35,19 @@ struct stamped_sample {
 std::vector<stamped_sample> read_stamped_samples(const std::string& path);
 std::vector<stamped_sample> parse_stamped_samples(std::istream& in, const std::string& name);
 
+/// A file of named numeric columns (the swing recordings of magfx/ref/swing_io.hpp): a header of
+/// names is required, then every data line has one finite number per header field, under the
+/// same splitting, comment and message rules as read_samples.
+struct column_table {
+  std::string name;                       ///< the path (or stream name), for messages
+  std::vector<std::string> columns;       ///< header names, lower-cased
+  std::vector<std::vector<double>> rows;  ///< one value per column
+  std::vector<std::size_t> lines;         ///< the 1-based file line of each row
+  /// Index of a column named `column` (lower case), or columns.size() when absent.
+  [[nodiscard]] std::size_t find(const std::string& column) const;
+  [[nodiscard]] bool has(const std::string& column) const { return find(column) < columns.size(); }
+};
+column_table read_column_table(const std::string& path);
+column_table parse_column_table(std::istream& in, const std::string& name);
+
 }  // namespace magfx::ref

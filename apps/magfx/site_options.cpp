@@ -1,0 +1,34 @@
+// --site and --date (site_options.hpp).
+#include "site_options.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace magfx::app {
+
+void add_site_options(command_options& o, const std::string& what) {
+  o.add()("site", po::value<std::string>(),
+          ("LAT,LON[,ALT_KM]: geodetic site (degrees, km; with --date) " + what).c_str())(
+      "date", po::value<std::string>(), "YYYY-MM-DD: date of the World Magnetic Model field");
+}
+
+std::optional<ref::site_field> site_field_of(const command_options& o) {
+  if (!o.has("site") && !o.has("date")) return std::nullopt;
+  if (!o.has("site") || !o.has("date"))
+    throw std::invalid_argument(std::string(o.has("site") ? "--site needs --date YYYY-MM-DD"
+                                                          : "--date needs --site LAT,LON"));
+  return ref::field_at(MAGFX_DATA_DIR "/wmm", ref::parse_site(o.get<std::string>("site")),
+                       ref::parse_date(o.get<std::string>("date")));
+}
+
+std::optional<double> declination_of(const command_options& o) {
+  const bool typed = o.has("declination");
+  if (typed && (o.has("site") || o.has("date")))
+    throw std::invalid_argument(
+        "--declination and --site/--date both give the declination: use one");
+  if (typed) return o.get<double>("declination");
+  if (const auto f = site_field_of(o)) return f->field.declination_deg;
+  return std::nullopt;
+}
+
+}  // namespace magfx::app
