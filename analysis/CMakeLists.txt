@@ -16,6 +16,7 @@ set(analysis_sources
   src/heading_run.cpp
   src/marked_section.cpp
   src/quantise.cpp
+  src/region_field.cpp
   src/search_report.cpp
   src/spec_json.cpp
   src/spec_search.cpp

@@ -90,12 +90,17 @@ cross_check_result simulate(const fixed::pipeline_spec& spec, const envelope& en
   return r;
 }
 
+envelope envelope_for(const fixed::pipeline_spec& spec,
+                      const std::optional<region_conditions>& region) {
+  return region ? region_envelope(spec, *region) : default_envelope(spec);
+}
+
 std::vector<budget_run> run_budgets(const budget_request& q) {
   std::vector<budget_run> runs;
   for (const std::string& name : q.specs) {
     budget_run e;
     e.spec = load_spec(name);
-    const envelope env = default_envelope(e.spec);
+    const envelope env = envelope_for(e.spec, q.region);
     e.budget = analyse(e.spec, conditions_for(env));
     e.sim = simulate(e.spec, env, q.simulation, q.progress);
     if (q.recordings) {

@@ -18,7 +18,8 @@ search_options options_of(const search_request& q) {
   so.margin = q.margin;
   fixed::pipeline_spec probe;
   probe.mag_bits = so.mag_bits;
-  so.env = default_envelope(probe);
+  probe.name = q.name;
+  so.env = envelope_for(probe, q.region);
   if (q.h_min_counts) {
     so.h_min_counts = *q.h_min_counts;
     so.env.min_field_counts =

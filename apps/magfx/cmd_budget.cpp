@@ -13,6 +13,7 @@
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/analysis/text_file.hpp"
 #include "progress.hpp"
+#include "site_options.hpp"
 
 namespace mp = magfx::analysis;
 
@@ -41,7 +42,11 @@ int cmd_budget(int argc, char** argv) {
       "update-readme", po::value(&readme),
       "with --readme-table: replace the table between the markers in this file");
   add_search_options(o, sq, cost);
+  add_site_options(o, "whose WMM field the budget holds for");
+  add_region_options(o);
   if (!o.parse(argc, argv)) return 0;
+  q.region = sq.region = region_conditions_of(o);
+  if (q.region) std::cout << mp::region_text(*q.region);
   const shard s = o.get_shard();
   q.simulation.shard_index = s.index;
   q.simulation.shard_count = s.count;

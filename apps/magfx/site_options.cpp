@@ -1,8 +1,10 @@
 // --site and --date (site_options.hpp).
 #include "site_options.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace magfx::app {
 
@@ -29,6 +31,35 @@ std::optional<double> declination_of(const command_options& o) {
   if (typed) return o.get<double>("declination");
   if (const auto f = site_field_of(o)) return f->field.declination_deg;
   return std::nullopt;
+}
+
+void add_region_options(command_options& o) {
+  o.add()("region", po::value<std::string>(),
+          "LAT0,LAT1,LON0,LON1: budget for the WMM field over this region (degrees; grid in "
+          "docs/wmm.md; --date optional)")(
+      "counts-per-ut", po::value<double>()->default_value(analysis::kDefaultCountsPerMicrotesla),
+      "with --site or --region: magnetometer counts per microtesla (default: HMC5883L, 1090 "
+      "counts per gauss)");
+}
+
+std::optional<analysis::region_conditions> region_conditions_of(const command_options& o) {
+  if (!o.has("region") && !o.has("site")) return std::nullopt;
+  if (o.has("region") && o.has("site"))
+    throw std::invalid_argument("--site and --region both give the field: use one");
+  const std::vector<ref::wmm_model> models = ref::load_wmm_models(MAGFX_DATA_DIR "/wmm");
+  analysis::region_conditions rc;
+  rc.counts_per_ut = o.get<double>("counts-per-ut");
+  if (o.has("site")) {
+    const auto f = site_field_of(o);  // refuses a --site without --date
+    rc.field = analysis::sample_region(models, analysis::region_of(f->site), f->date);
+    return rc;
+  }
+  const int newest_epoch = static_cast<int>(std::floor(models.back().epoch));
+  const ref::calendar_date date = o.has("date") ? ref::parse_date(o.get<std::string>("date"))
+                                                : ref::calendar_date{newest_epoch, 1, 1};
+  rc.field =
+      analysis::sample_region(models, analysis::parse_region(o.get<std::string>("region")), date);
+  return rc;
 }
 
 }  // namespace magfx::app

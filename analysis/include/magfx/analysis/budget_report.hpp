@@ -10,11 +10,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "magfx/analysis/cross_check.hpp"
 #include "magfx/analysis/error_budget.hpp"
+#include "magfx/analysis/region_field.hpp"
 #include "magfx/fixed/pipeline_spec.hpp"
 
 namespace magfx::analysis {
@@ -39,7 +41,13 @@ struct budget_request {
   std::string data_dir = "data";
   cross_check_options simulation;
   progress_factory progress;  ///< may be empty
+  /// The field of a site or region (magfx budget --site/--region) in place of the fixed envelope.
+  std::optional<region_conditions> region;
 };
+
+/// The envelope a run uses: region_envelope(spec, *region), or default_envelope(spec).
+envelope envelope_for(const fixed::pipeline_spec& spec,
+                      const std::optional<region_conditions>& region);
 
 /// The simulated cross-check of `spec` over `env`, with progress under the spec's name.
 cross_check_result simulate(const fixed::pipeline_spec& spec, const envelope& env,

@@ -17,7 +17,8 @@ struct search_request {
   int mag_bits = 16, attitude_bits = 16;
   cost_model model = cost_model::area;
   double margin = 1.0;
-  std::optional<double> h_min_counts;  ///< weakest horizontal field; default 300 cos 75 counts
+  std::optional<double> h_min_counts;       ///< weakest horizontal field; default 300 cos 75 counts
+  std::optional<region_conditions> region;  ///< the envelope of a site or region (region_field.hpp)
   std::uint64_t confirm_samples = 200000;
   bool pareto = false;
   std::string name = "search";  ///< name of the chosen spec
