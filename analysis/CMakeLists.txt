@@ -14,6 +14,7 @@ set(analysis_sources
   src/error_budget.cpp
   src/error_stats.cpp
   src/heading_run.cpp
+  src/heeling_plot.cpp
   src/marked_section.cpp
   src/quantise.cpp
   src/region_field.cpp
@@ -21,7 +22,8 @@ set(analysis_sources
   src/spec_json.cpp
   src/spec_search.cpp
   src/swing_report.cpp
-  src/text_file.cpp)
+  src/text_file.cpp
+  src/world_map.cpp)
 magfx_add_library(analysis SOURCES ${analysis_sources}
                   DEPENDS magfx::fixed magfx::ref Boost::json)
 target_compile_definitions(magfx_analysis PRIVATE

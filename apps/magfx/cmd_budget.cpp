@@ -12,12 +12,28 @@
 #include "magfx/analysis/marked_section.hpp"
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/analysis/text_file.hpp"
+#include "magfx/analysis/world_map.hpp"
 #include "progress.hpp"
 #include "site_options.hpp"
 
 namespace mp = magfx::analysis;
 
 namespace magfx::app {
+
+namespace {
+/// --world-map DIR: the heat map of the first --spec (default-16) and where it keeps --limit-lsb.
+int run_world_map(const command_options& o) {
+  const auto spec =
+      mp::load_spec(o.has("spec") ? o.get<std::vector<std::string>>("spec").front() : "default-16");
+  const std::vector<ref::wmm_model> models = ref::load_wmm_models(MAGFX_DATA_DIR "/wmm");
+  const mp::world_map m =
+      mp::bound_map(spec, models, date_or_newest_epoch(o, models), o.get<double>("counts-per-ut"));
+  const double limit = o.get<double>("limit-lsb");
+  std::cout << mp::map_summary(m, limit);
+  std::cout << "wrote " << mp::write_world_map(o.get<std::string>("world-map"), m, limit) << "\n";
+  return 0;
+}
+}  // namespace
 
 int cmd_budget(int argc, char** argv) {
   mp::budget_request q;
@@ -45,6 +61,7 @@ int cmd_budget(int argc, char** argv) {
   add_site_options(o, "whose WMM field the budget holds for");
   add_region_options(o);
   if (!o.parse(argc, argv)) return 0;
+  if (o.has("world-map")) return run_world_map(o);
   q.region = sq.region = region_conditions_of(o);
   if (q.region) std::cout << mp::region_text(*q.region);
   const shard s = o.get_shard();

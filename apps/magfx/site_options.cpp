@@ -33,12 +33,23 @@ std::optional<double> declination_of(const command_options& o) {
   return std::nullopt;
 }
 
+ref::calendar_date date_or_newest_epoch(const command_options& o,
+                                        const std::vector<ref::wmm_model>& models) {
+  if (o.has("date")) return ref::parse_date(o.get<std::string>("date"));
+  return {static_cast<int>(std::floor(models.back().epoch)), 1, 1};
+}
+
 void add_region_options(command_options& o) {
   o.add()("region", po::value<std::string>(),
           "LAT0,LAT1,LON0,LON1: budget for the WMM field over this region (degrees; grid in "
           "docs/wmm.md; --date optional)")(
+      "world-map", po::value<std::string>(),
+      "write the world map of the spec's datapath bound (gnuplot heat map) to DIR (--date "
+      "optional)")("limit-lsb", po::value<double>()->default_value(2.0),
+                   "world map: mark and report where the bound stays within this many LSB")(
       "counts-per-ut", po::value<double>()->default_value(analysis::kDefaultCountsPerMicrotesla),
-      "with --site or --region: magnetometer counts per microtesla (default: HMC5883L, 1090 "
+      "with --site, --region or --world-map: magnetometer counts per microtesla (default: "
+      "HMC5883L, 1090 "
       "counts per gauss)");
 }
 
@@ -54,11 +65,8 @@ std::optional<analysis::region_conditions> region_conditions_of(const command_op
     rc.field = analysis::sample_region(models, analysis::region_of(f->site), f->date);
     return rc;
   }
-  const int newest_epoch = static_cast<int>(std::floor(models.back().epoch));
-  const ref::calendar_date date = o.has("date") ? ref::parse_date(o.get<std::string>("date"))
-                                                : ref::calendar_date{newest_epoch, 1, 1};
-  rc.field =
-      analysis::sample_region(models, analysis::parse_region(o.get<std::string>("region")), date);
+  rc.field = analysis::sample_region(models, analysis::parse_region(o.get<std::string>("region")),
+                                     date_or_newest_epoch(o, models));
   return rc;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "magfx/analysis/region_field.hpp"
 #include "magfx/ref/wmm_site.hpp"
@@ -21,6 +22,10 @@ std::optional<ref::site_field> site_field_of(const command_options& o);
 /// --declination (not given: nullopt), or the WMM's declination at --site on --date. Throws
 /// std::invalid_argument when both --declination and --site are given.
 std::optional<double> declination_of(const command_options& o);
+
+/// --date, or 1 January of the newest model's epoch (2025-01-01 for WMM-2025) without it.
+ref::calendar_date date_or_newest_epoch(const command_options& o,
+                                        const std::vector<ref::wmm_model>& models);
 
 /// Adds --region LAT0,LAT1,LON0,LON1 and --counts-per-ut (with add_site_options for --site and
 /// --date).
