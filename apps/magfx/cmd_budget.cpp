@@ -29,7 +29,10 @@ int run_world_map(const command_options& o) {
   const mp::world_map m =
       mp::bound_map(spec, models, date_or_newest_epoch(o, models), o.get<double>("counts-per-ut"));
   const double limit = o.get<double>("limit-lsb");
-  std::cout << mp::map_summary(m, limit);
+  const std::string summary = mp::map_summary(m, limit);
+  std::cout << summary;
+  if (o.has("update-readme"))
+    mp::update_marked_section(o.get<std::string>("update-readme"), "world-map-summary", summary);
   std::cout << "wrote " << mp::write_world_map(o.get<std::string>("world-map"), m, limit) << "\n";
   return 0;
 }
@@ -56,7 +59,8 @@ int cmd_budget(int argc, char** argv) {
       "merge shard JSON files instead of simulating")(
       "readme-table", "print the Markdown table of the shipped specs (all of them unless --spec)")(
       "update-readme", po::value(&readme),
-      "with --readme-table: replace the table between the markers in this file");
+      "with --readme-table: replace the table between the markers in this file; with "
+      "--world-map: the world-map-summary section");
   add_search_options(o, sq, cost);
   add_site_options(o, "whose WMM field the budget holds for");
   add_region_options(o);
