@@ -82,8 +82,7 @@ std::vector<std::string> write_budget_plots(const std::string& dir, const budget
   std::filesystem::create_directories(dir);
   const std::string stem = dir + "/" + e.spec.name;
   write_heading_data(stem + "-vs-heading.dat", e);
-  write_word_length_data(stem + "-vs-wordlength.dat",
-                         word_length_sweep(e.spec, default_envelope(e.spec), base));
+  write_word_length_data(stem + "-vs-wordlength.dat", word_length_sweep(e.spec, e.env, base));
   write_text_file(stem + ".gp", gnuplot_script(stem, e.spec.name));
   run_gnuplot(stem + ".gp");
   return {stem + "-vs-heading.png", stem + "-vs-wordlength.png"};

@@ -36,7 +36,8 @@ void merge_run(std::vector<budget_run>& runs, const json::value& rv, const std::
   auto it = std::find_if(runs.begin(), runs.end(),
                          [&](const budget_run& e) { return e.spec.name == spec.name; });
   if (it == runs.end()) {
-    runs.push_back({spec, analyse(spec, conditions_for(default_envelope(spec))), std::move(r), {}});
+    const envelope env = default_envelope(spec);
+    runs.push_back({spec, analyse(spec, conditions_for(env)), std::move(r), {}, env});
     return;
   }
   if (spec_to_json(it->spec) != spec_to_json(spec))
@@ -101,6 +102,7 @@ std::vector<budget_run> run_budgets(const budget_request& q) {
     budget_run e;
     e.spec = load_spec(name);
     const envelope env = envelope_for(e.spec, q.region);
+    e.env = env;
     e.budget = analyse(e.spec, conditions_for(env));
     e.sim = simulate(e.spec, env, q.simulation, q.progress);
     if (q.recordings) {

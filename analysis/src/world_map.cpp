@@ -18,11 +18,12 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 /// The largest |latitude| band around the equator whose every grid row keeps the bound.
 double band_deg(const world_map& m, double limit_lsb) {
+  const auto row = static_cast<std::size_t>(m.longitudes);
   auto row_ok = [&](int i) {
-    for (int j = 0; j < m.longitudes; ++j)
-      if (m.points[static_cast<std::size_t>(i * m.longitudes + j)].bound_lsb > limit_lsb)
-        return false;
-    return true;
+    const auto first =
+        m.points.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(i) * row);
+    return std::all_of(first, first + static_cast<std::ptrdiff_t>(row),
+                       [&](const world_map_point& p) { return p.bound_lsb <= limit_lsb; });
   };
   const int equator = m.latitudes / 2;
   int k = 0;

@@ -85,3 +85,32 @@ TEST(CliWmm, site_and_declination_are_mutually_exclusive) {
   EXPECT_EQ(v.status, 1);
   EXPECT_NE(v.output.find("--site needs --date"), std::string::npos) << v.output;
 }
+
+TEST(CliWmm, heading_with_site_and_date_adds_the_model_declination) {
+  const auto dir = test_support::scratch_dir("cli-heading-site");
+  {
+    std::ofstream(dir / "cal.json") << R"({"method": "ellipsoid-lm", "offset": [0, 0, 0],
+      "matrix": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "field_radius": 1})";
+    std::ofstream(dir / "mag.txt") << "1 0 0.5\n";  // level, pointing at magnetic north
+    std::ofstream(dir / "att.txt") << "0 0\n";
+  }
+  const auto w = run_magfx("wmm --site 60,-100 --date 2026-03-01 --json");
+  ASSERT_EQ(w.status, 0) << w.output;
+  const auto at = w.output.find("\"declination_deg\": ");
+  ASSERT_NE(at, std::string::npos) << w.output;
+  const double declination = std::stod(w.output.substr(at + 19));
+  ASSERT_GT(std::abs(declination), 1.0);  // a site where the declination is not negligible
+  const auto h =
+      run_magfx("heading --calib '" + (dir / "cal.json").string() + "' --in '" +
+                (dir / "mag.txt").string() + "' --attitude '" + (dir / "att.txt").string() +
+                "' --out '" + (dir / "out.txt").string() + "' --site 60,-100 --date 2026-03-01");
+  ASSERT_EQ(h.status, 0) << h.output;
+  std::ifstream in(dir / "out.txt");
+  std::string line;
+  std::getline(in, line);  // the command line
+  EXPECT_NE(line.find("(WMM at 60,-100 on 2026-03-01)"), std::string::npos) << line;
+  std::getline(in, line);  // the column names
+  double heading = NAN;
+  in >> heading;
+  EXPECT_NEAR(heading, std::fmod(declination + 360.0, 360.0), 1e-6);  // printed to 1e-6
+}

@@ -27,6 +27,7 @@ struct budget_run {
   error_budget budget;
   cross_check_result sim;
   std::vector<cross_check_result> recordings;
+  envelope env;  ///< what the simulation sampled (the plots' word-length sweep reuses it)
 };
 
 /// Progress of a simulated cross-check: called with a label (the spec's name), returns the
