@@ -24,10 +24,11 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.81 REQUIRED COMPONENTS json program_options)
 
 # Libraries, in dependency order: fixed needs nothing, ref needs Eigen,
-# rtl-model builds on fixed, vectors on all of them.
+# rtl-model builds on fixed, vectors on all of them; dpi (libmagfx_dpi.so) and python (the
+# module magfx) on vectors.
 add_subdirectory(fixed)
 add_subdirectory(ref)
-foreach(component analysis rtl-model vectors hdl)
+foreach(component analysis rtl-model vectors hdl dpi python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

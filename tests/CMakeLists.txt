@@ -29,6 +29,7 @@ set(magfx_test_depends_analysis magfx::analysis)
 set(magfx_test_depends_rtl_model magfx::rtl_model magfx::analysis)
 set(magfx_test_depends_vectors magfx::vectors)
 set(magfx_test_depends_hdl magfx::hdl magfx::rtl_model magfx::analysis)
+set(magfx_test_depends_dpi magfx::dpi magfx::vectors)  # the C API against the models
 set(magfx_test_depends_support "")  # tests of tests/support: GoogleTest only
 # Single test files that need more than their folder: <dir>_<stem> -> targets.
 set(magfx_test_depends_fixed_unit_heading_pipeline_batch magfx::analysis)  # shipped specs
@@ -74,7 +75,7 @@ foreach(source ${test_sources})
 endforeach()
 
 # Directories with extra test targets (compile-fail checks, HDL runs) add them here.
-foreach(dir fixed hdl vectors)
+foreach(dir fixed hdl vectors dpi python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
