@@ -13,7 +13,9 @@ packages=(
   libbenchmark-dev                      # bench/magfx_bench
   libssl-dev                            # vectors/: SHA-256 of every vector file (OpenSSL EVP)
   gnuplot-nox                           # magfx budget plots
-  iverilog verilator yosys              # hdl/: simulators and synthesis
+  iverilog verilator yosys              # hdl/: simulators and synthesis; dpi/: the scoreboard
+  pybind11-dev python3-dev python3-numpy  # python/: the Python module magfx
+  python3-pytest python3-matplotlib     # its pytest suite; the README's plotting example
 )
 
 missing=()
