@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 
@@ -14,6 +16,7 @@
 #include "magfx/fixed/cordic_rotate.hpp"
 #include "magfx/fixed/matrix.hpp"
 #include "magfx/vectors/blocks.hpp"
+#include "magfx/vectors/inputs_io.hpp"
 #include "magfx/vectors/reading_synthesis.hpp"
 #include "support/seed.hpp"
 
@@ -114,6 +117,42 @@ TEST(dpi_model, columns_and_constants_by_name) {
   EXPECT_EQ(v, k.deviation[4]);
   ASSERT_EQ(magfx_dpi_model_constant(m.h, "decl", &v), MAGFX_DPI_OK);
   EXPECT_EQ(v, k.declination);
+}
+
+TEST(dpi_model, constants_from_a_calibration_file_as_magfx_vectors_quantises_them) {
+  const std::string dir = ::testing::TempDir();
+  const std::string calib = dir + "/dpi_calib.json", dev = dir + "/dpi_deviation.json";
+  std::ofstream(calib) << R"({"method": "ellipsoid-lm", "offset": [120.5, -340.25, 77.0],
+    "matrix": [[1.02, 0.01, 0.0], [0.01, 0.98, -0.005], [0.0, -0.005, 1.0]],
+    "field_radius": 1200.0})";
+  std::ofstream(dev) << R"({"A": 0.5, "B": -1.25, "C": 0.75, "D": 0.1, "E": -0.2})";
+  handle m;
+  ASSERT_EQ(magfx_dpi_model_create("default-16", calib.c_str(), dev.c_str(), 2.5, &m.h),
+            MAGFX_DPI_OK)
+      << last_error();
+  const auto spec = analysis::load_spec("default-16");
+  const fixed::pipeline_constants k = vectors::constants_from_files(spec, calib, dev, 2.5);
+  long long v = 0;
+  ASSERT_EQ(magfx_dpi_model_constant(m.h, "off_y", &v), MAGFX_DPI_OK);
+  EXPECT_EQ(v, k.sensor[0].offset[1]);
+  ASSERT_EQ(magfx_dpi_model_constant(m.h, "mr5", &v), MAGFX_DPI_OK);
+  EXPECT_EQ(v, k.sensor[0].matrix[5]);
+  ASSERT_EQ(magfx_dpi_model_constant(m.h, "dev_b", &v), MAGFX_DPI_OK);
+  EXPECT_EQ(v, k.deviation[1]);
+  ASSERT_EQ(magfx_dpi_model_constant(m.h, "decl", &v), MAGFX_DPI_OK);
+  EXPECT_EQ(v, k.declination);
+  std::array<long long, MAGFX_DPI_MAX_COLUMNS> in{1000, -200, 300, 1234, 60000}, out{};
+  ASSERT_EQ(magfx_dpi_model_run(m.h, in.data(), out.data()), MAGFX_DPI_OK) << last_error();
+  const fixed::heading_pipeline pipe(spec, k);
+  fixed::pipeline_input pin;
+  pin.mag[0] = {1000, -200, 300};
+  pin.pitch = 1234;
+  pin.roll = 60000;
+  EXPECT_EQ(static_cast<std::uint64_t>(
+                out[static_cast<std::size_t>(magfx_dpi_model_output_index(m.h, "heading"))]),
+            pipe.run(pin).heading);
+  std::filesystem::remove(calib);
+  std::filesystem::remove(dev);
 }
 
 TEST(dpi_errors, come_back_as_status_and_message) {

@@ -55,3 +55,19 @@ def test_cross_check_stays_inside_the_budget():
     with pytest.raises(KeyError, match="bogus"):
         magfx.budget(spec, envelope={"bogus": 1})
     json.dumps(r)  # plain JSON types throughout
+
+
+def test_calibration_file_constants_equal_quantise_of_the_file(tmp_path):
+    calib = tmp_path / "calib.json"
+    calib.write_text(json.dumps({"method": "ellipsoid-lm", "offset": [120.5, -340.25, 77.0],
+                                 "matrix": [[1.02, 0.01, 0], [0.01, 0.98, -0.005], [0, -0.005, 1]],
+                                 "field_radius": 1200.0}))
+    spec = magfx.load_spec("default-16")
+    from_files = magfx.constants_from_files(spec, str(calib), "", 2.5)
+    cal = magfx.read_calibration(str(calib))
+    assert cal["matrix"][1][2] == -0.005 and cal["field_radius"] == 1200.0
+    k, _ = magfx.quantise(spec, cal, declination_deg=2.5)
+    assert list(k.offset) == list(from_files.offset) and list(k.matrix) == list(from_files.matrix)
+    assert k.declination == from_files.declination
+    with pytest.raises(RuntimeError, match="nonexistent"):
+        magfx.read_calibration(str(tmp_path / "nonexistent.json"))
