@@ -49,8 +49,9 @@ int create(void** out, A&&... args) {
   return MAGFX_DPI_OK;
 }
 
+/// Throws naming the argument if a pointer argument is null.
 template <class P>
-void check_out(P* p, const char* name) {
+void require_pointer(P* p, const char* name) {
   if (p == nullptr) throw std::invalid_argument(std::string(name) + " is null");
 }
 
@@ -146,7 +147,7 @@ int magfx_dpi_model_output_signed(void* model, int index) {
 
 int magfx_dpi_model_constant(void* model, const char* port, long long* value) {
   return guarded("magfx_dpi_model_constant", MAGFX_DPI_ERROR, [&] {
-    check_out(value, "value");
+    require_pointer(value, "value");
     *value = object<dpi::model>(model, "model").constant(text(port));
     return MAGFX_DPI_OK;
   });
@@ -155,8 +156,8 @@ int magfx_dpi_model_constant(void* model, const char* port, long long* value) {
 int magfx_dpi_model_run(void* model, const long long* in, long long* out) {
   static_assert(sizeof(long long) == sizeof(std::int64_t));
   return guarded("magfx_dpi_model_run", MAGFX_DPI_ERROR, [&] {
-    check_out(in, "in");
-    check_out(out, "out");
+    require_pointer(in, "in");
+    require_pointer(out, "out");
     const dpi::model& m = object<dpi::model>(model, "model");
     std::int64_t i64[MAGFX_DPI_MAX_COLUMNS] = {}, o64[MAGFX_DPI_MAX_COLUMNS] = {};
     const std::size_t ni = m.columns().inputs().size(), no = m.columns().outputs().size();
@@ -181,8 +182,8 @@ int magfx_dpi_atan2_create(int input_bits, int angle_bits, int iterations, int x
 
 int magfx_dpi_atan2(void* unit, long long y, long long x, long long* angle, long long* magnitude) {
   return guarded("magfx_dpi_atan2", MAGFX_DPI_ERROR, [&] {
-    check_out(angle, "angle");
-    check_out(magnitude, "magnitude");
+    require_pointer(angle, "angle");
+    require_pointer(magnitude, "magnitude");
     const fixed::cordic_atan2_result r =
         object<dpi::atan2_unit>(unit, "cordic atan2 unit").unit(y, x);
     *angle = static_cast<long long>(r.angle);
@@ -203,8 +204,8 @@ int magfx_dpi_rotate_create(int vector_bits, int angle_bits, int iterations, int
 
 int magfx_dpi_sincos(void* unit, long long angle, long long* cos_out, long long* sin_out) {
   return guarded("magfx_dpi_sincos", MAGFX_DPI_ERROR, [&] {
-    check_out(cos_out, "cos_out");
-    check_out(sin_out, "sin_out");
+    require_pointer(cos_out, "cos_out");
+    require_pointer(sin_out, "sin_out");
     const dpi::rotate_unit& u = object<dpi::rotate_unit>(unit, "cordic rotate unit");
     u.check_angle(angle);
     const fixed::cordic_vec2 v = u.unit.sincos(static_cast<std::uint64_t>(angle));
@@ -217,8 +218,8 @@ int magfx_dpi_sincos(void* unit, long long angle, long long* cos_out, long long*
 int magfx_dpi_rotate(void* unit, long long x, long long y, long long angle, long long* x_out,
                      long long* y_out) {
   return guarded("magfx_dpi_rotate", MAGFX_DPI_ERROR, [&] {
-    check_out(x_out, "x_out");
-    check_out(y_out, "y_out");
+    require_pointer(x_out, "x_out");
+    require_pointer(y_out, "y_out");
     const dpi::rotate_unit& u = object<dpi::rotate_unit>(unit, "cordic rotate unit");
     u.check_angle(angle);
     const fixed::cordic_vec2 v = u.unit.rotate(x, y, static_cast<std::uint64_t>(angle));
@@ -241,9 +242,9 @@ int magfx_dpi_matvec_create(int m_width, int m_frac, int x_width, int x_frac, in
 
 int magfx_dpi_matvec(void* unit, const long long* m, const long long* x, long long* y) {
   return guarded("magfx_dpi_matvec", MAGFX_DPI_ERROR, [&] {
-    check_out(m, "m");
-    check_out(x, "x");
-    check_out(y, "y");
+    require_pointer(m, "m");
+    require_pointer(x, "x");
+    require_pointer(y, "y");
     const dpi::matvec_unit& u = object<dpi::matvec_unit>(unit, "matvec unit");
     std::int64_t m64[9], x64[3], y64[3];
     for (int i = 0; i < 9; ++i) m64[i] = m[i];
