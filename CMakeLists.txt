@@ -8,7 +8,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Release by default, but only as the top-level project: under add_subdirectory the parent's
+# build type (even none) is the parent's choice.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -44,6 +46,18 @@ if(MAGFX_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
+# The shipped specs and recordings, found at run time from the binaries' location
+# (ref/include/magfx/ref/share_dir.hpp): installed under <prefix>/share/magfx, and linked into
+# <top build dir>/share/magfx so that build-tree binaries (and a parent project's, under
+# add_subdirectory) find the source tree's copies the same way.
+set(magfx_share_subdir ${CMAKE_INSTALL_DATADIR}/magfx)
+install(DIRECTORY specs data DESTINATION ${magfx_share_subdir})
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/magfx)
+foreach(folder specs data)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${CMAKE_BINARY_DIR}/share/magfx/${folder}
+       SYMBOLIC)
+endforeach()
+
 # find_package(magfx) support.
 install(EXPORT magfxTargets NAMESPACE magfx:: FILE magfxTargets.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/magfx)
@@ -55,3 +69,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/magfxConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/magfxConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/magfxConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/magfx)
+
+# pkg-config: magfx.pc (every library) and magfx-fixed.pc (the header-only fixed/), relocatable
+# (prefix relative to the .pc file's own folder).
+include(cmake/magfx_pkgconfig.cmake)

@@ -22,10 +22,6 @@ set(analysis_sources
   src/text_file.cpp)
 magfx_add_library(analysis SOURCES ${analysis_sources}
                   DEPENDS magfx::fixed magfx::ref Boost::json)
-target_compile_definitions(magfx_analysis PRIVATE
-  MAGFX_SPECS_DIR="${PROJECT_SOURCE_DIR}/specs"
-  MAGFX_INSTALLED_SPECS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/magfx/specs")
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/specs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/magfx/specs)
 # GCC 12 reports false -Wrestrict positives on operator+(const char*, std::string&&) (GCC PR105329),
 # here in error_budget.cpp's term labels; as in vectors/.
 target_compile_options(magfx_analysis PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)

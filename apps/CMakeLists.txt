@@ -30,6 +30,5 @@ foreach(optional analysis rtl_model vectors hdl)
     target_link_libraries(magfx PRIVATE magfx::${optional})
   endif()
 endforeach()
-target_compile_definitions(magfx PRIVATE MAGFX_VERSION="${PROJECT_VERSION}"
-                           MAGFX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(magfx PRIVATE MAGFX_VERSION="${PROJECT_VERSION}")
 install(TARGETS magfx)

@@ -20,9 +20,15 @@ set(ref_sources
   src/json_text.cpp
   src/recording.cpp
   src/samples_io.cpp
+  src/share_dir.cpp
   src/simulator.cpp
   src/tilt.cpp
   src/wmm.cpp
   src/wmm_date.cpp
   src/wmm_model.cpp)
 magfx_add_library(ref SOURCES ${ref_sources} DEPENDS Eigen3::Eigen Boost::json)
+target_link_libraries(magfx_ref PRIVATE ${CMAKE_DL_LIBS})  # dladdr in share_dir.cpp
+# A program built against the installed package (anywhere) is told where its share/magfx is:
+# the exported target carries the prefix relative to the package's own location.
+target_compile_definitions(magfx_ref INTERFACE
+  $<INSTALL_INTERFACE:MAGFX_SHARE_DIR_HINT="$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/magfx">)

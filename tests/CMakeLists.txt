@@ -73,8 +73,8 @@ foreach(source ${test_sources})
   endif()
 endforeach()
 
-# Directories with extra test targets (compile-fail checks, HDL runs) add them here.
-foreach(dir fixed hdl vectors)
+# Directories with extra test targets (compile-fail checks, HDL runs, install) add them here.
+foreach(dir fixed hdl vectors install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

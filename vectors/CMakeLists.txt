@@ -12,6 +12,7 @@ set(vectors_sources
   src/provenance.cpp
   src/reading_synthesis.cpp
   src/replay.cpp
+  src/replay_formats.cpp
   src/rtl_timing.cpp
   src/run.cpp
   src/scenarios.cpp
@@ -45,5 +46,3 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/provenance.cpp APPEND PROPER
 # The other sources build such strings by appending; json_text.cpp still has two such lines.
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/json_text.cpp APPEND PROPERTY
   COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
-# The shipped recordings, for the replay scenario's default input.
-target_compile_definitions(magfx_vectors PRIVATE MAGFX_VECTORS_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

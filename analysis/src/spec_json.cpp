@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "magfx/ref/json_text.hpp"
+#include "magfx/ref/share_dir.hpp"
 
 namespace magfx::analysis {
 namespace {
@@ -158,10 +159,9 @@ std::string position(std::string_view text, std::size_t offset) {
   return "line " + std::to_string(line) + ", column " + std::to_string(col);
 }
 
+/// The shipped specs: found at run time (magfx/ref/share_dir.hpp), never a compiled-in path.
 std::filesystem::path specs_dir() {
-  for (const char* dir : {MAGFX_SPECS_DIR, MAGFX_INSTALLED_SPECS_DIR})
-    if (std::filesystem::is_directory(dir)) return dir;
-  return MAGFX_SPECS_DIR;
+  return ref::shipped_path("specs");
 }
 
 json::object format_json(const fixed::qformat& f) {
@@ -281,7 +281,12 @@ fixed::pipeline_spec parse_spec(std::string_view text, const std::string& origin
 fixed::pipeline_spec load_spec(const std::string& name_or_path) {
   std::filesystem::path p = name_or_path;
   if (!std::filesystem::exists(p) && p.extension().empty() && p.parent_path().empty()) {
-    const auto shipped = specs_dir() / (name_or_path + ".json");
+    std::filesystem::path shipped;
+    try {
+      shipped = specs_dir() / (name_or_path + ".json");
+    } catch (const std::runtime_error& e) {
+      throw spec_error(name_or_path + ": no such spec file, and " + e.what());
+    }
     if (!std::filesystem::exists(shipped)) {
       std::string names;
       for (const auto& n : shipped_spec_names()) names += (names.empty() ? "" : ", ") + n;

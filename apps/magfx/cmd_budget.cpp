@@ -12,6 +12,7 @@
 #include "magfx/analysis/marked_section.hpp"
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/analysis/text_file.hpp"
+#include "magfx/ref/share_dir.hpp"
 #include "progress.hpp"
 
 namespace mp = magfx::analysis;
@@ -33,8 +34,8 @@ int cmd_budget(int argc, char** argv) {
       .deprecated("samples", "count");
   o.add()("plot", po::value(&plot), "write gnuplot PNGs (error vs heading, vs word length) to DIR")(
       "realdata", "also cross-check the shipped recordings (sunsided full sphere, bazhin)")(
-      "data-dir", po::value(&q.data_dir)->default_value(MAGFX_DATA_DIR),
-      "the repository's data/ folder (recordings)")(
+      "data-dir", po::value(&q.data_dir),
+      "folder of the recordings (default: the shipped data/, docs/install.md)")(
       "merge", po::value<std::vector<std::string>>()->multitoken(),
       "merge shard JSON files instead of simulating")(
       "readme-table", "print the Markdown table of the shipped specs (all of them unless --spec)")(
@@ -52,6 +53,7 @@ int cmd_budget(int argc, char** argv) {
             : table       ? mp::shipped_spec_names()
                           : std::vector<std::string>{"default-16"};
   q.recordings = table || o.has("realdata");
+  if (q.recordings && !o.has("data-dir")) q.data_dir = ref::shipped_path("data").string();
   q.progress = progress_lines("samples");
   const auto runs = o.has("merge")
                         ? mp::merge_budget_files(o.get<std::vector<std::string>>("merge"))

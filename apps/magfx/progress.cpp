@@ -1,6 +1,8 @@
 // The one progress line of the magfx commands (progress.hpp).
 #include "progress.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <memory>
 #include <utility>
@@ -24,15 +26,25 @@ void progress_line::operator()(std::uint64_t done, std::uint64_t total) {
 
 void progress_line::draw(std::uint64_t done, std::uint64_t total) {
   shown_ = true;
-  std::fprintf(stderr, "\r  %s: %llu / %llu %s (%.0f %%)", label_.c_str(),
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  std::fprintf(stderr, "\r  %s: %llu / %llu %s (%.0f %%, %.3g %s/s)", label_.c_str(),
                static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
-               unit_.c_str(), 100.0 * static_cast<double>(done) / static_cast<double>(total));
+               unit_.c_str(), 100.0 * static_cast<double>(done) / static_cast<double>(total),
+               seconds > 0 ? static_cast<double>(done) / seconds : 0.0, unit_.c_str());
   std::fflush(stderr);
 }
 
 void progress_line::finish() {
   if (shown_) std::fprintf(stderr, "\n");
   shown_ = false;
+}
+
+std::shared_ptr<progress_line> progress_for(const std::string& label, const std::string& unit,
+                                            bool asked) {
+  if (asked) return std::make_shared<progress_line>(label, unit, std::chrono::milliseconds(0));
+  if (isatty(fileno(stderr)) != 0) return std::make_shared<progress_line>(label, unit);
+  return nullptr;
 }
 
 std::function<std::function<void(std::uint64_t, std::uint64_t)>(const std::string&)> progress_lines(

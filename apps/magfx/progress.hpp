@@ -1,10 +1,12 @@
-// The one progress line of the magfx commands, on stderr: "\r  LABEL: done / total UNIT (p %)",
-// redrawn at most twice a second, shown only once a run has lasted `delay`.
+// The one progress line of the magfx commands, on stderr:
+// "\r  LABEL: done / total UNIT (p %, r UNIT/s)", redrawn at most twice a second, shown only once
+// a run has lasted `delay`.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
 namespace magfx::app {
@@ -27,6 +29,11 @@ class progress_line {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
   bool shown_ = false;
 };
+
+/// The progress line of a streaming command: when stderr is a terminal (after the usual delay),
+/// or at once when `asked` (--progress); else none.
+std::shared_ptr<progress_line> progress_for(const std::string& label, const std::string& unit,
+                                            bool asked);
 
 /// A progress_line per labelled run, for the libraries' progress factories
 /// (analysis::progress_factory): label -> the run's (done, total) callback.

@@ -44,7 +44,9 @@ std::optional<vectors::vectors_args> parse_vectors_args(const std::vector<std::s
       "replay: magnetometer counts x y z per line (default: the shipped "
       "sunsided full-sphere recording)")(
       "accel", po::value(&a.accel), "replay: accelerometer counts x y z per line, one per sample")(
-      "no-rtl", "do not write the rtl-model cycle files");
+      "no-rtl", "do not write the rtl-model cycle files")(
+      "progress", "show progress on stderr (percentage, records/s) even when it is not a terminal");
+  opts.threads(&a.threads, 2);
   std::vector<std::string> argv{"vectors"};
   argv.insert(argv.end(), args.begin(), args.end());
   if (!opts.parse(argv)) return std::nullopt;
@@ -56,7 +58,14 @@ std::optional<vectors::vectors_args> parse_vectors_args(const std::vector<std::s
   a.shard_index = s.index;
   a.shard_count = s.count;
   a.command_line = "magfx vectors";
-  for (const auto& w : args) a.command_line += " " + w;
+  for (std::size_t i = 0; i < args.size(); ++i) {  // how to run is not what is made
+    if (args[i] == "--progress" || args[i].starts_with("--threads=")) continue;
+    if (args[i] == "--threads") {
+      ++i;
+      continue;
+    }
+    a.command_line += " " + args[i];
+  }
   return a;
 }
 

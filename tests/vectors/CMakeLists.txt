@@ -16,3 +16,11 @@ if(TARGET magfx_cli)
     target_link_libraries(${t} PRIVATE magfx_cli)
   endforeach()
 endif()
+
+# replay --junit/--json on a corrupted set: valid JUnit XML that names the flipped bit.
+if(TARGET magfx)
+  add_test(NAME vectors_unit_replay_junit
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/replay_junit.sh $<TARGET_FILE:magfx>
+                   ${CMAKE_CURRENT_BINARY_DIR}/replay-junit)
+  set_tests_properties(vectors_unit_replay_junit PROPERTIES LABELS "unit;vectors" TIMEOUT 120)
+endif()

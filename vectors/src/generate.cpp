@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <map>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -93,22 +95,53 @@ std::vector<column> set_columns(const generate_options& o, const block& blk, boo
 
 using writer_list = std::vector<std::unique_ptr<hex_writer>>;
 
-/// Writes the cycle columns (writers from `first_writer` on) of the records `inputs`.
-void write_cycles(const generate_options& o, std::uint64_t first,
-                  const std::vector<fixed::pipeline_input>& inputs, writer_list& writers,
-                  std::size_t first_writer) {
-  for (std::size_t a = 0; a < o.cycles.size(); ++a) {
-    const std::vector<std::uint64_t> cyc = o.cycles[a].cycles(inputs);
-    if (cyc.size() != inputs.size())
-      throw std::logic_error("rtl-model " + o.cycles[a].arch + ": " + std::to_string(cyc.size()) +
-                             " cycles for " + std::to_string(inputs.size()) + " records");
-    // Cycles count from reset of the whole set, records offered back to back from record 0;
-    // the architectures' timing does not depend on the data, so a shard is offset exactly.
-    const std::uint64_t offset = first * o.cycles[a].cycles_per_sample;
-    for (const std::uint64_t c : cyc)
-      writers[first_writer + a]->put(static_cast<std::int64_t>(c + offset));
+/// The rtl-model runs of the cycle columns (writers from `first_writer` on), fed chunk by chunk.
+class cycle_writers {
+ public:
+  cycle_writers(const generate_options& o, std::uint64_t first, writer_list& writers,
+                std::size_t first_writer)
+      : o_(o), first_(first), writers_(writers), first_writer_(first_writer) {
+    for (const cycle_source& cs : o.cycles) runs_.push_back(cs.start());
   }
-}
+  /// Offers `inputs` to every architecture (on threads of their own with `parallel`) and writes
+  /// the cycles that came out.
+  void feed(const std::vector<fixed::pipeline_input>& inputs, bool last, bool parallel) {
+    std::vector<std::vector<std::uint64_t>> out(runs_.size());
+    std::vector<std::future<void>> jobs;
+    for (std::size_t a = 0; a < runs_.size(); ++a) {
+      auto job = [&, a] { out[a] = runs_[a](inputs, last); };
+      if (parallel)
+        jobs.push_back(std::async(std::launch::async, job));
+      else
+        job();
+    }
+    for (auto& j : jobs) j.get();
+    for (std::size_t a = 0; a < runs_.size(); ++a) {
+      // Cycles count from reset of the whole set, records offered back to back from record 0;
+      // the architectures' timing does not depend on the data, so a shard is offset exactly.
+      const std::uint64_t offset = first_ * o_.cycles[a].cycles_per_sample;
+      for (const std::uint64_t c : out[a])
+        writers_[first_writer_ + a]->put(static_cast<std::int64_t>(c + offset));
+      written_[a] += out[a].size();
+    }
+  }
+  /// Throws std::logic_error unless every architecture gave one cycle per record.
+  void check(std::uint64_t records) const {
+    for (std::size_t a = 0; a < runs_.size(); ++a)
+      if (written_.at(a) != records)
+        throw std::logic_error("rtl-model " + o_.cycles[a].arch + ": " +
+                               std::to_string(written_.at(a)) + " cycles for " +
+                               std::to_string(records) + " records");
+  }
+
+ private:
+  const generate_options& o_;
+  std::uint64_t first_;
+  writer_list& writers_;
+  std::size_t first_writer_;
+  std::vector<cycle_source::run> runs_;
+  std::map<std::size_t, std::uint64_t> written_;
+};
 
 /// Every record of the shard into the block's columns (and the cycle columns when `timed`).
 void write_records(const generate_options& o, const scenario& sc, const block& blk,
@@ -117,7 +150,7 @@ void write_records(const generate_options& o, const scenario& sc, const block& b
   // Records in chunks: a worker makes and computes chunk c + 1 (scenario, then the block's
   // batch form) while this thread formats, hashes and writes chunk c. Only the worker touches
   // the scenario and the block, one chunk after another in record order, so the files are the
-  // same bytes as a one-thread loop's.
+  // same bytes as a one-thread loop's. Nothing is kept across chunks but the rtl-model state.
   const std::size_t nin = ins.size(), nout = blk.outputs().size(), width = nin + nout;
   constexpr std::uint64_t chunk = 4096;
   const auto produce = [&](std::uint64_t k0, std::uint64_t n, std::vector<std::int64_t>& rows) {
@@ -133,6 +166,8 @@ void write_records(const generate_options& o, const scenario& sc, const block& b
     }
     blk.compute_rows(rows.data(), static_cast<std::size_t>(n), width);
   };
+  std::optional<cycle_writers> cycles;
+  if (timed) cycles.emplace(o, res.first, writers, width);
   std::vector<fixed::pipeline_input> timed_inputs;
   const std::uint64_t end = res.first + res.count;
   std::vector<std::int64_t> ready, next;
@@ -142,21 +177,25 @@ void write_records(const generate_options& o, const scenario& sc, const block& b
     const std::uint64_t n = chunk_at(k0), k1 = k0 + n;
     std::future<void> worker;
     if (k1 < end)
-      worker = std::async(std::launch::async, produce, k1, chunk_at(k1), std::ref(next));
+      worker = std::async(o.threads > 1 ? std::launch::async : std::launch::deferred, produce, k1,
+                          chunk_at(k1), std::ref(next));
     try {
+      timed_inputs.clear();
       for (std::uint64_t r = 0; r < n; ++r) {
         const std::int64_t* row = ready.data() + r * width;
         for (std::size_t i = 0; i < width; ++i) writers[i]->put(row[i]);
         if (timed) timed_inputs.push_back(pipeline_input_from_row(o.spec, row));
       }
+      if (cycles) cycles->feed(timed_inputs, k1 == end, o.threads > 2);
     } catch (...) {
       if (worker.valid()) worker.wait();  // the worker uses locals of this frame
       throw;
     }
     if (worker.valid()) worker.get();  // rethrows the worker's error
     std::swap(ready, next);
+    if (o.progress) o.progress(k1 - res.first, res.count);
   }
-  if (timed) write_cycles(o, res.first, timed_inputs, writers, width);
+  if (cycles) cycles->check(res.count);
 }
 
 /// Constants the testbench loads as parameters (pipeline block only).

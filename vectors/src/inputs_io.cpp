@@ -11,10 +11,7 @@
 #include "magfx/ref/calibration_json.hpp"
 #include "magfx/ref/datasets.hpp"
 #include "magfx/ref/deviation_json.hpp"
-
-#ifndef MAGFX_VECTORS_DATA_DIR
-#define MAGFX_VECTORS_DATA_DIR "data"
-#endif
+#include "magfx/ref/share_dir.hpp"
 
 namespace magfx::vectors {
 
@@ -50,7 +47,7 @@ void rescale_mag(ref::recording& rec, int bits) {
 recording load_recording(const fixed::pipeline_spec& spec, const std::string& in,
                          const std::string& accel) {
   if (!in.empty()) return ref::load_count_files(in, accel, spec.mag_bits, 16);
-  recording rec = ref::load_sunsided(std::string(MAGFX_VECTORS_DATA_DIR) + "/sunsided-fullsphere");
+  recording rec = ref::load_sunsided(ref::shipped_path("data/sunsided-fullsphere").string());
   rescale_mag(rec, spec.mag_bits);
   return rec;
 }

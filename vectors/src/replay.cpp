@@ -1,8 +1,12 @@
 // magfx replay: hashes, widths, model recomputation and results comparison.
 #include "magfx/vectors/replay.hpp"
 
+#include <algorithm>
+#include <deque>
 #include <filesystem>
-#include <set>
+#include <functional>
+#include <future>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -22,50 +26,6 @@ std::string word_hex(std::uint64_t w, int digits) {
   for (int i = digits - 1; i >= 0; --i, w >>= 4)
     s[static_cast<std::size_t>(i)] = "0123456789abcdef"[w & 15U];
   return "0x" + s;
-}
-
-/// Words of one column as loaded, with their lines.
-struct loaded {
-  std::vector<std::uint64_t> words;
-  std::vector<std::uint32_t> lines;
-  bool ok = false;
-};
-
-/// First mismatch of `found` against `expected` over columns, by record then column order.
-std::optional<mismatch> compare(const std::string& what, const std::vector<column>& cols,
-                                const std::vector<const std::vector<std::uint64_t>*>& expected,
-                                const std::vector<const loaded*>& found,
-                                const std::vector<std::string>& files, std::uint64_t first) {
-  std::optional<mismatch> m;
-  std::uint64_t bad = 0;
-  std::size_t n = 0;
-  for (const auto* e : expected)
-    if (e != nullptr) n = std::max(n, e->size());
-  for (std::size_t k = 0; k < n; ++k) {
-    bool row_bad = false;
-    for (std::size_t c = 0; c < cols.size(); ++c) {
-      if (expected[c] == nullptr || found[c] == nullptr) continue;
-      const auto& fw = found[c]->words;
-      const std::uint64_t ew = (*expected[c])[k];
-      if (k < fw.size() && fw[k] == ew) continue;
-      row_bad = true;
-      if (!m) {
-        m = mismatch{};
-        m->what = what;
-        m->file = files[c];
-        m->record = first + k;
-        m->line = k < fw.size() ? found[c]->lines[k] : 0;
-        m->column = cols[c].name;
-        m->stage = cols[c].stage;
-        m->expected = ew;
-        m->found = k < fw.size() ? fw[k] : ~std::uint64_t{0};
-        m->hex_digits = cols[c].hex_digits();
-      }
-    }
-    bad += row_bad ? 1U : 0U;
-  }
-  if (m) m->mismatched_records = bad;
-  return m;
 }
 
 }  // namespace
@@ -105,65 +65,152 @@ std::string replay_report::text() const {
 
 namespace {
 
-/// A vector folder as loaded: its manifest and every column's words.
+/// A vector folder: its manifest and, per manifest column, its file and whether it loaded
+/// (right record count, every word within the width).
 struct folder {
   fs::path dir;
   manifest m;
-  std::vector<loaded> data;        // per manifest column
-  std::vector<std::string> files;  // per manifest column: <name>.hex
+  std::vector<std::string> files;  // <name>.hex
+  std::vector<bool> ok;
 };
+
+constexpr std::size_t chunk_records = 16384;
 
 // 1. Hashes of every file the manifest lists.
 void check_hashes(const folder& f, replay_report& rep) {
   std::size_t hashed = 0;
   for (const auto& [name, hash] : f.m.files) {
     const std::string path = (f.dir / name).string();
+    std::string failure;
     try {
       const std::string h = sha256_file(path);
-      if (h != hash)
-        rep.problems.push_back(name + ": SHA-256 " + h + " differs from the manifest's " + hash);
-      else
-        ++hashed;
+      if (h != hash) failure = name + ": SHA-256 " + h + " differs from the manifest's " + hash;
     } catch (const std::exception& e) {
-      rep.problems.push_back(e.what());
+      failure = e.what();
     }
+    if (failure.empty())
+      ++hashed;
+    else
+      rep.problems.push_back(failure);
+    rep.cases.push_back({"SHA-256", name, failure, std::nullopt});
   }
   rep.checked.push_back("SHA-256 of " + std::to_string(hashed) + " of " +
                         std::to_string(f.m.files.size()) + " files");
 }
 
-// 2. Load every column, checking the record count and each word against the width.
-void load_columns(folder& f, replay_report& rep) {
+/// The problem with one column's file (record count, a word wider than the column), or "".
+std::string column_problem(const folder& f, std::size_t c) {
+  const column& col = f.m.columns[c];
+  hex_reader r((f.dir / f.files[c]).string(), col.hex_digits());
+  std::uint64_t w = 0;
+  std::uint32_t line = 0;
+  std::string bad;
+  while (r.next(w, line))
+    if (bad.empty() && (w & ~col.mask()) != 0U)
+      bad = f.files[c] + ":" + std::to_string(line) + ": record " +
+            std::to_string(f.m.first + r.words() - 1) + ": word " + word_hex(w, col.hex_digits()) +
+            " exceeds " + std::to_string(col.width) + " bits";
+  if (r.words() != f.m.count)
+    return f.files[c] + ": " + std::to_string(r.words()) + " records, the manifest says " +
+           std::to_string(f.m.count);
+  return bad;
+}
+
+// 2. Every column's file read through once: the record count and each word against the width.
+void check_columns(folder& f, replay_report& rep) {
   const manifest& m = f.m;
-  f.data.resize(m.columns.size());
+  f.ok.assign(m.columns.size(), false);
   for (std::size_t c = 0; c < m.columns.size(); ++c) {
-    const column& col = m.columns[c];
-    f.files.push_back(col.name + ".hex");
+    f.files.push_back(m.columns[c].name + ".hex");
     const std::string& file = f.files.back();
-    if (!m.files.count(file))
-      rep.problems.push_back(file + ": column listed but has no SHA-256 in the manifest");
+    std::string failure;
+    if (!m.files.count(file)) {
+      failure = file + ": column listed but has no SHA-256 in the manifest";
+      rep.problems.push_back(failure);
+    }
     try {
-      hex_file h = read_hex_file((f.dir / file).string(), col.hex_digits());
-      if (h.words.size() != m.count) {
-        rep.problems.push_back(file + ": " + std::to_string(h.words.size()) +
-                               " records, the manifest says " + std::to_string(m.count));
-        continue;
-      }
-      bool ok = true;
-      for (std::size_t k = 0; k < h.words.size() && ok; ++k)
-        if ((h.words[k] & ~col.mask()) != 0U) {
-          rep.problems.push_back(file + ":" + std::to_string(h.lines[k]) + ": record " +
-                                 std::to_string(m.first + k) + ": word " +
-                                 word_hex(h.words[k], col.hex_digits()) + " exceeds " +
-                                 std::to_string(col.width) + " bits");
-          ok = false;
-        }
-      f.data[c] = {std::move(h.words), std::move(h.lines), ok};
+      const std::string p = column_problem(f, c);
+      if (!p.empty()) rep.problems.push_back(p);
+      f.ok[c] = p.empty();
+      if (failure.empty()) failure = p;
     } catch (const std::exception& e) {
       rep.problems.push_back(e.what());
+      if (failure.empty()) failure = e.what();
     }
+    rep.cases.push_back({"format", file, failure, std::nullopt});
   }
 }
+
+/// One comparison (a model, or the results) over some columns, fed record by record: the first
+/// mismatch overall (by record, then column) and per column, and the records that differ.
+class comparison {
+ public:
+  comparison(std::string what, std::uint64_t first) : what_(std::move(what)), offset_(first) {}
+  /// Adds a compared column; returns its slot.
+  std::size_t add(const column& c, std::string file) {
+    cols_.push_back({c, std::move(file), std::nullopt, 0});
+    return cols_.size() - 1;
+  }
+  [[nodiscard]] std::size_t size() const noexcept { return cols_.size(); }
+  /// Compares one word of record k (0-based in the folder); found == nullopt: the file ended.
+  void word(std::size_t slot, std::uint64_t k, std::uint64_t expected,
+            std::optional<std::uint64_t> found, std::uint32_t line) {
+    if (found && *found == expected) return;
+    slot_state& s = cols_[slot];
+    ++s.bad;
+    row_bad_ = true;
+    if (s.first) return;
+    mismatch mm;
+    mm.what = what_;
+    mm.file = s.file;
+    mm.record = offset_ + k;
+    mm.line = found ? line : 0;
+    mm.column = s.col.name;
+    mm.stage = s.col.stage;
+    mm.expected = expected;
+    mm.found = found.value_or(~std::uint64_t{0});
+    mm.hex_digits = s.col.hex_digits();
+    s.first = mm;
+    if (!first_) first_ = mm;
+  }
+  /// Ends a record.
+  void end_record() {
+    bad_records_ += row_bad_ ? 1U : 0U;
+    row_bad_ = false;
+  }
+  /// The first mismatch with the count of differing records, if any.
+  [[nodiscard]] std::optional<mismatch> first() const {
+    std::optional<mismatch> m = first_;
+    if (m) m->mismatched_records = bad_records_;
+    return m;
+  }
+  /// One case per column.
+  void add_cases(const std::string& check, std::vector<replay_case>& cases) const {
+    for (const slot_state& s : cols_) {
+      std::optional<mismatch> m = s.first;
+      if (m) m->mismatched_records = s.bad;
+      cases.push_back({check, s.col.name, m ? m->text() : "", m});
+    }
+  }
+
+ private:
+  struct slot_state {
+    column col;
+    std::string file;
+    std::optional<mismatch> first;
+    std::uint64_t bad;
+  };
+  std::string what_;
+  std::uint64_t offset_;
+  std::vector<slot_state> cols_;
+  std::optional<mismatch> first_;
+  bool row_bad_ = false;
+  std::uint64_t bad_records_ = 0;
+};
+
+}  // namespace
+
+namespace {
 
 // The folder's block model, after checking that its inputs are the folder's input columns.
 std::unique_ptr<block> folder_block(const folder& f, const std::vector<std::size_t>& in_idx) {
@@ -185,140 +232,292 @@ std::unique_ptr<block> folder_block(const folder& f, const std::vector<std::size
   return blk;
 }
 
-// 3a. The fixed model's output words, per manifest column (empty for columns it does not
-// compute; out_of[c]: the block output of column c, or -1).
-std::vector<std::vector<std::uint64_t>> fixed_model_outputs(
-    const folder& f, block& blk, const std::vector<std::vector<std::uint64_t>>& inputs,
-    std::vector<int>& out_of) {
-  const manifest& m = f.m;
-  const auto& bin = blk.inputs();
-  const auto& bout = blk.outputs();
-  std::vector<std::vector<std::uint64_t>> expected(m.columns.size());
-  out_of.assign(m.columns.size(), -1);
-  for (std::size_t c = 0; c < m.columns.size(); ++c)
-    if (m.columns[c].dir == direction::output) {
-      out_of[c] = blk.output_index(m.columns[c].name);
-      if (out_of[c] >= 0) expected[c].resize(m.count);
-    }
-  std::vector<std::int64_t> row(bin.size() + bout.size());
-  for (std::size_t k = 0; k < m.count; ++k) {
-    for (std::size_t i = 0; i < bin.size(); ++i) row[i] = bin[i].from_word(inputs[i][k]);
-    blk.compute(row.data(), row.data() + bin.size());
-    for (std::size_t c = 0; c < m.columns.size(); ++c)
-      if (out_of[c] >= 0) {
-        const auto oi = static_cast<std::size_t>(out_of[c]);
-        expected[c][k] = bout[oi].to_word(row[bin.size() + oi]);
-      }
+constexpr std::size_t no_slot = ~std::size_t{0};
+
+/// The words (and lines) of the loaded columns of the records not yet compared by every check.
+struct window {
+  std::uint64_t first = 0;  ///< folder record of the front words
+  std::vector<std::deque<std::uint64_t>> words;
+  std::vector<std::deque<std::uint32_t>> lines;
+  [[nodiscard]] std::uint64_t word(std::size_t c, std::uint64_t k) const {
+    return words[c][static_cast<std::size_t>(k - first)];
   }
-  return expected;
-}
+  [[nodiscard]] std::uint32_t line(std::size_t c, std::uint64_t k) const {
+    return lines[c][static_cast<std::size_t>(k - first)];
+  }
+  void drop_before(std::uint64_t k) {
+    const auto n = static_cast<std::size_t>(k - first);
+    for (auto& w : words)
+      w.erase(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(std::min(n, w.size())));
+    for (auto& l : lines)
+      l.erase(l.begin(), l.begin() + static_cast<std::ptrdiff_t>(std::min(n, l.size())));
+    first = k;
+  }
+};
 
-// 3b. An extra model (rtl-model architecture) on the same inputs.
-void check_extra_model(const folder& f, const replay_model& xm,
-                       const std::vector<std::vector<std::uint64_t>>& inputs, replay_report& rep) {
-  const manifest& m = f.m;
-  std::vector<std::string> names;
-  const auto words = xm.run(m, inputs, names);
-  std::vector<column> cols;
-  std::vector<const std::vector<std::uint64_t>*> xe;
-  std::vector<const loaded*> xf;
-  std::vector<std::string> xfiles;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    for (std::size_t c = 0; c < m.columns.size(); ++c)
-      if (m.columns[c].name == names[i] && f.data[c].ok) {
-        cols.push_back(m.columns[c]);
-        xe.push_back(&words[i]);
-        xf.push_back(&f.data[c]);
-        xfiles.push_back(f.files[c]);
-      }
-  if (auto mm = compare(xm.name, cols, xe, xf, xfiles, m.first))
-    rep.problems.push_back(mm->text());
-  else
-    rep.checked.push_back(xm.name + " reproduces " + std::to_string(cols.size()) + " columns");
-}
+/// An extra model's run and what it is compared on.
+struct model_check {
+  std::string name;
+  replay_run run;
+  std::vector<std::size_t> col_of;  ///< manifest column of each output word (no_slot: none)
+  std::vector<std::size_t> slot_of;
+  comparison cmp;
+  std::uint64_t done = 0;  ///< records compared
+  std::vector<std::uint64_t> out;
+  std::string error;
+};
 
-// 3. Recompute the outputs with the fixed model (and the extra models) from the input files.
-void check_models(const folder& f, const replay_options& o, replay_report& rep) {
-  const manifest& m = f.m;
-  std::vector<std::vector<std::uint64_t>> inputs;
+/// A user's results file matched to a column.
+struct results_file {
+  std::size_t col = 0, slot = 0;
+  std::unique_ptr<hex_reader> reader;
+  bool ended = false;
+};
+
+/// Every streamed comparison of one replay.
+struct streamed {
+  streamed(const folder& folder_in, const replay_options& options) : f(folder_in), o(options) {}
+  const folder& f;
+  const replay_options& o;
   std::vector<std::size_t> in_idx;
   bool inputs_ok = true;
+  std::unique_ptr<block> blk;
+  std::vector<int> out_of;  ///< block output of each manifest column, or -1
+  std::vector<std::size_t> fixed_slot;
+  comparison fixed{"fixed model", 0};
+  std::vector<model_check> extras;
+  std::vector<results_file> results;
+  comparison res{"results", 0};
+  std::vector<std::string> results_problems;
+  window win;
+};
+
+void set_up_fixed(streamed& s, replay_report& rep) {
+  const manifest& m = s.f.m;
   for (std::size_t c = 0; c < m.columns.size(); ++c)
     if (m.columns[c].dir == direction::input) {
-      in_idx.push_back(c);
-      inputs_ok = inputs_ok && f.data[c].ok;
-      inputs.push_back(f.data[c].words);
+      s.in_idx.push_back(c);
+      s.inputs_ok = s.inputs_ok && s.f.ok[c];
     }
-  if (!o.models || !inputs_ok) return;
+  if (!s.o.models || !s.inputs_ok) return;
   try {
-    const std::unique_ptr<block> blk = folder_block(f, in_idx);
-    std::vector<int> out_of;
-    const auto expected = fixed_model_outputs(f, *blk, inputs, out_of);
-    std::vector<const std::vector<std::uint64_t>*> ep(m.columns.size(), nullptr);
-    std::vector<const loaded*> fp(m.columns.size(), nullptr);
-    std::size_t compared = 0;
-    for (std::size_t c = 0; c < m.columns.size(); ++c)
-      if (out_of[c] >= 0 && f.data[c].ok) {
-        ep[c] = &expected[c];
-        fp[c] = &f.data[c];
-        ++compared;
-      }
-    if (auto mm = compare("fixed model", m.columns, ep, fp, f.files, m.first)) {
-      rep.problems.push_back(mm->text());
-      rep.first_model_mismatch = mm;
-    } else {
-      rep.checked.push_back("fixed model (" + m.block + ") reproduces " + std::to_string(compared) +
-                            " output columns of " + std::to_string(m.count) + " records");
-    }
-    for (const replay_model& xm : o.extra_models) check_extra_model(f, xm, inputs, rep);
+    s.blk = folder_block(s.f, s.in_idx);
   } catch (const std::exception& e) {
     rep.problems.push_back(std::string("fixed model: ") + e.what());
+    return;
+  }
+  s.fixed = comparison("fixed model", m.first);
+  s.out_of.assign(m.columns.size(), -1);
+  s.fixed_slot.assign(m.columns.size(), no_slot);
+  for (std::size_t c = 0; c < m.columns.size(); ++c)
+    if (m.columns[c].dir == direction::output) {
+      s.out_of[c] = s.blk->output_index(m.columns[c].name);
+      if (s.out_of[c] >= 0 && s.f.ok[c]) s.fixed_slot[c] = s.fixed.add(m.columns[c], s.f.files[c]);
+    }
+  for (const replay_model& xm : s.o.extra_models) {
+    model_check mc{xm.name, {}, {}, {}, comparison(xm.name, m.first), 0, {}, {}};
+    std::vector<std::string> names;
+    try {
+      mc.run = xm.start(m, names);
+    } catch (const std::exception& e) {
+      rep.problems.push_back(xm.name + ": " + e.what());
+      continue;
+    }
+    if (names.empty()) continue;
+    for (const std::string& n : names) {
+      std::size_t c = 0;
+      while (c < m.columns.size() && m.columns[c].name != n) ++c;
+      const bool used = c < m.columns.size() && s.f.ok[c];
+      mc.col_of.push_back(used ? c : no_slot);
+      mc.slot_of.push_back(used ? mc.cmp.add(m.columns[c], s.f.files[c]) : no_slot);
+    }
+    s.extras.push_back(std::move(mc));
   }
 }
 
-// 4. A user's results against the folder's expected words.
-void check_results(const folder& f, const std::string& results, replay_report& rep) {
-  const manifest& m = f.m;
+void set_up_results(streamed& s) {
+  const manifest& m = s.f.m;
   std::vector<std::string> paths;
-  if (fs::is_directory(results)) {
-    for (const auto& e : fs::directory_iterator(results))
+  if (fs::is_directory(s.o.results)) {
+    for (const auto& e : fs::directory_iterator(s.o.results))
       if (e.path().extension() == ".hex") paths.push_back(e.path().string());
     std::sort(paths.begin(), paths.end());
   } else {
-    paths.push_back(results);
+    paths.push_back(s.o.results);
   }
-  std::vector<const std::vector<std::uint64_t>*> ep(m.columns.size(), nullptr);
-  std::vector<loaded> res(m.columns.size());
-  std::vector<const loaded*> fp(m.columns.size(), nullptr);
-  std::vector<std::string> rfiles = f.files;
-  std::size_t used = 0;
+  s.res = comparison("results", m.first);
+  std::vector<std::pair<std::size_t, std::string>> matched;
   for (const std::string& p : paths) {
     const std::string stem = fs::path(p).stem().string();
     std::size_t c = 0;
     while (c < m.columns.size() && m.columns[c].name != stem) ++c;
     if (c == m.columns.size()) {
-      rep.problems.push_back(p + ": file name does not name a column of the folder (" + stem + ")");
+      s.results_problems.push_back(p + ": file name does not name a column of the folder (" + stem +
+                                   ")");
       continue;
     }
-    try {
-      hex_file h = read_hex_file(p, 16);
-      res[c] = {std::move(h.words), std::move(h.lines), true};
-      if (f.data[c].ok) {
-        ep[c] = &f.data[c].words;
-        fp[c] = &res[c];
-        rfiles[c] = p;
-        ++used;
+    try {  // read through once, so that a format error is a problem before any comparison
+      hex_reader r(p, 16);
+      std::uint64_t w = 0;
+      std::uint32_t line = 0;
+      while (r.next(w, line)) {
       }
+      if (s.f.ok[c]) matched.emplace_back(c, p);
     } catch (const std::exception& e) {
-      rep.problems.push_back(e.what());
+      s.results_problems.push_back(e.what());
     }
   }
-  if (auto mm = compare("results", m.columns, ep, fp, rfiles, m.first)) {
+  std::sort(matched.begin(), matched.end());  // compared in column order, as the folder's
+  for (const auto& [c, p] : matched)
+    s.results.push_back(
+        {c, s.res.add(m.columns[c], p), std::make_unique<hex_reader>(p, 16), false});
+}
+
+/// Computes one chunk with every model (on threads of their own when asked).
+void compute_chunk(streamed& s, std::uint64_t k0, std::size_t n, bool last,
+                   std::vector<std::int64_t>& fixed_rows) {
+  const manifest& m = s.f.m;
+  const std::size_t nin = s.in_idx.size();
+  std::vector<std::int64_t> in_rows(n * nin);
+  for (std::size_t r = 0; r < n; ++r)
+    for (std::size_t i = 0; i < nin; ++i)
+      in_rows[r * nin + i] = m.columns[s.in_idx[i]].from_word(s.win.word(s.in_idx[i], k0 + r));
+  std::vector<std::function<void()>> jobs;
+  if (s.blk) {
+    const std::size_t width = nin + s.blk->outputs().size();
+    jobs.emplace_back([&, width] {
+      fixed_rows.assign(n * width, 0);
+      for (std::size_t r = 0; r < n; ++r)
+        std::copy_n(in_rows.data() + r * nin, nin, fixed_rows.data() + r * width);
+      s.blk->compute_rows(fixed_rows.data(), n, width);
+    });
+  }
+  for (model_check& x : s.extras)
+    jobs.emplace_back([&x, &in_rows, n, nin, last] {
+      x.out.clear();
+      try {
+        if (x.error.empty()) x.run(in_rows.data(), n, nin, last, x.out);
+      } catch (const std::exception& e) {
+        x.error = e.what();
+      }
+    });
+  if (s.o.threads > 1 && jobs.size() > 1) {
+    std::vector<std::future<void>> running;
+    for (auto& j : jobs) running.push_back(std::async(std::launch::async, j));
+    for (auto& r : running) r.get();
+  } else {
+    for (auto& j : jobs) j();
+  }
+}
+
+/// Compares one computed chunk (records k0 .. k0 + n) and the results files' words.
+void compare_chunk(streamed& s, std::uint64_t k0, std::size_t n,
+                   const std::vector<std::int64_t>& fixed_rows) {
+  const manifest& m = s.f.m;
+  if (s.blk) {
+    const std::size_t nin = s.in_idx.size(), width = nin + s.blk->outputs().size();
+    for (std::size_t r = 0; r < n; ++r) {
+      for (std::size_t c = 0; c < m.columns.size(); ++c)
+        if (s.fixed_slot[c] != no_slot) {
+          const auto oi = static_cast<std::size_t>(s.out_of[c]);
+          const std::uint64_t e = s.blk->outputs()[oi].to_word(fixed_rows[r * width + nin + oi]);
+          s.fixed.word(s.fixed_slot[c], k0 + r, e, s.win.word(c, k0 + r), s.win.line(c, k0 + r));
+        }
+      s.fixed.end_record();
+    }
+  }
+  for (model_check& x : s.extras) {
+    const std::size_t w = x.col_of.size();
+    for (std::size_t r = 0; r + w <= x.out.size() && w > 0; r += w, ++x.done) {
+      for (std::size_t i = 0; i < w; ++i)
+        if (x.slot_of[i] != no_slot)
+          x.cmp.word(x.slot_of[i], x.done, x.out[r + i], s.win.word(x.col_of[i], x.done),
+                     s.win.line(x.col_of[i], x.done));
+      x.cmp.end_record();
+    }
+  }
+  for (std::size_t r = 0; r < n; ++r) {
+    for (results_file& rf : s.results) {
+      std::uint64_t w = 0;
+      std::uint32_t line = 0;
+      rf.ended = rf.ended || !rf.reader->next(w, line);
+      s.res.word(rf.slot, k0 + r, s.win.word(rf.col, k0 + r),
+                 rf.ended ? std::nullopt : std::optional<std::uint64_t>(w), line);
+    }
+    s.res.end_record();
+  }
+}
+
+/// Reads the folder once more, chunk by chunk, through every comparison.
+void stream_comparisons(streamed& s) {
+  const manifest& m = s.f.m;
+  std::vector<std::unique_ptr<hex_reader>> readers(m.columns.size());
+  for (std::size_t c = 0; c < m.columns.size(); ++c)
+    if (s.f.ok[c])
+      readers[c] = std::make_unique<hex_reader>((s.f.dir / s.f.files[c]).string(),
+                                                m.columns[c].hex_digits());
+  s.win.words.resize(m.columns.size());
+  s.win.lines.resize(m.columns.size());
+  std::vector<std::int64_t> fixed_rows;
+  for (std::uint64_t k0 = 0; k0 < m.count; k0 += chunk_records) {
+    const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(chunk_records, m.count - k0));
+    for (std::size_t c = 0; c < m.columns.size(); ++c)
+      for (std::size_t r = 0; r < n && readers[c]; ++r) {
+        std::uint64_t w = 0;
+        std::uint32_t line = 0;
+        if (!readers[c]->next(w, line))
+          throw std::logic_error(s.f.files[c] + ": changed while read");
+        s.win.words[c].push_back(w);
+        s.win.lines[c].push_back(line);
+      }
+    if (s.inputs_ok) compute_chunk(s, k0, n, k0 + n == m.count, fixed_rows);
+    compare_chunk(s, k0, n, fixed_rows);
+    std::uint64_t keep = k0 + n;
+    for (const model_check& x : s.extras) keep = std::min(keep, x.done);
+    s.win.drop_before(keep);
+    if (s.o.progress) s.o.progress(k0 + n, m.count);
+  }
+}
+
+/// The comparisons' outcomes into the report, in the order checks are listed.
+void report_comparisons(streamed& s, replay_report& rep) {
+  const manifest& m = s.f.m;
+  if (s.blk) {
+    if (auto mm = s.fixed.first()) {
+      rep.problems.push_back(mm->text());
+      rep.first_model_mismatch = mm;
+    } else {
+      rep.checked.push_back("fixed model (" + m.block + ") reproduces " +
+                            std::to_string(s.fixed.size()) + " output columns of " +
+                            std::to_string(m.count) + " records");
+    }
+    s.fixed.add_cases("fixed model", rep.cases);
+  }
+  for (model_check& x : s.extras) {
+    if (x.error.empty() && x.done != m.count)
+      x.error =
+          "outputs of " + std::to_string(x.done) + " of " + std::to_string(m.count) + " records";
+    if (!x.error.empty())
+      rep.problems.push_back(x.name + ": " + x.error);
+    else if (auto mm = x.cmp.first())
+      rep.problems.push_back(mm->text());
+    else
+      rep.checked.push_back(x.name + " reproduces " + std::to_string(x.cmp.size()) + " columns");
+    x.cmp.add_cases(x.name, rep.cases);
+    if (!x.error.empty()) rep.cases.push_back({x.name, "run", x.error, std::nullopt});
+  }
+  for (const std::string& p : s.results_problems) {
+    rep.problems.push_back(p);
+    rep.cases.push_back({"results", "files", p, std::nullopt});
+  }
+  if (auto mm = s.res.first()) {
     rep.problems.push_back(mm->text());
     rep.first_results_mismatch = mm;
-  } else if (used > 0) {
-    rep.checked.push_back("results: " + std::to_string(used) + " file(s) equal the expected words");
+  } else if (s.res.size() > 0) {
+    rep.checked.push_back("results: " + std::to_string(s.res.size()) +
+                          " file(s) equal the expected words");
   }
+  s.res.add_cases("results", rep.cases);
 }
 
 }  // namespace
@@ -328,10 +527,15 @@ replay_report replay(const replay_options& o) {
   folder f;
   f.dir = fs::path(o.vectors_dir);
   f.m = read_manifest((f.dir / "manifest.json").string());
+  rep.vectors_dir = o.vectors_dir;
+  rep.records = f.m.count;
   check_hashes(f, rep);
-  load_columns(f, rep);
-  check_models(f, o, rep);
-  if (!o.results.empty()) check_results(f, o.results, rep);
+  check_columns(f, rep);
+  streamed s(f, o);
+  set_up_fixed(s, rep);
+  if (!o.results.empty()) set_up_results(s);
+  stream_comparisons(s);
+  report_comparisons(s, rep);
   return rep;
 }
 

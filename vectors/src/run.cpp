@@ -32,6 +32,8 @@ generate_result run_vectors(const vectors_args& a, std::string* report) {
   const bool pipeline_set = block_kind_of(a.scenario) == "pipeline";
   if (pipeline_set) o.pipeline_bound = pipeline_error_bound(o.spec, o.constants, &budget);
   if (pipeline_set && !a.no_rtl) o.cycles = rtl_cycle_sources(o.spec, o.constants);
+  o.threads = a.threads;
+  o.progress = a.progress;
   const generate_result r = generate(o);
   if (report != nullptr) {
     char buf[512];

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "magfx/fixed/pipeline_spec.hpp"
+#include "magfx/ref/share_dir.hpp"  // the shipped files' location
 
 namespace magfx::analysis {
 

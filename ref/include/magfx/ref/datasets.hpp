@@ -21,6 +21,7 @@
 #include <string>
 
 #include "magfx/ref/recording.hpp"
+#include "magfx/ref/share_dir.hpp"  // the shipped files' location
 
 namespace magfx::ref {
 

@@ -25,8 +25,13 @@ struct cycle_source {
   std::string description;  ///< the timing contract (when inputs are offered, reset, ...)
   std::uint64_t cycles_per_sample =
       1;  ///< at full rate: a shard starting at record f adds f times this
-  /// Cycle of each record's output given the records' inputs offered in order from reset.
-  std::function<std::vector<std::uint64_t>(std::span<const fixed::pipeline_input>)> cycles;
+  /// One run from reset, fed in chunks: each call offers its records back to back after the
+  /// earlier calls' and returns the output edges of the records that came out meanwhile, in
+  /// record order (with `last`, of every record still inside). Memory does not grow with the
+  /// record count.
+  using run =
+      std::function<std::vector<std::uint64_t>(std::span<const fixed::pipeline_input>, bool last)>;
+  std::function<run()> start;
 };
 
 /// Everything a vector set is made from.
@@ -46,6 +51,11 @@ struct generate_options {
   const recording* rec = nullptr;             ///< replay scenario
   std::optional<error_bound> pipeline_bound;  ///< the analytic heading bound (pipeline scenarios)
   std::vector<cycle_source> cycles;           ///< rtl-model timing streams (pipeline scenarios)
+  /// 1: one thread; 2: the next chunk is computed while this one is written; 3 or more: the
+  /// rtl-model architectures run on threads of their own too. The bytes never depend on it.
+  int threads = 2;
+  /// Called after each chunk with (records written, records of the shard).
+  std::function<void(std::uint64_t, std::uint64_t)> progress;
 };
 
 /// What was written.

@@ -80,6 +80,43 @@ struct hex_file {
   std::vector<std::string> comments;  ///< text of the `//` lines, without the "// "
 };
 
+/// Reads a $readmemh file word by word with a bounded buffer (the file's size does not matter):
+/// the format and the errors of read_hex_file below.
+class hex_reader {
+ public:
+  /// Opens `path` (std::runtime_error naming it on failure).
+  hex_reader(const std::string& path, int max_digits = 16);
+  ~hex_reader();
+  hex_reader(const hex_reader&) = delete;
+  hex_reader& operator=(const hex_reader&) = delete;
+
+  /// The next word and its 1-based line; false at the end of the file. Throws
+  /// std::runtime_error naming the file, line and text on a format error.
+  bool next(std::uint64_t& word, std::uint32_t& line);
+  /// Words read so far.
+  [[nodiscard]] std::uint64_t words() const noexcept { return words_; }
+  /// Collect the `//` comment lines (off by default).
+  void keep_comments(bool on) noexcept { keep_comments_ = on; }
+  [[nodiscard]] const std::vector<std::string>& comments() const noexcept { return comments_; }
+
+ private:
+  bool refill();
+  bool line_in_buffer();
+  std::uint64_t parse_word(bool addr);
+  [[noreturn]] void fail(const std::string& what) const;
+
+  std::string path_;
+  std::FILE* f_ = nullptr;
+  int max_digits_ = 16;
+  std::string text_;  // unparsed text from pos_ on: at least up to the end of the current line
+  std::size_t pos_ = 0;
+  bool eof_ = false, keep_comments_ = false;
+  std::uint32_t line_ = 1;
+  std::uint64_t words_ = 0;
+  std::string last_token_;
+  std::vector<std::string> comments_;
+};
+
 /// Reads a $readmemh file: `//` and `/* */` comments, blanks, `@addr` address jumps (hex, word
 /// addresses; only forward or contiguous use is accepted), hex words of at most `max_digits`
 /// digits. Underscores inside words are allowed (Verilog). Throws std::runtime_error naming the

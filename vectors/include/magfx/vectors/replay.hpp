@@ -31,16 +31,20 @@ struct mismatch {
   [[nodiscard]] std::string text() const;
 };
 
+/// A run of an extra model fed in chunks: `rows` holds n records' raw input values (manifest
+/// input order, `stride` values per record); appends to `out` the words (the started columns'
+/// order, one row per record) of the records whose outputs came out meanwhile, in record order
+/// (with `last`: of every record still inside).
+using replay_run = std::function<void(const std::int64_t* rows, std::size_t n, std::size_t stride,
+                                      bool last, std::vector<std::uint64_t>& out)>;
+
 /// A model that recomputes output columns from the folder's input columns (used for the
 /// rtl-model architectures; the fixed model is built in).
 struct replay_model {
   std::string name;  ///< e.g. "rtl-model pipelined"
-  /// Given the manifest and the input words (column-major, manifest input order), returns the
-  /// words of the columns named in `columns` (column-major), or throws.
-  std::function<std::vector<std::vector<std::uint64_t>>(
-      const manifest&, const std::vector<std::vector<std::uint64_t>>& inputs,
-      std::vector<std::string>& columns)>
-      run;
+  /// Starts a run for the folder: fills `columns` with the names of the columns it computes
+  /// (none: it does not apply to this folder, and the run is empty), or throws.
+  std::function<replay_run(const manifest&, std::vector<std::string>& columns)> start;
 };
 
 /// What to check.
@@ -49,19 +53,42 @@ struct replay_options {
   std::string results;  ///< empty, a results .hex file, or a folder of them
   bool models = true;   ///< recompute the outputs with the fixed model
   std::vector<replay_model> extra_models;
+  int threads = 2;  ///< > 1: the models run on threads of their own, chunk by chunk
+  /// Called after each chunk with (records checked, records of the folder).
+  std::function<void(std::uint64_t, std::uint64_t)> progress;
+};
+
+/// One check of one file or column: a testcase of the JUnit report.
+struct replay_case {
+  std::string check;    ///< "SHA-256", "format", "fixed model", "rtl-model serial", "results"
+  std::string name;     ///< the file (SHA-256, format) or column
+  std::string failure;  ///< empty when it passed
+  std::optional<mismatch> first;  ///< the column's first mismatching word (comparisons)
 };
 
 /// The outcome: every problem found, one line each, and what was checked.
 struct replay_report {
+  std::string vectors_dir;
+  std::uint64_t records = 0;          ///< records of the folder (its manifest's count)
   std::vector<std::string> problems;  ///< empty when everything matched
   std::vector<std::string> checked;   ///< one line per successful check
+  std::vector<replay_case> cases;     ///< per check and column, in the order checked
   std::optional<mismatch> first_model_mismatch, first_results_mismatch;
   [[nodiscard]] bool ok() const noexcept { return problems.empty(); }
   [[nodiscard]] std::string text() const;
 };
 
-/// Runs the checks; file-format errors in the folder are problems, not exceptions. Throws only
-/// if the manifest itself cannot be read.
+/// Runs the checks, streaming every file chunk by chunk (memory does not grow with the record
+/// count); file-format errors in the folder are problems, not exceptions. Throws only if the
+/// manifest itself cannot be read.
 replay_report replay(const replay_options& o);
+
+/// JUnit XML of a report: one testsuite per check, one testcase per file or column; a failure
+/// names the first mismatching record, stage and bits. Problems that belong to no column are
+/// a testcase "folder" of their own.
+std::string replay_junit(const replay_report& r);
+/// The report as JSON: every case, its first mismatch (record, line, column, stage, words,
+/// differing bits) and the problems.
+std::string replay_json(const replay_report& r);
 
 }  // namespace magfx::vectors

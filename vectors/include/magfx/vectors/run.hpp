@@ -5,9 +5,11 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
+#include "magfx/ref/share_dir.hpp"  // the shipped files' location
 #include "magfx/vectors/generate.hpp"
 
 namespace magfx::vectors {
@@ -21,7 +23,11 @@ struct vectors_args {
   int bits = 8;
   std::optional<double> declination;
   bool no_rtl = false;
-  std::string command_line;  ///< "magfx vectors" + the arguments as given, space separated
+  int threads = 2;  ///< generate_options::threads (never recorded: the bytes do not depend on it)
+  std::function<void(std::uint64_t, std::uint64_t)> progress;  ///< after each chunk, if set
+  /// "magfx vectors" + the arguments as given, space separated (without --threads and
+  /// --progress, which change how, not what)
+  std::string command_line;
 };
 
 /// generate_options for `a` with the documented default constants (no --calib/--deviation; the
