@@ -1,6 +1,7 @@
 // magfx cordic: exhaustive accuracy run of the bit-exact CORDIC atan2 (--sweep) and the generator
 // of docs/cordic-accuracy.md (--table); magfx/analysis/cordic_report.hpp.
 #include <algorithm>
+#include <boost/json.hpp>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -18,7 +19,7 @@ namespace magfx::app {
 
 int cmd_cordic(int argc, char** argv) {
   int input_bits = 16, angle_bits = 16, threads = default_threads(~0U);
-  std::string rounding_name = "half-to-even", table_path;
+  std::string rounding_name = "half-to-even", table_path, json;
   analysis::cordic_table_options t;
   command_options o(
       "magfx cordic: accuracy of the bit-exact CORDIC atan2 (docs/cordic.md)\n"
@@ -35,6 +36,7 @@ int cmd_cordic(int argc, char** argv) {
       "sample-rows", po::value(&t.sample_rows)->default_value(1024),
       "--table: rows of 4096 pairs sampled for 16, 20 and 24 bits");
   o.threads(&threads, threads).seed(&t.seed, 20261213, "--table: sample seed");
+  o.json(&json, "--sweep: also write the configuration, verdict and report as JSON here");
   if (!o.parse(argc, argv)) return 0;
   t.threads = static_cast<unsigned>(threads);
   if (o.has("table")) {
@@ -70,6 +72,16 @@ int cmd_cordic(int argc, char** argv) {
   progress_line progress("sweep", "rows", std::chrono::milliseconds(0));
   const analysis::cordic_sweep_report rep = analysis::cordic_sweep(cfg, t.threads, progress);
   std::fputs(rep.text.c_str(), stdout);
+  if (!json.empty()) {
+    const boost::json::object c{{"input_bits", cfg.input_bits},
+                                {"angle_bits", cfg.angle_bits},
+                                {"iterations", cfg.iterations},
+                                {"xy_guard_bits", cfg.xy_guard_bits},
+                                {"angle_guard_bits", cfg.angle_guard_bits},
+                                {"rounding", std::string(mf::name(cfg.final_rounding))}};
+    const boost::json::object doc{{"config", c}, {"ok", rep.ok}, {"report", rep.text}};
+    analysis::write_text_file(json, boost::json::serialize(doc) + "\n");
+  }
   return rep.ok ? 0 : 1;
 }
 

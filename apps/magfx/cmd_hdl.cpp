@@ -1,16 +1,18 @@
 // magfx hdl: writes the synthesizable Verilog of a pipeline spec (pipelined or word-serial) and
 // its $readmemh testbench into a folder (docs/hdl.md).
+#include <boost/json.hpp>
 #include <cstdio>
 #include <string>
 
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/analysis/text_file.hpp"
 #include "magfx/hdl/generator.hpp"
 #include "options.hpp"
 
 namespace magfx::app {
 
 int cmd_hdl(int argc, char** argv) {
-  std::string spec_name, arch_name, out;
+  std::string spec_name, arch_name, out, json;
   int small_bits = 0;
   command_options opts(
       "magfx hdl --spec SPEC --arch pipelined|serial --out DIR\n"
@@ -18,7 +20,8 @@ int cmd_hdl(int argc, char** argv) {
       "tb_magfx_heading.sv and, pipelined, tb_magfx_blocks.sv (docs/hdl.md);\n"
       "prints latency and interval");
   opts.spec(&spec_name, "shipped spec name (default-16) or JSON file")
-      .out(&out, "output folder (created if missing)");
+      .out(&out, "output folder (created if missing)")
+      .json(&json, "also write the design's facts (top, latency, interval, files) as JSON here");
   opts.add()("arch", po::value(&arch_name)->default_value("pipelined"), "pipelined or serial")(
       "small-atan2-bits", po::value(&small_bits)->default_value(0),
       "pipelined: also put magfx_atan2_small (the heading CORDIC with inputs this wide) into\n"
@@ -36,6 +39,16 @@ int cmd_hdl(int argc, char** argv) {
   for (const auto& f : d.files) std::printf("wrote %s/%s\n", out.c_str(), f.name.c_str());
   std::printf("spec %s, architecture %s: latency %d clocks, one sample every %d clocks\n",
               spec.name.c_str(), hdl::name(d.arch), d.latency, d.interval);
+  if (!json.empty()) {
+    boost::json::array files, sources;
+    for (const auto& f : d.files) files.emplace_back(f.name);
+    for (const auto& f : d.sources) sources.emplace_back(f);
+    const boost::json::object facts{{"spec", spec.name},      {"arch", hdl::name(d.arch)},
+                                    {"top", d.top},           {"latency", d.latency},
+                                    {"interval", d.interval}, {"out", out},
+                                    {"files", files},         {"sources", sources}};
+    analysis::write_text_file(json, boost::json::serialize(facts) + "\n");
+  }
   return 0;
 }
 

@@ -1,12 +1,15 @@
 // magfx heading: the reference pipeline (eq. 7 -> 5 -> 6 -> 4 + declination) over a recording,
 // or with --spec the bit-exact fixed-point pipeline of that spec (magfx/analysis/heading_run.hpp).
+#include <boost/json.hpp>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
 #include <string>
 
 #include "magfx/analysis/heading_run.hpp"
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/analysis/text_file.hpp"
 #include "magfx/ref/calibration_json.hpp"
 #include "magfx/ref/deviation_json.hpp"
 #include "options.hpp"
@@ -14,7 +17,7 @@
 namespace magfx::app {
 
 int cmd_heading(int argc, char** argv) {
-  std::string calib, in, attitude, accel, out, deviation, spec_name;
+  std::string calib, in, attitude, accel, out, deviation, spec_name, json;
   double declination = 0.0;
   command_options o(
       "magfx heading: heading per sample through the reference pipeline\n"
@@ -26,7 +29,8 @@ int cmd_heading(int argc, char** argv) {
       "in", po::value(&in)->required(), "magnetometer samples, x y z per line (raw units)")(
       "attitude", po::value(&attitude), "pitch roll in degrees per line, one per sample")(
       "accel", po::value(&accel), "accelerometer x y z per line (specific force, level = 0 0 -g)");
-  o.out(&out, "output file, one line per sample");
+  o.out(&out, "output file, one line per sample ('-': standard output)");
+  o.json(&json, "also write a JSON summary (samples, pipeline, output) here");
   o.add()("declination", po::value(&declination)->default_value(0.0),
           "magnetic declination in degrees, east positive")(
       "deviation", po::value(&deviation), "deviation JSON with keys A..E in degrees (eq. 4)")(
@@ -43,8 +47,12 @@ int cmd_heading(int argc, char** argv) {
   if (!deviation.empty()) cfg.deviation = ref::read_deviation_json(deviation);
   cfg.declination_deg = declination;
 
-  std::ofstream os(out);
-  if (!os) throw std::runtime_error(out + ": cannot open for writing");
+  std::ofstream file;
+  if (out != "-") {
+    file.open(out);
+    if (!file) throw std::runtime_error(out + ": cannot open for writing");
+  }
+  std::ostream& os = out == "-" ? std::cout : file;
   const bool stages = o.has("stages");
   std::string through;  // " through SPEC (bit-exact)" in the summary
   if (!spec_name.empty()) {
@@ -59,7 +67,21 @@ int cmd_heading(int argc, char** argv) {
     analysis::write_reference_headings(cfg, s, stages, os);
   }
   if (!os) throw std::runtime_error(out + ": write failed");
-  std::printf("magfx heading: %zu samples%s -> %s\n", s.mag.size(), through.c_str(), out.c_str());
+  os.flush();
+  // With the samples on stdout, the summary goes to stderr.
+  std::fprintf(out == "-" ? stderr : stdout, "magfx heading: %zu samples%s -> %s\n", s.mag.size(),
+               through.c_str(), out == "-" ? "standard output" : out.c_str());
+  if (!json.empty()) {
+    const boost::json::object j{{"samples", s.mag.size()},
+                                {"pipeline", spec_name.empty() ? "reference" : "bit-exact"},
+                                {"spec", spec_name},
+                                {"calib", calib},
+                                {"in", in},
+                                {"declination_deg", declination},
+                                {"stages", stages},
+                                {"out", out}};
+    analysis::write_text_file(json, boost::json::serialize(j) + "\n");
+  }
   return 0;
 }
 

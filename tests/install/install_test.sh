@@ -69,11 +69,10 @@ cmake --build "$work/fp" -j2 >/dev/null
 
 # pkg-config.
 export PKG_CONFIG_PATH=$(dirname "$(find "$prefix" -name magfx.pc)")
-# shellcheck disable=SC2046
-"$cxx" -O1 -o "$work/pc_fixed" "$d/fixed_only.cpp" $(pkg-config --cflags magfx-fixed)
+# pkg-config output is shell-quoted (the share dir is a string macro): eval it, as make would.
+eval "\"\$cxx\" -O1 -o \"\$work/pc_fixed\" \"\$d/fixed_only.cpp\" $(pkg-config --cflags magfx-fixed)"
 "$work/pc_fixed"
-# shellcheck disable=SC2046
-"$cxx" -O1 -o "$work/pc_all" "$d/main.cpp" $(pkg-config --cflags --libs magfx)
+eval "\"\$cxx\" -O1 -o \"\$work/pc_all\" \"\$d/main.cpp\" $(pkg-config --cflags --libs magfx)"
 "$work/pc_all" "$work/pc-out"
 
 # The installed command finds its specs and recordings from its own location.
