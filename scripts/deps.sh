@@ -14,6 +14,7 @@ packages=(
   libssl-dev                            # vectors/: SHA-256 of every vector file (OpenSSL EVP)
   gnuplot-nox                           # magfx budget plots
   iverilog verilator yosys              # hdl/: simulators and synthesis
+  pkgconf                               # tests/install: the installed magfx.pc is used
 )
 
 missing=()
