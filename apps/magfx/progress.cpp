@@ -28,10 +28,12 @@ void progress_line::draw(std::uint64_t done, std::uint64_t total) {
   shown_ = true;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(stderr, "\r  %s: %llu / %llu %s (%.0f %%, %.3g %s/s)", label_.c_str(),
+  std::fprintf(stderr, "\r  %s: %llu / %llu %s (%.0f %%", label_.c_str(),
                static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
-               unit_.c_str(), 100.0 * static_cast<double>(done) / static_cast<double>(total),
-               seconds > 0 ? static_cast<double>(done) / seconds : 0.0, unit_.c_str());
+               unit_.c_str(), 100.0 * static_cast<double>(done) / static_cast<double>(total));
+  if (seconds > 0)
+    std::fprintf(stderr, ", %.3g %s/s", static_cast<double>(done) / seconds, unit_.c_str());
+  std::fprintf(stderr, ")");
   std::fflush(stderr);
 }
 

@@ -9,8 +9,9 @@
 #     a vector set from the shipped recording, replayed), configures magfx::fixed alone with
 #     Eigen, Boost and OpenSSL disabled, and runs the installed magfx command.
 #   install_test.sh add-subdirectory SOURCE_DIR BUILD_DIR
-#     builds the downstream project with magfx as a subfolder, with no build type given (magfx
-#     must not force one when it is not the top-level project), and runs it.
+#     configures the downstream project with magfx as a subfolder and no build type (magfx must
+#     not force one when it is not the top-level project); then builds it (Release, in
+#     BUILD_DIR/../install-subdirectory, kept so that reruns are incremental) and runs it.
 # Exit status 77 (ctest: skipped) if no private mount namespace can be made.
 set -euo pipefail
 mode=$1
@@ -25,15 +26,22 @@ cp -r "$src/tests/install/downstream" "$work/downstream"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 if [[ $mode == add-subdirectory ]]; then
-  cmake -S "$work/downstream" -B "$work/sub" -G Ninja -DMAGFX_SOURCE="$src" \
-    -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher" >"$work/sub.log" ||
-    { cat "$work/sub.log"; fail "configure with add_subdirectory"; }
-  type=$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$work/sub/CMakeCache.txt")
+  # No build type given: magfx must not force one when it is not the top-level project.
+  cmake -S "$work/downstream" -B "$work/notype" -G Ninja -DMAGFX_SOURCE="$src" \
+    -DCMAKE_CXX_COMPILER="$cxx" >"$work/notype.log" ||
+    { cat "$work/notype.log"; fail "configure with add_subdirectory"; }
+  type=$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$work/notype/CMakeCache.txt")
   [[ -z $type ]] || fail "magfx forced CMAKE_BUILD_TYPE=$type under add_subdirectory"
-  cmake --build "$work/sub" -j2 --target downstream >"$work/sub-build.log" ||
+  # The build: kept beside BUILD_DIR (same depth, same flags, so ccache and ninja reuse work).
+  sub=$(dirname "$build")/install-subdirectory
+  cmake -S "$work/downstream" -B "$sub" -G Ninja -DMAGFX_SOURCE="$src" -DCMAKE_BUILD_TYPE=Release \
+    -DMAGFX_WERROR="$(cache_value MAGFX_WERROR)" -DCMAKE_CXX_COMPILER="$cxx" \
+    -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher" >"$work/sub.log" ||
+    { cat "$work/sub.log"; fail "configure with add_subdirectory"; }
+  cmake --build "$sub" -j2 --target downstream >"$work/sub-build.log" ||
     { tail -40 "$work/sub-build.log"; fail "build with add_subdirectory"; }
   # Found from the binary's location: <top build dir>/share/magfx, linked to the sources.
-  "$work/sub/downstream" "$work/out"
+  "$sub/downstream" "$work/out"
   echo "install_test: add_subdirectory use passed"
   exit 0
 fi
