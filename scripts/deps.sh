@@ -16,6 +16,7 @@ packages=(
   iverilog verilator yosys              # hdl/: simulators and synthesis; dpi/: the scoreboard
   pybind11-dev python3-dev python3-numpy  # python/: the Python module magfx
   python3-pytest python3-matplotlib     # its pytest suite; the README's plotting example
+  pkgconf                               # tests/install: the installed magfx.pc is used
 )
 
 missing=()
