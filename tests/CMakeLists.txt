@@ -33,6 +33,7 @@ set(magfx_test_depends_support "")  # tests of tests/support: GoogleTest only
 # Single test files that need more than their folder: <dir>_<stem> -> targets.
 set(magfx_test_depends_fixed_unit_heading_pipeline_batch magfx::analysis)  # shipped specs
 set(magfx_test_depends_fixed_unit_sincos_table magfx::analysis)  # shipped specs
+set(magfx_test_depends_fixed_unit_elaborated_spec magfx::analysis)  # shipped specs, docs table
 # The accuracy sweeps and the generated rounding table use analysis/'s verification tooling
 # (cordic_accuracy.hpp with Boost.Multiprecision, the marked-section rewriter).
 set(magfx_test_depends_fixed_exhaustive_cordic_atan2 magfx::analysis)

@@ -4,15 +4,16 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
-#include <map>
 #include <mutex>
 #include <numbers>
 #include <sstream>
 #include <thread>
-#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "magfx/fixed/cordic_rotate.hpp"
 #include "magfx/fixed/cordic_sizing.hpp"
+#include "magfx/fixed/elaborated_spec.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
 
 namespace magfx::analysis {
@@ -38,27 +39,28 @@ constexpr double ref_rel = 0x1p-44;
 
 /// Worst sin/cos component error of a CORDIC sincos unit, as a fraction of 1, from the unit's
 /// own documented bound (cordic_rotate::error_bound_lsb).
-double sincos_err(const fixed::cordic_spec& c, const qformat& trig, int angle_bits) {
-  const fixed::cordic_rotate u(fixed::detail::rotate_config(c, trig.width, angle_bits, trig.round));
-  return u.error_bound_lsb(std::ldexp(1.0, trig.width - 2)) * std::ldexp(1.0, -(trig.width - 2));
+double sincos_err(const fixed::cordic_rotate_config& c) {
+  const fixed::cordic_rotate u(c);
+  const int f = c.sincos_frac_bits();
+  return u.error_bound_lsb(std::ldexp(1.0, f)) * std::ldexp(1.0, -f);
 }
 
 }  // namespace
 
-double sincos_max_error(const fixed::cordic_spec& c, const qformat& trig, int angle_bits) {
+double sincos_max_error(const fixed::cordic_rotate_config& c) {
   // The unit is deterministic: enumerating all 2^W input angles is a proof. Cached per
   // configuration (the search and the tests ask for the same units many times).
   static std::mutex mutex;
-  static std::map<std::tuple<int, int, int, int, int, int>, double> cache;
-  const auto key = std::make_tuple(c.iterations, c.guard_bits, c.angle_guard_bits, trig.width,
-                                   static_cast<int>(trig.round), angle_bits);
+  static std::vector<std::pair<fixed::cordic_rotate_config, double>> cache;
   {
     const std::lock_guard<std::mutex> lock(mutex);
-    if (const auto it = cache.find(key); it != cache.end()) return it->second;
+    for (const auto& [config, error] : cache)
+      if (config == c) return error;
   }
-  const fixed::cordic_rotate u(fixed::detail::rotate_config(c, trig.width, angle_bits, trig.round));
+  const fixed::cordic_rotate u(c);
+  const int angle_bits = c.angle_bits;
   const std::uint64_t n = std::uint64_t{1} << angle_bits;
-  const int f = trig.width - 2;
+  const int f = c.sincos_frac_bits();
   const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
   std::vector<double> worst(threads, 0.0);
   auto work = [&](unsigned t) {
@@ -78,7 +80,7 @@ double sincos_max_error(const fixed::cordic_spec& c, const qformat& trig, int an
   // cos and sin in double are within 2^-52 of the exact values (and the angle within 2^-50).
   const double r = *std::max_element(worst.begin(), worst.end()) + 0x1p-48;
   const std::lock_guard<std::mutex> lock(mutex);
-  cache[key] = r;
+  cache.emplace_back(c, r);
   return r;
 }
 
@@ -89,18 +91,13 @@ budget_model::budget_model(const pipeline_spec& spec, const budget_conditions& c
   // of the two sensors' terms, each within the single-sensor bound of the same envelope.
   lsb_rad_ = 2.0 * std::numbers::pi / std::ldexp(1.0, s_.heading_bits);
   lsb_per_deg_ = std::ldexp(1.0, s_.heading_bits) / 360.0;
-  tilt_trig_err_ = sincos_err(s_.tilt_cordic, s_.trig, s_.attitude_bits);
+  const fixed::elaborated_spec e(s_);
+  tilt_trig_err_ = sincos_err(e.tilt_sincos);
   if (s_.attitude_bits <= max_enumerated_angle_bits)
-    tilt_trig_err_ =
-        std::min(tilt_trig_err_, sincos_max_error(s_.tilt_cordic, s_.trig, s_.attitude_bits));
-  if (s_.deviation)
-    dev_trig_err_ = sincos_err(s_.deviation_cordic, s_.deviation_trig, s_.heading_bits);
-  if (s_.tilt == fixed::tilt_form::cordic_rotation) {
-    pitch_rot_.emplace(fixed::detail::rotate_config(s_.tilt_cordic, s_.calibrated.width,
-                                                    s_.attitude_bits, s_.level.round));
-    roll_rot_.emplace(fixed::detail::rotate_config(s_.tilt_cordic, s_.calibrated.width + 1,
-                                                   s_.attitude_bits, s_.level.round));
-  }
+    tilt_trig_err_ = std::min(tilt_trig_err_, sincos_max_error(e.tilt_sincos));
+  if (e.deviation_sincos) dev_trig_err_ = sincos_err(*e.deviation_sincos);
+  if (e.tilt_pitch_rotate) pitch_rot_.emplace(*e.tilt_pitch_rotate);
+  if (e.tilt_roll_rotate) roll_rot_.emplace(*e.tilt_roll_rotate);
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "magfx/analysis/error_budget.hpp"
+#include "magfx/fixed/elaborated_spec.hpp"
 
 namespace magfx::analysis {
 namespace {
@@ -150,7 +151,8 @@ std::vector<search_point> non_dominated(std::vector<search_point> pts, cost_mode
 
 spec_cost cost_of(const pipeline_spec& s) {
   spec_cost c;
-  const int centred = std::max(s.mag_bits + s.offset.frac, s.offset.width) + 1;
+  // Candidate specs may be invalid (their bound is then infinite): the width rules only.
+  const int centred = fixed::elaborated_spec::centred_width(s);
   const int mac_sum = s.matrix.width + centred + 2;
   // Calibration: 3 offset subtractions, 9 multipliers, 6 adders, the three outputs.
   c.area +=
@@ -163,10 +165,11 @@ spec_cost cost_of(const pipeline_spec& s) {
     c.bits += 2.0 * cordic_bits(s.tilt_cordic, s.trig.width, s.attitude_bits) + 4.0 * s.trig.width +
               2.0 * s.trig_product.width + 2.0 * s.level.width;
   } else {
-    c.area += 2.0 * cordic_cost(s.tilt_cordic, s.calibrated.width + 1, s.attitude_bits);
-    c.area += 4.0 * (s.calibrated.width + 1) * 30.0 + 2.0 * s.level.width;  // gain constants
-    c.bits += 2.0 * cordic_bits(s.tilt_cordic, s.calibrated.width + 1, s.attitude_bits) +
-              2.0 * s.level.width;
+    // Both rotations charged at the wider (roll) unit's input width.
+    const int rw = fixed::elaborated_spec::pitch_rotated_width(s);
+    c.area += 2.0 * cordic_cost(s.tilt_cordic, rw, s.attitude_bits);
+    c.area += 4.0 * rw * 30.0 + 2.0 * s.level.width;  // gain constants
+    c.bits += 2.0 * cordic_bits(s.tilt_cordic, rw, s.attitude_bits) + 2.0 * s.level.width;
   }
   c.area += cordic_cost(s.heading_cordic, s.level.width, s.heading_bits) + s.heading_bits;
   c.bits += cordic_bits(s.heading_cordic, s.level.width, s.heading_bits) + s.heading_bits;

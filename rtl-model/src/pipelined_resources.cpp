@@ -96,7 +96,8 @@ class cost_counter {
                                                               : *pl_.attitude_roll_unit();
         rep_.add(K::add_sub, u.config().input_bits, 0, 3,
                  "vectoring pre-rotation (|x|, |y|, compare)");
-        if (o.kind == pk::att_pitch_pre) rep_.add(K::add_sub, s_.accel_bits + 1, 0, 1, "-a_z");
+        if (o.kind == pk::att_pitch_pre)
+          rep_.add(K::add_sub, pl_.elaborated().attitude_pitch->input_bits, 0, 1, "-a_z");
         if (o.kind == pk::att_roll_pre) rep_.add(K::add_sub, s_.accel_bits, 0, 1, "-a_y");
         break;
       }
@@ -195,8 +196,7 @@ class cost_counter {
       case pk::tilt_level: {
         rep_.add(K::multiplier, s_.calibrated.width, s_.trig.width, 3, where);
         rep_.add(K::multiplier, s_.calibrated.width, s_.trig_product.width, 2, where);
-        const int sw = s_.calibrated.width + std::max(s_.trig.width, s_.trig_product.width) + 2;
-        rep_.add(K::add_sub, sw, 0, 3, where + " sums");
+        rep_.add(K::add_sub, pl_.elaborated().tilt_sum_bits, 0, 3, where + " sums");
         rep_.add(K::add_sub, s_.level.width, 0, 2, where + " rounding");
         break;
       }
@@ -205,8 +205,7 @@ class cost_counter {
         break;
       case pk::dev_sum: {
         rep_.add(K::multiplier, s_.deviation_coef.width, s_.deviation_trig.width, 4, where);
-        const int sw = s_.deviation_coef.width + s_.deviation_trig.width + 3;
-        rep_.add(K::add_sub, sw, 0, 5, where + " sums");
+        rep_.add(K::add_sub, pl_.elaborated().deviation_sum_bits, 0, 5, where + " sums");
         rep_.add(K::add_sub, s_.heading_bits, 0, 2, where + " rounding, heading add");
         break;
       }

@@ -121,7 +121,7 @@ class io_builder {
       case pk::att_pitch_finish:
         vec_r(grp::att_x, grp::att_y, grp::att_z, grp::att_flags);
         x_.w(grp::pitch, s_.attitude_bits);
-        x_.w(grp::att_mag, s_.accel_bits + 2);
+        x_.w(grp::att_mag, pl_.elaborated().attitude_magnitude_bits);
         break;
       case pk::att_roll_pre:
         x_.r1(grp::accel, 1);
@@ -187,8 +187,8 @@ class io_builder {
         break;
       case pk::rot1_finish:
         rot_r(false);
-        x_.w(grp::r1_x, s_.calibrated.width + 1);
-        x_.w(grp::r1_y, s_.calibrated.width + 1);
+        x_.w(grp::r1_x, pl_.elaborated().pitch_rotated_bits);
+        x_.w(grp::r1_y, pl_.elaborated().pitch_rotated_bits);
         break;
       case pk::rot2_start:
         x_.r1(grp::calibrated, 1);
@@ -198,7 +198,7 @@ class io_builder {
         break;
       case pk::rot2_finish:
         rot_r(false);
-        x_.w(grp::r2_x, s_.calibrated.width + 2);
+        x_.w(grp::r2_x, pl_.elaborated().roll_rotated_bits);
         break;
       case pk::level_rot:
         x_.r(grp::r1_x);
@@ -244,7 +244,7 @@ class io_builder {
         x_.r(grp::t1_y);
         x_.r(grp::t2_x);
         x_.r(grp::t2_y);
-        x_.w(grp::correction, s_.deviation_coef.width - s_.deviation_coef.frac + 3);
+        x_.w(grp::correction, pl_.elaborated().correction_bits);
         x_.w(grp::heading, s_.heading_bits);
         break;
       default:

@@ -117,7 +117,7 @@ unit_widths measure(const heading_pipeline& pl, const std::vector<serial_step>& 
       case serial_op::tilt_level:
         widen(u.mul_a, s.calibrated.width);
         widen(u.mul_b, std::max(s.trig.width, s.trig_product.width));
-        widen(u.acc, s.calibrated.width + std::max(s.trig.width, s.trig_product.width) + 2);
+        widen(u.acc, pl.elaborated().tilt_sum_bits);
         widen(u.round_out, s.level.width);
         break;
       case serial_op::tilt_level_rot:
@@ -126,7 +126,7 @@ unit_widths measure(const heading_pipeline& pl, const std::vector<serial_step>& 
       case serial_op::dev_sum:
         widen(u.mul_a, s.deviation_coef.width);
         widen(u.mul_b, s.deviation_trig.width);
-        widen(u.acc, s.deviation_coef.width + s.deviation_trig.width + 3);
+        widen(u.acc, pl.elaborated().deviation_sum_bits);
         widen(u.round_out, s.heading_bits);
         break;
       case serial_op::centre:
@@ -159,7 +159,7 @@ void serial_model::build_registers() {
   reg("attitude", "pitch", s.attitude_bits, &r_.st.pitch, 1);
   reg("attitude", "roll", s.attitude_bits, &r_.st.roll, 1);
   if (s.attitude == attitude_source::accelerometer)
-    reg("attitude", "att_mag", s.accel_bits + 2, &r_.att_mag, 0);
+    reg("attitude", "att_mag", pl_.elaborated().attitude_magnitude_bits, &r_.att_mag, 0);
   for (int n = 0; n < s.sensors; ++n)
     for (std::size_t i = 0; i < 3; ++i)
       reg("centre", "centred_" + std::to_string(3 * n + static_cast<int>(i)),
@@ -172,7 +172,8 @@ void serial_model::build_registers() {
   reg("cordic", "y", uw.cordic_xy, &r_.cordic.y, 0);
   reg("cordic", "z", uw.cordic_z, &r_.cordic.z, 0);
   if (uw.vectoring) reg("cordic", "flags", 5, &r_.cordic, 5);
-  const int res_w = std::max(s.calibrated.width + 2, s.deviation ? s.deviation_trig.width : 0);
+  const int res_w =
+      std::max(pl_.elaborated().roll_rotated_bits, s.deviation ? s.deviation_trig.width : 0);
   if (s.tilt == tilt_form::eq5_sincos) {
     reg("tilt", "cos_pitch", s.trig.width, &r_.st.cos_pitch, 0);
     reg("tilt", "sin_pitch", s.trig.width, &r_.st.sin_pitch, 0);
@@ -191,8 +192,7 @@ void serial_model::build_registers() {
   reg("tilt", "level_y", s.level.width, &r_.st.level_y, 0);
   reg("heading", "magnetic_heading", s.heading_bits, &r_.st.magnetic_heading, 1);
   if (s.deviation)
-    reg("heading", "correction", s.deviation_coef.width - s.deviation_coef.frac + 3,
-        &r_.st.correction, 0);
+    reg("heading", "correction", pl_.elaborated().correction_bits, &r_.st.correction, 0);
   reg("heading", "heading", s.heading_bits, &r_.st.heading, 1);
   values_.assign(regs_.size(), 0);
 }

@@ -66,9 +66,9 @@ TEST(ErrorStats, quantile_is_within_one_bin_above_the_exact_quantile) {
 
 TEST(ErrorBudget, enumerated_sincos_error_is_within_the_cordic_bound) {
   const auto spec = load_spec("default-16");
-  const double exhaustive = sincos_max_error(spec.tilt_cordic, spec.trig, spec.attitude_bits);
-  const fixed::cordic_rotate u(fixed::detail::rotate_config(spec.tilt_cordic, spec.trig.width,
-                                                            spec.attitude_bits, spec.trig.round));
+  const fixed::cordic_rotate_config& tilt = fixed::elaborated_spec(spec).tilt_sincos;
+  const double exhaustive = sincos_max_error(tilt);
+  const fixed::cordic_rotate u(tilt);
   const double analytic =
       u.error_bound_lsb(std::ldexp(1.0, spec.trig.frac)) * std::ldexp(1.0, -spec.trig.frac);
   EXPECT_LE(exhaustive, analytic);

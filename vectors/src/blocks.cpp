@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "magfx/fixed/cordic_sizing.hpp"
+#include "magfx/fixed/elaborated_spec.hpp"
 
 namespace magfx::vectors {
 
@@ -42,12 +43,6 @@ column col(std::string name, std::string stage, direction d, const qformat& f, s
            std::string description) {
   return col(std::move(name), std::move(stage), d, f.width, f.frac, f.is_signed, std::move(units),
              std::move(description));
-}
-
-/// Width of the signed correction in heading LSBs: six terms of at most 2^(w-1-frac) LSB each,
-/// trig factors below 2, so |corr| < 12 * 2^(w-1-frac) < 2^(w-frac+3).
-int correction_width(const pipeline_spec& s) {
-  return s.deviation ? s.deviation_coef.width - s.deviation_coef.frac + 4 : 2;
 }
 
 double lsb_deg(int bits) {
@@ -113,16 +108,17 @@ class pipeline_block final : public block {
       out_.push_back(col("sin_roll_cos_pitch", "tilt", out, s.trig_product, pu,
                          "rq(sin_roll * cos_pitch, trig_product)"));
     } else {
-      out_.push_back(col("rotated_z", "tilt", out, s.calibrated.width + 1, s.calibrated.frac, true,
-                         "magnetometer counts", "z after the pitch rotation R(-pitch)(M1x, M1z)"));
+      out_.push_back(col("rotated_z", "tilt", out, pipe_.elaborated().pitch_rotated_bits,
+                         s.calibrated.frac, true, "magnetometer counts",
+                         "z after the pitch rotation R(-pitch)(M1x, M1z)"));
     }
     out_.push_back(col("level_x", "tilt", out, s.level, "magnetometer counts", "Mx2, eq. 5"));
     out_.push_back(col("level_y", "tilt", out, s.level, "magnetometer counts", "My2, eq. 5"));
     out_.push_back(col("magnetic_heading", "heading", out, s.heading_bits, 0, false,
                        angle_units(s.heading_bits),
                        "CK = atan2(-My2, Mx2), eq. 6, clockwise from north"));
-    out_.push_back(col("correction", "correct", out, correction_width(s), 0, true, "heading LSBs",
-                       "round(Delta(CK) + declination), eq. 4"));
+    out_.push_back(col("correction", "correct", out, pipe_.elaborated().vector_correction_bits, 0,
+                       true, "heading LSBs", "round(Delta(CK) + declination), eq. 4"));
     out_.push_back(col("heading", "output", out, s.heading_bits, 0, false,
                        angle_units(s.heading_bits),
                        "CK + correction mod 2^heading_bits, [0, 360)"));
@@ -183,14 +179,8 @@ class atan2_block final : public block {
                        "final x register without gain compensation: K_n |(x, y)| rounded"));
   }
   static fixed::cordic_atan2_config config(const pipeline_spec& s, int input_bits) {
-    fixed::cordic_atan2_config c;
+    fixed::cordic_atan2_config c = fixed::elaborated_spec(s).heading_atan2;
     c.input_bits = input_bits;
-    c.angle_bits = s.heading_bits;
-    c.iterations = s.heading_cordic.iterations;
-    c.xy_guard_bits = s.heading_cordic.guard_bits;
-    c.angle_guard_bits = s.heading_cordic.angle_guard_bits;
-    c.final_rounding = s.heading_rounding;
-    c.compensate_gain = false;
     return c;
   }
   std::string kind() const override { return kind_; }
@@ -234,14 +224,7 @@ class sincos_block final : public block {
                        true, u, "CORDIC sin(angle)"));
   }
   static fixed::cordic_rotate_config config(const pipeline_spec& s) {
-    fixed::cordic_rotate_config c;
-    c.vector_bits = s.trig.width;
-    c.angle_bits = s.attitude_bits;
-    c.iterations = s.tilt_cordic.iterations;
-    c.xy_guard_bits = s.tilt_cordic.guard_bits;
-    c.angle_guard_bits = s.tilt_cordic.angle_guard_bits;
-    c.final_rounding = s.trig.round;
-    return c;
+    return fixed::elaborated_spec(s).tilt_sincos;
   }
   std::string kind() const override { return "cordic-sincos"; }
   void compute(const std::int64_t* in, std::int64_t* out) const override {
@@ -270,8 +253,8 @@ class sincos_block final : public block {
 class matvec_block final : public block {
  public:
   explicit matvec_block(const block_params& p) : spec_(p.spec) {
-    const fixed::heading_pipeline pipe(p.spec, p.constants);
-    const qformat cf = pipe.centred_format();
+    const fixed::heading_pipeline pipe(p.spec, p.constants);  // checks the constants too
+    const qformat cf = pipe.elaborated().centred;
     mac_ = {p.spec.matrix, cf, p.spec.calibrated, p.spec.matrix_accumulation};
     if (const std::string e = mac_.validate(3); !e.empty())
       throw std::invalid_argument("matvec: " + e);

@@ -9,10 +9,10 @@
 
 namespace magfx::hdl::detail {
 
-/// Widths every architecture shares, derived from the spec exactly as fixed::heading_pipeline does.
+/// Widths every architecture shares, copied from fixed::elaborated_spec (the one derivation).
 struct widths {
   int mag = 0;      ///< magnetometer input
-  int centred = 0;  ///< max(mag + offset.frac, offset.width) + 1
+  int centred = 0;  ///< elaborated_spec::centred
   int att = 0;      ///< pitch, roll binary angles
   int head = 0;     ///< heading binary angle
   int corr = 0;     ///< correction output (signed heading LSBs, full width)

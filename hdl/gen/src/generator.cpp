@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "blocks.hpp"
+#include "magfx/fixed/elaborated_spec.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
 #include "verilog_text.hpp"
 
@@ -30,46 +31,21 @@ widths derive(const fixed::pipeline_spec& s) {
   if (s.attitude != fixed::attitude_source::angles) refuse("attitude.source = accelerometer");
   if (s.matrix_accumulation.round_products) refuse("matrix.accumulation.round_products");
   if (s.matrix_accumulation.acc_width != 0) refuse("matrix.accumulation.accumulator_bits");
+  // Every unit configuration and width from the one derivation fixed::heading_pipeline uses.
+  const fixed::elaborated_spec e(s);
   widths w;
   w.mag = s.mag_bits;
-  w.centred = std::max(s.mag_bits + s.offset.frac, s.offset.width) + 1;
+  w.centred = e.centred.width;
   w.att = s.attitude_bits;
   w.head = s.heading_bits;
-  // The same unit configurations as fixed::heading_pipeline's constructor.
-  auto rot = [](const fixed::cordic_spec& c, int vb, int ab, fixed::rounding r) {
-    fixed::cordic_rotate_config cfg;
-    cfg.vector_bits = vb;
-    cfg.angle_bits = ab;
-    cfg.iterations = c.iterations;
-    cfg.xy_guard_bits = c.guard_bits;
-    cfg.angle_guard_bits = c.angle_guard_bits;
-    cfg.final_rounding = r;
-    cfg.validate();
-    return cfg;
-  };
-  w.tilt_sincos = rot(s.tilt_cordic, s.trig.width, s.attitude_bits, s.trig.round);
-  if (s.tilt == fixed::tilt_form::cordic_rotation) {
-    w.pitch_rot = rot(s.tilt_cordic, s.calibrated.width, s.attitude_bits, s.level.round);
-    w.roll_rot = rot(s.tilt_cordic, s.calibrated.width + 1, s.attitude_bits, s.level.round);
-  }
-  w.dev_sincos =
-      rot(s.deviation_cordic, s.deviation_trig.width, s.heading_bits, s.deviation_trig.round);
-  w.heading.input_bits = s.level.width;
-  w.heading.angle_bits = s.heading_bits;
-  w.heading.iterations = s.heading_cordic.iterations;
-  w.heading.xy_guard_bits = s.heading_cordic.guard_bits;
-  w.heading.angle_guard_bits = s.heading_cordic.angle_guard_bits;
-  w.heading.final_rounding = s.heading_rounding;
-  w.heading.compensate_gain = false;
-  w.heading.validate();
-  if (s.deviation) {
-    const int kw = s.deviation_coef.width, dtf = s.deviation_trig.frac;
-    const int sum_w = std::max(kw + 1 + dtf, kw + s.deviation_trig.width) + 3;
-    w.corr = sum_w - (s.deviation_coef.frac + dtf) + 1;
-    if (s.deviation_coef.frac + dtf >= sum_w) refuse("deviation.coef.frac + trig.frac this large");
-  } else {
-    w.corr = 2;
-  }
+  w.tilt_sincos = e.tilt_sincos;
+  if (e.tilt_pitch_rotate) w.pitch_rot = *e.tilt_pitch_rotate;
+  if (e.tilt_roll_rotate) w.roll_rot = *e.tilt_roll_rotate;
+  if (e.deviation_sincos) w.dev_sincos = *e.deviation_sincos;
+  w.heading = e.heading_atan2;
+  w.corr = e.hdl_correction_bits;
+  if (s.deviation && s.deviation_coef.frac + s.deviation_trig.frac >= e.deviation_sum_bits)
+    refuse("deviation.coef.frac + trig.frac this large");
   return w;
 }
 

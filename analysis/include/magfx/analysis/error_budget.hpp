@@ -84,9 +84,9 @@ class budget_model {
   std::optional<fixed::cordic_rotate> pitch_rot_, roll_rot_;  // cordic_rotation tilt form
 };
 
-/// Exact worst sin/cos component error (fraction of 1) of the CORDIC sin/cos unit `c` with
-/// output format `trig` over every angle of angle_bits, by enumeration (2 threads, cached).
-double sincos_max_error(const fixed::cordic_spec& c, const fixed::qformat& trig, int angle_bits);
+/// Exact worst sin/cos component error (fraction of 1) of the CORDIC sin/cos unit `c` over
+/// every angle of c.angle_bits, by enumeration (2 threads, cached per configuration).
+double sincos_max_error(const fixed::cordic_rotate_config& c);
 
 /// Attitude widths up to this use the enumerated tilt sin/cos error (tighter than the unit's
 /// analytic bound, and still a worst case); wider ones use cordic_rotate::error_bound_lsb.

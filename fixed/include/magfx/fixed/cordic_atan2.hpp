@@ -62,6 +62,8 @@ struct cordic_atan2_config {
     if (angle_guard_bits < 0 || accumulator_bits() > 60)
       fail("angle_guard_bits", angle_guard_bits, "0..(60 - angle_bits)");
   }
+
+  friend bool operator==(const cordic_atan2_config&, const cordic_atan2_config&) = default;
 };
 
 /// Output of cordic_atan2.

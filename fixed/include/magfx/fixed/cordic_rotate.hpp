@@ -66,6 +66,8 @@ struct cordic_rotate_config {
     if (angle_guard_bits < 0 || angle_bits + angle_guard_bits > 60)
       fail("angle_guard_bits", angle_guard_bits, "0..(60 - angle_bits)");
   }
+
+  friend bool operator==(const cordic_rotate_config&, const cordic_rotate_config&) = default;
 };
 
 /// Registers between micro-steps of the rotation.

@@ -19,6 +19,7 @@
 #include "magfx/fixed/binary_angle.hpp"
 #include "magfx/fixed/cordic_atan2.hpp"
 #include "magfx/fixed/cordic_rotate.hpp"
+#include "magfx/fixed/elaborated_spec.hpp"
 #include "magfx/fixed/matrix.hpp"
 #include "magfx/fixed/pipeline_spec.hpp"
 #include "magfx/fixed/sincos_table.hpp"
@@ -76,6 +77,8 @@ class heading_pipeline {
                    const pipeline_options& options = {});
 
   [[nodiscard]] const pipeline_spec& spec() const noexcept { return spec_; }
+  /// Every unit configuration and internal width of the spec, derived once.
+  [[nodiscard]] const elaborated_spec& elaborated() const noexcept { return elab_; }
   [[nodiscard]] const pipeline_constants& constants() const noexcept { return k_; }
 
   /// Records every requantisation into `t` (sites named after the stages); nullptr turns it off.
@@ -133,9 +136,9 @@ class heading_pipeline {
                    const cordic_vec2& t2) const noexcept;
 
   /// Format of the centred field: exact, offset.frac fraction bits.
-  [[nodiscard]] const qformat& centred_format() const noexcept { return centred_fmt_; }
+  [[nodiscard]] const qformat& centred_format() const noexcept { return elab_.centred; }
   /// The calibration matrix's multiply-accumulate formats (dual: coefficients weigh one half).
-  [[nodiscard]] const mac_config& calibration_mac() const noexcept { return mac_; }
+  [[nodiscard]] const mac_config& calibration_mac() const noexcept { return elab_.calibration_mac; }
   /// The CORDIC units, for the rtl-model's micro-steps. The optional ones are null when the spec
   /// does not use them (attitude: accelerometer source; tilt rotation: cordic_rotation;
   /// deviation: deviation enabled).
@@ -158,27 +161,19 @@ class heading_pipeline {
 
  private:
   pipeline_spec spec_;
+  elaborated_spec elab_;  // before the units: they are built from its configurations
   pipeline_constants k_;
-  qformat centred_fmt_;
-  mac_config mac_;  // matrix x centred -> calibrated (dual: 6-long dot with halved coefficients)
   cordic_atan2 heading_atan2_;
   std::optional<cordic_atan2> pitch_atan2_, roll_atan2_;     // accelerometer source
   std::optional<cordic_rotate> tilt_sincos_;                 // eq5_sincos (always built)
   std::optional<cordic_rotate> pitch_rotate_, roll_rotate_;  // cordic_rotation
   std::optional<cordic_rotate> deviation_sincos_;
   std::shared_ptr<const sincos_table> tilt_table_, deviation_table_;
-  /// Accumulator of each multiply-accumulate stage, chosen once from the spec's widths: true
-  /// selects std::int64_t (every exact intermediate of that stage fits 63 bits for every input),
-  /// false i128. Each stage is one template over the accumulator (calibrate_in, ...).
-  struct int64_plan {
-    bool calibrate = false, tilt = false, correct = false;
-  } plan_;
   // Construction steps, in order.
-  void build_calibration();
   void check_constants() const;
   void build_cordic_units(const pipeline_options& options);
-  void choose_accumulators() noexcept;
-  // The multiply-accumulate stages in accumulator type Acc (std::int64_t or i128).
+  // The multiply-accumulate stages in accumulator type Acc (std::int64_t or i128, as
+  // elab_.plan chose).
   template <class Acc>
   void calibrate_in(pipeline_stages& st) const noexcept;
   template <class Acc>

@@ -24,39 +24,6 @@ inline void check_constant(const std::string& field, std::int64_t raw, const qfo
                      f.name() + " (" + std::to_string(f.width) + " bits)");
 }
 
-/// The fields every CORDIC unit's config shares, from the spec's sizing and the stage's angle
-/// width and output rounding.
-template <class Config>
-inline Config cordic_config(const cordic_spec& c, int angle_bits, rounding r) {
-  Config cfg;
-  cfg.angle_bits = angle_bits;
-  cfg.iterations = c.iterations;
-  cfg.xy_guard_bits = c.guard_bits;
-  cfg.angle_guard_bits = c.angle_guard_bits;
-  cfg.final_rounding = r;
-  return cfg;
-}
-
-inline cordic_rotate_config rotate_config(const cordic_spec& c, int vector_bits, int angle_bits,
-                                          rounding r) {
-  auto cfg = cordic_config<cordic_rotate_config>(c, angle_bits, r);
-  cfg.vector_bits = vector_bits;
-  return cfg;
-}
-
-inline cordic_atan2_config atan2_config(const cordic_spec& c, int input_bits, int angle_bits,
-                                        rounding r, bool compensate_gain) {
-  auto cfg = cordic_config<cordic_atan2_config>(c, angle_bits, r);
-  cfg.input_bits = input_bits;
-  cfg.compensate_gain = compensate_gain;
-  return cfg;
-}
-
-inline const pipeline_spec& validated(const pipeline_spec& s) {
-  s.validate();
-  return s;
-}
-
 /// requantize for an accumulator of type Acc: an int64 one takes the 64-bit form directly (the
 /// pipeline's plan checked its shift once), an i128 one the general requantize.
 template <class Acc>
@@ -83,25 +50,9 @@ template <class F>
 inline heading_pipeline::heading_pipeline(const pipeline_spec& spec,
                                           const pipeline_constants& constants,
                                           const pipeline_options& options)
-    : spec_(detail::validated(spec)),
-      k_(constants),
-      heading_atan2_(detail::atan2_config(spec.heading_cordic, spec.level.width, spec.heading_bits,
-                                          spec.heading_rounding, false)) {
-  build_calibration();
+    : spec_(spec), elab_(spec), k_(constants), heading_atan2_(elab_.heading_atan2) {
   check_constants();
   build_cordic_units(options);
-  choose_accumulators();
-}
-
-inline void heading_pipeline::build_calibration() {
-  const pipeline_spec& s = spec_;
-  // The centred field is exact: one bit more than the wider of the shifted reading and the offset.
-  centred_fmt_ = {std::max(s.mag_bits + s.offset.frac, s.offset.width) + 1, s.offset.frac, true,
-                  rounding::trunc_to_neg_inf, overflow::wrap};
-  mac_ = {s.matrix, centred_fmt_, s.calibrated, s.matrix_accumulation};
-  if (s.sensors == 2) ++mac_.a.frac;  // averaging two sensors: coefficients weigh one half each
-  if (const std::string e = mac_.validate(3 * s.sensors); !e.empty())
-    throw spec_error("matrix: " + e);
 }
 
 inline void heading_pipeline::check_constants() const {
@@ -122,51 +73,19 @@ inline void heading_pipeline::check_constants() const {
 }
 
 inline void heading_pipeline::build_cordic_units(const pipeline_options& options) {
-  const pipeline_spec& s = spec_;
-  if (s.deviation)
-    deviation_sincos_.emplace(detail::rotate_config(s.deviation_cordic, s.deviation_trig.width,
-                                                    s.heading_bits, s.deviation_trig.round));
-  if (s.attitude == attitude_source::accelerometer) {
-    // pitch = atan2(a_x, -a_z): -a_z needs one more bit; roll = atan2(-a_y, r) with
-    // r = |(a_x, -a_z)| < 2^(accel_bits + 1/2), so two more bits.
-    pitch_atan2_.emplace(detail::atan2_config(s.attitude_cordic, s.accel_bits + 1, s.attitude_bits,
-                                              s.attitude_rounding, true));
-    roll_atan2_.emplace(detail::atan2_config(s.attitude_cordic, s.accel_bits + 2, s.attitude_bits,
-                                             s.attitude_rounding, false));
-  }
-  tilt_sincos_.emplace(
-      detail::rotate_config(s.tilt_cordic, s.trig.width, s.attitude_bits, s.trig.round));
-  if (s.tilt == tilt_form::cordic_rotation) {
-    pitch_rotate_.emplace(
-        detail::rotate_config(s.tilt_cordic, s.calibrated.width, s.attitude_bits, s.level.round));
-    roll_rotate_.emplace(detail::rotate_config(s.tilt_cordic, s.calibrated.width + 1,
-                                               s.attitude_bits, s.level.round));
-  }
+  const elaborated_spec& e = elab_;
+  if (e.deviation_sincos) deviation_sincos_.emplace(*e.deviation_sincos);
+  if (e.attitude_pitch) pitch_atan2_.emplace(*e.attitude_pitch);
+  if (e.attitude_roll) roll_atan2_.emplace(*e.attitude_roll);
+  tilt_sincos_.emplace(e.tilt_sincos);
+  if (e.tilt_pitch_rotate) pitch_rotate_.emplace(*e.tilt_pitch_rotate);
+  if (e.tilt_roll_rotate) roll_rotate_.emplace(*e.tilt_roll_rotate);
   if (options.memoise_sincos) {
-    if (s.tilt == tilt_form::eq5_sincos && sincos_table::fits(tilt_sincos_->config()))
+    if (spec_.tilt == tilt_form::eq5_sincos && sincos_table::fits(e.tilt_sincos))
       tilt_table_ = sincos_table::shared(*tilt_sincos_);
-    if (deviation_sincos_ && sincos_table::fits(deviation_sincos_->config()))
+    if (deviation_sincos_ && sincos_table::fits(*e.deviation_sincos))
       deviation_table_ = sincos_table::shared(*deviation_sincos_);
   }
-}
-
-inline void heading_pipeline::choose_accumulators() noexcept {
-  // A stage takes the int64 accumulator when every exact intermediate fits 63 bits for every
-  // input and each of its requantisation shifts lies in [0, 63). Matrix: the exact accumulator
-  // width bounds every sum. Tilt: |c| < 2^(cw-1), |trig| < 2^(tw-1), |product| < 2^(pw-1), so
-  // each aligned sum stays below 2^62. Deviation: |sum| < 5 2^(coef.width + dtrig.width - 2).
-  const pipeline_spec& s = spec_;
-  using detail::int64_shift;
-  plan_.calibrate =
-      mac_.exact_in_int64(3 * s.sensors) && int64_shift(mac_.acc_frac() - s.calibrated.frac);
-  const int tf = s.trig.frac, pf = s.trig_product.frac, cf = s.calibrated.frac;
-  const int f = std::max(tf, pf);
-  const int cw = s.calibrated.width, tw = s.trig.width, pw = s.trig_product.width;
-  plan_.tilt = 2 * tw <= 63 && cw + tw <= 63 && cw + std::max(pw + f - pf, tw + f - tf) <= 63 &&
-               int64_shift(2 * tf - pf) && int64_shift(cf + tf - s.level.frac) &&
-               int64_shift(cf + f - s.level.frac);
-  plan_.correct = s.deviation_coef.width + s.deviation_trig.width + 1 <= 63 &&
-                  int64_shift(s.deviation_coef.frac + s.deviation_trig.frac);
 }
 
 inline void heading_pipeline::attach_telemetry(overflow_telemetry* t) {
@@ -209,7 +128,7 @@ inline void heading_pipeline::centre(const pipeline_input& in, pipeline_stages& 
 }
 
 inline void heading_pipeline::calibrate(pipeline_stages& st) const noexcept {
-  detail::with_accumulator(plan_.calibrate, [&]<class Acc> { calibrate_in<Acc>(st); });
+  detail::with_accumulator(elab_.plan.calibrate, [&]<class Acc> { calibrate_in<Acc>(st); });
 }
 
 template <class Acc>
@@ -217,16 +136,16 @@ inline void heading_pipeline::calibrate_in(pipeline_stages& st) const noexcept {
   // c_j = rq(sum over sensors and axes of MR_ji d_i), the products in sensor-major order (the
   // order matters to a narrow accumulator).
   const auto sensors = static_cast<std::size_t>(spec_.sensors);
-  const int acc_frac = mac_.acc_frac();
+  const mac_config& mac = elab_.calibration_mac;
+  const int acc_frac = mac.acc_frac();
   for (std::size_t j = 0; j < 3; ++j) {
     Acc acc = 0;
     for (std::size_t sn = 0; sn < sensors; ++sn) {
       const auto& m = k_.sensor[sn].matrix;
       for (std::size_t i = 0; i < 3; ++i)
-        acc =
-            mac_accumulate<Acc>(acc, mac_product<Acc>(m[3 * j + i], st.centred[sn][i], mac_), mac_);
+        acc = mac_accumulate<Acc>(acc, mac_product<Acc>(m[3 * j + i], st.centred[sn][i], mac), mac);
     }
-    st.calibrated[j] = detail::requantize_acc(acc, acc_frac, mac_.out, sites_.calibrated);
+    st.calibrated[j] = detail::requantize_acc(acc, acc_frac, mac.out, sites_.calibrated);
   }
 }
 
@@ -272,7 +191,7 @@ inline void heading_pipeline::tilt_level_rotated(pipeline_stages& st, const cord
 }
 
 inline void heading_pipeline::tilt_products(pipeline_stages& st) const noexcept {
-  detail::with_accumulator(plan_.tilt, [&]<class Acc> { tilt_products_in<Acc>(st); });
+  detail::with_accumulator(elab_.plan.tilt, [&]<class Acc> { tilt_products_in<Acc>(st); });
 }
 
 template <class Acc>
@@ -285,7 +204,7 @@ inline void heading_pipeline::tilt_products_in(pipeline_stages& st) const noexce
 }
 
 inline void heading_pipeline::tilt_level(pipeline_stages& st) const noexcept {
-  detail::with_accumulator(plan_.tilt, [&]<class Acc> { tilt_level_in<Acc>(st); });
+  detail::with_accumulator(elab_.plan.tilt, [&]<class Acc> { tilt_level_in<Acc>(st); });
 }
 
 template <class Acc>
@@ -326,7 +245,7 @@ inline void heading_pipeline::correct(pipeline_stages& st) const noexcept {
 
 inline void heading_pipeline::correct_sum(pipeline_stages& st, const cordic_vec2& t1,
                                           const cordic_vec2& t2) const noexcept {
-  detail::with_accumulator(plan_.correct, [&]<class Acc> { correct_sum_in<Acc>(st, t1, t2); });
+  detail::with_accumulator(elab_.plan.correct, [&]<class Acc> { correct_sum_in<Acc>(st, t1, t2); });
 }
 
 template <class Acc>

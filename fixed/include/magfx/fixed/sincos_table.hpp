@@ -9,7 +9,6 @@
 //   magfx::fixed::cordic_vec2 cs = table(angle);  // == unit.sincos(angle)
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -86,12 +85,9 @@ class sincos_table {
   /// pipeline per sensor model. Thread-safe; a configuration is built once while it stays among
   /// the last cache_entries used.
   [[nodiscard]] static std::shared_ptr<const sincos_table> shared(const cordic_rotate& unit) {
-    const cordic_rotate_config& c = unit.config();
-    const std::array<int, 6> key{c.vector_bits,      c.angle_bits,
-                                 c.iterations,       c.xy_guard_bits,
-                                 c.angle_guard_bits, static_cast<int>(c.final_rounding)};
+    const cordic_rotate_config& key = unit.config();  // a table depends on nothing else
     struct entry {
-      std::array<int, 6> key;
+      cordic_rotate_config key;
       std::shared_ptr<const sincos_table> table;
       std::uint64_t used;
     };
