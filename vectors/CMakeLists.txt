@@ -15,7 +15,8 @@ set(vectors_sources
   src/rtl_timing.cpp
   src/run.cpp
   src/scenarios.cpp
-  src/sha256.cpp)
+  src/sha256.cpp
+  src/start_value.cpp)
 set(vectors_depends magfx::fixed magfx::ref magfx::analysis Boost::json OpenSSL::Crypto Threads::Threads)
 if(TARGET magfx::rtl_model)
   list(APPEND vectors_depends magfx::rtl_model)

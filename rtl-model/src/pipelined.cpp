@@ -147,6 +147,7 @@ void pipelined_model::exec_calibration_attitude(const op& o, token& t) const {
       const cordic_atan2_result r = pl_.attitude_pitch_unit()->finish(t.att);
       t.st.pitch = r.angle;
       t.att_mag = r.magnitude;
+      t.st.attitude_magnitude = r.magnitude;
       return;
     }
     case pk::att_roll_pre:

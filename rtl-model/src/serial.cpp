@@ -199,6 +199,7 @@ void serial_model::finish_vectoring(const serial_step& w) {
   if (w.unit == 0) {
     st.pitch = r.angle;
     r_.att_mag = r.magnitude;
+    r_.st.attitude_magnitude = r.magnitude;
   } else if (w.unit == 1) {
     st.roll = r.angle;
   } else {

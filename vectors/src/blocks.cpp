@@ -93,6 +93,10 @@ class pipeline_block final : public block {
       out_.push_back(col("roll", "attitude", out, s.attitude_bits, 0, false,
                          angle_units(s.attitude_bits),
                          "roll = atan2(-a_y, |(a_x, a_z)|) by CORDIC"));
+      out_.push_back(col("attitude_magnitude", "attitude", out,
+                         pipe_.elaborated().attitude_magnitude_bits, 0, true,
+                         "accelerometer counts",
+                         "r = |(a_x, -a_z)|, the pitch CORDIC's gain-compensated magnitude"));
     }
     if (s.tilt == fixed::tilt_form::eq5_sincos) {
       const std::string u =
@@ -108,15 +112,30 @@ class pipeline_block final : public block {
       out_.push_back(col("sin_roll_cos_pitch", "tilt", out, s.trig_product, pu,
                          "rq(sin_roll * cos_pitch, trig_product)"));
     } else {
-      out_.push_back(col("rotated_z", "tilt", out, pipe_.elaborated().pitch_rotated_bits,
-                         s.calibrated.frac, true, "magnetometer counts",
-                         "z after the pitch rotation R(-pitch)(M1x, M1z)"));
+      const fixed::elaborated_spec& e = pipe_.elaborated();
+      out_.push_back(col("rotated_x", "tilt", out, e.pitch_rotated_bits, s.calibrated.frac, true,
+                         "magnetometer counts",
+                         "x after the pitch rotation R(-pitch)(M1x, M1z): Mx2 before rq"));
+      out_.push_back(col("rotated_z", "tilt", out, e.pitch_rotated_bits, s.calibrated.frac, true,
+                         "magnetometer counts", "z after the pitch rotation R(-pitch)(M1x, M1z)"));
+      out_.push_back(col("rolled_y", "tilt", out, e.roll_rotated_bits, s.calibrated.frac, true,
+                         "magnetometer counts",
+                         "x after the roll rotation R(roll)(M1y, z'): My2 before rq"));
     }
     out_.push_back(col("level_x", "tilt", out, s.level, "magnetometer counts", "Mx2, eq. 5"));
     out_.push_back(col("level_y", "tilt", out, s.level, "magnetometer counts", "My2, eq. 5"));
     out_.push_back(col("magnetic_heading", "heading", out, s.heading_bits, 0, false,
                        angle_units(s.heading_bits),
                        "CK = atan2(-My2, Mx2), eq. 6, clockwise from north"));
+    if (s.deviation) {
+      const std::string u = "Q2." + std::to_string(s.deviation_trig.frac);
+      out_.push_back(col("cos_heading", "correct", out, s.deviation_trig, u, "CORDIC cos(CK)"));
+      out_.push_back(col("sin_heading", "correct", out, s.deviation_trig, u, "CORDIC sin(CK)"));
+      out_.push_back(
+          col("cos_2heading", "correct", out, s.deviation_trig, u, "CORDIC cos(2 CK mod turn)"));
+      out_.push_back(
+          col("sin_2heading", "correct", out, s.deviation_trig, u, "CORDIC sin(2 CK mod turn)"));
+    }
     out_.push_back(col("correction", "correct", out, pipe_.elaborated().vector_correction_bits, 0,
                        true, "heading LSBs", "round(Delta(CK) + declination), eq. 4"));
     out_.push_back(col("heading", "output", out, s.heading_bits, 0, false,
@@ -307,6 +326,7 @@ void pipeline_outputs_from_stages(const pipeline_spec& spec_, const fixed::pipel
   if (spec_.attitude == fixed::attitude_source::accelerometer) {
     out[k++] = static_cast<std::int64_t>(st.pitch);
     out[k++] = static_cast<std::int64_t>(st.roll);
+    out[k++] = st.attitude_magnitude;
   }
   if (spec_.tilt == fixed::tilt_form::eq5_sincos) {
     out[k++] = st.cos_pitch;
@@ -316,11 +336,19 @@ void pipeline_outputs_from_stages(const pipeline_spec& spec_, const fixed::pipel
     out[k++] = st.sin_roll_sin_pitch;
     out[k++] = st.sin_roll_cos_pitch;
   } else {
+    out[k++] = st.rotated_x;
     out[k++] = st.rotated_z;
+    out[k++] = st.rolled_y;
   }
   out[k++] = st.level_x;
   out[k++] = st.level_y;
   out[k++] = static_cast<std::int64_t>(st.magnetic_heading);
+  if (spec_.deviation) {
+    out[k++] = st.cos_heading;
+    out[k++] = st.sin_heading;
+    out[k++] = st.cos_2heading;
+    out[k++] = st.sin_2heading;
+  }
   out[k++] = st.correction;
   out[k++] = static_cast<std::int64_t>(st.heading);
 }

@@ -6,7 +6,10 @@
 
 #include "magfx/fixed/binary_angle.hpp"
 #include "magfx/fixed/cordic_atan2.hpp"
+#include "magfx/fixed/elaborated_spec.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/vectors/reading_synthesis.hpp"
+#include "magfx/vectors/start_value.hpp"
 
 namespace magfx::vectors {
 
@@ -74,11 +77,56 @@ class pipeline_rows {
   reading_synth synth_;
 };
 
+// --- directed start-value records -----------------------------------------------------------
+/// Seeded candidates tried for the start-value records; every shipped spec needs far fewer.
+constexpr std::uint64_t start_value_candidates = 1U << 16;
+constexpr std::uint64_t start_value_seed = 0x57a27;
+
+/// Records that make a pipeline set sensitive to every sin/cos start-value rule of its spec
+/// (start_value.hpp): candidates over the random envelope's attitudes at an ordinary field, each
+/// kept when it exposes a rule no earlier one did, until all are seen (at most 4 records).
+class start_value_records {
+ public:
+  start_value_records(const block_params& p, const pipeline_rows& rows, std::size_t width)
+      : width_(width) {
+    const fixed::heading_pipeline pipe(p.spec, p.constants);
+    const unsigned all = start_value_rules(pipe);
+    const std::int64_t att_lim = (std::int64_t{1} << 32) / 6;
+    std::vector<std::int64_t> row(width);
+    unsigned seen = 0;
+    for (std::uint64_t j = 0; seen != all && j < start_value_candidates; ++j) {
+      counter_rng r(start_value_seed, j);
+      const auto psi = static_cast<std::uint32_t>(r.next());
+      const auto pitch = static_cast<std::uint32_t>(r.uniform(-att_lim, att_lim));
+      const auto roll = static_cast<std::uint32_t>(r.uniform(-att_lim, att_lim));
+      rows.situation_row(row.data(), rows.field16(8192), deg32(60), psi, pitch, roll);
+      const unsigned now =
+          start_value_rules_seen(pipe, pipe.run(pipeline_input_from_row(p.spec, row.data())));
+      if ((now & ~seen) == 0U) continue;
+      seen |= now;
+      rows_.insert(rows_.end(), row.begin(), row.end());
+    }
+  }
+  [[nodiscard]] std::uint64_t count() const { return rows_.size() / width_; }
+  /// Record k of the directed list into `row`; false (row untouched) when k is past its end.
+  bool fill(std::uint64_t k, std::int64_t* row) const {
+    if (k >= count()) return false;
+    std::copy_n(rows_.begin() + static_cast<std::ptrdiff_t>(k * width_), width_, row);
+    return true;
+  }
+
+ private:
+  std::size_t width_;
+  std::vector<std::int64_t> rows_;
+};
+
 // --- random over the operating envelope ----------------------------------------------------
 class random_scenario final : public scenario {
  public:
-  random_scenario(const block_params& p, std::uint64_t seed) : rows_(p), seed_(seed) {}
+  random_scenario(const block_params& p, const block& b, std::uint64_t seed)
+      : rows_(p), directed_(p, rows_, b.inputs().size()), seed_(seed) {}
   void inputs(std::uint64_t k, std::uint64_t, std::int64_t* row) const override {
+    if (directed_.fill(k, row)) return;  // the first records: the start-value ones
     counter_rng r(seed_, k);
     const std::int64_t field = r.uniform(rows_.field16(300), rows_.field16(30000));
     const std::int64_t incl_lim = (std::int64_t{75} << 32) / 360,
@@ -92,14 +140,17 @@ class random_scenario final : public scenario {
 
  private:
   pipeline_rows rows_;
+  start_value_records directed_;
   std::uint64_t seed_;
 };
 
 // --- fine heading sweep at several attitudes -----------------------------------------------
 class sweep_scenario final : public scenario {
  public:
-  explicit sweep_scenario(const block_params& p) : rows_(p) {}
+  sweep_scenario(const block_params& p, const block& b)
+      : rows_(p), directed_(p, rows_, b.inputs().size()) {}
   void inputs(std::uint64_t k, std::uint64_t total, std::int64_t* row) const override {
+    if (directed_.fill(k, row)) return;  // the first records: the start-value ones
     static constexpr std::array<std::array<int, 2>, 9> attitudes{
         {{0, 0}, {30, 0}, {-30, 0}, {0, 30}, {0, -30}, {45, 45}, {-45, -45}, {60, -20}, {-20, 60}}};
     const std::uint64_t per = (total + attitudes.size() - 1) / attitudes.size();
@@ -110,6 +161,7 @@ class sweep_scenario final : public scenario {
 
  private:
   pipeline_rows rows_;
+  start_value_records directed_;
 };
 
 /// Scenarios whose records are listed up front.
@@ -193,6 +245,9 @@ class corners_scenario final : public listed_scenario {
     // Tiny fields: a few counts, where the heading CORDIC has the least to work with.
     for (std::int64_t c = 1; c <= 4; ++c)
       rows.situation_row(add(), c * rows.synth().count(), 0, deg32(37 * c), 0, 0);
+    // The sin/cos start-value records, last.
+    const start_value_records directed(p, rows, width_);
+    for (std::uint64_t k = 0; k < directed.count(); ++k) directed.fill(k, add());
   }
 };
 
@@ -338,11 +393,13 @@ class exhaustive_scenario final : public scenario {
 /// Angles at the octant boundaries and one LSB either side, the largest code, then random codes.
 class sincos_scenario final : public scenario {
  public:
-  sincos_scenario(const block& b, std::uint64_t seed) : bits_(b.inputs()[0].width), seed_(seed) {
+  sincos_scenario(const block_params& p, const block& b, std::uint64_t seed)
+      : bits_(b.inputs()[0].width), seed_(seed) {
     const std::uint64_t mask = (std::uint64_t{1} << bits_) - 1U;
     for (std::uint64_t m = 0; m < 8; ++m)
       for (const std::uint64_t d : {std::uint64_t{0}, std::uint64_t{1}, mask})
         corners_.push_back(static_cast<std::int64_t>(((m << (bits_ - 3)) + d) & mask));
+    add_start_value_angles(fixed::cordic_rotate(fixed::elaborated_spec(p.spec).tilt_sincos));
   }
   void inputs(std::uint64_t k, std::uint64_t, std::int64_t* row) const override {
     if (k < corners_.size()) {
@@ -354,6 +411,20 @@ class sincos_scenario final : public scenario {
   }
 
  private:
+  /// The first angles (in a seeded order) whose words change with the start value x0 + 1 and
+  /// x0 - 1 (start_value.hpp), one each (or one for both).
+  void add_start_value_angles(const fixed::cordic_rotate& unit) {
+    bool plus = false, minus = false;
+    for (std::uint64_t j = 0; !(plus && minus) && j < start_value_candidates; ++j) {
+      counter_rng r(start_value_seed, j);
+      const auto a = static_cast<std::uint64_t>(r.uniform(0, (std::int64_t{1} << bits_) - 1));
+      const bool p = !plus && start_value_visible(unit, a, 1);
+      const bool m = !minus && start_value_visible(unit, a, -1);
+      if (p || m) corners_.push_back(static_cast<std::int64_t>(a));
+      plus = plus || p;
+      minus = minus || m;
+    }
+  }
   int bits_;
   std::uint64_t seed_;
   std::vector<std::int64_t> corners_;
@@ -418,8 +489,8 @@ std::unique_ptr<scenario> make_scenario(const std::string& name, const block_par
                                         const block& b, std::uint64_t seed, const recording* rec) {
   if (b.kind() != block_kind_of(name))
     throw std::invalid_argument("scenario '" + name + "' does not drive block '" + b.kind() + "'");
-  if (name == "random") return std::make_unique<random_scenario>(p, seed);
-  if (name == "sweep") return std::make_unique<sweep_scenario>(p);
+  if (name == "random") return std::make_unique<random_scenario>(p, b, seed);
+  if (name == "sweep") return std::make_unique<sweep_scenario>(p, b);
   if (name == "corners") return std::make_unique<corners_scenario>(p, b);
   if (name == "replay") {
     if (rec == nullptr) throw std::invalid_argument("scenario 'replay' needs a recording");
@@ -427,7 +498,7 @@ std::unique_ptr<scenario> make_scenario(const std::string& name, const block_par
   }
   if (name == "cordic-atan2") return std::make_unique<atan2_scenario>(b, seed);
   if (name == "exhaustive") return std::make_unique<exhaustive_scenario>(b);
-  if (name == "cordic-sincos") return std::make_unique<sincos_scenario>(b, seed);
+  if (name == "cordic-sincos") return std::make_unique<sincos_scenario>(p, b, seed);
   return std::make_unique<matvec_scenario>(p, b, seed);
 }
 

@@ -51,13 +51,18 @@ struct pipeline_stages {
   std::array<std::array<std::int64_t, 3>, 2> centred{};  ///< mag * 2^offset.frac - offset (exact)
   std::array<std::int64_t, 3> calibrated{};  ///< M1 = MR (M - MR0) (dual: the two averaged)
   std::uint64_t pitch = 0, roll = 0;         ///< attitude_bits binary angles
+  std::int64_t attitude_magnitude = 0;  ///< accelerometer: r = |(a_x, -a_z)|, accelerometer counts
   std::int64_t cos_pitch = 0, sin_pitch = 0, cos_roll = 0, sin_roll = 0;  ///< trig
   std::int64_t sin_roll_sin_pitch = 0, sin_roll_cos_pitch = 0;  ///< trig_product (eq5_sincos)
+  std::int64_t rotated_x = 0;  ///< cordic_rotation: x after the pitch rotation (calibrated.frac)
   std::int64_t rotated_z = 0;  ///< cordic_rotation: z after the pitch rotation (calibrated.frac)
+  std::int64_t rolled_y = 0;   ///< cordic_rotation: y after the roll rotation (calibrated.frac)
   std::int64_t level_x = 0, level_y = 0;  ///< Mx2, My2: level format
   std::uint64_t magnetic_heading = 0;     ///< CK = -atan2(My2, Mx2): heading_bits binary angle
-  std::int64_t correction = 0;            ///< round(Delta(CK) + declination): signed heading LSBs
-  std::uint64_t heading = 0;              ///< CK + correction mod 2^heading_bits
+  /// deviation: cos, sin of CK and of 2 CK, deviation_trig format
+  std::int64_t cos_heading = 0, sin_heading = 0, cos_2heading = 0, sin_2heading = 0;
+  std::int64_t correction = 0;  ///< round(Delta(CK) + declination): signed heading LSBs
+  std::uint64_t heading = 0;    ///< CK + correction mod 2^heading_bits
   friend bool operator==(const pipeline_stages&, const pipeline_stages&) = default;
 };
 

@@ -159,6 +159,7 @@ inline void heading_pipeline::attitude(const pipeline_input& in, pipeline_stages
   // g_z)|).
   const cordic_atan2_result p = (*pitch_atan2_)(in.accel[0], -in.accel[2]);
   st.pitch = p.angle;
+  st.attitude_magnitude = p.magnitude;
   st.roll = (*roll_atan2_)(-in.accel[1], p.magnitude).angle;
 }
 
@@ -185,7 +186,9 @@ inline void heading_pipeline::tilt(pipeline_stages& st) const {
 inline void heading_pipeline::tilt_level_rotated(pipeline_stages& st, const cordic_vec2& r1,
                                                  const cordic_vec2& r2) const noexcept {
   const int cf = spec_.calibrated.frac;
+  st.rotated_x = r1.x;
   st.rotated_z = r1.y;
+  st.rolled_y = r2.x;
   st.level_x = requantize(static_cast<i128>(r1.x), cf, spec_.level, sites_.level);
   st.level_y = requantize(static_cast<i128>(r2.x), cf, spec_.level, sites_.level);
 }
@@ -251,6 +254,10 @@ inline void heading_pipeline::correct_sum(pipeline_stages& st, const cordic_vec2
 template <class Acc>
 inline void heading_pipeline::correct_sum_in(pipeline_stages& st, const cordic_vec2& t1,
                                              const cordic_vec2& t2) const noexcept {
+  st.cos_heading = t1.x;
+  st.sin_heading = t1.y;
+  st.cos_2heading = t2.x;
+  st.sin_2heading = t2.y;
   const auto& d = k_.deviation;
   const int tf = spec_.deviation_trig.frac;
   const Acc sum = Acc{d[0] + k_.declination} * (Acc{1} << tf) + Acc{d[1]} * t1.y +
