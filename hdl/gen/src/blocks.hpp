@@ -5,6 +5,7 @@
 
 #include "magfx/fixed/cordic_atan2.hpp"
 #include "magfx/fixed/cordic_rotate.hpp"
+#include "magfx/fixed/matrix.hpp"
 #include "magfx/fixed/pipeline_spec.hpp"
 
 namespace magfx::hdl::detail {
@@ -16,9 +17,33 @@ struct widths {
   int att = 0;      ///< pitch, roll binary angles
   int head = 0;     ///< heading binary angle
   int corr = 0;     ///< correction output (signed heading LSBs, full width)
+  int sensors = 1;  ///< 1, or 2 (dual: the six products of a row summed, coefficients halved)
   fixed::cordic_rotate_config tilt_sincos, pitch_rot, roll_rot, dev_sincos;
   fixed::cordic_atan2_config heading;
+  /// Accelerometer attitude: pitch = atan2(a_x, -a_z) (gain-compensated magnitude), roll =
+  /// atan2(-a_y, magnitude); unused for angles.
+  fixed::cordic_atan2_config pitch_att, roll_att;
+  bool accel = false;     ///< attitude from the accelerometer
+  fixed::mac_config mac;  ///< the calibration matrix's multiply-accumulate (as fixed/ builds it)
 };
+
+/// Bits of one matrix product as the accumulator receives it (rounded or exact).
+inline int mac_product_bits(const widths& w) {
+  return w.mac.acc.round_products ? w.mac.acc.product.width : w.mac.a.width + w.mac.b.width;
+}
+/// Right shift of the exact product into the rounded product format.
+inline int mac_product_shift(const widths& w) {
+  return w.mac.a.frac + w.mac.b.frac - w.mac.acc.product.frac;
+}
+/// Right shift of the accumulated sum into the calibrated format.
+inline int mac_output_shift(const widths& w) {
+  return w.mac.acc_frac() - w.mac.out.frac;
+}
+/// Bits of the accumulator: the narrow hardware width, else the exact sum of 3 * sensors
+/// products.
+inline int mac_sum_bits(const widths& w) {
+  return w.mac.acc.acc_width > 0 ? w.mac.acc.acc_width : w.mac.full_acc_width(3 * w.sensors);
+}
 
 /// Widths and CORDIC configurations of a spec (validates it; refuses unsupported features).
 widths derive(const fixed::pipeline_spec& s);
@@ -57,6 +82,10 @@ inline int atan2_latency(const fixed::cordic_atan2_config& c) {
 /// architectures differ only in how the outputs are driven: `registered` declares the valids and
 /// the heading as `output reg` (word-serial), else all outputs are wires (pipelined).
 std::string top_ports(const fixed::pipeline_spec& s, const widths& w, bool registered);
+
+/// The input register's loads on acceptance ("in_mx <= mag_x; ..."), both architectures: the
+/// magnetometer(s), then pitch and roll or the accelerometer.
+std::string input_latch(const widths& w);
 
 /// The word-serial top-level module magfx_heading (hdl/gen/src/serial.cpp); sets `cycles` to
 /// the clocks per sample.

@@ -162,8 +162,16 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
   // Finish: round the first-octant angle once, exact axis/diagonal values, unfold modulo 2^W.
   const std::string zn = cat("z", n), fn = cat("f", n);
   b.requant("r_w", zn, zw, ga, w + 2, c.final_rounding, fixed::overflow::wrap);
-  // Magnitude without gain compensation: K_n |(x, y)|, the x register with G removed.
-  b.requant("m_w", cat("x", n), dw, g, nb + 2, c.final_rounding, fixed::overflow::wrap);
+  if (c.compensate_gain) {
+    // Magnitude |(x, y)|: the x register times round(2^30 / K_n), rounded once.
+    b.out << "  localparam signed [31:0] IG = 32'sd" << fixed::inverse_gain(n) << ";\n"
+          << "  wire " << sw(dw + 32) << " gx = " << cat("x", n) << " * IG;\n";
+    b.requant("m_w", "gx", dw + 32, g + fixed::inverse_gain_bits, nb + 2, c.final_rounding,
+              fixed::overflow::wrap);
+  } else {
+    // Magnitude without gain compensation: K_n |(x, y)|, the x register with G removed.
+    b.requant("m_w", cat("x", n), dw, g, nb + 2, c.final_rounding, fixed::overflow::wrap);
+  }
   b.out << "  wire " << uw(w) << " r1 = " << fn << "[3] ? " << ulit(w, 0) << " : " << fn << "[4] ? "
         << ulit(w, std::uint64_t{1} << (w - 3)) << " : r_w[" << w - 1 << ":0];\n"
         << "  wire " << uw(w) << " a1 = " << fn << "[0] ? " << ulit(w, std::uint64_t{1} << (w - 2))
@@ -177,34 +185,88 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
   return b.out.str();
 }
 
+namespace {
+
+// Row j's sum of the products p<j><k>, k < n: exact, or through the narrow accumulator (each
+// addition fitted to its width by its overflow mode, in operand order as fixed/ adds them).
+// Declares and returns the name of the sum wire.
+std::string matvec_row_sum(body& b, const widths& w, int j, int n) {
+  const int pw = mac_product_bits(w), aw = w.mac.acc.acc_width;
+  const std::string js = s(j), prod = "p" + js;
+  if (aw == 0) {
+    const int sum_w = mac_sum_bits(w);
+    b.out << "  wire " << sw(sum_w) << " s" << js << " = " << prod << "0";
+    for (int k = 1; k < n; ++k) b.out << " + " << prod << k;
+    b.out << ";\n";
+    return "s" + js;
+  }
+  const fixed::overflow o = w.mac.acc.acc_ovf;
+  std::string acc = "a" + js + "_0";
+  b.requant(acc, prod + "0", pw, 0, aw, fixed::rounding::trunc_to_neg_inf, o);
+  for (int k = 1; k < n; ++k) {
+    const int tw = std::max(aw, pw) + 1;
+    const std::string t = "t" + js + "_" + s(k), next = "a" + js + "_" + s(k);
+    b.out << "  wire " << sw(tw) << " " << t << " = " << acc << " + " << prod << k << ";\n";
+    b.requant(next, t, tw, 0, aw, fixed::rounding::trunc_to_neg_inf, o);
+    acc = next;
+  }
+  return acc;
+}
+
+}  // namespace
+
 std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec& sp,
                              const widths& w) {
-  const int dw = w.centred, cw = sp.matrix.width, pw = cw + dw, ow = sp.calibrated.width;
-  const int sh = sp.matrix.frac + sp.offset.frac - sp.calibrated.frac;
+  const int dw = w.centred, cw = sp.matrix.width, xw = cw + dw, ow = sp.calibrated.width;
+  const int n = 3 * w.sensors, pw = mac_product_bits(w);
+  const bool rounded = w.mac.acc.round_products;
   body b;
-  b.out << "// Calibration matrix x centred field (eq. 7): exact products, exact sum, one "
+  b.out << "// Calibration matrix x centred field (eq. 7): "
+        << (rounded ? "products rounded to " + w.mac.acc.product.name()
+                    : std::string("exact products"))
+        << ", "
+        << (w.mac.acc.acc_width > 0 ? numbered("a ", w.mac.acc.acc_width, "-bit accumulator")
+                                    : std::string("exact sum"))
+        << (w.sensors == 2 ? " of both sensors" : "")
+        << ", one "
            "rounding "
            "to "
         << sp.calibrated.name() << "; latency 2.\n"
         << "module " << mod << " (\n  input wire clk, input wire rst, input wire in_valid,\n"
         << "  input wire " << sw(dw) << " d0, input wire " << sw(dw) << " d1, input wire " << sw(dw)
         << " d2,\n";
-  for (int i = 0; i < 9; ++i) b.out << "  input wire " << sw(cw) << " m" << i << ",\n";
+  if (w.sensors == 2)
+    b.out << "  input wire " << sw(dw) << " d3, input wire " << sw(dw) << " d4, input wire "
+          << sw(dw) << " d5,\n";
+  for (int i = 0; i < 3 * n; ++i) b.out << "  input wire " << sw(cw) << " m" << i << ",\n";
   b.out << "  output wire out_valid,\n  output reg " << sw(ow) << " c0, output reg " << sw(ow)
         << " c1, output reg " << sw(ow) << " c2\n);\n";
   for (int j = 0; j < 3; ++j)
-    for (int k = 0; k < 3; ++k) b.out << "  reg " << sw(pw) << " p" << j << k << ";\n";
+    for (int k = 0; k < n; ++k) b.out << "  reg " << sw(pw) << " p" << j << k << ";\n";
+  // Operand k of row j: sensor k / 3, column k % 3 of that sensor's matrix.
+  auto coef = [](int j, int k) { return 9 * (k / 3) + 3 * j + k % 3; };
+  if (rounded)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < n; ++k) {
+        const std::string x = numbered(numbered("x", j), k);
+        b.out << "  wire " << sw(xw) << " " << x << " = m" << coef(j, k) << " * d" << k << ";\n";
+        b.requant(x + "_w", x, xw, mac_product_shift(w), w.mac.acc.product);
+      }
   b.valid_chain("vld", "in_valid", 2);
   b.out << "  always @(posedge clk) if (in_valid) begin\n";
   for (int j = 0; j < 3; ++j)
-    for (int k = 0; k < 3; ++k)
-      b.out << "    p" << j << k << " <= m" << 3 * j + k << " * d" << k << ";\n";
+    for (int k = 0; k < n; ++k) {
+      b.out << "    p" << j << k << " <= ";
+      if (rounded)
+        b.out << "x" << j << k << "_w;\n";
+      else
+        b.out << "m" << coef(j, k) << " * d" << k << ";\n";
+    }
   b.out << "  end\n";
   for (int j = 0; j < 3; ++j) {
-    const std::string js = s(j);
-    b.out << "  wire " << sw(pw + 2) << " s" << js << " = p" << js << "0 + p" << js << "1 + p" << js
-          << "2;\n";
-    b.requant("c" + js + "_w", "s" + js, pw + 2, sh, sp.calibrated);
+    const std::string sum = matvec_row_sum(b, w, j, n);
+    const int sum_w = w.mac.acc.acc_width > 0 ? w.mac.acc.acc_width : mac_sum_bits(w);
+    b.requant("c" + s(j) + "_w", sum, sum_w, mac_output_shift(w), sp.calibrated);
   }
   b.out << "  always @(posedge clk) if (vld[0]) begin c0 <= c0_w; c1 <= c1_w; c2 <= c2_w; end\n";
   b.out << "  assign out_valid = vld[1];\nendmodule\n\n";

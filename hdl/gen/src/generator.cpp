@@ -22,19 +22,19 @@ namespace detail {
 
 widths derive(const fixed::pipeline_spec& s) {
   s.validate();
-  auto refuse = [&](const std::string& what) {
-    throw std::invalid_argument("magfx hdl: spec '" + s.name + "': " + what +
-                                " is not supported by the HDL generator (docs/hdl.md)");
-  };
-  if (s.sensors != 1) refuse("sensors = " + std::to_string(s.sensors));
-  if (s.attitude != fixed::attitude_source::angles) refuse("attitude.source = accelerometer");
-  if (s.matrix_accumulation.round_products) refuse("matrix.accumulation.round_products");
-  if (s.matrix_accumulation.acc_width != 0) refuse("matrix.accumulation.accumulator_bits");
   widths w;
   w.mag = s.mag_bits;
   w.centred = std::max(s.mag_bits + s.offset.frac, s.offset.width) + 1;
   w.att = s.attitude_bits;
   w.head = s.heading_bits;
+  w.sensors = s.sensors;
+  // The calibration multiply-accumulate as fixed::heading_pipeline builds it.
+  w.mac = {
+      s.matrix,
+      {w.centred, s.offset.frac, true, fixed::rounding::trunc_to_neg_inf, fixed::overflow::wrap},
+      s.calibrated,
+      s.matrix_accumulation};
+  if (s.sensors == 2) ++w.mac.a.frac;  // averaging two sensors: coefficients weigh one half each
   // The same unit configurations as fixed::heading_pipeline's constructor.
   auto rot = [](const fixed::cordic_spec& c, int vb, int ab, fixed::rounding r) {
     fixed::cordic_rotate_config cfg;
@@ -62,11 +62,33 @@ widths derive(const fixed::pipeline_spec& s) {
   w.heading.final_rounding = s.heading_rounding;
   w.heading.compensate_gain = false;
   w.heading.validate();
+  if (s.attitude == fixed::attitude_source::accelerometer) {
+    // pitch = atan2(a_x, -a_z): -a_z needs one more bit; roll = atan2(-a_y, |(a_x, -a_z)|), two.
+    auto vec = [&](int input_bits, bool compensate) {
+      fixed::cordic_atan2_config c;
+      c.input_bits = input_bits;
+      c.angle_bits = s.attitude_bits;
+      c.iterations = s.attitude_cordic.iterations;
+      c.xy_guard_bits = s.attitude_cordic.guard_bits;
+      c.angle_guard_bits = s.attitude_cordic.angle_guard_bits;
+      c.final_rounding = s.attitude_rounding;
+      c.compensate_gain = compensate;
+      c.validate();
+      return c;
+    };
+    w.accel = true;
+    w.pitch_att = vec(s.accel_bits + 1, true);
+    w.roll_att = vec(s.accel_bits + 2, false);
+  }
   if (s.deviation) {
     const int kw = s.deviation_coef.width, dtf = s.deviation_trig.frac;
     const int sum_w = std::max(kw + 1 + dtf, kw + s.deviation_trig.width) + 3;
     w.corr = sum_w - (s.deviation_coef.frac + dtf) + 1;
-    if (s.deviation_coef.frac + dtf >= sum_w) refuse("deviation.coef.frac + trig.frac this large");
+    if (s.deviation_coef.frac + dtf >= sum_w)
+      throw std::invalid_argument("magfx hdl: spec '" + s.name +
+                                  "': deviation.coef.frac + deviation.trig.frac = " +
+                                  std::to_string(s.deviation_coef.frac + dtf) +
+                                  " leaves no integer bit of the correction sum");
   } else {
     w.corr = 2;
   }
@@ -80,16 +102,30 @@ std::string top_ports(const fixed::pipeline_spec& s, const widths& w, bool regis
   o << "module magfx_heading (\n  input wire clk, input wire rst,\n"
     << "  input wire in_valid, output wire in_ready,\n"
     << "  input wire " << sw(w.mag) << " mag_x, input wire " << sw(w.mag) << " mag_y, input wire "
-    << sw(w.mag) << " mag_z,\n"
-    << "  input wire " << uw(w.att) << " pitch, input wire " << uw(w.att) << " roll,\n";
+    << sw(w.mag) << " mag_z,\n";
+  if (w.sensors == 2)
+    o << "  input wire " << sw(w.mag) << " mag2_x, input wire " << sw(w.mag)
+      << " mag2_y, input wire " << sw(w.mag) << " mag2_z,\n";
+  if (w.accel)
+    o << "  input wire " << sw(s.accel_bits) << " accel_x, input wire " << sw(s.accel_bits)
+      << " accel_y, input wire " << sw(s.accel_bits) << " accel_z,\n";
+  else
+    o << "  input wire " << uw(w.att) << " pitch, input wire " << uw(w.att) << " roll,\n";
   for (const char* k : {"off_x", "off_y", "off_z"})
     o << "  input wire " << sw(s.offset.width) << " " << k << ",\n";
-  for (int i = 0; i < 9; ++i) o << "  input wire " << sw(s.matrix.width) << " mr" << i << ",\n";
+  if (w.sensors == 2)
+    for (const char* k : {"off2_x", "off2_y", "off2_z"})
+      o << "  input wire " << sw(s.offset.width) << " " << k << ",\n";
+  for (int i = 0; i < 9 * w.sensors; ++i)
+    o << "  input wire " << sw(s.matrix.width) << " mr" << i << ",\n";
   for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"})
     o << "  input wire " << sw(kw) << " " << k << ",\n";
   o << "  " << valid << " cal_valid, output wire " << sw(cw) << " cal_x, output wire " << sw(cw)
-    << " cal_y, output wire " << sw(cw) << " cal_z,\n"
-    << "  " << valid << " lvl_valid, output wire " << sw(lw) << " lvl_x, output wire " << sw(lw)
+    << " cal_y, output wire " << sw(cw) << " cal_z,\n";
+  if (w.accel)
+    o << "  " << valid << " att_valid, output wire " << uw(w.att) << " att_pitch, output wire "
+      << uw(w.att) << " att_roll,\n";
+  o << "  " << valid << " lvl_valid, output wire " << sw(lw) << " lvl_x, output wire " << sw(lw)
     << " lvl_y,\n"
     << "  " << valid << " mh_valid, output wire " << uw(w.head) << " mag_heading,\n"
     << "  " << valid << " out_valid, " << valid << " " << uw(w.head) << " heading, output wire "
@@ -97,21 +133,64 @@ std::string top_ports(const fixed::pipeline_spec& s, const widths& w, bool regis
   return o.str();
 }
 
+std::string input_latch(const widths& w) {
+  std::string r = "in_mx <= mag_x; in_my <= mag_y; in_mz <= mag_z;";
+  if (w.sensors == 2) r += " in_m2x <= mag2_x; in_m2y <= mag2_y; in_m2z <= mag2_z;";
+  r += w.accel ? " in_ax <= accel_x; in_ay <= accel_y; in_az <= accel_z;"
+               : " in_p <= pitch; in_r <= roll;";
+  return r;
+}
+
 namespace {
 
 // Clocks from acceptance to the calibrated outputs (stage 0 register, centre, matvec).
 constexpr int calibration_latency = 3;
 
+// Pitch and roll as the tilt stage reads them: valid, the two angles, and their stage.
+struct attitude_signals {
+  std::string valid, pitch, roll;
+  int stage = 0;
+};
+
+// `in` delayed by `depth` clocks as `name` (declared), or `in` itself when depth is 0.
+std::string delayed(body& b, const std::string& name, const std::string& in,
+                    const std::string& type, int depth) {
+  if (depth <= 0) return in;
+  b.delay(name, in, type, depth);
+  return name;
+}
+
+// Accelerometer attitude: pitch = atan2(a_x, -a_z) from stage 0, then roll = atan2(-a_y, the
+// pitch unit's gain-compensated magnitude); both at the roll unit's output stage.
+attitude_signals emit_attitude(body& b, const widths& w) {
+  const int ab = w.pitch_att.input_bits - 1, na = atan2_latency(w.pitch_att);
+  const int nbp = w.pitch_att.input_bits, nbr = w.roll_att.input_bits;
+  b.out << "  wire " << sw(nbp) << " ap_y = in_ax, ap_z = in_az;\n"
+        << "  wire " << sw(nbp) << " ap_x = -ap_z;\n"
+        << "  wire vap;\n  wire " << uw(w.att) << " ap_a;\n  wire " << uw(nbp + 1) << " ap_m;\n"
+        << "  magfx_atan2_pitch u_ap (.clk(clk), .rst(rst), .in_valid(v0), .y_i(ap_y),"
+           " .x_i(ap_x), .out_valid(vap), .angle_o(ap_a), .mag_o(ap_m));\n";
+  b.delay("ayd", "in_ay", sw(ab), na);
+  b.delay("apd", "ap_a", uw(w.att), na);
+  b.out << "  wire " << sw(nbr) << " ar_y0 = ayd;\n"
+        << "  wire " << sw(nbr) << " ar_y = -ar_y0, ar_x = ap_m;\n"
+        << "  magfx_atan2_roll u_ar (.clk(clk), .rst(rst), .in_valid(vap), .y_i(ar_y),"
+           " .x_i(ar_x), .out_valid(att_valid), .angle_o(att_roll), .mag_o());\n"
+        << "  assign att_pitch = apd;\n";
+  return {"att_valid", "att_pitch", "att_roll", 2 * na};
+}
+
 // eq5_sincos tilt: sin/cos of pitch and roll, the calibrated field delayed to meet them, then
 // eq. 5; returns the level outputs' latency.
-int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w) {
+int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w,
+                  const attitude_signals& a) {
   const int cw = s.calibrated.width, cal_t = calibration_latency;
-  const int bt = s.trig.width, trig_t = rotation_latency(w.tilt_sincos);
+  const int bt = s.trig.width, trig_t = a.stage + rotation_latency(w.tilt_sincos);
   b.out << "  wire vp, vr;\n  wire " << sw(bt) << " cp, sp, cr, sr;\n"
-        << "  magfx_sincos_tilt u_sp (.clk(clk), .rst(rst), .in_valid(v0), .angle(in_p),"
-           " .out_valid(vp), .cos_o(cp), .sin_o(sp));\n"
-        << "  magfx_sincos_tilt u_sr (.clk(clk), .rst(rst), .in_valid(v0), .angle(in_r),"
-           " .out_valid(vr), .cos_o(cr), .sin_o(sr));\n";
+        << "  magfx_sincos_tilt u_sp (.clk(clk), .rst(rst), .in_valid(" << a.valid << "), .angle("
+        << a.pitch << "), .out_valid(vp), .cos_o(cp), .sin_o(sp));\n"
+        << "  magfx_sincos_tilt u_sr (.clk(clk), .rst(rst), .in_valid(" << a.valid << "), .angle("
+        << a.roll << "), .out_valid(vr), .cos_o(cr), .sin_o(sr));\n";
   b.delay("cxd", "cal_x", sw(cw), trig_t - cal_t);
   b.delay("cyd", "cal_y", sw(cw), trig_t - cal_t);
   b.delay("czd", "cal_z", sw(cw), trig_t - cal_t);
@@ -121,19 +200,25 @@ int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w) {
   return trig_t + 2;
 }
 
-// Two gain-compensated rotations: (Mx2, z') = R(-pitch)(x, z), (My2, .) = R(roll)(y, z');
-// returns the level outputs' latency.
-int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w) {
+// Two gain-compensated rotations: (Mx2, z') = R(-pitch)(x, z), (My2, .) = R(roll)(y, z'),
+// starting when both the calibrated field and the attitude are ready; returns the level
+// outputs' latency.
+int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w,
+                        const attitude_signals& a) {
   const int cw = s.calibrated.width, lw = s.level.width, cal_t = calibration_latency;
-  const int r_t = rotation_latency(w.pitch_rot);
-  b.delay("pd", "in_p", uw(w.att), cal_t);
-  b.delay("rd", "in_r", uw(w.att), cal_t);
-  b.out << "  wire " << uw(w.att) << " negp = -pd;\n  wire v1, v2;\n  wire " << sw(cw + 2)
+  const int r_t = rotation_latency(w.pitch_rot), base = std::max(a.stage, cal_t);
+  const std::string pd = delayed(b, "pd", a.pitch, uw(w.att), base - a.stage);
+  const std::string rd = delayed(b, "rd", a.roll, uw(w.att), base - a.stage);
+  const std::string cx = delayed(b, "cxa", "cal_x", sw(cw), base - cal_t);
+  const std::string cz = delayed(b, "cza", "cal_z", sw(cw), base - cal_t);
+  const std::string v = base == cal_t ? "cal_valid" : a.valid;
+  b.out << "  wire " << uw(w.att) << " negp = -" << pd << ";\n  wire v1, v2;\n  wire " << sw(cw + 2)
         << " r1x, r1y;\n  wire " << sw(cw + 3) << " r2x, r2y;\n"
-        << "  magfx_rotate_pitch u_rp (.clk(clk), .rst(rst), .in_valid(cal_valid), .angle(negp),"
-           " .x_i(cal_x), .y_i(cal_z), .out_valid(v1), .x_o(r1x), .y_o(r1y));\n";
-  b.delay("cyd", "cal_y", sw(cw), r_t);
-  b.delay("rdd", "rd", uw(w.att), r_t);
+        << "  magfx_rotate_pitch u_rp (.clk(clk), .rst(rst), .in_valid(" << v
+        << "), .angle(negp), .x_i(" << cx << "), .y_i(" << cz
+        << "), .out_valid(v1), .x_o(r1x), .y_o(r1y));\n";
+  b.delay("cyd", "cal_y", sw(cw), base - cal_t + r_t);
+  b.delay("rdd", rd, uw(w.att), r_t);
   b.out << "  wire " << sw(cw + 1) << " cye = cyd;\n  wire " << sw(cw + 1) << " zr = r1y[" << cw
         << ":0];\n"
         << "  magfx_rotate_roll u_rr (.clk(clk), .rst(rst), .in_valid(v1), .angle(rdd),"
@@ -146,11 +231,42 @@ int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w)
         << "  always @(posedge clk) if (v2) begin lx_r <= lx_w; ly_r <= ly_w; end\n"
         << "  always @(posedge clk) lv_r <= rst ? 1'b0 : v2;\n"
         << "  assign lvl_x = lx_r;\n  assign lvl_y = ly_r;\n  assign lvl_valid = lv_r;\n";
-  return cal_t + 2 * r_t + 1;
+  return base + 2 * r_t + 1;
+}
+
+// Stage 0 (the input register, loaded on acceptance) and stage 1 (centre, d = m 2^offset.frac
+// - MR0, exact, per sensor), then the matrix block.
+void emit_input_and_calibration(body& b, const widths& w, int of) {
+  const int dw = w.centred;
+  b.out << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n";
+  if (w.sensors == 2) b.out << "  reg " << sw(w.mag) << " in_m2x, in_m2y, in_m2z;\n";
+  if (w.accel)
+    b.out << "  reg " << sw(w.pitch_att.input_bits - 1) << " in_ax, in_ay, in_az;\n";
+  else
+    b.out << "  reg " << uw(w.att) << " in_p, in_r;\n";
+  b.out << "  reg v0;\n"
+        << "  always @(posedge clk) if (in_valid) begin " << input_latch(w) << " end\n"
+        << "  always @(posedge clk) v0 <= rst ? 1'b0 : in_valid;\n";
+  b.out << "  wire " << sw(dw) << " mxe = in_mx, mye = in_my, mze = in_mz;\n"
+        << "  wire " << sw(dw) << " oxe = off_x, oye = off_y, oze = off_z;\n"
+        << "  reg " << sw(dw) << " d0, d1, d2;\n  reg dvld;\n"
+        << "  always @(posedge clk) if (v0) begin d0 <= (mxe <<< " << of
+        << ") - oxe; d1 <= (mye <<< " << of << ") - oye; d2 <= (mze <<< " << of << ") - oze; end\n";
+  if (w.sensors == 2)
+    b.out << "  wire " << sw(dw) << " m2xe = in_m2x, m2ye = in_m2y, m2ze = in_m2z;\n"
+          << "  wire " << sw(dw) << " o2xe = off2_x, o2ye = off2_y, o2ze = off2_z;\n"
+          << "  reg " << sw(dw) << " d3, d4, d5;\n"
+          << "  always @(posedge clk) if (v0) begin d3 <= (m2xe <<< " << of
+          << ") - o2xe; d4 <= (m2ye <<< " << of << ") - o2ye; d5 <= (m2ze <<< " << of
+          << ") - o2ze; end\n";
+  b.out << "  always @(posedge clk) dvld <= rst ? 1'b0 : v0;\n"
+        << "  magfx_matvec u_mv (.clk(clk), .rst(rst), .in_valid(dvld), .d0(d0), .d1(d1), .d2(d2)";
+  for (int i = 3; i < 3 * w.sensors; ++i) b.out << ", .d" << i << "(d" << i << ")";
+  for (int i = 0; i < 9 * w.sensors; ++i) b.out << ", .m" << i << "(mr" << i << ")";
+  b.out << ",\n    .out_valid(cal_valid), .c0(cal_x), .c1(cal_y), .c2(cal_z));\n";
 }
 
 std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& latency) {
-  const int of = s.offset.frac, dw = w.centred;
   body b;
   b.out << "// Top level, fully pipelined: one sample per clock, in_ready always 1, no "
            "back-pressure\n"
@@ -161,25 +277,11 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
            "// load only under their stage's valid; only valid bits are reset. Constants are\n"
            "// quasi-static inputs.\n"
         << top_ports(s, w, false) << "  assign in_ready = 1'b1;\n";
-  // Stage 0: the input register (as the rtl-model), loaded on acceptance.
-  b.out << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
-        << "  reg v0;\n"
-        << "  always @(posedge clk) if (in_valid) begin in_mx <= mag_x; in_my <= mag_y; in_mz <= "
-           "mag_z;"
-           " in_p <= pitch; in_r <= roll; end\n"
-        << "  always @(posedge clk) v0 <= rst ? 1'b0 : in_valid;\n";
-  // Stage 1: centre, d = m 2^offset.frac - MR0, exact.
-  b.out << "  wire " << sw(dw) << " mxe = in_mx, mye = in_my, mze = in_mz;\n"
-        << "  wire " << sw(dw) << " oxe = off_x, oye = off_y, oze = off_z;\n"
-        << "  reg " << sw(dw) << " d0, d1, d2;\n  reg dvld;\n"
-        << "  always @(posedge clk) if (v0) begin d0 <= (mxe <<< " << of
-        << ") - oxe; d1 <= (mye <<< " << of << ") - oye; d2 <= (mze <<< " << of << ") - oze; end\n"
-        << "  always @(posedge clk) dvld <= rst ? 1'b0 : v0;\n"
-        << "  magfx_matvec u_mv (.clk(clk), .rst(rst), .in_valid(dvld), .d0(d0), .d1(d1), .d2(d2)";
-  for (int i = 0; i < 9; ++i) b.out << ", .m" << i << "(mr" << i << ")";
-  b.out << ",\n    .out_valid(cal_valid), .c0(cal_x), .c1(cal_y), .c2(cal_z));\n";
-  const int level_t = s.tilt == fixed::tilt_form::eq5_sincos ? emit_tilt_eq5(b, s, w)
-                                                             : emit_tilt_rotations(b, s, w);
+  emit_input_and_calibration(b, w, s.offset.frac);
+  const attitude_signals att =
+      w.accel ? emit_attitude(b, w) : attitude_signals{"v0", "in_p", "in_r", 0};
+  const int level_t = s.tilt == fixed::tilt_form::eq5_sincos ? emit_tilt_eq5(b, s, w, att)
+                                                             : emit_tilt_rotations(b, s, w, att);
   // Heading: CK = -atan2(My2, Mx2) modulo one turn.
   b.out << "  wire " << uw(w.head) << " ha;\n"
         << "  magfx_atan2_heading u_h (.clk(clk), .rst(rst), .in_valid(lvl_valid), .y_i(lvl_y),"
@@ -232,6 +334,10 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
   d.arch = arch;
   std::string body;
   if (arch == architecture::pipelined) {
+    if (w.accel) {
+      body += pipelined_atan2("magfx_atan2_pitch", w.pitch_att);
+      body += pipelined_atan2("magfx_atan2_roll", w.roll_att);
+    }
     body += pipelined_rotation("magfx_sincos_tilt", w.tilt_sincos, true);
     if (spec.tilt == fixed::tilt_form::cordic_rotation) {
       body += pipelined_rotation("magfx_rotate_pitch", w.pitch_rot, false);

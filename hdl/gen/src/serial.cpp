@@ -100,14 +100,20 @@ serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
     d.dwm = std::max(d.dwm, c->datapath_bits());
     d.zwm = std::max(d.zwm, c->angle_bits + c->angle_guard_bits + 1);
   }
+  if (w.accel)
+    for (const auto* c : {&w.pitch_att, &w.roll_att}) {
+      d.dwm = std::max(d.dwm, c->datapath_bits());
+      d.zwm = std::max(d.zwm, c->angle_bits + c->angle_guard_bits + 1);
+    }
   // Multiplier operand widths: the widest operand of each side over the program.
   d.aw = std::max({sp.matrix.width, d.bt, d.cw, d.kw}), d.bwd = std::max({w.centred, d.bt, d.db});
   if (d.eq5) d.bwd = std::max(d.bwd, d.pw);
-  if (!d.eq5) {
+  if (!d.eq5 || w.accel) {  // gain-compensation multiplies: a CORDIC register times 2^30 / K_n
     d.aw = std::max(d.aw, d.dwm);
     d.bwd = std::max(d.bwd, 32);
   }
   d.prw = d.aw + d.bwd, d.acw = d.prw + std::max(d.f, d.dtf) + 4;
+  d.acw = std::max(d.acw, mac_sum_bits(w) + 1);  // rounded or narrow matrix sums fit too
   return d;
 }
 
@@ -128,23 +134,50 @@ struct program {
   }
 };
 
-// Centre the three axes, then the matrix product row by row.
-void add_calibration(program& p, const fixed::pipeline_spec& sp) {
+// Centre the three axes (of each sensor), then the matrix product row by row: one
+// multiply-accumulate per operand (sensor-major, as fixed/ adds them), then the rounding.
+void add_calibration(program& p, const fixed::pipeline_spec& sp, const widths& w) {
   {
     std::string centre;
-    for (const char* a : {"x", "y", "z"}) {
-      const std::string i = std::string(a) == "x" ? "0" : std::string(a) == "y" ? "1" : "2";
-      centre += "d" + i + " <= (m" + a + "e <<< " + s(sp.offset.frac) + ") - o" + a + "e; ";
-    }
+    for (int n = 0; n < w.sensors; ++n)
+      for (const char* a : {"x", "y", "z"}) {
+        const std::string i = std::string(a) == "x" ? "0" : std::string(a) == "y" ? "1" : "2";
+        const std::string sn = n == 0 ? "" : "2";
+        centre += "d" + s(3 * n + std::stoi(i)) + " <= (m" + sn + a + "e <<< " + s(sp.offset.frac) +
+                  ") - o" + sn + a + "e; ";
+      }
     p.add({centre, "", ""});
   }
+  const bool plain = !w.mac.acc.round_products && w.mac.acc.acc_width == 0;
+  const std::string first = plain ? "acc <= P;" : "acc <= mac0_w;";
+  const std::string next = plain ? "acc <= acc + P;" : "acc <= mac1_w;";
   for (int j = 0; j < 3; ++j) {
-    for (int k = 0; k < 3; ++k)
-      p.add(
-          {k == 0 ? "acc <= P;" : "acc <= acc + P;", numbered("mr", 3 * j + k), numbered("d", k)});
+    for (int k = 0; k < 3 * w.sensors; ++k)
+      p.add({k == 0 ? first : next, numbered("mr", 9 * (k / 3) + 3 * j + k % 3), numbered("d", k)});
     const std::string reg = j == 0 ? "c0" : j == 1 ? "c1c" : "c2c";  // c1, c2: deviation cosines
     p.add({reg + " <= cal_w;" + (j == 2 ? " cal_valid <= 1'b1;" : ""), "", ""});
   }
+}
+
+// One vectoring run on the shared CORDIC unit: the fold word, one word per iteration, the
+// finish word.
+void add_vectoring(program& p, const fixed::cordic_atan2_config& c, const std::string& load,
+                   const word& finish) {
+  p.add({load, "", ""});
+  fixed::cordic_rotate_config it;  // only iterations and table width matter for iterate()
+  it.iterations = c.iterations;
+  p.iterate(it, true, c.angle_bits + c.angle_guard_bits);
+  p.add(finish);
+}
+
+// Accelerometer attitude: pitch (its finish multiplies x by 2^30 / K_n for the magnitude), then
+// roll from -a_y and that magnitude.
+void add_attitude(program& p, const widths& w, const serial_dims& d) {
+  const std::string z0 = "; Z <= " + slit(d.zwm, 0);
+  add_vectoring(p, w.pitch_att, "X <= ap_x; Y <= ap_y" + z0 + "; F <= ap_f;",
+                {"in_p <= apa_w; amag <= apm_w;", "X", "IGA"});
+  add_vectoring(p, w.roll_att, "X <= ar_x; Y <= ar_y" + z0 + "; F <= ar_f;",
+                {"in_r <= ara_w; att_valid <= 1'b1;", "", ""});
 }
 
 // One rotation on the shared CORDIC unit: the word loading its start vector (`load`, angle
@@ -217,7 +250,8 @@ void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const
 std::vector<word> serial_program(const fixed::pipeline_spec& sp, const widths& w,
                                  const serial_dims& d) {
   program p;
-  add_calibration(p, sp);
+  add_calibration(p, sp, w);
+  if (w.accel) add_attitude(p, w, d);
   add_tilt(p, w, d);
   add_heading_and_deviation(p, sp, w, d);
   return std::move(p.words);
@@ -226,8 +260,17 @@ std::vector<word> serial_program(const fixed::pipeline_spec& sp, const widths& w
 // The registers: input latch, stage results, accumulator, CORDIC state.
 void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
   b.out << "  reg busy;\n  reg " << uw(pcw) << " pc;\n  assign in_ready = !busy;\n"
-        << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
-        << "  reg " << sw(w.centred) << " d0, d1, d2;\n  reg " << sw(d.cw) << " c0, c1c, c2c;\n"
+        << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att)
+        << " in_p, in_r;\n";
+  if (w.sensors == 2)
+    b.out << "  reg " << sw(w.mag) << " in_m2x, in_m2y, in_m2z;\n  reg " << sw(w.centred)
+          << " d3, d4, d5;\n";
+  if (w.accel) {
+    const int ab = w.pitch_att.input_bits - 1;
+    b.out << "  reg " << sw(ab) << " in_ax, in_ay, in_az;\n  reg " << sw(ab + 2) << " amag;\n"
+          << "  assign att_pitch = in_p;\n  assign att_roll = in_r;\n";
+  }
+  b.out << "  reg " << sw(w.centred) << " d0, d1, d2;\n  reg " << sw(d.cw) << " c0, c1c, c2c;\n"
         << "  assign cal_x = c0;\n  assign cal_y = c1c;\n  assign cal_z = c2c;\n"
         << "  reg " << sw(d.lw) << " lx, ly;\n  reg " << uw(w.head) << " ck;\n  reg " << sw(w.corr)
         << " corr;\n  assign lvl_x = lx;\n  assign lvl_y = ly;\n"
@@ -251,8 +294,11 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
         << "  localparam signed [31:0] IG1 = 32'sd"
         << fixed::inverse_gain(d.eq5 ? w.tilt_sincos.iterations : w.pitch_rot.iterations)
         << ", IG2 = 32'sd"
-        << fixed::inverse_gain(d.eq5 ? w.tilt_sincos.iterations : w.roll_rot.iterations) << ";\n"
-        << "  always @* begin\n    mA = " << slit(d.aw, 0) << "; mB = " << slit(d.bwd, 0)
+        << fixed::inverse_gain(d.eq5 ? w.tilt_sincos.iterations : w.roll_rot.iterations) << ";\n";
+  if (w.accel)
+    b.out << "  localparam signed [31:0] IGA = 32'sd" << fixed::inverse_gain(w.pitch_att.iterations)
+          << ";\n";
+  b.out << "  always @* begin\n    mA = " << slit(d.aw, 0) << "; mB = " << slit(d.bwd, 0)
         << "; sh = 6'd0; T = " << slit(d.zwm, 0) << "; vec = 1'b0; asel = 1'b0;\n    case (pc)\n";
   for (int a = 0; a < np; ++a) {
     const word& x = prog[static_cast<std::size_t>(a)];
@@ -278,7 +324,32 @@ void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
         << "  wire " << sw(d.zwm) << " zn = ccw ? Z - T : Z + T;\n";
   b.out << "  wire " << sw(w.centred) << " mxe = in_mx, mye = in_my, mze = in_mz, oxe = off_x,"
         << " oye = off_y, oze = off_z;\n";
-  b.requant("cal_w", "acc", d.acw, sp.matrix.frac + sp.offset.frac - d.cf, sp.calibrated);
+  if (w.sensors == 2)
+    b.out << "  wire " << sw(w.centred) << " m2xe = in_m2x, m2ye = in_m2y, m2ze = in_m2z,"
+          << " o2xe = off2_x, o2ye = off2_y, o2ze = off2_z;\n";
+  if (w.mac.acc.round_products || w.mac.acc.acc_width > 0) {
+    // The multiply-accumulate step of fixed/: the product rounded to its format, then each
+    // addition (the first from zero) fitted to the accumulator by its overflow mode.
+    std::string prod = "P";
+    int pw = d.prw;
+    if (w.mac.acc.round_products) {
+      b.requant("mp_w", "P", d.prw, mac_product_shift(w), w.mac.acc.product);
+      prod = "mp_w";
+      pw = w.mac.acc.product.width;
+    }
+    const int aw = w.mac.acc.acc_width;
+    if (aw > 0) {
+      const int tw = std::max(aw, pw) + 1;
+      b.requant("mac0_w", prod, pw, 0, aw, fixed::rounding::trunc_to_neg_inf, w.mac.acc.acc_ovf);
+      b.out << "  wire " << sw(std::max(tw, d.acw + 1)) << " mac_t = acc + " << prod << ";\n";
+      b.requant("mac1_w", "mac_t", std::max(tw, d.acw + 1), 0, aw,
+                fixed::rounding::trunc_to_neg_inf, w.mac.acc.acc_ovf);
+    } else {
+      b.out << "  wire " << sw(d.acw) << " mac0_w = " << prod << ", mac1_w = acc + " << prod
+            << ";\n";
+    }
+  }
+  b.requant("cal_w", "acc", d.acw, mac_output_shift(w), sp.calibrated);
 }
 
 // Tilt wires: the sin/cos start and eq. 5 sums, or the two rotations' starts and finishes.
@@ -335,6 +406,56 @@ void emit_heading(body& b, const widths& w, const serial_dims& d) {
         << "  wire " << uw(hw) << " ck_w = F[2] ? ha2 : -ha2;\n";
 }
 
+// The octant fold of a vectoring unit's inputs y, x (signed nb + 1 bits, declared here as
+// <p>_ye, <p>_xe from the expressions): <p>_x, <p>_y (dwm bits) and the flags <p>_f.
+void vec_fold(body& b, const std::string& p, const std::string& y, const std::string& x,
+              const fixed::cordic_atan2_config& c, int dwm) {
+  const int nb = c.input_bits, g = c.xy_guard_bits;
+  b.out << "  wire " << sw(nb + 1) << " " << p << "_ye = " << y << ", " << p << "_xe = " << x
+        << ";\n  wire " << uw(nb + 1) << " " << p << "_ax = " << p << "_xe[" << nb << "] ? -" << p
+        << "_xe : " << p << "_xe, " << p << "_ay = " << p << "_ye[" << nb << "] ? -" << p
+        << "_ye : " << p << "_ye;\n  wire " << p << "_swp = " << p << "_ay > " << p << "_ax;\n"
+        << "  wire " << uw(nb + 1) << " " << p << "_hi = " << p << "_swp ? " << p << "_ay : " << p
+        << "_ax, " << p << "_lo = " << p << "_swp ? " << p << "_ax : " << p << "_ay;\n"
+        << "  wire " << sw(dwm) << " " << p << "_x = $signed({1'b0, " << p << "_hi}) <<< " << g
+        << ", " << p << "_y = $signed({1'b0, " << p << "_lo}) <<< " << g << ";\n"
+        << "  wire [4:0] " << p << "_f = {(" << p << "_lo == " << p << "_hi) && (" << p
+        << "_lo != " << ulit(nb + 1, 0) << "), " << p << "_lo == " << ulit(nb + 1, 0) << ", " << p
+        << "_ye[" << nb << "], " << p << "_xe[" << nb << "], " << p << "_swp};\n";
+}
+
+// The finish of a vectoring unit from Z and F: the angle rounded once, the exact axis and
+// diagonal values, the octant unfolded; declares <p>a_w (angle_bits).
+void vec_finish(body& b, const std::string& p, const fixed::cordic_atan2_config& c,
+                const serial_dims& d) {
+  const int w = c.angle_bits;
+  b.requant(p + "r_w", "Z", d.zwm, c.angle_guard_bits, w + 2, c.final_rounding,
+            fixed::overflow::wrap);
+  b.out << "  wire " << uw(w) << " " << p << "r1 = F[3] ? " << ulit(w, 0) << " : F[4] ? "
+        << ulit(w, std::uint64_t{1} << (w - 3)) << " : " << p << "r_w[" << w - 1 << ":0];\n"
+        << "  wire " << uw(w) << " " << p << "a1 = F[0] ? " << ulit(w, std::uint64_t{1} << (w - 2))
+        << " - " << p << "r1 : " << p << "r1;\n  wire " << uw(w) << " " << p << "a2 = F[1] ? "
+        << ulit(w, std::uint64_t{1} << (w - 1)) << " - " << p << "a1 : " << p << "a1;\n"
+        << "  wire " << uw(w) << " " << p << "a_w = F[2] ? -" << p << "a2 : " << p << "a2;\n";
+}
+
+// Accelerometer attitude wires: the pitch unit's fold of (a_x, -a_z), its finish and
+// gain-compensated magnitude (the multiplier holds X * 2^30 / K_n at the finish word), the
+// roll unit's fold of (-a_y, magnitude) and its finish.
+void emit_attitude(body& b, const widths& w, const serial_dims& d) {
+  const auto& pc = w.pitch_att;
+  const auto& rc = w.roll_att;
+  const int ab = pc.input_bits - 1;
+  b.out << "  wire " << sw(ab + 2) << " ap_z = in_az;\n  wire " << sw(ab + 3)
+        << " ar_y0 = in_ay;\n";
+  vec_fold(b, "ap", "in_ax", "-ap_z", pc, d.dwm);
+  vec_fold(b, "ar", "-ar_y0", "amag", rc, d.dwm);
+  vec_finish(b, "ap", pc, d);
+  vec_finish(b, "ar", rc, d);
+  b.requant("apm_w", "P", d.prw, pc.xy_guard_bits + fixed::inverse_gain_bits, ab + 2,
+            pc.final_rounding, fixed::overflow::wrap);
+}
+
 // Deviation wires: the sin/cos start of CK and 2 CK, and the correction sum's rounding.
 void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
                     const serial_dims& d) {
@@ -352,16 +473,17 @@ void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
 }
 
 // Sequencer: one word per clock while busy.
-void emit_sequencer(body& b, const std::vector<word>& prog, int pcw) {
+void emit_sequencer(body& b, const widths& w, const std::vector<word>& prog, int pcw) {
   const int np = static_cast<int>(prog.size());
+  const char* att = w.accel ? " att_valid <= 1'b0;" : "";
   b.out << "  always @(posedge clk) begin\n"
         << "    if (rst) begin\n      busy <= 1'b0; pc <= " << ulit(pcw, 0)
-        << "; out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;\n"
-        << "    end else begin\n      out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0;"
-        << " mh_valid <= 1'b0;\n"
+        << "; out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;" << att
+        << "\n    end else begin\n      out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0;"
+        << " mh_valid <= 1'b0;" << att << "\n"
         << "      if (!busy) begin\n        if (in_valid) begin\n          busy <= 1'b1; pc <= "
-        << ulit(pcw, 0) << ";\n          in_mx <= mag_x; in_my <= mag_y; in_mz <= mag_z;"
-        << " in_p <= pitch; in_r <= roll;\n        end\n      end else begin\n        case (pc)\n";
+        << ulit(pcw, 0) << ";\n          " << input_latch(w)
+        << "\n        end\n      end else begin\n        case (pc)\n";
   // Consecutive words with the same action share one case item.
   for (int a = 0; a < np;) {
     int e = a;
@@ -402,10 +524,11 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
   emit_registers(b, w, d, pcw);
   emit_decode(b, w, d, prog, pcw);
   emit_shared_units(b, sp, w, d);
+  if (w.accel) emit_attitude(b, w, d);
   emit_tilt(b, sp, w, d);
   emit_heading(b, w, d);
   if (sp.deviation) emit_deviation(b, sp, w, d);
-  emit_sequencer(b, prog, pcw);
+  emit_sequencer(b, w, prog, pcw);
   return b.out.str();
 }
 

@@ -29,21 +29,34 @@ struct tb_streams {
   std::vector<stream> inputs;
   std::vector<std::string> konst;
   std::vector<group> groups;
-  int head = 0;  // heading bits (corrections are compared modulo 2^head)
+  int head = 0;     // heading bits (corrections are compared modulo 2^head)
+  int sensors = 1;  // constants per file: 3 offsets and 9 coefficients per sensor
 };
 
 tb_streams streams_of(const fixed::pipeline_spec& s, const widths& w) {
   tb_streams t;
-  t.inputs = {
-      {"mag_x", w.mag}, {"mag_y", w.mag}, {"mag_z", w.mag}, {"pitch", w.att}, {"roll", w.att}};
+  t.inputs = {{"mag_x", w.mag}, {"mag_y", w.mag}, {"mag_z", w.mag}};
+  if (w.sensors == 2)
+    t.inputs.insert(t.inputs.end(), {{"mag2_x", w.mag}, {"mag2_y", w.mag}, {"mag2_z", w.mag}});
+  if (w.accel)
+    t.inputs.insert(
+        t.inputs.end(),
+        {{"accel_x", s.accel_bits}, {"accel_y", s.accel_bits}, {"accel_z", s.accel_bits}});
+  else
+    t.inputs.insert(t.inputs.end(), {{"pitch", w.att}, {"roll", w.att}});
   t.konst = {"off_x", "off_y", "off_z"};
-  for (int i = 0; i < 9; ++i) t.konst.push_back(numbered("mr", i));
+  if (w.sensors == 2) t.konst.insert(t.konst.end(), {"off2_x", "off2_y", "off2_z"});
+  for (int i = 0; i < 9 * w.sensors; ++i) t.konst.push_back(numbered("mr", i));
   for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"}) t.konst.push_back(k);
   const int cw = s.calibrated.width, lw = s.level.width;
   t.groups = {{"cal_valid", {{"calibrated_x", cw}, {"calibrated_y", cw}, {"calibrated_z", cw}}},
               {"lvl_valid", {{"level_x", lw}, {"level_y", lw}}},
               {"mh_valid", {{"magnetic_heading", w.head}}},
               {"out_valid", {{"heading", w.head}, {"correction", w.corr}}}};
+  // Accelerometer attitude: pitch and roll are outputs (group after out_valid, whose checker
+  // is oc3).
+  if (w.accel) t.groups.push_back({"att_valid", {{"pitch", w.att}, {"roll", w.att}}});
+  t.sensors = w.sensors;
   t.head = w.head;
   return t;
 }
@@ -64,6 +77,7 @@ std::string port_of(const std::string& n) {
   if (n.rfind("calibrated_", 0) == 0) return "cal_" + n.substr(11);
   if (n.rfind("level_", 0) == 0) return "lvl_" + n.substr(6);
   if (n == "magnetic_heading") return "mag_heading";
+  if (n == "pitch" || n == "roll") return "att_" + n;  // outputs only with the accelerometer
   return n;
 }
 
@@ -142,10 +156,13 @@ void emit_loading(std::ostringstream& o, const tb_streams& t, const std::string&
   o << "    for (integer k = 0; k < " << t.konst.size() << "; k = k + 1) kmem[k] = 64'd0;\n";
   // Constants: const_offset.hex (MR0 x y z), const_matrix.hex (MR row-major),
   // const_deviation.hex (A B C D E declination), as docs/vectors.md.
+  const int no = 3 * t.sensors, nm = 9 * t.sensors;
   const struct {
     const char* file;
     int first, last;
-  } kfiles[] = {{"const_offset", 0, 2}, {"const_matrix", 3, 11}, {"const_deviation", 12, 17}};
+  } kfiles[] = {{"const_offset", 0, no - 1},
+                {"const_matrix", no, no + nm - 1},
+                {"const_deviation", no + nm, no + nm + 5}};
   for (const auto& kf : kfiles)
     o << "    path = file_of(\"" << kf.file << "\");\n"
       << "    if (!exists(path)) begin $display(\"FAIL: constants " << kf.file
@@ -193,10 +210,11 @@ void emit_group_check(std::ostringstream& o, const tb_streams& t, const group& g
   o << "    end\n    " << cnt << " <= " << cnt << " + 1;\n  end\n";
 }
 
-void emit_finish(std::ostringstream& o) {
+void emit_finish(std::ostringstream& o, const tb_streams& t) {
   o << "  always @(posedge clk) begin\n"
     << "    if (!rst && oc3 == n) begin\n"
-    << "      if (errors == 0 && oc0 == n && oc1 == n && oc2 == n) begin\n"
+    << "      if (errors == 0 && oc0 == n && oc1 == n && oc2 == n"
+    << (t.groups.size() > 4 ? " && oc4 == n" : "") << ") begin\n"
     << "        $display(\"PASS: %0d records, every present stream bit-exact, latency %0d\", n, "
        "LATENCY);\n        $finish;\n"
     << "      end else begin $display(\"FAIL: %0d errors\", errors); $fatal(1); end\n    end\n"
@@ -222,7 +240,7 @@ std::string testbench(const fixed::pipeline_spec& s, const widths& w, const std:
   // Checking, one counter per valid group.
   int gi = 0;
   for (const auto& g : t.groups) emit_group_check(o, t, g, numbered("oc", gi++));
-  emit_finish(o);
+  emit_finish(o, t);
   return o.str();
 }
 
