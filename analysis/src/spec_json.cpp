@@ -280,7 +280,9 @@ fixed::pipeline_spec parse_spec(std::string_view text, const std::string& origin
 
 fixed::pipeline_spec load_spec(const std::string& name_or_path) {
   std::filesystem::path p = name_or_path;
-  if (!std::filesystem::exists(p) && p.extension().empty() && p.parent_path().empty()) {
+  // A name without extension (default-16, or modes/m0 for a spec family in a subfolder) is a
+  // file of specs/.
+  if (!std::filesystem::exists(p) && p.extension().empty() && p.is_relative()) {
     const auto shipped = specs_dir() / (name_or_path + ".json");
     if (!std::filesystem::exists(shipped)) {
       std::string names;

@@ -7,8 +7,12 @@ add_executable(hdl_generate tools/hdl_generate.cpp)
 magfx_set_warnings(hdl_generate)
 target_link_libraries(hdl_generate PRIVATE magfx::hdl magfx::analysis)
 
-# One test per simulator, shipped spec and architecture (each builds its model once and runs
-# every applicable vector set plus two one-flipped-bit copies that must fail).
+# One test per simulator, spec and architecture (each builds its model once and runs every
+# applicable vector set plus two one-flipped-bit copies that must fail): every shipped spec,
+# and the mode-matrix family specs/modes/m*.json (docs/hdl.md), whose self-check sets are kept
+# short (their golden sets already hold a few hundred records each).
+set(hdl_specs default-16 low-power-12 precise-24 dual-16 accel-16 rounded-16
+    modes/m0 modes/m1 modes/m2 modes/m3 modes/m4 modes/m5)
 find_program(MAGFX_IVERILOG iverilog)
 find_program(MAGFX_VVP vvp)
 find_program(MAGFX_VERILATOR verilator)
@@ -24,19 +28,22 @@ else()
   message(WARNING "verilator not found: the Verilator HDL tests are not registered (scripts/deps.sh)")
 endif()
 foreach(sim ${hdl_sims})
-  foreach(spec default-16 low-power-12 precise-24)
+  foreach(spec ${hdl_specs})
     foreach(arch pipelined serial)
-      set(name hdl_${sim}_${spec}_${arch})
-      # Self-check records: the serial design needs ~100-170 clocks per record.
-      if(arch STREQUAL "serial")
-        set(records 500)  # the 343 corner records, then random ones
+      string(REPLACE "/" "-" tag ${spec})
+      set(name hdl_${sim}_${tag}_${arch})
+      # Self-check records: the serial design needs ~100-190 clocks per record.
+      if(spec MATCHES "^modes/")
+        set(records 400)  # the 343 corner records, then random ones
+      elseif(arch STREQUAL "serial")
+        set(records 500)
       else()
         set(records 2000)
       endif()
       add_test(NAME ${name}
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hdl_sim.sh ${sim}
                        $<TARGET_FILE:hdl_generate> $<TARGET_FILE:hdl_selfcheck_vectors>
-                       ${spec} ${arch} ${CMAKE_CURRENT_BINARY_DIR}/work/${sim}-${spec}-${arch}
+                       ${spec} ${arch} ${CMAKE_CURRENT_BINARY_DIR}/work/${sim}-${tag}-${arch}
                        ${PROJECT_SOURCE_DIR}/vectors/golden ${records})
       set_tests_properties(${name} PROPERTIES LABELS "hdl" TIMEOUT 600)
     endforeach()

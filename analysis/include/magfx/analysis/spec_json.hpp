@@ -17,7 +17,8 @@ namespace magfx::analysis {
 /// "origin: key.path: problem"; the result is validated.
 fixed::pipeline_spec parse_spec(std::string_view json_text, const std::string& origin = "spec");
 
-/// Loads a spec from a file path, or by name from the shipped specs (e.g. "default-16").
+/// Loads a spec from a file path, or by name from the shipped specs (e.g. "default-16"; a
+/// relative name like "modes/m0" is specs/modes/m0.json, the mode-matrix family of docs/hdl.md).
 fixed::pipeline_spec load_spec(const std::string& name_or_path);
 
 /// The names of the shipped specs, sorted.
