@@ -12,12 +12,15 @@
 # (seconds, default 0 = none) bounds each Yosys run; a run that exceeds it is reported as such in
 # the table, with the time it was given; a run that never happened shows "not run". Serial designs
 # run first (they are the small ones). MAGFX_SYNTH_TABLE_ONLY=1 only rewrites the table from the
-# kept reports.
+# kept reports. MAGFX_SYNTH_RUN_SPECS (default: every spec of the table) limits the Yosys runs to
+# some specs; a table row without a kept report keeps README.md's current row for it (its own
+# Yosys figures, from the date of the run that made it), else it says "not run".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
 jobs=${MAGFX_SYNTH_JOBS:-2}
-specs=${MAGFX_SYNTH_SPECS:-"default-16 low-power-12 precise-24"}
+specs=${MAGFX_SYNTH_SPECS:-"default-16 low-power-12 precise-24 dual-16 accel-16 rounded-16"}
+run_specs=${MAGFX_SYNTH_RUN_SPECS:-$specs}
 archs=${MAGFX_SYNTH_ARCHS:-"serial pipelined"}
 timeout_s=${MAGFX_SYNTH_TIMEOUT:-0}
 targets=${MAGFX_SYNTH_TARGETS:-"generic ice40 ecp5 xilinx"}
@@ -62,11 +65,11 @@ export -f run_one script_for
 export out timeout_s
 
 if [[ $table_only != 1 ]]; then
-  for spec in $specs; do
+  for spec in $run_specs; do
     for arch in $archs; do "$gen" "$spec" "$arch" "$out/$spec-$arch" >/dev/null; done
   done
-  echo "synth-table.sh: $(wc -w <<<"$specs") specs x $(wc -w <<<"$archs") architectures x $(wc -w <<<"$targets") flows, $jobs at a time" >&2
-  for arch in $archs; do for spec in $specs; do for t in $targets; do echo "$spec $arch $t"; done; done; done |
+  echo "synth-table.sh: $(wc -w <<<"$run_specs") specs x $(wc -w <<<"$archs") architectures x $(wc -w <<<"$targets") flows, $jobs at a time" >&2
+  for arch in $archs; do for spec in $run_specs; do for t in $targets; do echo "$spec $arch $t"; done; done; done |
     xargs -P "$jobs" -L 1 bash -c 'run_one "$0" "$1" "$2"'
 fi
 
@@ -79,6 +82,11 @@ table=$(
   echo "|---|---|---|---:|---:|---:|---:|---:|---:|"
   for spec in $specs; do for arch in $archs; do for t in $targets; do
     r="$out/$spec-$arch-$t.txt"
+    kept=$(grep -m1 "^| $spec | $arch | $t | [0-9-]" README.md || true)
+    if [[ ! -f $r && -n $kept ]]; then
+      echo "$kept"
+      continue
+    fi
     if [[ ! -f $r ]] || grep -q '^failed' "$r"; then
       why="not run"
       [[ -f $r ]] && why=$(awk '$1 == "failed" { print ($2 == 124 ? "timeout after " $3 " s" : "yosys failed (exit " $2 ")") }' "$r")

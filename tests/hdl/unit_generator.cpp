@@ -1,5 +1,5 @@
 // The Verilog generator: timing equal to the rtl-model (the timing master), provenance headers,
-// CORDIC tables taken from fixed/, refusal of unsupported specs with a message naming the feature.
+// CORDIC tables taken from fixed/, every spec feature generated (no refusal).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -73,18 +73,45 @@ TEST(HdlGenerator, primitives_are_embedded_in_every_design) {
   EXPECT_NE(hdl::primitives_source().find("module magfx_requant"), std::string::npos);
 }
 
-TEST(HdlGenerator, unsupported_spec_features_are_refused_by_name) {
-  mf::pipeline_spec spec = magfx::analysis::load_spec("default-16");
-  spec.sensors = 2;
-  try {
-    (void)hdl::generate(spec, hdl::architecture::pipelined, {});
-    FAIL() << "dual-sensor spec accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("sensors = 2"), std::string::npos) << e.what();
+TEST(HdlGenerator, every_spec_feature_is_generated_with_its_ports) {
+  // Dual sensors, accelerometer attitude, rounded products and a narrow accumulator: each
+  // generated in both architectures (no refusal), with the ports that carry it.
+  const mf::pipeline_spec base = magfx::analysis::load_spec("default-16");
+  mf::pipeline_spec dual = base, accel = base, mac = base;
+  dual.sensors = 2;
+  accel.attitude = mf::attitude_source::accelerometer;
+  mac.matrix_accumulation = {true,
+                             {36, 16, true, mf::rounding::half_to_odd, mf::overflow::wrap},
+                             34,
+                             mf::overflow::saturate_symmetric};
+  for (const auto arch : {hdl::architecture::pipelined, hdl::architecture::serial}) {
+    const std::string d = file_named(hdl::generate(dual, arch, {}), "magfx_heading.v").text;
+    for (const char* port : {" mag2_z,", " off2_x,", " mr17,"})
+      EXPECT_NE(d.find(port), std::string::npos) << port;
+    const std::string a = file_named(hdl::generate(accel, arch, {}), "magfx_heading.v").text;
+    for (const char* port : {" accel_z,", " att_pitch,", " att_roll,"})
+      EXPECT_NE(a.find(port), std::string::npos) << port;
+    EXPECT_EQ(a.find(" pitch,"), std::string::npos) << "no pitch input with an accelerometer";
+    const std::string m = file_named(hdl::generate(mac, arch, {}), "magfx_heading.v").text;
+    // The product rounding (RND 7) and the accumulator fit (WO 34, OVF 3) are instantiated.
+    EXPECT_NE(m.find(".WO(36), .RND(7), .OVF(0)"), std::string::npos);
+    EXPECT_NE(m.find(".SH(0), .WO(34), .RND(0), .OVF(3)"), std::string::npos);
   }
-  spec = magfx::analysis::load_spec("default-16");
-  spec.attitude = mf::attitude_source::accelerometer;
-  EXPECT_THROW((void)hdl::generate(spec, hdl::architecture::serial, {}), std::invalid_argument);
+}
+
+TEST(HdlGenerator, latency_and_interval_equal_the_rtl_model_for_the_mode_matrix) {
+  const mf::pipeline_constants k{};
+  for (int m = 0; m < 6; ++m) {
+    const std::string name = "modes/m" + std::to_string(m);
+    const mf::pipeline_spec spec = magfx::analysis::load_spec(name);
+    EXPECT_EQ(hdl::generate(spec, hdl::architecture::pipelined, {}).latency,
+              magfx::rtl_model::pipelined_model(spec, k).latency())
+        << name;
+    const auto s = hdl::generate(spec, hdl::architecture::serial, {});
+    const magfx::rtl_model::serial_model sm(spec, k);
+    EXPECT_EQ(s.latency, sm.latency()) << name;
+    EXPECT_EQ(s.interval, sm.cycles_per_sample()) << name;
+  }
 }
 
 TEST(HdlGenerator, architecture_names_round_trip_and_bad_names_are_named) {

@@ -49,9 +49,9 @@ struct design {
   std::vector<std::string> sources;  ///< the synthesizable files (no testbench), in order
 };
 
-/// Throws fixed::spec_error (via validate) or std::invalid_argument naming a spec feature the
-/// generator does not support (dual sensors, accelerometer attitude, rounded or narrow matrix
-/// accumulation).
+/// The design of any valid spec (one or two sensors, angles or accelerometer, exact, rounded or
+/// narrow matrix accumulation, every rounding and overflow mode). Throws fixed::spec_error (via
+/// validate) for a spec that does not hold together.
 design generate(const fixed::pipeline_spec& spec, architecture arch, const options& opts);
 
 /// The hand-written parameterised primitives (hdl/rtl/magfx_prims.v), embedded at build time.
