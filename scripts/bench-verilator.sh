@@ -23,7 +23,7 @@ for arch in $archs; do
   "$build/tests/hdl/hdl_generate" "$spec" "$arch" "$d/design" >/dev/null
   verilator --cc --exe --build -O3 -Wno-fatal -Wno-lint -Wno-style --top-module magfx_heading \
     -CFLAGS -O3 -Mdir "$d/obj" -o verilator_speed -j 2 \
-    "$d/design/magfx_prims.v" "$d/design/magfx_heading.v" "$PWD/hdl/bench/verilator_speed_main.cpp" \
+    $(sed "s|^|$d/design/|" "$d/design/magfx_sources.f") "$PWD/hdl/bench/verilator_speed_main.cpp" \
     >"$d/verilator.log" 2>&1 || { cat "$d/verilator.log"; exit 1; }
   echo "== $spec $arch, $count samples"
   v=$("$d/obj/verilator_speed" "$work/vectors")

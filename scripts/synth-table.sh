@@ -40,13 +40,16 @@ script_for() {  # yosys commands of target $1
 run_one() {  # spec arch target
   local spec=$1 arch=$2 target=$3 dir="$out/$1-$2" t0 t1 rc=0 hash
   local rep="$out/$spec-$arch-$target.txt"
-  hash=$(cat "$dir/magfx_prims.v" "$dir/magfx_heading.v" | sha256sum | cut -c1-64)
+  local srcs
+  srcs=$(sed "s|^|$dir/|" "$dir/magfx_sources.f" | tr '\n' ' ')
+  # shellcheck disable=SC2086  # the file list, one word per file
+  hash=$(cat $srcs | sha256sum | cut -c1-64)
   if [[ -f $rep ]] && grep -q "^design $hash" "$rep"; then
     echo "  $spec $arch $target: unchanged design, report reused" >&2
     return 0
   fi
   t0=$(date +%s)
-  timeout "$timeout_s" yosys -q -p "read_verilog $dir/magfx_prims.v $dir/magfx_heading.v; $(script_for "$target"); tee -o $rep.tmp stat" \
+  timeout "$timeout_s" yosys -q -p "read_verilog $srcs; $(script_for "$target"); tee -o $rep.tmp stat" \
     >"$out/$spec-$arch-$target.log" 2>&1 || rc=$?
   t1=$(date +%s)
   if [[ $rc -ne 0 ]]; then

@@ -14,8 +14,10 @@ int cmd_hdl(int argc, char** argv) {
   int small_bits = 0;
   command_options opts(
       "magfx hdl --spec SPEC --arch pipelined|serial --out DIR\n"
-      "Generates magfx_prims.v, magfx_heading.v (top module magfx_heading),\n"
-      "tb_magfx_heading.sv and, pipelined, tb_magfx_blocks.sv (docs/hdl.md);\n"
+      "Generates magfx_requant.v, one file per module (top module magfx_heading in\n"
+      "magfx_heading.v), their list magfx_sources.f, tb_magfx_heading.sv and, pipelined,\n"
+      "tb_magfx_blocks.sv, and the place-and-route wrapper magfx_pnr_top.v with its\n"
+      "iCE40 UP5K pins magfx_pnr_up5k.pcf (docs/hdl.md);\n"
       "prints latency and interval");
   opts.spec(&spec_name, "shipped spec name (default-16) or JSON file")
       .out(&out, "output folder (created if missing)");

@@ -43,5 +43,21 @@ foreach(sim ${hdl_sims})
   endforeach()
 endforeach()
 
+# Lint: verilator --lint-only -Wall without a warning and yosys check -assert on every shipped
+# spec and architecture (a few seconds each).
+find_program(MAGFX_YOSYS yosys)
+if(MAGFX_VERILATOR AND MAGFX_YOSYS)
+  foreach(spec default-16 low-power-12 precise-24)
+    foreach(arch pipelined serial)
+      add_test(NAME hdl_lint_${spec}_${arch}
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hdl_lint.sh $<TARGET_FILE:hdl_generate>
+                       ${spec} ${arch} ${CMAKE_CURRENT_BINARY_DIR}/work/lint-${spec}-${arch})
+      set_tests_properties(hdl_lint_${spec}_${arch} PROPERTIES LABELS "hdl" TIMEOUT 300)
+    endforeach()
+  endforeach()
+else()
+  message(WARNING "verilator or yosys not found: the HDL lint tests are not registered (scripts/deps.sh)")
+endif()
+
 # unit_generator.cpp (picked up by the tests/ glob) also needs the generator library.
 target_link_libraries(hdl_unit_generator PRIVATE magfx::hdl)

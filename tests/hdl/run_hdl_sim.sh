@@ -22,7 +22,8 @@ if [[ $arch == pipelined && -n $small_bits ]]; then
 else
   "$gen" "$spec" "$arch" "$work/design" >/dev/null
 fi
-srcs=("$work/design/magfx_prims.v" "$work/design/magfx_heading.v" "$work/design/tb_magfx_heading.sv")
+mapfile -t design_srcs < <(sed "s|^|$work/design/|" "$work/design/magfx_sources.f")
+srcs=("${design_srcs[@]}" "$work/design/tb_magfx_heading.sv")
 build() {  # top-module name, output name, sources...
   local top=$1 name=$2
   shift 2
@@ -88,8 +89,7 @@ fi
 "$selfcheck" "$spec" "$count" 1 "$work/selfcheck/random" >/dev/null
 sets+=("$work/selfcheck/random")
 if [[ ${#block_sets[@]} -gt 0 ]]; then
-  build tb_magfx_blocks blocks "$work/design/magfx_prims.v" "$work/design/magfx_heading.v" \
-    "$work/design/tb_magfx_blocks.sv"
+  build tb_magfx_blocks blocks "${design_srcs[@]}" "$work/design/tb_magfx_blocks.sv"
   echo tb_magfx_blocks >"$work/blocks.top"
 fi
 

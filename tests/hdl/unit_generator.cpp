@@ -55,7 +55,7 @@ TEST(HdlGenerator, generated_files_carry_their_provenance) {
 TEST(HdlGenerator, cordic_tables_come_from_fixed) {
   const mf::pipeline_spec spec = magfx::analysis::load_spec("default-16");
   const auto d = hdl::generate(spec, hdl::architecture::pipelined, {});
-  const std::string& v = file_named(d, "magfx_heading.v").text;
+  const std::string& v = file_named(d, "magfx_atan2_heading.v").text;
   const int bits = spec.heading_bits + spec.heading_cordic.angle_guard_bits;
   const int zw = bits + 1;
   for (int i : {0, 1, spec.heading_cordic.iterations - 1}) {
@@ -69,7 +69,7 @@ TEST(HdlGenerator, cordic_tables_come_from_fixed) {
 TEST(HdlGenerator, primitives_are_embedded_in_every_design) {
   const auto d =
       hdl::generate(magfx::analysis::load_spec("low-power-12"), hdl::architecture::pipelined, {});
-  EXPECT_EQ(file_named(d, "magfx_prims.v").text, hdl::primitives_source());
+  EXPECT_EQ(file_named(d, "magfx_requant.v").text, hdl::primitives_source());
   EXPECT_NE(hdl::primitives_source().find("module magfx_requant"), std::string::npos);
 }
 

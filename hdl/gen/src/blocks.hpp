@@ -67,6 +67,13 @@ std::string serial_top(const fixed::pipeline_spec& s, const widths& w, int& cycl
 std::string block_testbench(const fixed::pipeline_spec& s, const widths& w,
                             const fixed::cordic_atan2_config* small);
 
+/// magfx_pnr_top: magfx_heading behind shift-register loaders of the constants and the sample and
+/// a shift-out of the result, for place and route on a small package (hdl/gen/src/pnr_wrapper.cpp).
+std::string pnr_wrapper(const fixed::pipeline_spec& s, const widths& w);
+
+/// The pin file of magfx_pnr_top on an iCE40 UP5K in the sg48 package.
+std::string pnr_pins();
+
 /// The $readmemh testbench of magfx_heading for either architecture.
 std::string testbench(const fixed::pipeline_spec& s, const widths& w, const std::string& arch,
                       int latency, int interval);

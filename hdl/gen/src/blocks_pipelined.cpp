@@ -26,6 +26,7 @@ std::string cat(const char* prefix, int v) {
 
 // Angle table entries atan(2^-i) in 2^-(bits) turns, as localparams T<i> of width zw.
 void table(body& b, int n, int bits, int zw) {
+  if (n < 1) return;
   const auto t = fixed::cordic_angle_table(n, bits);
   for (int i = 0; i < n; ++i)
     b.out << "  localparam " << sw(zw) << " T" << i << " = "
@@ -33,20 +34,39 @@ void table(body& b, int n, int bits, int zw) {
 }
 
 // The stage i -> i + 1 register updates of a CORDIC micro-rotation by atan(2^-i):
-// counter-clockwise x - (y >>> i), y + (x >>> i), z - T_i; clockwise the signs swapped.
-std::string micro_step(int i, bool counter_clockwise) {
+// counter-clockwise x - (y >>> i), y + (x >>> i), z - T_i; clockwise the signs swapped. `skip`
+// ('y', 'z' or 0) names a register the last stage does not need (nothing reads it).
+std::string micro_step(int i, bool counter_clockwise, char skip) {
   const std::string a = s(i), nx = s(i + 1);
   const char* sub = counter_clockwise ? " - " : " + ";
   const char* add = counter_clockwise ? " + " : " - ";
-  return "begin x" + nx + " <= x" + a + sub + "(y" + a + " >>> " + a + "); y" + nx + " <= y" + a +
-         add + "(x" + a + " >>> " + a + "); z" + nx + " <= z" + a + sub + "T" + a + "; end\n";
+  std::string r = "begin x" + nx + " <= x" + a + sub + "(y" + a + " >>> " + a + ");";
+  if (skip != 'y') r += " y" + nx + " <= y" + a + add + "(x" + a + " >>> " + a + ");";
+  if (skip != 'z') r += " z" + nx + " <= z" + a + sub + "T" + a + ";";
+  return r + " end\n";
 }
 
 // Micro-rotation i: the direction `ccw_when_clear` while the sign bit `sign` is clear (a
 // rotation tests z, a vectoring y), the other one when it is set.
-std::string micro_rotation(int i, const std::string& sign, bool ccw_when_clear) {
-  return "      if (!" + sign + ") " + micro_step(i, ccw_when_clear) + "      else " +
-         micro_step(i, !ccw_when_clear);
+std::string micro_rotation(int i, const std::string& sign, bool ccw_when_clear, char skip) {
+  return "      if (!" + sign + ") " + micro_step(i, ccw_when_clear, skip) + "      else " +
+         micro_step(i, !ccw_when_clear, skip);
+}
+
+// The CORDIC stage registers x0..xn, y0..yn, z0..zn (x, y of dw bits, z of zw), without the
+// last stage's `skip` register; with_flags adds the octant flags f0..fn of the vectoring.
+void stage_registers(body& b, int n, int dw, int zw, char skip, bool with_flags) {
+  for (int i = 0; i <= n; ++i) {
+    b.out << "  reg " << sw(dw) << " x" << i;
+    if (i < n || skip != 'y') b.out << ", y" << i;
+    b.out << ";\n";
+    if (i + 1 == n && skip == 'z')  // the last micro-rotation reads only the sign of z
+      b.out << "  /* verilator lint_off UNUSEDSIGNAL */\n  reg " << sw(zw) << " z" << i
+            << ";\n  /* verilator lint_on UNUSEDSIGNAL */\n";
+    else if (i < n || skip != 'z')
+      b.out << "  reg " << sw(zw) << " z" << i << ";\n";
+    if (with_flags) b.out << "  reg [4:0] f" << i << ";\n";
+  }
 }
 
 }  // namespace
@@ -65,14 +85,15 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
   if (!sincos) b.out << "  input wire " << sw(bv) << " x_i, input wire " << sw(bv) << " y_i,\n";
   b.out << "  output wire out_valid,\n  output reg " << sw(ow) << (sincos ? " cos_o" : " x_o")
         << ", output reg " << sw(ow) << (sincos ? " sin_o" : " y_o") << "\n);\n";
-  table(b, n, w + ga, zw);
+  table(b, n - 1, w + ga, zw);  // the last micro-rotation leaves z alone: no T<n-1>
   // Quarter-turn pre-rotation: k = nearest multiple of 90 degrees, phi = angle - k/4 turn.
-  b.out << "  wire " << uw(w) << " asum = angle + " << ulit(w, std::uint64_t{1} << (w - 3)) << ";\n"
-        << "  wire [1:0] k = asum[" << w - 1 << ":" << w - 2 << "];\n"
+  // k: the top two bits of angle + 1/8 turn, i.e. angle[w-1:w-2] plus the carry angle[w-3].
+  b.out << "  wire [1:0] k = angle[" << w - 1 << ":" << w - 2 << "] + {1'b0, angle[" << w - 3
+        << "]};\n"
         << "  wire " << uw(w) << " phi = {angle[" << w - 1 << ":" << w - 2 << "] - k, angle["
         << w - 3 << ":0]};\n"
         << "  wire " << sw(w) << " phis = phi;\n"
-        << "  wire " << sw(zw) << " zpre = phis <<< " << ga << ";\n";
+        << "  wire " << sw(zw) << " zpre = " << sext("phis", w, zw) << " <<< " << ga << ";\n";
   if (sincos) {
     // Start vector (2^(B-2+G) / K_n, 0), from the Q0.30 inverse gain rounded half to even.
     const fixed::i128 scaled = static_cast<fixed::i128>(fixed::inverse_gain(n)) << (bv - 2 + g);
@@ -84,16 +105,15 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
           << "  wire " << sw(dw) << " py = (k == 2'd1) ? X0 : (k == 2'd3) ? -X0 : " << slit(dw, 0)
           << ";\n";
   } else {
-    b.out << "  wire " << sw(dw) << " xe = x_i, ye = y_i;\n"
+    b.out << "  wire " << sw(dw) << " xe = " << sext("x_i", bv, dw)
+          << ", ye = " << sext("y_i", bv, dw) << ";\n"
           << "  wire " << sw(dw) << " sx = xe <<< " << g << ", sy = ye <<< " << g << ";\n"
           << "  wire " << sw(dw)
           << " px = (k == 2'd0) ? sx : (k == 2'd1) ? -sy : (k == 2'd2) ? -sx : sy;\n"
           << "  wire " << sw(dw)
           << " py = (k == 2'd0) ? sy : (k == 2'd1) ? sx : (k == 2'd2) ? -sy : -sx;\n";
   }
-  for (int i = 0; i <= n; ++i)
-    b.out << "  reg " << sw(dw) << " x" << i << ", y" << i << ";\n  reg " << sw(zw) << " z" << i
-          << ";\n";
+  stage_registers(b, n, dw, zw, 'z', false);
   const std::string xn = cat("x", n), yn = cat("y", n);
   if (sincos) {
     b.requant("cos_w", xn, dw, g, ow, c.final_rounding, fixed::overflow::wrap);
@@ -115,7 +135,8 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
   // Micro-rotation i: z >= 0 rotates counter-clockwise by atan(2^-i); floor (arithmetic) shifts.
   for (int i = 0; i < n; ++i)
     b.out << "    if (vld[" << i << "]) begin\n"
-          << micro_rotation(i, cat("z", i) + "[" + s(zw - 1) + "]", true) << "    end\n";
+          << micro_rotation(i, cat("z", i) + "[" + s(zw - 1) + "]", true, i + 1 == n ? 'z' : 0)
+          << "    end\n";
   if (sincos)
     b.out << "    if (vld[" << n << "]) begin cos_o <= cos_w; sin_o <= sin_w; end\n";
   else
@@ -138,41 +159,41 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
         << " mag_o\n);\n";
   table(b, n, w + ga, zw);
   // Octant fold: x' = max(|x|, |y|) 2^G, y' = min(|x|, |y|) 2^G, flags for the exact unfold.
-  b.out << "  wire " << sw(nb + 1) << " xe = x_i, ye = y_i;\n"
+  b.out << "  wire " << sw(nb + 1) << " xe = " << sext("x_i", nb, nb + 1)
+        << ", ye = " << sext("y_i", nb, nb + 1) << ";\n"
         << "  wire " << uw(nb + 1) << " ax = xe[" << nb << "] ? -xe : xe;\n"
         << "  wire " << uw(nb + 1) << " ay = ye[" << nb << "] ? -ye : ye;\n"
         << "  wire swp = ay > ax;\n"
         << "  wire " << uw(nb + 1) << " hi = swp ? ay : ax, lo = swp ? ax : ay;\n"
-        << "  wire " << sw(dw) << " hx = $signed({1'b0, hi}) <<< " << g << ";\n"
-        << "  wire " << sw(dw) << " ly = $signed({1'b0, lo}) <<< " << g << ";\n"
+        << "  wire " << sw(dw) << " hx = " << zext("hi", nb + 1, dw) << " <<< " << g << ";\n"
+        << "  wire " << sw(dw) << " ly = " << zext("lo", nb + 1, dw) << " <<< " << g << ";\n"
         << "  wire [4:0] fpre = {(lo == hi) && (lo != " << ulit(nb + 1, 0)
         << "), lo == " << ulit(nb + 1, 0) << ", y_i[" << nb - 1 << "], x_i[" << nb - 1
         << "], swp};\n";
-  for (int i = 0; i <= n; ++i)
-    b.out << "  reg " << sw(dw) << " x" << i << ", y" << i << ";\n  reg " << sw(zw) << " z" << i
-          << ";\n  reg [4:0] f" << i << ";\n";
+  stage_registers(b, n, dw, zw, 'y', true);
   b.valid_chain("vld", "in_valid", n + 2);
   b.out << "  always @(posedge clk) begin\n    if (in_valid) begin x0 <= hx; y0 <= ly; z0 <= "
         << slit(zw, 0) << "; f0 <= fpre; end\n";
   // Micro-rotation i: y >= 0 rotates clockwise (drives y toward 0), accumulating the angle.
   for (int i = 0; i < n; ++i)
     b.out << "    if (vld[" << i << "]) begin\n      f" << i + 1 << " <= f" << i << ";\n"
-          << micro_rotation(i, cat("y", i) + "[" + s(dw - 1) + "]", false) << "    end\n";
+          << micro_rotation(i, cat("y", i) + "[" + s(dw - 1) + "]", false, i + 1 == n ? 'y' : 0)
+          << "    end\n";
   b.out << "  end\n";
   // Finish: round the first-octant angle once, exact axis/diagonal values, unfold modulo 2^W.
   const std::string zn = cat("z", n), fn = cat("f", n);
-  b.requant("r_w", zn, zw, ga, w + 2, c.final_rounding, fixed::overflow::wrap);
+  // Both roundings keep the low bits they need (wrap: exactly those bits of the wider result).
+  b.requant("r_w", zn, zw, ga, w, c.final_rounding, fixed::overflow::wrap);
   // Magnitude without gain compensation: K_n |(x, y)|, the x register with G removed.
-  b.requant("m_w", cat("x", n), dw, g, nb + 2, c.final_rounding, fixed::overflow::wrap);
+  b.requant("m_w", cat("x", n), dw, g, nb + 1, c.final_rounding, fixed::overflow::wrap);
   b.out << "  wire " << uw(w) << " r1 = " << fn << "[3] ? " << ulit(w, 0) << " : " << fn << "[4] ? "
-        << ulit(w, std::uint64_t{1} << (w - 3)) << " : r_w[" << w - 1 << ":0];\n"
+        << ulit(w, std::uint64_t{1} << (w - 3)) << " : r_w;\n"
         << "  wire " << uw(w) << " a1 = " << fn << "[0] ? " << ulit(w, std::uint64_t{1} << (w - 2))
         << " - r1 : r1;\n"
         << "  wire " << uw(w) << " a2 = " << fn << "[1] ? " << ulit(w, std::uint64_t{1} << (w - 1))
         << " - a1 : a1;\n"
         << "  wire " << uw(w) << " a3 = " << fn << "[2] ? -a2 : a2;\n"
-        << "  always @(posedge clk) if (vld[" << n << "]) begin angle_o <= a3; mag_o <= m_w[" << nb
-        << ":0]; end\n";
+        << "  always @(posedge clk) if (vld[" << n << "]) begin angle_o <= a3; mag_o <= m_w; end\n";
   b.out << "  assign out_valid = vld[" << n + 1 << "];\nendmodule\n\n";
   return b.out.str();
 }
@@ -202,8 +223,9 @@ std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec&
   b.out << "  end\n";
   for (int j = 0; j < 3; ++j) {
     const std::string js = s(j);
-    b.out << "  wire " << sw(pw + 2) << " s" << js << " = p" << js << "0 + p" << js << "1 + p" << js
-          << "2;\n";
+    b.out << "  wire " << sw(pw + 2) << " s" << js << " = " << sext("p" + js + "0", pw, pw + 2)
+          << " + " << sext("p" + js + "1", pw, pw + 2) << " + " << sext("p" + js + "2", pw, pw + 2)
+          << ";\n";
     b.requant("c" + js + "_w", "s" + js, pw + 2, sh, sp.calibrated);
   }
   b.out << "  always @(posedge clk) if (vld[0]) begin c0 <= c0_w; c1 <= c1_w; c2 <= c2_w; end\n";
@@ -241,9 +263,11 @@ std::string pipelined_tilt_eq5(const std::string& mod, const fixed::pipeline_spe
   // exactly, one rounding each.
   b.out << "  wire " << sw(cw + bt) << " px1 = a0 * acp, px2 = a2 * asp, py3 = a1 * acr;\n"
         << "  wire " << sw(cw + pw) << " py1 = a0 * srsp, py2 = a2 * srcp;\n"
-        << "  wire " << sw(xw) << " sx = px1 + px2;\n"
-        << "  wire " << sw(yw) << " sy = ((py1 - py2) <<< " << f - pf << ") + (py3 <<< " << f - tf
-        << ");\n";
+        << "  wire " << sw(xw) << " sx = " << sext("px1", cw + bt, xw) << " + "
+        << sext("px2", cw + bt, xw) << ";\n"
+        << "  wire " << sw(yw) << " sy = ((" << sext("py1", cw + pw, yw) << " - "
+        << sext("py2", cw + pw, yw) << ") <<< " << f - pf << ") + (" << sext("py3", cw + bt, yw)
+        << " <<< " << f - tf << ");\n";
   b.requant("lx_w", "sx", xw, cf + tf - lf, sp.level);
   b.requant("ly_w", "sy", yw, cf + f - lf, sp.level);
   b.out << "  always @(posedge clk) if (vld[0]) begin lx <= lx_w; ly <= ly_w; end\n";
@@ -269,17 +293,23 @@ std::string pipelined_deviation(const std::string& mod, const std::string& sinco
   b.out << "  output wire out_valid, output reg " << uw(hw) << " heading_o, output reg "
         << sw(w.corr) << " corr_o\n);\n"
         << "  wire " << uw(hw) << " ck2 = {ck[" << hw - 2 << ":0], 1'b0};\n"
-        << "  wire v1, v2;\n  wire " << sw(db) << " c1, s1, c2, s2;\n"
+        << "  wire v1;\n  // v2 equals v1: both units start together and have the same latency.\n"
+        << "  /* verilator lint_off UNUSEDSIGNAL */\n  wire v2;\n"
+        << "  /* verilator lint_on UNUSEDSIGNAL */\n  wire " << sw(db) << " c1, s1, c2, s2;\n"
         << "  " << sincos_mod << " u_t1 (.clk(clk), .rst(rst), .in_valid(in_valid), .angle(ck),"
         << " .out_valid(v1), .cos_o(c1), .sin_o(s1));\n"
         << "  " << sincos_mod << " u_t2 (.clk(clk), .rst(rst), .in_valid(in_valid), .angle(ck2),"
         << " .out_valid(v2), .cos_o(c2), .sin_o(s2));\n";
   b.delay("ckd", "ck", uw(hw), lat);
-  b.out << "  wire " << sw(kw + 1) << " ae = dev_a, de = decl;\n"
-        << "  wire " << sw(kw + 1 + dtf) << " q0 = (ae + de) <<< " << dtf << ";\n"
+  b.out << "  wire " << sw(kw + 1) << " ae = " << sext("dev_a", kw, kw + 1)
+        << ", de = " << sext("decl", kw, kw + 1) << ", ade = ae + de;\n"
+        << "  wire " << sw(kw + 1 + dtf)
+        << " q0 = " << (dtf > 0 ? "{ade, " + ulit(dtf, 0) + "}" : std::string("ade")) << ";\n"
         << "  wire " << sw(kw + db) << " q1 = dev_b * s1, q2 = dev_c * c1, q3 = dev_d * s2,"
         << " q4 = dev_e * c2;\n"
-        << "  wire " << sw(sum_w) << " sum = q0 + q1 + q2 + q3 + q4;\n";
+        << "  wire " << sw(sum_w) << " sum = " << sext("q0", kw + 1 + dtf, sum_w);
+  for (const char* q : {"q1", "q2", "q3", "q4"}) b.out << " + " << sext(q, kw + db, sum_w);
+  b.out << ";\n";
   b.requant("corr_w", "sum", sum_w, sh, w.corr, sp.deviation_rounding, fixed::overflow::wrap);
   b.out << "  always @(posedge clk) if (v1) begin heading_o <= ckd + corr_w[" << hw - 1
         << ":0]; corr_o <= corr_w; end\n";

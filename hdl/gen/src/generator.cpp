@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "blocks.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
@@ -107,7 +109,9 @@ constexpr int calibration_latency = 3;
 int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w) {
   const int cw = s.calibrated.width, cal_t = calibration_latency;
   const int bt = s.trig.width, trig_t = rotation_latency(w.tilt_sincos);
-  b.out << "  wire vp, vr;\n  wire " << sw(bt) << " cp, sp, cr, sr;\n"
+  b.out << "  wire vp;\n  // vr equals vp: both units start together and have the same latency.\n"
+        << "  /* verilator lint_off UNUSEDSIGNAL */\n  wire vr;\n"
+        << "  /* verilator lint_on UNUSEDSIGNAL */\n  wire " << sw(bt) << " cp, sp, cr, sr;\n"
         << "  magfx_sincos_tilt u_sp (.clk(clk), .rst(rst), .in_valid(v0), .angle(in_p),"
            " .out_valid(vp), .cos_o(cp), .sin_o(sp));\n"
         << "  magfx_sincos_tilt u_sr (.clk(clk), .rst(rst), .in_valid(v0), .angle(in_r),"
@@ -128,14 +132,18 @@ int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w)
   const int r_t = rotation_latency(w.pitch_rot);
   b.delay("pd", "in_p", uw(w.att), cal_t);
   b.delay("rd", "in_r", uw(w.att), cal_t);
+  // Only x of the roll rotation is used, and z' = y of the pitch rotation fits the roll unit's
+  // cw + 1 bit input (fixed/ passes it on at that width).
   b.out << "  wire " << uw(w.att) << " negp = -pd;\n  wire v1, v2;\n  wire " << sw(cw + 2)
-        << " r1x, r1y;\n  wire " << sw(cw + 3) << " r2x, r2y;\n"
+        << " r1x;\n  wire " << sw(cw + 3) << " r2x;\n  /* verilator lint_off UNUSEDSIGNAL */\n"
+        << "  wire " << sw(cw + 2) << " r1y;\n  wire " << sw(cw + 3) << " r2y;\n"
+        << "  /* verilator lint_on UNUSEDSIGNAL */\n"
         << "  magfx_rotate_pitch u_rp (.clk(clk), .rst(rst), .in_valid(cal_valid), .angle(negp),"
            " .x_i(cal_x), .y_i(cal_z), .out_valid(v1), .x_o(r1x), .y_o(r1y));\n";
   b.delay("cyd", "cal_y", sw(cw), r_t);
   b.delay("rdd", "rd", uw(w.att), r_t);
-  b.out << "  wire " << sw(cw + 1) << " cye = cyd;\n  wire " << sw(cw + 1) << " zr = r1y[" << cw
-        << ":0];\n"
+  b.out << "  wire " << sw(cw + 1) << " cye = " << sext("cyd", cw, cw + 1) << ";\n  wire "
+        << sw(cw + 1) << " zr = r1y[" << cw << ":0];\n"
         << "  magfx_rotate_roll u_rr (.clk(clk), .rst(rst), .in_valid(v1), .angle(rdd),"
            " .x_i(cye), .y_i(zr), .out_valid(v2), .x_o(r2x), .y_o(r2y));\n";
   b.delay("r1xd", "r1x", sw(cw + 2), r_t);
@@ -169,8 +177,11 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
            " in_p <= pitch; in_r <= roll; end\n"
         << "  always @(posedge clk) v0 <= rst ? 1'b0 : in_valid;\n";
   // Stage 1: centre, d = m 2^offset.frac - MR0, exact.
-  b.out << "  wire " << sw(dw) << " mxe = in_mx, mye = in_my, mze = in_mz;\n"
-        << "  wire " << sw(dw) << " oxe = off_x, oye = off_y, oze = off_z;\n"
+  const int mw = w.mag, ow = s.offset.width;
+  b.out << "  wire " << sw(dw) << " mxe = " << sext("in_mx", mw, dw)
+        << ", mye = " << sext("in_my", mw, dw) << ", mze = " << sext("in_mz", mw, dw) << ";\n"
+        << "  wire " << sw(dw) << " oxe = " << sext("off_x", ow, dw)
+        << ", oye = " << sext("off_y", ow, dw) << ", oze = " << sext("off_z", ow, dw) << ";\n"
         << "  reg " << sw(dw) << " d0, d1, d2;\n  reg dvld;\n"
         << "  always @(posedge clk) if (v0) begin d0 <= (mxe <<< " << of
         << ") - oxe; d1 <= (mye <<< " << of << ") - oye; d2 <= (mze <<< " << of << ") - oze; end\n"
@@ -181,9 +192,11 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
   const int level_t = s.tilt == fixed::tilt_form::eq5_sincos ? emit_tilt_eq5(b, s, w)
                                                              : emit_tilt_rotations(b, s, w);
   // Heading: CK = -atan2(My2, Mx2) modulo one turn.
-  b.out << "  wire " << uw(w.head) << " ha;\n"
+  // The heading unit's magnitude output serves its block vectors only.
+  b.out << "  wire " << uw(w.head) << " ha;\n  /* verilator lint_off UNUSEDSIGNAL */\n  wire "
+        << uw(w.heading.input_bits + 1) << " ha_mag;\n  /* verilator lint_on UNUSEDSIGNAL */\n"
         << "  magfx_atan2_heading u_h (.clk(clk), .rst(rst), .in_valid(lvl_valid), .y_i(lvl_y),"
-           " .x_i(lvl_x), .out_valid(mh_valid), .angle_o(ha), .mag_o());\n"
+           " .x_i(lvl_x), .out_valid(mh_valid), .angle_o(ha), .mag_o(ha_mag));\n"
         << "  assign mag_heading = -ha;\n";
   const int mh_t = level_t + atan2_latency(w.heading);
   if (s.deviation) {
@@ -230,31 +243,39 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
   design d;
   d.top = "magfx_heading";
   d.arch = arch;
-  std::string body;
+  // One module per file, named after it (Verilator's DECLFILENAME): the blocks, then the top.
+  std::vector<std::pair<std::string, std::string>> modules;
   if (arch == architecture::pipelined) {
-    body += pipelined_rotation("magfx_sincos_tilt", w.tilt_sincos, true);
+    auto block = [&](const std::string& mod, std::string text) {
+      modules.emplace_back(mod, std::move(text));
+    };
+    block("magfx_sincos_tilt", pipelined_rotation("magfx_sincos_tilt", w.tilt_sincos, true));
     if (spec.tilt == fixed::tilt_form::cordic_rotation) {
-      body += pipelined_rotation("magfx_rotate_pitch", w.pitch_rot, false);
-      body += pipelined_rotation("magfx_rotate_roll", w.roll_rot, false);
+      block("magfx_rotate_pitch", pipelined_rotation("magfx_rotate_pitch", w.pitch_rot, false));
+      block("magfx_rotate_roll", pipelined_rotation("magfx_rotate_roll", w.roll_rot, false));
     }
-    body += pipelined_atan2("magfx_atan2_heading", w.heading);
-    body += pipelined_matvec("magfx_matvec", spec, w);
+    block("magfx_atan2_heading", pipelined_atan2("magfx_atan2_heading", w.heading));
+    block("magfx_matvec", pipelined_matvec("magfx_matvec", spec, w));
     if (spec.tilt == fixed::tilt_form::eq5_sincos)
-      body += pipelined_tilt_eq5("magfx_tilt", spec, w);
+      block("magfx_tilt", pipelined_tilt_eq5("magfx_tilt", spec, w));
     if (spec.deviation) {
-      body += pipelined_rotation("magfx_sincos_dev", w.dev_sincos, true);
-      body += pipelined_deviation("magfx_deviation", "magfx_sincos_dev", spec, w);
+      block("magfx_sincos_dev", pipelined_rotation("magfx_sincos_dev", w.dev_sincos, true));
+      block("magfx_deviation", pipelined_deviation("magfx_deviation", "magfx_sincos_dev", spec, w));
     }
-    body += pipelined_top(spec, w, d.latency);
+    modules.emplace_back("magfx_heading", pipelined_top(spec, w, d.latency));
     d.interval = 1;
   } else {
-    body += serial_top(spec, w, d.interval);
+    modules.emplace_back("magfx_heading", serial_top(spec, w, d.interval));
     d.latency = d.interval - 1;  // the microcode length P: out_valid after edge t + P
   }
   const std::string head = header(spec, opts, arch, w, d.latency, d.interval);
-  d.files.push_back({"magfx_prims.v", primitives_source()});
-  d.files.push_back(
-      {"magfx_heading.v", head + "`default_nettype none\n\n" + body + "`default_nettype wire\n"});
+  d.files.push_back({"magfx_requant.v", primitives_source()});
+  d.sources = {"magfx_requant.v"};
+  for (const auto& [mod, text] : modules) {
+    d.files.push_back(
+        {mod + ".v", head + "`default_nettype none\n\n" + text + "`default_nettype wire\n"});
+    d.sources.push_back(mod + ".v");
+  }
   d.files.push_back(
       {"tb_magfx_heading.sv", head + testbench(spec, w, name(arch), d.latency, d.interval)});
   if (arch == architecture::pipelined) {
@@ -274,7 +295,12 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
   } else if (opts.small_atan2_bits > 0) {
     throw std::invalid_argument("small atan2 unit: only with the pipelined architecture");
   }
-  d.sources = {"magfx_prims.v", "magfx_heading.v"};
+  d.files.push_back({"magfx_pnr_top.v", head + "`default_nettype none\n\n" + pnr_wrapper(spec, w) +
+                                            "`default_nettype wire\n"});
+  d.files.push_back({"magfx_pnr_up5k.pcf", pnr_pins()});
+  std::string list;  // the synthesizable sources in order, for every tool's file list
+  for (const auto& s : d.sources) list += s + "\n";
+  d.files.push_back({"magfx_sources.f", list});
   return d;
 }
 

@@ -29,21 +29,24 @@ struct word {
   int shift = -1;      // CORDIC iteration: shift amount and table entry
   std::int64_t table = 0;
   bool vectoring = false;
-  int asel = 0;  // angle select of the sin/cos start (0: first angle, 1: second)
+  int asel = 0;        // angle select of the sin/cos start (0: first angle, 1: second)
+  int wa = 0, wb = 0;  // widths of the operands ma, mb (sign-extended to the multiplier's)
 };
 
 // Quarter-turn pre-rotation wires of a rotation unit, prefixed p: p_x, p_y (dwm), p_z (zwm).
+// k, the nearest quarter turn, is the top two bits of angle + 1/8 turn: angle[w-1:w-2] plus the
+// carry out of the bits below, angle[w-3]. x and y (rotation only) are signed of xw bits.
 void rot_pre(body& b, const std::string& p, const fixed::cordic_rotate_config& c, bool sincos,
-             const std::string& angle, const std::string& x, const std::string& y, int dwm,
+             const std::string& angle, const std::string& x, const std::string& y, int xw, int dwm,
              int zwm) {
   const int w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
   b.out << "  wire " << uw(w) << " " << p << "_a = " << angle << ";\n"
-        << "  wire " << uw(w) << " " << p << "_as = " << p << "_a + "
-        << ulit(w, std::uint64_t{1} << (w - 3)) << ";\n  wire [1:0] " << p << "_k = " << p << "_as["
-        << w - 1 << ":" << w - 2 << "];\n"
+        << "  wire [1:0] " << p << "_k = " << p << "_a[" << w - 1 << ":" << w - 2 << "] + {1'b0, "
+        << p << "_a[" << w - 3 << "]};\n"
         << "  wire " << sw(w) << " " << p << "_phi = {" << p << "_a[" << w - 1 << ":" << w - 2
         << "] - " << p << "_k, " << p << "_a[" << w - 3 << ":0]};\n"
-        << "  wire " << sw(zwm) << " " << p << "_z = " << p << "_phi <<< " << ga << ";\n";
+        << "  wire " << sw(zwm) << " " << p << "_z = " << sext(p + "_phi", w, zwm) << " <<< " << ga
+        << ";\n";
   const std::string k = p + "_k";
   if (sincos) {
     const fixed::i128 scaled = static_cast<fixed::i128>(fixed::inverse_gain(c.iterations))
@@ -56,8 +59,8 @@ void rot_pre(body& b, const std::string& p, const fixed::cordic_rotate_config& c
           << "  wire " << sw(dwm) << " " << p << "_y = (" << k << " == 2'd1) ? " << lit << " : ("
           << k << " == 2'd3) ? -" << lit << " : " << zero << ";\n";
   } else {
-    b.out << "  wire " << sw(dwm) << " " << p << "_xe = " << x << ", " << p << "_ye = " << y
-          << ";\n"
+    b.out << "  wire " << sw(dwm) << " " << p << "_xe = " << sext(x, xw, dwm) << ", " << p
+          << "_ye = " << sext(y, xw, dwm) << ";\n"
           << "  wire " << sw(dwm) << " " << p << "_sx = " << p << "_xe <<< " << g << ", " << p
           << "_sy = " << p << "_ye <<< " << g << ";\n"
           << "  wire " << sw(dwm) << " " << p << "_x = (" << k << " == 2'd0) ? " << p << "_sx : ("
@@ -107,14 +110,42 @@ serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
     d.aw = std::max(d.aw, d.dwm);
     d.bwd = std::max(d.bwd, 32);
   }
-  d.prw = d.aw + d.bwd, d.acw = d.prw + std::max(d.f, d.dtf) + 4;
+  d.prw = d.aw + d.bwd;
+  // The accumulator holds exact sums only, each as wide as its operands prove it needs: three
+  // matrix x centred products, the eq. 5 sums (as the pipelined magfx_tilt), the deviation sum.
+  d.acw = sp.matrix.width + w.centred + 2;
+  if (d.eq5)
+    d.acw = std::max({d.acw, d.cw + d.bt + 1,
+                      std::max(d.cw + d.pw + 1 + (d.f - d.pf), d.cw + d.bt + (d.f - d.tf)) + 1});
+  if (sp.deviation) d.acw = std::max(d.acw, std::max(d.kw + 1 + d.dtf, d.kw + d.db) + 3);
   return d;
 }
 
-// The microcode program, built word by word.
+// The microcode program, built word by word. The multiplier's product is registered (Pr): a
+// word that issues operands has their product one word later, so products are issued ahead of
+// the word that accumulates or rounds them, and the multiplier, the accumulator and each
+// rounding sit in different clocks (place and route, docs/hdl.md).
 struct program {
   std::vector<word> words;
-  void add(word x) { words.push_back(std::move(x)); }
+  std::size_t size() const { return words.size(); }
+  std::size_t add(word x) {
+    words.push_back(std::move(x));
+    return words.size() - 1;
+  }
+  std::size_t add(std::string action) { return add(word{std::move(action), "", ""}); }
+  // Word `at` also issues the product a * b (operands of wa and wb bits), Pr in word at + 1.
+  void issue(std::size_t at, std::string a, int wa, std::string b, int wb) {
+    word& x = words.at(at);
+    x.ma = std::move(a);
+    x.mb = std::move(b);
+    x.wa = wa;
+    x.wb = wb;
+  }
+  // Word `at` also executes `statement`.
+  void also(std::size_t at, const std::string& statement) {
+    std::string& a = words.at(at).action;
+    a += a.empty() ? statement : " " + statement;
+  }
   // One word per CORDIC iteration of unit c (table entries of `bits` bits).
   void iterate(const fixed::cordic_rotate_config& c, bool vec, int bits) {
     const auto t = fixed::cordic_angle_table(c.iterations, bits);
@@ -128,97 +159,129 @@ struct program {
   }
 };
 
-// Centre the three axes, then the matrix product row by row.
-void add_calibration(program& p, const fixed::pipeline_spec& sp) {
-  {
-    std::string centre;
-    for (const char* a : {"x", "y", "z"}) {
-      const std::string i = std::string(a) == "x" ? "0" : std::string(a) == "y" ? "1" : "2";
-      centre += "d" + i + " <= (m" + a + "e <<< " + s(sp.offset.frac) + ") - o" + a + "e; ";
-    }
-    p.add({centre, "", ""});
+// Centre the three axes, then the matrix product: product t of the nine is issued at word 1 + t
+// and accumulated at word 2 + t; row j is rounded at the word after its last product (while the
+// next row accumulates), cal_valid at the last of the 13 words (the rtl-model's 1 + 3 x 4).
+void add_calibration(program& p, const fixed::pipeline_spec& sp, const widths& w) {
+  std::string centre;
+  for (const char* a : {"x", "y", "z"}) {
+    const std::string i = std::string(a) == "x" ? "0" : std::string(a) == "y" ? "1" : "2";
+    centre += "d" + i + " <= (m" + a + "e <<< " + s(sp.offset.frac) + ") - o" + a + "e;";
   }
-  for (int j = 0; j < 3; ++j) {
-    for (int k = 0; k < 3; ++k)
-      p.add(
-          {k == 0 ? "acc <= P;" : "acc <= acc + P;", numbered("mr", 3 * j + k), numbered("d", k)});
-    const std::string reg = j == 0 ? "c0" : j == 1 ? "c1c" : "c2c";  // c1, c2: deviation cosines
-    p.add({reg + " <= cal_w;" + (j == 2 ? " cal_valid <= 1'b1;" : ""), "", ""});
+  const std::size_t b0 = p.add(centre);
+  for (int i = 0; i < 12; ++i) p.add("");
+  for (int t = 0; t < 9; ++t) {
+    const auto at = b0 + static_cast<std::size_t>(t);
+    p.issue(at + 1, numbered("mr", t), sp.matrix.width, numbered("d", t % 3), w.centred);
+    p.also(at + 2, t % 3 == 0 ? "acc <= Pe;" : "acc <= acc + Pe;");
   }
+  const char* regs[] = {"c0", "c1c", "c2c"};  // c1, c2: the deviation cosines
+  for (std::size_t j = 0; j < 3; ++j) p.also(b0 + 5 + 3 * j, std::string(regs[j]) + " <= cal_w;");
+  p.also(b0 + 12, "cal_valid <= 1'b1;");
 }
 
 // One rotation on the shared CORDIC unit: the word loading its start vector (`load`, angle
-// `asel`), then one word per iteration.
-void add_rotation(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
-                  int asel) {
+// `asel`), then one word per iteration; returns the index of the start word.
+std::size_t add_rotation(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
+                         int asel) {
   word st{load, "", ""};
   st.asel = asel;
-  p.add(st);
+  const std::size_t at = p.add(st);
   p.iterate(c, false, c.angle_bits + c.angle_guard_bits);
+  return at;
 }
 
 // cos and sin of both angles of a sin/cos unit: a rotation per angle, its result stored by
-// stores[angle].
-void add_sincos_pair(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
-                     const std::array<std::string, 2>& stores) {
+// stores[angle]; returns the start word of the second rotation.
+std::size_t add_sincos_pair(program& p, const fixed::cordic_rotate_config& c,
+                            const std::string& load, const std::array<std::string, 2>& stores) {
+  std::size_t second = 0;
   for (int u = 0; u < 2; ++u) {
-    add_rotation(p, c, load, u);
-    p.add({stores[static_cast<std::size_t>(u)], "", ""});
+    second = add_rotation(p, c, load, u);
+    p.add(stores[static_cast<std::size_t>(u)]);
   }
+  return second;
 }
 
-// Tilt compensation: eq. 5 with the sin/cos of pitch and roll, or two vector rotations.
-void add_tilt(program& p, const widths& w, const serial_dims& d) {
-  if (d.eq5) {
-    add_sincos_pair(p, w.tilt_sincos, "X <= ts_x; Y <= ts_y; Z <= ts_z;",
-                    {"cp <= tcx_w; sp <= tcy_w;", "cr <= tcx_w; sr <= tcy_w;"});
-    p.add({"srsp <= tp_w;", "sr", "sp"});
-    p.add({"srcp <= tp_w;", "sr", "cp"});
-    p.add({"acc <= P;", "c0", "cp"});
-    p.add({"lx <= lx_w;", "c2c", "sp"});
-    const std::string al = s(d.f - d.pf);
-    p.add({std::string("acc <= P <<< ").append(al).append(";"), "c0", "srsp"});
-    p.add({std::string("acc <= acc - (P <<< ").append(al).append(");"), "c2c", "srcp"});
-    p.add({"ly <= ly_w; lvl_valid <= 1'b1;", "c1c", "cr"});
-  } else {
-    add_rotation(p, w.pitch_rot, "X <= r1_x; Y <= r1_y; Z <= r1_z;", 0);
-    p.add({"r1x <= rf1_w;", "X", "IG1"});
-    p.add({"r1y <= rf1_w;", "Y", "IG1"});
-    add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z;", 0);
-    p.add({"r2x <= rf2_w;", "X", "IG2"});
-    p.add({"lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;", "", ""});
-  }
+// The schedule below overlaps products with CORDIC iterations: it needs a few of them.
+void require_iterations(const fixed::cordic_rotate_config& c, int n, const char* unit) {
+  if (c.iterations < n)
+    throw std::invalid_argument(std::string("magfx hdl (serial): the ") + unit + " CORDIC has " +
+                                std::to_string(c.iterations) + " iterations, at least " +
+                                std::to_string(n) + " needed");
 }
 
-// Heading vectoring, then the deviation correction (eq. 4) when the spec has one.
+// eq. 5: level_x (pitch terms only) during the roll rotation, where the multiplier is idle; then
+// the trig products and level_y in the rtl-model's 2 + 5 words.
+void add_tilt_eq5(program& p, const widths& w, const serial_dims& d) {
+  require_iterations(w.tilt_sincos, 2, "tilt");
+  const std::size_t rs =
+      add_sincos_pair(p, w.tilt_sincos, "X <= ts_x; Y <= ts_y; Z <= ts_z;",
+                      {"cp <= tcx_w; sp <= tcy_w;", "cr <= tcx_w; sr <= tcy_w;"});
+  p.issue(rs, "c0", d.cw, "cp", d.bt);
+  p.also(rs + 1, "acc <= Pe;");
+  p.issue(rs + 1, "c2c", d.cw, "sp", d.bt);
+  p.also(rs + 2, "acc <= acc + Pe;");
+  p.also(rs + 3, "lx <= lx_w;");
+  const std::string al = s(d.f - d.pf);
+  const std::size_t t0 = p.add("");
+  p.issue(t0, "sr", d.bt, "sp", d.bt);
+  p.issue(p.add("srsp <= tp_w;"), "sr", d.bt, "cp", d.bt);
+  p.issue(p.add("srcp <= tp_w;"), "c1c", d.cw, "cr", d.bt);
+  p.issue(p.add("acc <= Pe <<< " + s(d.f - d.tf) + ";"), "c0", d.cw, "srsp", d.pw);
+  p.issue(p.add("acc <= acc + (Pe <<< " + al + ");"), "c2c", d.cw, "srcp", d.pw);
+  p.add("acc <= acc - (Pe <<< " + al + ");");
+  p.add("ly <= ly_w; lvl_valid <= 1'b1;");
+}
+
+// Two gain-compensated vector rotations; the roll rotation starts from the pitch rotation's y
+// as it leaves the gain rounding (rf1_w), the levels are rounded from the finishes.
+void add_tilt_rotations(program& p, const widths& w, const serial_dims& d) {
+  add_rotation(p, w.pitch_rot, "X <= r1_x; Y <= r1_y; Z <= r1_z;", 0);
+  p.issue(p.add(""), "X", d.dwm, "IG1", 32);
+  p.issue(p.add("r1x <= rf1_w;"), "Y", d.dwm, "IG1", 32);
+  add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z;", 0);
+  p.issue(p.add(""), "X", d.dwm, "IG2", 32);
+  p.add("lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;");
+}
+
+// Heading vectoring, then the deviation correction (eq. 4) when the spec has one: the B and C
+// products during the sin/cos of 2 CK, D and E after it, in the rtl-model's 4 words.
 void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const widths& w,
                                const serial_dims& d) {
   const auto& hc = w.heading;
-  p.add({"X <= hx; Y <= hy; Z <= " + slit(d.zwm, 0) + "; F <= fpre;", "", ""});
+  p.add("X <= hx; Y <= hy; Z <= " + slit(d.zwm, 0) + "; F <= fpre;");
   {
     fixed::cordic_rotate_config hcfg;  // only iterations and table width matter for iterate()
     hcfg.iterations = hc.iterations;
     p.iterate(hcfg, true, hc.angle_bits + hc.angle_guard_bits);
   }
-  p.add({std::string("ck <= ck_w; mh_valid <= 1'b1;") +
-             (sp.deviation ? "" : " heading <= ck_w; corr <= " + slit(w.corr, 0) + ";"),
-         "", ""});
+  p.add(std::string("ck <= ck_w; mh_valid <= 1'b1;") +
+        (sp.deviation ? "" : " heading <= ck_w; corr <= " + slit(w.corr, 0) + ";"));
   if (!sp.deviation) return;
-  add_sincos_pair(p, w.dev_sincos, "X <= dv_x; Y <= dv_y; Z <= dv_z;",
-                  {"c1 <= dcx_w; s1 <= dcy_w;", "c2 <= dcx_w; s2 <= dcy_w;"});
-  p.add({"acc <= q0 + P;", "dev_b", "s1"});
-  p.add({"acc <= acc + P;", "dev_c", "c1"});
-  p.add({"acc <= acc + P;", "dev_d", "s2"});
-  p.add(
-      {std::string("corr <= corr_w; heading <= ck + corr_w[").append(s(w.head - 1)).append(":0];"),
-       "dev_e", "c2"});
+  require_iterations(w.dev_sincos, 1, "deviation");
+  const std::size_t ds =
+      add_sincos_pair(p, w.dev_sincos, "X <= dv_x; Y <= dv_y; Z <= dv_z;",
+                      {"c1 <= dcx_w; s1 <= dcy_w;", "c2 <= dcx_w; s2 <= dcy_w;"});
+  const int qw = d.kw + 1 + d.dtf;
+  p.issue(ds, "dev_b", d.kw, "s1", d.db);
+  p.also(ds + 1, "acc <= " + sext("q0", qw, d.acw) + " + Pe;");
+  p.issue(ds + 1, "dev_c", d.kw, "c1", d.db);
+  p.also(ds + 2, "acc <= acc + Pe;");
+  p.issue(p.add(""), "dev_d", d.kw, "s2", d.db);
+  p.issue(p.add("acc <= acc + Pe;"), "dev_e", d.kw, "c2", d.db);
+  p.add("acc <= acc + Pe;");
+  p.add("corr <= corr_w; heading <= ck + corr_w[" + s(w.head - 1) + ":0];");
 }
 
 std::vector<word> serial_program(const fixed::pipeline_spec& sp, const widths& w,
                                  const serial_dims& d) {
   program p;
-  add_calibration(p, sp);
-  add_tilt(p, w, d);
+  add_calibration(p, sp, w);
+  if (d.eq5)
+    add_tilt_eq5(p, w, d);
+  else
+    add_tilt_rotations(p, w, d);
   add_heading_and_deviation(p, sp, w, d);
   return std::move(p.words);
 }
@@ -238,7 +301,7 @@ void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
   if (d.eq5)
     b.out << "  reg " << sw(d.bt) << " cp, sp, cr, sr;\n  reg " << sw(d.pw) << " srsp, srcp;\n";
   else
-    b.out << "  reg " << sw(d.cw + 2) << " r1x, r1y;\n  reg " << sw(d.cw + 3) << " r2x;\n";
+    b.out << "  reg " << sw(d.cw + 2) << " r1x;\n";
   b.out << "  reg " << sw(d.db) << " c1, s1, c2, s2;\n";
 }
 
@@ -247,18 +310,18 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
                  int pcw) {
   const int np = static_cast<int>(prog.size());
   b.out << "  reg " << sw(d.aw) << " mA;\n  reg " << sw(d.bwd) << " mB;\n  reg [5:0] sh;\n  reg "
-        << sw(d.zwm) << " T;\n  reg vec, asel;\n"
-        << "  localparam signed [31:0] IG1 = 32'sd"
-        << fixed::inverse_gain(d.eq5 ? w.tilt_sincos.iterations : w.pitch_rot.iterations)
-        << ", IG2 = 32'sd"
-        << fixed::inverse_gain(d.eq5 ? w.tilt_sincos.iterations : w.roll_rot.iterations) << ";\n"
-        << "  always @* begin\n    mA = " << slit(d.aw, 0) << "; mB = " << slit(d.bwd, 0)
+        << sw(d.zwm) << " T;\n  reg vec, asel;\n";
+  if (!d.eq5)
+    b.out << "  localparam signed [31:0] IG1 = 32'sd" << fixed::inverse_gain(w.pitch_rot.iterations)
+          << ", IG2 = 32'sd" << fixed::inverse_gain(w.roll_rot.iterations) << ";\n";
+  b.out << "  always @* begin\n    mA = " << slit(d.aw, 0) << "; mB = " << slit(d.bwd, 0)
         << "; sh = 6'd0; T = " << slit(d.zwm, 0) << "; vec = 1'b0; asel = 1'b0;\n    case (pc)\n";
   for (int a = 0; a < np; ++a) {
     const word& x = prog[static_cast<std::size_t>(a)];
     if (x.ma.empty() && x.shift < 0 && x.asel == 0) continue;
     b.out << "      " << ulit(pcw, static_cast<std::uint64_t>(a)) << ": begin";
-    if (!x.ma.empty()) b.out << " mA = " << x.ma << "; mB = " << x.mb << ";";
+    if (!x.ma.empty())
+      b.out << " mA = " << sext(x.ma, x.wa, d.aw) << "; mB = " << sext(x.mb, x.wb, d.bwd) << ";";
     if (x.shift >= 0)
       b.out << " sh = 6'd" << x.shift << "; T = " << slit(d.zwm, x.table) << ";"
             << (x.vectoring ? " vec = 1'b1;" : "");
@@ -271,13 +334,21 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
 // The one multiplier, the one CORDIC stage, and the centre and calibration rounding.
 void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
                        const serial_dims& d) {
-  b.out << "  wire " << sw(d.prw) << " P = mA * mB;\n"
+  // Pr: the registered product; Pe: it at the accumulator's width (every accumulated product
+  // fits the accumulator, so the bits above it are copies of the sign).
+  b.out << "  wire " << sw(d.prw) << " P = mA * mB;\n  reg " << sw(d.prw)
+        << " Pr;\n  always @(posedge clk) Pr <= P;\n  wire " << sw(d.acw) << " Pe = "
+        << (d.acw < d.prw ? "$signed(Pr[" + s(d.acw - 1) + ":0])" : sext("Pr", d.prw, d.acw))
+        << ";\n"
         << "  wire " << sw(d.dwm) << " xs = X >>> sh, ys = Y >>> sh;\n"
         << "  wire ccw = vec ? Y[" << d.dwm - 1 << "] : !Z[" << d.zwm - 1 << "];\n"
         << "  wire " << sw(d.dwm) << " xn = ccw ? X - ys : X + ys, yn = ccw ? Y + xs : Y - xs;\n"
         << "  wire " << sw(d.zwm) << " zn = ccw ? Z - T : Z + T;\n";
-  b.out << "  wire " << sw(w.centred) << " mxe = in_mx, mye = in_my, mze = in_mz, oxe = off_x,"
-        << " oye = off_y, oze = off_z;\n";
+  const int cw = w.centred, mw = w.mag, ow = sp.offset.width;
+  b.out << "  wire " << sw(cw) << " mxe = " << sext("in_mx", mw, cw)
+        << ", mye = " << sext("in_my", mw, cw) << ", mze = " << sext("in_mz", mw, cw)
+        << ";\n  wire " << sw(cw) << " oxe = " << sext("off_x", ow, cw)
+        << ", oye = " << sext("off_y", ow, cw) << ", oze = " << sext("off_z", ow, cw) << ";\n";
   b.requant("cal_w", "acc", d.acw, sp.matrix.frac + sp.offset.frac - d.cf, sp.calibrated);
 }
 
@@ -285,50 +356,53 @@ void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
 void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const serial_dims& d) {
   if (d.eq5) {
     const auto& ts = w.tilt_sincos;
-    rot_pre(b, "ts", ts, true, "asel ? in_r : in_p", "", "", d.dwm, d.zwm);
+    rot_pre(b, "ts", ts, true, "asel ? in_r : in_p", "", "", 0, d.dwm, d.zwm);
     b.requant("tcx_w", "X", d.dwm, ts.xy_guard_bits, d.bt, ts.final_rounding,
               fixed::overflow::wrap);
     b.requant("tcy_w", "Y", d.dwm, ts.xy_guard_bits, d.bt, ts.final_rounding,
               fixed::overflow::wrap);
-    b.requant("tp_w", "P", d.prw, 2 * d.tf - d.pf, sp.trig_product);
-    b.out << "  wire " << sw(d.acw) << " acc_p = acc + P, acc_py = acc + (P <<< " << d.f - d.tf
-          << ");\n";
-    b.requant("lx_w", "acc_p", d.acw, d.cf + d.tf - d.lf, sp.level);
-    b.requant("ly_w", "acc_py", d.acw, d.cf + d.f - d.lf, sp.level);
+    b.requant("tp_w", "Pr", d.prw, 2 * d.tf - d.pf, sp.trig_product);
+    b.requant("lx_w", "acc", d.acw, d.cf + d.tf - d.lf, sp.level);
+    b.requant("ly_w", "acc", d.acw, d.cf + d.f - d.lf, sp.level);
     return;
   }
   const auto& r1 = w.pitch_rot;
   const auto& r2 = w.roll_rot;
   const int cw = d.cw;
-  b.out << "  wire " << uw(w.att) << " negp = -in_p;\n  wire " << sw(cw + 1) << " r1y_n = r1y["
-        << cw << ":0];\n";
-  rot_pre(b, "r1", r1, false, "negp", "c0", "c2c", d.dwm, d.zwm);
-  rot_pre(b, "r2", r2, false, "in_r", "c1c", "r1y_n", d.dwm, d.zwm);
-  b.requant("rf1_w", "P", d.prw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2,
+  b.out << "  wire " << uw(w.att) << " negp = -in_p;\n  wire " << sw(cw + 1)
+        << " c1e = " << sext("c1c", cw, cw + 1) << ";\n";
+  rot_pre(b, "r1", r1, false, "negp", "c0", "c2c", cw, d.dwm, d.zwm);
+  // The gain roundings of the registered product: the pitch rotation's x and y (y, as it
+  // leaves the rounding, starts the roll rotation: cw + 1 bits, as fixed/ passes it on), and
+  // the roll rotation's x, rounded on to level_y at once.
+  b.requant("rf1_w", "Pr", d.prw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2,
             r1.final_rounding, fixed::overflow::wrap);
-  b.requant("rf2_w", "P", d.prw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3,
+  b.out << "  wire " << sw(cw + 1) << " r1y = rf1_w[" << cw << ":0];\n";
+  rot_pre(b, "r2", r2, false, "in_r", "c1e", "r1y", cw + 1, d.dwm, d.zwm);
+  b.requant("rf2_w", "Pr", d.prw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3,
             r2.final_rounding, fixed::overflow::wrap);
   b.requant("lxr_w", "r1x", cw + 2, d.cf - d.lf, sp.level);
-  b.requant("lyr_w", "r2x", cw + 3, d.cf - d.lf, sp.level);
+  b.requant("lyr_w", "rf2_w", cw + 3, d.cf - d.lf, sp.level);
 }
 
 // Heading vectoring: octant fold of (lx, ly), finish and unfold, CK = -atan2.
 void emit_heading(body& b, const widths& w, const serial_dims& d) {
   const auto& hc = w.heading;
   const int nb = hc.input_bits, g = hc.xy_guard_bits, hw = w.head;
-  b.out << "  wire " << sw(nb + 1) << " hxe = lx, hye = ly;\n"
+  b.out << "  wire " << sw(nb + 1) << " hxe = " << sext("lx", nb, nb + 1)
+        << ", hye = " << sext("ly", nb, nb + 1) << ";\n"
         << "  wire " << uw(nb + 1) << " hax = hxe[" << nb << "] ? -hxe : hxe, hay = hye[" << nb
         << "] ? -hye : hye;\n  wire hswp = hay > hax;\n"
         << "  wire " << uw(nb + 1) << " hhi = hswp ? hay : hax, hlo = hswp ? hax : hay;\n"
-        << "  wire " << sw(d.dwm) << " hx = $signed({1'b0, hhi}) <<< " << g
-        << ", hy = $signed({1'b0, hlo}) <<< " << g << ";\n"
+        << "  wire " << sw(d.dwm) << " hx = " << zext("hhi", nb + 1, d.dwm) << " <<< " << g
+        << ", hy = " << zext("hlo", nb + 1, d.dwm) << " <<< " << g << ";\n"
         << "  wire [4:0] fpre = {(hlo == hhi) && (hlo != " << ulit(nb + 1, 0)
         << "), hlo == " << ulit(nb + 1, 0) << ", ly[" << nb - 1 << "], lx[" << nb - 1
         << "], hswp};\n";
-  b.requant("hr_w", "Z", d.zwm, hc.angle_guard_bits, hw + 2, hc.final_rounding,
-            fixed::overflow::wrap);
+  // The first-octant angle modulo one turn: its low hw bits (wrap keeps exactly those).
+  b.requant("hr_w", "Z", d.zwm, hc.angle_guard_bits, hw, hc.final_rounding, fixed::overflow::wrap);
   b.out << "  wire " << uw(hw) << " hr1 = F[3] ? " << ulit(hw, 0) << " : F[4] ? "
-        << ulit(hw, std::uint64_t{1} << (hw - 3)) << " : hr_w[" << hw - 1 << ":0];\n"
+        << ulit(hw, std::uint64_t{1} << (hw - 3)) << " : hr_w;\n"
         << "  wire " << uw(hw) << " ha1 = F[0] ? " << ulit(hw, std::uint64_t{1} << (hw - 2))
         << " - hr1 : hr1;\n  wire " << uw(hw) << " ha2 = F[1] ? "
         << ulit(hw, std::uint64_t{1} << (hw - 1)) << " - ha1 : ha1;\n"
@@ -341,13 +415,14 @@ void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
   const auto& dv = w.dev_sincos;
   const int qw = d.kw + 1 + d.dtf;
   b.out << "  wire " << uw(w.head) << " ck2 = {ck[" << w.head - 2 << ":0], 1'b0};\n";
-  rot_pre(b, "dv", dv, true, "asel ? ck2 : ck", "", "", d.dwm, d.zwm);
+  rot_pre(b, "dv", dv, true, "asel ? ck2 : ck", "", "", 0, d.dwm, d.zwm);
   b.requant("dcx_w", "X", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap);
   b.requant("dcy_w", "Y", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap);
-  b.out << "  wire " << sw(d.kw + 1) << " ae = dev_a, de = decl;\n"
-        << "  wire " << sw(qw) << " q0 = (ae + de) <<< " << d.dtf << ";\n"
-        << "  wire " << sw(d.acw) << " acc_e = acc + P;\n";
-  b.requant("corr_w", "acc_e", d.acw, sp.deviation_coef.frac + d.dtf, w.corr, sp.deviation_rounding,
+  b.out << "  wire " << sw(d.kw + 1) << " ae = " << sext("dev_a", d.kw, d.kw + 1)
+        << ", de = " << sext("decl", d.kw, d.kw + 1) << ", ade = ae + de;\n"
+        << "  wire " << sw(qw)
+        << " q0 = " << (d.dtf > 0 ? "{ade, " + ulit(d.dtf, 0) + "}" : std::string("ade")) << ";\n";
+  b.requant("corr_w", "acc", d.acw, sp.deviation_coef.frac + d.dtf, w.corr, sp.deviation_rounding,
             fixed::overflow::wrap);
 }
 

@@ -28,6 +28,30 @@ inline std::string numbered(std::string prefix, long long v, const char* suffix 
   return prefix.append(std::to_string(v)).append(suffix);
 }
 
+/// `x` (a signed vector of `from` bits, a name or a bit-select-able parameter) sign-extended to
+/// `to` bits, written out so that no operand is widened implicitly (Verilator -Wall WIDTH).
+inline std::string sext(const std::string& x, int from, int to) {
+  if (to <= from) return x;
+  return std::string("$signed({{")
+      .append(std::to_string(to - from))
+      .append("{")
+      .append(x)
+      .append("[")
+      .append(std::to_string(from - 1))
+      .append("]}}, ")
+      .append(x)
+      .append("})");
+}
+/// `x` (an unsigned vector of `from` bits) zero-extended to `to` bits, as a signed value.
+inline std::string zext(const std::string& x, int from, int to) {
+  if (to <= from) return std::string("$signed(").append(x).append(")");
+  return std::string("$signed({")
+      .append(std::to_string(to - from))
+      .append("'d0, ")
+      .append(x)
+      .append("})");
+}
+
 /// A sized signed decimal literal of width w: 12'sd5 or -12'sd5.
 inline std::string slit(int w, std::int64_t v) {
   const std::string mag =

@@ -40,13 +40,16 @@ struct file {
 
 /// A generated design and the timing facts the testbenches and docs rely on.
 struct design {
-  std::string top;          ///< top module name: magfx_heading
-  architecture arch{};      ///< architecture generated
-  int latency = 0;          ///< clock edges from accepting a sample to its heading out_valid
-  int interval = 1;         ///< clocks between accepted samples at full rate
-  std::vector<file> files;  ///< magfx_prims.v, magfx_heading.v, tb_magfx_heading.sv (and
-                            ///< tb_magfx_blocks.sv for the pipelined blocks)
-  std::vector<std::string> sources;  ///< the synthesizable files (no testbench), in order
+  std::string top;      ///< top module name: magfx_heading
+  architecture arch{};  ///< architecture generated
+  int latency = 0;      ///< clock edges from accepting a sample to its heading out_valid
+  int interval = 1;     ///< clocks between accepted samples at full rate
+  /// magfx_requant.v, one file per module (magfx_<block>.v, then magfx_heading.v), the
+  /// testbenches tb_magfx_heading.sv (and tb_magfx_blocks.sv for the pipelined blocks), the
+  /// place-and-route wrapper magfx_pnr_top.v with its pins magfx_pnr_up5k.pcf, and
+  /// magfx_sources.f (the `sources`, one per line)
+  std::vector<file> files;
+  std::vector<std::string> sources;  ///< the synthesizable files of magfx_heading, in order
 };
 
 /// Throws fixed::spec_error (via validate) or std::invalid_argument naming a spec feature the
@@ -54,7 +57,7 @@ struct design {
 /// accumulation).
 design generate(const fixed::pipeline_spec& spec, architecture arch, const options& opts);
 
-/// The hand-written parameterised primitives (hdl/rtl/magfx_prims.v), embedded at build time.
+/// The hand-written parameterised primitives (hdl/rtl/magfx_requant.v), embedded at build time.
 const std::string& primitives_source();
 
 /// Writes every file of `d` into `dir` (created if missing); throws std::runtime_error naming the

@@ -1,8 +1,8 @@
 // magfx HDL primitives: requantisation (shift with one of the eight rounding modes of
 // docs/rounding-and-overflow.md, then fit to a width by one of the four overflow modes), written
 // once with parameters; every generated magfx design instantiates them. Verilog-2005.
-`ifndef MAGFX_PRIMS_V
-`define MAGFX_PRIMS_V
+`ifndef MAGFX_REQUANT_V
+`define MAGFX_REQUANT_V
 
 // y = round(v / 2^SH) (SH > 0), v * 2^-SH (SH < 0, exact) or v (SH = 0), fitted to WO bits.
 // RND: 0 trunc_to_neg_inf, 1 trunc_to_zero, 2 half_to_pos_inf, 3 half_to_zero,
@@ -39,9 +39,9 @@ module magfx_requant #(
                 (RND == 5) ? above :
                 (RND == 6) ? (above | (tie & q[0])) :
                              (above | (tie & ~q[0]));
-      assign t = q + $signed({1'b0, up});  // q sign-extended to WT bits first
+      assign t = {q[WI-SH-1], q} + {{(WT-1){1'b0}}, up};  // q sign-extended to WT bits
     end else if (SH < 0) begin : g_left
-      assign t = v <<< (-SH);  // exact: WT = WI - SH bits
+      assign t = {v, {(-SH){1'b0}}};  // exact: WT = WI - SH bits
     end else begin : g_none
       assign t = v;
     end
@@ -51,8 +51,10 @@ module magfx_requant #(
   localparam signed [WO-1:0] MINV = {1'b1, {(WO-1){1'b0}}};
   wire signed [WO-1:0] fitted;
   generate
-    if (WT <= WO) begin : g_wide
-      assign fitted = t;  // sign-extended by the signed assignment
+    if (WT == WO) begin : g_same
+      assign fitted = t;
+    end else if (WT < WO) begin : g_wide
+      assign fitted = {{(WO-WT){t[WT-1]}}, t};  // sign-extended
     end else begin : g_narrow
       // In range iff the bits above WO-1 all equal the sign bit of the WO-bit result.
       wire [WT-WO:0] top = t[WT-1:WO-1];

@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# Place and route of every shipped spec's serial design on an iCE40 UP5K (package sg48): Yosys
+# synth_ice40 -dsp of magfx_pnr_top (the generated wrapper that loads constants and samples
+# through shift registers, docs/hdl.md), then nextpnr-ice40 with the generated
+# magfx_pnr_up5k.pcf for each seed; writes the logic cell / LUT4 / FF / SB_MAC16 / Fmax table
+# into README.md between <!-- pnr-table:begin --> and <!-- pnr-table:end --> (the one marker
+# convention of generated sections, magfx::analysis::replace_marked_section). Not in ctest: it
+# takes minutes per design (the README's "Place and route" section has the measured time).
+#
+#   scripts/pnr-table.sh [BUILD_DIR]          # default build/release; needs target hdl_generate
+#   MAGFX_PNR_SPECS="default-16" MAGFX_PNR_SEEDS="1 2 3" MAGFX_PNR_JOBS=2 scripts/pnr-table.sh
+#
+# Per design the Yosys `stat` report and each seed's nextpnr JSON report are kept in
+# BUILD_DIR/pnr/ and reused while the generated Verilog is unchanged (its SHA-256 is stored with
+# them). MAGFX_PNR_FREQ (MHz, default 24) is the timing target nextpnr optimises for;
+# MAGFX_PNR_TABLE_ONLY=1 only rewrites the table from the kept reports.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build/release}
+specs=${MAGFX_PNR_SPECS:-"default-16 low-power-12 precise-24"}
+seeds=${MAGFX_PNR_SEEDS:-"1 2 3"}
+jobs=${MAGFX_PNR_JOBS:-2}
+freq=${MAGFX_PNR_FREQ:-24}
+table_only=${MAGFX_PNR_TABLE_ONLY:-0}
+for tool in yosys nextpnr-ice40 python3; do
+  command -v $tool >/dev/null || { echo "pnr-table.sh: $tool not found (scripts/deps.sh)" >&2; exit 1; }
+done
+[[ $table_only == 1 ]] || cmake --build "$build" --target hdl_generate -j2 >/dev/null
+gen="$build/tests/hdl/hdl_generate"
+out="$build/pnr"
+mkdir -p "$out"
+
+sources() { sed "s|^|$1/|" "$1/magfx_sources.f" | tr '\n' ' '; echo "$1/magfx_pnr_top.v"; }
+# shellcheck disable=SC2046  # the file list, one word per file
+design_hash() { cat $(sources "$1") "$1/magfx_pnr_up5k.pcf" | sha256sum | cut -c1-64; }
+
+synth_one() {  # spec: Yosys netlist and stat report, unless kept for this design
+  local spec=$1 dir="$out/$1" hash t0
+  hash=$(design_hash "$dir")
+  if [[ -f $dir/stat.txt ]] && grep -q "^design $hash" "$dir/stat.txt"; then return 0; fi
+  rm -f "$dir"/seed-*.json
+  t0=$(date +%s)
+  yosys -q -p "read_verilog $(sources "$dir");
+    synth_ice40 -dsp -top magfx_pnr_top -json $dir/netlist.json; tee -o $dir/stat.tmp stat" \
+    >"$dir/yosys.log" 2>&1
+  { echo "seconds $(($(date +%s) - t0))"; echo "design $hash"; } >>"$dir/stat.tmp"
+  mv "$dir/stat.tmp" "$dir/stat.txt"
+  echo "  $spec: synthesised in $(($(date +%s) - t0)) s" >&2
+}
+
+pnr_one() {  # spec seed: nextpnr report, unless kept for this design
+  local spec=$1 seed=$2 dir="$out/$1" hash t0
+  hash=$(design_hash "$dir")
+  if [[ -f $dir/seed-$seed.json ]] && grep -q "^design $hash" "$dir/seed-$seed.txt" 2>/dev/null; then
+    echo "  $spec seed $seed: unchanged design, report reused" >&2
+    return 0
+  fi
+  t0=$(date +%s)
+  nextpnr-ice40 --up5k --package sg48 --pcf "$dir/magfx_pnr_up5k.pcf" --json "$dir/netlist.json" \
+    --freq "$freq" --seed "$seed" --timing-allow-fail --report "$dir/seed-$seed.json" \
+    -l "$dir/seed-$seed.log" -q >/dev/null 2>&1
+  { echo "seconds $(($(date +%s) - t0))"; echo "design $hash"; } >"$dir/seed-$seed.txt"
+  echo "  $spec seed $seed: placed and routed in $(($(date +%s) - t0)) s" >&2
+}
+export -f sources design_hash pnr_one
+export out freq
+
+if [[ $table_only != 1 ]]; then
+  t_start=$(date +%s)
+  for spec in $specs; do
+    "$gen" "$spec" serial "$out/$spec" | awk '{ print $2 }' >"$out/$spec/interval.txt"
+    synth_one "$spec"
+  done
+  for spec in $specs; do for seed in $seeds; do echo "$spec $seed"; done; done |
+    xargs -P "$jobs" -L 1 bash -c 'pnr_one "$0" "$1"'
+  echo "pnr-table.sh: $(wc -w <<<"$specs") designs x $(wc -w <<<"$seeds") seeds in $(($(date +%s) - t_start)) s" >&2
+fi
+
+table=$(python3 - "$out" "$specs" "$seeds" <<'EOF'
+import json, re, statistics, sys
+out, specs, seeds = sys.argv[1], sys.argv[2].split(), sys.argv[3].split()
+
+def count(stat, pattern):  # sum of the cell counts whose name matches pattern
+    return sum(int(n) for name, n in re.findall(r"^\s+(\S+)\s+(\d+)$", stat, re.M)
+               if re.fullmatch(pattern, name))
+
+def register(cell):  # "u_core.lx_SB_DFFE_Q_20_DFFLC" -> "lx"
+    return re.sub(r"^u_core\.", "", re.split(r"_SB_|\$", cell)[0])
+
+print("| spec | logic cells | LUT4 | FF | SB_MAC16 | utilisation | Fmax MHz (seeds " + ", ".join(seeds) +
+      ") | clocks per sample | samples/s at min Fmax | critical path (worst seed) |")
+print("|---|---:|---:|---:|---:|---:|---|---:|---:|---|")
+for spec in specs:
+    d = f"{out}/{spec}"
+    stat = open(f"{d}/stat.txt").read()
+    reports = [json.load(open(f"{d}/seed-{s}.json")) for s in seeds]
+    clock = [k for k in reports[0]["fmax"] if k.startswith("clk")][0]
+    fmax = [r["fmax"][clock]["achieved"] for r in reports]
+    lc = reports[0]["utilization"]["ICESTORM_LC"]
+    worst = reports[fmax.index(min(fmax))]
+    path = next(p for p in worst["critical_paths"] if p["from"].endswith(clock) and p["to"].endswith(clock))
+    steps = path["path"]
+    src = next(register(s["net"]) for s in steps if "net" in s)
+    logic = sum(s["delay"] for s in steps if s["type"] != "routing")
+    total = sum(s["delay"] for s in steps)
+    interval = int(open(f"{d}/interval.txt").read())
+    print(f"| {spec} | {lc['used']} | {count(stat, 'SB_LUT4')} | {count(stat, 'SB_DFF.*')} | "
+          f"{count(stat, 'SB_MAC16')} | {100 * lc['used'] / lc['available']:.0f}% | "
+          f"{', '.join(f'{f:.1f}' for f in fmax)} | {interval} | {min(fmax) * 1e6 / interval:,.0f} | "
+          f"{src} -> {register(steps[-1]['to']['cell'])}, {total:.1f} ns ({logic:.1f} logic) |")
+EOF
+)
+note="Generated by \`scripts/pnr-table.sh\` on $(date -u +%Y-%m-%d) with $(yosys -V | cut -d' ' -f1-2) (\`synth_ice40 -dsp\` of \`magfx_pnr_top\`) and $(nextpnr-ice40 --version 2>&1 | sed -n 's/.*(Version \(.*\)).*/nextpnr-ice40 \1/p' | head -1) (\`--up5k --package sg48 --freq $freq\`, the generated \`magfx_pnr_up5k.pcf\`): the serial design of each shipped spec with its shift-register loaders. Logic cells (of 5280) from nextpnr, LUT4 / FF / SB_MAC16 from Yosys; samples/s = the lowest Fmax / clocks per sample; the critical path runs from register to register."
+grep -q '<!-- pnr-table:begin -->' README.md && grep -q '<!-- pnr-table:end -->' README.md ||
+  { echo "pnr-table.sh: README.md lacks the pnr-table markers" >&2; exit 1; }
+printf '\n%s\n\n%s\n' "$note" "$table" >"$out/table.md"
+awk -v tf="$out/table.md" '
+  /<!-- pnr-table:begin -->/ { print; while ((getline l < tf) > 0) print l; skip = 1; next }
+  /<!-- pnr-table:end -->/ { skip = 0 }
+  !skip { print }' README.md >"$out/README.md.new"
+mv "$out/README.md.new" README.md
+echo "pnr-table.sh: README.md place-and-route table updated ($out)" >&2
