@@ -6,6 +6,7 @@
 #include <array>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "blocks.hpp"
@@ -305,30 +306,76 @@ void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
   b.out << "  reg " << sw(d.db) << " c1, s1, c2, s2;\n";
 }
 
-// Decode of the program counter: multiplier operands, CORDIC shift, table entry, mode, angle.
+// The distinct operands of one multiplier side over the program, in first use order; select
+// code 0 is the zero operand of idle words, operand i has code i + 1.
+std::vector<std::pair<std::string, int>> operands(const std::vector<word>& prog, bool side_a) {
+  std::vector<std::pair<std::string, int>> v;
+  for (const word& x : prog) {
+    const std::pair<std::string, int> o{side_a ? x.ma : x.mb, side_a ? x.wa : x.wb};
+    if (!o.first.empty() && std::find(v.begin(), v.end(), o) == v.end()) v.push_back(o);
+  }
+  return v;
+}
+int select_code(const std::vector<std::pair<std::string, int>>& ops, const std::string& name) {
+  for (std::size_t i = 0; i < ops.size(); ++i)
+    if (ops[i].first == name) return static_cast<int>(i) + 1;
+  return 0;
+}
+int bits_for(std::size_t n) {  // bits of a code 0..n
+  int b = 1;
+  while ((std::size_t{1} << b) <= n) ++b;
+  return b;
+}
+
+// One multiplier operand: a mux of the operands, sign-extended to `width`, by the select `sel`.
+void emit_operand_mux(body& b, const std::string& m, const std::string& sel, int width,
+                      const std::vector<std::pair<std::string, int>>& ops) {
+  const int sb = bits_for(ops.size());
+  b.out << "  reg " << sw(width) << " " << m << ";\n  always @* begin\n    " << m << " = "
+        << slit(width, 0) << ";\n    case (" << sel << ")\n";
+  for (std::size_t i = 0; i < ops.size(); ++i)
+    b.out << "      " << ulit(sb, i + 1) << ": " << m << " = "
+          << sext(ops[i].first, ops[i].second, width) << ";\n";
+  b.out << "      default: ;\n    endcase\n  end\n";
+}
+
+// Decode of the program counter, registered: at each edge the controls of the word that runs in
+// the next clock (pc_next) are loaded, so no path runs from pc through a decoder into the
+// multiplier or the CORDIC shifter. Multiplier operand selects, CORDIC shift, table entry,
+// mode, angle select.
 void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vector<word>& prog,
                  int pcw) {
   const int np = static_cast<int>(prog.size());
-  b.out << "  reg " << sw(d.aw) << " mA;\n  reg " << sw(d.bwd) << " mB;\n  reg [5:0] sh;\n  reg "
-        << sw(d.zwm) << " T;\n  reg vec, asel;\n";
+  const auto opa = operands(prog, true), opb = operands(prog, false);
+  const int sa = bits_for(opa.size()), sbw = bits_for(opb.size());
   if (!d.eq5)
     b.out << "  localparam signed [31:0] IG1 = 32'sd" << fixed::inverse_gain(w.pitch_rot.iterations)
           << ", IG2 = 32'sd" << fixed::inverse_gain(w.roll_rot.iterations) << ";\n";
-  b.out << "  always @* begin\n    mA = " << slit(d.aw, 0) << "; mB = " << slit(d.bwd, 0)
-        << "; sh = 6'd0; T = " << slit(d.zwm, 0) << "; vec = 1'b0; asel = 1'b0;\n    case (pc)\n";
+  b.out << "  wire " << uw(pcw)
+        << " pc_next = (!rst && busy && pc != " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
+        << ") ? pc + " << ulit(pcw, 1) << " : " << ulit(pcw, 0) << ";\n  reg " << uw(sa)
+        << " sel_a;\n  reg " << uw(sbw) << " sel_b;\n  reg [5:0] sh;\n  reg " << sw(d.zwm)
+        << " T;\n  reg vec, asel;\n"
+        << "  always @(posedge clk) begin\n    sel_a <= " << ulit(sa, 0)
+        << "; sel_b <= " << ulit(sbw, 0) << "; sh <= 6'd0; T <= " << slit(d.zwm, 0)
+        << "; vec <= 1'b0; asel <= 1'b0;\n    case (pc_next)\n";
   for (int a = 0; a < np; ++a) {
     const word& x = prog[static_cast<std::size_t>(a)];
     if (x.ma.empty() && x.shift < 0 && x.asel == 0) continue;
     b.out << "      " << ulit(pcw, static_cast<std::uint64_t>(a)) << ": begin";
     if (!x.ma.empty())
-      b.out << " mA = " << sext(x.ma, x.wa, d.aw) << "; mB = " << sext(x.mb, x.wb, d.bwd) << ";";
+      b.out << " sel_a <= " << ulit(sa, static_cast<std::uint64_t>(select_code(opa, x.ma)))
+            << "; sel_b <= " << ulit(sbw, static_cast<std::uint64_t>(select_code(opb, x.mb)))
+            << ";";
     if (x.shift >= 0)
-      b.out << " sh = 6'd" << x.shift << "; T = " << slit(d.zwm, x.table) << ";"
-            << (x.vectoring ? " vec = 1'b1;" : "");
-    if (x.asel) b.out << " asel = 1'b1;";
+      b.out << " sh <= 6'd" << x.shift << "; T <= " << slit(d.zwm, x.table) << ";"
+            << (x.vectoring ? " vec <= 1'b1;" : "");
+    if (x.asel) b.out << " asel <= 1'b1;";
     b.out << " end\n";
   }
   b.out << "      default: ;\n    endcase\n  end\n";
+  emit_operand_mux(b, "mA", "sel_a", d.aw, opa);
+  emit_operand_mux(b, "mB", "sel_b", d.bwd, opb);
 }
 
 // The one multiplier, the one CORDIC stage, and the centre and calibration rounding.
