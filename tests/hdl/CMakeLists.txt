@@ -50,5 +50,22 @@ foreach(sim ${hdl_sims})
   endforeach()
 endforeach()
 
+# Lint: verilator --lint-only -Wall without a warning and yosys check -assert on every spec
+# above and architecture (a few seconds each).
+find_program(MAGFX_YOSYS yosys)
+if(MAGFX_VERILATOR AND MAGFX_YOSYS)
+  foreach(spec ${hdl_specs})
+    foreach(arch pipelined serial)
+      string(REPLACE "/" "-" tag ${spec})
+      add_test(NAME hdl_lint_${tag}_${arch}
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hdl_lint.sh $<TARGET_FILE:hdl_generate>
+                       ${spec} ${arch} ${CMAKE_CURRENT_BINARY_DIR}/work/lint-${tag}-${arch})
+      set_tests_properties(hdl_lint_${tag}_${arch} PROPERTIES LABELS "hdl" TIMEOUT 300)
+    endforeach()
+  endforeach()
+else()
+  message(WARNING "verilator or yosys not found: the HDL lint tests are not registered (scripts/deps.sh)")
+endif()
+
 # unit_generator.cpp (picked up by the tests/ glob) also needs the generator library.
 target_link_libraries(hdl_unit_generator PRIVATE magfx::hdl)

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "blocks.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
@@ -165,17 +167,21 @@ std::string delayed(body& b, const std::string& name, const std::string& in,
 attitude_signals emit_attitude(body& b, const widths& w) {
   const int ab = w.pitch_att.input_bits - 1, na = atan2_latency(w.pitch_att);
   const int nbp = w.pitch_att.input_bits, nbr = w.roll_att.input_bits;
-  b.out << "  wire " << sw(nbp) << " ap_y = in_ax, ap_z = in_az;\n"
+  b.out << "  wire " << sw(nbp) << " ap_y = " << sext("in_ax", ab, nbp)
+        << ", ap_z = " << sext("in_az", ab, nbp) << ";\n"
         << "  wire " << sw(nbp) << " ap_x = -ap_z;\n"
         << "  wire vap;\n  wire " << uw(w.att) << " ap_a;\n  wire " << uw(nbp + 1) << " ap_m;\n"
         << "  magfx_atan2_pitch u_ap (.clk(clk), .rst(rst), .in_valid(v0), .y_i(ap_y),"
            " .x_i(ap_x), .out_valid(vap), .angle_o(ap_a), .mag_o(ap_m));\n";
   b.delay("ayd", "in_ay", sw(ab), na);
   b.delay("apd", "ap_a", uw(w.att), na);
-  b.out << "  wire " << sw(nbr) << " ar_y0 = ayd;\n"
-        << "  wire " << sw(nbr) << " ar_y = -ar_y0, ar_x = ap_m;\n"
+  // The roll unit's magnitude output serves nothing here.
+  b.out << "  wire " << sw(nbr) << " ar_y0 = " << sext("ayd", ab, nbr) << ";\n"
+        << "  wire " << sw(nbr) << " ar_y = -ar_y0, ar_x = $signed(ap_m);\n"
+        << "  /* verilator lint_off UNUSEDSIGNAL */\n  wire " << uw(nbr + 1)
+        << " ar_m;\n  /* verilator lint_on UNUSEDSIGNAL */\n"
         << "  magfx_atan2_roll u_ar (.clk(clk), .rst(rst), .in_valid(vap), .y_i(ar_y),"
-           " .x_i(ar_x), .out_valid(att_valid), .angle_o(att_roll), .mag_o());\n"
+           " .x_i(ar_x), .out_valid(att_valid), .angle_o(att_roll), .mag_o(ar_m));\n"
         << "  assign att_pitch = apd;\n";
   return {"att_valid", "att_pitch", "att_roll", 2 * na};
 }
@@ -186,7 +192,9 @@ int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w,
                   const attitude_signals& a) {
   const int cw = s.calibrated.width, cal_t = calibration_latency;
   const int bt = s.trig.width, trig_t = a.stage + rotation_latency(w.tilt_sincos);
-  b.out << "  wire vp, vr;\n  wire " << sw(bt) << " cp, sp, cr, sr;\n"
+  b.out << "  wire vp;\n  // vr equals vp: both units start together and have the same latency.\n"
+        << "  /* verilator lint_off UNUSEDSIGNAL */\n  wire vr;\n"
+        << "  /* verilator lint_on UNUSEDSIGNAL */\n  wire " << sw(bt) << " cp, sp, cr, sr;\n"
         << "  magfx_sincos_tilt u_sp (.clk(clk), .rst(rst), .in_valid(" << a.valid << "), .angle("
         << a.pitch << "), .out_valid(vp), .cos_o(cp), .sin_o(sp));\n"
         << "  magfx_sincos_tilt u_sr (.clk(clk), .rst(rst), .in_valid(" << a.valid << "), .angle("
@@ -212,15 +220,19 @@ int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w,
   const std::string cx = delayed(b, "cxa", "cal_x", sw(cw), base - cal_t);
   const std::string cz = delayed(b, "cza", "cal_z", sw(cw), base - cal_t);
   const std::string v = base == cal_t ? "cal_valid" : a.valid;
+  // Only x of the roll rotation is used, and z' = y of the pitch rotation fits the roll unit's
+  // cw + 1 bit input (fixed/ passes it on at that width).
   b.out << "  wire " << uw(w.att) << " negp = -" << pd << ";\n  wire v1, v2;\n  wire " << sw(cw + 2)
-        << " r1x, r1y;\n  wire " << sw(cw + 3) << " r2x, r2y;\n"
+        << " r1x;\n  wire " << sw(cw + 3) << " r2x;\n  /* verilator lint_off UNUSEDSIGNAL */\n"
+        << "  wire " << sw(cw + 2) << " r1y;\n  wire " << sw(cw + 3) << " r2y;\n"
+        << "  /* verilator lint_on UNUSEDSIGNAL */\n"
         << "  magfx_rotate_pitch u_rp (.clk(clk), .rst(rst), .in_valid(" << v
         << "), .angle(negp), .x_i(" << cx << "), .y_i(" << cz
         << "), .out_valid(v1), .x_o(r1x), .y_o(r1y));\n";
   b.delay("cyd", "cal_y", sw(cw), base - cal_t + r_t);
   b.delay("rdd", rd, uw(w.att), r_t);
-  b.out << "  wire " << sw(cw + 1) << " cye = cyd;\n  wire " << sw(cw + 1) << " zr = r1y[" << cw
-        << ":0];\n"
+  b.out << "  wire " << sw(cw + 1) << " cye = " << sext("cyd", cw, cw + 1) << ";\n  wire "
+        << sw(cw + 1) << " zr = r1y[" << cw << ":0];\n"
         << "  magfx_rotate_roll u_rr (.clk(clk), .rst(rst), .in_valid(v1), .angle(rdd),"
            " .x_i(cye), .y_i(zr), .out_valid(v2), .x_o(r2x), .y_o(r2y));\n";
   b.delay("r1xd", "r1x", sw(cw + 2), r_t);
@@ -236,8 +248,8 @@ int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w,
 
 // Stage 0 (the input register, loaded on acceptance) and stage 1 (centre, d = m 2^offset.frac
 // - MR0, exact, per sensor), then the matrix block.
-void emit_input_and_calibration(body& b, const widths& w, int of) {
-  const int dw = w.centred;
+void emit_input_and_calibration(body& b, const fixed::pipeline_spec& s, const widths& w) {
+  const int dw = w.centred, of = s.offset.frac, mw = w.mag, ow = s.offset.width;
   b.out << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n";
   if (w.sensors == 2) b.out << "  reg " << sw(w.mag) << " in_m2x, in_m2y, in_m2z;\n";
   if (w.accel)
@@ -247,18 +259,25 @@ void emit_input_and_calibration(body& b, const widths& w, int of) {
   b.out << "  reg v0;\n"
         << "  always @(posedge clk) if (in_valid) begin " << input_latch(w) << " end\n"
         << "  always @(posedge clk) v0 <= rst ? 1'b0 : in_valid;\n";
-  b.out << "  wire " << sw(dw) << " mxe = in_mx, mye = in_my, mze = in_mz;\n"
-        << "  wire " << sw(dw) << " oxe = off_x, oye = off_y, oze = off_z;\n"
-        << "  reg " << sw(dw) << " d0, d1, d2;\n  reg dvld;\n"
-        << "  always @(posedge clk) if (v0) begin d0 <= (mxe <<< " << of
-        << ") - oxe; d1 <= (mye <<< " << of << ") - oye; d2 <= (mze <<< " << of << ") - oze; end\n";
-  if (w.sensors == 2)
-    b.out << "  wire " << sw(dw) << " m2xe = in_m2x, m2ye = in_m2y, m2ze = in_m2z;\n"
-          << "  wire " << sw(dw) << " o2xe = off2_x, o2ye = off2_y, o2ze = off2_z;\n"
-          << "  reg " << sw(dw) << " d3, d4, d5;\n"
-          << "  always @(posedge clk) if (v0) begin d3 <= (m2xe <<< " << of
-          << ") - o2xe; d4 <= (m2ye <<< " << of << ") - o2ye; d5 <= (m2ze <<< " << of
-          << ") - o2ze; end\n";
+  // Centre, per sensor: d = m 2^offset.frac - MR0, exact.
+  for (int n = 0; n < w.sensors; ++n) {
+    const std::string m = n == 0 ? "m" : "m2", o = n == 0 ? "o" : "o2";
+    const std::string in = n == 0 ? "in_m" : "in_m2", off = n == 0 ? "off_" : "off2_";
+    b.out << "  wire " << sw(dw) << " " << m << "xe = " << sext(in + "x", mw, dw) << ", " << m
+          << "ye = " << sext(in + "y", mw, dw) << ", " << m << "ze = " << sext(in + "z", mw, dw)
+          << ";\n  wire " << sw(dw) << " " << o << "xe = " << sext(off + "x", ow, dw) << ", " << o
+          << "ye = " << sext(off + "y", ow, dw) << ", " << o << "ze = " << sext(off + "z", ow, dw)
+          << ";\n  reg " << sw(dw) << " " << numbered("d", 3 * n) << ", "
+          << numbered("d", 3 * n + 1) << ", " << numbered("d", 3 * n + 2) << ";\n";
+    if (n == 0) b.out << "  reg dvld;\n";
+    b.out << "  always @(posedge clk) if (v0) begin";
+    for (int i = 0; i < 3; ++i) {
+      const std::string a = std::string(1, "xyz"[i]);
+      b.out << (i ? " " : " ") << "d" << 3 * n + i << " <= (" << m << a << "e <<< " << of << ") - "
+            << o << a << "e;";
+    }
+    b.out << " end\n";
+  }
   b.out << "  always @(posedge clk) dvld <= rst ? 1'b0 : v0;\n"
         << "  magfx_matvec u_mv (.clk(clk), .rst(rst), .in_valid(dvld), .d0(d0), .d1(d1), .d2(d2)";
   for (int i = 3; i < 3 * w.sensors; ++i) b.out << ", .d" << i << "(d" << i << ")";
@@ -277,15 +296,17 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
            "// load only under their stage's valid; only valid bits are reset. Constants are\n"
            "// quasi-static inputs.\n"
         << top_ports(s, w, false) << "  assign in_ready = 1'b1;\n";
-  emit_input_and_calibration(b, w, s.offset.frac);
+  emit_input_and_calibration(b, s, w);
   const attitude_signals att =
       w.accel ? emit_attitude(b, w) : attitude_signals{"v0", "in_p", "in_r", 0};
   const int level_t = s.tilt == fixed::tilt_form::eq5_sincos ? emit_tilt_eq5(b, s, w, att)
                                                              : emit_tilt_rotations(b, s, w, att);
   // Heading: CK = -atan2(My2, Mx2) modulo one turn.
-  b.out << "  wire " << uw(w.head) << " ha;\n"
+  // The heading unit's magnitude output serves its block vectors only.
+  b.out << "  wire " << uw(w.head) << " ha;\n  /* verilator lint_off UNUSEDSIGNAL */\n  wire "
+        << uw(w.heading.input_bits + 1) << " ha_mag;\n  /* verilator lint_on UNUSEDSIGNAL */\n"
         << "  magfx_atan2_heading u_h (.clk(clk), .rst(rst), .in_valid(lvl_valid), .y_i(lvl_y),"
-           " .x_i(lvl_x), .out_valid(mh_valid), .angle_o(ha), .mag_o());\n"
+           " .x_i(lvl_x), .out_valid(mh_valid), .angle_o(ha), .mag_o(ha_mag));\n"
         << "  assign mag_heading = -ha;\n";
   const int mh_t = level_t + atan2_latency(w.heading);
   if (s.deviation) {
@@ -332,35 +353,43 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
   design d;
   d.top = "magfx_heading";
   d.arch = arch;
-  std::string body;
+  // One module per file, named after it (Verilator's DECLFILENAME): the blocks, then the top.
+  std::vector<std::pair<std::string, std::string>> modules;
   if (arch == architecture::pipelined) {
+    auto block = [&](const std::string& mod, std::string text) {
+      modules.emplace_back(mod, std::move(text));
+    };
     if (w.accel) {
-      body += pipelined_atan2("magfx_atan2_pitch", w.pitch_att);
-      body += pipelined_atan2("magfx_atan2_roll", w.roll_att);
+      block("magfx_atan2_pitch", pipelined_atan2("magfx_atan2_pitch", w.pitch_att));
+      block("magfx_atan2_roll", pipelined_atan2("magfx_atan2_roll", w.roll_att));
     }
-    body += pipelined_rotation("magfx_sincos_tilt", w.tilt_sincos, true);
+    block("magfx_sincos_tilt", pipelined_rotation("magfx_sincos_tilt", w.tilt_sincos, true));
     if (spec.tilt == fixed::tilt_form::cordic_rotation) {
-      body += pipelined_rotation("magfx_rotate_pitch", w.pitch_rot, false);
-      body += pipelined_rotation("magfx_rotate_roll", w.roll_rot, false);
+      block("magfx_rotate_pitch", pipelined_rotation("magfx_rotate_pitch", w.pitch_rot, false));
+      block("magfx_rotate_roll", pipelined_rotation("magfx_rotate_roll", w.roll_rot, false));
     }
-    body += pipelined_atan2("magfx_atan2_heading", w.heading);
-    body += pipelined_matvec("magfx_matvec", spec, w);
+    block("magfx_atan2_heading", pipelined_atan2("magfx_atan2_heading", w.heading));
+    block("magfx_matvec", pipelined_matvec("magfx_matvec", spec, w));
     if (spec.tilt == fixed::tilt_form::eq5_sincos)
-      body += pipelined_tilt_eq5("magfx_tilt", spec, w);
+      block("magfx_tilt", pipelined_tilt_eq5("magfx_tilt", spec, w));
     if (spec.deviation) {
-      body += pipelined_rotation("magfx_sincos_dev", w.dev_sincos, true);
-      body += pipelined_deviation("magfx_deviation", "magfx_sincos_dev", spec, w);
+      block("magfx_sincos_dev", pipelined_rotation("magfx_sincos_dev", w.dev_sincos, true));
+      block("magfx_deviation", pipelined_deviation("magfx_deviation", "magfx_sincos_dev", spec, w));
     }
-    body += pipelined_top(spec, w, d.latency);
+    modules.emplace_back("magfx_heading", pipelined_top(spec, w, d.latency));
     d.interval = 1;
   } else {
-    body += serial_top(spec, w, d.interval);
+    modules.emplace_back("magfx_heading", serial_top(spec, w, d.interval));
     d.latency = d.interval - 1;  // the microcode length P: out_valid after edge t + P
   }
   const std::string head = header(spec, opts, arch, w, d.latency, d.interval);
-  d.files.push_back({"magfx_prims.v", primitives_source()});
-  d.files.push_back(
-      {"magfx_heading.v", head + "`default_nettype none\n\n" + body + "`default_nettype wire\n"});
+  d.files.push_back({"magfx_requant.v", primitives_source()});
+  d.sources = {"magfx_requant.v"};
+  for (const auto& [mod, text] : modules) {
+    d.files.push_back(
+        {mod + ".v", head + "`default_nettype none\n\n" + text + "`default_nettype wire\n"});
+    d.sources.push_back(mod + ".v");
+  }
   d.files.push_back(
       {"tb_magfx_heading.sv", head + testbench(spec, w, name(arch), d.latency, d.interval)});
   if (arch == architecture::pipelined) {
@@ -380,7 +409,12 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
   } else if (opts.small_atan2_bits > 0) {
     throw std::invalid_argument("small atan2 unit: only with the pipelined architecture");
   }
-  d.sources = {"magfx_prims.v", "magfx_heading.v"};
+  d.files.push_back({"magfx_pnr_top.v", head + "`default_nettype none\n\n" + pnr_wrapper(spec, w) +
+                                            "`default_nettype wire\n"});
+  d.files.push_back({"magfx_pnr_up5k.pcf", pnr_pins()});
+  std::string list;  // the synthesizable sources in order, for every tool's file list
+  for (const auto& s : d.sources) list += s + "\n";
+  d.files.push_back({"magfx_sources.f", list});
   return d;
 }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "blocks.hpp"
@@ -29,21 +30,24 @@ struct word {
   int shift = -1;      // CORDIC iteration: shift amount and table entry
   std::int64_t table = 0;
   bool vectoring = false;
-  int asel = 0;  // angle select of the sin/cos start (0: first angle, 1: second)
+  int asel = 0;        // angle select of the sin/cos start (0: first angle, 1: second)
+  int wa = 0, wb = 0;  // widths of the operands ma, mb (sign-extended to the multiplier's)
 };
 
 // Quarter-turn pre-rotation wires of a rotation unit, prefixed p: p_x, p_y (dwm), p_z (zwm).
+// k, the nearest quarter turn, is the top two bits of angle + 1/8 turn: angle[w-1:w-2] plus the
+// carry out of the bits below, angle[w-3]. x and y (rotation only) are signed of xw bits.
 void rot_pre(body& b, const std::string& p, const fixed::cordic_rotate_config& c, bool sincos,
-             const std::string& angle, const std::string& x, const std::string& y, int dwm,
+             const std::string& angle, const std::string& x, const std::string& y, int xw, int dwm,
              int zwm) {
   const int w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
   b.out << "  wire " << uw(w) << " " << p << "_a = " << angle << ";\n"
-        << "  wire " << uw(w) << " " << p << "_as = " << p << "_a + "
-        << ulit(w, std::uint64_t{1} << (w - 3)) << ";\n  wire [1:0] " << p << "_k = " << p << "_as["
-        << w - 1 << ":" << w - 2 << "];\n"
+        << "  wire [1:0] " << p << "_k = " << p << "_a[" << w - 1 << ":" << w - 2 << "] + {1'b0, "
+        << p << "_a[" << w - 3 << "]};\n"
         << "  wire " << sw(w) << " " << p << "_phi = {" << p << "_a[" << w - 1 << ":" << w - 2
         << "] - " << p << "_k, " << p << "_a[" << w - 3 << ":0]};\n"
-        << "  wire " << sw(zwm) << " " << p << "_z = " << p << "_phi <<< " << ga << ";\n";
+        << "  wire " << sw(zwm) << " " << p << "_z = " << sext(p + "_phi", w, zwm) << " <<< " << ga
+        << ";\n";
   const std::string k = p + "_k";
   if (sincos) {
     const fixed::i128 scaled = static_cast<fixed::i128>(fixed::inverse_gain(c.iterations))
@@ -56,8 +60,8 @@ void rot_pre(body& b, const std::string& p, const fixed::cordic_rotate_config& c
           << "  wire " << sw(dwm) << " " << p << "_y = (" << k << " == 2'd1) ? " << lit << " : ("
           << k << " == 2'd3) ? -" << lit << " : " << zero << ";\n";
   } else {
-    b.out << "  wire " << sw(dwm) << " " << p << "_xe = " << x << ", " << p << "_ye = " << y
-          << ";\n"
+    b.out << "  wire " << sw(dwm) << " " << p << "_xe = " << sext(x, xw, dwm) << ", " << p
+          << "_ye = " << sext(y, xw, dwm) << ";\n"
           << "  wire " << sw(dwm) << " " << p << "_sx = " << p << "_xe <<< " << g << ", " << p
           << "_sy = " << p << "_ye <<< " << g << ";\n"
           << "  wire " << sw(dwm) << " " << p << "_x = (" << k << " == 2'd0) ? " << p << "_sx : ("
@@ -112,15 +116,43 @@ serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
     d.aw = std::max(d.aw, d.dwm);
     d.bwd = std::max(d.bwd, 32);
   }
-  d.prw = d.aw + d.bwd, d.acw = d.prw + std::max(d.f, d.dtf) + 4;
-  d.acw = std::max(d.acw, mac_sum_bits(w) + 1);  // rounded or narrow matrix sums fit too
+  d.prw = d.aw + d.bwd;
+  // The accumulator holds exact sums only, each as wide as its operands prove it needs: three
+  // matrix x centred products (exact, rounded or in the narrow accumulator: 3 x sensors of
+  // them), the eq. 5 sums (as the pipelined magfx_tilt), the deviation sum.
+  d.acw = mac_sum_bits(w);
+  if (d.eq5)
+    d.acw = std::max({d.acw, d.cw + d.bt + 1,
+                      std::max(d.cw + d.pw + 1 + (d.f - d.pf), d.cw + d.bt + (d.f - d.tf)) + 1});
+  if (sp.deviation) d.acw = std::max(d.acw, std::max(d.kw + 1 + d.dtf, d.kw + d.db) + 3);
   return d;
 }
 
-// The microcode program, built word by word.
+// The microcode program, built word by word. The multiplier's product is registered (Pr): a
+// word that issues operands has their product one word later, so products are issued ahead of
+// the word that accumulates or rounds them, and the multiplier, the accumulator and each
+// rounding sit in different clocks (place and route, docs/hdl.md).
 struct program {
   std::vector<word> words;
-  void add(word x) { words.push_back(std::move(x)); }
+  std::size_t size() const { return words.size(); }
+  std::size_t add(word x) {
+    words.push_back(std::move(x));
+    return words.size() - 1;
+  }
+  std::size_t add(std::string action) { return add(word{std::move(action), "", ""}); }
+  // Word `at` also issues the product a * b (operands of wa and wb bits), Pr in word at + 1.
+  void issue(std::size_t at, std::string a, int wa, std::string b, int wb) {
+    word& x = words.at(at);
+    x.ma = std::move(a);
+    x.mb = std::move(b);
+    x.wa = wa;
+    x.wb = wb;
+  }
+  // Word `at` also executes `statement`.
+  void also(std::size_t at, const std::string& statement) {
+    std::string& a = words.at(at).action;
+    a += a.empty() ? statement : " " + statement;
+  }
   // One word per CORDIC iteration of unit c (table entries of `bits` bits).
   void iterate(const fixed::cordic_rotate_config& c, bool vec, int bits) {
     const auto t = fixed::cordic_angle_table(c.iterations, bits);
@@ -134,117 +166,153 @@ struct program {
   }
 };
 
-// Centre the three axes (of each sensor), then the matrix product row by row: one
-// multiply-accumulate per operand (sensor-major, as fixed/ adds them), then the rounding.
+// Centre the three axes (of each sensor), then the matrix product: product t of the 9 x
+// sensors is issued at word 1 + t and accumulated at word 2 + t (rounded to the product format
+// and fitted to the narrow accumulator when the spec says so, sensor-major as fixed/ adds
+// them); row j is rounded at the word after its last product (while the next row accumulates),
+// cal_valid at the last of the rtl-model's 1 + 3 x (3 x sensors + 1) words.
 void add_calibration(program& p, const fixed::pipeline_spec& sp, const widths& w) {
-  {
-    std::string centre;
-    for (int n = 0; n < w.sensors; ++n)
-      for (const char* a : {"x", "y", "z"}) {
-        const std::string i = std::string(a) == "x" ? "0" : std::string(a) == "y" ? "1" : "2";
-        const std::string sn = n == 0 ? "" : "2";
-        centre += "d" + s(3 * n + std::stoi(i)) + " <= (m" + sn + a + "e <<< " + s(sp.offset.frac) +
-                  ") - o" + sn + a + "e; ";
-      }
-    p.add({centre, "", ""});
-  }
+  std::string centre;
+  for (int n = 0; n < w.sensors; ++n)
+    for (int i = 0; i < 3; ++i) {
+      const std::string a(1, "xyz"[i]), sn = n == 0 ? "" : "2";
+      centre += "d" + s(3 * n + i) + " <= (m" + sn + a + "e <<< " + s(sp.offset.frac) + ") - o" +
+                sn + a + "e;";
+    }
+  const int n3 = 3 * w.sensors, words = 3 * (n3 + 1);
+  const std::size_t b0 = p.add(centre);
+  for (int i = 0; i < words; ++i) p.add("");
   const bool plain = !w.mac.acc.round_products && w.mac.acc.acc_width == 0;
-  const std::string first = plain ? "acc <= P;" : "acc <= mac0_w;";
-  const std::string next = plain ? "acc <= acc + P;" : "acc <= mac1_w;";
-  for (int j = 0; j < 3; ++j) {
-    for (int k = 0; k < 3 * w.sensors; ++k)
-      p.add({k == 0 ? first : next, numbered("mr", 9 * (k / 3) + 3 * j + k % 3), numbered("d", k)});
-    const std::string reg = j == 0 ? "c0" : j == 1 ? "c1c" : "c2c";  // c1, c2: deviation cosines
-    p.add({reg + " <= cal_w;" + (j == 2 ? " cal_valid <= 1'b1;" : ""), "", ""});
+  for (int t = 0; t < 3 * n3; ++t) {
+    const auto at = b0 + static_cast<std::size_t>(t);
+    const int j = t / n3, k = t % n3;  // row j, operand k: sensor k / 3, column k % 3
+    p.issue(at + 1, numbered("mr", 9 * (k / 3) + 3 * j + k % 3), sp.matrix.width, numbered("d", k),
+            w.centred);
+    if (plain)
+      p.also(at + 2, k == 0 ? "acc <= Pe;" : "acc <= acc + Pe;");
+    else
+      p.also(at + 2, k == 0 ? "acc <= mac0_w;" : "acc <= mac1_w;");
   }
+  const char* regs[] = {"c0", "c1c", "c2c"};  // c1, c2: the deviation cosines
+  for (std::size_t j = 0; j < 3; ++j)
+    p.also(b0 + 2 + static_cast<std::size_t>(n3) * (j + 1), std::string(regs[j]) + " <= cal_w;");
+  p.also(b0 + static_cast<std::size_t>(words), "cal_valid <= 1'b1;");
 }
 
 // One vectoring run on the shared CORDIC unit: the fold word, one word per iteration, the
-// finish word.
-void add_vectoring(program& p, const fixed::cordic_atan2_config& c, const std::string& load,
-                   const word& finish) {
-  p.add({load, "", ""});
+// finish word; returns the index of the finish word.
+std::size_t add_vectoring(program& p, const fixed::cordic_atan2_config& c, const std::string& load,
+                          const std::string& finish) {
+  p.add(load);
   fixed::cordic_rotate_config it;  // only iterations and table width matter for iterate()
   it.iterations = c.iterations;
   p.iterate(it, true, c.angle_bits + c.angle_guard_bits);
-  p.add(finish);
+  return p.add(finish);
 }
 
-// Accelerometer attitude: pitch (its finish multiplies x by 2^30 / K_n for the magnitude), then
-// roll from -a_y and that magnitude.
+// Accelerometer attitude: pitch (its finish word issues x times 2^30 / K_n, so the magnitude
+// leaves the gain rounding in the next word), then roll, folded from -a_y and that magnitude.
 void add_attitude(program& p, const widths& w, const serial_dims& d) {
   const std::string z0 = "; Z <= " + slit(d.zwm, 0);
-  add_vectoring(p, w.pitch_att, "X <= ap_x; Y <= ap_y" + z0 + "; F <= ap_f;",
-                {"in_p <= apa_w; amag <= apm_w;", "X", "IGA"});
+  const std::size_t f =
+      add_vectoring(p, w.pitch_att, "X <= ap_x; Y <= ap_y" + z0 + "; F <= ap_f;", "in_p <= apa_w;");
+  p.issue(f, "X", d.dwm, "IGA", 32);
   add_vectoring(p, w.roll_att, "X <= ar_x; Y <= ar_y" + z0 + "; F <= ar_f;",
-                {"in_r <= ara_w; att_valid <= 1'b1;", "", ""});
+                "in_r <= ara_w; att_valid <= 1'b1;");
 }
 
 // One rotation on the shared CORDIC unit: the word loading its start vector (`load`, angle
-// `asel`), then one word per iteration.
-void add_rotation(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
-                  int asel) {
+// `asel`), then one word per iteration; returns the index of the start word.
+std::size_t add_rotation(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
+                         int asel) {
   word st{load, "", ""};
   st.asel = asel;
-  p.add(st);
+  const std::size_t at = p.add(st);
   p.iterate(c, false, c.angle_bits + c.angle_guard_bits);
+  return at;
 }
 
 // cos and sin of both angles of a sin/cos unit: a rotation per angle, its result stored by
-// stores[angle].
-void add_sincos_pair(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
-                     const std::array<std::string, 2>& stores) {
+// stores[angle]; returns the start word of the second rotation.
+std::size_t add_sincos_pair(program& p, const fixed::cordic_rotate_config& c,
+                            const std::string& load, const std::array<std::string, 2>& stores) {
+  std::size_t second = 0;
   for (int u = 0; u < 2; ++u) {
-    add_rotation(p, c, load, u);
-    p.add({stores[static_cast<std::size_t>(u)], "", ""});
+    second = add_rotation(p, c, load, u);
+    p.add(stores[static_cast<std::size_t>(u)]);
   }
+  return second;
 }
 
-// Tilt compensation: eq. 5 with the sin/cos of pitch and roll, or two vector rotations.
-void add_tilt(program& p, const widths& w, const serial_dims& d) {
-  if (d.eq5) {
-    add_sincos_pair(p, w.tilt_sincos, "X <= ts_x; Y <= ts_y; Z <= ts_z;",
-                    {"cp <= tcx_w; sp <= tcy_w;", "cr <= tcx_w; sr <= tcy_w;"});
-    p.add({"srsp <= tp_w;", "sr", "sp"});
-    p.add({"srcp <= tp_w;", "sr", "cp"});
-    p.add({"acc <= P;", "c0", "cp"});
-    p.add({"lx <= lx_w;", "c2c", "sp"});
-    const std::string al = s(d.f - d.pf);
-    p.add({std::string("acc <= P <<< ").append(al).append(";"), "c0", "srsp"});
-    p.add({std::string("acc <= acc - (P <<< ").append(al).append(");"), "c2c", "srcp"});
-    p.add({"ly <= ly_w; lvl_valid <= 1'b1;", "c1c", "cr"});
-  } else {
-    add_rotation(p, w.pitch_rot, "X <= r1_x; Y <= r1_y; Z <= r1_z;", 0);
-    p.add({"r1x <= rf1_w;", "X", "IG1"});
-    p.add({"r1y <= rf1_w;", "Y", "IG1"});
-    add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z;", 0);
-    p.add({"r2x <= rf2_w;", "X", "IG2"});
-    p.add({"lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;", "", ""});
-  }
+// The schedule below overlaps products with CORDIC iterations: it needs a few of them.
+void require_iterations(const fixed::cordic_rotate_config& c, int n, const char* unit) {
+  if (c.iterations < n)
+    throw std::invalid_argument(std::string("magfx hdl (serial): the ") + unit + " CORDIC has " +
+                                std::to_string(c.iterations) + " iterations, at least " +
+                                std::to_string(n) + " needed");
 }
 
-// Heading vectoring, then the deviation correction (eq. 4) when the spec has one.
+// eq. 5: level_x (pitch terms only) during the roll rotation, where the multiplier is idle; then
+// the trig products and level_y in the rtl-model's 2 + 5 words.
+void add_tilt_eq5(program& p, const widths& w, const serial_dims& d) {
+  require_iterations(w.tilt_sincos, 2, "tilt");
+  const std::size_t rs =
+      add_sincos_pair(p, w.tilt_sincos, "X <= ts_x; Y <= ts_y; Z <= ts_z;",
+                      {"cp <= tcx_w; sp <= tcy_w;", "cr <= tcx_w; sr <= tcy_w;"});
+  p.issue(rs, "c0", d.cw, "cp", d.bt);
+  p.also(rs + 1, "acc <= Pe;");
+  p.issue(rs + 1, "c2c", d.cw, "sp", d.bt);
+  p.also(rs + 2, "acc <= acc + Pe;");
+  p.also(rs + 3, "lx <= lx_w;");
+  const std::string al = s(d.f - d.pf);
+  const std::size_t t0 = p.add("");
+  p.issue(t0, "sr", d.bt, "sp", d.bt);
+  p.issue(p.add("srsp <= tp_w;"), "sr", d.bt, "cp", d.bt);
+  p.issue(p.add("srcp <= tp_w;"), "c1c", d.cw, "cr", d.bt);
+  p.issue(p.add("acc <= Pe <<< " + s(d.f - d.tf) + ";"), "c0", d.cw, "srsp", d.pw);
+  p.issue(p.add("acc <= acc + (Pe <<< " + al + ");"), "c2c", d.cw, "srcp", d.pw);
+  p.add("acc <= acc - (Pe <<< " + al + ");");
+  p.add("ly <= ly_w; lvl_valid <= 1'b1;");
+}
+
+// Two gain-compensated vector rotations; the roll rotation starts from the pitch rotation's y
+// as it leaves the gain rounding (rf1_w), the levels are rounded from the finishes.
+void add_tilt_rotations(program& p, const widths& w, const serial_dims& d) {
+  add_rotation(p, w.pitch_rot, "X <= r1_x; Y <= r1_y; Z <= r1_z;", 0);
+  p.issue(p.add(""), "X", d.dwm, "IG1", 32);
+  p.issue(p.add("r1x <= rf1_w;"), "Y", d.dwm, "IG1", 32);
+  add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z;", 0);
+  p.issue(p.add(""), "X", d.dwm, "IG2", 32);
+  p.add("lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;");
+}
+
+// Heading vectoring, then the deviation correction (eq. 4) when the spec has one: the B and C
+// products during the sin/cos of 2 CK, D and E after it, in the rtl-model's 4 words.
 void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const widths& w,
                                const serial_dims& d) {
   const auto& hc = w.heading;
-  p.add({"X <= hx; Y <= hy; Z <= " + slit(d.zwm, 0) + "; F <= fpre;", "", ""});
+  p.add("X <= hx; Y <= hy; Z <= " + slit(d.zwm, 0) + "; F <= fpre;");
   {
     fixed::cordic_rotate_config hcfg;  // only iterations and table width matter for iterate()
     hcfg.iterations = hc.iterations;
     p.iterate(hcfg, true, hc.angle_bits + hc.angle_guard_bits);
   }
-  p.add({std::string("ck <= ck_w; mh_valid <= 1'b1;") +
-             (sp.deviation ? "" : " heading <= ck_w; corr <= " + slit(w.corr, 0) + ";"),
-         "", ""});
+  p.add(std::string("ck <= ck_w; mh_valid <= 1'b1;") +
+        (sp.deviation ? "" : " heading <= ck_w; corr <= " + slit(w.corr, 0) + ";"));
   if (!sp.deviation) return;
-  add_sincos_pair(p, w.dev_sincos, "X <= dv_x; Y <= dv_y; Z <= dv_z;",
-                  {"c1 <= dcx_w; s1 <= dcy_w;", "c2 <= dcx_w; s2 <= dcy_w;"});
-  p.add({"acc <= q0 + P;", "dev_b", "s1"});
-  p.add({"acc <= acc + P;", "dev_c", "c1"});
-  p.add({"acc <= acc + P;", "dev_d", "s2"});
-  p.add(
-      {std::string("corr <= corr_w; heading <= ck + corr_w[").append(s(w.head - 1)).append(":0];"),
-       "dev_e", "c2"});
+  require_iterations(w.dev_sincos, 1, "deviation");
+  const std::size_t ds =
+      add_sincos_pair(p, w.dev_sincos, "X <= dv_x; Y <= dv_y; Z <= dv_z;",
+                      {"c1 <= dcx_w; s1 <= dcy_w;", "c2 <= dcx_w; s2 <= dcy_w;"});
+  const int qw = d.kw + 1 + d.dtf;
+  p.issue(ds, "dev_b", d.kw, "s1", d.db);
+  p.also(ds + 1, "acc <= " + sext("q0", qw, d.acw) + " + Pe;");
+  p.issue(ds + 1, "dev_c", d.kw, "c1", d.db);
+  p.also(ds + 2, "acc <= acc + Pe;");
+  p.issue(p.add(""), "dev_d", d.kw, "s2", d.db);
+  p.issue(p.add("acc <= acc + Pe;"), "dev_e", d.kw, "c2", d.db);
+  p.add("acc <= acc + Pe;");
+  p.add("corr <= corr_w; heading <= ck + corr_w[" + s(w.head - 1) + ":0];");
 }
 
 std::vector<word> serial_program(const fixed::pipeline_spec& sp, const widths& w,
@@ -252,7 +320,10 @@ std::vector<word> serial_program(const fixed::pipeline_spec& sp, const widths& w
   program p;
   add_calibration(p, sp, w);
   if (w.accel) add_attitude(p, w, d);
-  add_tilt(p, w, d);
+  if (d.eq5)
+    add_tilt_eq5(p, w, d);
+  else
+    add_tilt_rotations(p, w, d);
   add_heading_and_deviation(p, sp, w, d);
   return std::move(p.words);
 }
@@ -265,11 +336,9 @@ void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
   if (w.sensors == 2)
     b.out << "  reg " << sw(w.mag) << " in_m2x, in_m2y, in_m2z;\n  reg " << sw(w.centred)
           << " d3, d4, d5;\n";
-  if (w.accel) {
-    const int ab = w.pitch_att.input_bits - 1;
-    b.out << "  reg " << sw(ab) << " in_ax, in_ay, in_az;\n  reg " << sw(ab + 2) << " amag;\n"
+  if (w.accel)
+    b.out << "  reg " << sw(w.pitch_att.input_bits - 1) << " in_ax, in_ay, in_az;\n"
           << "  assign att_pitch = in_p;\n  assign att_roll = in_r;\n";
-  }
   b.out << "  reg " << sw(w.centred) << " d0, d1, d2;\n  reg " << sw(d.cw) << " c0, c1c, c2c;\n"
         << "  assign cal_x = c0;\n  assign cal_y = c1c;\n  assign cal_z = c2c;\n"
         << "  reg " << sw(d.lw) << " lx, ly;\n  reg " << uw(w.head) << " ck;\n  reg " << sw(w.corr)
@@ -281,74 +350,136 @@ void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
   if (d.eq5)
     b.out << "  reg " << sw(d.bt) << " cp, sp, cr, sr;\n  reg " << sw(d.pw) << " srsp, srcp;\n";
   else
-    b.out << "  reg " << sw(d.cw + 2) << " r1x, r1y;\n  reg " << sw(d.cw + 3) << " r2x;\n";
+    b.out << "  reg " << sw(d.cw + 2) << " r1x;\n";
   b.out << "  reg " << sw(d.db) << " c1, s1, c2, s2;\n";
 }
 
-// Decode of the program counter: multiplier operands, CORDIC shift, table entry, mode, angle.
+// The distinct operands of one multiplier side over the program, in first use order; select
+// code 0 is the zero operand of idle words, operand i has code i + 1.
+std::vector<std::pair<std::string, int>> operands(const std::vector<word>& prog, bool side_a) {
+  std::vector<std::pair<std::string, int>> v;
+  for (const word& x : prog) {
+    const std::pair<std::string, int> o{side_a ? x.ma : x.mb, side_a ? x.wa : x.wb};
+    if (!o.first.empty() && std::find(v.begin(), v.end(), o) == v.end()) v.push_back(o);
+  }
+  return v;
+}
+int select_code(const std::vector<std::pair<std::string, int>>& ops, const std::string& name) {
+  for (std::size_t i = 0; i < ops.size(); ++i)
+    if (ops[i].first == name) return static_cast<int>(i) + 1;
+  return 0;
+}
+int bits_for(std::size_t n) {  // bits of a code 0..n
+  int b = 1;
+  while ((std::size_t{1} << b) <= n) ++b;
+  return b;
+}
+
+// One multiplier operand: a mux of the operands, sign-extended to `width`, by the select `sel`.
+void emit_operand_mux(body& b, const std::string& m, const std::string& sel, int width,
+                      const std::vector<std::pair<std::string, int>>& ops) {
+  const int sb = bits_for(ops.size());
+  b.out << "  reg " << sw(width) << " " << m << ";\n  always @* begin\n    " << m << " = "
+        << slit(width, 0) << ";\n    case (" << sel << ")\n";
+  for (std::size_t i = 0; i < ops.size(); ++i)
+    b.out << "      " << ulit(sb, i + 1) << ": " << m << " = "
+          << sext(ops[i].first, ops[i].second, width) << ";\n";
+  b.out << "      default: ;\n    endcase\n  end\n";
+}
+
+// Decode of the program counter, registered: at each edge the controls of the word that runs in
+// the next clock (pc_next) are loaded, so no path runs from pc through a decoder into the
+// multiplier or the CORDIC shifter. Multiplier operand selects, CORDIC shift, table entry,
+// mode, angle select.
 void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vector<word>& prog,
                  int pcw) {
   const int np = static_cast<int>(prog.size());
-  b.out << "  reg " << sw(d.aw) << " mA;\n  reg " << sw(d.bwd) << " mB;\n  reg [5:0] sh;\n  reg "
-        << sw(d.zwm) << " T;\n  reg vec, asel;\n"
-        << "  localparam signed [31:0] IG1 = 32'sd"
-        << fixed::inverse_gain(d.eq5 ? w.tilt_sincos.iterations : w.pitch_rot.iterations)
-        << ", IG2 = 32'sd"
-        << fixed::inverse_gain(d.eq5 ? w.tilt_sincos.iterations : w.roll_rot.iterations) << ";\n";
+  const auto opa = operands(prog, true), opb = operands(prog, false);
+  const int sa = bits_for(opa.size()), sbw = bits_for(opb.size());
+  if (!d.eq5)
+    b.out << "  localparam signed [31:0] IG1 = 32'sd" << fixed::inverse_gain(w.pitch_rot.iterations)
+          << ", IG2 = 32'sd" << fixed::inverse_gain(w.roll_rot.iterations) << ";\n";
   if (w.accel)
     b.out << "  localparam signed [31:0] IGA = 32'sd" << fixed::inverse_gain(w.pitch_att.iterations)
           << ";\n";
-  b.out << "  always @* begin\n    mA = " << slit(d.aw, 0) << "; mB = " << slit(d.bwd, 0)
-        << "; sh = 6'd0; T = " << slit(d.zwm, 0) << "; vec = 1'b0; asel = 1'b0;\n    case (pc)\n";
+  b.out << "  wire " << uw(pcw)
+        << " pc_next = (!rst && busy && pc != " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
+        << ") ? pc + " << ulit(pcw, 1) << " : " << ulit(pcw, 0) << ";\n  reg " << uw(sa)
+        << " sel_a;\n  reg " << uw(sbw) << " sel_b;\n  reg [5:0] sh;\n  reg " << sw(d.zwm)
+        << " T;\n  reg vec, asel;\n"
+        << "  always @(posedge clk) begin\n    sel_a <= " << ulit(sa, 0)
+        << "; sel_b <= " << ulit(sbw, 0) << "; sh <= 6'd0; T <= " << slit(d.zwm, 0)
+        << "; vec <= 1'b0; asel <= 1'b0;\n    case (pc_next)\n";
   for (int a = 0; a < np; ++a) {
     const word& x = prog[static_cast<std::size_t>(a)];
     if (x.ma.empty() && x.shift < 0 && x.asel == 0) continue;
     b.out << "      " << ulit(pcw, static_cast<std::uint64_t>(a)) << ": begin";
-    if (!x.ma.empty()) b.out << " mA = " << x.ma << "; mB = " << x.mb << ";";
+    if (!x.ma.empty())
+      b.out << " sel_a <= " << ulit(sa, static_cast<std::uint64_t>(select_code(opa, x.ma)))
+            << "; sel_b <= " << ulit(sbw, static_cast<std::uint64_t>(select_code(opb, x.mb)))
+            << ";";
     if (x.shift >= 0)
-      b.out << " sh = 6'd" << x.shift << "; T = " << slit(d.zwm, x.table) << ";"
-            << (x.vectoring ? " vec = 1'b1;" : "");
-    if (x.asel) b.out << " asel = 1'b1;";
+      b.out << " sh <= 6'd" << x.shift << "; T <= " << slit(d.zwm, x.table) << ";"
+            << (x.vectoring ? " vec <= 1'b1;" : "");
+    if (x.asel) b.out << " asel <= 1'b1;";
     b.out << " end\n";
   }
   b.out << "      default: ;\n    endcase\n  end\n";
+  emit_operand_mux(b, "mA", "sel_a", d.aw, opa);
+  emit_operand_mux(b, "mB", "sel_b", d.bwd, opb);
+}
+
+// The multiply-accumulate step of fixed/ when products are rounded or the accumulator is
+// narrow: the registered product rounded to its format (mp_w), then each addition, the first
+// from zero, fitted to the accumulator by its overflow mode (mac0_w, mac1_w).
+void emit_mac(body& b, const widths& w, const serial_dims& d) {
+  const auto& acc = w.mac.acc;
+  if (!acc.round_products && acc.acc_width == 0) return;
+  std::string prod = "Pr";
+  int pw = d.prw;
+  if (acc.round_products) {
+    b.requant("mp_w", "Pr", d.prw, mac_product_shift(w), acc.product);
+    prod = "mp_w";
+    pw = acc.product.width;
+  }
+  if (acc.acc_width == 0) {  // rounded products, exact sum
+    b.out << "  wire " << sw(d.acw) << " mac0_w = " << sext(prod, pw, d.acw) << ", mac1_w = acc + "
+          << sext(prod, pw, d.acw) << ";\n";
+    return;
+  }
+  const int aw = acc.acc_width, tw = std::max(aw, pw) + 1;
+  b.requant("mac0_n", prod, pw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
+  b.out << "  wire " << sw(aw) << " acc_n = acc[" << aw - 1 << ":0];\n  wire " << sw(tw)
+        << " mac_t = " << sext("acc_n", aw, tw) << " + " << sext(prod, pw, tw) << ";\n";
+  b.requant("mac1_n", "mac_t", tw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
+  b.out << "  wire " << sw(d.acw) << " mac0_w = " << sext("mac0_n", aw, d.acw)
+        << ", mac1_w = " << sext("mac1_n", aw, d.acw) << ";\n";
 }
 
 // The one multiplier, the one CORDIC stage, and the centre and calibration rounding.
 void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
                        const serial_dims& d) {
-  b.out << "  wire " << sw(d.prw) << " P = mA * mB;\n"
+  // Pr: the registered product; Pe: it at the accumulator's width (every accumulated product
+  // fits the accumulator, so the bits above it are copies of the sign).
+  b.out << "  wire " << sw(d.prw) << " P = mA * mB;\n  reg " << sw(d.prw)
+        << " Pr;\n  always @(posedge clk) Pr <= P;\n  wire " << sw(d.acw) << " Pe = "
+        << (d.acw < d.prw ? "$signed(Pr[" + s(d.acw - 1) + ":0])" : sext("Pr", d.prw, d.acw))
+        << ";\n"
         << "  wire " << sw(d.dwm) << " xs = X >>> sh, ys = Y >>> sh;\n"
         << "  wire ccw = vec ? Y[" << d.dwm - 1 << "] : !Z[" << d.zwm - 1 << "];\n"
         << "  wire " << sw(d.dwm) << " xn = ccw ? X - ys : X + ys, yn = ccw ? Y + xs : Y - xs;\n"
         << "  wire " << sw(d.zwm) << " zn = ccw ? Z - T : Z + T;\n";
-  b.out << "  wire " << sw(w.centred) << " mxe = in_mx, mye = in_my, mze = in_mz, oxe = off_x,"
-        << " oye = off_y, oze = off_z;\n";
-  if (w.sensors == 2)
-    b.out << "  wire " << sw(w.centred) << " m2xe = in_m2x, m2ye = in_m2y, m2ze = in_m2z,"
-          << " o2xe = off2_x, o2ye = off2_y, o2ze = off2_z;\n";
-  if (w.mac.acc.round_products || w.mac.acc.acc_width > 0) {
-    // The multiply-accumulate step of fixed/: the product rounded to its format, then each
-    // addition (the first from zero) fitted to the accumulator by its overflow mode.
-    std::string prod = "P";
-    int pw = d.prw;
-    if (w.mac.acc.round_products) {
-      b.requant("mp_w", "P", d.prw, mac_product_shift(w), w.mac.acc.product);
-      prod = "mp_w";
-      pw = w.mac.acc.product.width;
-    }
-    const int aw = w.mac.acc.acc_width;
-    if (aw > 0) {
-      const int tw = std::max(aw, pw) + 1;
-      b.requant("mac0_w", prod, pw, 0, aw, fixed::rounding::trunc_to_neg_inf, w.mac.acc.acc_ovf);
-      b.out << "  wire " << sw(std::max(tw, d.acw + 1)) << " mac_t = acc + " << prod << ";\n";
-      b.requant("mac1_w", "mac_t", std::max(tw, d.acw + 1), 0, aw,
-                fixed::rounding::trunc_to_neg_inf, w.mac.acc.acc_ovf);
-    } else {
-      b.out << "  wire " << sw(d.acw) << " mac0_w = " << prod << ", mac1_w = acc + " << prod
-            << ";\n";
-    }
+  const int cw = w.centred, mw = w.mag, ow = sp.offset.width;
+  for (int n = 0; n < w.sensors; ++n) {
+    const std::string m = n == 0 ? "m" : "m2", o = n == 0 ? "o" : "o2";
+    const std::string in = n == 0 ? "in_m" : "in_m2", off = n == 0 ? "off_" : "off2_";
+    b.out << "  wire " << sw(cw) << " " << m << "xe = " << sext(in + "x", mw, cw) << ", " << m
+          << "ye = " << sext(in + "y", mw, cw) << ", " << m << "ze = " << sext(in + "z", mw, cw)
+          << ";\n  wire " << sw(cw) << " " << o << "xe = " << sext(off + "x", ow, cw) << ", " << o
+          << "ye = " << sext(off + "y", ow, cw) << ", " << o << "ze = " << sext(off + "z", ow, cw)
+          << ";\n";
   }
+  emit_mac(b, w, d);
   b.requant("cal_w", "acc", d.acw, mac_output_shift(w), sp.calibrated);
 }
 
@@ -356,50 +487,53 @@ void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
 void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const serial_dims& d) {
   if (d.eq5) {
     const auto& ts = w.tilt_sincos;
-    rot_pre(b, "ts", ts, true, "asel ? in_r : in_p", "", "", d.dwm, d.zwm);
+    rot_pre(b, "ts", ts, true, "asel ? in_r : in_p", "", "", 0, d.dwm, d.zwm);
     b.requant("tcx_w", "X", d.dwm, ts.xy_guard_bits, d.bt, ts.final_rounding,
               fixed::overflow::wrap);
     b.requant("tcy_w", "Y", d.dwm, ts.xy_guard_bits, d.bt, ts.final_rounding,
               fixed::overflow::wrap);
-    b.requant("tp_w", "P", d.prw, 2 * d.tf - d.pf, sp.trig_product);
-    b.out << "  wire " << sw(d.acw) << " acc_p = acc + P, acc_py = acc + (P <<< " << d.f - d.tf
-          << ");\n";
-    b.requant("lx_w", "acc_p", d.acw, d.cf + d.tf - d.lf, sp.level);
-    b.requant("ly_w", "acc_py", d.acw, d.cf + d.f - d.lf, sp.level);
+    b.requant("tp_w", "Pr", d.prw, 2 * d.tf - d.pf, sp.trig_product);
+    b.requant("lx_w", "acc", d.acw, d.cf + d.tf - d.lf, sp.level);
+    b.requant("ly_w", "acc", d.acw, d.cf + d.f - d.lf, sp.level);
     return;
   }
   const auto& r1 = w.pitch_rot;
   const auto& r2 = w.roll_rot;
   const int cw = d.cw;
-  b.out << "  wire " << uw(w.att) << " negp = -in_p;\n  wire " << sw(cw + 1) << " r1y_n = r1y["
-        << cw << ":0];\n";
-  rot_pre(b, "r1", r1, false, "negp", "c0", "c2c", d.dwm, d.zwm);
-  rot_pre(b, "r2", r2, false, "in_r", "c1c", "r1y_n", d.dwm, d.zwm);
-  b.requant("rf1_w", "P", d.prw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2,
+  b.out << "  wire " << uw(w.att) << " negp = -in_p;\n  wire " << sw(cw + 1)
+        << " c1e = " << sext("c1c", cw, cw + 1) << ";\n";
+  rot_pre(b, "r1", r1, false, "negp", "c0", "c2c", cw, d.dwm, d.zwm);
+  // The gain roundings of the registered product: the pitch rotation's x and y (y, as it
+  // leaves the rounding, starts the roll rotation: cw + 1 bits, as fixed/ passes it on), and
+  // the roll rotation's x, rounded on to level_y at once.
+  b.requant("rf1_w", "Pr", d.prw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2,
             r1.final_rounding, fixed::overflow::wrap);
-  b.requant("rf2_w", "P", d.prw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3,
+  b.out << "  wire " << sw(cw + 1) << " r1y = rf1_w[" << cw << ":0];\n";
+  rot_pre(b, "r2", r2, false, "in_r", "c1e", "r1y", cw + 1, d.dwm, d.zwm);
+  b.requant("rf2_w", "Pr", d.prw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3,
             r2.final_rounding, fixed::overflow::wrap);
   b.requant("lxr_w", "r1x", cw + 2, d.cf - d.lf, sp.level);
-  b.requant("lyr_w", "r2x", cw + 3, d.cf - d.lf, sp.level);
+  b.requant("lyr_w", "rf2_w", cw + 3, d.cf - d.lf, sp.level);
 }
 
 // Heading vectoring: octant fold of (lx, ly), finish and unfold, CK = -atan2.
 void emit_heading(body& b, const widths& w, const serial_dims& d) {
   const auto& hc = w.heading;
   const int nb = hc.input_bits, g = hc.xy_guard_bits, hw = w.head;
-  b.out << "  wire " << sw(nb + 1) << " hxe = lx, hye = ly;\n"
+  b.out << "  wire " << sw(nb + 1) << " hxe = " << sext("lx", nb, nb + 1)
+        << ", hye = " << sext("ly", nb, nb + 1) << ";\n"
         << "  wire " << uw(nb + 1) << " hax = hxe[" << nb << "] ? -hxe : hxe, hay = hye[" << nb
         << "] ? -hye : hye;\n  wire hswp = hay > hax;\n"
         << "  wire " << uw(nb + 1) << " hhi = hswp ? hay : hax, hlo = hswp ? hax : hay;\n"
-        << "  wire " << sw(d.dwm) << " hx = $signed({1'b0, hhi}) <<< " << g
-        << ", hy = $signed({1'b0, hlo}) <<< " << g << ";\n"
+        << "  wire " << sw(d.dwm) << " hx = " << zext("hhi", nb + 1, d.dwm) << " <<< " << g
+        << ", hy = " << zext("hlo", nb + 1, d.dwm) << " <<< " << g << ";\n"
         << "  wire [4:0] fpre = {(hlo == hhi) && (hlo != " << ulit(nb + 1, 0)
         << "), hlo == " << ulit(nb + 1, 0) << ", ly[" << nb - 1 << "], lx[" << nb - 1
         << "], hswp};\n";
-  b.requant("hr_w", "Z", d.zwm, hc.angle_guard_bits, hw + 2, hc.final_rounding,
-            fixed::overflow::wrap);
+  // The first-octant angle modulo one turn: its low hw bits (wrap keeps exactly those).
+  b.requant("hr_w", "Z", d.zwm, hc.angle_guard_bits, hw, hc.final_rounding, fixed::overflow::wrap);
   b.out << "  wire " << uw(hw) << " hr1 = F[3] ? " << ulit(hw, 0) << " : F[4] ? "
-        << ulit(hw, std::uint64_t{1} << (hw - 3)) << " : hr_w[" << hw - 1 << ":0];\n"
+        << ulit(hw, std::uint64_t{1} << (hw - 3)) << " : hr_w;\n"
         << "  wire " << uw(hw) << " ha1 = F[0] ? " << ulit(hw, std::uint64_t{1} << (hw - 2))
         << " - hr1 : hr1;\n  wire " << uw(hw) << " ha2 = F[1] ? "
         << ulit(hw, std::uint64_t{1} << (hw - 1)) << " - ha1 : ha1;\n"
@@ -411,17 +545,19 @@ void emit_heading(body& b, const widths& w, const serial_dims& d) {
 void vec_fold(body& b, const std::string& p, const std::string& y, const std::string& x,
               const fixed::cordic_atan2_config& c, int dwm) {
   const int nb = c.input_bits, g = c.xy_guard_bits;
-  b.out << "  wire " << sw(nb + 1) << " " << p << "_ye = " << y << ", " << p << "_xe = " << x
-        << ";\n  wire " << uw(nb + 1) << " " << p << "_ax = " << p << "_xe[" << nb << "] ? -" << p
-        << "_xe : " << p << "_xe, " << p << "_ay = " << p << "_ye[" << nb << "] ? -" << p
-        << "_ye : " << p << "_ye;\n  wire " << p << "_swp = " << p << "_ay > " << p << "_ax;\n"
-        << "  wire " << uw(nb + 1) << " " << p << "_hi = " << p << "_swp ? " << p << "_ay : " << p
-        << "_ax, " << p << "_lo = " << p << "_swp ? " << p << "_ax : " << p << "_ay;\n"
-        << "  wire " << sw(dwm) << " " << p << "_x = $signed({1'b0, " << p << "_hi}) <<< " << g
-        << ", " << p << "_y = $signed({1'b0, " << p << "_lo}) <<< " << g << ";\n"
-        << "  wire [4:0] " << p << "_f = {(" << p << "_lo == " << p << "_hi) && (" << p
-        << "_lo != " << ulit(nb + 1, 0) << "), " << p << "_lo == " << ulit(nb + 1, 0) << ", " << p
-        << "_ye[" << nb << "], " << p << "_xe[" << nb << "], " << p << "_swp};\n";
+  const std::string ye = p + "_ye", xe = p + "_xe", ax = p + "_ax", ay = p + "_ay";
+  const std::string hi = p + "_hi", lo = p + "_lo", swp = p + "_swp";
+  b.out << "  wire " << sw(nb + 1) << " " << ye << " = " << y << ", " << xe << " = " << x
+        << ";\n  wire " << uw(nb + 1) << " " << ax << " = " << xe << "[" << nb << "] ? -" << xe
+        << " : " << xe << ", " << ay << " = " << ye << "[" << nb << "] ? -" << ye << " : " << ye
+        << ";\n  wire " << swp << " = " << ay << " > " << ax << ";\n  wire " << uw(nb + 1) << " "
+        << hi << " = " << swp << " ? " << ay << " : " << ax << ", " << lo << " = " << swp << " ? "
+        << ax << " : " << ay << ";\n  wire " << sw(dwm) << " " << p
+        << "_x = " << zext(hi, nb + 1, dwm) << " <<< " << g << ", " << p
+        << "_y = " << zext(lo, nb + 1, dwm) << " <<< " << g << ";\n  wire [4:0] " << p << "_f = {("
+        << lo << " == " << hi << ") && (" << lo << " != " << ulit(nb + 1, 0) << "), " << lo
+        << " == " << ulit(nb + 1, 0) << ", " << ye << "[" << nb << "], " << xe << "[" << nb << "], "
+        << swp << "};\n";
 }
 
 // The finish of a vectoring unit from Z and F: the angle rounded once, the exact axis and
@@ -429,31 +565,31 @@ void vec_fold(body& b, const std::string& p, const std::string& y, const std::st
 void vec_finish(body& b, const std::string& p, const fixed::cordic_atan2_config& c,
                 const serial_dims& d) {
   const int w = c.angle_bits;
-  b.requant(p + "r_w", "Z", d.zwm, c.angle_guard_bits, w + 2, c.final_rounding,
-            fixed::overflow::wrap);
-  b.out << "  wire " << uw(w) << " " << p << "r1 = F[3] ? " << ulit(w, 0) << " : F[4] ? "
-        << ulit(w, std::uint64_t{1} << (w - 3)) << " : " << p << "r_w[" << w - 1 << ":0];\n"
-        << "  wire " << uw(w) << " " << p << "a1 = F[0] ? " << ulit(w, std::uint64_t{1} << (w - 2))
-        << " - " << p << "r1 : " << p << "r1;\n  wire " << uw(w) << " " << p << "a2 = F[1] ? "
-        << ulit(w, std::uint64_t{1} << (w - 1)) << " - " << p << "a1 : " << p << "a1;\n"
-        << "  wire " << uw(w) << " " << p << "a_w = F[2] ? -" << p << "a2 : " << p << "a2;\n";
+  const std::string r = p + "r_w", r1 = p + "r1", a1 = p + "a1", a2 = p + "a2";
+  b.requant(r, "Z", d.zwm, c.angle_guard_bits, w, c.final_rounding, fixed::overflow::wrap);
+  b.out << "  wire " << uw(w) << " " << r1 << " = F[3] ? " << ulit(w, 0) << " : F[4] ? "
+        << ulit(w, std::uint64_t{1} << (w - 3)) << " : " << r << ";\n  wire " << uw(w) << " " << a1
+        << " = F[0] ? " << ulit(w, std::uint64_t{1} << (w - 2)) << " - " << r1 << " : " << r1
+        << ";\n  wire " << uw(w) << " " << a2 << " = F[1] ? "
+        << ulit(w, std::uint64_t{1} << (w - 1)) << " - " << a1 << " : " << a1 << ";\n  wire "
+        << uw(w) << " " << p << "a_w = F[2] ? -" << a2 << " : " << a2 << ";\n";
 }
 
-// Accelerometer attitude wires: the pitch unit's fold of (a_x, -a_z), its finish and
-// gain-compensated magnitude (the multiplier holds X * 2^30 / K_n at the finish word), the
-// roll unit's fold of (-a_y, magnitude) and its finish.
+// Accelerometer attitude wires: the pitch unit's fold of (a_x, -a_z) and finish; its
+// gain-compensated magnitude from the registered product (x times 2^30 / K_n, issued by the
+// finish word) in the roll unit's fold word, with -a_y; the roll unit's finish.
 void emit_attitude(body& b, const widths& w, const serial_dims& d) {
   const auto& pc = w.pitch_att;
   const auto& rc = w.roll_att;
   const int ab = pc.input_bits - 1;
-  b.out << "  wire " << sw(ab + 2) << " ap_z = in_az;\n  wire " << sw(ab + 3)
-        << " ar_y0 = in_ay;\n";
-  vec_fold(b, "ap", "in_ax", "-ap_z", pc, d.dwm);
-  vec_fold(b, "ar", "-ar_y0", "amag", rc, d.dwm);
+  b.requant("apm_w", "Pr", d.prw, pc.xy_guard_bits + fixed::inverse_gain_bits, ab + 2,
+            pc.final_rounding, fixed::overflow::wrap);
+  b.out << "  wire " << sw(ab + 2) << " ap_z = " << sext("in_az", ab, ab + 2) << ";\n  wire "
+        << sw(ab + 3) << " ar_y0 = " << sext("in_ay", ab, ab + 3) << ";\n";
+  vec_fold(b, "ap", sext("in_ax", ab, ab + 2), "-ap_z", pc, d.dwm);
+  vec_fold(b, "ar", "-ar_y0", sext("apm_w", ab + 2, ab + 3), rc, d.dwm);
   vec_finish(b, "ap", pc, d);
   vec_finish(b, "ar", rc, d);
-  b.requant("apm_w", "P", d.prw, pc.xy_guard_bits + fixed::inverse_gain_bits, ab + 2,
-            pc.final_rounding, fixed::overflow::wrap);
 }
 
 // Deviation wires: the sin/cos start of CK and 2 CK, and the correction sum's rounding.
@@ -462,13 +598,14 @@ void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
   const auto& dv = w.dev_sincos;
   const int qw = d.kw + 1 + d.dtf;
   b.out << "  wire " << uw(w.head) << " ck2 = {ck[" << w.head - 2 << ":0], 1'b0};\n";
-  rot_pre(b, "dv", dv, true, "asel ? ck2 : ck", "", "", d.dwm, d.zwm);
+  rot_pre(b, "dv", dv, true, "asel ? ck2 : ck", "", "", 0, d.dwm, d.zwm);
   b.requant("dcx_w", "X", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap);
   b.requant("dcy_w", "Y", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap);
-  b.out << "  wire " << sw(d.kw + 1) << " ae = dev_a, de = decl;\n"
-        << "  wire " << sw(qw) << " q0 = (ae + de) <<< " << d.dtf << ";\n"
-        << "  wire " << sw(d.acw) << " acc_e = acc + P;\n";
-  b.requant("corr_w", "acc_e", d.acw, sp.deviation_coef.frac + d.dtf, w.corr, sp.deviation_rounding,
+  b.out << "  wire " << sw(d.kw + 1) << " ae = " << sext("dev_a", d.kw, d.kw + 1)
+        << ", de = " << sext("decl", d.kw, d.kw + 1) << ", ade = ae + de;\n"
+        << "  wire " << sw(qw)
+        << " q0 = " << (d.dtf > 0 ? "{ade, " + ulit(d.dtf, 0) + "}" : std::string("ade")) << ";\n";
+  b.requant("corr_w", "acc", d.acw, sp.deviation_coef.frac + d.dtf, w.corr, sp.deviation_rounding,
             fixed::overflow::wrap);
 }
 
