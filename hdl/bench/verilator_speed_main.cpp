@@ -71,6 +71,7 @@ int main(int argc, char** argv) try {
   };
   m->rst = 1;
   m->in_valid = 0;
+  m->out_ready = 1;  // the consumer always takes the result
   for (int i = 0; i < 3; ++i) tick();
   m->rst = 0;
   std::size_t next = 0, done = 0;

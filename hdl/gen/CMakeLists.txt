@@ -8,6 +8,7 @@ configure_file(prims_embed.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/prims_embed.cpp @O
 set(hdl_sources
   src/blocks_pipelined.cpp
   src/generator.cpp
+  src/output_buffer.cpp
   src/serial.cpp
   src/testbench.cpp
   src/testbench_blocks.cpp)

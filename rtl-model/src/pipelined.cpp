@@ -19,6 +19,7 @@ pipelined_model::pipelined_model(const pipeline_spec& spec, const pipeline_const
   while (cap < static_cast<std::size_t>(last_) + 1) cap <<= 1;
   slots_.assign(cap, token{});
   mask_ = cap - 1;
+  buffer_.assign(static_cast<std::size_t>(output_buffer_depth()), fixed::pipeline_stages{});
   build_registers();
   reset();
 }
@@ -27,6 +28,7 @@ pipelined_model::~pipelined_model() = default;
 
 void pipelined_model::reset() noexcept {
   for (auto& t : slots_) t.valid = false;
+  buf_head_ = held_ = flight_ = 0;
   out_ = {false, &slots_[(head_ - static_cast<std::size_t>(last_)) & mask_].st};
 }
 
@@ -90,12 +92,27 @@ void pipelined_model::build_schedule() {
 }
 
 bool pipelined_model::step(const input_port& in) {
-  if (in.valid) pl_.check_input(in.data);
+  const bool accept = in.valid && in_ready();
+  if (accept) pl_.check_input(in.data);
   ++cycle_;
+  // Output buffer, before the ring moves: the result leaving the pipeline goes straight out when
+  // the buffer is empty and out_ready is high, else it is held; the buffer's head is taken.
+  const token& leaving = slots_[(head_ - static_cast<std::size_t>(last_)) & mask_];
+  const std::size_t depth = buffer_.size();
+  const bool pop = held_ > 0 && in.out_ready;
+  if (leaving.valid && !(held_ == 0 && in.out_ready)) {
+    buffer_[(buf_head_ + held_) % depth] = leaving.st;
+    ++held_;
+  }
+  if (pop) {
+    buf_head_ = (buf_head_ + 1) % depth;
+    --held_;
+  }
+  flight_ = flight_ + (accept ? 1U : 0U) - (leaving.valid ? 1U : 0U);
   head_ = (head_ + 1) & mask_;
   token& t0 = slots_[head_];
-  t0.valid = in.valid;
-  if (in.valid) {
+  t0.valid = accept;
+  if (accept) {
     t0.in = in.data;
     if (pl_.spec().attitude == attitude_source::angles)
       pl_.attitude(t0.in, t0.st);  // a register copy
@@ -105,10 +122,10 @@ bool pipelined_model::step(const input_port& in) {
     if (t.valid) exec(o, t);
   }
   const token& out = slots_[(head_ - static_cast<std::size_t>(last_)) & mask_];
-  out_.valid = out.valid;
-  out_.stages = &out.st;
+  out_.valid = out.valid || held_ > 0;
+  out_.stages = held_ > 0 ? &buffer_[buf_head_] : &out.st;
   if (probe_ != nullptr) capture();
-  return in.valid;
+  return accept;
 }
 
 // Centre, matrix product and sum; the accelerometer attitude CORDICs.

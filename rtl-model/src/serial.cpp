@@ -171,14 +171,15 @@ bool serial_model::step(const input_port& in) {
   const bool accept = in.valid && !r_.busy;
   if (accept) pl_.check_input(in.data);
   ++cycle_;
-  r_.out_valid = false;
+  if (in.out_ready) r_.out_valid = false;  // taken (or nothing held)
   if (accept) {
     r_.in = in.data;
     if (pl_.spec().attitude == attitude_source::angles)
       pl_.attitude(r_.in, r_.st);  // register load
     r_.busy = true;
     r_.pc = 0;
-  } else if (r_.busy) {
+  } else if (r_.busy && !(r_.pc + 1 == program_.size() && r_.out_valid)) {
+    // (the last word waits while the previous result is held)
     exec(program_[r_.pc]);
     if (++r_.pc == program_.size()) {
       r_.busy = false;

@@ -3,6 +3,9 @@
 add_executable(hdl_selfcheck_vectors tools/hdl_selfcheck_vectors.cpp)
 magfx_set_warnings(hdl_selfcheck_vectors)
 target_link_libraries(hdl_selfcheck_vectors PRIVATE magfx::fixed magfx::analysis)
+add_executable(hdl_handshake_trace tools/hdl_handshake_trace.cpp)
+magfx_set_warnings(hdl_handshake_trace)
+target_link_libraries(hdl_handshake_trace PRIVATE magfx::rtl_model magfx::analysis)
 add_executable(hdl_generate tools/hdl_generate.cpp)
 magfx_set_warnings(hdl_generate)
 target_link_libraries(hdl_generate PRIVATE magfx::hdl magfx::analysis)
@@ -37,7 +40,8 @@ foreach(sim ${hdl_sims})
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hdl_sim.sh ${sim}
                        $<TARGET_FILE:hdl_generate> $<TARGET_FILE:hdl_selfcheck_vectors>
                        ${spec} ${arch} ${CMAKE_CURRENT_BINARY_DIR}/work/${sim}-${spec}-${arch}
-                       ${PROJECT_SOURCE_DIR}/vectors/golden ${records})
+                       ${PROJECT_SOURCE_DIR}/vectors/golden ${records}
+                       $<TARGET_FILE:hdl_handshake_trace>)
       set_tests_properties(${name} PROPERTIES LABELS "hdl" TIMEOUT 600)
     endforeach()
   endforeach()

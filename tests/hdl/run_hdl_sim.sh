@@ -4,10 +4,16 @@
 # (whole-pipeline sets with both architectures; block sets cordic-atan2, cordic-sincos, matvec
 # and the exhaustive cordic-atan2-small with the pipelined blocks' testbench) and a self-check
 # set from fixed/. A copy with one flipped bit in an expected stream, and one in an input stream,
-# must both FAIL (and one of a block set).
-#   run_hdl_sim.sh SIM GENERATOR SELFCHECK SPEC ARCH WORKDIR GOLDEN_ROOT COUNT
+# must both FAIL (and one of a block set). Then the seeded stress run (idle gaps with junk data,
+# out_ready stalls, mid-run resets; seed MAGFX_SEED, default 1, printed) on the self-check set,
+# whose per-edge trace must agree with the rtl-model (TRACE_TOOL, hdl_handshake_trace), and two
+# protocol bugs that must FAIL it: in_ready high during reset, and one extra output.
+#   run_hdl_sim.sh SIM GENERATOR SELFCHECK SPEC ARCH WORKDIR GOLDEN_ROOT COUNT TRACE_TOOL
 set -euo pipefail
-sim=$1 gen=$2 selfcheck=$3 spec=$4 arch=$5 work=$6 golden=$7 count=$8
+sim=$1 gen=$2 selfcheck=$3 spec=$4 arch=$5 work=$6 golden=$7 count=$8 trace_tool=$9
+seed=${MAGFX_SEED:-1}
+[[ $seed =~ ^(0x[0-9a-fA-F]+|[0-9]+)$ ]] || { echo "run_hdl_sim.sh: MAGFX_SEED='$seed' is not a decimal or 0x hex number" >&2; exit 2; }
+seed=$((seed))
 rm -rf "$work"
 mkdir -p "$work"
 # An exhaustive set (block cordic-atan2-small) needs the narrow heading unit in the block testbench.
@@ -30,7 +36,9 @@ build() {  # top-module name, output name, sources...
     iverilog) iverilog -g2012 -s "$top" -o "$work/$name" "$@" ;;
     verilator)
       # -O0 C++ keeps the model's compile time small; the speed comparison builds its own -O3 model.
-      verilator --binary -Wno-fatal -Wno-lint -Wno-style --top-module "$top" \
+      # Unique X values: registers a reset forgets start random, not 0 (Verilator is 2-state).
+      verilator --binary -Wno-fatal -Wno-lint -Wno-style --x-assign unique --x-initial unique \
+        --top-module "$top" \
         -Mdir "$work/obj-$name" -j 2 -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0" \
         "$@" >"$work/verilator-$name.log" 2>&1 || { cat "$work/verilator-$name.log"; exit 1; } ;;
     *) echo "run_hdl_sim.sh: unknown simulator '$sim'" >&2; exit 2 ;;
@@ -41,7 +49,8 @@ run() {  # name, plusargs...
   shift
   case "$sim" in
     iverilog) vvp -n "$work/$name" "$@" ;;
-    verilator) "$work/obj-$name/V$(cat "$work/$name.top")" "$@" ;;
+    verilator) "$work/obj-$name/V$(cat "$work/$name.top")" +verilator+rand+reset+2 \
+      +verilator+seed+$((seed % 1000 + 1)) "$@" ;;
   esac
 }
 build tb_magfx_heading top "${srcs[@]}"
@@ -58,17 +67,19 @@ first_out() {  # a stream that every record of the folder has
     pipeline) echo heading ;; cordic-atan2|cordic-atan2-small) echo angle ;; cordic-sincos) echo cos ;; matvec) echo out_x ;;
   esac
 }
-# Runs the right testbench on folder $1; prints its verdict; returns 0 on PASS.
+# Runs the right testbench on folder $1 (model $2, default top; more plusargs after it); prints
+# its verdict; returns 0 on PASS.
 check() {
-  local dir=$1 kind n out rc=0
+  local dir=$1 model=${2:-top} kind n out rc=0
+  shift $(($# < 2 ? $# : 2))
   kind=$(kind_of "$dir")
   n=$(grep -cv '^//' "$dir/$(first_out "$dir").hex")
   if [[ $kind == pipeline ]]; then
-    out=$(run top +n="$n" +vectors="$dir" 2>&1) || rc=$?
+    out=$(run "$model" +n="$n" +vectors="$dir" "$@" 2>&1) || rc=$?
   else
     out=$(run blocks +n="$n" +block="$kind" +vectors="$dir" 2>&1) || rc=$?
   fi
-  echo "  $(basename "$(dirname "$dir")")/$(basename "$dir") [$kind]: $(grep -m1 -E '^(PASS|FAIL)' <<<"$out" || echo "no verdict") (exit $rc)"
+  echo "  $(basename "$(dirname "$dir")")/$(basename "$dir") [$kind]${*:+ $*}: $(grep -m1 -E '^(PASS|FAIL)' <<<"$out" || echo "no verdict") (exit $rc)"
   [[ $rc -eq 0 ]] && grep -q '^PASS' <<<"$out"
 }
 
@@ -118,4 +129,33 @@ corrupt() {  # folder, stream: a copy with one flipped bit must FAIL
 corrupt "${sets[0]}" heading
 corrupt "${sets[0]}" mag_x
 [[ ${#block_sets[@]} -gt 0 ]] && corrupt "${block_sets[0]}" "$(first_out "${block_sets[0]}")"
+
+# Stress run, and the rtl-model replay of its handshake trace.
+self="$work/selfcheck/random"
+stress=(+stress=1 +seed="$seed")
+check "$self" top "${stress[@]}" +trace="$work/stress.trace" || fail=1
+"$trace_tool" "$spec" "$arch" "$self" "$work/stress.trace" || fail=1
+
+# Protocol bugs the stress testbench must catch (the back-to-back golden runs do not).
+mutant() {  # name, perl substitution: a design copy with it applied must FAIL the stress run
+  local name=$1 expr=$2 d="$work/bug-$1-src"
+  rm -rf "$d"; cp -r "$work/design" "$d"
+  perl -0pi -e "$expr" "$d/magfx_heading.v"
+  if cmp -s "$d/magfx_heading.v" "$work/design/magfx_heading.v"; then
+    echo "  protocol bug $name: the substitution matched nothing"; fail=1; return
+  fi
+  build tb_magfx_heading "bug-$name" "$d/magfx_prims.v" "$d/magfx_heading.v" "$d/tb_magfx_heading.sv"
+  echo tb_magfx_heading >"$work/bug-$name.top"
+  if check "$self" "bug-$name" "${stress[@]}" >/dev/null; then
+    echo "  protocol bug $name: PASSED the stress run, expected FAIL"; fail=1
+  else
+    echo "  protocol bug $name: FAIL as expected"
+  fi
+}
+mutant in-ready-in-reset 's/assign in_ready = !rst && /assign in_ready = /'
+if [[ $arch == serial ]]; then  # the result is shown once more when the source is idle
+  mutant extra-output 's/reg busy;/reg busy; reg xt = 1\x27b0;/; s/if \(out_ready\) out_valid <= 1\x27b0;/if (out_ready) out_valid <= out_valid && !xt && !in_valid; xt <= out_valid && out_ready && !in_valid;/'
+else  # one more out_valid when the pipeline runs empty
+  mutant extra-output 's/assign out_valid = pipe_valid \|\| !ob_empty;/reg xt = 1\x27b0;\n  always \@(posedge clk) xt <= pipe_valid && ob_flight == 1 && !accept;\n  assign out_valid = pipe_valid || !ob_empty || xt;/'
+fi
 exit $fail

@@ -1,6 +1,7 @@
 // Latency, throughput and handshake of both rtl-model architectures: first output exactly at the
 // stated cycle, one sample per clock (pipelined), exact cycles per sample (serial), inputs offered
-// while not ready are not lost, reset mid-stream clears valid.
+// while not ready are not lost, reset mid-stream clears valid, out_ready back-pressure loses
+// nothing.
 #include <vector>
 
 #include "magfx/rtl_model/pipelined.hpp"
@@ -144,6 +145,52 @@ TEST_P(Timing, reset_mid_stream_clears_valid) {
   for (int e = 0; e < m.latency(); ++e) m.step({});
   ASSERT_TRUE(m.output().valid);
   EXPECT_EQ(*m.output().stages, ref.run(in));
+}
+
+// Back-pressure: random out_ready stalls (and one long one) on a source that offers every clock;
+// every result comes out once, in order, equal to fixed/, and a result not taken stays on the
+// output ports (heading, correction: the serial design runs the next sample meanwhile, so its
+// other stage registers move on).
+template <class Model>
+void check_back_pressure(Model& m, const fixed::pipeline_spec& s,
+                         const fixed::pipeline_constants& k, std::mt19937_64& g) {
+  const fixed::heading_pipeline ref(s, k);
+  std::vector<fixed::pipeline_input> sent;
+  std::size_t taken = 0;
+  bool ready_dropped = false;
+  const int long_stall = 3 * (m.latency() + 2);
+  for (int e = 0; taken < 40 && e < 200 * m.cycles_per_sample() + 1000; ++e) {
+    rtl_model::input_port p{true, rtl_test::input(s, g)};
+    p.out_ready = e >= 20 + long_stall || (e >= 20 && g() % 3 != 0);
+    ready_dropped |= !m.in_ready();
+    const bool was_valid = m.output().valid;
+    const auto out = was_valid ? *m.output().stages : fixed::pipeline_stages{};
+    if (was_valid && p.out_ready) {
+      ASSERT_LT(taken, sent.size());
+      const auto want = ref.run(sent[taken]);
+      ASSERT_EQ(out.heading, want.heading) << "result " << taken;
+      ASSERT_EQ(out.correction, want.correction) << "result " << taken;
+      ++taken;
+    }
+    if (m.step(p)) sent.push_back(p.data);
+    if (was_valid && !p.out_ready) {
+      ASSERT_TRUE(m.output().valid) << "edge " << e;
+      ASSERT_EQ(m.output().stages->heading, out.heading) << "edge " << e;
+      ASSERT_EQ(m.output().stages->correction, out.correction) << "edge " << e;
+    }
+  }
+  EXPECT_EQ(taken, 40U);
+  EXPECT_TRUE(ready_dropped);  // the long stall filled the design
+}
+
+TEST_P(Timing, out_ready_back_pressure_loses_nothing_in_either_architecture) {
+  const auto s = rtl_test::spec(GetParam());
+  std::mt19937_64 g(magfx::test_support::test_seed(15));
+  const auto k = rtl_test::constants(s, g);
+  pipelined_model p(s, k);
+  check_back_pressure(p, s, k, g);
+  serial_model m(s, k);
+  check_back_pressure(m, s, k, g);
 }
 
 TEST(Timing, out_of_range_input_is_refused_with_its_field_named) {

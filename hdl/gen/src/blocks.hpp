@@ -58,6 +58,17 @@ inline int atan2_latency(const fixed::cordic_atan2_config& c) {
 /// the heading as `output reg` (word-serial), else all outputs are wires (pipelined).
 std::string top_ports(const fixed::pipeline_spec& s, const widths& w, bool registered);
 
+/// Entries of the pipelined design's output buffer: every sample that can be in flight when the
+/// consumer stops (latency + 1) plus the one taken at the edge in_ready looks at.
+inline int output_buffer_depth(int latency) {
+  return latency + 2;
+}
+
+/// The pipelined top's output buffer (hdl/gen/src/output_buffer.cpp): takes pipe_valid,
+/// pipe_heading, pipe_corr, drives out_valid, heading, correction under out_ready and in_ready
+/// (low in reset and while `depth` samples are accepted but not taken).
+std::string output_buffer(int depth, int heading_bits, int corr_bits);
+
 /// The word-serial top-level module magfx_heading (hdl/gen/src/serial.cpp); sets `cycles` to
 /// the clocks per sample.
 std::string serial_top(const fixed::pipeline_spec& s, const widths& w, int& cycles);

@@ -78,7 +78,7 @@ std::string top_ports(const fixed::pipeline_spec& s, const widths& w, bool regis
   const char* valid = registered ? "output reg" : "output wire";
   std::ostringstream o;
   o << "module magfx_heading (\n  input wire clk, input wire rst,\n"
-    << "  input wire in_valid, output wire in_ready,\n"
+    << "  input wire in_valid, output wire in_ready, input wire out_ready,\n"
     << "  input wire " << sw(w.mag) << " mag_x, input wire " << sw(w.mag) << " mag_y, input wire "
     << sw(w.mag) << " mag_z,\n"
     << "  input wire " << uw(w.att) << " pitch, input wire " << uw(w.att) << " roll,\n";
@@ -152,22 +152,24 @@ int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w)
 std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& latency) {
   const int of = s.offset.frac, dw = w.centred;
   body b;
-  b.out << "// Top level, fully pipelined: one sample per clock, in_ready always 1, no "
-           "back-pressure\n"
-           "// (every out_valid pulse must be taken). Stage numbers as the rtl-model: stage 0 is "
+  b.out << "// Top level, fully pipelined: one sample per clock; results wait in an output "
+           "buffer while\n"
+           "// out_ready is low (in_ready drops when the buffer could not hold every sample in "
+           "flight).\n"
+           "// Stage numbers as the rtl-model: stage 0 is "
            "the\n"
            "// input register; a sample accepted at edge t leaves stage k at edge t + k. Data "
            "registers\n"
            "// load only under their stage's valid; only valid bits are reset. Constants are\n"
            "// quasi-static inputs.\n"
-        << top_ports(s, w, false) << "  assign in_ready = 1'b1;\n";
+        << top_ports(s, w, false) << "  wire accept = in_valid && in_ready;\n";
   // Stage 0: the input register (as the rtl-model), loaded on acceptance.
   b.out << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
         << "  reg v0;\n"
-        << "  always @(posedge clk) if (in_valid) begin in_mx <= mag_x; in_my <= mag_y; in_mz <= "
+        << "  always @(posedge clk) if (accept) begin in_mx <= mag_x; in_my <= mag_y; in_mz <= "
            "mag_z;"
            " in_p <= pitch; in_r <= roll; end\n"
-        << "  always @(posedge clk) v0 <= rst ? 1'b0 : in_valid;\n";
+        << "  always @(posedge clk) v0 <= rst ? 1'b0 : accept;\n";
   // Stage 1: centre, d = m 2^offset.frac - MR0, exact.
   b.out << "  wire " << sw(dw) << " mxe = in_mx, mye = in_my, mze = in_mz;\n"
         << "  wire " << sw(dw) << " oxe = off_x, oye = off_y, oze = off_z;\n"
@@ -186,18 +188,20 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
            " .x_i(lvl_x), .out_valid(mh_valid), .angle_o(ha), .mag_o());\n"
         << "  assign mag_heading = -ha;\n";
   const int mh_t = level_t + atan2_latency(w.heading);
+  b.out << "  wire pipe_valid;\n  wire " << uw(w.head) << " pipe_heading;\n  wire " << sw(w.corr)
+        << " pipe_corr;\n";
   if (s.deviation) {
-    b.out
-        << "  magfx_deviation u_dev (.clk(clk), .rst(rst), .in_valid(mh_valid), .ck(mag_heading),"
-           " .dev_a(dev_a), .dev_b(dev_b), .dev_c(dev_c), .dev_d(dev_d), .dev_e(dev_e),"
-           " .decl(decl),\n    .out_valid(out_valid), .heading_o(heading), .corr_o(correction));\n";
+    b.out << "  magfx_deviation u_dev (.clk(clk), .rst(rst), .in_valid(mh_valid), .ck(mag_heading),"
+             " .dev_a(dev_a), .dev_b(dev_b), .dev_c(dev_c), .dev_d(dev_d), .dev_e(dev_e),"
+             " .decl(decl),\n    .out_valid(pipe_valid), .heading_o(pipe_heading), "
+             ".corr_o(pipe_corr));\n";
     latency = mh_t + rotation_latency(w.dev_sincos) + 1;
   } else {
-    b.out << "  assign out_valid = mh_valid;\n  assign heading = mag_heading;\n"
-          << "  assign correction = " << slit(w.corr, 0) << ";\n";
+    b.out << "  assign pipe_valid = mh_valid;\n  assign pipe_heading = mag_heading;\n"
+          << "  assign pipe_corr = " << slit(w.corr, 0) << ";\n";
     latency = mh_t;
   }
-  b.out << "endmodule\n";
+  b.out << output_buffer(output_buffer_depth(latency), w.head, w.corr) << "endmodule\n";
   return b.out.str();
 }
 

@@ -1,7 +1,8 @@
 // Word-serial architecture: one CORDIC stage (vectoring/rotation muxed, one barrel shifter, the
 // tables in a ROM decoded from the program counter) and one multiplier with an accumulator, run
 // by the same microcode program as magfx::rtl_model::serial_model (docs/rtl-model.md): one word per
-// clock, busy while it runs, in_ready = !busy, out_valid one clock after the last word's edge.
+// clock, busy while it runs, in_ready = !rst && !busy, out_valid from the last word's edge until
+// out_ready takes the result (the last word waits while the previous result is not taken).
 #include <algorithm>
 #include <array>
 #include <sstream>
@@ -225,7 +226,7 @@ std::vector<word> serial_program(const fixed::pipeline_spec& sp, const widths& w
 
 // The registers: input latch, stage results, accumulator, CORDIC state.
 void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
-  b.out << "  reg busy;\n  reg " << uw(pcw) << " pc;\n  assign in_ready = !busy;\n"
+  b.out << "  reg busy;\n  reg " << uw(pcw) << " pc;\n  assign in_ready = !rst && !busy;\n"
         << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
         << "  reg " << sw(w.centred) << " d0, d1, d2;\n  reg " << sw(d.cw) << " c0, c1c, c2c;\n"
         << "  assign cal_x = c0;\n  assign cal_y = c1c;\n  assign cal_z = c2c;\n"
@@ -357,11 +358,15 @@ void emit_sequencer(body& b, const std::vector<word>& prog, int pcw) {
   b.out << "  always @(posedge clk) begin\n"
         << "    if (rst) begin\n      busy <= 1'b0; pc <= " << ulit(pcw, 0)
         << "; out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;\n"
-        << "    end else begin\n      out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0;"
-        << " mh_valid <= 1'b0;\n"
+        << "    end else begin\n      if (out_ready) out_valid <= 1'b0;\n"
+        << "      cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;\n"
         << "      if (!busy) begin\n        if (in_valid) begin\n          busy <= 1'b1; pc <= "
         << ulit(pcw, 0) << ";\n          in_mx <= mag_x; in_my <= mag_y; in_mz <= mag_z;"
-        << " in_p <= pitch; in_r <= roll;\n        end\n      end else begin\n        case (pc)\n";
+        << " in_p <= pitch; in_r <= roll;\n        end\n"
+        // Back-pressure: the last word (which loads the output) waits while the previous result
+        // is still held (out_valid && !out_ready); every other register holds meanwhile.
+        << "      end else if (!(pc == " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
+        << " && out_valid && !out_ready)) begin\n        case (pc)\n";
   // Consecutive words with the same action share one case item.
   for (int a = 0; a < np;) {
     int e = a;
@@ -392,9 +397,10 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
 
   body b;
   b.out << "// Top level, word-serial: microcode of " << np
-        << " words, one per clock; in_ready = !busy;\n"
+        << " words, one per clock; in_ready = !rst && !busy;\n"
         << "// a sample accepted at edge t gives out_valid after edge t + " << np
-        << " (one clock), the next\n"
+        << " (held until out_ready; the last\n// word waits while a result is not taken), the "
+           "next\n"
         << "// sample is accepted at edge t + " << np + 1 << " at the earliest. One multiplier ("
         << d.aw << " x " << d.bwd << " bits), one CORDIC stage (x/y " << d.dwm << " bits, z "
         << d.zwm << " bits).\n"

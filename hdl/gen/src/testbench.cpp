@@ -1,7 +1,8 @@
 // The generated $readmemh testbench of magfx_heading (Icarus -g2012 and Verilator --binary):
-// every stream file is named by a plusarg, inputs are offered at full rate under the valid/ready
-// handshake, every stage output present is compared bit for bit, and the latency of every record
-// is checked (and against an expected-cycle file when one is given).
+// every stream file is named by a plusarg; inputs are offered back to back, or in a seeded stress
+// run with idle gaps (junk data), out_ready stalls and mid-run resets; every stage output present
+// is checked by an in-order scoreboard, bit for bit and for X; in_ready must be low in reset; a
+// quiet drain fails on any extra output; latency is checked (and against an expected-cycle file).
 #include <sstream>
 #include <string>
 #include <vector>
@@ -79,30 +80,46 @@ void emit_header(std::ostringstream& o, const tb_streams& t, int latency, int in
        "// which out_valid carries each record, edge 0 = first edge after reset, records offered\n"
        "// back to back. Every record's latency is checked too. Prints PASS or FAIL; $fatal on "
        "FAIL.\n"
+       "// +stress=1: seeded stress run (+seed=<n>, printed; +gap=<% idle clocks, junk data>,\n"
+       "// +stall=<% clocks out_ready low, plus long stalls>, +resets=<mid-run resets of 1-3\n"
+       "// clocks>): the source holds a record until accepted; a reset loses every record "
+       "accepted\n"
+       "// and not yet taken at each output (docs/hdl.md). Always: in-order scoreboard, X checks,\n"
+       "// in_ready low in reset, and a drain that fails on any extra output. +trace=<file>: one\n"
+       "// line per edge (rst in_valid record in_ready out_ready out_valid heading) for\n"
+       "// hdl_handshake_trace, which replays it into the rtl-model.\n"
     << "`timescale 1ns/1ps\nmodule tb_magfx_heading;\n"
     << "  parameter integer MAXN = 65536;\n"
     << "  localparam integer LATENCY = " << latency << ", INTERVAL = " << interval << ";\n"
     << "  reg clk = 1'b0;\n  always #5 clk = ~clk;\n  reg rst = 1'b1;\n"
-    << "  integer n, ii, cycle, errors, first_cycle;\n  string dir, path;\n"
+    << "  integer n, ii, cycle, errors, first_cycle, lost, resets_done, stalls, drain;\n"
+    << "  integer stress, gap, stall, resets, next_reset, rst_left, burst, tfd;\n"
+    << "  reg [63:0] seed, rng;\n  reg started, offer;\n  string dir, path;\n"
     << "  reg have_cycles;\n  reg [63:0] exp_cycle [0:MAXN-1];\n  integer in_cycle [0:MAXN-1];\n"
     << "  reg [63:0] kmem [0:" << t.konst.size() - 1 << "];\n";
   for (const auto& st : t.inputs)
-    o << "  reg " << uw(st.width) << " m_" << st.name << " [0:MAXN-1];\n";
+    o << "  reg " << uw(st.width) << " m_" << st.name << " [0:MAXN-1];\n  reg " << uw(st.width)
+      << " d_" << st.name << ";\n";
   for (const auto& g : t.groups)
     for (const auto& st : g.outs)
       o << "  reg " << uw(mem_width(st)) << " e_" << st.name << " [0:MAXN-1];\n  reg h_" << st.name
         << ";\n";
+  // xorshift64: the same sequence in every simulator.
+  o << "  function automatic [63:0] next_rng(input [63:0] x);\n"
+    << "    reg [63:0] y;\n    y = x ^ (x << 13);\n    y = y ^ (y >> 7);\n"
+    << "    next_rng = y ^ (y << 17);\n  endfunction\n";
 }
 
 void emit_dut(std::ostringstream& o, const fixed::pipeline_spec& s, const tb_streams& t) {
-  o << "  wire in_ready;\n  wire in_valid = !rst && ii < n;\n";
+  o << "  wire in_ready;\n  reg in_valid = 1'b0, out_ready = 1'b1;\n";
   for (const auto& k : t.konst) o << "  wire [63:0] k_" << k << ";\n";
   for (const auto& g : t.groups) {
     o << "  wire " << g.valid << ";\n";
     for (const auto& st : g.outs) o << "  wire " << uw(st.width) << " " << st.name << ";\n";
   }
-  o << "  magfx_heading dut (.clk(clk), .rst(rst), .in_valid(in_valid), .in_ready(in_ready)";
-  for (const auto& st : t.inputs) o << ",\n    ." << st.name << "(m_" << st.name << "[ii])";
+  o << "  magfx_heading dut (.clk(clk), .rst(rst), .in_valid(in_valid), .in_ready(in_ready),"
+       " .out_ready(out_ready)";
+  for (const auto& st : t.inputs) o << ",\n    ." << st.name << "(d_" << st.name << ")";
   for (const auto& k : t.konst) {
     const int kw = k[0] == 'o'   ? s.offset.width
                    : k[0] == 'm' ? s.matrix.width
@@ -116,6 +133,21 @@ void emit_dut(std::ostringstream& o, const fixed::pipeline_spec& s, const tb_str
   o << ");\n";
   for (std::size_t i = 0; i < t.konst.size(); ++i)
     o << "  assign k_" << t.konst[i] << " = kmem[" << i << "];\n";
+}
+
+// Plusargs of the stress run, the seed printed.
+void emit_stress_args(std::ostringstream& o) {
+  o << "    if (!$value$plusargs(\"stress=%d\", stress)) stress = 0;\n"
+    << "    if (!$value$plusargs(\"seed=%d\", seed)) seed = 1;\n"
+    << "    if (!$value$plusargs(\"gap=%d\", gap)) gap = stress ? 30 : 0;\n"
+    << "    if (!$value$plusargs(\"stall=%d\", stall)) stall = stress ? 30 : 0;\n"
+    << "    if (!$value$plusargs(\"resets=%d\", resets)) resets = stress ? 3 : 0;\n"
+    << "    rng = seed ^ 64'h9e3779b97f4a7c15;\n    if (rng == 64'd0) rng = 64'd1;\n"
+    << "    next_reset = -1; rst_left = 3; burst = 0; lost = 0; resets_done = 0; stalls = 0;\n"
+    << "    drain = -1; started = 1'b0; offer = 1'b0;\n"
+    << "    if (stress) $display(\"stress run: seed %0d, %0d%% idle, %0d%% stalls, %0d resets\","
+       " seed, gap, stall, resets);\n"
+    << "    tfd = 0;\n    if ($value$plusargs(\"trace=%s\", path)) tfd = $fopen(path, \"w\");\n";
 }
 
 void emit_loading(std::ostringstream& o, const tb_streams& t, const std::string& arch) {
@@ -134,6 +166,7 @@ void emit_loading(std::ostringstream& o, const tb_streams& t, const std::string&
     << "    if (n < 1 || n > MAXN) begin $display(\"FAIL: +n=%0d outside 1..%0d (raise MAXN)\", n, "
        "MAXN); $fatal(1); end\n"
     << "    if (!$value$plusargs(\"vectors=%s\", dir)) dir = \"\";\n";
+  emit_stress_args(o);
   for (const auto& st : t.inputs)
     o << "    path = file_of(\"" << st.name << "\");\n"
       << "    if (!exists(path)) begin $display(\"FAIL: input stream " << st.name
@@ -158,49 +191,129 @@ void emit_loading(std::ostringstream& o, const tb_streams& t, const std::string&
   o << "    if (!exists(file_of(\"heading\"))) begin $display(\"FAIL: expected stream heading "
        "missing\"); $fatal(1); end\n"
     << "    if (!$value$plusargs(\"cycles=%s\", path)) path = file_of(\"cycle_" << arch << "\");\n"
-    << "    have_cycles = exists(path);\n"
+    << "    have_cycles = exists(path) && !stress;\n"
     << "    if (have_cycles) $readmemh(path, exp_cycle, 0, n - 1);\n"
-    << "    repeat (3) @(posedge clk);\n    rst <= 1'b0;\n  end\n";
+    << "    in_valid <= 1'b1;\n"  // the source offers record 0 through the first reset
+    << "    offer = 1'b1;\n";
+  for (const auto& st : t.inputs) o << "    d_" << st.name << " <= m_" << st.name << "[0];\n";
+  o << "  end\n";
 }
 
-// The checker of one valid group, counting its records in `cnt`.
+// The checker of one valid group at an edge (counter `cnt`: records seen or lost there).
 void emit_group_check(std::ostringstream& o, const tb_streams& t, const group& g,
                       const std::string& cnt) {
-  o << "  integer " << cnt << " = 0;\n  always @(posedge clk) if (!rst && " << g.valid
-    << ") begin\n"
-    << "    if (" << cnt << " >= n) begin errors = errors + 1; $display(\"FAIL: " << g.valid
-    << " beyond record %0d\", n); end\n    else begin\n";
+  const bool out = g.valid == "out_valid";
+  o << "    if (" << g.valid << (out ? " && out_ready" : "") << ") begin\n";
   for (const auto& st : g.outs)
-    o << "      if (h_" << st.name << " && " << compared(t, st, st.name)
+    o << "      if (^" << st.name << " === 1'bx) begin errors = errors + 1; $display(\"FAIL: "
+      << "edge %0d: " << st.name << " is X while " << g.valid << "\", cycle); end\n";
+  o << "      if (" << cnt << " >= ii) begin errors = errors + 1;\n"
+    << "        if (errors <= 10) $display(\"FAIL: edge %0d: extra " << g.valid
+    << " (%0d records accepted, %0d seen)\", cycle, ii, " << cnt << "); end\n"
+    << "      else begin\n";
+  for (const auto& st : g.outs)
+    o << "        if (h_" << st.name << " && " << compared(t, st, st.name)
       << " !== " << compared(t, st, "e_" + st.name + "[" + cnt + "]")
-      << ") begin\n        errors = errors + 1;\n        if (errors <= 10) $display(\"FAIL: "
+      << ") begin\n          errors = errors + 1;\n          if (errors <= 10) $display(\"FAIL: "
          "record %0d stream "
       << st.name << ": expected %h, got %h (bits %h differ)\", " << cnt << ", e_" << st.name << "["
       << cnt << "], " << st.name << ", e_" << st.name << "[" << cnt << "] ^ " << st.name
-      << ");\n      end\n";
-  if (g.valid == "out_valid") {
-    // out_valid is sampled one edge after the edge that raised it: latency = edges from the
-    // accepting edge to the raising edge (the rtl-model's definition).
-    o << "      if (cycle - 1 - in_cycle[" << cnt << "] != LATENCY) begin errors = errors + 1;\n"
-      << "        if (errors <= 10) $display(\"FAIL: record %0d: latency %0d, expected %0d\", "
+      << ");\n        end\n";
+  if (out) {
+    // The edge that takes out_valid is one after the edge that raised it at the earliest:
+    // latency = edges from the accepting edge to the raising edge (the rtl-model's definition).
+    // Exact back to back with out_ready high, at least LATENCY under stalls.
+    o << "        if (stress ? cycle - 1 - in_cycle[" << cnt
+      << "] < LATENCY : cycle - 1 - in_cycle[" << cnt
+      << "] != LATENCY) begin errors = errors + 1;\n"
+      << "          if (errors <= 10) $display(\"FAIL: record %0d: latency %0d, expected %0d\", "
       << cnt << ", cycle - 1 - in_cycle[" << cnt << "], LATENCY); end\n"
-      << "      if (have_cycles && cycle - 1 - first_cycle != exp_cycle[" << cnt
+      << "        if (have_cycles && cycle - 1 - first_cycle != exp_cycle[" << cnt
       << "]) begin errors = errors + 1;\n"
-      << "        if (errors <= 10) $display(\"FAIL: record %0d: out at edge %0d, expected "
+      << "          if (errors <= 10) $display(\"FAIL: record %0d: out at edge %0d, expected "
          "%0d\", "
       << cnt << ", cycle - 1 - first_cycle, exp_cycle[" << cnt << "]); end\n";
   }
-  o << "    end\n    " << cnt << " <= " << cnt << " + 1;\n  end\n";
+  o << "      end\n      " << cnt << " = " << cnt << " + 1;\n    end\n";
+}
+
+// Protocol checks at every edge: in_ready low in reset, no X on a control output. (X tests use
+// `^v === 1'bx`: Icarus 11 takes `if ($isunknown(v))` as true for known v.)
+void emit_protocol(std::ostringstream& o, const tb_streams& t) {
+  std::string ctl = "in_ready";
+  for (const auto& g : t.groups) ctl += ", " + g.valid;
+  o << "    if (rst && in_ready !== 1'b0) begin errors = errors + 1;\n"
+    << "      if (errors <= 10) $display(\"FAIL: edge %0d: in_ready is %b during reset\", cycle,"
+       " in_ready); end\n"
+    << "    if (!rst && ^{" << ctl << "} === 1'bx) begin errors = errors + 1;\n"
+    << "      if (errors <= 10) $display(\"FAIL: edge %0d: a control output is X (in_ready "
+       "valids: %b)\", cycle, {"
+    << ctl << "}); end\n";
+}
+
+// The next clock's stimulus: reset points, idle gaps with junk data, out_ready stalls.
+void emit_stimulus(std::ostringstream& o, const tb_streams& t) {
+  o << "    // Mid-run resets of 1-3 clocks at seeded points while records remain.\n"
+    << "    if (rst_left > 0) rst_left = rst_left - 1;\n"
+    << "    else if (stress && next_reset < 0 && resets_done < resets) begin\n"
+    << "      rng = next_rng(rng);\n"
+    << "      next_reset = cycle + 1 + (rng[40:9] % (2 * n * INTERVAL / (resets + 1) + 1));\n"
+    << "    end else if (next_reset >= 0 && cycle >= next_reset && ii < n) begin\n"
+    << "      rng = next_rng(rng); rst_left = 1 + (rng[40:9] % 3); next_reset = -1;\n"
+    << "      resets_done = resets_done + 1;\n    end\n"
+    << "    rst <= rst_left > 0;\n"
+    << "    // The source: holds its record until accepted; else idles (junk data) or offers the "
+       "next.\n"
+    << "    if (!offer && ii < n) begin\n      rng = next_rng(rng);\n"
+    << "      if (rng[40:9] % 100 >= gap) offer = 1'b1;\n    end\n"
+    << "    in_valid <= offer;\n    rng = next_rng(rng);\n";
+  int bit = 0;
+  for (const auto& st : t.inputs) {
+    o << "    d_" << st.name << " <= offer ? m_" << st.name << "[ii] : rng[" << bit + st.width - 1
+      << ":" << bit << "];\n";
+    bit = (bit + st.width) % 32;
+  }
+  o << "    // out_ready: random stalls, and now and then a long one that fills the output.\n"
+    << "    rng = next_rng(rng);\n"
+    << "    if (burst > 0) burst = burst - 1;\n"
+    << "    else if (stall > 0 && rng[40:9] % (4 * LATENCY + 4) == 0) begin\n"
+    << "      burst = 1 + (rng[60:41] % (2 * LATENCY + 2)); stalls = stalls + 1; end\n"
+    << "    out_ready <= !(burst > 0 || rng[8:2] % 100 < stall);\n";
+}
+
+void emit_edge(std::ostringstream& o, const tb_streams& t) {
+  o << "  integer oc0 = 0, oc1 = 0, oc2 = 0, oc3 = 0;\n"
+    << "  always @(posedge clk) begin\n";
+  emit_protocol(o, t);
+  o << "    if (tfd != 0) $fdisplay(tfd, \"%0d %0d %0d %0d %0d %0d %0d\", rst, in_valid, offer ?"
+       " ii : -1, in_ready, out_ready, out_valid, out_valid ? heading : 0);\n"
+    << "    if (rst) begin\n"
+    << "      // Reset: every record accepted and not yet seen at an output is lost there.\n"
+    << "      if (started) lost = lost + (ii - oc3);\n"
+    << "      oc0 = ii; oc1 = ii; oc2 = ii; oc3 = ii;\n"
+    << "    end else begin\n      started = 1'b1;\n";
+  int gi = 0;
+  for (const auto& g : t.groups) emit_group_check(o, t, g, numbered("oc", gi++));
+  o << "      if (in_valid && in_ready) begin\n"
+    << "        if (first_cycle < 0) first_cycle = cycle;\n"
+    << "        in_cycle[ii] = cycle; ii = ii + 1; offer = 1'b0;\n      end\n"
+    << "      cycle = cycle + 1;\n    end\n";
+  emit_stimulus(o, t);
 }
 
 void emit_finish(std::ostringstream& o) {
-  o << "  always @(posedge clk) begin\n"
-    << "    if (!rst && oc3 == n) begin\n"
-    << "      if (errors == 0 && oc0 == n && oc1 == n && oc2 == n) begin\n"
-    << "        $display(\"PASS: %0d records, every present stream bit-exact, latency %0d\", n, "
-       "LATENCY);\n        $finish;\n"
-    << "      end else begin $display(\"FAIL: %0d errors\", errors); $fatal(1); end\n    end\n"
-    << "    if (cycle > n * INTERVAL + LATENCY + 100) begin\n"
+  o << "    // Drain: after the last record, a quiet period in which any output is an error.\n"
+    << "    if (drain < 0 && ii == n && oc3 >= n) drain = 2 * (LATENCY + INTERVAL) + 20;\n"
+    << "    else if (drain > 0) drain = drain - 1;\n"
+    << "    if (drain == 0) begin\n"
+    << "      if (tfd != 0) $fclose(tfd);\n"
+    << "      if (errors == 0 && oc0 == n && oc1 == n && oc2 == n && oc3 == n) begin\n"
+    << "        $display(\"PASS: %0d records (%0d lost to %0d mid-run resets), every present "
+       "stream bit-exact, latency %0d, seed %0d, %0d long stalls, quiet drain\", n, lost, "
+       "resets_done, LATENCY, seed, stalls);\n        $finish;\n"
+    << "      end else begin $display(\"FAIL: %0d errors (seen %0d %0d %0d %0d of %0d)\", errors,"
+       " oc0, oc1, oc2, oc3, n); $fatal(1); end\n    end\n"
+    << "    if (cycle > 8 * (n * (INTERVAL + 2) + LATENCY) + 10000) begin\n"
     << "      $display(\"FAIL: timeout after %0d clocks: %0d of %0d headings\", cycle, oc3, n);\n"
     << "      $fatal(1);\n    end\n  end\nendmodule\n";
 }
@@ -214,14 +327,7 @@ std::string testbench(const fixed::pipeline_spec& s, const widths& w, const std:
   emit_header(o, t, latency, interval);
   emit_dut(o, s, t);
   emit_loading(o, t, arch);
-  // Driving: one record per accepted handshake.
-  o << "  always @(posedge clk) begin\n    if (!rst) cycle <= cycle + 1;\n"
-    << "    if (in_valid && in_ready) begin\n"
-    << "      if (first_cycle < 0) first_cycle = cycle;\n"
-    << "      in_cycle[ii] <= cycle;\n      ii <= ii + 1;\n    end\n  end\n";
-  // Checking, one counter per valid group.
-  int gi = 0;
-  for (const auto& g : t.groups) emit_group_check(o, t, g, numbered("oc", gi++));
+  emit_edge(o, t);
   emit_finish(o);
   return o.str();
 }

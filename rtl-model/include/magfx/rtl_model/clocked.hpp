@@ -24,11 +24,14 @@ using fixed::parse_architecture;
 struct input_port {
   bool valid = false;            ///< in_valid: `data` holds a sample
   fixed::pipeline_input data{};  ///< the sample (raw counts / binary angles)
+  /// out_ready: the consumer takes the result shown by output() at this edge (if valid). While it
+  /// is low a result is held, never lost (docs/hdl.md, "Handshake").
+  bool out_ready = true;
 };
 
 /// What the model drives after a clock edge (registered outputs).
 struct output_port {
-  bool valid = false;  ///< out_valid: the output registers hold a new result this cycle
+  bool valid = false;  ///< out_valid: a result not yet taken (taken at an edge with out_ready)
   /// Every intermediate of the sample now at the output (its `heading` is the output register);
   /// points into the model and stays valid until the next step() or reset().
   const fixed::pipeline_stages* stages = nullptr;

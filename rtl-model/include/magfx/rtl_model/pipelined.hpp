@@ -26,10 +26,12 @@ struct stage_info {
 ///
 /// Timing: stage 0 is the input register. A sample offered with in_valid at edge t is captured
 /// there at edge t and leaves stage k at edge t + k; out_valid is high after edge t + latency()
-/// with that sample's result. in_ready is always high (a new sample every clock). There is no
-/// output back-pressure: a result is valid for exactly one cycle and must be taken then.
-/// reset() clears every valid bit; data registers keep their values (no reset, as in most
-/// datapaths) and load only when their stage's incoming valid is high (clock enable).
+/// with that sample's result. Output back-pressure never stalls the pipeline: a result the
+/// consumer does not take (out_ready low) waits in an output buffer of output_buffer_depth()
+/// entries, and in_ready is low while that many samples are accepted and not yet taken; with
+/// out_ready high, in_ready stays high (a new sample every clock) and the buffer stays empty.
+/// reset() clears every valid bit and empties the buffer; data registers keep their values (no
+/// reset, as in most datapaths) and load only when their stage's incoming valid is high.
 class pipelined_model {
  public:
   pipelined_model(const fixed::pipeline_spec& spec, const fixed::pipeline_constants& constants);
@@ -39,9 +41,14 @@ class pipelined_model {
 
   /// Synchronous reset: every stage's valid bit cleared, the cycle count kept.
   void reset() noexcept;
-  /// in_ready before the next edge: always true.
-  [[nodiscard]] static constexpr bool in_ready() noexcept { return true; }
-  /// One rising clock edge. Returns true if `in` was accepted (in.valid, since always ready).
+  /// in_ready before the next edge (the environment also holds it low while rst is high).
+  [[nodiscard]] bool in_ready() const noexcept {
+    return flight_ + held_ < static_cast<std::size_t>(output_buffer_depth());
+  }
+  /// Entries of the output buffer: latency() + 1 samples in flight plus the one taken at the edge
+  /// in_ready looks at (the generator's magfx_heading has the same).
+  [[nodiscard]] int output_buffer_depth() const noexcept { return last_ + 2; }
+  /// One rising clock edge. Returns true if `in` was accepted (in.valid && in_ready()).
   /// Throws std::out_of_range (before any register changes) if an accepted input exceeds its width.
   bool step(const input_port& in);
   /// Registered outputs after the last edge.
@@ -85,6 +92,8 @@ class pipelined_model {
   int last_ = 0;
   std::uint64_t cycle_ = 0;
   output_port out_{};
+  std::vector<fixed::pipeline_stages> buffer_;  // output buffer ring, held_ entries from buf_head_
+  std::size_t buf_head_ = 0, held_ = 0, flight_ = 0;  // flight_: accepted, not yet at the end
   std::vector<stage_info> stages_;
   std::vector<register_info> regs_;
   std::vector<reg_ref> reg_refs_;

@@ -43,11 +43,11 @@ struct serial_step {
 
 /// The registers of the serial datapath (all of them; registers() lists those a spec uses).
 struct serial_registers {
-  bool busy = false;            ///< processing a sample: in_ready = !busy
-  bool out_valid = false;       ///< one-clock pulse: the output registers were loaded at this edge
-  std::uint32_t pc = 0;         ///< address of the next microcode word
-  fixed::pipeline_input in{};   ///< input register (loaded on acceptance)
-  fixed::pipeline_stages st{};  ///< result registers of the steps, `heading` is the output
+  bool busy = false;                    ///< processing a sample: in_ready = !busy
+  bool out_valid = false;               ///< a result loaded and not yet taken (out_ready)
+  std::uint32_t pc = 0;                 ///< address of the next microcode word
+  fixed::pipeline_input in{};           ///< input register (loaded on acceptance)
+  fixed::pipeline_stages st{};          ///< result registers of the steps, `heading` is the output
   fixed::cordic_atan2_state cordic{};   ///< the CORDIC stage: x, y, z and the vectoring flags
   fixed::i128 acc = 0;                  ///< multiply-accumulate register
   std::int64_t att_mag = 0;             ///< |(a_x, -a_z)| from the pitch vectoring
@@ -56,14 +56,15 @@ struct serial_registers {
 
 /// Cycle-accurate model of the word-serial datapath of one spec.
 ///
-/// Timing: in_ready = !busy. A sample offered with in_valid while ready is captured at that
-/// edge t; the microcode runs one word per edge t+1 .. t+P (P = program().size()); the last word
-/// loads the output register and out_valid is high after edge t + P = t + latency() for one
-/// clock. The model is ready again after that edge, so a new sample is accepted every
-/// cycles_per_sample() = P + 1 clocks at best. Inputs offered while busy are not accepted (the
-/// environment keeps offering them). No output back-pressure: the output register holds its
-/// value until the next result; out_valid marks the one clock it is new. reset() clears busy,
-/// out_valid and pc; data registers keep their values.
+/// Timing: in_ready = !busy (and low while rst is high, which the environment drives). A sample
+/// offered with in_valid while ready is captured at that edge t; the microcode runs one word per
+/// edge t+1 .. t+P (P = program().size()); the last word loads the output register and out_valid
+/// is high after edge t + P = t + latency() until an edge with out_ready takes it (one clock when
+/// the consumer is ready). The model is ready again after that edge, so a new sample is accepted
+/// every cycles_per_sample() = P + 1 clocks at best. Inputs offered while busy are not accepted
+/// (the environment keeps offering them). Back-pressure: while a result is held (out_valid and
+/// not out_ready), the last word waits (pc and every register hold), so no result is lost.
+/// reset() clears busy, out_valid and pc; data registers keep their values.
 class serial_model {
  public:
   serial_model(const fixed::pipeline_spec& spec, const fixed::pipeline_constants& constants);
