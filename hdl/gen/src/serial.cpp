@@ -1,7 +1,8 @@
 // Word-serial architecture: one CORDIC stage (vectoring/rotation muxed, one barrel shifter, the
 // tables in a ROM decoded from the program counter) and one multiplier with an accumulator, run
 // by the same microcode program as magfx::rtl_model::serial_model (docs/rtl-model.md): one word per
-// clock, busy while it runs, in_ready = !busy, out_valid one clock after the last word's edge.
+// clock, busy while it runs, in_ready = !rst && !busy, out_valid from the last word's edge until
+// out_ready takes the result (the last word waits while the previous result is not taken).
 #include <algorithm>
 #include <array>
 #include <sstream>
@@ -20,6 +21,15 @@ namespace {
 
 std::string s(int v) {
   return std::to_string(v);
+}
+
+// The low `to` bits of the signed register `src` (from bits) as a signed wire `name`, when `src`
+// is wider: a value known to fit `to` bits, so each rounding's carry chain and overflow test are
+// only as long as its value needs. Returns the name to read.
+std::string low_bits(body& b, const std::string& name, const std::string& src, int from, int to) {
+  if (to >= from) return src;
+  b.out << "  wire " << sw(to) << " " << name << " = " << src << "[" << to - 1 << ":0];\n";
+  return name;
 }
 
 // One microcode word: the action at its clock, and what it asks of the shared multiplier and
@@ -80,6 +90,8 @@ struct serial_dims {
   int tf = 0, pf = 0, cf = 0, f = 0, lf = 0, dtf = 0;  // fraction bits (f: max(trig, product))
   int dwm = 0, zwm = 0;                                // shared CORDIC x/y and z registers
   int aw = 0, bwd = 0, prw = 0, acw = 0;               // multiplier operands, product, accumulator
+  int cal_sum = 0, lx_sum = 0, ly_sum = 0, dev_sum = 0;  // exact sums the accumulator holds
+  int prr = 0;  // bits of the product register: as many as any product that is read needs
 };
 
 serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
@@ -114,11 +126,16 @@ serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
   d.prw = d.aw + d.bwd;
   // The accumulator holds exact sums only, each as wide as its operands prove it needs: three
   // matrix x centred products, the eq. 5 sums (as the pipelined magfx_tilt), the deviation sum.
-  d.acw = sp.matrix.width + w.centred + 2;
-  if (d.eq5)
-    d.acw = std::max({d.acw, d.cw + d.bt + 1,
-                      std::max(d.cw + d.pw + 1 + (d.f - d.pf), d.cw + d.bt + (d.f - d.tf)) + 1});
-  if (sp.deviation) d.acw = std::max(d.acw, std::max(d.kw + 1 + d.dtf, d.kw + d.db) + 3);
+  d.cal_sum = sp.matrix.width + w.centred + 2;
+  d.lx_sum = d.cw + d.bt + 1;
+  d.ly_sum = std::max(d.cw + d.pw + 1 + (d.f - d.pf), d.cw + d.bt + (d.f - d.tf)) + 1;
+  d.dev_sum = std::max(d.kw + 1 + d.dtf, d.kw + d.db) + 3;
+  d.acw = d.cal_sum;
+  if (d.eq5) d.acw = std::max({d.acw, d.lx_sum, d.ly_sum});
+  if (sp.deviation) d.acw = std::max(d.acw, d.dev_sum);
+  // Products read: accumulated ones (they fit acw), the trig products (2 trig widths), the
+  // gain multiplies (a CORDIC register times 2^30 / K_n: dwm + 32 bits).
+  d.prr = std::min(d.prw, std::max(d.acw, d.eq5 ? 2 * d.bt : d.dwm + 32));
   return d;
 }
 
@@ -289,7 +306,7 @@ std::vector<word> serial_program(const fixed::pipeline_spec& sp, const widths& w
 
 // The registers: input latch, stage results, accumulator, CORDIC state.
 void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
-  b.out << "  reg busy;\n  reg " << uw(pcw) << " pc;\n  assign in_ready = !busy;\n"
+  b.out << "  reg busy;\n  reg " << uw(pcw) << " pc;\n  assign in_ready = !rst && !busy;\n"
         << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
         << "  reg " << sw(w.centred) << " d0, d1, d2;\n  reg " << sw(d.cw) << " c0, c1c, c2c;\n"
         << "  assign cal_x = c0;\n  assign cal_y = c1c;\n  assign cal_z = c2c;\n"
@@ -351,11 +368,13 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
   if (!d.eq5)
     b.out << "  localparam signed [31:0] IG1 = 32'sd" << fixed::inverse_gain(w.pitch_rot.iterations)
           << ", IG2 = 32'sd" << fixed::inverse_gain(w.roll_rot.iterations) << ";\n";
-  b.out << "  wire " << uw(pcw)
-        << " pc_next = (!rst && busy && pc != " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
-        << ") ? pc + " << ulit(pcw, 1) << " : " << ulit(pcw, 0) << ";\n  reg " << uw(sa)
-        << " sel_a;\n  reg " << uw(sbw) << " sel_b;\n  reg [5:0] sh;\n  reg " << sw(d.zwm)
-        << " T;\n  reg vec, asel;\n"
+  const std::string last = ulit(pcw, static_cast<std::uint64_t>(np - 1));
+  // stall: the last word waits for out_ready (emit_sequencer); pc, and so its decode, holds.
+  b.out << "  wire stall = busy && pc == " << last << " && out_valid && !out_ready;\n  wire "
+        << uw(pcw) << " pc_next = (rst || !busy) ? " << ulit(pcw, 0)
+        << " : stall ? pc : (pc == " << last << ") ? " << ulit(pcw, 0) << " : pc + " << ulit(pcw, 1)
+        << ";\n  reg " << uw(sa) << " sel_a;\n  reg " << uw(sbw)
+        << " sel_b;\n  reg [5:0] sh;\n  reg " << sw(d.zwm) << " T;\n  reg vec, asel;\n"
         << "  always @(posedge clk) begin\n    sel_a <= " << ulit(sa, 0)
         << "; sel_b <= " << ulit(sbw, 0) << "; sh <= 6'd0; T <= " << slit(d.zwm, 0)
         << "; vec <= 1'b0; asel <= 1'b0;\n    case (pc_next)\n";
@@ -381,11 +400,11 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
 // The one multiplier, the one CORDIC stage, and the centre and calibration rounding.
 void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
                        const serial_dims& d) {
-  // Pr: the registered product; Pe: it at the accumulator's width (every accumulated product
-  // fits the accumulator, so the bits above it are copies of the sign).
-  b.out << "  wire " << sw(d.prw) << " P = mA * mB;\n  reg " << sw(d.prw)
-        << " Pr;\n  always @(posedge clk) Pr <= P;\n  wire " << sw(d.acw) << " Pe = "
-        << (d.acw < d.prw ? "$signed(Pr[" + s(d.acw - 1) + ":0])" : sext("Pr", d.prw, d.acw))
+  // P: the low prr bits of the product (all any product that is read has); Pr: P registered;
+  // Pe: Pr at the accumulator's width (every accumulated product fits the accumulator).
+  b.out << "  wire " << sw(d.prr) << " P = mA * mB;\n  reg " << sw(d.prr)
+        << " Pr;\n  always @(posedge clk) if (!stall) Pr <= P;\n  wire " << sw(d.acw) << " Pe = "
+        << (d.acw < d.prr ? "$signed(Pr[" + s(d.acw - 1) + ":0])" : sext("Pr", d.prr, d.acw))
         << ";\n"
         << "  wire " << sw(d.dwm) << " xs = X >>> sh, ys = Y >>> sh;\n"
         << "  wire ccw = vec ? Y[" << d.dwm - 1 << "] : !Z[" << d.zwm - 1 << "];\n"
@@ -396,7 +415,9 @@ void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
         << ", mye = " << sext("in_my", mw, cw) << ", mze = " << sext("in_mz", mw, cw)
         << ";\n  wire " << sw(cw) << " oxe = " << sext("off_x", ow, cw)
         << ", oye = " << sext("off_y", ow, cw) << ", oze = " << sext("off_z", ow, cw) << ";\n";
-  b.requant("cal_w", "acc", d.acw, sp.matrix.frac + sp.offset.frac - d.cf, sp.calibrated);
+  const int cs = std::min(d.cal_sum, d.acw);
+  b.requant("cal_w", low_bits(b, "acc_cal", "acc", d.acw, cs), cs,
+            sp.matrix.frac + sp.offset.frac - d.cf, sp.calibrated);
 }
 
 // Tilt wires: the sin/cos start and eq. 5 sums, or the two rotations' starts and finishes.
@@ -408,8 +429,9 @@ void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const s
               fixed::overflow::wrap);
     b.requant("tcy_w", "Y", d.dwm, ts.xy_guard_bits, d.bt, ts.final_rounding,
               fixed::overflow::wrap);
-    b.requant("tp_w", "Pr", d.prw, 2 * d.tf - d.pf, sp.trig_product);
-    b.requant("lx_w", "acc", d.acw, d.cf + d.tf - d.lf, sp.level);
+    const int tw = std::min(2 * d.bt, d.prr), xs = std::min(d.lx_sum, d.acw);
+    b.requant("tp_w", low_bits(b, "Pr_tp", "Pr", d.prr, tw), tw, 2 * d.tf - d.pf, sp.trig_product);
+    b.requant("lx_w", low_bits(b, "acc_lx", "acc", d.acw, xs), xs, d.cf + d.tf - d.lf, sp.level);
     b.requant("ly_w", "acc", d.acw, d.cf + d.f - d.lf, sp.level);
     return;
   }
@@ -422,12 +444,14 @@ void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const s
   // The gain roundings of the registered product: the pitch rotation's x and y (y, as it
   // leaves the rounding, starts the roll rotation: cw + 1 bits, as fixed/ passes it on), and
   // the roll rotation's x, rounded on to level_y at once.
-  b.requant("rf1_w", "Pr", d.prw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2,
-            r1.final_rounding, fixed::overflow::wrap);
+  const int gw = std::min(d.dwm + 32, d.prr);  // a CORDIC register times 2^30 / K_n
+  const std::string pg = low_bits(b, "Pr_g", "Pr", d.prr, gw);
+  b.requant("rf1_w", pg, gw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2, r1.final_rounding,
+            fixed::overflow::wrap);
   b.out << "  wire " << sw(cw + 1) << " r1y = rf1_w[" << cw << ":0];\n";
   rot_pre(b, "r2", r2, false, "in_r", "c1e", "r1y", cw + 1, d.dwm, d.zwm);
-  b.requant("rf2_w", "Pr", d.prw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3,
-            r2.final_rounding, fixed::overflow::wrap);
+  b.requant("rf2_w", pg, gw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3, r2.final_rounding,
+            fixed::overflow::wrap);
   b.requant("lxr_w", "r1x", cw + 2, d.cf - d.lf, sp.level);
   b.requant("lyr_w", "rf2_w", cw + 3, d.cf - d.lf, sp.level);
 }
@@ -469,8 +493,9 @@ void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
         << ", de = " << sext("decl", d.kw, d.kw + 1) << ", ade = ae + de;\n"
         << "  wire " << sw(qw)
         << " q0 = " << (d.dtf > 0 ? "{ade, " + ulit(d.dtf, 0) + "}" : std::string("ade")) << ";\n";
-  b.requant("corr_w", "acc", d.acw, sp.deviation_coef.frac + d.dtf, w.corr, sp.deviation_rounding,
-            fixed::overflow::wrap);
+  const int ds = std::min(d.dev_sum, d.acw);
+  b.requant("corr_w", low_bits(b, "acc_dev", "acc", d.acw, ds), ds, sp.deviation_coef.frac + d.dtf,
+            w.corr, sp.deviation_rounding, fixed::overflow::wrap);
 }
 
 // Sequencer: one word per clock while busy.
@@ -479,11 +504,15 @@ void emit_sequencer(body& b, const std::vector<word>& prog, int pcw) {
   b.out << "  always @(posedge clk) begin\n"
         << "    if (rst) begin\n      busy <= 1'b0; pc <= " << ulit(pcw, 0)
         << "; out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;\n"
-        << "    end else begin\n      out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0;"
-        << " mh_valid <= 1'b0;\n"
+        << "    end else begin\n      if (out_ready) out_valid <= 1'b0;\n"
+        << "      cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;\n"
         << "      if (!busy) begin\n        if (in_valid) begin\n          busy <= 1'b1; pc <= "
         << ulit(pcw, 0) << ";\n          in_mx <= mag_x; in_my <= mag_y; in_mz <= mag_z;"
-        << " in_p <= pitch; in_r <= roll;\n        end\n      end else begin\n        case (pc)\n";
+        << " in_p <= pitch; in_r <= roll;\n        end\n"
+        // Back-pressure: the last word (which loads the output) waits while the previous result
+        // is still held (out_valid && !out_ready); every other register holds meanwhile.
+        << "      end else if (!(pc == " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
+        << " && out_valid && !out_ready)) begin\n        case (pc)\n";
   // Consecutive words with the same action share one case item.
   for (int a = 0; a < np;) {
     int e = a;
@@ -514,9 +543,10 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
 
   body b;
   b.out << "// Top level, word-serial: microcode of " << np
-        << " words, one per clock; in_ready = !busy;\n"
+        << " words, one per clock; in_ready = !rst && !busy;\n"
         << "// a sample accepted at edge t gives out_valid after edge t + " << np
-        << " (one clock), the next\n"
+        << " (held until out_ready; the last\n// word waits while a result is not taken), the "
+           "next\n"
         << "// sample is accepted at edge t + " << np + 1 << " at the earliest. One multiplier ("
         << d.aw << " x " << d.bwd << " bits), one CORDIC stage (x/y " << d.dwm << " bits, z "
         << d.zwm << " bits).\n"
