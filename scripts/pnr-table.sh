@@ -22,7 +22,7 @@ seeds=${MAGFX_PNR_SEEDS:-"1 2 3"}
 jobs=${MAGFX_PNR_JOBS:-2}
 freq=${MAGFX_PNR_FREQ:-24}
 table_only=${MAGFX_PNR_TABLE_ONLY:-0}
-for tool in yosys nextpnr-ice40 python3; do
+for tool in yosys nextpnr-ice40 icepack python3; do
   command -v $tool >/dev/null || { echo "pnr-table.sh: $tool not found (scripts/deps.sh)" >&2; exit 1; }
 done
 [[ $table_only == 1 ]] || cmake --build "$build" --target hdl_generate -j2 >/dev/null
@@ -58,7 +58,8 @@ pnr_one() {  # spec seed: nextpnr report, unless kept for this design
   t0=$(date +%s)
   nextpnr-ice40 --up5k --package sg48 --pcf "$dir/magfx_pnr_up5k.pcf" --json "$dir/netlist.json" \
     --freq "$freq" --seed "$seed" --timing-allow-fail --report "$dir/seed-$seed.json" \
-    -l "$dir/seed-$seed.log" -q >/dev/null 2>&1
+    --asc "$dir/seed-$seed.asc" -l "$dir/seed-$seed.log" -q >/dev/null 2>&1
+  icepack "$dir/seed-$seed.asc" "$dir/seed-$seed.bin"  # the bitstream: the design is complete
   { echo "seconds $(($(date +%s) - t0))"; echo "design $hash"; } >"$dir/seed-$seed.txt"
   echo "  $spec seed $seed: placed and routed in $(($(date +%s) - t0)) s" >&2
 }

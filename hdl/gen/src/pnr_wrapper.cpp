@@ -72,22 +72,23 @@ std::string pnr_wrapper(const fixed::pipeline_spec& s, const widths& w) {
   const auto consts = constant_fields(s), samples = sample_fields(s, w);
   const int nr = w.corr + w.head, cw = s.calibrated.width, lw = s.level.width;
   std::ostringstream o;
-  o << "// Place-and-route wrapper of magfx_heading (11 pins, magfx_pnr_up5k.pcf):\n"
+  o << "// Place-and-route wrapper of magfx_heading (12 pins, magfx_pnr_up5k.pcf):\n"
     << "//   cfg_en/cfg_d: at each clock with cfg_en, cfg_d is shifted into the constant "
        "register,\n"
-    << "//     MSB first, in the order " << names_of(consts) << " (" << total_bits(consts)
-    << " bits);\n"
+    << "//     MSB first, in the order off_x off_y off_z"
+    << (s.sensors == 2 ? " off2_x off2_y off2_z mr0..mr17" : " mr0..mr8") << " dev_a..dev_e decl ("
+    << total_bits(consts) << " bits);\n"
     << "//     load it while no sample is in flight (the core treats constants as quasi-static).\n"
     << "//   smp_en/smp_d: the same for the sample register, " << names_of(samples) << " ("
     << total_bits(samples) << " bits);\n"
-    << "//     in_valid/in_ready: the core's handshake, with the sample register as its data.\n"
-    << "//   out_valid: the core's; at it {correction, heading} (" << nr
-    << " bits) is captured into the result\n"
-    << "//     register, which res_en shifts out MSB first on res_q.\n"
+    << "//   in_valid/in_ready: the core's handshake, with the sample register as its data.\n"
+    << "//   out_valid/out_ready: the core's; when both are 1, {correction, heading} (" << nr
+    << " bits) is\n"
+    << "//     captured into the result register, which res_en shifts out MSB first on res_q.\n"
     << "module magfx_pnr_top (\n  input wire clk, input wire rst,\n"
     << "  input wire cfg_en, input wire cfg_d, input wire smp_en, input wire smp_d,\n"
     << "  input wire in_valid, output wire in_ready,\n"
-    << "  output wire out_valid, input wire res_en, output wire res_q\n);\n";
+    << "  output wire out_valid, input wire out_ready, input wire res_en, output wire res_q\n);\n";
   std::string conns;
   loader(o, "cfg", "cfg_en", "cfg_d", consts, conns);
   loader(o, "smp", "smp_en", "smp_d", samples, conns);
@@ -98,14 +99,15 @@ std::string pnr_wrapper(const fixed::pipeline_spec& s, const widths& w) {
     << (w.accel ? "  wire att_v;\n  wire " + uw(w.att) + " att_pitch, att_roll;\n" : "")
     << "  /* verilator lint_on UNUSEDSIGNAL */\n"
     << "  wire " << uw(w.head) << " heading;\n  wire " << sw(w.corr) << " correction;\n"
-    << "  magfx_heading u_core (.clk(clk), .rst(rst), .in_valid(in_valid), .in_ready(in_ready)"
-    << conns << ",\n    .cal_valid(cal_v), .cal_x(cal_x), .cal_y(cal_y), .cal_z(cal_z),"
+    << "  magfx_heading u_core (.clk(clk), .rst(rst), .in_valid(in_valid), .in_ready(in_ready),"
+    << " .out_ready(out_ready)" << conns
+    << ",\n    .cal_valid(cal_v), .cal_x(cal_x), .cal_y(cal_y), .cal_z(cal_z),"
     << (w.accel ? " .att_valid(att_v), .att_pitch(att_pitch), .att_roll(att_roll)," : "")
     << " .lvl_valid(lvl_v), .lvl_x(lvl_x), .lvl_y(lvl_y),\n    .mh_valid(mh_v),"
     << " .mag_heading(mag_heading), .out_valid(out_valid), .heading(heading),"
     << " .correction(correction));\n"
     << "  reg " << uw(nr) << " res;\n"
-    << "  always @(posedge clk)\n    if (out_valid) res <= {correction, heading};\n"
+    << "  always @(posedge clk)\n    if (out_valid && out_ready) res <= {correction, heading};\n"
     << "    else if (res_en) res <= {res[" << nr - 2 << ":0], 1'b0};\n"
     << "  assign res_q = res[" << nr - 1 << "];\nendmodule\n";
   return o.str();
@@ -117,7 +119,7 @@ std::string pnr_pins() {
   return "# magfx_pnr_top on an iCE40 UP5K, package sg48 (scripts/pnr-table.sh, docs/hdl.md)\n"
          "set_io clk 35\nset_io rst 10\nset_io cfg_en 11\nset_io cfg_d 12\nset_io smp_en 13\n"
          "set_io smp_d 18\nset_io in_valid 19\nset_io in_ready 20\nset_io out_valid 21\n"
-         "set_io res_en 23\nset_io res_q 25\n";
+         "set_io out_ready 26\nset_io res_en 23\nset_io res_q 25\n";
 }
 
 }  // namespace magfx::hdl::detail
