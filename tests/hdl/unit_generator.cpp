@@ -73,6 +73,13 @@ TEST(HdlGenerator, primitives_are_embedded_in_every_design) {
   EXPECT_NE(hdl::primitives_source().find("module magfx_requant"), std::string::npos);
 }
 
+// Every synthesizable file of a design, concatenated.
+std::string all_sources(const hdl::design& d) {
+  std::string t;
+  for (const auto& name : d.sources) t += file_named(d, name).text;
+  return t;
+}
+
 TEST(HdlGenerator, every_spec_feature_is_generated_with_its_ports) {
   // Dual sensors, accelerometer attitude, rounded products and a narrow accumulator: each
   // generated in both architectures (no refusal), with the ports that carry it.
@@ -92,7 +99,7 @@ TEST(HdlGenerator, every_spec_feature_is_generated_with_its_ports) {
     for (const char* port : {" accel_z,", " att_pitch,", " att_roll,"})
       EXPECT_NE(a.find(port), std::string::npos) << port;
     EXPECT_EQ(a.find(" pitch,"), std::string::npos) << "no pitch input with an accelerometer";
-    const std::string m = file_named(hdl::generate(mac, arch, {}), "magfx_heading.v").text;
+    const std::string m = all_sources(hdl::generate(mac, arch, {}));
     // The product rounding (RND 7) and the accumulator fit (WO 34, OVF 3) are instantiated.
     EXPECT_NE(m.find(".WO(36), .RND(7), .OVF(0)"), std::string::npos);
     EXPECT_NE(m.find(".SH(0), .WO(34), .RND(0), .OVF(3)"), std::string::npos);
