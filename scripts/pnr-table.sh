@@ -69,6 +69,7 @@ export out freq
 if [[ $table_only != 1 ]]; then
   t_start=$(date +%s)
   for spec in $specs; do
+    mkdir -p "$out/$spec"
     "$gen" "$spec" serial "$out/$spec" | awk '{ print $2 }' >"$out/$spec/interval.txt"
     synth_one "$spec"
   done

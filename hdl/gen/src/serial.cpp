@@ -179,7 +179,7 @@ struct program {
   void iterate(const fixed::cordic_rotate_config& c, bool vec, int bits) {
     const auto t = fixed::cordic_angle_table(c.iterations, bits);
     for (int i = 0; i < c.iterations; ++i) {
-      word x{"X <= xn; Y <= yn; Z <= zn;", "", ""};
+      word x{"", "", ""};  // the micro-rotation itself: the decoded `it` (emit_sequencer)
       x.shift = i;
       x.table = t[static_cast<std::size_t>(i)];
       x.vectoring = vec;
@@ -430,10 +430,10 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
         << uw(pcw) << " pc_next = (rst || !busy) ? " << ulit(pcw, 0)
         << " : stall ? pc : (pc == " << last << ") ? " << ulit(pcw, 0) << " : pc + " << ulit(pcw, 1)
         << ";\n  reg " << uw(sa) << " sel_a;\n  reg " << uw(sbw)
-        << " sel_b;\n  reg [5:0] sh;\n  reg " << sw(d.zwm) << " T;\n  reg vec, asel;\n"
+        << " sel_b;\n  reg [5:0] sh;\n  reg " << sw(d.zwm) << " T;\n  reg vec, asel, it;\n"
         << "  always @(posedge clk) begin\n    sel_a <= " << ulit(sa, 0)
         << "; sel_b <= " << ulit(sbw, 0) << "; sh <= 6'd0; T <= " << slit(d.zwm, 0)
-        << "; vec <= 1'b0; asel <= 1'b0;\n    case (pc_next)\n";
+        << "; vec <= 1'b0; asel <= 1'b0; it <= 1'b0;\n    case (pc_next)\n";
   for (int a = 0; a < np; ++a) {
     const word& x = prog[static_cast<std::size_t>(a)];
     if (x.ma.empty() && x.shift < 0 && x.asel == 0) continue;
@@ -443,7 +443,7 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
             << "; sel_b <= " << ulit(sbw, static_cast<std::uint64_t>(select_code(opb, x.mb)))
             << ";";
     if (x.shift >= 0)
-      b.out << " sh <= 6'd" << x.shift << "; T <= " << slit(d.zwm, x.table) << ";"
+      b.out << " sh <= 6'd" << x.shift << "; T <= " << slit(d.zwm, x.table) << "; it <= 1'b1;"
             << (x.vectoring ? " vec <= 1'b1;" : "");
     if (x.asel) b.out << " asel <= 1'b1;";
     b.out << " end\n";
@@ -670,7 +670,10 @@ void emit_sequencer(body& b, const widths& w, const std::vector<word>& prog, int
     b.out << ": begin " << act << " end\n";
     a = e + 1;
   }
+  // The micro-rotation last, so that xn, yn, zn pass one mux into X, Y, Z (`it` is decoded one
+  // clock ahead; no word that iterates loads X, Y or Z otherwise).
   b.out << "          default: ;\n        endcase\n"
+        << "        if (it) begin X <= xn; Y <= yn; Z <= zn; end\n"
         << "        if (pc == " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
         << ") begin busy <= 1'b0; pc <= " << ulit(pcw, 0) << "; out_valid <= 1'b1; end\n"
         << "        else pc <= pc + " << ulit(pcw, 1)
