@@ -474,9 +474,9 @@ void emit_mac(body& b, const widths& w, const serial_dims& d) {
   }
   const int aw = acc.acc_width, tw = std::max(aw, pw) + 1;
   b.requant("mac0_n", prod, pw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
-  b.out << "  wire " << sw(aw) << " acc_n = " << low_bits(b, "acc_nw", "acc", d.acw, aw)
-        << ";\n  wire " << sw(tw) << " mac_t = " << sext("acc_n", aw, tw) << " + "
-        << sext(prod, pw, tw) << ";\n";
+  const std::string acc_n = low_bits(b, "acc_n", "acc", d.acw, aw);  // declared before use
+  b.out << "  wire " << sw(tw) << " mac_t = " << sext(acc_n, aw, tw) << " + " << sext(prod, pw, tw)
+        << ";\n";
   b.requant("mac1_n", "mac_t", tw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
   b.out << "  wire " << sw(d.acw) << " mac0_w = " << sext("mac0_n", aw, d.acw)
         << ", mac1_w = " << sext("mac1_n", aw, d.acw) << ";\n";
