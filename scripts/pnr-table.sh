@@ -9,6 +9,7 @@
 #
 #   scripts/pnr-table.sh [BUILD_DIR]          # default build/release; needs target hdl_generate
 #   MAGFX_PNR_SPECS="default-16" MAGFX_PNR_SEEDS="1 2 3" MAGFX_PNR_JOBS=2 scripts/pnr-table.sh
+#   MAGFX_PNR_SEEDS_REST="1" scripts/pnr-table.sh   # all seeds for the first spec, seed 1 for the rest
 #
 # Per design the Yosys `stat` report and each seed's nextpnr JSON report are kept in
 # BUILD_DIR/pnr/ and reused while the generated Verilog is unchanged (its SHA-256 is stored with
@@ -19,6 +20,7 @@ cd "$(dirname "$0")/.."
 build=${1:-build/release}
 specs=${MAGFX_PNR_SPECS:-"default-16 low-power-12 precise-24"}
 seeds=${MAGFX_PNR_SEEDS:-"1 2 3"}
+seeds_rest=${MAGFX_PNR_SEEDS_REST:-$seeds}  # seeds of every spec after the first
 jobs=${MAGFX_PNR_JOBS:-2}
 freq=${MAGFX_PNR_FREQ:-24}
 table_only=${MAGFX_PNR_TABLE_ONLY:-0}
@@ -56,9 +58,16 @@ pnr_one() {  # spec seed: nextpnr report, unless kept for this design
     return 0
   fi
   t0=$(date +%s)
-  nextpnr-ice40 --up5k --package sg48 --pcf "$dir/magfx_pnr_up5k.pcf" --json "$dir/netlist.json" \
+  rm -f "$dir/seed-$seed.json"
+  if ! nextpnr-ice40 --up5k --package sg48 --pcf "$dir/magfx_pnr_up5k.pcf" --json "$dir/netlist.json" \
     --freq "$freq" --seed "$seed" --timing-allow-fail --report "$dir/seed-$seed.json" \
-    --asc "$dir/seed-$seed.asc" -l "$dir/seed-$seed.log" -q >/dev/null 2>&1
+    --asc "$dir/seed-$seed.asc" -l "$dir/seed-$seed.log" -q >/dev/null 2>&1; then
+    # A design that does not fit the part: the table says why (nextpnr's error).
+    echo '{"failed": true}' >"$dir/seed-$seed.json"
+    { echo "failed $(grep -m1 '^ERROR' "$dir/seed-$seed.log")"; echo "design $hash"; } >"$dir/seed-$seed.txt"
+    echo "  $spec seed $seed: nextpnr failed ($dir/seed-$seed.log)" >&2
+    return 0
+  fi
   icepack "$dir/seed-$seed.asc" "$dir/seed-$seed.bin"  # the bitstream: the design is complete
   { echo "seconds $(($(date +%s) - t0))"; echo "design $hash"; } >"$dir/seed-$seed.txt"
   echo "  $spec seed $seed: placed and routed in $(($(date +%s) - t0)) s" >&2
@@ -73,14 +82,18 @@ if [[ $table_only != 1 ]]; then
     "$gen" "$spec" serial "$out/$spec" | awk '{ print $2 }' >"$out/$spec/interval.txt"
     synth_one "$spec"
   done
-  for spec in $specs; do for seed in $seeds; do echo "$spec $seed"; done; done |
+  first=${specs%% *}
+  for spec in $specs; do
+    if [[ $spec == "$first" ]]; then s=$seeds; else s=$seeds_rest; fi
+    for seed in $s; do echo "$spec $seed"; done
+  done |
     xargs -P "$jobs" -L 1 bash -c 'pnr_one "$0" "$1"'
   echo "pnr-table.sh: $(wc -w <<<"$specs") designs x $(wc -w <<<"$seeds") seeds in $(($(date +%s) - t_start)) s" >&2
 fi
 
-table=$(python3 - "$out" "$specs" "$seeds" <<'EOF'
-import json, re, statistics, sys
-out, specs, seeds = sys.argv[1], sys.argv[2].split(), sys.argv[3].split()
+table=$(python3 - "$out" "$specs" <<'EOF'
+import glob, json, os, re, sys
+out, specs = sys.argv[1], sys.argv[2].split()
 
 def count(stat, pattern):  # sum of the cell counts whose name matches pattern
     return sum(int(n) for name, n in re.findall(r"^\s+(\S+)\s+(\d+)$", stat, re.M)
@@ -89,13 +102,23 @@ def count(stat, pattern):  # sum of the cell counts whose name matches pattern
 def register(cell):  # "u_core.lx_SB_DFFE_Q_20_DFFLC" -> "lx"
     return re.sub(r"^u_core\.", "", re.split(r"_SB_|\$", cell)[0])
 
-print("| spec | logic cells | LUT4 | FF | SB_MAC16 | utilisation | Fmax MHz (seeds " + ", ".join(seeds) +
-      ") | clocks per sample | samples/s at min Fmax | critical path (worst seed) |")
+print("| spec | logic cells | LUT4 | FF | SB_MAC16 | utilisation | Fmax MHz by seed | clocks per sample |"
+      " samples/s at the lowest Fmax | critical path (worst seed) |")
 print("|---|---:|---:|---:|---:|---:|---|---:|---:|---|")
 for spec in specs:
     d = f"{out}/{spec}"
     stat = open(f"{d}/stat.txt").read()
+    # the seeds placed and routed for this design (a report with its design hash)
+    design = re.search(r"^design (\S+)", stat, re.M).group(1)
+    seeds = sorted(int(re.search(r"seed-(\d+)\.json$", f).group(1)) for f in glob.glob(f"{d}/seed-*.json")
+                   if os.path.exists(f[:-5] + ".txt") and f"design {design}" in open(f[:-5] + ".txt").read())
     reports = [json.load(open(f"{d}/seed-{s}.json")) for s in seeds]
+    if any(r.get("failed") for r in reports):
+        why = next(open(f"{d}/seed-{s}.txt").readline()[7:].strip() for s, r in zip(seeds, reports)
+                   if r.get("failed"))
+        print(f"| {spec} | does not fit | {count(stat, 'SB_LUT4')} | {count(stat, 'SB_DFF.*')} | "
+              f"{count(stat, 'SB_MAC16')} | | | {open(f'{d}/interval.txt').read().strip()} | | {why} |")
+        continue
     clock = [k for k in reports[0]["fmax"] if k.startswith("clk")][0]
     fmax = [r["fmax"][clock]["achieved"] for r in reports]
     lc = reports[0]["utilization"]["ICESTORM_LC"]
@@ -108,7 +131,7 @@ for spec in specs:
     interval = int(open(f"{d}/interval.txt").read())
     print(f"| {spec} | {lc['used']} | {count(stat, 'SB_LUT4')} | {count(stat, 'SB_DFF.*')} | "
           f"{count(stat, 'SB_MAC16')} | {100 * lc['used'] / lc['available']:.0f}% | "
-          f"{', '.join(f'{f:.1f}' for f in fmax)} | {interval} | {min(fmax) * 1e6 / interval:,.0f} | "
+          f"{', '.join(f'{s}: {f:.1f}' for s, f in zip(seeds, fmax))} | {interval} | {min(fmax) * 1e6 / interval:,.0f} | "
           f"{src} -> {register(steps[-1]['to']['cell'])}, {total:.1f} ns ({logic:.1f} logic) |")
 EOF
 )
