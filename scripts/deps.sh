@@ -13,10 +13,11 @@ packages=(
   libbenchmark-dev                      # bench/magfx_bench
   libssl-dev                            # vectors/: SHA-256 of every vector file (OpenSSL EVP)
   gnuplot-nox                           # magfx budget plots
-  iverilog verilator yosys              # hdl/: simulators and synthesis; dpi/: the scoreboard
+  iverilog verilator yosys              # hdl/: simulators, lint, synthesis; dpi/: the scoreboard
   pybind11-dev python3-dev python3-numpy  # python/: the Python module magfx
   python3-pytest python3-matplotlib     # its pytest suite; the README's plotting example
   pkgconf                               # tests/install: the installed magfx.pc is used
+  nextpnr-ice40 fpga-icestorm           # scripts/pnr-table.sh: iCE40 UP5K place and route
 )
 
 missing=()

@@ -1,11 +1,13 @@
 // Word-serial architecture: one CORDIC stage (vectoring/rotation muxed, one barrel shifter, the
 // tables in a ROM decoded from the program counter) and one multiplier with an accumulator, run
 // by the same microcode program as magfx::rtl_model::serial_model (docs/rtl-model.md): one word per
-// clock, busy while it runs, in_ready = !busy, out_valid one clock after the last word's edge.
+// clock, busy while it runs, in_ready = !rst && !busy, out_valid from the last word's edge until
+// out_ready takes the result (the last word waits while the previous result is not taken).
 #include <algorithm>
 #include <array>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "blocks.hpp"
@@ -21,6 +23,15 @@ std::string s(int v) {
   return std::to_string(v);
 }
 
+// The low `to` bits of the signed register `src` (from bits) as a signed wire `name`, when `src`
+// is wider: a value known to fit `to` bits, so each rounding's carry chain and overflow test are
+// only as long as its value needs. Returns the name to read.
+std::string low_bits(body& b, const std::string& name, const std::string& src, int from, int to) {
+  if (to >= from) return src;
+  b.out << "  wire " << sw(to) << " " << name << " = " << src << "[" << to - 1 << ":0];\n";
+  return name;
+}
+
 // One microcode word: the action at its clock, and what it asks of the shared multiplier and
 // CORDIC stage (decoded combinationally from the program counter).
 struct word {
@@ -29,21 +40,24 @@ struct word {
   int shift = -1;      // CORDIC iteration: shift amount and table entry
   std::int64_t table = 0;
   bool vectoring = false;
-  int asel = 0;  // angle select of the sin/cos start (0: first angle, 1: second)
+  int asel = 0;        // angle select of the sin/cos start (0: first angle, 1: second)
+  int wa = 0, wb = 0;  // widths of the operands ma, mb (sign-extended to the multiplier's)
 };
 
 // Quarter-turn pre-rotation wires of a rotation unit, prefixed p: p_x, p_y (dwm), p_z (zwm).
+// k, the nearest quarter turn, is the top two bits of angle + 1/8 turn: angle[w-1:w-2] plus the
+// carry out of the bits below, angle[w-3]. x and y (rotation only) are signed of xw bits.
 void rot_pre(body& b, const std::string& p, const fixed::cordic_rotate_config& c, bool sincos,
-             const std::string& angle, const std::string& x, const std::string& y, int dwm,
+             const std::string& angle, const std::string& x, const std::string& y, int xw, int dwm,
              int zwm) {
   const int w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
   b.out << "  wire " << uw(w) << " " << p << "_a = " << angle << ";\n"
-        << "  wire " << uw(w) << " " << p << "_as = " << p << "_a + "
-        << ulit(w, std::uint64_t{1} << (w - 3)) << ";\n  wire [1:0] " << p << "_k = " << p << "_as["
-        << w - 1 << ":" << w - 2 << "];\n"
+        << "  wire [1:0] " << p << "_k = " << p << "_a[" << w - 1 << ":" << w - 2 << "] + {1'b0, "
+        << p << "_a[" << w - 3 << "]};\n"
         << "  wire " << sw(w) << " " << p << "_phi = {" << p << "_a[" << w - 1 << ":" << w - 2
         << "] - " << p << "_k, " << p << "_a[" << w - 3 << ":0]};\n"
-        << "  wire " << sw(zwm) << " " << p << "_z = " << p << "_phi <<< " << ga << ";\n";
+        << "  wire " << sw(zwm) << " " << p << "_z = " << sext(p + "_phi", w, zwm) << " <<< " << ga
+        << ";\n";
   const std::string k = p + "_k";
   if (sincos) {
     const fixed::i128 scaled = static_cast<fixed::i128>(fixed::inverse_gain(c.iterations))
@@ -56,8 +70,8 @@ void rot_pre(body& b, const std::string& p, const fixed::cordic_rotate_config& c
           << "  wire " << sw(dwm) << " " << p << "_y = (" << k << " == 2'd1) ? " << lit << " : ("
           << k << " == 2'd3) ? -" << lit << " : " << zero << ";\n";
   } else {
-    b.out << "  wire " << sw(dwm) << " " << p << "_xe = " << x << ", " << p << "_ye = " << y
-          << ";\n"
+    b.out << "  wire " << sw(dwm) << " " << p << "_xe = " << sext(x, xw, dwm) << ", " << p
+          << "_ye = " << sext(y, xw, dwm) << ";\n"
           << "  wire " << sw(dwm) << " " << p << "_sx = " << p << "_xe <<< " << g << ", " << p
           << "_sy = " << p << "_ye <<< " << g << ";\n"
           << "  wire " << sw(dwm) << " " << p << "_x = (" << k << " == 2'd0) ? " << p << "_sx : ("
@@ -76,6 +90,8 @@ struct serial_dims {
   int tf = 0, pf = 0, cf = 0, f = 0, lf = 0, dtf = 0;  // fraction bits (f: max(trig, product))
   int dwm = 0, zwm = 0;                                // shared CORDIC x/y and z registers
   int aw = 0, bwd = 0, prw = 0, acw = 0;               // multiplier operands, product, accumulator
+  int cal_sum = 0, lx_sum = 0, ly_sum = 0, dev_sum = 0;  // exact sums the accumulator holds
+  int prr = 0;  // bits of the product register: as many as any product that is read needs
 };
 
 serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
@@ -100,26 +116,70 @@ serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
     d.dwm = std::max(d.dwm, c->datapath_bits());
     d.zwm = std::max(d.zwm, c->angle_bits + c->angle_guard_bits + 1);
   }
+  if (w.accel)
+    for (const auto* c : {&w.pitch_att, &w.roll_att}) {
+      d.dwm = std::max(d.dwm, c->datapath_bits());
+      d.zwm = std::max(d.zwm, c->angle_bits + c->angle_guard_bits + 1);
+    }
   // Multiplier operand widths: the widest operand of each side over the program.
   d.aw = std::max({sp.matrix.width, d.bt, d.cw, d.kw}), d.bwd = std::max({w.centred, d.bt, d.db});
   if (d.eq5) d.bwd = std::max(d.bwd, d.pw);
-  if (!d.eq5) {
+  if (!d.eq5 || w.accel) {  // gain-compensation multiplies: a CORDIC register times 2^30 / K_n
     d.aw = std::max(d.aw, d.dwm);
     d.bwd = std::max(d.bwd, 32);
   }
-  d.prw = d.aw + d.bwd, d.acw = d.prw + std::max(d.f, d.dtf) + 4;
+  d.prw = d.aw + d.bwd;
+  // The accumulator holds exact sums only, each as wide as its operands prove it needs: three
+  // matrix x centred products (exact, rounded or in the narrow accumulator: 3 x sensors of
+  // them), the eq. 5 sums (as the pipelined magfx_tilt), the deviation sum.
+  d.cal_sum = mac_sum_bits(w);
+  d.lx_sum = d.cw + d.bt + 1;
+  d.ly_sum = std::max(d.cw + d.pw + 1 + (d.f - d.pf), d.cw + d.bt + (d.f - d.tf)) + 1;
+  d.dev_sum = std::max(d.kw + 1 + d.dtf, d.kw + d.db) + 3;
+  d.acw = d.cal_sum;
+  if (d.eq5) d.acw = std::max({d.acw, d.lx_sum, d.ly_sum});
+  if (sp.deviation) d.acw = std::max(d.acw, d.dev_sum);
+  // Products read: accumulated ones (they fit acw), the trig products (2 trig widths), the
+  // gain multiplies (a CORDIC register times 2^30 / K_n: dwm + 32 bits), the exact matrix
+  // products a rounding reads whole.
+  int read = d.eq5 ? 2 * d.bt : d.dwm + 32;
+  if (w.accel) read = std::max(read, d.dwm + 32);
+  if (w.mac.acc.round_products || w.mac.acc.acc_width > 0)
+    read = std::max(read, w.mac.a.width + w.mac.b.width);
+  d.prr = std::min(d.prw, std::max(d.acw, read));
   return d;
 }
 
-// The microcode program, built word by word.
+// The microcode program, built word by word. The multiplier's product is registered (Pr): a
+// word that issues operands has their product one word later, so products are issued ahead of
+// the word that accumulates or rounds them, and the multiplier, the accumulator and each
+// rounding sit in different clocks (place and route, docs/hdl.md).
 struct program {
   std::vector<word> words;
-  void add(word x) { words.push_back(std::move(x)); }
+  std::size_t size() const { return words.size(); }
+  std::size_t add(word x) {
+    words.push_back(std::move(x));
+    return words.size() - 1;
+  }
+  std::size_t add(std::string action) { return add(word{std::move(action), "", ""}); }
+  // Word `at` also issues the product a * b (operands of wa and wb bits), Pr in word at + 1.
+  void issue(std::size_t at, std::string a, int wa, std::string b, int wb) {
+    word& x = words.at(at);
+    x.ma = std::move(a);
+    x.mb = std::move(b);
+    x.wa = wa;
+    x.wb = wb;
+  }
+  // Word `at` also executes `statement`.
+  void also(std::size_t at, const std::string& statement) {
+    std::string& a = words.at(at).action;
+    a += a.empty() ? statement : " " + statement;
+  }
   // One word per CORDIC iteration of unit c (table entries of `bits` bits).
   void iterate(const fixed::cordic_rotate_config& c, bool vec, int bits) {
     const auto t = fixed::cordic_angle_table(c.iterations, bits);
     for (int i = 0; i < c.iterations; ++i) {
-      word x{"X <= xn; Y <= yn; Z <= zn;", "", ""};
+      word x{"", "", ""};  // the micro-rotation itself: the decoded `it` (emit_sequencer)
       x.shift = i;
       x.table = t[static_cast<std::size_t>(i)];
       x.vectoring = vec;
@@ -128,106 +188,180 @@ struct program {
   }
 };
 
-// Centre the three axes, then the matrix product row by row.
-void add_calibration(program& p, const fixed::pipeline_spec& sp) {
-  {
-    std::string centre;
-    for (const char* a : {"x", "y", "z"}) {
-      const std::string i = std::string(a) == "x" ? "0" : std::string(a) == "y" ? "1" : "2";
-      centre += "d" + i + " <= (m" + a + "e <<< " + s(sp.offset.frac) + ") - o" + a + "e; ";
+// Centre the three axes (of each sensor), then the matrix product: product t of the 9 x
+// sensors is issued at word 1 + t and accumulated at word 2 + t (rounded to the product format
+// and fitted to the narrow accumulator when the spec says so, sensor-major as fixed/ adds
+// them); row j is rounded at the word after its last product (while the next row accumulates),
+// cal_valid at the last of the rtl-model's 1 + 3 x (3 x sensors + 1) words.
+void add_calibration(program& p, const fixed::pipeline_spec& sp, const widths& w) {
+  std::string centre;
+  for (int n = 0; n < w.sensors; ++n)
+    for (int i = 0; i < 3; ++i) {
+      const std::string a(1, "xyz"[i]), sn = n == 0 ? "" : "2";
+      centre += "d" + s(3 * n + i) + " <= (m" + sn + a + "e <<< " + s(sp.offset.frac) + ") - o" +
+                sn + a + "e;";
     }
-    p.add({centre, "", ""});
+  const int n3 = 3 * w.sensors, words = 3 * (n3 + 1);
+  const std::size_t b0 = p.add(centre);
+  for (int i = 0; i < words; ++i) p.add("");
+  const bool plain = !w.mac.acc.round_products && w.mac.acc.acc_width == 0;
+  for (int t = 0; t < 3 * n3; ++t) {
+    const auto at = b0 + static_cast<std::size_t>(t);
+    const int j = t / n3, k = t % n3;  // row j, operand k: sensor k / 3, column k % 3
+    p.issue(at + 1, numbered("mr", 9 * (k / 3) + 3 * j + k % 3), sp.matrix.width, numbered("d", k),
+            w.centred);
+    if (plain)
+      p.also(at + 2, k == 0 ? "acc <= Pe;" : "acc <= acc + Pe;");
+    else
+      p.also(at + 2, k == 0 ? "acc <= mac0_w;" : "acc <= mac1_w;");
   }
-  for (int j = 0; j < 3; ++j) {
-    for (int k = 0; k < 3; ++k)
-      p.add(
-          {k == 0 ? "acc <= P;" : "acc <= acc + P;", numbered("mr", 3 * j + k), numbered("d", k)});
-    const std::string reg = j == 0 ? "c0" : j == 1 ? "c1c" : "c2c";  // c1, c2: deviation cosines
-    p.add({reg + " <= cal_w;" + (j == 2 ? " cal_valid <= 1'b1;" : ""), "", ""});
-  }
+  const char* regs[] = {"c0", "c1c", "c2c"};  // c1, c2: the deviation cosines
+  for (std::size_t j = 0; j < 3; ++j)
+    p.also(b0 + 2 + static_cast<std::size_t>(n3) * (j + 1), std::string(regs[j]) + " <= cal_w;");
+  p.also(b0 + static_cast<std::size_t>(words), "cal_valid <= 1'b1;");
+}
+
+// One vectoring run on the shared CORDIC unit: the fold word, one word per iteration, the
+// finish word; returns the index of the finish word.
+std::size_t add_vectoring(program& p, const fixed::cordic_atan2_config& c, const std::string& load,
+                          const std::string& finish) {
+  p.add(load);
+  fixed::cordic_rotate_config it;  // only iterations and table width matter for iterate()
+  it.iterations = c.iterations;
+  p.iterate(it, true, c.angle_bits + c.angle_guard_bits);
+  return p.add(finish);
+}
+
+// Accelerometer attitude: pitch (its finish word issues x times 2^30 / K_n, so the magnitude
+// leaves the gain rounding in the next word), then roll, folded from -a_y and that magnitude.
+void add_attitude(program& p, const widths& w, const serial_dims& d) {
+  const std::string z0 = "; Z <= " + slit(d.zwm, 0);
+  const std::size_t f =
+      add_vectoring(p, w.pitch_att, "X <= ap_x; Y <= ap_y" + z0 + "; F <= ap_f;", "in_p <= apa_w;");
+  p.issue(f, "X", d.dwm, "IGA", 32);
+  add_vectoring(p, w.roll_att, "X <= ar_x; Y <= ar_y" + z0 + "; F <= ar_f;",
+                "in_r <= ara_w; att_valid <= 1'b1;");
 }
 
 // One rotation on the shared CORDIC unit: the word loading its start vector (`load`, angle
-// `asel`), then one word per iteration.
-void add_rotation(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
-                  int asel) {
+// `asel`), then one word per iteration; returns the index of the start word.
+std::size_t add_rotation(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
+                         int asel) {
   word st{load, "", ""};
   st.asel = asel;
-  p.add(st);
+  const std::size_t at = p.add(st);
   p.iterate(c, false, c.angle_bits + c.angle_guard_bits);
+  return at;
 }
 
 // cos and sin of both angles of a sin/cos unit: a rotation per angle, its result stored by
-// stores[angle].
-void add_sincos_pair(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
-                     const std::array<std::string, 2>& stores) {
+// stores[angle]; returns the start word of the second rotation.
+std::size_t add_sincos_pair(program& p, const fixed::cordic_rotate_config& c,
+                            const std::string& load, const std::array<std::string, 2>& stores) {
+  std::size_t second = 0;
   for (int u = 0; u < 2; ++u) {
-    add_rotation(p, c, load, u);
-    p.add({stores[static_cast<std::size_t>(u)], "", ""});
+    second = add_rotation(p, c, load, u);
+    p.add(stores[static_cast<std::size_t>(u)]);
   }
+  return second;
 }
 
-// Tilt compensation: eq. 5 with the sin/cos of pitch and roll, or two vector rotations.
-void add_tilt(program& p, const widths& w, const serial_dims& d) {
-  if (d.eq5) {
-    add_sincos_pair(p, w.tilt_sincos, "X <= ts_x; Y <= ts_y; Z <= ts_z;",
-                    {"cp <= tcx_w; sp <= tcy_w;", "cr <= tcx_w; sr <= tcy_w;"});
-    p.add({"srsp <= tp_w;", "sr", "sp"});
-    p.add({"srcp <= tp_w;", "sr", "cp"});
-    p.add({"acc <= P;", "c0", "cp"});
-    p.add({"lx <= lx_w;", "c2c", "sp"});
-    const std::string al = s(d.f - d.pf);
-    p.add({std::string("acc <= P <<< ").append(al).append(";"), "c0", "srsp"});
-    p.add({std::string("acc <= acc - (P <<< ").append(al).append(");"), "c2c", "srcp"});
-    p.add({"ly <= ly_w; lvl_valid <= 1'b1;", "c1c", "cr"});
-  } else {
-    add_rotation(p, w.pitch_rot, "X <= r1_x; Y <= r1_y; Z <= r1_z;", 0);
-    p.add({"r1x <= rf1_w;", "X", "IG1"});
-    p.add({"r1y <= rf1_w;", "Y", "IG1"});
-    add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z;", 0);
-    p.add({"r2x <= rf2_w;", "X", "IG2"});
-    p.add({"lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;", "", ""});
-  }
+// The schedule below overlaps products with CORDIC iterations: it needs a few of them.
+void require_iterations(const fixed::cordic_rotate_config& c, int n, const char* unit) {
+  if (c.iterations < n)
+    throw std::invalid_argument(std::string("magfx hdl (serial): the ") + unit + " CORDIC has " +
+                                std::to_string(c.iterations) + " iterations, at least " +
+                                std::to_string(n) + " needed");
 }
 
-// Heading vectoring, then the deviation correction (eq. 4) when the spec has one.
+// eq. 5: level_x (pitch terms only) during the roll rotation, where the multiplier is idle; then
+// the trig products and level_y in the rtl-model's 2 + 5 words.
+void add_tilt_eq5(program& p, const widths& w, const serial_dims& d) {
+  require_iterations(w.tilt_sincos, 2, "tilt");
+  const std::size_t rs =
+      add_sincos_pair(p, w.tilt_sincos, "X <= ts_x; Y <= ts_y; Z <= ts_z;",
+                      {"cp <= tcx_w; sp <= tcy_w;", "cr <= tcx_w; sr <= tcy_w;"});
+  p.issue(rs, "c0", d.cw, "cp", d.bt);
+  p.also(rs + 1, "acc <= Pe;");
+  p.issue(rs + 1, "c2c", d.cw, "sp", d.bt);
+  p.also(rs + 2, "acc <= acc + Pe;");
+  p.also(rs + 3, "lx <= lx_w;");
+  const std::string al = s(d.f - d.pf);
+  const std::size_t t0 = p.add("");
+  p.issue(t0, "sr", d.bt, "sp", d.bt);
+  p.issue(p.add("srsp <= tp_w;"), "sr", d.bt, "cp", d.bt);
+  p.issue(p.add("srcp <= tp_w;"), "c1c", d.cw, "cr", d.bt);
+  p.issue(p.add("acc <= Pe <<< " + s(d.f - d.tf) + ";"), "c0", d.cw, "srsp", d.pw);
+  p.issue(p.add("acc <= acc + (Pe <<< " + al + ");"), "c2c", d.cw, "srcp", d.pw);
+  p.add("acc <= acc - (Pe <<< " + al + ");");
+  p.add("ly <= ly_w; lvl_valid <= 1'b1;");
+}
+
+// Two gain-compensated vector rotations; the roll rotation starts from the pitch rotation's y
+// as it leaves the gain rounding (rf1_w), the levels are rounded from the finishes.
+void add_tilt_rotations(program& p, const widths& w, const serial_dims& d) {
+  add_rotation(p, w.pitch_rot, "X <= r1_x; Y <= r1_y; Z <= r1_z;", 0);
+  p.issue(p.add(""), "X", d.dwm, "IG1", 32);
+  p.issue(p.add("r1x <= rf1_w;"), "Y", d.dwm, "IG1", 32);
+  add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z;", 0);
+  p.issue(p.add(""), "X", d.dwm, "IG2", 32);
+  p.add("lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;");
+}
+
+// Heading vectoring, then the deviation correction (eq. 4) when the spec has one: the B and C
+// products during the sin/cos of 2 CK, D and E after it, in the rtl-model's 4 words.
 void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const widths& w,
                                const serial_dims& d) {
   const auto& hc = w.heading;
-  p.add({"X <= hx; Y <= hy; Z <= " + slit(d.zwm, 0) + "; F <= fpre;", "", ""});
+  p.add("X <= hx; Y <= hy; Z <= " + slit(d.zwm, 0) + "; F <= fpre;");
   {
     fixed::cordic_rotate_config hcfg;  // only iterations and table width matter for iterate()
     hcfg.iterations = hc.iterations;
     p.iterate(hcfg, true, hc.angle_bits + hc.angle_guard_bits);
   }
-  p.add({std::string("ck <= ck_w; mh_valid <= 1'b1;") +
-             (sp.deviation ? "" : " heading <= ck_w; corr <= " + slit(w.corr, 0) + ";"),
-         "", ""});
+  p.add(std::string("ck <= ck_w; mh_valid <= 1'b1;") +
+        (sp.deviation ? "" : " heading <= ck_w; corr <= " + slit(w.corr, 0) + ";"));
   if (!sp.deviation) return;
-  add_sincos_pair(p, w.dev_sincos, "X <= dv_x; Y <= dv_y; Z <= dv_z;",
-                  {"c1 <= dcx_w; s1 <= dcy_w;", "c2 <= dcx_w; s2 <= dcy_w;"});
-  p.add({"acc <= q0 + P;", "dev_b", "s1"});
-  p.add({"acc <= acc + P;", "dev_c", "c1"});
-  p.add({"acc <= acc + P;", "dev_d", "s2"});
-  p.add(
-      {std::string("corr <= corr_w; heading <= ck + corr_w[").append(s(w.head - 1)).append(":0];"),
-       "dev_e", "c2"});
+  require_iterations(w.dev_sincos, 1, "deviation");
+  const std::size_t ds =
+      add_sincos_pair(p, w.dev_sincos, "X <= dv_x; Y <= dv_y; Z <= dv_z;",
+                      {"c1 <= dcx_w; s1 <= dcy_w;", "c2 <= dcx_w; s2 <= dcy_w;"});
+  const int qw = d.kw + 1 + d.dtf;
+  p.issue(ds, "dev_b", d.kw, "s1", d.db);
+  p.also(ds + 1, "acc <= " + sext("q0", qw, d.acw) + " + Pe;");
+  p.issue(ds + 1, "dev_c", d.kw, "c1", d.db);
+  p.also(ds + 2, "acc <= acc + Pe;");
+  p.issue(p.add(""), "dev_d", d.kw, "s2", d.db);
+  p.issue(p.add("acc <= acc + Pe;"), "dev_e", d.kw, "c2", d.db);
+  p.add("acc <= acc + Pe;");
+  p.add("corr <= corr_w; heading <= ck + corr_w[" + s(w.head - 1) + ":0];");
 }
 
 std::vector<word> serial_program(const fixed::pipeline_spec& sp, const widths& w,
                                  const serial_dims& d) {
   program p;
-  add_calibration(p, sp);
-  add_tilt(p, w, d);
+  add_calibration(p, sp, w);
+  if (w.accel) add_attitude(p, w, d);
+  if (d.eq5)
+    add_tilt_eq5(p, w, d);
+  else
+    add_tilt_rotations(p, w, d);
   add_heading_and_deviation(p, sp, w, d);
   return std::move(p.words);
 }
 
 // The registers: input latch, stage results, accumulator, CORDIC state.
 void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
-  b.out << "  reg busy;\n  reg " << uw(pcw) << " pc;\n  assign in_ready = !busy;\n"
-        << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
-        << "  reg " << sw(w.centred) << " d0, d1, d2;\n  reg " << sw(d.cw) << " c0, c1c, c2c;\n"
+  b.out << "  reg busy;\n  reg " << uw(pcw) << " pc;\n  assign in_ready = !rst && !busy;\n"
+        << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att)
+        << " in_p, in_r;\n";
+  if (w.sensors == 2)
+    b.out << "  reg " << sw(w.mag) << " in_m2x, in_m2y, in_m2z;\n  reg " << sw(w.centred)
+          << " d3, d4, d5;\n";
+  if (w.accel)
+    b.out << "  reg " << sw(w.pitch_att.input_bits - 1) << " in_ax, in_ay, in_az;\n"
+          << "  assign att_pitch = in_p;\n  assign att_roll = in_r;\n";
+  b.out << "  reg " << sw(w.centred) << " d0, d1, d2;\n  reg " << sw(d.cw) << " c0, c1c, c2c;\n"
         << "  assign cal_x = c0;\n  assign cal_y = c1c;\n  assign cal_z = c2c;\n"
         << "  reg " << sw(d.lw) << " lx, ly;\n  reg " << uw(w.head) << " ck;\n  reg " << sw(w.corr)
         << " corr;\n  assign lvl_x = lx;\n  assign lvl_y = ly;\n"
@@ -238,101 +372,257 @@ void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
   if (d.eq5)
     b.out << "  reg " << sw(d.bt) << " cp, sp, cr, sr;\n  reg " << sw(d.pw) << " srsp, srcp;\n";
   else
-    b.out << "  reg " << sw(d.cw + 2) << " r1x, r1y;\n  reg " << sw(d.cw + 3) << " r2x;\n";
+    b.out << "  reg " << sw(d.cw + 2) << " r1x;\n";
   b.out << "  reg " << sw(d.db) << " c1, s1, c2, s2;\n";
 }
 
-// Decode of the program counter: multiplier operands, CORDIC shift, table entry, mode, angle.
+// The distinct operands of one multiplier side over the program, in first use order; select
+// code 0 is the zero operand of idle words, operand i has code i + 1.
+std::vector<std::pair<std::string, int>> operands(const std::vector<word>& prog, bool side_a) {
+  std::vector<std::pair<std::string, int>> v;
+  for (const word& x : prog) {
+    const std::pair<std::string, int> o{side_a ? x.ma : x.mb, side_a ? x.wa : x.wb};
+    if (!o.first.empty() && std::find(v.begin(), v.end(), o) == v.end()) v.push_back(o);
+  }
+  return v;
+}
+int select_code(const std::vector<std::pair<std::string, int>>& ops, const std::string& name) {
+  for (std::size_t i = 0; i < ops.size(); ++i)
+    if (ops[i].first == name) return static_cast<int>(i) + 1;
+  return 0;
+}
+int bits_for(std::size_t n) {  // bits of a code 0..n
+  int b = 1;
+  while ((std::size_t{1} << b) <= n) ++b;
+  return b;
+}
+
+// One multiplier operand: a mux of the operands, sign-extended to `width`, by the select `sel`.
+void emit_operand_mux(body& b, const std::string& m, const std::string& sel, int width,
+                      const std::vector<std::pair<std::string, int>>& ops) {
+  const int sb = bits_for(ops.size());
+  b.out << "  reg " << sw(width) << " " << m << ";\n  always @* begin\n    " << m << " = "
+        << slit(width, 0) << ";\n    case (" << sel << ")\n";
+  for (std::size_t i = 0; i < ops.size(); ++i)
+    b.out << "      " << ulit(sb, i + 1) << ": " << m << " = "
+          << sext(ops[i].first, ops[i].second, width) << ";\n";
+  b.out << "      default: ;\n    endcase\n  end\n";
+}
+
+// Decode of the program counter, registered: at each edge the controls of the word that runs in
+// the next clock (pc_next) are loaded, so no path runs from pc through a decoder into the
+// multiplier or the CORDIC shifter. Multiplier operand selects, CORDIC shift, table entry,
+// mode, angle select.
 void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vector<word>& prog,
                  int pcw) {
   const int np = static_cast<int>(prog.size());
-  b.out << "  reg " << sw(d.aw) << " mA;\n  reg " << sw(d.bwd) << " mB;\n  reg [5:0] sh;\n  reg "
-        << sw(d.zwm) << " T;\n  reg vec, asel;\n"
-        << "  localparam signed [31:0] IG1 = 32'sd"
-        << fixed::inverse_gain(d.eq5 ? w.tilt_sincos.iterations : w.pitch_rot.iterations)
-        << ", IG2 = 32'sd"
-        << fixed::inverse_gain(d.eq5 ? w.tilt_sincos.iterations : w.roll_rot.iterations) << ";\n"
-        << "  always @* begin\n    mA = " << slit(d.aw, 0) << "; mB = " << slit(d.bwd, 0)
-        << "; sh = 6'd0; T = " << slit(d.zwm, 0) << "; vec = 1'b0; asel = 1'b0;\n    case (pc)\n";
+  const auto opa = operands(prog, true), opb = operands(prog, false);
+  const int sa = bits_for(opa.size()), sbw = bits_for(opb.size());
+  if (!d.eq5)
+    b.out << "  localparam signed [31:0] IG1 = 32'sd" << fixed::inverse_gain(w.pitch_rot.iterations)
+          << ", IG2 = 32'sd" << fixed::inverse_gain(w.roll_rot.iterations) << ";\n";
+  if (w.accel)
+    b.out << "  localparam signed [31:0] IGA = 32'sd" << fixed::inverse_gain(w.pitch_att.iterations)
+          << ";\n";
+  const std::string last = ulit(pcw, static_cast<std::uint64_t>(np - 1));
+  // stall: the last word waits for out_ready (emit_sequencer); pc, and so its decode, holds.
+  b.out << "  wire stall = busy && pc == " << last << " && out_valid && !out_ready;\n  wire "
+        << uw(pcw) << " pc_next = (rst || !busy) ? " << ulit(pcw, 0)
+        << " : stall ? pc : (pc == " << last << ") ? " << ulit(pcw, 0) << " : pc + " << ulit(pcw, 1)
+        << ";\n  reg " << uw(sa) << " sel_a;\n  reg " << uw(sbw)
+        << " sel_b;\n  reg [5:0] sh;\n  reg " << sw(d.zwm) << " T;\n  reg vec, asel, it;\n"
+        << "  always @(posedge clk) begin\n    sel_a <= " << ulit(sa, 0)
+        << "; sel_b <= " << ulit(sbw, 0) << "; sh <= 6'd0; T <= " << slit(d.zwm, 0)
+        << "; vec <= 1'b0; asel <= 1'b0; it <= 1'b0;\n    case (pc_next)\n";
   for (int a = 0; a < np; ++a) {
     const word& x = prog[static_cast<std::size_t>(a)];
     if (x.ma.empty() && x.shift < 0 && x.asel == 0) continue;
     b.out << "      " << ulit(pcw, static_cast<std::uint64_t>(a)) << ": begin";
-    if (!x.ma.empty()) b.out << " mA = " << x.ma << "; mB = " << x.mb << ";";
+    if (!x.ma.empty())
+      b.out << " sel_a <= " << ulit(sa, static_cast<std::uint64_t>(select_code(opa, x.ma)))
+            << "; sel_b <= " << ulit(sbw, static_cast<std::uint64_t>(select_code(opb, x.mb)))
+            << ";";
     if (x.shift >= 0)
-      b.out << " sh = 6'd" << x.shift << "; T = " << slit(d.zwm, x.table) << ";"
-            << (x.vectoring ? " vec = 1'b1;" : "");
-    if (x.asel) b.out << " asel = 1'b1;";
+      b.out << " sh <= 6'd" << x.shift << "; T <= " << slit(d.zwm, x.table) << "; it <= 1'b1;"
+            << (x.vectoring ? " vec <= 1'b1;" : "");
+    if (x.asel) b.out << " asel <= 1'b1;";
     b.out << " end\n";
   }
   b.out << "      default: ;\n    endcase\n  end\n";
+  emit_operand_mux(b, "mA", "sel_a", d.aw, opa);
+  emit_operand_mux(b, "mB", "sel_b", d.bwd, opb);
+}
+
+// The multiply-accumulate step of fixed/ when products are rounded or the accumulator is
+// narrow: the registered product rounded to its format (mp_w), then each addition, the first
+// from zero, fitted to the accumulator by its overflow mode (mac0_w, mac1_w).
+void emit_mac(body& b, const widths& w, const serial_dims& d) {
+  const auto& acc = w.mac.acc;
+  if (!acc.round_products && acc.acc_width == 0) return;
+  const int xw = w.mac.a.width + w.mac.b.width;  // the exact product, whole in Pr
+  std::string prod = low_bits(b, "Pr_mac", "Pr", d.prr, xw);
+  int pw = xw;
+  if (acc.round_products) {
+    b.requant("mp_w", prod, xw, mac_product_shift(w), acc.product);
+    prod = "mp_w";
+    pw = acc.product.width;
+  }
+  if (acc.acc_width == 0) {  // rounded products, exact sum
+    b.out << "  wire " << sw(d.acw) << " mac0_w = " << sext(prod, pw, d.acw) << ", mac1_w = acc + "
+          << sext(prod, pw, d.acw) << ";\n";
+    return;
+  }
+  const int aw = acc.acc_width, tw = std::max(aw, pw) + 1;
+  b.requant("mac0_n", prod, pw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
+  const std::string acc_n = low_bits(b, "acc_n", "acc", d.acw, aw);  // declared before use
+  b.out << "  wire " << sw(tw) << " mac_t = " << sext(acc_n, aw, tw) << " + " << sext(prod, pw, tw)
+        << ";\n";
+  b.requant("mac1_n", "mac_t", tw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
+  b.out << "  wire " << sw(d.acw) << " mac0_w = " << sext("mac0_n", aw, d.acw)
+        << ", mac1_w = " << sext("mac1_n", aw, d.acw) << ";\n";
 }
 
 // The one multiplier, the one CORDIC stage, and the centre and calibration rounding.
 void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
                        const serial_dims& d) {
-  b.out << "  wire " << sw(d.prw) << " P = mA * mB;\n"
+  // P: the low prr bits of the product (all any product that is read has); Pr: P registered;
+  // Pe: Pr at the accumulator's width (every accumulated product fits the accumulator).
+  b.out << "  wire " << sw(d.prr) << " P = mA * mB;\n  reg " << sw(d.prr)
+        << " Pr;\n  always @(posedge clk) if (!stall) Pr <= P;\n  wire " << sw(d.acw) << " Pe = "
+        << (d.acw < d.prr ? "$signed(Pr[" + s(d.acw - 1) + ":0])" : sext("Pr", d.prr, d.acw))
+        << ";\n"
         << "  wire " << sw(d.dwm) << " xs = X >>> sh, ys = Y >>> sh;\n"
         << "  wire ccw = vec ? Y[" << d.dwm - 1 << "] : !Z[" << d.zwm - 1 << "];\n"
         << "  wire " << sw(d.dwm) << " xn = ccw ? X - ys : X + ys, yn = ccw ? Y + xs : Y - xs;\n"
         << "  wire " << sw(d.zwm) << " zn = ccw ? Z - T : Z + T;\n";
-  b.out << "  wire " << sw(w.centred) << " mxe = in_mx, mye = in_my, mze = in_mz, oxe = off_x,"
-        << " oye = off_y, oze = off_z;\n";
-  b.requant("cal_w", "acc", d.acw, sp.matrix.frac + sp.offset.frac - d.cf, sp.calibrated);
+  const int cw = w.centred, mw = w.mag, ow = sp.offset.width;
+  for (int n = 0; n < w.sensors; ++n) {
+    const std::string m = n == 0 ? "m" : "m2", o = n == 0 ? "o" : "o2";
+    const std::string in = n == 0 ? "in_m" : "in_m2", off = n == 0 ? "off_" : "off2_";
+    b.out << "  wire " << sw(cw) << " " << m << "xe = " << sext(in + "x", mw, cw) << ", " << m
+          << "ye = " << sext(in + "y", mw, cw) << ", " << m << "ze = " << sext(in + "z", mw, cw)
+          << ";\n  wire " << sw(cw) << " " << o << "xe = " << sext(off + "x", ow, cw) << ", " << o
+          << "ye = " << sext(off + "y", ow, cw) << ", " << o << "ze = " << sext(off + "z", ow, cw)
+          << ";\n";
+  }
+  emit_mac(b, w, d);
+  const int cs = std::min(d.cal_sum, d.acw);
+  b.requant("cal_w", low_bits(b, "acc_cal", "acc", d.acw, cs), cs, mac_output_shift(w),
+            sp.calibrated);
 }
 
 // Tilt wires: the sin/cos start and eq. 5 sums, or the two rotations' starts and finishes.
 void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const serial_dims& d) {
   if (d.eq5) {
     const auto& ts = w.tilt_sincos;
-    rot_pre(b, "ts", ts, true, "asel ? in_r : in_p", "", "", d.dwm, d.zwm);
+    rot_pre(b, "ts", ts, true, "asel ? in_r : in_p", "", "", 0, d.dwm, d.zwm);
     b.requant("tcx_w", "X", d.dwm, ts.xy_guard_bits, d.bt, ts.final_rounding,
               fixed::overflow::wrap);
     b.requant("tcy_w", "Y", d.dwm, ts.xy_guard_bits, d.bt, ts.final_rounding,
               fixed::overflow::wrap);
-    b.requant("tp_w", "P", d.prw, 2 * d.tf - d.pf, sp.trig_product);
-    b.out << "  wire " << sw(d.acw) << " acc_p = acc + P, acc_py = acc + (P <<< " << d.f - d.tf
-          << ");\n";
-    b.requant("lx_w", "acc_p", d.acw, d.cf + d.tf - d.lf, sp.level);
-    b.requant("ly_w", "acc_py", d.acw, d.cf + d.f - d.lf, sp.level);
+    const int tw = std::min(2 * d.bt, d.prr), xs = std::min(d.lx_sum, d.acw);
+    b.requant("tp_w", low_bits(b, "Pr_tp", "Pr", d.prr, tw), tw, 2 * d.tf - d.pf, sp.trig_product);
+    b.requant("lx_w", low_bits(b, "acc_lx", "acc", d.acw, xs), xs, d.cf + d.tf - d.lf, sp.level);
+    b.requant("ly_w", "acc", d.acw, d.cf + d.f - d.lf, sp.level);
     return;
   }
   const auto& r1 = w.pitch_rot;
   const auto& r2 = w.roll_rot;
   const int cw = d.cw;
-  b.out << "  wire " << uw(w.att) << " negp = -in_p;\n  wire " << sw(cw + 1) << " r1y_n = r1y["
-        << cw << ":0];\n";
-  rot_pre(b, "r1", r1, false, "negp", "c0", "c2c", d.dwm, d.zwm);
-  rot_pre(b, "r2", r2, false, "in_r", "c1c", "r1y_n", d.dwm, d.zwm);
-  b.requant("rf1_w", "P", d.prw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2,
-            r1.final_rounding, fixed::overflow::wrap);
-  b.requant("rf2_w", "P", d.prw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3,
-            r2.final_rounding, fixed::overflow::wrap);
+  b.out << "  wire " << uw(w.att) << " negp = -in_p;\n  wire " << sw(cw + 1)
+        << " c1e = " << sext("c1c", cw, cw + 1) << ";\n";
+  rot_pre(b, "r1", r1, false, "negp", "c0", "c2c", cw, d.dwm, d.zwm);
+  // The gain roundings of the registered product: the pitch rotation's x and y (y, as it
+  // leaves the rounding, starts the roll rotation: cw + 1 bits, as fixed/ passes it on), and
+  // the roll rotation's x, rounded on to level_y at once.
+  const int gw = std::min(d.dwm + 32, d.prr);  // a CORDIC register times 2^30 / K_n
+  const std::string pg = low_bits(b, "Pr_g", "Pr", d.prr, gw);
+  b.requant("rf1_w", pg, gw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2, r1.final_rounding,
+            fixed::overflow::wrap);
+  b.out << "  wire " << sw(cw + 1) << " r1y = rf1_w[" << cw << ":0];\n";
+  rot_pre(b, "r2", r2, false, "in_r", "c1e", "r1y", cw + 1, d.dwm, d.zwm);
+  b.requant("rf2_w", pg, gw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3, r2.final_rounding,
+            fixed::overflow::wrap);
   b.requant("lxr_w", "r1x", cw + 2, d.cf - d.lf, sp.level);
-  b.requant("lyr_w", "r2x", cw + 3, d.cf - d.lf, sp.level);
+  b.requant("lyr_w", "rf2_w", cw + 3, d.cf - d.lf, sp.level);
 }
 
 // Heading vectoring: octant fold of (lx, ly), finish and unfold, CK = -atan2.
 void emit_heading(body& b, const widths& w, const serial_dims& d) {
   const auto& hc = w.heading;
   const int nb = hc.input_bits, g = hc.xy_guard_bits, hw = w.head;
-  b.out << "  wire " << sw(nb + 1) << " hxe = lx, hye = ly;\n"
+  b.out << "  wire " << sw(nb + 1) << " hxe = " << sext("lx", nb, nb + 1)
+        << ", hye = " << sext("ly", nb, nb + 1) << ";\n"
         << "  wire " << uw(nb + 1) << " hax = hxe[" << nb << "] ? -hxe : hxe, hay = hye[" << nb
         << "] ? -hye : hye;\n  wire hswp = hay > hax;\n"
         << "  wire " << uw(nb + 1) << " hhi = hswp ? hay : hax, hlo = hswp ? hax : hay;\n"
-        << "  wire " << sw(d.dwm) << " hx = $signed({1'b0, hhi}) <<< " << g
-        << ", hy = $signed({1'b0, hlo}) <<< " << g << ";\n"
+        << "  wire " << sw(d.dwm) << " hx = " << zext("hhi", nb + 1, d.dwm) << " <<< " << g
+        << ", hy = " << zext("hlo", nb + 1, d.dwm) << " <<< " << g << ";\n"
         << "  wire [4:0] fpre = {(hlo == hhi) && (hlo != " << ulit(nb + 1, 0)
         << "), hlo == " << ulit(nb + 1, 0) << ", ly[" << nb - 1 << "], lx[" << nb - 1
         << "], hswp};\n";
-  b.requant("hr_w", "Z", d.zwm, hc.angle_guard_bits, hw + 2, hc.final_rounding,
-            fixed::overflow::wrap);
+  // The first-octant angle modulo one turn: its low hw bits (wrap keeps exactly those).
+  b.requant("hr_w", "Z", d.zwm, hc.angle_guard_bits, hw, hc.final_rounding, fixed::overflow::wrap);
   b.out << "  wire " << uw(hw) << " hr1 = F[3] ? " << ulit(hw, 0) << " : F[4] ? "
-        << ulit(hw, std::uint64_t{1} << (hw - 3)) << " : hr_w[" << hw - 1 << ":0];\n"
+        << ulit(hw, std::uint64_t{1} << (hw - 3)) << " : hr_w;\n"
         << "  wire " << uw(hw) << " ha1 = F[0] ? " << ulit(hw, std::uint64_t{1} << (hw - 2))
         << " - hr1 : hr1;\n  wire " << uw(hw) << " ha2 = F[1] ? "
         << ulit(hw, std::uint64_t{1} << (hw - 1)) << " - ha1 : ha1;\n"
         << "  wire " << uw(hw) << " ck_w = F[2] ? ha2 : -ha2;\n";
+}
+
+// The octant fold of a vectoring unit's inputs y, x (signed nb + 1 bits, declared here as
+// <p>_ye, <p>_xe from the expressions): <p>_x, <p>_y (dwm bits) and the flags <p>_f.
+void vec_fold(body& b, const std::string& p, const std::string& y, const std::string& x,
+              const fixed::cordic_atan2_config& c, int dwm) {
+  const int nb = c.input_bits, g = c.xy_guard_bits;
+  const std::string ye = p + "_ye", xe = p + "_xe", ax = p + "_ax", ay = p + "_ay";
+  const std::string hi = p + "_hi", lo = p + "_lo", swp = p + "_swp";
+  b.out << "  wire " << sw(nb + 1) << " " << ye << " = " << y << ", " << xe << " = " << x
+        << ";\n  wire " << uw(nb + 1) << " " << ax << " = " << xe << "[" << nb << "] ? -" << xe
+        << " : " << xe << ", " << ay << " = " << ye << "[" << nb << "] ? -" << ye << " : " << ye
+        << ";\n  wire " << swp << " = " << ay << " > " << ax << ";\n  wire " << uw(nb + 1) << " "
+        << hi << " = " << swp << " ? " << ay << " : " << ax << ", " << lo << " = " << swp << " ? "
+        << ax << " : " << ay << ";\n  wire " << sw(dwm) << " " << p
+        << "_x = " << zext(hi, nb + 1, dwm) << " <<< " << g << ", " << p
+        << "_y = " << zext(lo, nb + 1, dwm) << " <<< " << g << ";\n  wire [4:0] " << p << "_f = {("
+        << lo << " == " << hi << ") && (" << lo << " != " << ulit(nb + 1, 0) << "), " << lo
+        << " == " << ulit(nb + 1, 0) << ", " << ye << "[" << nb << "], " << xe << "[" << nb << "], "
+        << swp << "};\n";
+}
+
+// The finish of a vectoring unit from Z and F: the angle rounded once, the exact axis and
+// diagonal values, the octant unfolded; declares <p>a_w (angle_bits).
+void vec_finish(body& b, const std::string& p, const fixed::cordic_atan2_config& c,
+                const serial_dims& d) {
+  const int w = c.angle_bits;
+  const std::string r = p + "r_w", r1 = p + "r1", a1 = p + "a1", a2 = p + "a2";
+  b.requant(r, "Z", d.zwm, c.angle_guard_bits, w, c.final_rounding, fixed::overflow::wrap);
+  b.out << "  wire " << uw(w) << " " << r1 << " = F[3] ? " << ulit(w, 0) << " : F[4] ? "
+        << ulit(w, std::uint64_t{1} << (w - 3)) << " : " << r << ";\n  wire " << uw(w) << " " << a1
+        << " = F[0] ? " << ulit(w, std::uint64_t{1} << (w - 2)) << " - " << r1 << " : " << r1
+        << ";\n  wire " << uw(w) << " " << a2 << " = F[1] ? "
+        << ulit(w, std::uint64_t{1} << (w - 1)) << " - " << a1 << " : " << a1 << ";\n  wire "
+        << uw(w) << " " << p << "a_w = F[2] ? -" << a2 << " : " << a2 << ";\n";
+}
+
+// Accelerometer attitude wires: the pitch unit's fold of (a_x, -a_z) and finish; its
+// gain-compensated magnitude from the registered product (x times 2^30 / K_n, issued by the
+// finish word) in the roll unit's fold word, with -a_y; the roll unit's finish.
+void emit_attitude(body& b, const widths& w, const serial_dims& d) {
+  const auto& pc = w.pitch_att;
+  const auto& rc = w.roll_att;
+  const int ab = pc.input_bits - 1;
+  const int gw = std::min(d.dwm + 32, d.prr);  // x times 2^30 / K_n
+  b.requant("apm_w", low_bits(b, "Pr_ga", "Pr", d.prr, gw), gw,
+            pc.xy_guard_bits + fixed::inverse_gain_bits, ab + 2, pc.final_rounding,
+            fixed::overflow::wrap);
+  b.out << "  wire " << sw(ab + 2) << " ap_z = " << sext("in_az", ab, ab + 2) << ";\n  wire "
+        << sw(ab + 3) << " ar_y0 = " << sext("in_ay", ab, ab + 3) << ";\n";
+  vec_fold(b, "ap", sext("in_ax", ab, ab + 2), "-ap_z", pc, d.dwm);
+  vec_fold(b, "ar", "-ar_y0", sext("apm_w", ab + 2, ab + 3), rc, d.dwm);
+  vec_finish(b, "ap", pc, d);
+  vec_finish(b, "ar", rc, d);
 }
 
 // Deviation wires: the sin/cos start of CK and 2 CK, and the correction sum's rounding.
@@ -341,27 +631,34 @@ void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
   const auto& dv = w.dev_sincos;
   const int qw = d.kw + 1 + d.dtf;
   b.out << "  wire " << uw(w.head) << " ck2 = {ck[" << w.head - 2 << ":0], 1'b0};\n";
-  rot_pre(b, "dv", dv, true, "asel ? ck2 : ck", "", "", d.dwm, d.zwm);
+  rot_pre(b, "dv", dv, true, "asel ? ck2 : ck", "", "", 0, d.dwm, d.zwm);
   b.requant("dcx_w", "X", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap);
   b.requant("dcy_w", "Y", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap);
-  b.out << "  wire " << sw(d.kw + 1) << " ae = dev_a, de = decl;\n"
-        << "  wire " << sw(qw) << " q0 = (ae + de) <<< " << d.dtf << ";\n"
-        << "  wire " << sw(d.acw) << " acc_e = acc + P;\n";
-  b.requant("corr_w", "acc_e", d.acw, sp.deviation_coef.frac + d.dtf, w.corr, sp.deviation_rounding,
-            fixed::overflow::wrap);
+  b.out << "  wire " << sw(d.kw + 1) << " ae = " << sext("dev_a", d.kw, d.kw + 1)
+        << ", de = " << sext("decl", d.kw, d.kw + 1) << ", ade = ae + de;\n"
+        << "  wire " << sw(qw)
+        << " q0 = " << (d.dtf > 0 ? "{ade, " + ulit(d.dtf, 0) + "}" : std::string("ade")) << ";\n";
+  const int ds = std::min(d.dev_sum, d.acw);
+  b.requant("corr_w", low_bits(b, "acc_dev", "acc", d.acw, ds), ds, sp.deviation_coef.frac + d.dtf,
+            w.corr, sp.deviation_rounding, fixed::overflow::wrap);
 }
 
 // Sequencer: one word per clock while busy.
-void emit_sequencer(body& b, const std::vector<word>& prog, int pcw) {
+void emit_sequencer(body& b, const widths& w, const std::vector<word>& prog, int pcw) {
   const int np = static_cast<int>(prog.size());
+  const char* att = w.accel ? " att_valid <= 1'b0;" : "";
   b.out << "  always @(posedge clk) begin\n"
         << "    if (rst) begin\n      busy <= 1'b0; pc <= " << ulit(pcw, 0)
-        << "; out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;\n"
-        << "    end else begin\n      out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0;"
-        << " mh_valid <= 1'b0;\n"
+        << "; out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;" << att
+        << "\n    end else begin\n      if (out_ready) out_valid <= 1'b0;\n"
+        << "      cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;" << att << "\n"
         << "      if (!busy) begin\n        if (in_valid) begin\n          busy <= 1'b1; pc <= "
-        << ulit(pcw, 0) << ";\n          in_mx <= mag_x; in_my <= mag_y; in_mz <= mag_z;"
-        << " in_p <= pitch; in_r <= roll;\n        end\n      end else begin\n        case (pc)\n";
+        << ulit(pcw, 0) << ";\n          " << input_latch(w)
+        << "\n        end\n"
+        // Back-pressure: the last word (which loads the output) waits while the previous result
+        // is still held (out_valid && !out_ready); every other register holds meanwhile.
+        << "      end else if (!(pc == " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
+        << " && out_valid && !out_ready)) begin\n        case (pc)\n";
   // Consecutive words with the same action share one case item.
   for (int a = 0; a < np;) {
     int e = a;
@@ -373,7 +670,10 @@ void emit_sequencer(body& b, const std::vector<word>& prog, int pcw) {
     b.out << ": begin " << act << " end\n";
     a = e + 1;
   }
+  // The micro-rotation last, so that xn, yn, zn pass one mux into X, Y, Z (`it` is decoded one
+  // clock ahead; no word that iterates loads X, Y or Z otherwise).
   b.out << "          default: ;\n        endcase\n"
+        << "        if (it) begin X <= xn; Y <= yn; Z <= zn; end\n"
         << "        if (pc == " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
         << ") begin busy <= 1'b0; pc <= " << ulit(pcw, 0) << "; out_valid <= 1'b1; end\n"
         << "        else pc <= pc + " << ulit(pcw, 1)
@@ -392,9 +692,10 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
 
   body b;
   b.out << "// Top level, word-serial: microcode of " << np
-        << " words, one per clock; in_ready = !busy;\n"
+        << " words, one per clock; in_ready = !rst && !busy;\n"
         << "// a sample accepted at edge t gives out_valid after edge t + " << np
-        << " (one clock), the next\n"
+        << " (held until out_ready; the last\n// word waits while a result is not taken), the "
+           "next\n"
         << "// sample is accepted at edge t + " << np + 1 << " at the earliest. One multiplier ("
         << d.aw << " x " << d.bwd << " bits), one CORDIC stage (x/y " << d.dwm << " bits, z "
         << d.zwm << " bits).\n"
@@ -402,10 +703,11 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
   emit_registers(b, w, d, pcw);
   emit_decode(b, w, d, prog, pcw);
   emit_shared_units(b, sp, w, d);
+  if (w.accel) emit_attitude(b, w, d);
   emit_tilt(b, sp, w, d);
   emit_heading(b, w, d);
   if (sp.deviation) emit_deviation(b, sp, w, d);
-  emit_sequencer(b, prog, pcw);
+  emit_sequencer(b, w, prog, pcw);
   return b.out.str();
 }
 
