@@ -49,3 +49,23 @@ endforeach()
 
 # unit_generator.cpp (picked up by the tests/ glob) also needs the generator library.
 target_link_libraries(hdl_unit_generator PRIVATE magfx::hdl)
+
+# Mutation testing (scripts/mutate-hdl.sh, docs/hdl.md): a cheap subset under the label
+# `mutation` (Icarus, default-16, one mutant of each kind per architecture), the whole catalogue
+# (default-16 and low-power-12, both architectures, both simulators) under `long`.
+find_package(Python3 COMPONENTS Interpreter)
+if(MAGFX_IVERILOG AND MAGFX_VVP AND Python3_Interpreter_FOUND)
+  add_test(NAME hdl_mutation_quick
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutate_hdl.py --quick
+                   --build ${PROJECT_BINARY_DIR} --specs default-16 --sims iverilog
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/work/mutation-quick)
+  set_tests_properties(hdl_mutation_quick PROPERTIES LABELS "hdl;mutation" TIMEOUT 900)
+  if(MAGFX_VERILATOR)
+    add_test(NAME hdl_mutation_full
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutate_hdl.py
+                     --build ${PROJECT_BINARY_DIR}
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/work/mutation-full
+                     --table ${CMAKE_CURRENT_BINARY_DIR}/work/mutation-table.md)
+    set_tests_properties(hdl_mutation_full PROPERTIES LABELS "hdl;long" TIMEOUT 36000)
+  endif()
+endif()

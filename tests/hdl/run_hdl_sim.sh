@@ -7,7 +7,8 @@
 # must both FAIL (and one of a block set). Then the seeded stress run (idle gaps with junk data,
 # out_ready stalls, mid-run resets; seed MAGFX_SEED, default 1, printed) on the self-check set,
 # whose per-edge trace must agree with the rtl-model (TRACE_TOOL, hdl_handshake_trace), and two
-# protocol bugs that must FAIL it: in_ready high during reset, and one extra output.
+# protocol bugs that the testbench must FAIL (back to back or stressed; the old testbench passed
+# both): in_ready high during reset, and one extra output.
 #   run_hdl_sim.sh SIM GENERATOR SELFCHECK SPEC ARCH WORKDIR GOLDEN_ROOT COUNT TRACE_TOOL
 set -euo pipefail
 sim=$1 gen=$2 selfcheck=$3 spec=$4 arch=$5 work=$6 golden=$7 count=$8 trace_tool=$9
@@ -97,7 +98,10 @@ if [[ -d "$golden/$spec" ]]; then
   done
 fi
 "$selfcheck" "$spec" "$count" 1 "$work/selfcheck/random" >/dev/null
-sets+=("$work/selfcheck/random")
+# Directed records (ties at every rounding site, the 45-degree grid, the atan2 axes and diagonals).
+"$selfcheck" "$spec" 0 1 "$work/selfcheck/directed" directed >/dev/null 2>&1
+"$selfcheck" "$spec" 0 1 "$work/selfcheck/directed-octant" directed-octant >/dev/null 2>&1
+sets+=("$work/selfcheck/directed" "$work/selfcheck/directed-octant" "$work/selfcheck/random")
 if [[ ${#block_sets[@]} -gt 0 ]]; then
   build tb_magfx_blocks blocks "$work/design/magfx_prims.v" "$work/design/magfx_heading.v" \
     "$work/design/tb_magfx_blocks.sv"
@@ -146,10 +150,13 @@ mutant() {  # name, perl substitution: a design copy with it applied must FAIL t
   fi
   build tb_magfx_heading "bug-$name" "$d/magfx_prims.v" "$d/magfx_heading.v" "$d/tb_magfx_heading.sv"
   echo tb_magfx_heading >"$work/bug-$name.top"
-  if check "$self" "bug-$name" "${stress[@]}" >/dev/null; then
-    echo "  protocol bug $name: PASSED the stress run, expected FAIL"; fail=1
+  local b2b=PASS st=PASS
+  check "$self" "bug-$name" >/dev/null || b2b=FAIL
+  check "$self" "bug-$name" "${stress[@]}" >/dev/null || st=FAIL
+  if [[ $b2b == PASS && $st == PASS ]]; then
+    echo "  protocol bug $name: PASSED, expected FAIL"; fail=1
   else
-    echo "  protocol bug $name: FAIL as expected"
+    echo "  protocol bug $name: FAIL as expected (back to back: $b2b, stress: $st)"
   fi
 }
 mutant in-ready-in-reset 's/assign in_ready = !rst && /assign in_ready = /'

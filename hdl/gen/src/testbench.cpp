@@ -199,18 +199,20 @@ void emit_loading(std::ostringstream& o, const tb_streams& t, const std::string&
   o << "  end\n";
 }
 
-// The checker of one valid group at an edge (counter `cnt`: records seen or lost there).
+// The checker of one valid group at an edge (counter `cnt`: records seen or lost there). A valid
+// with no accepted record pending is an error whether or not it is taken; a result is compared
+// and counted at the edge that takes it (out_valid && out_ready).
 void emit_group_check(std::ostringstream& o, const tb_streams& t, const group& g,
                       const std::string& cnt) {
   const bool out = g.valid == "out_valid";
-  o << "    if (" << g.valid << (out ? " && out_ready" : "") << ") begin\n";
+  o << "    if (" << g.valid << ") begin\n";
   for (const auto& st : g.outs)
     o << "      if (^" << st.name << " === 1'bx) begin errors = errors + 1; $display(\"FAIL: "
       << "edge %0d: " << st.name << " is X while " << g.valid << "\", cycle); end\n";
   o << "      if (" << cnt << " >= ii) begin errors = errors + 1;\n"
     << "        if (errors <= 10) $display(\"FAIL: edge %0d: extra " << g.valid
     << " (%0d records accepted, %0d seen)\", cycle, ii, " << cnt << "); end\n"
-    << "      else begin\n";
+    << "      else if (" << (out ? "out_ready" : "1'b1") << ") begin\n";
   for (const auto& st : g.outs)
     o << "        if (h_" << st.name << " && " << compared(t, st, st.name)
       << " !== " << compared(t, st, "e_" + st.name + "[" + cnt + "]")
@@ -234,7 +236,8 @@ void emit_group_check(std::ostringstream& o, const tb_streams& t, const group& g
          "%0d\", "
       << cnt << ", cycle - 1 - first_cycle, exp_cycle[" << cnt << "]); end\n";
   }
-  o << "      end\n      " << cnt << " = " << cnt << " + 1;\n    end\n";
+  o << "      end\n      if (" << (out ? "out_ready" : "1'b1") << ") " << cnt << " = " << cnt
+    << " + 1;\n    end\n";
 }
 
 // Protocol checks at every edge: in_ready low in reset, no X on a control output. (X tests use
@@ -313,6 +316,8 @@ void emit_finish(std::ostringstream& o) {
        "resets_done, LATENCY, seed, stalls);\n        $finish;\n"
     << "      end else begin $display(\"FAIL: %0d errors (seen %0d %0d %0d %0d of %0d)\", errors,"
        " oc0, oc1, oc2, oc3, n); $fatal(1); end\n    end\n"
+    << "    if (errors > 50) begin $display(\"FAIL: %0d errors, stopping\", errors); $fatal(1); "
+       "end\n"
     << "    if (cycle > 8 * (n * (INTERVAL + 2) + LATENCY) + 10000) begin\n"
     << "      $display(\"FAIL: timeout after %0d clocks: %0d of %0d headings\", cycle, oc3, n);\n"
     << "      $fatal(1);\n    end\n  end\nendmodule\n";

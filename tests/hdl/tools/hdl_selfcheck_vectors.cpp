@@ -3,8 +3,14 @@
 // of 0, +-1, extremes and halves on the three axes), then random raw inputs over the full widths
 // with pseudo-random constants. The HDL tests run it next to the committed golden sets of
 // vectors/golden (it exercises saturation everywhere), and scripts/bench-verilator.sh uses it
-// for its inputs.
-//   hdl_selfcheck_vectors SPEC COUNT SEED OUTDIR
+// for its inputs. With `directed` (COUNT ignored): records aimed at every rounding and overflow
+// site and every constant of the generated Verilog (docs/hdl.md, "Directed records"): pitch and
+// roll at every multiple of 45 degrees and one LSB either side; for each rounding site, records
+// where the spec's mode and a mode differing only on ties give different outputs (exact ties)
+// with mag_x one LSB either side; the same for each saturating overflow site; and, with
+// `directed-octant` (matrix rows x and y equal), level fields on the axes and diagonals.
+//   hdl_selfcheck_vectors SPEC COUNT SEED OUTDIR [directed|directed-octant]
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -45,15 +51,145 @@ std::int64_t uniform(std::mt19937_64& g, std::int64_t lo, std::int64_t hi) {
   return std::uniform_int_distribution<std::int64_t>(lo, hi)(g);
 }
 
+mf::pipeline_input random_input(const mf::pipeline_spec& spec, std::mt19937_64& g) {
+  const std::int64_t mhi = (std::int64_t{1} << (spec.mag_bits - 1)) - 1;
+  const std::int64_t amax = (std::int64_t{1} << spec.attitude_bits) - 1;
+  mf::pipeline_input x;
+  x.mag[0] = {uniform(g, -mhi - 1, mhi), uniform(g, -mhi - 1, mhi), uniform(g, -mhi - 1, mhi)};
+  x.pitch = static_cast<std::uint64_t>(uniform(g, 0, amax));
+  x.roll = static_cast<std::uint64_t>(uniform(g, 0, amax));
+  return x;
+}
+
+// The rounding mode that differs from r on ties only (and on half of them): the mutant's choice.
+mf::rounding tie_alternative(mf::rounding r) {
+  return r == mf::rounding::half_away_from_zero ? mf::rounding::half_to_even
+                                                : mf::rounding::half_away_from_zero;
+}
+
+// A spec-level site: a copy of the spec with that site's mode changed.
+struct site {
+  const char* name;
+  mf::pipeline_spec changed;
+};
+
+std::vector<site> rounding_and_overflow_sites(const mf::pipeline_spec& s) {
+  std::vector<site> v;
+  auto add = [&](const char* n, auto edit) {
+    mf::pipeline_spec c = s;
+    edit(c);
+    v.push_back({n, c});
+  };
+  add("calibrated rounding",
+      [](auto& c) { c.calibrated.round = tie_alternative(c.calibrated.round); });
+  add("trig rounding", [](auto& c) { c.trig.round = tie_alternative(c.trig.round); });
+  add("trig_product rounding",
+      [](auto& c) { c.trig_product.round = tie_alternative(c.trig_product.round); });
+  add("level rounding", [](auto& c) { c.level.round = tie_alternative(c.level.round); });
+  add("heading rounding",
+      [](auto& c) { c.heading_rounding = tie_alternative(c.heading_rounding); });
+  if (s.deviation) {
+    add("deviation trig rounding",
+        [](auto& c) { c.deviation_trig.round = tie_alternative(c.deviation_trig.round); });
+    add("deviation rounding",
+        [](auto& c) { c.deviation_rounding = tie_alternative(c.deviation_rounding); });
+  }
+  auto wrap = [](mf::qformat& f) {
+    f.ovf = f.ovf == mf::overflow::wrap ? mf::overflow::saturate : mf::overflow::wrap;
+  };
+  add("calibrated overflow", [&](auto& c) { wrap(c.calibrated); });
+  add("trig_product overflow", [&](auto& c) { wrap(c.trig_product); });
+  add("level overflow", [&](auto& c) { wrap(c.level); });
+  return v;
+}
+
+// Records of the directed set: the 45-degree grid of the attitude, then for every site up to
+// `hits` inputs that tell the site's mode from its alternative (with mag_x one LSB either side).
+std::vector<mf::pipeline_input> directed_inputs(const mf::pipeline_spec& spec,
+                                                const mf::pipeline_constants& k,
+                                                std::mt19937_64& g) {
+  std::vector<mf::pipeline_input> out;
+  const int ab = spec.attitude_bits;
+  const std::uint64_t amask = (std::uint64_t{1} << ab) - 1U, eighth = std::uint64_t{1} << (ab - 3);
+  for (std::uint64_t o = 0; o < 8; ++o)
+    for (const std::uint64_t d : {amask, std::uint64_t{0}, std::uint64_t{1}}) {
+      const std::uint64_t a = (o * eighth + d) & amask;
+      mf::pipeline_input x = random_input(spec, g);
+      x.pitch = a;
+      out.push_back(x);
+      x = random_input(spec, g);
+      x.roll = a;
+      out.push_back(x);
+    }
+  const mf::heading_pipeline p(spec, k);
+  const std::int64_t mhi = (std::int64_t{1} << (spec.mag_bits - 1)) - 1;
+  for (const site& st : rounding_and_overflow_sites(spec)) {
+    const mf::heading_pipeline alt(st.changed, k);
+    int found = 0;
+    for (long t = 0; t < 1000000 && found < 6; ++t) {
+      mf::pipeline_input x = random_input(spec, g);
+      if (t % 2 == 1)  // small fields too: ties are as likely, saturation is not
+        for (auto& m : x.mag[0]) m /= 64;
+      if (p.run(x) == alt.run(x)) continue;
+      ++found;
+      for (const std::int64_t d : {-1, 0, 1}) {
+        mf::pipeline_input y = x;
+        y.mag[0][0] = std::clamp<std::int64_t>(x.mag[0][0] + d, -mhi - 1, mhi);
+        out.push_back(y);
+      }
+    }
+    std::fprintf(stderr, "directed: %s: %d distinguishing records\n", st.name, found);
+  }
+  return out;
+}
+
+// Level fields on the axes and diagonals (the atan2 unit's exact cases), searched with pitch and
+// roll near 0 under constants whose x and y rows are equal.
+std::vector<mf::pipeline_input> octant_inputs(const mf::pipeline_spec& spec,
+                                              const mf::pipeline_constants& k, std::mt19937_64& g) {
+  std::vector<mf::pipeline_input> out;
+  const mf::heading_pipeline p(spec, k);
+  const std::uint64_t amask = (std::uint64_t{1} << spec.attitude_bits) - 1U;
+  const std::int64_t mhi = (std::int64_t{1} << (spec.mag_bits - 1)) - 1;
+  int cases[4] = {0, 0, 0, 0};  // lx == ly, lx == -ly, lx == 0, ly == 0
+  for (long t = 0; t < 2000000 && out.size() < 48; ++t) {
+    mf::pipeline_input x = random_input(spec, g);
+    const std::int64_t swap = uniform(g, 0, 3);
+    if (swap == 0) x.mag[0][1] = x.mag[0][0];
+    if (swap == 1) x.mag[0][1] = -std::max(x.mag[0][0], -mhi);
+    if (swap == 2) x.mag[0][0] = 0;
+    if (swap == 3) x.mag[0][1] = 0;
+    x.pitch = static_cast<std::uint64_t>(uniform(g, -2, 2)) & amask;
+    x.roll = static_cast<std::uint64_t>(uniform(g, -2, 2)) & amask;
+    const mf::pipeline_stages s = p.run(x);
+    const int c = s.level_x == s.level_y    ? 0
+                  : s.level_x == -s.level_y ? 1
+                  : s.level_x == 0          ? 2
+                  : s.level_y == 0          ? 3
+                                            : -1;
+    if (c < 0 || cases[c] >= 12) continue;
+    ++cases[c];
+    out.push_back(x);
+  }
+  std::fprintf(stderr,
+               "directed-octant: %d on the diagonal, %d anti-diagonal, %d lx = 0, %d ly = 0\n",
+               cases[0], cases[1], cases[2], cases[3]);
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
-  if (argc != 5) {
-    std::fprintf(stderr, "usage: hdl_selfcheck_vectors SPEC COUNT SEED OUTDIR\n");
+  if (argc != 5 && argc != 6) {
+    std::fprintf(
+        stderr, "usage: hdl_selfcheck_vectors SPEC COUNT SEED OUTDIR [directed|directed-octant]\n");
     return 2;
   }
+  const std::string mode = argc == 6 ? argv[5] : "";
+  if (!mode.empty() && mode != "directed" && mode != "directed-octant")
+    throw std::invalid_argument("mode '" + mode + "': expected directed or directed-octant");
   const mf::pipeline_spec spec = magfx::analysis::load_spec(argv[1]);
-  const long count = std::stol(argv[2]);
+  long count = std::stol(argv[2]);
   const std::uint64_t seed = std::stoull(argv[3]);
   const std::string dir = argv[4];
   std::filesystem::create_directories(dir);
@@ -61,13 +197,28 @@ int main(int argc, char** argv) try {
 
   // Constants: a matrix near the identity, offsets and deviation coefficients well inside range.
   mf::pipeline_constants k;
+  // (directed: a gain of 1.5 and cross terms to 0.4, so the calibrated and level fields saturate
+  // for large inputs.)
   const std::int64_t one = std::int64_t{1} << spec.matrix.frac;
+  const bool big = mode == "directed";
   for (int i = 0; i < 9; ++i) {
-    const std::int64_t base = (i % 4 == 0) ? one : 0;
-    k.sensor[0].matrix[static_cast<std::size_t>(i)] = base + uniform(g, -one / 16, one / 16);
+    const std::int64_t base = (i % 4 == 0) ? (big ? one + one / 2 : one) : 0;
+    const std::int64_t spread = big ? one * 2 / 5 : one / 16;
+    k.sensor[0].matrix[static_cast<std::size_t>(i)] = base + uniform(g, -spread, spread);
   }
   const std::int64_t omax = std::int64_t{1} << (spec.offset.width - 4);
   for (auto& o : k.sensor[0].offset) o = uniform(g, -omax, omax);
+  // Directed: whole-count offsets. With a fraction, the offsets fix the low offset.frac bits of
+  // every calibrated sum, and for almost every offset no input reaches an exact tie.
+  if (big)
+    for (auto& o : k.sensor[0].offset) o -= o % (std::int64_t{1} << spec.offset.frac);
+  if (mode == "directed-octant") {  // row y = row x and y offset = x offset: cal_y = cal_x
+    for (std::size_t i = 0; i < 3; ++i) k.sensor[0].matrix[3 + i] = k.sensor[0].matrix[i];
+    k.sensor[0].matrix[3] = 0;
+    k.sensor[0].matrix[4] = k.sensor[0].matrix[0];
+    k.sensor[0].matrix[1] = 0;
+    k.sensor[0].offset[1] = k.sensor[0].offset[0];
+  }
   const std::int64_t dmax = std::int64_t{1} << (spec.deviation_coef.width - 5);
   for (auto& d : k.deviation) d = uniform(g, -dmax, dmax);
   k.declination = uniform(g, -dmax, dmax);
@@ -84,9 +235,15 @@ int main(int argc, char** argv) try {
                             {"level_y", lw, {}},      {"magnetic_heading", hw, {}},
                             {"correction", 64, {}},   {"heading", hw, {}}};
   const std::int64_t corners[] = {0, 1, -1, mlo, mhi, mhi / 2, mlo / 2};
+  std::vector<mf::pipeline_input> inputs;
+  if (mode == "directed") inputs = directed_inputs(spec, k, g);
+  if (mode == "directed-octant") inputs = octant_inputs(spec, k, g);
+  if (!mode.empty()) count = static_cast<long>(inputs.size());
   for (long r = 0; r < count; ++r) {
     mf::pipeline_input x;
-    if (r < 343) {  // every combination of corner values on the three axes, level
+    if (!mode.empty()) {
+      x = inputs[static_cast<std::size_t>(r)];
+    } else if (r < 343) {  // every combination of corner values on the three axes, level
       x.mag[0] = {corners[r % 7], corners[(r / 7) % 7], corners[(r / 49) % 7]};
     } else {
       x.mag[0] = {uniform(g, mlo, mhi), uniform(g, mlo, mhi), uniform(g, mlo, mhi)};

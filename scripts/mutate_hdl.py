@@ -1,0 +1,309 @@
+#!/usr/bin/env python3
+"""Mutation testing of the generated Verilog (scripts/mutate-hdl.sh runs this; docs/hdl.md).
+
+Plants one-line mutants in magfx_heading.v of a spec and architecture - rounding and overflow
+parameters, shift amounts, constants (quarter turns, 45 degrees, gains, table entries), operators,
+reset and valid/handshake logic - and runs each through the HDL flow of tests/hdl: the generated
+testbench on the directed, golden and self-check sets, back to back, then the seeded stress run.
+A mutant is killed when any run FAILs. Survivors listed in EQUIVALENT (with the argument) count
+as proven equivalent; any other survivor is reported.
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+# Mutants proven equivalent, by (architecture, description), with the argument (docs/hdl.md).
+EQUIVALENT = {}
+
+RND_ALT = {0: 1, 1: 0, 2: 5, 3: 4, 4: 3, 5: 2, 6: 4, 7: 6}  # a mode differing on ties only
+
+
+def mutants(text, arch, quick):
+    """(line index, old line, new line, kind, description) for every mutation site."""
+    lines = text.split("\n")
+    out = []
+
+    def add(i, new, kind, desc):
+        if new != lines[i]:
+            out.append((i, lines[i], new, kind, f"{desc} (line {i + 1})"))
+
+    for i, ln in enumerate(lines):
+        s = ln.strip()
+        if s.startswith("//"):
+            continue
+        m = re.search(r"\.RND\((\d)\)", ln)
+        if m:
+            k = int(m.group(1))
+            inst = re.search(r"\.y\((\w+)\)", ln).group(1)
+            add(i, ln.replace(m.group(0), f".RND({RND_ALT[k]})"), "rounding",
+                f"{inst} RND {k} -> {RND_ALT[k]}")
+        m = re.search(r"\.OVF\((\d)\)", ln)
+        if m:
+            k = int(m.group(1))
+            inst = re.search(r"\.y\((\w+)\)", ln).group(1)
+            add(i, ln.replace(m.group(0), f".OVF({1 - k if k < 2 else 0})"), "overflow",
+                f"{inst} OVF {k} -> {1 - k if k < 2 else 0}")
+        m = re.search(r"\.SH\((-?\d+)\)", ln)
+        if m:
+            k = int(m.group(1))
+            inst = re.search(r"\.y\((\w+)\)", ln).group(1)
+            add(i, ln.replace(m.group(0), f".SH({k + 1})"), "shift", f"{inst} SH {k} -> {k + 1}")
+        for m in re.finditer(r"(<<<|>>>) (\d+)", ln):
+            if m.group(2) == "0":
+                continue
+            new = ln[:m.start()] + f"{m.group(1)} {int(m.group(2)) + 1}" + ln[m.end():]
+            add(i, new, "shift", f"'{m.group(0)}' -> {int(m.group(2)) + 1}")
+            break
+        # CORDIC table entries: serial decode words (T = ...), pipelined stage localparams.
+        m = re.search(r"T = (\d+)'sd(\d+);", ln) or re.search(r"localparam signed \[\d+:0\] "
+                                                           r"T\d+ = (\d+)'sd(\d+);", ln)
+        if m:
+            v = int(m.group(2))
+            if v == 0:  # the decoder's default (no iteration at this word)
+                continue
+            new = ln[:m.start(2)] + str(v + 1) + ln[m.end(2):]
+            add(i, new, "table", f"table entry {v} -> {v + 1}")
+            continue
+        if ": begin" in s:  # microcode addresses and case items are not constants of the math
+            continue
+        # Other constants: 'd / 'sd literals of at least 2 (quarter turns, 45 degrees, gains).
+        for m in re.finditer(r"(\d+)'(s?)d(\d+)", ln):
+            v = int(m.group(3))
+            if v < 2:
+                continue
+            new = ln[:m.start(3)] + str(v - 1) + ln[m.end(3):]
+            add(i, new, "constant", f"{m.group(0)} -> {v - 1}")
+        # Operators: the first binary + or - of an expression, and comparisons.
+        if s.startswith(("wire", "assign")) or "<=" in s:
+            m = re.search(r"(?<=[\w)\]]) ([+-]) (?=[\w(])", ln)
+            if m and "localparam" not in ln:
+                new = ln[:m.start(1)] + ("-" if m.group(1) == "+" else "+") + ln[m.end(1):]
+                add(i, new, "operator", f"'{m.group(1)}' -> '{'-' if m.group(1) == '+' else '+'}'")
+            m = re.search(r" (>|<|==|!=) ", ln)
+            if m and "localparam" not in ln:
+                rep = {">": ">=", "<": "<=", "==": "!=", "!=": "=="}[m.group(1)]
+                add(i, ln[:m.start(1)] + rep + ln[m.end(1):], "operator",
+                    f"'{m.group(1)}' -> '{rep}'")
+        # Reset and valid/handshake logic.
+        if "if (rst)" in ln:
+            add(i, ln.replace("if (rst)", "if (1'b0)", 1), "reset", "reset branch never taken")
+        if "rst ? 1'b0 :" in ln:
+            add(i, ln.replace("rst ? 1'b0 : ", ""), "reset", "valid bit not reset")
+        if "assign in_ready = !rst && " in ln:
+            add(i, ln.replace("!rst && ", ""), "handshake", "in_ready high in reset")
+        if "if (in_valid) begin" in ln and "busy <= 1'b1" in lines[i + 1]:
+            add(i, ln.replace("if (in_valid)", "if (1'b1)"), "handshake",
+                "sample accepted without in_valid")
+        if "wire accept = in_valid && in_ready;" in ln:
+            add(i, ln.replace("in_valid && in_ready", "in_valid"), "handshake",
+                "accept ignores in_ready")
+        if "if (out_ready) out_valid <= 1'b0;" in ln:
+            add(i, ln.replace("if (out_ready) ", ""), "handshake", "result dropped when not taken")
+        if "&& out_valid && !out_ready" in ln:
+            add(i, ln.replace(" && out_valid && !out_ready", " && 1'b0"), "handshake",
+                "last word does not wait for out_ready")
+        if "wire ob_push = " in ln:
+            add(i, ln.replace("!(ob_empty && out_ready)", "!ob_empty"), "handshake",
+                "buffer skipped when empty and not ready")
+        if "ob_used <" in ln:
+            add(i, ln.replace("ob_used <", "ob_used <="), "handshake", "one credit too many")
+        if re.search(r"busy <= 1'b0; pc <= \d+'d0; out_valid <= 1'b0;", ln):
+            add(i, ln.replace("busy <= 1'b0; ", "", 1), "reset", "busy not reset")
+        m = re.search(r"cal_valid <= 1'b1;", ln)
+        if m and "cal_w" in ln:
+            add(i, ln.replace(" cal_valid <= 1'b1;", ""), "handshake", "cal_valid never raised")
+    return sample(out)
+
+
+# At most this many mutants of a kind per design (evenly spaced over the file); the rest of the
+# catalogue is every site.
+CAP = {"shift": 12, "operator": 16, "constant": 16, "table": 8}
+
+
+def dead_constant(text, line):
+    """The localparam a mutant changes when nothing else in the file names it (dead code)."""
+    m = re.search(r"localparam [^=]*?(\w+) = ", line)
+    if not m:
+        return None
+    names = re.findall(r"(\w+) = \d+'s?d\d+", line)
+    for n in names:
+        if len(re.findall(rf"\b{n}\b", text)) == 1:
+            return n
+    return None
+
+
+def sample(ms):
+    kept = []
+    for kind in dict.fromkeys(m[3] for m in ms):
+        of = [m for m in ms if m[3] == kind]
+        cap = CAP.get(kind, len(of))
+        if len(of) > cap:
+            of = [of[(k * len(of)) // cap] for k in range(cap)]
+        kept += of
+    return sorted(kept)
+
+
+def sets_of(args, spec):
+    """The vector folders of one spec, cheapest killers first: (folder, extra plusargs)."""
+    sets = []
+    root = os.path.join(args.golden, spec)
+    names = sorted(os.listdir(root)) if os.path.isdir(root) else []
+    order = ["corners", "random"]  # (sweep adds nothing the others miss; left out for time)
+    names.sort(key=lambda n: order.index(n) if n in order else len(order))
+    for n in names:
+        d = os.path.join(root, n)
+        if n in order and os.path.exists(os.path.join(d, "heading.hex")):
+            sets.append((d, []))
+    sets = [(args.selfcheck_dir(spec, "directed"), []),
+            (args.selfcheck_dir(spec, "directed-octant"), [])] + sets
+    sets.append((args.selfcheck_dir(spec, "random"), []))
+    sets.append((args.selfcheck_dir(spec, "random"), ["+stress=1", f"+seed={args.seed}"]))
+    return sets
+
+
+def records(folder):
+    with open(os.path.join(folder, "heading.hex")) as f:
+        return sum(1 for ln in f if ln.strip() and not ln.startswith("//"))
+
+
+def build(sim, work, design_dir, tag):
+    srcs = [os.path.join(design_dir, f) for f in
+            ("magfx_prims.v", "magfx_heading.v", "tb_magfx_heading.sv")]
+    if sim == "iverilog":
+        exe = os.path.join(work, f"{tag}.vvp")
+        subprocess.run(["iverilog", "-g2012", "-s", "tb_magfx_heading", "-o", exe] + srcs,
+                       check=True, capture_output=True)
+        return ["vvp", "-n", exe]
+    mdir = os.path.join(work, f"obj-{tag}")
+    subprocess.run(["verilator", "--binary", "-Wno-fatal", "-Wno-lint", "-Wno-style",
+                    "--x-assign", "unique", "--x-initial", "unique", "--top-module",
+                    "tb_magfx_heading", "-Mdir", mdir, "-j", "2", "-MAKEFLAGS",
+                    "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0"] + srcs,
+                   check=True, capture_output=True)
+    return [os.path.join(mdir, "Vtb_magfx_heading"), "+verilator+rand+reset+2"]
+
+
+def killed_by(cmd, sets):
+    """The first set (and mode) whose run FAILs, or None."""
+    for folder, extra in sets:
+        r = subprocess.run(cmd + [f"+n={records(folder)}", f"+vectors={folder}"] + extra,
+                           capture_output=True, text=True, timeout=1800)
+        verdict = next((ln for ln in r.stdout.splitlines() if ln.startswith(("PASS", "FAIL"))), "")
+        if r.returncode != 0 or not verdict.startswith("PASS"):
+            return os.path.basename(folder) + (" stress" if extra else "")
+    return None
+
+
+def run_design(args, spec, arch, sim, report):
+    work = os.path.join(args.work, f"{spec}-{arch}-{sim}")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    design = os.path.join(work, "design")
+    subprocess.run([args.generator, spec, arch, design], check=True, capture_output=True)
+    sets = sets_of(args, spec)
+    if killed_by(build(sim, work, design, "orig"), sets) is not None:
+        sys.exit(f"mutate-hdl: the unmutated {spec} {arch} design fails in {sim}")
+    text = open(os.path.join(design, "magfx_heading.v")).read()
+    ms = mutants(text, arch, args.quick)
+    if args.quick:  # the cheap subset: one mutant of each kind
+        seen, sub = set(), []
+        for m in ms:
+            if m[3] not in seen:
+                seen.add(m[3])
+                sub.append(m)
+        ms = sub
+    lines = text.split("\n")
+    mdir = os.path.join(work, "mutant")
+    shutil.copytree(design, mdir)
+    for n, (i, old, new, kind, desc) in enumerate(ms):
+        mutated = lines[:i] + [new] + lines[i + 1:]
+        with open(os.path.join(mdir, "magfx_heading.v"), "w") as f:
+            f.write("\n".join(mutated))
+        t0 = time.time()
+        known = EQUIVALENT.get((arch, kind, re.sub(r" \(line \d+\)$", "", desc)))
+        if (known or dead_constant(text, old)) and not args.simulate_equivalent:
+            by = None  # proven equivalent: not simulated (--simulate-equivalent runs them too)
+        else:
+            try:
+                by = killed_by(build(sim, work, mdir, "mutant"), sets)
+            except subprocess.CalledProcessError:
+                by = "compile error"
+        eq = EQUIVALENT.get((arch, kind, re.sub(r" \(line \d+\)$", "", desc)))
+        dead = dead_constant(text, old)
+        if dead:
+            eq = f"{dead} is never used (dead localparam)"
+        if eq and by:
+            print(f"  warning: {desc} is listed as equivalent but was killed by {by}")
+        verdict = "killed" if by else ("equivalent" if eq else "SURVIVED")
+        report.append((spec, arch, sim, kind, desc, verdict, by or eq or "", time.time() - t0))
+        print(f"  {spec} {arch} {sim} [{n + 1}/{len(ms)}] {kind}: {desc}: {verdict}"
+              f"{' by ' + by if by else ''}", flush=True)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--build", default="build/release")
+    p.add_argument("--specs", default="default-16,low-power-12")
+    p.add_argument("--archs", default="pipelined,serial")
+    p.add_argument("--sims", default="iverilog,verilator")
+    p.add_argument("--quick", action="store_true", help="one mutant of each kind (ctest)")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--simulate-equivalent", action="store_true",
+                   help="simulate the mutants proven equivalent too (they must survive)")
+    p.add_argument("--work", default=None)
+    p.add_argument("--table", default=None, help="write the score table (markdown) here")
+    p.add_argument("--list", default=None, metavar="FILE", help="print the mutants of FILE")
+    args = p.parse_args()
+    if args.list:
+        for i, old, new, kind, desc in mutants(open(args.list).read(), "", args.quick):
+            print(f"{kind}: {desc}\n  - {old.strip()}\n  + {new.strip()}")
+        return 0
+    tools = os.path.join(args.build, "tests", "hdl")
+    args.generator = os.path.join(tools, "hdl_generate")
+    selfcheck = os.path.join(tools, "hdl_selfcheck_vectors")
+    args.golden = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "vectors",
+                               "golden")
+    args.work = args.work or os.path.join(args.build, "mutate-hdl")
+    os.makedirs(args.work, exist_ok=True)
+    made = {}
+
+    def selfcheck_dir(spec, kind):
+        if (spec, kind) not in made:
+            d = os.path.join(args.work, f"{kind}-{spec}")
+            extra = [] if kind == "random" else [kind]
+            subprocess.run([selfcheck, spec, "400", "1", d] + extra, check=True,
+                           capture_output=True)
+            made[(spec, kind)] = d
+        return made[(spec, kind)]
+
+    args.selfcheck_dir = selfcheck_dir
+    report = []
+    for spec in args.specs.split(","):
+        for arch in args.archs.split(","):
+            for sim in args.sims.split(","):
+                run_design(args, spec, arch, sim, report)
+    rows = {}
+    for spec, arch, sim, kind, desc, verdict, by, _ in report:
+        r = rows.setdefault((spec, arch, sim), {"killed": 0, "equivalent": 0, "SURVIVED": 0})
+        r[verdict] += 1
+    table = ["| spec | arch | simulator | mutants | killed | proven equivalent | survived |",
+             "|---|---|---|---:|---:|---:|---:|"]
+    for (spec, arch, sim), r in rows.items():
+        table.append(f"| `{spec}` | {arch} | {sim} | {sum(r.values())} | {r['killed']} | "
+                     f"{r['equivalent']} | {r['SURVIVED']} |")
+    print("\n".join(table))
+    for spec, arch, sim, kind, desc, verdict, by, _ in report:
+        if verdict == "SURVIVED":
+            print(f"survivor: {spec} {arch} {sim} {kind}: {desc}")
+    if args.table:
+        with open(args.table, "w") as f:
+            f.write("\n".join(table) + "\n")
+    return 1 if any(v == "SURVIVED" for *_, v, _b, _t in report) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
