@@ -14,6 +14,7 @@ packages=(
   libssl-dev                            # vectors/: SHA-256 of every vector file (OpenSSL EVP)
   gnuplot-nox                           # magfx budget plots
   iverilog verilator yosys              # hdl/: simulators and synthesis
+  nextpnr-ice40 fpga-icestorm           # scripts/pnr-table.sh: iCE40 UP5K place and route
 )
 
 missing=()

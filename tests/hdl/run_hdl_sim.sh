@@ -29,7 +29,8 @@ if [[ $arch == pipelined && -n $small_bits ]]; then
 else
   "$gen" "$spec" "$arch" "$work/design" >/dev/null
 fi
-srcs=("$work/design/magfx_prims.v" "$work/design/magfx_heading.v" "$work/design/tb_magfx_heading.sv")
+mapfile -t design_srcs < <(sed "s|^|$work/design/|" "$work/design/magfx_sources.f")
+srcs=("${design_srcs[@]}" "$work/design/tb_magfx_heading.sv")
 build() {  # top-module name, output name, sources...
   local top=$1 name=$2
   shift 2
@@ -103,8 +104,7 @@ fi
 "$selfcheck" "$spec" 0 1 "$work/selfcheck/directed-octant" directed-octant >/dev/null 2>&1
 sets+=("$work/selfcheck/directed" "$work/selfcheck/directed-octant" "$work/selfcheck/random")
 if [[ ${#block_sets[@]} -gt 0 ]]; then
-  build tb_magfx_blocks blocks "$work/design/magfx_prims.v" "$work/design/magfx_heading.v" \
-    "$work/design/tb_magfx_blocks.sv"
+  build tb_magfx_blocks blocks "${design_srcs[@]}" "$work/design/tb_magfx_blocks.sv"
   echo tb_magfx_blocks >"$work/blocks.top"
 fi
 
@@ -148,7 +148,9 @@ mutant() {  # name, perl substitution: a design copy with it applied must FAIL t
   if cmp -s "$d/magfx_heading.v" "$work/design/magfx_heading.v"; then
     echo "  protocol bug $name: the substitution matched nothing"; fail=1; return
   fi
-  build tb_magfx_heading "bug-$name" "$d/magfx_prims.v" "$d/magfx_heading.v" "$d/tb_magfx_heading.sv"
+  local bug_srcs
+  mapfile -t bug_srcs < <(sed "s|^|$d/|" "$d/magfx_sources.f")
+  build tb_magfx_heading "bug-$name" "${bug_srcs[@]}" "$d/tb_magfx_heading.sv"
   echo tb_magfx_heading >"$work/bug-$name.top"
   local b2b=PASS st=PASS
   check "$self" "bug-$name" >/dev/null || b2b=FAIL
