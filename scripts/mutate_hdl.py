@@ -16,20 +16,38 @@ import subprocess
 import sys
 import time
 
-# Mutants proven equivalent, by (architecture, description), with the argument (docs/hdl.md).
+# Mutants proven equivalent, by (architecture, kind, description), with the argument
+# (docs/hdl.md, "Mutation testing"). Mutants of dead localparams and those a requantiser's own
+# widths settle (width_argument) are recognised without a list.
+SINCOS = ("a CORDIC sin/cos result: |value| <= 1 (plus the gain's rounding) in a format with two "
+          "integer bits, range [-2, 2), so wrap and saturate agree")
+OCTANT = ("the first-octant heading angle, 0 .. 1/8 turn, fits the heading width, so wrap and "
+          "saturate agree")
+PRODUCT = ("a product of two sin/cos values: |value| <= 1 + 2^-frac in trig_product's two integer "
+           "bits, so saturate and wrap agree")
 EQUIVALENT = {}
+for _arch, _wire, _why in (
+        [("serial", w, SINCOS) for w in ("tcx_w", "tcy_w", "dcx_w", "dcy_w")]
+        + [("pipelined", w, SINCOS) for w in ("cos_w", "sin_w")]
+        + [("serial", "hr_w", OCTANT), ("pipelined", "r_w", OCTANT)]):
+    EQUIVALENT[(_arch, "overflow", f"{_wire} OVF 0 -> 1")] = _why
+for _arch, _wire in (("serial", "tp_w"), ("pipelined", "ss_w"), ("pipelined", "sc_w")):
+    EQUIVALENT[(_arch, "overflow", f"{_wire} OVF 1 -> 0")] = PRODUCT
+EQUIVALENT[("pipelined", "overflow", "m_w OVF 0 -> 1")] = (
+    "m_w drives mag_o of magfx_atan2_heading, which magfx_heading leaves unconnected (the block "
+    "testbench's output only)")
 
 RND_ALT = {0: 1, 1: 0, 2: 5, 3: 4, 4: 3, 5: 2, 6: 4, 7: 6}  # a mode differing on ties only
 
 
-def mutants(text, arch, quick):
-    """(line index, old line, new line, kind, description) for every mutation site."""
+def mutants(text, fname=""):
+    """(line index, old line, new line, kind, description) for every mutation site of a file."""
     lines = text.split("\n")
     out = []
 
     def add(i, new, kind, desc):
         if new != lines[i]:
-            out.append((i, lines[i], new, kind, f"{desc} (line {i + 1})"))
+            out.append((i, lines[i], new, kind, f"{desc} ({fname}:{i + 1})"))
 
     for i, ln in enumerate(lines):
         s = ln.strip()
@@ -59,7 +77,7 @@ def mutants(text, arch, quick):
             add(i, new, "shift", f"'{m.group(0)}' -> {int(m.group(2)) + 1}")
             break
         # CORDIC table entries: serial decode words (T = ...), pipelined stage localparams.
-        m = re.search(r"T = (\d+)'sd(\d+);", ln) or re.search(r"localparam signed \[\d+:0\] "
+        m = re.search(r"T <?= (\d+)'sd(\d+);", ln) or re.search(r"localparam signed \[\d+:0\] "
                                                            r"T\d+ = (\d+)'sd(\d+);", ln)
         if m:
             v = int(m.group(2))
@@ -116,7 +134,7 @@ def mutants(text, arch, quick):
         m = re.search(r"cal_valid <= 1'b1;", ln)
         if m and "cal_w" in ln:
             add(i, ln.replace(" cal_valid <= 1'b1;", ""), "handshake", "cal_valid never raised")
-    return sample(out)
+    return out
 
 
 # At most this many mutants of a kind per design (evenly spaced over the file); the rest of the
@@ -136,6 +154,21 @@ def dead_constant(text, line):
     return None
 
 
+def width_argument(kind, line):
+    """A proof from the requantiser's parameters that a rounding or overflow mutant changes
+    nothing: SH <= 0 drops no bits (no rounding); WO >= WI - SH + 1 holds every rounded value of
+    a WI-bit input (no overflow, so every overflow mode agrees)."""
+    m = re.search(r"\.WI\((\d+)\), \.SH\((-?\d+)\), \.WO\((\d+)\)", line)
+    if not m:
+        return None
+    wi, sh, wo = (int(x) for x in m.groups())
+    if kind == "rounding" and sh <= 0:
+        return f"SH = {sh}: no bits are dropped, every rounding mode agrees"
+    if kind == "overflow" and wo >= wi - max(sh, 0) + 1 and sh >= 0:
+        return f"WO = {wo} >= WI - SH + 1 = {wi - sh + 1}: no value overflows"
+    return None
+
+
 def sample(ms):
     kept = []
     for kind in dict.fromkeys(m[3] for m in ms):
@@ -144,7 +177,7 @@ def sample(ms):
         if len(of) > cap:
             of = [of[(k * len(of)) // cap] for k in range(cap)]
         kept += of
-    return sorted(kept)
+    return sorted(kept, key=lambda m: (m[5:], m[0]))
 
 
 def sets_of(args, spec):
@@ -170,9 +203,15 @@ def records(folder):
         return sum(1 for ln in f if ln.strip() and not ln.startswith("//"))
 
 
+def design_files(design_dir):
+    """The synthesizable files of a generated design, in compile order (magfx_sources.f)."""
+    with open(os.path.join(design_dir, "magfx_sources.f")) as f:
+        return [ln.strip() for ln in f if ln.strip()]
+
+
 def build(sim, work, design_dir, tag):
-    srcs = [os.path.join(design_dir, f) for f in
-            ("magfx_prims.v", "magfx_heading.v", "tb_magfx_heading.sv")]
+    srcs = [os.path.join(design_dir, f) for f in design_files(design_dir)]
+    srcs.append(os.path.join(design_dir, "tb_magfx_heading.sv"))
     if sim == "iverilog":
         exe = os.path.join(work, f"{tag}.vvp")
         subprocess.run(["iverilog", "-g2012", "-s", "tb_magfx_heading", "-o", exe] + srcs,
@@ -207,8 +246,13 @@ def run_design(args, spec, arch, sim, report):
     sets = sets_of(args, spec)
     if killed_by(build(sim, work, design, "orig"), sets) is not None:
         sys.exit(f"mutate-hdl: the unmutated {spec} {arch} design fails in {sim}")
-    text = open(os.path.join(design, "magfx_heading.v")).read()
-    ms = mutants(text, arch, args.quick)
+    texts, ms = {}, []
+    for fname in design_files(design):
+        if fname == "magfx_requant.v":  # the hand-written primitive: mutated at its instances
+            continue
+        texts[fname] = open(os.path.join(design, fname)).read()
+        ms += [m + (fname,) for m in mutants(texts[fname], fname)]
+    ms = sample(ms)
     if args.quick:  # the cheap subset: one mutant of each kind
         seen, sub = set(), []
         for m in ms:
@@ -216,26 +260,30 @@ def run_design(args, spec, arch, sim, report):
                 seen.add(m[3])
                 sub.append(m)
         ms = sub
-    lines = text.split("\n")
     mdir = os.path.join(work, "mutant")
     shutil.copytree(design, mdir)
-    for n, (i, old, new, kind, desc) in enumerate(ms):
-        mutated = lines[:i] + [new] + lines[i + 1:]
-        with open(os.path.join(mdir, "magfx_heading.v"), "w") as f:
-            f.write("\n".join(mutated))
+    for n, (i, old, new, kind, desc, fname) in enumerate(ms):
+        text = texts[fname]
+        lines = text.split("\n")
+        for other in texts:  # every other file unmutated
+            shutil.copy(os.path.join(design, other), os.path.join(mdir, other))
+        with open(os.path.join(mdir, fname), "w") as f:
+            f.write("\n".join(lines[:i] + [new] + lines[i + 1:]))
         t0 = time.time()
-        known = EQUIVALENT.get((arch, kind, re.sub(r" \(line \d+\)$", "", desc)))
-        if (known or dead_constant(text, old)) and not args.simulate_equivalent:
+        known = EQUIVALENT.get((arch, kind, re.sub(r" \([\w.]+:\d+\)$", "", desc)))
+        known = known or dead_constant(text, old) or width_argument(kind, old)
+        if known and not args.simulate_equivalent:
             by = None  # proven equivalent: not simulated (--simulate-equivalent runs them too)
         else:
             try:
                 by = killed_by(build(sim, work, mdir, "mutant"), sets)
             except subprocess.CalledProcessError:
                 by = "compile error"
-        eq = EQUIVALENT.get((arch, kind, re.sub(r" \(line \d+\)$", "", desc)))
+        eq = EQUIVALENT.get((arch, kind, re.sub(r" \([\w.]+:\d+\)$", "", desc)))
         dead = dead_constant(text, old)
         if dead:
             eq = f"{dead} is never used (dead localparam)"
+        eq = eq or width_argument(kind, old)
         if eq and by:
             print(f"  warning: {desc} is listed as equivalent but was killed by {by}")
         verdict = "killed" if by else ("equivalent" if eq else "SURVIVED")
@@ -259,7 +307,7 @@ def main():
     p.add_argument("--list", default=None, metavar="FILE", help="print the mutants of FILE")
     args = p.parse_args()
     if args.list:
-        for i, old, new, kind, desc in mutants(open(args.list).read(), "", args.quick):
+        for i, old, new, kind, desc in mutants(open(args.list).read(), os.path.basename(args.list)):
             print(f"{kind}: {desc}\n  - {old.strip()}\n  + {new.strip()}")
         return 0
     tools = os.path.join(args.build, "tests", "hdl")

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -126,10 +127,31 @@ std::vector<mf::pipeline_input> directed_inputs(const mf::pipeline_spec& spec,
   for (const site& st : rounding_and_overflow_sites(spec)) {
     const mf::heading_pipeline alt(st.changed, k);
     int found = 0;
+    if (std::string(st.name) == "trig rounding") {
+      // sin/cos depend on the angle alone: every pitch value (the unit's whole input space), so
+      // 0 found proves the site's mode cannot matter.
+      const mf::pipeline_input base = random_input(spec, g);
+      for (std::uint64_t a = 0; a <= amask && found < 6; ++a) {
+        mf::pipeline_input x = base;
+        x.pitch = a;
+        if (!(p.run(x) == alt.run(x))) {
+          ++found;
+          out.push_back(x);
+        }
+      }
+      std::fprintf(stderr, "directed: %s: %d distinguishing records (every pitch tried)\n", st.name,
+                   found);
+      continue;
+    }
     for (long t = 0; t < 1000000 && found < 6; ++t) {
       mf::pipeline_input x = random_input(spec, g);
-      if (t % 2 == 1)  // small fields too: ties are as likely, saturation is not
-        for (auto& m : x.mag[0]) m /= 64;
+      const bool ovf = std::string(st.name).find("overflow") != std::string::npos;
+      for (auto& m : x.mag[0]) {
+        if (ovf)  // overflow sites: fields near full scale, any signs
+          m = (m < 0 ? -1 : 1) * (mhi - uniform(g, 0, mhi / 8));
+        else if (t % 2 == 1)  // small fields too: ties are as likely, saturation is not
+          m /= 64;
+      }
       if (p.run(x) == alt.run(x)) continue;
       ++found;
       for (const std::int64_t d : {-1, 0, 1}) {
@@ -197,21 +219,29 @@ int main(int argc, char** argv) try {
 
   // Constants: a matrix near the identity, offsets and deviation coefficients well inside range.
   mf::pipeline_constants k;
-  // (directed: a gain of 1.5 and cross terms to 0.4, so the calibrated and level fields saturate
-  // for large inputs.)
+  // (directed: a gain of 1.5 and cross terms to 0.45, offsets to half their range, so the
+  // calibrated and level fields saturate for large inputs.)
   const std::int64_t one = std::int64_t{1} << spec.matrix.frac;
   const bool big = mode == "directed";
   for (int i = 0; i < 9; ++i) {
     const std::int64_t base = (i % 4 == 0) ? (big ? one + one / 2 : one) : 0;
-    const std::int64_t spread = big ? one * 2 / 5 : one / 16;
-    k.sensor[0].matrix[static_cast<std::size_t>(i)] = base + uniform(g, -spread, spread);
+    const std::int64_t spread = big ? one * 9 / 20 : one / 16;
+    std::int64_t d = uniform(g, -spread, spread);
+    if (big) d = (d < 0 ? -1 : 1) * (spread * 2 / 3 + std::abs(d) / 3);  // |cross| >= 0.3
+    k.sensor[0].matrix[static_cast<std::size_t>(i)] = base + d;
   }
-  const std::int64_t omax = std::int64_t{1} << (spec.offset.width - 4);
+  const std::int64_t omax = std::int64_t{1} << (spec.offset.width - (big ? 2 : 4));
   for (auto& o : k.sensor[0].offset) o = uniform(g, -omax, omax);
   // Directed: whole-count offsets. With a fraction, the offsets fix the low offset.frac bits of
   // every calibrated sum, and for almost every offset no input reaches an exact tie.
+  // Large offsets (alternating signs, 0.9 of the range) put |calibrated| past its format's range
+  // for large inputs.
   if (big)
-    for (auto& o : k.sensor[0].offset) o -= o % (std::int64_t{1} << spec.offset.frac);
+    for (std::size_t i = 0; i < 3; ++i) {
+      std::int64_t& o = k.sensor[0].offset[i];
+      o = (i % 2 == 0 ? -1 : 1) * (omax / 10 * 9 + uniform(g, 0, omax / 20));
+      o -= o % (std::int64_t{1} << spec.offset.frac);
+    }
   if (mode == "directed-octant") {  // row y = row x and y offset = x offset: cal_y = cal_x
     for (std::size_t i = 0; i < 3; ++i) k.sensor[0].matrix[3 + i] = k.sensor[0].matrix[i];
     k.sensor[0].matrix[3] = 0;
