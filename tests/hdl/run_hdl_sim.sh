@@ -100,9 +100,15 @@ if [[ -d "$golden/$spec" ]]; then
 fi
 "$selfcheck" "$spec" "$count" 1 "$work/selfcheck/random" >/dev/null
 # Directed records (ties at every rounding site, the 45-degree grid, the atan2 axes and diagonals).
-"$selfcheck" "$spec" 0 1 "$work/selfcheck/directed" directed >/dev/null 2>&1
-"$selfcheck" "$spec" 0 1 "$work/selfcheck/directed-octant" directed-octant >/dev/null 2>&1
-sets+=("$work/selfcheck/directed" "$work/selfcheck/directed-octant" "$work/selfcheck/random")
+# (One sensor and angle attitude only: the tool says so for the others.)
+for kind in directed directed-octant; do
+  if "$selfcheck" "$spec" 0 1 "$work/selfcheck/$kind" $kind >"$work/$kind.log" 2>&1; then
+    sets+=("$work/selfcheck/$kind")
+  else
+    echo "  $kind records: $(tail -1 "$work/$kind.log")"
+  fi
+done
+sets+=("$work/selfcheck/random")
 if [[ ${#block_sets[@]} -gt 0 ]]; then
   build tb_magfx_blocks blocks "${design_srcs[@]}" "$work/design/tb_magfx_blocks.sv"
   echo tb_magfx_blocks >"$work/blocks.top"

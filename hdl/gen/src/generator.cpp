@@ -24,19 +24,19 @@ namespace detail {
 
 widths derive(const fixed::pipeline_spec& s) {
   s.validate();
-  auto refuse = [&](const std::string& what) {
-    throw std::invalid_argument("magfx hdl: spec '" + s.name + "': " + what +
-                                " is not supported by the HDL generator (docs/hdl.md)");
-  };
-  if (s.sensors != 1) refuse("sensors = " + std::to_string(s.sensors));
-  if (s.attitude != fixed::attitude_source::angles) refuse("attitude.source = accelerometer");
-  if (s.matrix_accumulation.round_products) refuse("matrix.accumulation.round_products");
-  if (s.matrix_accumulation.acc_width != 0) refuse("matrix.accumulation.accumulator_bits");
   widths w;
   w.mag = s.mag_bits;
   w.centred = std::max(s.mag_bits + s.offset.frac, s.offset.width) + 1;
   w.att = s.attitude_bits;
   w.head = s.heading_bits;
+  w.sensors = s.sensors;
+  // The calibration multiply-accumulate as fixed::heading_pipeline builds it.
+  w.mac = {
+      s.matrix,
+      {w.centred, s.offset.frac, true, fixed::rounding::trunc_to_neg_inf, fixed::overflow::wrap},
+      s.calibrated,
+      s.matrix_accumulation};
+  if (s.sensors == 2) ++w.mac.a.frac;  // averaging two sensors: coefficients weigh one half each
   // The same unit configurations as fixed::heading_pipeline's constructor.
   auto rot = [](const fixed::cordic_spec& c, int vb, int ab, fixed::rounding r) {
     fixed::cordic_rotate_config cfg;
@@ -64,11 +64,33 @@ widths derive(const fixed::pipeline_spec& s) {
   w.heading.final_rounding = s.heading_rounding;
   w.heading.compensate_gain = false;
   w.heading.validate();
+  if (s.attitude == fixed::attitude_source::accelerometer) {
+    // pitch = atan2(a_x, -a_z): -a_z needs one more bit; roll = atan2(-a_y, |(a_x, -a_z)|), two.
+    auto vec = [&](int input_bits, bool compensate) {
+      fixed::cordic_atan2_config c;
+      c.input_bits = input_bits;
+      c.angle_bits = s.attitude_bits;
+      c.iterations = s.attitude_cordic.iterations;
+      c.xy_guard_bits = s.attitude_cordic.guard_bits;
+      c.angle_guard_bits = s.attitude_cordic.angle_guard_bits;
+      c.final_rounding = s.attitude_rounding;
+      c.compensate_gain = compensate;
+      c.validate();
+      return c;
+    };
+    w.accel = true;
+    w.pitch_att = vec(s.accel_bits + 1, true);
+    w.roll_att = vec(s.accel_bits + 2, false);
+  }
   if (s.deviation) {
     const int kw = s.deviation_coef.width, dtf = s.deviation_trig.frac;
     const int sum_w = std::max(kw + 1 + dtf, kw + s.deviation_trig.width) + 3;
     w.corr = sum_w - (s.deviation_coef.frac + dtf) + 1;
-    if (s.deviation_coef.frac + dtf >= sum_w) refuse("deviation.coef.frac + trig.frac this large");
+    if (s.deviation_coef.frac + dtf >= sum_w)
+      throw std::invalid_argument("magfx hdl: spec '" + s.name +
+                                  "': deviation.coef.frac + deviation.trig.frac = " +
+                                  std::to_string(s.deviation_coef.frac + dtf) +
+                                  " leaves no integer bit of the correction sum");
   } else {
     w.corr = 2;
   }
@@ -82,16 +104,30 @@ std::string top_ports(const fixed::pipeline_spec& s, const widths& w, bool regis
   o << "module magfx_heading (\n  input wire clk, input wire rst,\n"
     << "  input wire in_valid, output wire in_ready, input wire out_ready,\n"
     << "  input wire " << sw(w.mag) << " mag_x, input wire " << sw(w.mag) << " mag_y, input wire "
-    << sw(w.mag) << " mag_z,\n"
-    << "  input wire " << uw(w.att) << " pitch, input wire " << uw(w.att) << " roll,\n";
+    << sw(w.mag) << " mag_z,\n";
+  if (w.sensors == 2)
+    o << "  input wire " << sw(w.mag) << " mag2_x, input wire " << sw(w.mag)
+      << " mag2_y, input wire " << sw(w.mag) << " mag2_z,\n";
+  if (w.accel)
+    o << "  input wire " << sw(s.accel_bits) << " accel_x, input wire " << sw(s.accel_bits)
+      << " accel_y, input wire " << sw(s.accel_bits) << " accel_z,\n";
+  else
+    o << "  input wire " << uw(w.att) << " pitch, input wire " << uw(w.att) << " roll,\n";
   for (const char* k : {"off_x", "off_y", "off_z"})
     o << "  input wire " << sw(s.offset.width) << " " << k << ",\n";
-  for (int i = 0; i < 9; ++i) o << "  input wire " << sw(s.matrix.width) << " mr" << i << ",\n";
+  if (w.sensors == 2)
+    for (const char* k : {"off2_x", "off2_y", "off2_z"})
+      o << "  input wire " << sw(s.offset.width) << " " << k << ",\n";
+  for (int i = 0; i < 9 * w.sensors; ++i)
+    o << "  input wire " << sw(s.matrix.width) << " mr" << i << ",\n";
   for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"})
     o << "  input wire " << sw(kw) << " " << k << ",\n";
   o << "  " << valid << " cal_valid, output wire " << sw(cw) << " cal_x, output wire " << sw(cw)
-    << " cal_y, output wire " << sw(cw) << " cal_z,\n"
-    << "  " << valid << " lvl_valid, output wire " << sw(lw) << " lvl_x, output wire " << sw(lw)
+    << " cal_y, output wire " << sw(cw) << " cal_z,\n";
+  if (w.accel)
+    o << "  " << valid << " att_valid, output wire " << uw(w.att) << " att_pitch, output wire "
+      << uw(w.att) << " att_roll,\n";
+  o << "  " << valid << " lvl_valid, output wire " << sw(lw) << " lvl_x, output wire " << sw(lw)
     << " lvl_y,\n"
     << "  " << valid << " mh_valid, output wire " << uw(w.head) << " mag_heading,\n"
     << "  " << valid << " out_valid, " << valid << " " << uw(w.head) << " heading, output wire "
@@ -99,23 +135,70 @@ std::string top_ports(const fixed::pipeline_spec& s, const widths& w, bool regis
   return o.str();
 }
 
+std::string input_latch(const widths& w) {
+  std::string r = "in_mx <= mag_x; in_my <= mag_y; in_mz <= mag_z;";
+  if (w.sensors == 2) r += " in_m2x <= mag2_x; in_m2y <= mag2_y; in_m2z <= mag2_z;";
+  r += w.accel ? " in_ax <= accel_x; in_ay <= accel_y; in_az <= accel_z;"
+               : " in_p <= pitch; in_r <= roll;";
+  return r;
+}
+
 namespace {
 
 // Clocks from acceptance to the calibrated outputs (stage 0 register, centre, matvec).
 constexpr int calibration_latency = 3;
 
+// Pitch and roll as the tilt stage reads them: valid, the two angles, and their stage.
+struct attitude_signals {
+  std::string valid, pitch, roll;
+  int stage = 0;
+};
+
+// `in` delayed by `depth` clocks as `name` (declared), or `in` itself when depth is 0.
+std::string delayed(body& b, const std::string& name, const std::string& in,
+                    const std::string& type, int depth) {
+  if (depth <= 0) return in;
+  b.delay(name, in, type, depth);
+  return name;
+}
+
+// Accelerometer attitude: pitch = atan2(a_x, -a_z) from stage 0, then roll = atan2(-a_y, the
+// pitch unit's gain-compensated magnitude); both at the roll unit's output stage.
+attitude_signals emit_attitude(body& b, const widths& w) {
+  const int ab = w.pitch_att.input_bits - 1, na = atan2_latency(w.pitch_att);
+  const int nbp = w.pitch_att.input_bits, nbr = w.roll_att.input_bits;
+  b.out << "  wire " << sw(nbp) << " ap_y = " << sext("in_ax", ab, nbp)
+        << ", ap_z = " << sext("in_az", ab, nbp) << ";\n"
+        << "  wire " << sw(nbp) << " ap_x = -ap_z;\n"
+        << "  wire vap;\n  wire " << uw(w.att) << " ap_a;\n  wire " << uw(nbp + 1) << " ap_m;\n"
+        << "  magfx_atan2_pitch u_ap (.clk(clk), .rst(rst), .in_valid(v0), .y_i(ap_y),"
+           " .x_i(ap_x), .out_valid(vap), .angle_o(ap_a), .mag_o(ap_m));\n";
+  b.delay("ayd", "in_ay", sw(ab), na);
+  b.delay("apd", "ap_a", uw(w.att), na);
+  // The roll unit's magnitude output serves nothing here.
+  b.out << "  wire " << sw(nbr) << " ar_y0 = " << sext("ayd", ab, nbr) << ";\n"
+        << "  wire " << sw(nbr) << " ar_y = -ar_y0, ar_x = $signed(ap_m);\n"
+        << "  /* verilator lint_off UNUSEDSIGNAL */\n  wire " << uw(nbr + 1)
+        << " ar_m;\n  /* verilator lint_on UNUSEDSIGNAL */\n"
+        << "  magfx_atan2_roll u_ar (.clk(clk), .rst(rst), .in_valid(vap), .y_i(ar_y),"
+           " .x_i(ar_x), .out_valid(att_valid), .angle_o(att_roll), .mag_o(ar_m));\n"
+        << "  assign att_pitch = apd;\n";
+  return {"att_valid", "att_pitch", "att_roll", 2 * na};
+}
+
 // eq5_sincos tilt: sin/cos of pitch and roll, the calibrated field delayed to meet them, then
 // eq. 5; returns the level outputs' latency.
-int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w) {
+int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w,
+                  const attitude_signals& a) {
   const int cw = s.calibrated.width, cal_t = calibration_latency;
-  const int bt = s.trig.width, trig_t = rotation_latency(w.tilt_sincos);
+  const int bt = s.trig.width, trig_t = a.stage + rotation_latency(w.tilt_sincos);
   b.out << "  wire vp;\n  // vr equals vp: both units start together and have the same latency.\n"
         << "  /* verilator lint_off UNUSEDSIGNAL */\n  wire vr;\n"
         << "  /* verilator lint_on UNUSEDSIGNAL */\n  wire " << sw(bt) << " cp, sp, cr, sr;\n"
-        << "  magfx_sincos_tilt u_sp (.clk(clk), .rst(rst), .in_valid(v0), .angle(in_p),"
-           " .out_valid(vp), .cos_o(cp), .sin_o(sp));\n"
-        << "  magfx_sincos_tilt u_sr (.clk(clk), .rst(rst), .in_valid(v0), .angle(in_r),"
-           " .out_valid(vr), .cos_o(cr), .sin_o(sr));\n";
+        << "  magfx_sincos_tilt u_sp (.clk(clk), .rst(rst), .in_valid(" << a.valid << "), .angle("
+        << a.pitch << "), .out_valid(vp), .cos_o(cp), .sin_o(sp));\n"
+        << "  magfx_sincos_tilt u_sr (.clk(clk), .rst(rst), .in_valid(" << a.valid << "), .angle("
+        << a.roll << "), .out_valid(vr), .cos_o(cr), .sin_o(sr));\n";
   b.delay("cxd", "cal_x", sw(cw), trig_t - cal_t);
   b.delay("cyd", "cal_y", sw(cw), trig_t - cal_t);
   b.delay("czd", "cal_z", sw(cw), trig_t - cal_t);
@@ -125,23 +208,29 @@ int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w) {
   return trig_t + 2;
 }
 
-// Two gain-compensated rotations: (Mx2, z') = R(-pitch)(x, z), (My2, .) = R(roll)(y, z');
-// returns the level outputs' latency.
-int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w) {
+// Two gain-compensated rotations: (Mx2, z') = R(-pitch)(x, z), (My2, .) = R(roll)(y, z'),
+// starting when both the calibrated field and the attitude are ready; returns the level
+// outputs' latency.
+int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w,
+                        const attitude_signals& a) {
   const int cw = s.calibrated.width, lw = s.level.width, cal_t = calibration_latency;
-  const int r_t = rotation_latency(w.pitch_rot);
-  b.delay("pd", "in_p", uw(w.att), cal_t);
-  b.delay("rd", "in_r", uw(w.att), cal_t);
+  const int r_t = rotation_latency(w.pitch_rot), base = std::max(a.stage, cal_t);
+  const std::string pd = delayed(b, "pd", a.pitch, uw(w.att), base - a.stage);
+  const std::string rd = delayed(b, "rd", a.roll, uw(w.att), base - a.stage);
+  const std::string cx = delayed(b, "cxa", "cal_x", sw(cw), base - cal_t);
+  const std::string cz = delayed(b, "cza", "cal_z", sw(cw), base - cal_t);
+  const std::string v = base == cal_t ? "cal_valid" : a.valid;
   // Only x of the roll rotation is used, and z' = y of the pitch rotation fits the roll unit's
   // cw + 1 bit input (fixed/ passes it on at that width).
-  b.out << "  wire " << uw(w.att) << " negp = -pd;\n  wire v1, v2;\n  wire " << sw(cw + 2)
+  b.out << "  wire " << uw(w.att) << " negp = -" << pd << ";\n  wire v1, v2;\n  wire " << sw(cw + 2)
         << " r1x;\n  wire " << sw(cw + 3) << " r2x;\n  /* verilator lint_off UNUSEDSIGNAL */\n"
         << "  wire " << sw(cw + 2) << " r1y;\n  wire " << sw(cw + 3) << " r2y;\n"
         << "  /* verilator lint_on UNUSEDSIGNAL */\n"
-        << "  magfx_rotate_pitch u_rp (.clk(clk), .rst(rst), .in_valid(cal_valid), .angle(negp),"
-           " .x_i(cal_x), .y_i(cal_z), .out_valid(v1), .x_o(r1x), .y_o(r1y));\n";
-  b.delay("cyd", "cal_y", sw(cw), r_t);
-  b.delay("rdd", "rd", uw(w.att), r_t);
+        << "  magfx_rotate_pitch u_rp (.clk(clk), .rst(rst), .in_valid(" << v
+        << "), .angle(negp), .x_i(" << cx << "), .y_i(" << cz
+        << "), .out_valid(v1), .x_o(r1x), .y_o(r1y));\n";
+  b.delay("cyd", "cal_y", sw(cw), base - cal_t + r_t);
+  b.delay("rdd", rd, uw(w.att), r_t);
   b.out << "  wire " << sw(cw + 1) << " cye = " << sext("cyd", cw, cw + 1) << ";\n  wire "
         << sw(cw + 1) << " zr = r1y[" << cw << ":0];\n"
         << "  magfx_rotate_roll u_rr (.clk(clk), .rst(rst), .in_valid(v1), .angle(rdd),"
@@ -154,11 +243,49 @@ int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w)
         << "  always @(posedge clk) if (v2) begin lx_r <= lx_w; ly_r <= ly_w; end\n"
         << "  always @(posedge clk) lv_r <= rst ? 1'b0 : v2;\n"
         << "  assign lvl_x = lx_r;\n  assign lvl_y = ly_r;\n  assign lvl_valid = lv_r;\n";
-  return cal_t + 2 * r_t + 1;
+  return base + 2 * r_t + 1;
+}
+
+// Stage 0 (the input register, loaded on acceptance) and stage 1 (centre, d = m 2^offset.frac
+// - MR0, exact, per sensor), then the matrix block.
+void emit_input_and_calibration(body& b, const fixed::pipeline_spec& s, const widths& w) {
+  const int dw = w.centred, of = s.offset.frac, mw = w.mag, ow = s.offset.width;
+  b.out << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n";
+  if (w.sensors == 2) b.out << "  reg " << sw(w.mag) << " in_m2x, in_m2y, in_m2z;\n";
+  if (w.accel)
+    b.out << "  reg " << sw(w.pitch_att.input_bits - 1) << " in_ax, in_ay, in_az;\n";
+  else
+    b.out << "  reg " << uw(w.att) << " in_p, in_r;\n";
+  b.out << "  reg v0;\n"
+        << "  always @(posedge clk) if (accept) begin " << input_latch(w) << " end\n"
+        << "  always @(posedge clk) v0 <= rst ? 1'b0 : accept;\n";
+  // Centre, per sensor: d = m 2^offset.frac - MR0, exact.
+  for (int n = 0; n < w.sensors; ++n) {
+    const std::string m = n == 0 ? "m" : "m2", o = n == 0 ? "o" : "o2";
+    const std::string in = n == 0 ? "in_m" : "in_m2", off = n == 0 ? "off_" : "off2_";
+    b.out << "  wire " << sw(dw) << " " << m << "xe = " << sext(in + "x", mw, dw) << ", " << m
+          << "ye = " << sext(in + "y", mw, dw) << ", " << m << "ze = " << sext(in + "z", mw, dw)
+          << ";\n  wire " << sw(dw) << " " << o << "xe = " << sext(off + "x", ow, dw) << ", " << o
+          << "ye = " << sext(off + "y", ow, dw) << ", " << o << "ze = " << sext(off + "z", ow, dw)
+          << ";\n  reg " << sw(dw) << " " << numbered("d", 3 * n) << ", "
+          << numbered("d", 3 * n + 1) << ", " << numbered("d", 3 * n + 2) << ";\n";
+    if (n == 0) b.out << "  reg dvld;\n";
+    b.out << "  always @(posedge clk) if (v0) begin";
+    for (int i = 0; i < 3; ++i) {
+      const std::string a = std::string(1, "xyz"[i]);
+      b.out << (i ? " " : " ") << "d" << 3 * n + i << " <= (" << m << a << "e <<< " << of << ") - "
+            << o << a << "e;";
+    }
+    b.out << " end\n";
+  }
+  b.out << "  always @(posedge clk) dvld <= rst ? 1'b0 : v0;\n"
+        << "  magfx_matvec u_mv (.clk(clk), .rst(rst), .in_valid(dvld), .d0(d0), .d1(d1), .d2(d2)";
+  for (int i = 3; i < 3 * w.sensors; ++i) b.out << ", .d" << i << "(d" << i << ")";
+  for (int i = 0; i < 9 * w.sensors; ++i) b.out << ", .m" << i << "(mr" << i << ")";
+  b.out << ",\n    .out_valid(cal_valid), .c0(cal_x), .c1(cal_y), .c2(cal_z));\n";
 }
 
 std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& latency) {
-  const int of = s.offset.frac, dw = w.centred;
   body b;
   b.out << "// Top level, fully pipelined: one sample per clock; results wait in an output "
            "buffer while\n"
@@ -171,28 +298,11 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
            "// load only under their stage's valid; only valid bits are reset. Constants are\n"
            "// quasi-static inputs.\n"
         << top_ports(s, w, false) << "  wire accept = in_valid && in_ready;\n";
-  // Stage 0: the input register (as the rtl-model), loaded on acceptance.
-  b.out << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
-        << "  reg v0;\n"
-        << "  always @(posedge clk) if (accept) begin in_mx <= mag_x; in_my <= mag_y; in_mz <= "
-           "mag_z;"
-           " in_p <= pitch; in_r <= roll; end\n"
-        << "  always @(posedge clk) v0 <= rst ? 1'b0 : accept;\n";
-  // Stage 1: centre, d = m 2^offset.frac - MR0, exact.
-  const int mw = w.mag, ow = s.offset.width;
-  b.out << "  wire " << sw(dw) << " mxe = " << sext("in_mx", mw, dw)
-        << ", mye = " << sext("in_my", mw, dw) << ", mze = " << sext("in_mz", mw, dw) << ";\n"
-        << "  wire " << sw(dw) << " oxe = " << sext("off_x", ow, dw)
-        << ", oye = " << sext("off_y", ow, dw) << ", oze = " << sext("off_z", ow, dw) << ";\n"
-        << "  reg " << sw(dw) << " d0, d1, d2;\n  reg dvld;\n"
-        << "  always @(posedge clk) if (v0) begin d0 <= (mxe <<< " << of
-        << ") - oxe; d1 <= (mye <<< " << of << ") - oye; d2 <= (mze <<< " << of << ") - oze; end\n"
-        << "  always @(posedge clk) dvld <= rst ? 1'b0 : v0;\n"
-        << "  magfx_matvec u_mv (.clk(clk), .rst(rst), .in_valid(dvld), .d0(d0), .d1(d1), .d2(d2)";
-  for (int i = 0; i < 9; ++i) b.out << ", .m" << i << "(mr" << i << ")";
-  b.out << ",\n    .out_valid(cal_valid), .c0(cal_x), .c1(cal_y), .c2(cal_z));\n";
-  const int level_t = s.tilt == fixed::tilt_form::eq5_sincos ? emit_tilt_eq5(b, s, w)
-                                                             : emit_tilt_rotations(b, s, w);
+  emit_input_and_calibration(b, s, w);
+  const attitude_signals att =
+      w.accel ? emit_attitude(b, w) : attitude_signals{"v0", "in_p", "in_r", 0};
+  const int level_t = s.tilt == fixed::tilt_form::eq5_sincos ? emit_tilt_eq5(b, s, w, att)
+                                                             : emit_tilt_rotations(b, s, w, att);
   // Heading: CK = -atan2(My2, Mx2) modulo one turn.
   // The heading unit's magnitude output serves its block vectors only.
   b.out << "  wire " << uw(w.head) << " ha;\n  /* verilator lint_off UNUSEDSIGNAL */\n  wire "
@@ -253,6 +363,10 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
     auto block = [&](const std::string& mod, std::string text) {
       modules.emplace_back(mod, std::move(text));
     };
+    if (w.accel) {
+      block("magfx_atan2_pitch", pipelined_atan2("magfx_atan2_pitch", w.pitch_att));
+      block("magfx_atan2_roll", pipelined_atan2("magfx_atan2_roll", w.roll_att));
+    }
     block("magfx_sincos_tilt", pipelined_rotation("magfx_sincos_tilt", w.tilt_sincos, true));
     if (spec.tilt == fixed::tilt_form::cordic_rotation) {
       block("magfx_rotate_pitch", pipelined_rotation("magfx_rotate_pitch", w.pitch_rot, false));

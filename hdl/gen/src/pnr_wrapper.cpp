@@ -19,14 +19,30 @@ using field = std::pair<std::string, int>;
 std::vector<field> constant_fields(const fixed::pipeline_spec& s) {
   std::vector<field> f;
   for (const char* k : {"off_x", "off_y", "off_z"}) f.emplace_back(k, s.offset.width);
-  for (int i = 0; i < 9; ++i) f.emplace_back(numbered("mr", i), s.matrix.width);
+  if (s.sensors == 2)
+    for (const char* k : {"off2_x", "off2_y", "off2_z"}) f.emplace_back(k, s.offset.width);
+  for (int i = 0; i < 9 * s.sensors; ++i) f.emplace_back(numbered("mr", i), s.matrix.width);
   for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"})
     f.emplace_back(k, s.deviation_coef.width);
   return f;
 }
 
-std::vector<field> sample_fields(const widths& w) {
-  return {{"mag_x", w.mag}, {"mag_y", w.mag}, {"mag_z", w.mag}, {"pitch", w.att}, {"roll", w.att}};
+std::vector<field> sample_fields(const fixed::pipeline_spec& s, const widths& w) {
+  std::vector<field> f = {{"mag_x", w.mag}, {"mag_y", w.mag}, {"mag_z", w.mag}};
+  if (w.sensors == 2) f.insert(f.end(), {{"mag2_x", w.mag}, {"mag2_y", w.mag}, {"mag2_z", w.mag}});
+  if (w.accel)
+    f.insert(f.end(),
+             {{"accel_x", s.accel_bits}, {"accel_y", s.accel_bits}, {"accel_z", s.accel_bits}});
+  else
+    f.insert(f.end(), {{"pitch", w.att}, {"roll", w.att}});
+  return f;
+}
+
+// "a b c" of the fields' names.
+std::string names_of(const std::vector<field>& f) {
+  std::string r;
+  for (const auto& x : f) r += (r.empty() ? "" : " ") + x.first;
+  return r;
 }
 
 int total_bits(const std::vector<field>& f) {
@@ -53,16 +69,16 @@ void loader(std::ostringstream& o, const std::string& reg, const std::string& en
 }  // namespace
 
 std::string pnr_wrapper(const fixed::pipeline_spec& s, const widths& w) {
-  const auto consts = constant_fields(s), samples = sample_fields(w);
+  const auto consts = constant_fields(s), samples = sample_fields(s, w);
   const int nr = w.corr + w.head, cw = s.calibrated.width, lw = s.level.width;
   std::ostringstream o;
   o << "// Place-and-route wrapper of magfx_heading (12 pins, magfx_pnr_up5k.pcf):\n"
     << "//   cfg_en/cfg_d: at each clock with cfg_en, cfg_d is shifted into the constant "
        "register,\n"
-    << "//     MSB first, in the order off_x off_y off_z mr0..mr8 dev_a..dev_e decl ("
-    << total_bits(consts) << " bits);\n"
+    << "//     MSB first, in the order " << names_of(consts) << " (" << total_bits(consts)
+    << " bits);\n"
     << "//     load it while no sample is in flight (the core treats constants as quasi-static).\n"
-    << "//   smp_en/smp_d: the same for the sample register, mag_x mag_y mag_z pitch roll ("
+    << "//   smp_en/smp_d: the same for the sample register, " << names_of(samples) << " ("
     << total_bits(samples) << " bits);\n"
     << "//   in_valid/in_ready: the core's handshake, with the sample register as its data.\n"
     << "//   out_valid/out_ready: the core's; when both are 1, {correction, heading} (" << nr
@@ -79,11 +95,13 @@ std::string pnr_wrapper(const fixed::pipeline_spec& s, const widths& w) {
   o << "  /* verilator lint_off UNUSEDSIGNAL */\n"
     << "  wire cal_v, lvl_v, mh_v;\n  wire " << sw(cw) << " cal_x, cal_y, cal_z;\n  wire " << sw(lw)
     << " lvl_x, lvl_y;\n  wire " << uw(w.head) << " mag_heading;\n"
+    << (w.accel ? "  wire att_v;\n  wire " + uw(w.att) + " att_pitch, att_roll;\n" : "")
     << "  /* verilator lint_on UNUSEDSIGNAL */\n"
     << "  wire " << uw(w.head) << " heading;\n  wire " << sw(w.corr) << " correction;\n"
     << "  magfx_heading u_core (.clk(clk), .rst(rst), .in_valid(in_valid), .in_ready(in_ready),"
     << " .out_ready(out_ready)" << conns
     << ",\n    .cal_valid(cal_v), .cal_x(cal_x), .cal_y(cal_y), .cal_z(cal_z),"
+    << (w.accel ? " .att_valid(att_v), .att_pitch(att_pitch), .att_roll(att_roll)," : "")
     << " .lvl_valid(lvl_v), .lvl_x(lvl_x), .lvl_y(lvl_y),\n    .mh_valid(mh_v),"
     << " .mag_heading(mag_heading), .out_valid(out_valid), .heading(heading),"
     << " .correction(correction));\n"

@@ -116,26 +116,34 @@ serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
     d.dwm = std::max(d.dwm, c->datapath_bits());
     d.zwm = std::max(d.zwm, c->angle_bits + c->angle_guard_bits + 1);
   }
+  if (w.accel)
+    for (const auto* c : {&w.pitch_att, &w.roll_att}) {
+      d.dwm = std::max(d.dwm, c->datapath_bits());
+      d.zwm = std::max(d.zwm, c->angle_bits + c->angle_guard_bits + 1);
+    }
   // Multiplier operand widths: the widest operand of each side over the program.
   d.aw = std::max({sp.matrix.width, d.bt, d.cw, d.kw}), d.bwd = std::max({w.centred, d.bt, d.db});
   if (d.eq5) d.bwd = std::max(d.bwd, d.pw);
-  if (!d.eq5) {
+  if (!d.eq5 || w.accel) {  // gain-compensation multiplies: a CORDIC register times 2^30 / K_n
     d.aw = std::max(d.aw, d.dwm);
     d.bwd = std::max(d.bwd, 32);
   }
   d.prw = d.aw + d.bwd;
   // The accumulator holds exact sums only, each as wide as its operands prove it needs: three
-  // matrix x centred products, the eq. 5 sums (as the pipelined magfx_tilt), the deviation sum.
-  d.cal_sum = sp.matrix.width + w.centred + 2;
+  // matrix x centred products (exact, rounded or in the narrow accumulator: 3 x sensors of
+  // them), the eq. 5 sums (as the pipelined magfx_tilt), the deviation sum.
+  d.cal_sum = w.mac.acc.acc_width > 0 ? w.mac.acc.acc_width : mac_sum_bits(w);
   d.lx_sum = d.cw + d.bt + 1;
   d.ly_sum = std::max(d.cw + d.pw + 1 + (d.f - d.pf), d.cw + d.bt + (d.f - d.tf)) + 1;
   d.dev_sum = std::max(d.kw + 1 + d.dtf, d.kw + d.db) + 3;
-  d.acw = d.cal_sum;
+  d.acw = mac_sum_bits(w);
   if (d.eq5) d.acw = std::max({d.acw, d.lx_sum, d.ly_sum});
   if (sp.deviation) d.acw = std::max(d.acw, d.dev_sum);
   // Products read: accumulated ones (they fit acw), the trig products (2 trig widths), the
-  // gain multiplies (a CORDIC register times 2^30 / K_n: dwm + 32 bits).
-  d.prr = std::min(d.prw, std::max(d.acw, d.eq5 ? 2 * d.bt : d.dwm + 32));
+  // gain multiplies (a CORDIC register times 2^30 / K_n: dwm + 32 bits; the accelerometer
+  // magnitude's too).
+  d.prr =
+      std::min(d.prw, std::max({d.acw, d.eq5 ? 2 * d.bt : d.dwm + 32, w.accel ? d.dwm + 32 : 0}));
   return d;
 }
 
@@ -177,25 +185,59 @@ struct program {
   }
 };
 
-// Centre the three axes, then the matrix product: product t of the nine is issued at word 1 + t
-// and accumulated at word 2 + t; row j is rounded at the word after its last product (while the
-// next row accumulates), cal_valid at the last of the 13 words (the rtl-model's 1 + 3 x 4).
+// Centre the three axes (of each sensor), then the matrix product: product t of the 9 x
+// sensors is issued at word 1 + t and accumulated at word 2 + t (rounded to the product format
+// and fitted to the narrow accumulator when the spec says so, sensor-major as fixed/ adds
+// them); row j is rounded at the word after its last product (while the next row accumulates),
+// cal_valid at the last of the rtl-model's 1 + 3 x (3 x sensors + 1) words.
 void add_calibration(program& p, const fixed::pipeline_spec& sp, const widths& w) {
   std::string centre;
-  for (const char* a : {"x", "y", "z"}) {
-    const std::string i = std::string(a) == "x" ? "0" : std::string(a) == "y" ? "1" : "2";
-    centre += "d" + i + " <= (m" + a + "e <<< " + s(sp.offset.frac) + ") - o" + a + "e;";
-  }
+  for (int n = 0; n < w.sensors; ++n)
+    for (int i = 0; i < 3; ++i) {
+      const std::string a(1, "xyz"[i]), sn = n == 0 ? "" : "2";
+      centre += "d" + s(3 * n + i) + " <= (m" + sn + a + "e <<< " + s(sp.offset.frac) + ") - o" +
+                sn + a + "e;";
+    }
+  const int n3 = 3 * w.sensors, words = 3 * (n3 + 1);
   const std::size_t b0 = p.add(centre);
-  for (int i = 0; i < 12; ++i) p.add("");
-  for (int t = 0; t < 9; ++t) {
+  for (int i = 0; i < words; ++i) p.add("");
+  const bool plain = !w.mac.acc.round_products && w.mac.acc.acc_width == 0;
+  for (int t = 0; t < 3 * n3; ++t) {
     const auto at = b0 + static_cast<std::size_t>(t);
-    p.issue(at + 1, numbered("mr", t), sp.matrix.width, numbered("d", t % 3), w.centred);
-    p.also(at + 2, t % 3 == 0 ? "acc <= Pe;" : "acc <= acc + Pe;");
+    const int j = t / n3, k = t % n3;  // row j, operand k: sensor k / 3, column k % 3
+    p.issue(at + 1, numbered("mr", 9 * (k / 3) + 3 * j + k % 3), sp.matrix.width, numbered("d", k),
+            w.centred);
+    if (plain)
+      p.also(at + 2, k == 0 ? "acc <= Pe;" : "acc <= acc + Pe;");
+    else
+      p.also(at + 2, k == 0 ? "acc <= mac0_w;" : "acc <= mac1_w;");
   }
   const char* regs[] = {"c0", "c1c", "c2c"};  // c1, c2: the deviation cosines
-  for (std::size_t j = 0; j < 3; ++j) p.also(b0 + 5 + 3 * j, std::string(regs[j]) + " <= cal_w;");
-  p.also(b0 + 12, "cal_valid <= 1'b1;");
+  for (std::size_t j = 0; j < 3; ++j)
+    p.also(b0 + 2 + static_cast<std::size_t>(n3) * (j + 1), std::string(regs[j]) + " <= cal_w;");
+  p.also(b0 + static_cast<std::size_t>(words), "cal_valid <= 1'b1;");
+}
+
+// One vectoring run on the shared CORDIC unit: the fold word, one word per iteration, the
+// finish word; returns the index of the finish word.
+std::size_t add_vectoring(program& p, const fixed::cordic_atan2_config& c, const std::string& load,
+                          const std::string& finish) {
+  p.add(load);
+  fixed::cordic_rotate_config it;  // only iterations and table width matter for iterate()
+  it.iterations = c.iterations;
+  p.iterate(it, true, c.angle_bits + c.angle_guard_bits);
+  return p.add(finish);
+}
+
+// Accelerometer attitude: pitch (its finish word issues x times 2^30 / K_n, so the magnitude
+// leaves the gain rounding in the next word), then roll, folded from -a_y and that magnitude.
+void add_attitude(program& p, const widths& w, const serial_dims& d) {
+  const std::string z0 = "; Z <= " + slit(d.zwm, 0);
+  const std::size_t f =
+      add_vectoring(p, w.pitch_att, "X <= ap_x; Y <= ap_y" + z0 + "; F <= ap_f;", "in_p <= apa_w;");
+  p.issue(f, "X", d.dwm, "IGA", 32);
+  add_vectoring(p, w.roll_att, "X <= ar_x; Y <= ar_y" + z0 + "; F <= ar_f;",
+                "in_r <= ara_w; att_valid <= 1'b1;");
 }
 
 // One rotation on the shared CORDIC unit: the word loading its start vector (`load`, angle
@@ -296,6 +338,7 @@ std::vector<word> serial_program(const fixed::pipeline_spec& sp, const widths& w
                                  const serial_dims& d) {
   program p;
   add_calibration(p, sp, w);
+  if (w.accel) add_attitude(p, w, d);
   if (d.eq5)
     add_tilt_eq5(p, w, d);
   else
@@ -307,8 +350,15 @@ std::vector<word> serial_program(const fixed::pipeline_spec& sp, const widths& w
 // The registers: input latch, stage results, accumulator, CORDIC state.
 void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
   b.out << "  reg busy;\n  reg " << uw(pcw) << " pc;\n  assign in_ready = !rst && !busy;\n"
-        << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att) << " in_p, in_r;\n"
-        << "  reg " << sw(w.centred) << " d0, d1, d2;\n  reg " << sw(d.cw) << " c0, c1c, c2c;\n"
+        << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n  reg " << uw(w.att)
+        << " in_p, in_r;\n";
+  if (w.sensors == 2)
+    b.out << "  reg " << sw(w.mag) << " in_m2x, in_m2y, in_m2z;\n  reg " << sw(w.centred)
+          << " d3, d4, d5;\n";
+  if (w.accel)
+    b.out << "  reg " << sw(w.pitch_att.input_bits - 1) << " in_ax, in_ay, in_az;\n"
+          << "  assign att_pitch = in_p;\n  assign att_roll = in_r;\n";
+  b.out << "  reg " << sw(w.centred) << " d0, d1, d2;\n  reg " << sw(d.cw) << " c0, c1c, c2c;\n"
         << "  assign cal_x = c0;\n  assign cal_y = c1c;\n  assign cal_z = c2c;\n"
         << "  reg " << sw(d.lw) << " lx, ly;\n  reg " << uw(w.head) << " ck;\n  reg " << sw(w.corr)
         << " corr;\n  assign lvl_x = lx;\n  assign lvl_y = ly;\n"
@@ -368,6 +418,9 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
   if (!d.eq5)
     b.out << "  localparam signed [31:0] IG1 = 32'sd" << fixed::inverse_gain(w.pitch_rot.iterations)
           << ", IG2 = 32'sd" << fixed::inverse_gain(w.roll_rot.iterations) << ";\n";
+  if (w.accel)
+    b.out << "  localparam signed [31:0] IGA = 32'sd" << fixed::inverse_gain(w.pitch_att.iterations)
+          << ";\n";
   const std::string last = ulit(pcw, static_cast<std::uint64_t>(np - 1));
   // stall: the last word waits for out_ready (emit_sequencer); pc, and so its decode, holds.
   b.out << "  wire stall = busy && pc == " << last << " && out_valid && !out_ready;\n  wire "
@@ -397,6 +450,33 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
   emit_operand_mux(b, "mB", "sel_b", d.bwd, opb);
 }
 
+// The multiply-accumulate step of fixed/ when products are rounded or the accumulator is
+// narrow: the registered product rounded to its format (mp_w), then each addition, the first
+// from zero, fitted to the accumulator by its overflow mode (mac0_w, mac1_w).
+void emit_mac(body& b, const widths& w, const serial_dims& d) {
+  const auto& acc = w.mac.acc;
+  if (!acc.round_products && acc.acc_width == 0) return;
+  std::string prod = "Pr";
+  int pw = d.prw;
+  if (acc.round_products) {
+    b.requant("mp_w", "Pr", d.prw, mac_product_shift(w), acc.product);
+    prod = "mp_w";
+    pw = acc.product.width;
+  }
+  if (acc.acc_width == 0) {  // rounded products, exact sum
+    b.out << "  wire " << sw(d.acw) << " mac0_w = " << sext(prod, pw, d.acw) << ", mac1_w = acc + "
+          << sext(prod, pw, d.acw) << ";\n";
+    return;
+  }
+  const int aw = acc.acc_width, tw = std::max(aw, pw) + 1;
+  b.requant("mac0_n", prod, pw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
+  b.out << "  wire " << sw(aw) << " acc_n = acc[" << aw - 1 << ":0];\n  wire " << sw(tw)
+        << " mac_t = " << sext("acc_n", aw, tw) << " + " << sext(prod, pw, tw) << ";\n";
+  b.requant("mac1_n", "mac_t", tw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
+  b.out << "  wire " << sw(d.acw) << " mac0_w = " << sext("mac0_n", aw, d.acw)
+        << ", mac1_w = " << sext("mac1_n", aw, d.acw) << ";\n";
+}
+
 // The one multiplier, the one CORDIC stage, and the centre and calibration rounding.
 void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
                        const serial_dims& d) {
@@ -411,13 +491,19 @@ void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
         << "  wire " << sw(d.dwm) << " xn = ccw ? X - ys : X + ys, yn = ccw ? Y + xs : Y - xs;\n"
         << "  wire " << sw(d.zwm) << " zn = ccw ? Z - T : Z + T;\n";
   const int cw = w.centred, mw = w.mag, ow = sp.offset.width;
-  b.out << "  wire " << sw(cw) << " mxe = " << sext("in_mx", mw, cw)
-        << ", mye = " << sext("in_my", mw, cw) << ", mze = " << sext("in_mz", mw, cw)
-        << ";\n  wire " << sw(cw) << " oxe = " << sext("off_x", ow, cw)
-        << ", oye = " << sext("off_y", ow, cw) << ", oze = " << sext("off_z", ow, cw) << ";\n";
+  for (int n = 0; n < w.sensors; ++n) {
+    const std::string m = n == 0 ? "m" : "m2", o = n == 0 ? "o" : "o2";
+    const std::string in = n == 0 ? "in_m" : "in_m2", off = n == 0 ? "off_" : "off2_";
+    b.out << "  wire " << sw(cw) << " " << m << "xe = " << sext(in + "x", mw, cw) << ", " << m
+          << "ye = " << sext(in + "y", mw, cw) << ", " << m << "ze = " << sext(in + "z", mw, cw)
+          << ";\n  wire " << sw(cw) << " " << o << "xe = " << sext(off + "x", ow, cw) << ", " << o
+          << "ye = " << sext(off + "y", ow, cw) << ", " << o << "ze = " << sext(off + "z", ow, cw)
+          << ";\n";
+  }
+  emit_mac(b, w, d);
   const int cs = std::min(d.cal_sum, d.acw);
-  b.requant("cal_w", low_bits(b, "acc_cal", "acc", d.acw, cs), cs,
-            sp.matrix.frac + sp.offset.frac - d.cf, sp.calibrated);
+  b.requant("cal_w", low_bits(b, "acc_cal", "acc", d.acw, cs), cs, mac_output_shift(w),
+            sp.calibrated);
 }
 
 // Tilt wires: the sin/cos start and eq. 5 sums, or the two rotations' starts and finishes.
@@ -480,6 +566,58 @@ void emit_heading(body& b, const widths& w, const serial_dims& d) {
         << "  wire " << uw(hw) << " ck_w = F[2] ? ha2 : -ha2;\n";
 }
 
+// The octant fold of a vectoring unit's inputs y, x (signed nb + 1 bits, declared here as
+// <p>_ye, <p>_xe from the expressions): <p>_x, <p>_y (dwm bits) and the flags <p>_f.
+void vec_fold(body& b, const std::string& p, const std::string& y, const std::string& x,
+              const fixed::cordic_atan2_config& c, int dwm) {
+  const int nb = c.input_bits, g = c.xy_guard_bits;
+  const std::string ye = p + "_ye", xe = p + "_xe", ax = p + "_ax", ay = p + "_ay";
+  const std::string hi = p + "_hi", lo = p + "_lo", swp = p + "_swp";
+  b.out << "  wire " << sw(nb + 1) << " " << ye << " = " << y << ", " << xe << " = " << x
+        << ";\n  wire " << uw(nb + 1) << " " << ax << " = " << xe << "[" << nb << "] ? -" << xe
+        << " : " << xe << ", " << ay << " = " << ye << "[" << nb << "] ? -" << ye << " : " << ye
+        << ";\n  wire " << swp << " = " << ay << " > " << ax << ";\n  wire " << uw(nb + 1) << " "
+        << hi << " = " << swp << " ? " << ay << " : " << ax << ", " << lo << " = " << swp << " ? "
+        << ax << " : " << ay << ";\n  wire " << sw(dwm) << " " << p
+        << "_x = " << zext(hi, nb + 1, dwm) << " <<< " << g << ", " << p
+        << "_y = " << zext(lo, nb + 1, dwm) << " <<< " << g << ";\n  wire [4:0] " << p << "_f = {("
+        << lo << " == " << hi << ") && (" << lo << " != " << ulit(nb + 1, 0) << "), " << lo
+        << " == " << ulit(nb + 1, 0) << ", " << ye << "[" << nb << "], " << xe << "[" << nb << "], "
+        << swp << "};\n";
+}
+
+// The finish of a vectoring unit from Z and F: the angle rounded once, the exact axis and
+// diagonal values, the octant unfolded; declares <p>a_w (angle_bits).
+void vec_finish(body& b, const std::string& p, const fixed::cordic_atan2_config& c,
+                const serial_dims& d) {
+  const int w = c.angle_bits;
+  const std::string r = p + "r_w", r1 = p + "r1", a1 = p + "a1", a2 = p + "a2";
+  b.requant(r, "Z", d.zwm, c.angle_guard_bits, w, c.final_rounding, fixed::overflow::wrap);
+  b.out << "  wire " << uw(w) << " " << r1 << " = F[3] ? " << ulit(w, 0) << " : F[4] ? "
+        << ulit(w, std::uint64_t{1} << (w - 3)) << " : " << r << ";\n  wire " << uw(w) << " " << a1
+        << " = F[0] ? " << ulit(w, std::uint64_t{1} << (w - 2)) << " - " << r1 << " : " << r1
+        << ";\n  wire " << uw(w) << " " << a2 << " = F[1] ? "
+        << ulit(w, std::uint64_t{1} << (w - 1)) << " - " << a1 << " : " << a1 << ";\n  wire "
+        << uw(w) << " " << p << "a_w = F[2] ? -" << a2 << " : " << a2 << ";\n";
+}
+
+// Accelerometer attitude wires: the pitch unit's fold of (a_x, -a_z) and finish; its
+// gain-compensated magnitude from the registered product (x times 2^30 / K_n, issued by the
+// finish word) in the roll unit's fold word, with -a_y; the roll unit's finish.
+void emit_attitude(body& b, const widths& w, const serial_dims& d) {
+  const auto& pc = w.pitch_att;
+  const auto& rc = w.roll_att;
+  const int ab = pc.input_bits - 1;
+  b.requant("apm_w", "Pr", d.prw, pc.xy_guard_bits + fixed::inverse_gain_bits, ab + 2,
+            pc.final_rounding, fixed::overflow::wrap);
+  b.out << "  wire " << sw(ab + 2) << " ap_z = " << sext("in_az", ab, ab + 2) << ";\n  wire "
+        << sw(ab + 3) << " ar_y0 = " << sext("in_ay", ab, ab + 3) << ";\n";
+  vec_fold(b, "ap", sext("in_ax", ab, ab + 2), "-ap_z", pc, d.dwm);
+  vec_fold(b, "ar", "-ar_y0", sext("apm_w", ab + 2, ab + 3), rc, d.dwm);
+  vec_finish(b, "ap", pc, d);
+  vec_finish(b, "ar", rc, d);
+}
+
 // Deviation wires: the sin/cos start of CK and 2 CK, and the correction sum's rounding.
 void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
                     const serial_dims& d) {
@@ -499,16 +637,17 @@ void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
 }
 
 // Sequencer: one word per clock while busy.
-void emit_sequencer(body& b, const std::vector<word>& prog, int pcw) {
+void emit_sequencer(body& b, const widths& w, const std::vector<word>& prog, int pcw) {
   const int np = static_cast<int>(prog.size());
+  const char* att = w.accel ? " att_valid <= 1'b0;" : "";
   b.out << "  always @(posedge clk) begin\n"
         << "    if (rst) begin\n      busy <= 1'b0; pc <= " << ulit(pcw, 0)
-        << "; out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;\n"
-        << "    end else begin\n      if (out_ready) out_valid <= 1'b0;\n"
-        << "      cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;\n"
+        << "; out_valid <= 1'b0; cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;" << att
+        << "\n    end else begin\n      if (out_ready) out_valid <= 1'b0;\n"
+        << "      cal_valid <= 1'b0; lvl_valid <= 1'b0; mh_valid <= 1'b0;" << att << "\n"
         << "      if (!busy) begin\n        if (in_valid) begin\n          busy <= 1'b1; pc <= "
-        << ulit(pcw, 0) << ";\n          in_mx <= mag_x; in_my <= mag_y; in_mz <= mag_z;"
-        << " in_p <= pitch; in_r <= roll;\n        end\n"
+        << ulit(pcw, 0) << ";\n          " << input_latch(w)
+        << "\n        end\n"
         // Back-pressure: the last word (which loads the output) waits while the previous result
         // is still held (out_valid && !out_ready); every other register holds meanwhile.
         << "      end else if (!(pc == " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
@@ -554,10 +693,11 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
   emit_registers(b, w, d, pcw);
   emit_decode(b, w, d, prog, pcw);
   emit_shared_units(b, sp, w, d);
+  if (w.accel) emit_attitude(b, w, d);
   emit_tilt(b, sp, w, d);
   emit_heading(b, w, d);
   if (sp.deviation) emit_deviation(b, sp, w, d);
-  emit_sequencer(b, prog, pcw);
+  emit_sequencer(b, w, prog, pcw);
   return b.out.str();
 }
 

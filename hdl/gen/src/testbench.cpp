@@ -30,21 +30,34 @@ struct tb_streams {
   std::vector<stream> inputs;
   std::vector<std::string> konst;
   std::vector<group> groups;
-  int head = 0;  // heading bits (corrections are compared modulo 2^head)
+  int head = 0;     // heading bits (corrections are compared modulo 2^head)
+  int sensors = 1;  // constants per file: 3 offsets and 9 coefficients per sensor
 };
 
 tb_streams streams_of(const fixed::pipeline_spec& s, const widths& w) {
   tb_streams t;
-  t.inputs = {
-      {"mag_x", w.mag}, {"mag_y", w.mag}, {"mag_z", w.mag}, {"pitch", w.att}, {"roll", w.att}};
+  t.inputs = {{"mag_x", w.mag}, {"mag_y", w.mag}, {"mag_z", w.mag}};
+  if (w.sensors == 2)
+    t.inputs.insert(t.inputs.end(), {{"mag2_x", w.mag}, {"mag2_y", w.mag}, {"mag2_z", w.mag}});
+  if (w.accel)
+    t.inputs.insert(
+        t.inputs.end(),
+        {{"accel_x", s.accel_bits}, {"accel_y", s.accel_bits}, {"accel_z", s.accel_bits}});
+  else
+    t.inputs.insert(t.inputs.end(), {{"pitch", w.att}, {"roll", w.att}});
   t.konst = {"off_x", "off_y", "off_z"};
-  for (int i = 0; i < 9; ++i) t.konst.push_back(numbered("mr", i));
+  if (w.sensors == 2) t.konst.insert(t.konst.end(), {"off2_x", "off2_y", "off2_z"});
+  for (int i = 0; i < 9 * w.sensors; ++i) t.konst.push_back(numbered("mr", i));
   for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"}) t.konst.push_back(k);
   const int cw = s.calibrated.width, lw = s.level.width;
   t.groups = {{"cal_valid", {{"calibrated_x", cw}, {"calibrated_y", cw}, {"calibrated_z", cw}}},
               {"lvl_valid", {{"level_x", lw}, {"level_y", lw}}},
               {"mh_valid", {{"magnetic_heading", w.head}}},
               {"out_valid", {{"heading", w.head}, {"correction", w.corr}}}};
+  // Accelerometer attitude: pitch and roll are outputs (group after out_valid, whose checker
+  // is oc3).
+  if (w.accel) t.groups.push_back({"att_valid", {{"pitch", w.att}, {"roll", w.att}}});
+  t.sensors = w.sensors;
   t.head = w.head;
   return t;
 }
@@ -65,6 +78,7 @@ std::string port_of(const std::string& n) {
   if (n.rfind("calibrated_", 0) == 0) return "cal_" + n.substr(11);
   if (n.rfind("level_", 0) == 0) return "lvl_" + n.substr(6);
   if (n == "magnetic_heading") return "mag_heading";
+  if (n == "pitch" || n == "roll") return "att_" + n;  // outputs only with the accelerometer
   return n;
 }
 
@@ -175,10 +189,13 @@ void emit_loading(std::ostringstream& o, const tb_streams& t, const std::string&
   o << "    for (integer k = 0; k < " << t.konst.size() << "; k = k + 1) kmem[k] = 64'd0;\n";
   // Constants: const_offset.hex (MR0 x y z), const_matrix.hex (MR row-major),
   // const_deviation.hex (A B C D E declination), as docs/vectors.md.
+  const int no = 3 * t.sensors, nm = 9 * t.sensors;
   const struct {
     const char* file;
     int first, last;
-  } kfiles[] = {{"const_offset", 0, 2}, {"const_matrix", 3, 11}, {"const_deviation", 12, 17}};
+  } kfiles[] = {{"const_offset", 0, no - 1},
+                {"const_matrix", no, no + nm - 1},
+                {"const_deviation", no + nm, no + nm + 5}};
   for (const auto& kf : kfiles)
     o << "    path = file_of(\"" << kf.file << "\");\n"
       << "    if (!exists(path)) begin $display(\"FAIL: constants " << kf.file
@@ -284,8 +301,16 @@ void emit_stimulus(std::ostringstream& o, const tb_streams& t) {
     << "    out_ready <= !(burst > 0 || rng[8:2] % 100 < stall);\n";
 }
 
+// "oc0 <sep> oc1 ..." over every group's counter (oc3 is the result's, docs/hdl.md).
+std::string counters(const tb_streams& t, const std::string& each, const std::string& sep) {
+  std::string r;
+  for (std::size_t g = 0; g < t.groups.size(); ++g)
+    r.append(g ? sep : "").append(numbered("oc", static_cast<long long>(g))).append(each);
+  return r;
+}
+
 void emit_edge(std::ostringstream& o, const tb_streams& t) {
-  o << "  integer oc0 = 0, oc1 = 0, oc2 = 0, oc3 = 0;\n"
+  o << "  integer " << counters(t, " = 0", ", ") << ";\n"
     << "  always @(posedge clk) begin\n";
   emit_protocol(o, t);
   o << "    if (tfd != 0) $fdisplay(tfd, \"%0d %0d %0d %0d %0d %0d %0d\", rst, in_valid, offer ?"
@@ -293,7 +318,7 @@ void emit_edge(std::ostringstream& o, const tb_streams& t) {
     << "    if (rst) begin\n"
     << "      // Reset: every record accepted and not yet seen at an output is lost there.\n"
     << "      if (started) lost = lost + (ii - oc3);\n"
-    << "      oc0 = ii; oc1 = ii; oc2 = ii; oc3 = ii;\n"
+    << "      " << counters(t, " = ii;", " ") << "\n"
     << "    end else begin\n      started = 1'b1;\n";
   int gi = 0;
   for (const auto& g : t.groups) emit_group_check(o, t, g, numbered("oc", gi++));
@@ -304,18 +329,19 @@ void emit_edge(std::ostringstream& o, const tb_streams& t) {
   emit_stimulus(o, t);
 }
 
-void emit_finish(std::ostringstream& o) {
+void emit_finish(std::ostringstream& o, const tb_streams& t) {
   o << "    // Drain: after the last record, a quiet period in which any output is an error.\n"
     << "    if (drain < 0 && ii == n && oc3 >= n) drain = 2 * (LATENCY + INTERVAL) + 20;\n"
     << "    else if (drain > 0) drain = drain - 1;\n"
     << "    if (drain == 0) begin\n"
     << "      if (tfd != 0) $fclose(tfd);\n"
-    << "      if (errors == 0 && oc0 == n && oc1 == n && oc2 == n && oc3 == n) begin\n"
+    << "      if (errors == 0 && " << counters(t, " == n", " && ") << ") begin\n"
     << "        $display(\"PASS: %0d records (%0d lost to %0d mid-run resets), every present "
        "stream bit-exact, latency %0d, seed %0d, %0d long stalls, quiet drain\", n, lost, "
        "resets_done, LATENCY, seed, stalls);\n        $finish;\n"
-    << "      end else begin $display(\"FAIL: %0d errors (seen %0d %0d %0d %0d of %0d)\", errors,"
-       " oc0, oc1, oc2, oc3, n); $fatal(1); end\n    end\n"
+    << "      end else begin $display(\"FAIL: %0d errors (records seen at each output: "
+    << counters(t, " %0d", "") << " of %0d)\", errors, " << counters(t, "", ", ")
+    << ", n); $fatal(1); end\n    end\n"
     << "    if (errors > 50) begin $display(\"FAIL: %0d errors, stopping\", errors); $fatal(1); "
        "end\n"
     << "    if (cycle > 8 * (n * (INTERVAL + 2) + LATENCY) + 10000) begin\n"
@@ -333,7 +359,7 @@ std::string testbench(const fixed::pipeline_spec& s, const widths& w, const std:
   emit_dut(o, s, t);
   emit_loading(o, t, arch);
   emit_edge(o, t);
-  emit_finish(o);
+  emit_finish(o, t);
   return o.str();
 }
 

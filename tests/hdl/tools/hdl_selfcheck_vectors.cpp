@@ -1,7 +1,8 @@
 // hdl_selfcheck_vectors: writes a $readmemh vector folder (stream names and constant files of
 // docs/vectors.md) straight from fixed::heading_pipeline: 343 corner records (every combination
 // of 0, +-1, extremes and halves on the three axes), then random raw inputs over the full widths
-// with pseudo-random constants. The HDL tests run it next to the committed golden sets of
+// with pseudo-random constants (both sensors of a dual spec; accelerometer counts instead of
+// angles when the spec levels with one). The HDL tests run it next to the committed golden sets of
 // vectors/golden (it exercises saturation everywhere), and scripts/bench-verilator.sh uses it
 // for its inputs. With `directed` (COUNT ignored): records aimed at every rounding and overflow
 // site and every constant of the generated Verilog (docs/hdl.md, "Directed records"): pitch and
@@ -219,53 +220,64 @@ int main(int argc, char** argv) try {
 
   // Constants: a matrix near the identity, offsets and deviation coefficients well inside range.
   mf::pipeline_constants k;
-  // (directed: a gain of 1.5 and cross terms to 0.45, offsets to half their range, so the
-  // calibrated and level fields saturate for large inputs.)
   const std::int64_t one = std::int64_t{1} << spec.matrix.frac;
+  // (directed: a gain of 1.5 and cross terms 0.3 to 0.45, offsets to 0.9 of half their range in
+  // whole counts, so the calibrated and level fields saturate for large inputs, and exact ties
+  // are reachable: an offset fraction fixes the low offset.frac bits of every calibrated sum.)
   const bool big = mode == "directed";
-  for (int i = 0; i < 9; ++i) {
-    const std::int64_t base = (i % 4 == 0) ? (big ? one + one / 2 : one) : 0;
-    const std::int64_t spread = big ? one * 9 / 20 : one / 16;
-    std::int64_t d = uniform(g, -spread, spread);
-    if (big) d = (d < 0 ? -1 : 1) * (spread * 2 / 3 + std::abs(d) / 3);  // |cross| >= 0.3
-    k.sensor[0].matrix[static_cast<std::size_t>(i)] = base + d;
-  }
   const std::int64_t omax = std::int64_t{1} << (spec.offset.width - (big ? 2 : 4));
-  for (auto& o : k.sensor[0].offset) o = uniform(g, -omax, omax);
-  // Directed: whole-count offsets. With a fraction, the offsets fix the low offset.frac bits of
-  // every calibrated sum, and for almost every offset no input reaches an exact tie.
-  // Large offsets (alternating signs, 0.9 of the range) put |calibrated| past its format's range
-  // for large inputs.
-  if (big)
+  for (int n = 0; n < spec.sensors; ++n) {
+    auto& sc = k.sensor[static_cast<std::size_t>(n)];
+    for (int i = 0; i < 9; ++i) {
+      const std::int64_t base = (i % 4 == 0) ? (big ? one + one / 2 : one) : 0;
+      const std::int64_t spread = big ? one * 9 / 20 : one / 16;
+      std::int64_t d = uniform(g, -spread, spread);
+      if (big) d = (d < 0 ? -1 : 1) * (spread * 2 / 3 + std::abs(d) / 3);
+      sc.matrix[static_cast<std::size_t>(i)] = base + d;
+    }
     for (std::size_t i = 0; i < 3; ++i) {
-      std::int64_t& o = k.sensor[0].offset[i];
+      std::int64_t& o = sc.offset[i];
+      o = uniform(g, -omax, omax);
+      if (!big) continue;
       o = (i % 2 == 0 ? -1 : 1) * (omax / 10 * 9 + uniform(g, 0, omax / 20));
       o -= o % (std::int64_t{1} << spec.offset.frac);
     }
-  if (mode == "directed-octant") {  // row y = row x and y offset = x offset: cal_y = cal_x
-    for (std::size_t i = 0; i < 3; ++i) k.sensor[0].matrix[3 + i] = k.sensor[0].matrix[i];
-    k.sensor[0].matrix[3] = 0;
-    k.sensor[0].matrix[4] = k.sensor[0].matrix[0];
-    k.sensor[0].matrix[1] = 0;
-    k.sensor[0].offset[1] = k.sensor[0].offset[0];
+  }
+  if (mode == "directed-octant") {  // row y = row x with x and y swapped, same offset
+    auto& sc = k.sensor[0];
+    for (std::size_t i = 0; i < 3; ++i) sc.matrix[3 + i] = sc.matrix[i];
+    sc.matrix[3] = 0;
+    sc.matrix[4] = sc.matrix[0];
+    sc.matrix[1] = 0;
+    sc.offset[1] = sc.offset[0];
   }
   const std::int64_t dmax = std::int64_t{1} << (spec.deviation_coef.width - 5);
   for (auto& d : k.deviation) d = uniform(g, -dmax, dmax);
   k.declination = uniform(g, -dmax, dmax);
   const mf::heading_pipeline p(spec, k);
 
-  const int mb = spec.mag_bits, ab = spec.attitude_bits;
+  const int mb = spec.mag_bits, ab = spec.attitude_bits, gb = spec.accel_bits;
+  const bool dual = spec.sensors == 2, accel = spec.attitude == mf::attitude_source::accelerometer;
   const std::int64_t mlo = -(std::int64_t{1} << (mb - 1)), mhi = (std::int64_t{1} << (mb - 1)) - 1;
   const std::int64_t amax = (std::int64_t{1} << ab) - 1;
-  std::vector<column> in = {
-      {"mag_x", mb, {}}, {"mag_y", mb, {}}, {"mag_z", mb, {}}, {"pitch", ab, {}}, {"roll", ab, {}}};
+  const std::int64_t glo = -(std::int64_t{1} << (gb - 1)), ghi = (std::int64_t{1} << (gb - 1)) - 1;
+  std::vector<column> in = {{"mag_x", mb, {}}, {"mag_y", mb, {}}, {"mag_z", mb, {}}};
+  if (dual) in.insert(in.end(), {{"mag2_x", mb, {}}, {"mag2_y", mb, {}}, {"mag2_z", mb, {}}});
+  if (accel)
+    in.insert(in.end(), {{"accel_x", gb, {}}, {"accel_y", gb, {}}, {"accel_z", gb, {}}});
+  else
+    in.insert(in.end(), {{"pitch", ab, {}}, {"roll", ab, {}}});
   const int cw = spec.calibrated.width, lw = spec.level.width, hw = spec.heading_bits;
   std::vector<column> ex = {{"calibrated_x", cw, {}}, {"calibrated_y", cw, {}},
                             {"calibrated_z", cw, {}}, {"level_x", lw, {}},
                             {"level_y", lw, {}},      {"magnetic_heading", hw, {}},
                             {"correction", 64, {}},   {"heading", hw, {}}};
+  if (accel) ex.insert(ex.end(), {{"pitch", ab, {}}, {"roll", ab, {}}});
   const std::int64_t corners[] = {0, 1, -1, mlo, mhi, mhi / 2, mlo / 2};
   std::vector<mf::pipeline_input> inputs;
+  if (!mode.empty() && (dual || accel))
+    throw std::invalid_argument("spec '" + spec.name + "': the " + mode +
+                                " records are for one sensor and angle attitude");
   if (mode == "directed") inputs = directed_inputs(spec, k, g);
   if (mode == "directed-octant") inputs = octant_inputs(spec, k, g);
   if (!mode.empty()) count = static_cast<long>(inputs.size());
@@ -275,15 +287,29 @@ int main(int argc, char** argv) try {
       x = inputs[static_cast<std::size_t>(r)];
     } else if (r < 343) {  // every combination of corner values on the three axes, level
       x.mag[0] = {corners[r % 7], corners[(r / 7) % 7], corners[(r / 49) % 7]};
+      x.mag[1] = {corners[(r / 49) % 7], corners[r % 7], corners[(r / 7) % 7]};
+      x.accel = {0, 0, glo / 2};  // level, at rest
     } else {
       x.mag[0] = {uniform(g, mlo, mhi), uniform(g, mlo, mhi), uniform(g, mlo, mhi)};
+      x.mag[1] = {uniform(g, mlo, mhi), uniform(g, mlo, mhi), uniform(g, mlo, mhi)};
       x.pitch = static_cast<std::uint64_t>(uniform(g, 0, amax));
       x.roll = static_cast<std::uint64_t>(uniform(g, 0, amax));
+      x.accel = {uniform(g, glo, ghi), uniform(g, glo, ghi), uniform(g, glo, ghi)};
     }
     const mf::pipeline_stages st = p.run(x);
-    for (std::size_t i = 0; i < 3; ++i) in[i].v.push_back(static_cast<std::uint64_t>(x.mag[0][i]));
-    in[3].v.push_back(x.pitch);
-    in[4].v.push_back(x.roll);
+    std::size_t c = 0;
+    for (int n = 0; n < spec.sensors; ++n)
+      for (std::size_t i = 0; i < 3; ++i)
+        in[c++].v.push_back(static_cast<std::uint64_t>(x.mag[static_cast<std::size_t>(n)][i]));
+    if (accel) {
+      for (std::size_t i = 0; i < 3; ++i)
+        in[c++].v.push_back(static_cast<std::uint64_t>(x.accel[i]));
+      ex[8].v.push_back(st.pitch);
+      ex[9].v.push_back(st.roll);
+    } else {
+      in[c++].v.push_back(x.pitch);
+      in[c++].v.push_back(x.roll);
+    }
     for (std::size_t i = 0; i < 3; ++i)
       ex[i].v.push_back(static_cast<std::uint64_t>(st.calibrated[i]));
     ex[3].v.push_back(static_cast<std::uint64_t>(st.level_x));
@@ -297,8 +323,12 @@ int main(int argc, char** argv) try {
   // Constants in the layout of docs/vectors.md.
   column ko{"const_offset", spec.offset.width, {}}, km{"const_matrix", spec.matrix.width, {}};
   column kd{"const_deviation", spec.deviation_coef.width, {}};
-  for (const auto o : k.sensor[0].offset) ko.v.push_back(static_cast<std::uint64_t>(o));
-  for (const auto m : k.sensor[0].matrix) km.v.push_back(static_cast<std::uint64_t>(m));
+  for (int n = 0; n < spec.sensors; ++n) {
+    for (const auto o : k.sensor[static_cast<std::size_t>(n)].offset)
+      ko.v.push_back(static_cast<std::uint64_t>(o));
+    for (const auto m : k.sensor[static_cast<std::size_t>(n)].matrix)
+      km.v.push_back(static_cast<std::uint64_t>(m));
+  }
   for (const auto d : k.deviation) kd.v.push_back(static_cast<std::uint64_t>(d));
   kd.v.push_back(static_cast<std::uint64_t>(k.declination));
   for (const auto* c : {&ko, &km, &kd}) write_hex(dir, *c);
