@@ -323,7 +323,8 @@ def main():
         if (spec, kind) not in made:
             d = os.path.join(args.work, f"{kind}-{spec}")
             extra = [] if kind == "random" else [kind]
-            subprocess.run([selfcheck, spec, "400", "1", d] + extra, check=True,
+            count = "200" if args.quick else "400"
+            subprocess.run([selfcheck, spec, count, "1", d] + extra, check=True,
                            capture_output=True)
             made[(spec, kind)] = d
         return made[(spec, kind)]

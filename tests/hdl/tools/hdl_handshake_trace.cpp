@@ -48,26 +48,42 @@ struct folder {
 };
 
 folder read_folder(const magfx::fixed::pipeline_spec& spec, const std::string& dir) {
-  const auto mx = read_hex(dir + "/mag_x.hex", spec.mag_bits, true);
-  const auto my = read_hex(dir + "/mag_y.hex", spec.mag_bits, true);
-  const auto mz = read_hex(dir + "/mag_z.hex", spec.mag_bits, true);
-  const auto pitch = read_hex(dir + "/pitch.hex", spec.attitude_bits, false);
-  const auto roll = read_hex(dir + "/roll.hex", spec.attitude_bits, false);
+  const bool accel = spec.attitude == magfx::fixed::attitude_source::accelerometer;
+  const auto sensors = static_cast<std::size_t>(spec.sensors);
+  std::vector<std::vector<std::int64_t>> mag;
+  for (std::size_t n = 0; n < sensors; ++n)
+    for (const char* a : {"x", "y", "z"})
+      mag.push_back(
+          read_hex(dir + (n == 0 ? "/mag_" : "/mag2_") + a + ".hex", spec.mag_bits, true));
+  std::vector<std::vector<std::int64_t>> att;  // pitch, roll or accel x, y, z
+  if (accel)
+    for (const char* a : {"x", "y", "z"})
+      att.push_back(read_hex(dir + "/accel_" + a + ".hex", spec.accel_bits, true));
+  else
+    for (const char* a : {"pitch", "roll"})
+      att.push_back(read_hex(dir + "/" + a + ".hex", spec.attitude_bits, false));
   const auto off = read_hex(dir + "/const_offset.hex", spec.offset.width, true);
   const auto mat = read_hex(dir + "/const_matrix.hex", spec.matrix.width, true);
   const auto dev = read_hex(dir + "/const_deviation.hex", spec.deviation_coef.width, true);
-  if (off.size() < 3 || mat.size() < 9 || dev.size() < 6)
+  if (off.size() < 3 * sensors || mat.size() < 9 * sensors || dev.size() < 6)
     throw std::runtime_error(dir + ": constant files too short");
   folder f;
-  for (std::size_t i = 0; i < 3; ++i) f.k.sensor[0].offset[i] = off[i];
-  for (std::size_t i = 0; i < 9; ++i) f.k.sensor[0].matrix[i] = mat[i];
+  for (std::size_t n = 0; n < sensors; ++n) {
+    for (std::size_t i = 0; i < 3; ++i) f.k.sensor[n].offset[i] = off[3 * n + i];
+    for (std::size_t i = 0; i < 9; ++i) f.k.sensor[n].matrix[i] = mat[9 * n + i];
+  }
   for (std::size_t i = 0; i < 5; ++i) f.k.deviation[i] = dev[i];
   f.k.declination = dev[5];
-  f.in.resize(mx.size());
+  f.in.resize(mag[0].size());
   for (std::size_t r = 0; r < f.in.size(); ++r) {
-    f.in[r].mag[0] = {mx[r], my[r], mz[r]};
-    f.in[r].pitch = static_cast<std::uint64_t>(pitch[r]);
-    f.in[r].roll = static_cast<std::uint64_t>(roll[r]);
+    for (std::size_t n = 0; n < sensors; ++n)
+      f.in[r].mag[n] = {mag[3 * n][r], mag[3 * n + 1][r], mag[3 * n + 2][r]};
+    if (accel) {
+      f.in[r].accel = {att[0][r], att[1][r], att[2][r]};
+    } else {
+      f.in[r].pitch = static_cast<std::uint64_t>(att[0][r]);
+      f.in[r].roll = static_cast<std::uint64_t>(att[1][r]);
+    }
   }
   return f;
 }
