@@ -36,12 +36,12 @@ foreach(sim ${hdl_sims})
       string(REPLACE "/" "-" tag ${spec})
       set(name hdl_${sim}_${tag}_${arch})
       # Self-check records: the serial design needs ~100-190 clocks per record.
-      if(spec MATCHES "^modes/")
-        set(records 400)  # the 343 corner records, then random ones
-      elseif(arch STREQUAL "serial")
-        set(records 500)
-      else()
+      if(arch STREQUAL "pipelined")
         set(records 2000)
+      elseif(spec MATCHES "^modes/")
+        set(records 400)  # the 343 corner records, then random ones
+      else()
+        set(records 500)
       endif()
       add_test(NAME ${name}
                COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hdl_sim.sh ${sim}

@@ -33,7 +33,7 @@ widths derive(const fixed::pipeline_spec& s) {
   w.att = s.attitude_bits;
   w.head = s.heading_bits;
   w.sensors = s.sensors;
-  w.mac = e.calibration_mac;  // the calibration multiply-accumulate as fixed/ builds it
+  w.mac = e.calibration_mac;
   w.tilt_sincos = e.tilt_sincos;
   if (e.tilt_pitch_rotate) w.pitch_rot = *e.tilt_pitch_rotate;
   if (e.tilt_roll_rotate) w.roll_rot = *e.tilt_roll_rotate;

@@ -75,8 +75,9 @@ std::string pnr_wrapper(const fixed::pipeline_spec& s, const widths& w) {
   o << "// Place-and-route wrapper of magfx_heading (12 pins, magfx_pnr_up5k.pcf):\n"
     << "//   cfg_en/cfg_d: at each clock with cfg_en, cfg_d is shifted into the constant "
        "register,\n"
-    << "//     MSB first, in the order " << names_of(consts) << " (" << total_bits(consts)
-    << " bits);\n"
+    << "//     MSB first, in the order off_x off_y off_z"
+    << (s.sensors == 2 ? " off2_x off2_y off2_z mr0..mr17" : " mr0..mr8") << " dev_a..dev_e decl ("
+    << total_bits(consts) << " bits);\n"
     << "//     load it while no sample is in flight (the core treats constants as quasi-static).\n"
     << "//   smp_en/smp_d: the same for the sample register, " << names_of(samples) << " ("
     << total_bits(samples) << " bits);\n"

@@ -132,18 +132,21 @@ serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
   // The accumulator holds exact sums only, each as wide as its operands prove it needs: three
   // matrix x centred products (exact, rounded or in the narrow accumulator: 3 x sensors of
   // them), the eq. 5 sums (as the pipelined magfx_tilt), the deviation sum.
-  d.cal_sum = w.mac.acc.acc_width > 0 ? w.mac.acc.acc_width : mac_sum_bits(w);
+  d.cal_sum = mac_sum_bits(w);
   d.lx_sum = d.cw + d.bt + 1;
   d.ly_sum = std::max(d.cw + d.pw + 1 + (d.f - d.pf), d.cw + d.bt + (d.f - d.tf)) + 1;
   d.dev_sum = std::max(d.kw + 1 + d.dtf, d.kw + d.db) + 3;
-  d.acw = mac_sum_bits(w);
+  d.acw = d.cal_sum;
   if (d.eq5) d.acw = std::max({d.acw, d.lx_sum, d.ly_sum});
   if (sp.deviation) d.acw = std::max(d.acw, d.dev_sum);
   // Products read: accumulated ones (they fit acw), the trig products (2 trig widths), the
-  // gain multiplies (a CORDIC register times 2^30 / K_n: dwm + 32 bits; the accelerometer
-  // magnitude's too).
-  d.prr =
-      std::min(d.prw, std::max({d.acw, d.eq5 ? 2 * d.bt : d.dwm + 32, w.accel ? d.dwm + 32 : 0}));
+  // gain multiplies (a CORDIC register times 2^30 / K_n: dwm + 32 bits), the exact matrix
+  // products a rounding reads whole.
+  int read = d.eq5 ? 2 * d.bt : d.dwm + 32;
+  if (w.accel) read = std::max(read, d.dwm + 32);
+  if (w.mac.acc.round_products || w.mac.acc.acc_width > 0)
+    read = std::max(read, w.mac.a.width + w.mac.b.width);
+  d.prr = std::min(d.prw, std::max(d.acw, read));
   return d;
 }
 
@@ -176,7 +179,7 @@ struct program {
   void iterate(const fixed::cordic_rotate_config& c, bool vec, int bits) {
     const auto t = fixed::cordic_angle_table(c.iterations, bits);
     for (int i = 0; i < c.iterations; ++i) {
-      word x{"X <= xn; Y <= yn; Z <= zn;", "", ""};
+      word x{"", "", ""};  // the micro-rotation itself: the decoded `it` (emit_sequencer)
       x.shift = i;
       x.table = t[static_cast<std::size_t>(i)];
       x.vectoring = vec;
@@ -427,10 +430,10 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
         << uw(pcw) << " pc_next = (rst || !busy) ? " << ulit(pcw, 0)
         << " : stall ? pc : (pc == " << last << ") ? " << ulit(pcw, 0) << " : pc + " << ulit(pcw, 1)
         << ";\n  reg " << uw(sa) << " sel_a;\n  reg " << uw(sbw)
-        << " sel_b;\n  reg [5:0] sh;\n  reg " << sw(d.zwm) << " T;\n  reg vec, asel;\n"
+        << " sel_b;\n  reg [5:0] sh;\n  reg " << sw(d.zwm) << " T;\n  reg vec, asel, it;\n"
         << "  always @(posedge clk) begin\n    sel_a <= " << ulit(sa, 0)
         << "; sel_b <= " << ulit(sbw, 0) << "; sh <= 6'd0; T <= " << slit(d.zwm, 0)
-        << "; vec <= 1'b0; asel <= 1'b0;\n    case (pc_next)\n";
+        << "; vec <= 1'b0; asel <= 1'b0; it <= 1'b0;\n    case (pc_next)\n";
   for (int a = 0; a < np; ++a) {
     const word& x = prog[static_cast<std::size_t>(a)];
     if (x.ma.empty() && x.shift < 0 && x.asel == 0) continue;
@@ -440,7 +443,7 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
             << "; sel_b <= " << ulit(sbw, static_cast<std::uint64_t>(select_code(opb, x.mb)))
             << ";";
     if (x.shift >= 0)
-      b.out << " sh <= 6'd" << x.shift << "; T <= " << slit(d.zwm, x.table) << ";"
+      b.out << " sh <= 6'd" << x.shift << "; T <= " << slit(d.zwm, x.table) << "; it <= 1'b1;"
             << (x.vectoring ? " vec <= 1'b1;" : "");
     if (x.asel) b.out << " asel <= 1'b1;";
     b.out << " end\n";
@@ -456,10 +459,11 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
 void emit_mac(body& b, const widths& w, const serial_dims& d) {
   const auto& acc = w.mac.acc;
   if (!acc.round_products && acc.acc_width == 0) return;
-  std::string prod = "Pr";
-  int pw = d.prw;
+  const int xw = w.mac.a.width + w.mac.b.width;  // the exact product, whole in Pr
+  std::string prod = low_bits(b, "Pr_mac", "Pr", d.prr, xw);
+  int pw = xw;
   if (acc.round_products) {
-    b.requant("mp_w", "Pr", d.prw, mac_product_shift(w), acc.product);
+    b.requant("mp_w", prod, xw, mac_product_shift(w), acc.product);
     prod = "mp_w";
     pw = acc.product.width;
   }
@@ -470,8 +474,9 @@ void emit_mac(body& b, const widths& w, const serial_dims& d) {
   }
   const int aw = acc.acc_width, tw = std::max(aw, pw) + 1;
   b.requant("mac0_n", prod, pw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
-  b.out << "  wire " << sw(aw) << " acc_n = acc[" << aw - 1 << ":0];\n  wire " << sw(tw)
-        << " mac_t = " << sext("acc_n", aw, tw) << " + " << sext(prod, pw, tw) << ";\n";
+  const std::string acc_n = low_bits(b, "acc_n", "acc", d.acw, aw);  // declared before use
+  b.out << "  wire " << sw(tw) << " mac_t = " << sext(acc_n, aw, tw) << " + " << sext(prod, pw, tw)
+        << ";\n";
   b.requant("mac1_n", "mac_t", tw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
   b.out << "  wire " << sw(d.acw) << " mac0_w = " << sext("mac0_n", aw, d.acw)
         << ", mac1_w = " << sext("mac1_n", aw, d.acw) << ";\n";
@@ -608,8 +613,10 @@ void emit_attitude(body& b, const widths& w, const serial_dims& d) {
   const auto& pc = w.pitch_att;
   const auto& rc = w.roll_att;
   const int ab = pc.input_bits - 1;
-  b.requant("apm_w", "Pr", d.prw, pc.xy_guard_bits + fixed::inverse_gain_bits, ab + 2,
-            pc.final_rounding, fixed::overflow::wrap);
+  const int gw = std::min(d.dwm + 32, d.prr);  // x times 2^30 / K_n
+  b.requant("apm_w", low_bits(b, "Pr_ga", "Pr", d.prr, gw), gw,
+            pc.xy_guard_bits + fixed::inverse_gain_bits, ab + 2, pc.final_rounding,
+            fixed::overflow::wrap);
   b.out << "  wire " << sw(ab + 2) << " ap_z = " << sext("in_az", ab, ab + 2) << ";\n  wire "
         << sw(ab + 3) << " ar_y0 = " << sext("in_ay", ab, ab + 3) << ";\n";
   vec_fold(b, "ap", sext("in_ax", ab, ab + 2), "-ap_z", pc, d.dwm);
@@ -663,7 +670,10 @@ void emit_sequencer(body& b, const widths& w, const std::vector<word>& prog, int
     b.out << ": begin " << act << " end\n";
     a = e + 1;
   }
+  // The micro-rotation last, so that xn, yn, zn pass one mux into X, Y, Z (`it` is decoded one
+  // clock ahead; no word that iterates loads X, Y or Z otherwise).
   b.out << "          default: ;\n        endcase\n"
+        << "        if (it) begin X <= xn; Y <= yn; Z <= zn; end\n"
         << "        if (pc == " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
         << ") begin busy <= 1'b0; pc <= " << ulit(pcw, 0) << "; out_valid <= 1'b1; end\n"
         << "        else pc <= pc + " << ulit(pcw, 1)
