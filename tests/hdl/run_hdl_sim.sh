@@ -7,7 +7,8 @@
 # must both FAIL (and one of a block set). Then the seeded stress run (idle gaps with junk data,
 # out_ready stalls, mid-run resets; seed MAGFX_SEED, default 1, printed) on the self-check set,
 # whose per-edge trace must agree with the rtl-model (TRACE_TOOL, hdl_handshake_trace), and two
-# protocol bugs that must FAIL it: in_ready high during reset, and one extra output.
+# protocol bugs that the testbench must FAIL (back to back or stressed; the old testbench passed
+# both): in_ready high during reset, and one extra output.
 #   run_hdl_sim.sh SIM GENERATOR SELFCHECK SPEC ARCH WORKDIR GOLDEN_ROOT COUNT TRACE_TOOL
 set -euo pipefail
 sim=$1 gen=$2 selfcheck=$3 spec=$4 arch=$5 work=$6 golden=$7 count=$8 trace_tool=$9
@@ -98,6 +99,15 @@ if [[ -d "$golden/$spec" ]]; then
   done
 fi
 "$selfcheck" "$spec" "$count" 1 "$work/selfcheck/random" >/dev/null
+# Directed records (ties at every rounding site, the 45-degree grid, the atan2 axes and diagonals).
+# (One sensor and angle attitude only: the tool says so for the others.)
+for kind in directed directed-octant; do
+  if "$selfcheck" "$spec" 0 1 "$work/selfcheck/$kind" $kind >"$work/$kind.log" 2>&1; then
+    sets+=("$work/selfcheck/$kind")
+  else
+    echo "  $kind records: $(tail -1 "$work/$kind.log")"
+  fi
+done
 sets+=("$work/selfcheck/random")
 if [[ ${#block_sets[@]} -gt 0 ]]; then
   build tb_magfx_blocks blocks "${design_srcs[@]}" "$work/design/tb_magfx_blocks.sv"
@@ -148,10 +158,13 @@ mutant() {  # name, perl substitution: a design copy with it applied must FAIL t
   mapfile -t bug_srcs < <(sed "s|^|$d/|" "$d/magfx_sources.f")
   build tb_magfx_heading "bug-$name" "${bug_srcs[@]}" "$d/tb_magfx_heading.sv"
   echo tb_magfx_heading >"$work/bug-$name.top"
-  if check "$self" "bug-$name" "${stress[@]}" >/dev/null; then
-    echo "  protocol bug $name: PASSED the stress run, expected FAIL"; fail=1
+  local b2b=PASS st=PASS
+  check "$self" "bug-$name" >/dev/null || b2b=FAIL
+  check "$self" "bug-$name" "${stress[@]}" >/dev/null || st=FAIL
+  if [[ $b2b == PASS && $st == PASS ]]; then
+    echo "  protocol bug $name: PASSED, expected FAIL"; fail=1
   else
-    echo "  protocol bug $name: FAIL as expected"
+    echo "  protocol bug $name: FAIL as expected (back to back: $b2b, stress: $st)"
   fi
 }
 mutant in-ready-in-reset 's/assign in_ready = !rst && /assign in_ready = /'

@@ -216,18 +216,20 @@ void emit_loading(std::ostringstream& o, const tb_streams& t, const std::string&
   o << "  end\n";
 }
 
-// The checker of one valid group at an edge (counter `cnt`: records seen or lost there).
+// The checker of one valid group at an edge (counter `cnt`: records seen or lost there). A valid
+// with no accepted record pending is an error whether or not it is taken; a result is compared
+// and counted at the edge that takes it (out_valid && out_ready).
 void emit_group_check(std::ostringstream& o, const tb_streams& t, const group& g,
                       const std::string& cnt) {
   const bool out = g.valid == "out_valid";
-  o << "    if (" << g.valid << (out ? " && out_ready" : "") << ") begin\n";
+  o << "    if (" << g.valid << ") begin\n";
   for (const auto& st : g.outs)
     o << "      if (^" << st.name << " === 1'bx) begin errors = errors + 1; $display(\"FAIL: "
       << "edge %0d: " << st.name << " is X while " << g.valid << "\", cycle); end\n";
   o << "      if (" << cnt << " >= ii) begin errors = errors + 1;\n"
     << "        if (errors <= 10) $display(\"FAIL: edge %0d: extra " << g.valid
     << " (%0d records accepted, %0d seen)\", cycle, ii, " << cnt << "); end\n"
-    << "      else begin\n";
+    << "      else if (" << (out ? "out_ready" : "1'b1") << ") begin\n";
   for (const auto& st : g.outs)
     o << "        if (h_" << st.name << " && " << compared(t, st, st.name)
       << " !== " << compared(t, st, "e_" + st.name + "[" + cnt + "]")
@@ -251,7 +253,8 @@ void emit_group_check(std::ostringstream& o, const tb_streams& t, const group& g
          "%0d\", "
       << cnt << ", cycle - 1 - first_cycle, exp_cycle[" << cnt << "]); end\n";
   }
-  o << "      end\n      " << cnt << " = " << cnt << " + 1;\n    end\n";
+  o << "      end\n      if (" << (out ? "out_ready" : "1'b1") << ") " << cnt << " = " << cnt
+    << " + 1;\n    end\n";
 }
 
 // Protocol checks at every edge: in_ready low in reset, no X on a control output. (X tests use
@@ -298,9 +301,16 @@ void emit_stimulus(std::ostringstream& o, const tb_streams& t) {
     << "    out_ready <= !(burst > 0 || rng[8:2] % 100 < stall);\n";
 }
 
+// "oc0 <sep> oc1 ..." over every group's counter (oc3 is the result's, docs/hdl.md).
+std::string counters(const tb_streams& t, const std::string& each, const std::string& sep) {
+  std::string r;
+  for (std::size_t g = 0; g < t.groups.size(); ++g)
+    r.append(g ? sep : "").append(numbered("oc", static_cast<long long>(g))).append(each);
+  return r;
+}
+
 void emit_edge(std::ostringstream& o, const tb_streams& t) {
-  const bool att = t.groups.size() > 4;  // the accelerometer attitude group, oc4
-  o << "  integer oc0 = 0, oc1 = 0, oc2 = 0, oc3 = 0" << (att ? ", oc4 = 0" : "") << ";\n"
+  o << "  integer " << counters(t, " = 0", ", ") << ";\n"
     << "  always @(posedge clk) begin\n";
   emit_protocol(o, t);
   o << "    if (tfd != 0) $fdisplay(tfd, \"%0d %0d %0d %0d %0d %0d %0d\", rst, in_valid, offer ?"
@@ -308,7 +318,7 @@ void emit_edge(std::ostringstream& o, const tb_streams& t) {
     << "    if (rst) begin\n"
     << "      // Reset: every record accepted and not yet seen at an output is lost there.\n"
     << "      if (started) lost = lost + (ii - oc3);\n"
-    << "      oc0 = ii; oc1 = ii; oc2 = ii; oc3 = ii;" << (att ? " oc4 = ii;" : "") << "\n"
+    << "      " << counters(t, " = ii;", " ") << "\n"
     << "    end else begin\n      started = 1'b1;\n";
   int gi = 0;
   for (const auto& g : t.groups) emit_group_check(o, t, g, numbered("oc", gi++));
@@ -325,13 +335,15 @@ void emit_finish(std::ostringstream& o, const tb_streams& t) {
     << "    else if (drain > 0) drain = drain - 1;\n"
     << "    if (drain == 0) begin\n"
     << "      if (tfd != 0) $fclose(tfd);\n"
-    << "      if (errors == 0 && oc0 == n && oc1 == n && oc2 == n && oc3 == n"
-    << (t.groups.size() > 4 ? " && oc4 == n" : "") << ") begin\n"
+    << "      if (errors == 0 && " << counters(t, " == n", " && ") << ") begin\n"
     << "        $display(\"PASS: %0d records (%0d lost to %0d mid-run resets), every present "
        "stream bit-exact, latency %0d, seed %0d, %0d long stalls, quiet drain\", n, lost, "
        "resets_done, LATENCY, seed, stalls);\n        $finish;\n"
-    << "      end else begin $display(\"FAIL: %0d errors (seen %0d %0d %0d %0d of %0d)\", errors,"
-       " oc0, oc1, oc2, oc3, n); $fatal(1); end\n    end\n"
+    << "      end else begin $display(\"FAIL: %0d errors (records seen at each output: "
+    << counters(t, " %0d", "") << " of %0d)\", errors, " << counters(t, "", ", ")
+    << ", n); $fatal(1); end\n    end\n"
+    << "    if (errors > 50) begin $display(\"FAIL: %0d errors, stopping\", errors); $fatal(1); "
+       "end\n"
     << "    if (cycle > 8 * (n * (INTERVAL + 2) + LATENCY) + 10000) begin\n"
     << "      $display(\"FAIL: timeout after %0d clocks: %0d of %0d headings\", cycle, oc3, n);\n"
     << "      $fatal(1);\n    end\n  end\nendmodule\n";

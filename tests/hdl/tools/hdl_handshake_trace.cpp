@@ -48,20 +48,20 @@ struct folder {
 };
 
 folder read_folder(const magfx::fixed::pipeline_spec& spec, const std::string& dir) {
-  // The inputs of docs/vectors.md: both sensors' readings, angles or accelerometer counts.
   const bool accel = spec.attitude == magfx::fixed::attitude_source::accelerometer;
   const auto sensors = static_cast<std::size_t>(spec.sensors);
   std::vector<std::vector<std::int64_t>> mag;
-  for (const char* m : {"mag_", "mag2_"}) {
-    if (mag.size() == 3 * sensors) break;
+  for (std::size_t n = 0; n < sensors; ++n)
     for (const char* a : {"x", "y", "z"})
-      mag.push_back(read_hex(dir + "/" + m + a + ".hex", spec.mag_bits, true));
-  }
-  std::vector<std::vector<std::int64_t>> att;
-  for (const char* a : accel ? std::vector<const char*>{"accel_x", "accel_y", "accel_z"}
-                             : std::vector<const char*>{"pitch", "roll"})
-    att.push_back(
-        read_hex(dir + "/" + a + ".hex", accel ? spec.accel_bits : spec.attitude_bits, accel));
+      mag.push_back(
+          read_hex(dir + (n == 0 ? "/mag_" : "/mag2_") + a + ".hex", spec.mag_bits, true));
+  std::vector<std::vector<std::int64_t>> att;  // pitch, roll or accel x, y, z
+  if (accel)
+    for (const char* a : {"x", "y", "z"})
+      att.push_back(read_hex(dir + "/accel_" + a + ".hex", spec.accel_bits, true));
+  else
+    for (const char* a : {"pitch", "roll"})
+      att.push_back(read_hex(dir + "/" + a + ".hex", spec.attitude_bits, false));
   const auto off = read_hex(dir + "/const_offset.hex", spec.offset.width, true);
   const auto mat = read_hex(dir + "/const_matrix.hex", spec.matrix.width, true);
   const auto dev = read_hex(dir + "/const_deviation.hex", spec.deviation_coef.width, true);
