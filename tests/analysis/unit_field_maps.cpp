@@ -47,7 +47,8 @@ TEST(WorldMap, bound_at_a_point_is_the_budget_of_that_site) {
   EXPECT_EQ(weakest, loosest);
   EXPECT_EQ(weakest->zone, ref::compass_zone::blackout);
   // A mid-latitude point: the analytic budget of the one-point region there.
-  const world_map_point& p = m.points[static_cast<std::size_t>((90 + 45) * m.longitudes + 190)];
+  const std::size_t row = static_cast<std::size_t>(m.longitudes), lat45 = 90 + 45, lon10 = 190;
+  const world_map_point& p = m.points[lat45 * row + lon10];
   ASSERT_EQ(p.latitude_deg, 45);
   ASSERT_EQ(p.longitude_deg, 10);
   const region_conditions site{sample_region(models, region_of({45, 10, 0}), date),
