@@ -26,7 +26,8 @@ set(magfx_app_sources
   magfx/cmd_version.cpp
   magfx/cmd_wmm.cpp
   magfx/main.cpp
-  magfx/progress.cpp)
+  magfx/progress.cpp
+  magfx/region_options.cpp)
 add_executable(magfx ${magfx_app_sources})
 magfx_set_warnings(magfx)
 target_link_libraries(magfx PRIVATE magfx_cli magfx::ref magfx::fixed Boost::json)

@@ -14,7 +14,7 @@
 #include "magfx/analysis/text_file.hpp"
 #include "magfx/analysis/world_map.hpp"
 #include "progress.hpp"
-#include "site_options.hpp"
+#include "region_options.hpp"
 
 namespace mp = magfx::analysis;
 

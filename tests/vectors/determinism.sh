@@ -8,17 +8,19 @@ work=$2
 rm -rf "$work"
 mkdir -p "$work"
 sources=("$src"/tests/vectors/tool/vectors_gen.cpp "$src"/analysis/src/spec_json.cpp
-         "$src"/apps/magfx/options.cpp "$src"/apps/magfx/vectors_options.cpp)
+         "$src"/apps/magfx/options.cpp "$src"/apps/magfx/vectors_options.cpp
+         "$src"/apps/magfx/site_options.cpp)
 for f in sha256 hex_io blocks reading_synthesis scenarios generate manifest provenance args; do
   sources+=("$src/vectors/src/$f.cpp")
 done
-for f in json_text json_reader; do  # the JSON text helpers it shares with magfx::ref
+# The JSON text helpers it shares with magfx::ref, and the WMM behind --site/--date.
+for f in json_text json_reader wmm wmm_date wmm_model wmm_site; do
   sources+=("$src/ref/src/$f.cpp")
 done
 flags=(-std=c++20 -ffp-contract=off -I"$src"/fixed/include -I"$src"/analysis/include
        -I"$src"/ref/include -I/usr/include/eigen3
        -I"$src"/vectors/include -I"$src"/apps/magfx -DMAGFX_SPECS_DIR=\""$src"/specs\"
-       -DMAGFX_INSTALLED_SPECS_DIR=\"/nonexistent\" -DMAGFX_VECTORS_VERSION=\"check\")
+       -DMAGFX_INSTALLED_SPECS_DIR=\"/nonexistent\" -DMAGFX_DATA_DIR=\""$src"/data\" -DMAGFX_VECTORS_VERSION=\"check\")
 libs=(-lboost_json -lboost_program_options -lcrypto)
 build() {  # compiler opt output
   local objs=()
