@@ -15,7 +15,7 @@
 #include "magfx/analysis/world_map.hpp"
 #include "magfx/ref/share_dir.hpp"
 #include "progress.hpp"
-#include "site_options.hpp"
+#include "region_options.hpp"
 
 namespace mp = magfx::analysis;
 
