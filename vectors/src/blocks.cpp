@@ -56,91 +56,10 @@ class pipeline_block final : public block {
  public:
   explicit pipeline_block(const block_params& p) : spec_(p.spec), pipe_(p.spec, p.constants) {
     pipe_.attach_telemetry(&telemetry_);
-    const pipeline_spec& s = spec_;
-    const auto in = direction::input, out = direction::output;
-    for (int n = 0; n < s.sensors; ++n) {
-      const std::string m = n == 0 ? "mag_" : "mag2_";
-      for (const char* a : xyz)
-        in_.push_back(col(m + a, "input", in, s.mag_bits, 0, true, "magnetometer counts",
-                          "raw reading, sensor " + std::to_string(n + 1) + " body axis " + a +
-                              " (x forward, y right, z down)"));
-    }
-    if (s.attitude == fixed::attitude_source::angles) {
-      in_.push_back(col("pitch", "input", in, s.attitude_bits, 0, false,
-                        angle_units(s.attitude_bits), "pitch, positive nose up"));
-      in_.push_back(col("roll", "input", in, s.attitude_bits, 0, false,
-                        angle_units(s.attitude_bits), "roll, positive right wing down"));
-    } else {
-      for (const char* a : xyz)
-        in_.push_back(col(
-            std::string("accel_") + a, "input", in, s.accel_bits, 0, true, "accelerometer counts",
-            std::string("specific force, body axis ") + a + " (level and at rest: (0, 0, -1 g))"));
-    }
-    const qformat& cf = pipe_.centred_format();
-    for (int n = 0; n < s.sensors; ++n) {
-      const std::string c = n == 0 ? "centred_" : "centred2_";
-      for (const char* a : xyz)
-        out_.push_back(col(c + a, "centre", out, cf, "magnetometer counts",
-                           std::string("mag * 2^offset.frac - offset (exact), axis ") + a));
-    }
-    for (const char* a : xyz)
-      out_.push_back(col(std::string("calibrated_") + a, "calibrate", out, s.calibrated,
-                         "magnetometer counts",
-                         std::string("M1 = MR (M - MR0), eq. 7, axis ") + a));
-    if (s.attitude == fixed::attitude_source::accelerometer) {
-      out_.push_back(col("pitch", "attitude", out, s.attitude_bits, 0, false,
-                         angle_units(s.attitude_bits), "pitch = atan2(a_x, -a_z) by CORDIC"));
-      out_.push_back(col("roll", "attitude", out, s.attitude_bits, 0, false,
-                         angle_units(s.attitude_bits),
-                         "roll = atan2(-a_y, |(a_x, a_z)|) by CORDIC"));
-      out_.push_back(col("attitude_magnitude", "attitude", out,
-                         pipe_.elaborated().attitude_magnitude_bits, 0, true,
-                         "accelerometer counts",
-                         "r = |(a_x, -a_z)|, the pitch CORDIC's gain-compensated magnitude"));
-    }
-    if (s.tilt == fixed::tilt_form::eq5_sincos) {
-      const std::string u =
-          "Q" + std::to_string(s.trig.int_bits()) + "." + std::to_string(s.trig.frac);
-      out_.push_back(col("cos_pitch", "tilt", out, s.trig, u, "CORDIC cos(pitch)"));
-      out_.push_back(col("sin_pitch", "tilt", out, s.trig, u, "CORDIC sin(pitch)"));
-      out_.push_back(col("cos_roll", "tilt", out, s.trig, u, "CORDIC cos(roll)"));
-      out_.push_back(col("sin_roll", "tilt", out, s.trig, u, "CORDIC sin(roll)"));
-      const std::string pu = "Q" + std::to_string(s.trig_product.int_bits()) + "." +
-                             std::to_string(s.trig_product.frac);
-      out_.push_back(col("sin_roll_sin_pitch", "tilt", out, s.trig_product, pu,
-                         "rq(sin_roll * sin_pitch, trig_product)"));
-      out_.push_back(col("sin_roll_cos_pitch", "tilt", out, s.trig_product, pu,
-                         "rq(sin_roll * cos_pitch, trig_product)"));
-    } else {
-      const fixed::elaborated_spec& e = pipe_.elaborated();
-      out_.push_back(col("rotated_x", "tilt", out, e.pitch_rotated_bits, s.calibrated.frac, true,
-                         "magnetometer counts",
-                         "x after the pitch rotation R(-pitch)(M1x, M1z): Mx2 before rq"));
-      out_.push_back(col("rotated_z", "tilt", out, e.pitch_rotated_bits, s.calibrated.frac, true,
-                         "magnetometer counts", "z after the pitch rotation R(-pitch)(M1x, M1z)"));
-      out_.push_back(col("rolled_y", "tilt", out, e.roll_rotated_bits, s.calibrated.frac, true,
-                         "magnetometer counts",
-                         "x after the roll rotation R(roll)(M1y, z'): My2 before rq"));
-    }
-    out_.push_back(col("level_x", "tilt", out, s.level, "magnetometer counts", "Mx2, eq. 5"));
-    out_.push_back(col("level_y", "tilt", out, s.level, "magnetometer counts", "My2, eq. 5"));
-    out_.push_back(col("magnetic_heading", "heading", out, s.heading_bits, 0, false,
-                       angle_units(s.heading_bits),
-                       "CK = atan2(-My2, Mx2), eq. 6, clockwise from north"));
-    if (s.deviation) {
-      const std::string u = "Q2." + std::to_string(s.deviation_trig.frac);
-      out_.push_back(col("cos_heading", "correct", out, s.deviation_trig, u, "CORDIC cos(CK)"));
-      out_.push_back(col("sin_heading", "correct", out, s.deviation_trig, u, "CORDIC sin(CK)"));
-      out_.push_back(
-          col("cos_2heading", "correct", out, s.deviation_trig, u, "CORDIC cos(2 CK mod turn)"));
-      out_.push_back(
-          col("sin_2heading", "correct", out, s.deviation_trig, u, "CORDIC sin(2 CK mod turn)"));
-    }
-    out_.push_back(col("correction", "correct", out, pipe_.elaborated().vector_correction_bits, 0,
-                       true, "heading LSBs", "round(Delta(CK) + declination), eq. 4"));
-    out_.push_back(col("heading", "output", out, s.heading_bits, 0, false,
-                       angle_units(s.heading_bits),
-                       "CK + correction mod 2^heading_bits, [0, 360)"));
+    add_inputs();
+    add_field_outputs();
+    add_tilt_outputs();
+    add_heading_outputs();
   }
 
   std::string kind() const override { return "pipeline"; }
@@ -176,6 +95,107 @@ class pipeline_block final : public block {
   const fixed::overflow_telemetry* telemetry() const override { return &telemetry_; }
 
  private:
+  // The columns in stage order, one method per part of the datapath.
+  void add_inputs() {
+    const pipeline_spec& s = spec_;
+    const auto in = direction::input;
+    for (int n = 0; n < s.sensors; ++n) {
+      const std::string m = n == 0 ? "mag_" : "mag2_";
+      for (const char* a : xyz)
+        in_.push_back(col(m + a, "input", in, s.mag_bits, 0, true, "magnetometer counts",
+                          "raw reading, sensor " + std::to_string(n + 1) + " body axis " + a +
+                              " (x forward, y right, z down)"));
+    }
+    if (s.attitude == fixed::attitude_source::angles) {
+      in_.push_back(col("pitch", "input", in, s.attitude_bits, 0, false,
+                        angle_units(s.attitude_bits), "pitch, positive nose up"));
+      in_.push_back(col("roll", "input", in, s.attitude_bits, 0, false,
+                        angle_units(s.attitude_bits), "roll, positive right wing down"));
+    } else {
+      for (const char* a : xyz)
+        in_.push_back(col(
+            std::string("accel_") + a, "input", in, s.accel_bits, 0, true, "accelerometer counts",
+            std::string("specific force, body axis ") + a + " (level and at rest: (0, 0, -1 g))"));
+    }
+  }
+  void add_field_outputs() {
+    const pipeline_spec& s = spec_;
+    const auto out = direction::output;
+    const qformat& cf = pipe_.centred_format();
+    for (int n = 0; n < s.sensors; ++n) {
+      const std::string c = n == 0 ? "centred_" : "centred2_";
+      for (const char* a : xyz)
+        out_.push_back(col(c + a, "centre", out, cf, "magnetometer counts",
+                           std::string("mag * 2^offset.frac - offset (exact), axis ") + a));
+    }
+    for (const char* a : xyz)
+      out_.push_back(col(std::string("calibrated_") + a, "calibrate", out, s.calibrated,
+                         "magnetometer counts",
+                         std::string("M1 = MR (M - MR0), eq. 7, axis ") + a));
+    if (s.attitude == fixed::attitude_source::accelerometer) {
+      out_.push_back(col("pitch", "attitude", out, s.attitude_bits, 0, false,
+                         angle_units(s.attitude_bits), "pitch = atan2(a_x, -a_z) by CORDIC"));
+      out_.push_back(col("roll", "attitude", out, s.attitude_bits, 0, false,
+                         angle_units(s.attitude_bits),
+                         "roll = atan2(-a_y, |(a_x, a_z)|) by CORDIC"));
+      out_.push_back(col("attitude_magnitude", "attitude", out,
+                         pipe_.elaborated().attitude_magnitude_bits, 0, true,
+                         "accelerometer counts",
+                         "r = |(a_x, -a_z)|, the pitch CORDIC's gain-compensated magnitude"));
+    }
+  }
+  void add_tilt_outputs() {
+    const pipeline_spec& s = spec_;
+    const auto out = direction::output;
+    if (s.tilt == fixed::tilt_form::eq5_sincos) {
+      const std::string u =
+          "Q" + std::to_string(s.trig.int_bits()) + "." + std::to_string(s.trig.frac);
+      out_.push_back(col("cos_pitch", "tilt", out, s.trig, u, "CORDIC cos(pitch)"));
+      out_.push_back(col("sin_pitch", "tilt", out, s.trig, u, "CORDIC sin(pitch)"));
+      out_.push_back(col("cos_roll", "tilt", out, s.trig, u, "CORDIC cos(roll)"));
+      out_.push_back(col("sin_roll", "tilt", out, s.trig, u, "CORDIC sin(roll)"));
+      const std::string pu = "Q" + std::to_string(s.trig_product.int_bits()) + "." +
+                             std::to_string(s.trig_product.frac);
+      out_.push_back(col("sin_roll_sin_pitch", "tilt", out, s.trig_product, pu,
+                         "rq(sin_roll * sin_pitch, trig_product)"));
+      out_.push_back(col("sin_roll_cos_pitch", "tilt", out, s.trig_product, pu,
+                         "rq(sin_roll * cos_pitch, trig_product)"));
+    } else {
+      const fixed::elaborated_spec& e = pipe_.elaborated();
+      out_.push_back(col("rotated_x", "tilt", out, e.pitch_rotated_bits, s.calibrated.frac, true,
+                         "magnetometer counts",
+                         "x after the pitch rotation R(-pitch)(M1x, M1z): Mx2 before rq"));
+      out_.push_back(col("rotated_z", "tilt", out, e.pitch_rotated_bits, s.calibrated.frac, true,
+                         "magnetometer counts", "z after the pitch rotation R(-pitch)(M1x, M1z)"));
+      out_.push_back(col("rolled_y", "tilt", out, e.roll_rotated_bits, s.calibrated.frac, true,
+                         "magnetometer counts",
+                         "x after the roll rotation R(roll)(M1y, z'): My2 before rq"));
+    }
+    out_.push_back(col("level_x", "tilt", out, s.level, "magnetometer counts", "Mx2, eq. 5"));
+    out_.push_back(col("level_y", "tilt", out, s.level, "magnetometer counts", "My2, eq. 5"));
+  }
+  void add_heading_outputs() {
+    const pipeline_spec& s = spec_;
+    const auto out = direction::output;
+    out_.push_back(col("magnetic_heading", "heading", out, s.heading_bits, 0, false,
+                       angle_units(s.heading_bits),
+                       "CK = atan2(-My2, Mx2), eq. 6, clockwise from north"));
+    if (s.deviation) {
+      const std::string u = "Q2." + std::to_string(s.deviation_trig.frac);
+      out_.push_back(col("cos_heading", "correct", out, s.deviation_trig, u, "CORDIC cos(CK)"));
+      out_.push_back(col("sin_heading", "correct", out, s.deviation_trig, u, "CORDIC sin(CK)"));
+      out_.push_back(
+          col("cos_2heading", "correct", out, s.deviation_trig, u, "CORDIC cos(2 CK mod turn)"));
+      out_.push_back(
+          col("sin_2heading", "correct", out, s.deviation_trig, u, "CORDIC sin(2 CK mod turn)"));
+    }
+    out_.push_back(col("correction", "correct", out, pipe_.elaborated().vector_correction_bits, 0,
+                       true, "heading LSBs", "round(Delta(CK) + declination), eq. 4"));
+    out_.push_back(col("heading", "output", out, s.heading_bits, 0, false,
+                       angle_units(s.heading_bits),
+                       "CK + correction mod 2^heading_bits, [0, 360)"));
+  }
+
   pipeline_spec spec_;
   fixed::overflow_telemetry telemetry_;
   fixed::heading_pipeline pipe_;
