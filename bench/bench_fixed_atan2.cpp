@@ -1,5 +1,6 @@
 // Throughput of the bit-exact CORDIC atan2 (batch and scalar) against std::atan2 on the same
-// pre-generated 16-bit input pairs. Claims are ratios to fixed/atan2/std in the same run.
+// pre-generated 16-bit input pairs, the batch on every SIMD path (label). Claims are ratios to
+// fixed/atan2/std in the same run.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "bench_loop.hpp"
+#include "bench_simd.hpp"
 #include "magfx/fixed/cordic_atan2.hpp"
 
 namespace {
@@ -62,5 +64,6 @@ void bm_cordic16_scalar(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(bm_std)->Name("fixed/atan2/std");
-BENCHMARK(bm_cordic16)->Name("fixed/atan2/cordic16");
+const bool cordic16_registered =
+    magfx::bench::register_simd_cases("fixed/atan2/cordic16", bm_cordic16);
 BENCHMARK(bm_cordic16_scalar)->Name("fixed/atan2/cordic16_scalar");

@@ -3,13 +3,15 @@
 // set shape and count as "ref/pipeline" in bench_ref_heading.cpp (10^4 samples of a random 16-bit
 // sensor over uniform random rotations, the same seeds), so all compare in one run. The
 // ".../cordic" forms turn the sin/cos tables off (pipeline_options), every sin/cos then runs its
-// micro-rotations: the same bits, the cost of the shortcut made visible.
+// micro-rotations: the same bits, the cost of the shortcut made visible. The batch forms run on
+// every SIMD path ("...@avx2"; bench_simd.hpp) and name their path in the label.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <vector>
 
 #include "bench_loop.hpp"
+#include "bench_simd.hpp"
 #include "magfx/analysis/quantise.hpp"
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/fixed/binary_angle.hpp"
@@ -72,10 +74,13 @@ void fixed_pipeline_default16_batch(benchmark::State& state, bool memoise) {
   std::vector<fixed::pipeline_stages> out(d.inputs.size());
   bench::time_batch(state, out, d.inputs.size(), [&] { p.run_batch(d.inputs, out); });
 }
-BENCHMARK_CAPTURE(fixed_pipeline_default16_batch, memo, true)
-    ->Name("fixed/pipeline/default-16/batch");
-BENCHMARK_CAPTURE(fixed_pipeline_default16_batch, cordic, false)
-    ->Name("fixed/pipeline/default-16/batch-cordic");
+const bool batch_registered =
+    bench::register_simd_cases(
+        "fixed/pipeline/default-16/batch",
+        [](benchmark::State& s) { fixed_pipeline_default16_batch(s, true); }) &&
+    bench::register_simd_cases("fixed/pipeline/default-16/batch-cordic", [](benchmark::State& s) {
+      fixed_pipeline_default16_batch(s, false);
+    });
 
 void fixed_pipeline_default16_batch_headings(benchmark::State& state) {
   const fixed_data& d = data();
@@ -83,8 +88,8 @@ void fixed_pipeline_default16_batch_headings(benchmark::State& state) {
   std::vector<std::uint64_t> out(d.inputs.size());
   bench::time_batch(state, out, d.inputs.size(), [&] { p.run_batch(d.inputs, out); });
 }
-BENCHMARK(fixed_pipeline_default16_batch_headings)
-    ->Name("fixed/pipeline/default-16/batch-headings");
+const bool batch_headings_registered = bench::register_simd_cases(
+    "fixed/pipeline/default-16/batch-headings", fixed_pipeline_default16_batch_headings);
 
 /// Construction (the shared sin/cos tables already cached), and the one-time cost of a table:
 /// the tilt unit's 2^16 angles through its CORDIC.

@@ -1,5 +1,5 @@
 # Test suite: GoogleTest cases registered with ctest, labelled by tier:
-# unit, exhaustive, equivalence, golden, real-data, hdl, long.
+# unit, exhaustive, equivalence, golden, real-data, hdl, long (plus release-only, below).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -33,11 +33,17 @@ set(magfx_test_depends_support "")  # tests of tests/support: GoogleTest only
 # Single test files that need more than their folder: <dir>_<stem> -> targets.
 set(magfx_test_depends_fixed_unit_heading_pipeline_batch magfx::analysis)  # shipped specs
 set(magfx_test_depends_fixed_unit_sincos_table magfx::analysis)  # shipped specs
+set(magfx_test_depends_fixed_unit_simd_paths magfx::analysis)  # shipped specs
+set(magfx_test_depends_fixed_unit_simd_paths_broken magfx::analysis)  # shipped specs
 # The accuracy sweeps and the generated rounding table use analysis/'s verification tooling
 # (cordic_accuracy.hpp with Boost.Multiprecision, the marked-section rewriter).
 set(magfx_test_depends_fixed_exhaustive_cordic_atan2 magfx::analysis)
-set(magfx_test_depends_fixed_long_cordic_atan2_16 magfx::analysis)
+set(magfx_test_depends_fixed_exhaustive_cordic_atan2_16 magfx::analysis)
 set(magfx_test_depends_fixed_golden_rounding_table magfx::analysis)
+
+# Extra labels of single test files: <dir>_<stem> -> labels. release-only: too slow under
+# ASan/UBSan, left out of the debug preset (which runs the smaller widths of the same check).
+set(magfx_test_labels_fixed_exhaustive_cordic_atan2_16 release-only)  # 2^32 pairs, folded
 
 # Every tests/<dir>/<tier>_<what>.cpp is one test executable <dir>_<tier>_<what>, labelled with
 # its tier (the file-name prefix) and its folder; realdata_ gives the label real-data. A folder
@@ -69,7 +75,8 @@ foreach(source ${test_sources})
     endif()
   endforeach()
   if(NOT missing)
-    magfx_add_test(${dir_id}_${stem} LABELS ${tier} ${dir} SOURCES ${source} DEPENDS ${depends})
+    magfx_add_test(${dir_id}_${stem} LABELS ${tier} ${dir} ${magfx_test_labels_${dir_id}_${stem}}
+                   SOURCES ${source} DEPENDS ${depends})
   endif()
 endforeach()
 

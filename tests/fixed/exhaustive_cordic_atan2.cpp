@@ -1,9 +1,11 @@
 // Exhaustive verification of cordic_atan2 for 8, 10 and 12-bit inputs (every pair): error
 // against the reference within the documented budget, the sizing targets met, batch == scalar,
-// and exact odd symmetry in y; prints max and RMS error by magnitude octave.
+// and exact odd symmetry in y; prints max and RMS error by magnitude octave. At 12 bits, the proof
+// of the symmetry fold that the 16-bit sweep uses (exhaustive_cordic_atan2_16.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <thread>
 #include <vector>
@@ -63,3 +65,64 @@ TEST_P(CordicExhaustive, atan2_is_odd_in_y_on_every_pair) {
 }
 
 INSTANTIATE_TEST_SUITE_P(InputBits, CordicExhaustive, ::testing::Values(8, 10, 12));
+
+namespace {
+
+/// The first-octant angle of (lo, hi), 0 <= lo <= hi <= 2^(N-1), from the unit's micro-steps
+/// (hi = 2^(N-1) is no input, so the state is built as pre_rotate would).
+std::uint64_t first_octant_angle(const mf::cordic_atan2& u, std::int64_t lo, std::int64_t hi) {
+  const int g = u.config().xy_guard_bits;
+  mf::cordic_atan2_state s{hi << g, lo << g, 0, false, false, false, lo == 0, lo == hi && lo != 0};
+  for (int i = 0; i < u.config().iterations; ++i) s = u.iterate(s, i);
+  return u.finish(s).angle;
+}
+
+}  // namespace
+
+// The fold of cordic_sweep_folded (docs/cordic.md, "Folded sweep"), on every 12-bit pair: the
+// datapath's angle is the first-octant angle of (min, max)(|x|, |y|) unfolded exactly, and the
+// folded sweep's statistics equal the direct sweep's.
+TEST(CordicFold, every_12_bit_angle_is_the_unfolded_first_octant_angle) {
+  const mf::cordic_atan2 u{mf::cordic_atan2_config::sized(12, 12)};
+  const int w = 12;
+  const std::int64_t quarter = 1 << (w - 2), half = 1 << (w - 1), top = 1 << 11;
+  std::uint64_t failures = 0;
+  for (std::int64_t y = -top; y < top; ++y)
+    for (std::int64_t x = -top; x < top; ++x) {
+      const std::int64_t ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
+      std::int64_t a =
+          static_cast<std::int64_t>(first_octant_angle(u, std::min(ax, ay), std::max(ax, ay)));
+      if (ay > ax) a = quarter - a;
+      if (x < 0) a = half - a;
+      if (y < 0) a = -a;
+      failures += u(y, x).angle != mf::wrap_angle(a, w) ? 1U : 0U;
+    }
+  EXPECT_EQ(failures, 0U);
+}
+
+TEST(CordicFold, folded_sweep_equals_the_direct_sweep_on_every_12_bit_pair) {
+  const mf::cordic_atan2 u{mf::cordic_atan2_config::sized(12, 12)};
+  const auto direct = magfx::analysis::cordic_sweep_exhaustive(u, threads());
+  const auto folded = magfx::analysis::cordic_sweep_folded(u, threads());
+  EXPECT_EQ(folded.pairs, direct.pairs);
+  EXPECT_EQ(folded.pairs, std::uint64_t{1} << 24);
+  EXPECT_EQ(folded.batch_mismatches, 0U);
+  EXPECT_EQ(folded.budget_violations, direct.budget_violations);
+  ASSERT_EQ(folded.octaves.size(), direct.octaves.size());
+  // The errors of one orbit are equal exactly; their double values differ by the reference's
+  // rounding, reference_margin_lsb (docs/cordic.md).
+  const double margin = 2 * magfx::analysis::reference_margin_lsb(12);
+  for (std::size_t b = 0; b < direct.octaves.size(); ++b) {
+    const auto &f = folded.octaves[b], &d = direct.octaves[b];
+    EXPECT_EQ(f.count, d.count) << "octave " << b;
+    EXPECT_NEAR(f.max_abs_lsb, d.max_abs_lsb, margin) << "octave " << b;
+    EXPECT_NEAR(f.sum_sq_lsb, d.sum_sq_lsb, 1e-9 * (1 + d.sum_sq_lsb)) << "octave " << b;
+    if (f.max_abs_lsb > 0) {  // the folded worst pair is a real input with the same error
+      EXPECT_NEAR(std::fabs(magfx::analysis::atan2_error_lsb(u(f.worst_y, f.worst_x).angle, 12,
+                                                             f.worst_y, f.worst_x)),
+                  d.max_abs_lsb, margin)
+          << "octave " << b;
+    }
+  }
+  std::printf("folded %.3f s, direct %.3f s\n", folded.seconds, direct.seconds);
+}

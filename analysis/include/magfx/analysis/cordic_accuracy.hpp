@@ -80,9 +80,10 @@ struct cordic_octave_stats {
   [[nodiscard]] double rms_lsb() const {
     return count ? std::sqrt(sum_sq_lsb / static_cast<double>(count)) : 0.0;
   }
-  void add(double err, std::int64_t y, std::int64_t x) {
-    ++count;
-    sum_sq_lsb += err * err;
+  /// One pair's error, standing for `weight` pairs with the same |error| (a folded sweep).
+  void add(double err, std::int64_t y, std::int64_t x, std::uint64_t weight = 1) {
+    count += weight;
+    sum_sq_lsb += static_cast<double>(weight) * err * err;
     if (std::fabs(err) > max_abs_lsb) {
       max_abs_lsb = std::fabs(err);
       worst_y = y;
@@ -164,23 +165,26 @@ struct sweep_part {
     result.octaves.resize(octaves);
   }
 
-  /// One pair: batch against scalar, error binned and checked against the budget.
-  void add(const cordic_atan2& atan2, const sweep_budget& budget, std::size_t k) {
+  /// One pair: batch against scalar, error binned and checked against the budget; it stands for
+  /// `weight` pairs of equal |error| and length (a folded sweep's orbit).
+  void add(const cordic_atan2& atan2, const sweep_budget& budget, std::size_t k,
+           std::uint64_t weight = 1) {
     const int w = atan2.config().angle_bits;
     const cordic_atan2_result s = atan2(y[k], x[k]);
-    ++result.pairs;
+    result.pairs += weight;
     const bool mismatch = s.angle != angles[k];
     result.batch_mismatches += mismatch ? 1U : 0U;
     if (y[k] == 0 && x[k] == 0) return;
     const double err = atan2_error_lsb(s.angle, w, y[k], x[k]);
     const bool bad = atan2_error_exceeds(err, budget.at(y[k], x[k]), s.angle, w, y[k], x[k]);
-    result.budget_violations += bad ? 1U : 0U;
+    result.budget_violations += bad ? weight : 0U;
     if ((bad || mismatch) && !have_bad) {
       have_bad = true;
       result.first_bad_y = y[k];
       result.first_bad_x = x[k];
     }
-    result.octaves[static_cast<std::size_t>(magnitude_octave(y[k], x[k]))].add(err, y[k], x[k]);
+    result.octaves[static_cast<std::size_t>(magnitude_octave(y[k], x[k]))].add(err, y[k], x[k],
+                                                                               weight);
   }
 
   /// Adds this part into `total` (the first offending pair of the first part that has one).
@@ -269,6 +273,63 @@ inline cordic_sweep_result cordic_sweep_exhaustive(
         }
       },
       threads, progress);
+}
+
+/// Pairs of N-bit inputs (y, x) with (min, max)(|x|, |y|) = (lo, hi), 0 <= lo <= hi <= 2^(N-1):
+/// each of |x|, |y| is taken by 2 values (1 for 0 and for 2^(N-1), which only -2^(N-1) has), and
+/// the two orders count twice when lo != hi.
+inline std::uint64_t octant_orbit_size(std::int64_t lo, std::int64_t hi, int input_bits) {
+  const std::int64_t top = std::int64_t{1} << (input_bits - 1);
+  const auto values = [top](std::int64_t a) -> std::uint64_t { return a == 0 || a == top ? 1 : 2; };
+  return values(lo) * values(hi) * (lo == hi ? 1U : 2U);
+}
+
+/// Every pair of input_bits-bit inputs, folded by the eight symmetries of the square: one
+/// representative per orbit, (y, x) = (lo, hi) for 0 <= lo <= hi < 2^(N-1) and (lo, -2^(N-1)) for
+/// hi = 2^(N-1), weighted by octant_orbit_size. Exact because cordic_atan2 rounds only the
+/// first-octant angle of (lo, hi) and unfolds it exactly, the exact atan2 unfolds the same way, and
+/// the length and so octave and budget are the same over an orbit (docs/cordic.md, "Folded
+/// sweep"): counts, max |error|, RMS and budget violations equal those of
+/// cordic_sweep_exhaustive (tested exhaustively at 12 bits). batch_mismatches counts
+/// representatives (batch's own octant fold is exhaustively tested at <= 12 bits). input_bits
+/// <= 16.
+inline cordic_sweep_result cordic_sweep_folded(
+    const cordic_atan2& atan2, unsigned threads,
+    const std::function<void(std::uint64_t)>& progress = {}) {
+  const int n = atan2.config().input_bits;
+  if (n > 16) throw std::invalid_argument("cordic_sweep_folded: input_bits above 16");
+  const auto t0 = std::chrono::steady_clock::now();
+  const int workers = checked_thread_count(threads);
+  const std::int32_t top = 1 << (n - 1);
+  const auto rows = static_cast<std::size_t>(top) + 1;  // hi = 0 .. 2^(N-1)
+  cordic_sweep_result total;
+  total.octaves.resize(static_cast<std::size_t>(n) + 1);
+  const detail::sweep_budget budget(atan2.config());
+  std::vector<detail::sweep_part> parts(static_cast<std::size_t>(workers),
+                                        detail::sweep_part(total.octaves.size(), rows));
+  std::atomic<std::uint64_t> done{0};
+  // Longest rows first, so the last items handed out are short and the workers finish together.
+  parallel_for(rows, workers, [&](std::size_t r, int worker) {
+    detail::sweep_part& p = parts[static_cast<std::size_t>(worker)];
+    const auto hi = static_cast<std::int32_t>(rows - 1 - r);
+    const auto len = static_cast<std::size_t>(hi) + 1;  // lo = 0 .. hi
+    p.y.resize(len);
+    p.x.resize(len);
+    p.angles.resize(len);
+    for (std::size_t k = 0; k < len; ++k) {  // +-2^(N-1) only as -2^(N-1)
+      const auto lo = static_cast<std::int32_t>(k);
+      p.y[k] = lo == top ? -top : lo;
+      p.x[k] = hi == top ? -top : hi;
+    }
+    atan2.batch(p.y, p.x, p.angles);
+    for (std::size_t k = 0; k < len; ++k)
+      p.add(atan2, budget, k, octant_orbit_size(static_cast<std::int64_t>(k), hi, n));
+    ++done;
+    if (worker == 0 && progress) progress(done.load());
+  });
+  for (const detail::sweep_part& p : parts) p.merge_into(total);
+  total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return total;
 }
 
 /// A seeded sample: `rows` rows of 4096 pairs; even rows uniform over the full input range, odd

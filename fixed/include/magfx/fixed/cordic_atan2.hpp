@@ -18,6 +18,7 @@
 #include "magfx/fixed/cordic_table.hpp"
 #include "magfx/fixed/int128.hpp"
 #include "magfx/fixed/rounding.hpp"
+#include "magfx/fixed/simd_path.hpp"
 
 namespace magfx::fixed {
 
@@ -177,14 +178,14 @@ class cordic_atan2 {
   }
 
   /// Angles of many pairs, equal to operator()(y[k], x[k]).angle for every k. Branchless blocks
-  /// of int32 lanes (auto-vectorised) when batch_uses_int32(), else the scalar path.
+  /// of int32 lanes on active_simd_path() when batch_uses_int32(), else the scalar path.
   /// Throws std::invalid_argument on size mismatch or angle_bits > 32, std::out_of_range on an
   /// input outside input_bits.
   void batch(std::span<const std::int32_t> y, std::span<const std::int32_t> x,
              std::span<std::uint32_t> angle) const;
 
  private:
-  template <rounding R>
+  template <rounding R, simd_path P>
   void batch_block32(const std::int32_t* y, const std::int32_t* x, std::uint32_t* out,
                      std::size_t count) const noexcept;
 
@@ -194,12 +195,12 @@ class cordic_atan2 {
   std::int64_t inverse_gain_ = 0;
 };
 
-template <rounding R>
+template <rounding R, simd_path P>
 void cordic_atan2::batch_block32(const std::int32_t* y, const std::int32_t* x, std::uint32_t* out,
                                  std::size_t count) const noexcept {
-  // Lanes of 16 pairs: small enough that the registers of a whole block stay in vector registers
-  // across all micro-rotations (no loads/stores inside the iteration loop).
-  constexpr auto block = static_cast<std::size_t>(detail::cordic_lanes);
+  // Blocks of path P's lane count: small enough that the registers of a whole block stay in
+  // vector registers across all micro-rotations (no loads/stores inside the iteration loop).
+  constexpr auto block = static_cast<std::size_t>(detail::cordic_lanes<P, std::int32_t>);
   const int g = cfg_.xy_guard_bits, ga = cfg_.angle_guard_bits, w = cfg_.angle_bits;
   const int n = cfg_.iterations;
   const std::uint32_t mask = w == 32 ? ~0U : (1U << w) - 1U;
@@ -226,7 +227,7 @@ void cordic_atan2::batch_block32(const std::int32_t* y, const std::int32_t* x, s
       flags[k] = (sw & 1) | (sx & 2) | (sy & 4) | (static_cast<std::int32_t>(lo == 0) << 3) |
                  (static_cast<std::int32_t>(lo == hi && lo != 0) << 4);
     }
-    detail::cordic_iterate_lanes<true>(bx, by, bz, table32_.data(), n);
+    detail::cordic_iterate_lanes<true, P>(bx, by, bz, table32_.data(), n);
     std::uint32_t res[block];
     for (std::size_t k = 0; k < block; ++k) {
       auto r = static_cast<std::int32_t>(shift_right<R>(std::int64_t{bz[k]}, ga));
@@ -275,7 +276,8 @@ inline void cordic_atan2::batch(std::span<const std::int32_t> y, std::span<const
     return;
   }
   with_rounding(cfg_.final_rounding, [&]<rounding R>() {
-    batch_block32<R>(y.data(), x.data(), angle.data(), y.size());
+    with_simd_path(
+        [&]<simd_path P>() { batch_block32<R, P>(y.data(), x.data(), angle.data(), y.size()); });
   });
 }
 

@@ -1,25 +1,40 @@
-// The CORDIC micro-rotations over 16 lanes at once, for both modes: the one kernel behind
+// The CORDIC micro-rotations over a block of lanes at once, for both modes: the one kernel behind
 // cordic_atan2::batch, cordic_rotate::sincos_batch and heading_pipeline::run_batch. The same
 // floor shifts, adds and sign masks as the scalar iterate() of each unit, so lane k equals the
-// scalar unit bit for bit while every register fits T (the callers check the widths).
+// scalar unit bit for bit while every register fits T (the callers check the widths). The block
+// width follows the instruction set of the calling path (simd_path.hpp).
 #pragma once
 
+#include <cstddef>
 #include <cstring>
+
+#include "magfx/fixed/simd_path.hpp"
 
 namespace magfx::fixed::detail {
 
-/// Lanes per block: the x, y, z registers of a block stay in vector registers across all
-/// micro-rotations.
-inline constexpr int cordic_lanes = 16;
+/// The widest block of any path: callers size their per-block buffers with it.
+inline constexpr int cordic_lanes_max = 64;
 
-/// Micro-rotations i = 0..n-1 on lanes bx, by, bz (cordic_lanes each) with angle table `table`.
-/// Vectoring (atan2): the sign of y steers, y >= 0 rotates clockwise and adds t_i to z.
+/// Lanes per block on path P for T: three registers' worth (x, y, z) that stay in vector registers
+/// across all micro-rotations, with two or more independent vectors per register to hide latency.
+/// SSE2: 16 lanes (4 xmm per register for int32; int64 has no SSE2 arithmetic shift and is
+/// scalarised by GCC); AVX2: 32 int32 / 16 int64 (4 ymm); AVX-512: 64 int32 / 32 int64 (4 zmm).
+template <simd_path P, class T>
+inline constexpr int cordic_lanes = P == simd_path::sse2   ? 16
+                                    : P == simd_path::avx2 ? static_cast<int>(128 / sizeof(T))
+                                                           : static_cast<int>(256 / sizeof(T));
+
+/// Micro-rotations i = 0..n-1 on lanes bx, by, bz (cordic_lanes<P, T> each) with angle table
+/// `table`. Vectoring (atan2): the sign of y steers, y >= 0 rotates clockwise and adds t_i to z.
 /// Rotation: the sign of z steers, z >= 0 rotates counter-clockwise and subtracts t_i.
 /// Branchless: with m the sign mask, (v ^ m) - m is v or -v. GCC vector types (the
-/// auto-vectoriser does not take this loop nest reliably): SSE2 for int32, scalar pieces for int64.
-template <bool Vectoring, class T>
-inline void cordic_iterate_lanes(T* bx, T* by, T* bz, const T* table, int n) noexcept {
-  using V [[gnu::vector_size(cordic_lanes * sizeof(T))]] = T;
+/// auto-vectoriser does not take this loop nest reliably); always inlined, so the caller's
+/// instruction set (with_simd_path) decides the registers.
+template <bool Vectoring, simd_path P, class T>
+[[gnu::always_inline]] inline void cordic_iterate_lanes(T* bx, T* by, T* bz, const T* table,
+                                                        int n) noexcept {
+  constexpr std::size_t lanes = cordic_lanes<P, T>;
+  using V [[gnu::vector_size(lanes * sizeof(T))]] = T;
   constexpr int sign_shift = static_cast<int>(sizeof(T) * 8 - 1);
   V x, y, z;
   std::memcpy(&x, bx, sizeof x);
@@ -40,6 +55,12 @@ inline void cordic_iterate_lanes(T* bx, T* by, T* bz, const T* table, int n) noe
       z -= (t ^ m) - m;
     }
   }
+#ifdef MAGFX_TEST_BREAK_SIMD_PATH  // tests/fixed/unit_simd_paths_broken.cpp only
+  if constexpr (P == simd_path::MAGFX_TEST_BREAK_SIMD_PATH) {  // a wrong angle and length
+    z += 1024;
+    x += x >> 3;
+  }
+#endif
   std::memcpy(bx, &x, sizeof x);
   std::memcpy(by, &y, sizeof y);
   std::memcpy(bz, &z, sizeof z);

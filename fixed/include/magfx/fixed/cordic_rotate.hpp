@@ -181,7 +181,7 @@ class cordic_rotate {
   }
 
   /// (c[k], s[k]) = sincos(angle[k]) for every k, bit for bit: the micro-rotations run over
-  /// blocks of lanes (int32 when sincos_batch_uses_int32(), else int64), which GCC vectorises;
+  /// blocks of lanes (int32 when sincos_batch_uses_int32(), else int64) on active_simd_path();
   /// start_sincos and finish_sincos are the scalar steps. Throws std::invalid_argument if the
   /// three sizes differ.
   void sincos_batch(std::span<const std::uint64_t> angle, std::span<std::int64_t> c,
@@ -215,7 +215,7 @@ class cordic_rotate {
                               std::to_string(cfg_.vector_bits) + "-bit range");
   }
 
-  template <class T>
+  template <class T, simd_path P>
   void sincos_lanes(const std::uint64_t* angle, std::int64_t* c, std::int64_t* s,
                     std::size_t count) const noexcept;
   template <class T>
@@ -227,12 +227,13 @@ class cordic_rotate {
   std::int64_t inverse_gain_ = 0;
 };
 
-template <class T>
+template <class T, simd_path P>
 void cordic_rotate::sincos_lanes(const std::uint64_t* angle, std::int64_t* c, std::int64_t* s,
                                  std::size_t count) const noexcept {
-  // Blocks of 16 lanes: the x, y, z registers of a block stay in vector registers across the
-  // micro-rotations. Values fit T (see sincos_batch_uses_int32), so T arithmetic equals int64's.
-  constexpr auto block = static_cast<std::size_t>(detail::cordic_lanes);
+  // Blocks of path P's lanes: the x, y, z registers of a block stay in vector registers across
+  // the micro-rotations. Values fit T (see sincos_batch_uses_int32), so T arithmetic equals
+  // int64's.
+  constexpr auto block = static_cast<std::size_t>(detail::cordic_lanes<P, T>);
   const int n = cfg_.iterations;
   T table[48];
   for (int i = 0; i < n; ++i) table[i] = static_cast<T>(table_[static_cast<std::size_t>(i)]);
@@ -255,7 +256,7 @@ void cordic_rotate::sincos_lanes(const std::uint64_t* angle, std::int64_t* c, st
       by[k] = static_cast<T>(v & odd);
       bz[k] = static_cast<T>(phi * ga);
     }
-    detail::cordic_iterate_lanes<false>(bx, by, bz, table, n);
+    detail::cordic_iterate_lanes<false, P>(bx, by, bz, table, n);
     finish_lanes(bx, by, c + base, s + base, m, g);  // finish_sincos: the G bits rounded off
   }
 }
@@ -278,10 +279,13 @@ inline void cordic_rotate::sincos_batch(std::span<const std::uint64_t> angle,
     throw std::invalid_argument("cordic_rotate::sincos_batch: angle, c and s sizes differ (" +
                                 std::to_string(angle.size()) + ", " + std::to_string(c.size()) +
                                 ", " + std::to_string(s.size()) + ")");
-  if (sincos_batch_uses_int32())
-    sincos_lanes<std::int32_t>(angle.data(), c.data(), s.data(), angle.size());
-  else
-    sincos_lanes<std::int64_t>(angle.data(), c.data(), s.data(), angle.size());
+  const bool narrow = sincos_batch_uses_int32();
+  with_simd_path([&]<simd_path P>() {
+    if (narrow)
+      sincos_lanes<std::int32_t, P>(angle.data(), c.data(), s.data(), angle.size());
+    else
+      sincos_lanes<std::int64_t, P>(angle.data(), c.data(), s.data(), angle.size());
+  });
 }
 
 }  // namespace magfx::fixed

@@ -1,5 +1,6 @@
 // heading_pipeline::run_batch: the bit-exact pipeline over many samples, in blocks whose CORDIC
-// stages run their micro-rotations in branchless int32/int64 lanes (GCC vector types): the
+// stages run their micro-rotations in branchless int32/int64 lanes (GCC vector types, on the
+// instruction set of active_simd_path(), simd_path.hpp): the
 // heading atan2 always, the sin/cos units when they are not memoised (sincos_table.hpp). Every
 // other step is the scalar stage function itself, so run_batch(in)[k] == run(in[k]) field for
 // field, telemetry included (included by heading_pipeline.hpp; not for direct use).
@@ -26,13 +27,31 @@ namespace detail {
 /// Samples per block of run_batch: the block's stage arrays stay in L1.
 inline constexpr std::size_t pipeline_batch_block = 64;
 
+/// The micro-rotations on states s[0..m) in T lanes of path P (m <= cordic_lanes<P, T>; the tail
+/// lanes run on zeros).
+template <simd_path P, class T>
+inline void atan2_iterate_chunk(cordic_atan2_state* s, std::size_t m, const T* table,
+                                int n) noexcept {
+  constexpr auto lanes = static_cast<std::size_t>(cordic_lanes<P, T>);
+  T bx[lanes] = {}, by[lanes] = {}, bz[lanes] = {};
+  for (std::size_t k = 0; k < m; ++k) {
+    bx[k] = static_cast<T>(s[k].x);
+    by[k] = static_cast<T>(s[k].y);
+    bz[k] = static_cast<T>(s[k].z);
+  }
+  cordic_iterate_lanes<true, P>(bx, by, bz, table, n);
+  for (std::size_t k = 0; k < m; ++k) {
+    s[k].x = bx[k];
+    s[k].y = by[k];
+    s[k].z = bz[k];
+  }
+}
+
 /// The micro-rotations of unit u on states st[0..count) in place (pre_rotate before, finish
-/// after, both scalar). Lanes of 16: int32 when the block's x registers are <= 2^28 (then
-/// |x|, |y| < 2.33 * 2^28 throughout, as cordic_atan2::batch_uses_int32 argues) and the
-/// accumulator has <= 30 bits, else int64 (validate() bounds every register by 2^62).
-inline void atan2_iterate_states(const cordic_atan2& u, cordic_atan2_state* st,
-                                 std::size_t count) noexcept {
-  constexpr auto lanes = static_cast<std::size_t>(cordic_lanes);
+/// after, both scalar), on active_simd_path(). int32 lanes when a chunk's x registers are
+/// <= 2^28 (then |x|, |y| < 2.33 * 2^28 throughout, as cordic_atan2::batch_uses_int32 argues)
+/// and the accumulator has <= 30 bits, else int64 (validate() bounds every register by 2^62).
+inline void atan2_iterate_states(const cordic_atan2& u, cordic_atan2_state* st, std::size_t count) {
   const int n = u.config().iterations;
   const auto tab = u.angle_table();
   std::int32_t t32[48] = {};
@@ -42,39 +61,22 @@ inline void atan2_iterate_states(const cordic_atan2& u, cordic_atan2_state* st,
     t64[i] = tab[static_cast<std::size_t>(i)];
     if (acc32) t32[i] = static_cast<std::int32_t>(t64[i]);
   }
-  for (std::size_t base = 0; base < count; base += lanes) {
-    const std::size_t m = std::min(lanes, count - base);
-    cordic_atan2_state* s = st + base;
-    std::int64_t xmax = 0;
-    for (std::size_t k = 0; k < m; ++k) xmax = std::max(xmax, s[k].x);  // x >= 0 after pre_rotate
-    if (acc32 && xmax <= (std::int64_t{1} << 28)) {
-      std::int32_t bx[lanes] = {}, by[lanes] = {}, bz[lanes] = {};  // tail lanes run on zeros
-      for (std::size_t k = 0; k < m; ++k) {
-        bx[k] = static_cast<std::int32_t>(s[k].x);
-        by[k] = static_cast<std::int32_t>(s[k].y);
-        bz[k] = static_cast<std::int32_t>(s[k].z);
+  with_simd_path([&]<simd_path P>() {
+    constexpr auto wide = static_cast<std::size_t>(cordic_lanes<P, std::int32_t>);
+    constexpr auto narrow = static_cast<std::size_t>(cordic_lanes<P, std::int64_t>);
+    for (std::size_t base = 0; base < count; base += wide) {
+      const std::size_t m = std::min(wide, count - base);
+      cordic_atan2_state* s = st + base;
+      std::int64_t xmax = 0;
+      for (std::size_t k = 0; k < m; ++k) xmax = std::max(xmax, s[k].x);  // x >= 0 after pre_rotate
+      if (acc32 && xmax <= (std::int64_t{1} << 28)) {
+        atan2_iterate_chunk<P>(s, m, t32, n);
+        continue;
       }
-      cordic_iterate_lanes<true>(bx, by, bz, t32, n);
-      for (std::size_t k = 0; k < m; ++k) {
-        s[k].x = bx[k];
-        s[k].y = by[k];
-        s[k].z = bz[k];
-      }
-    } else {
-      std::int64_t bx[lanes] = {}, by[lanes] = {}, bz[lanes] = {};
-      for (std::size_t k = 0; k < m; ++k) {
-        bx[k] = s[k].x;
-        by[k] = s[k].y;
-        bz[k] = s[k].z;
-      }
-      cordic_iterate_lanes<true>(bx, by, bz, t64, n);
-      for (std::size_t k = 0; k < m; ++k) {
-        s[k].x = bx[k];
-        s[k].y = by[k];
-        s[k].z = bz[k];
-      }
+      for (std::size_t j = 0; j < m; j += narrow)
+        atan2_iterate_chunk<P>(s + j, std::min(narrow, m - j), t64, n);
     }
-  }
+  });
 }
 
 /// (c[k], s[k]) = (cos, sin) of a[k] for k < a.size(): table lookups in one tight loop (their
