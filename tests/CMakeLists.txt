@@ -42,7 +42,8 @@ set(magfx_test_depends_fixed_exhaustive_cordic_atan2_16 magfx::analysis)
 set(magfx_test_depends_fixed_golden_rounding_table magfx::analysis)
 
 # Extra labels of single test files: <dir>_<stem> -> labels. release-only: too slow under
-# ASan/UBSan, left out of the debug preset (which runs the smaller widths of the same check).
+# ASan/UBSan (the debug preset leaves the 16-bit sweep out by name, CordicAtan2Exhaustive16, as
+# gtest_discover_tests keeps only the first label of a list; it runs the smaller widths instead).
 set(magfx_test_labels_fixed_exhaustive_cordic_atan2_16 release-only)  # 2^32 pairs, folded
 
 # Every tests/<dir>/<tier>_<what>.cpp is one test executable <dir>_<tier>_<what>, labelled with

@@ -1,8 +1,8 @@
 // All 2^32 pairs of 16-bit inputs through the default 16-bit cordic_atan2, folded by the eight
 // symmetries of the square (cordic_sweep_folded; the fold is proven on every 12-bit pair in
 // exhaustive_cordic_atan2.cpp): the accuracy requirements and the error budget on every
-// pair, batch == scalar on every representative. Labelled release-only: the debug (ASan) run
-// leaves it out and checks the 8..12-bit sweeps instead.
+// pair, batch == scalar on every representative. The debug (ASan) preset leaves it out by name
+// (CordicAtan2Exhaustive16) and checks the 8..12-bit sweeps instead.
 #include <gtest/gtest.h>
 
 #include <algorithm>
