@@ -33,6 +33,11 @@ for _arch, _wire, _why in (
     EQUIVALENT[(_arch, "overflow", f"{_wire} OVF 0 -> 1")] = _why
 for _arch, _wire in (("serial", "tp_w"), ("pipelined", "ss_w"), ("pipelined", "sc_w")):
     EQUIVALENT[(_arch, "overflow", f"{_wire} OVF 1 -> 0")] = PRODUCT
+EQUIVALENT[("serial", "handshake",
+            "decode and product register not frozen while the last word waits")] = (
+    "the last microcode word only rounds acc (it reads neither the decoded operands nor the "
+    "product register), and at its release pc_next is 0 either way, so freezing them is for "
+    "power only")
 EQUIVALENT[("pipelined", "overflow", "m_w OVF 0 -> 1")] = (
     "m_w drives mag_o of magfx_atan2_heading, which magfx_heading leaves unconnected (the block "
     "testbench's output only)")
@@ -122,8 +127,9 @@ def mutants(text, fname=""):
         if "if (out_ready) out_valid <= 1'b0;" in ln:
             add(i, ln.replace("if (out_ready) ", ""), "handshake", "result dropped when not taken")
         if "&& out_valid && !out_ready" in ln:
-            add(i, ln.replace(" && out_valid && !out_ready", " && 1'b0"), "handshake",
-                "last word does not wait for out_ready")
+            what = ("decode and product register not frozen while the last word waits"
+                    if "wire stall" in ln else "last word does not wait for out_ready")
+            add(i, ln.replace(" && out_valid && !out_ready", " && 1'b0"), "handshake", what)
         if "wire ob_push = " in ln:
             add(i, ln.replace("!(ob_empty && out_ready)", "!ob_empty"), "handshake",
                 "buffer skipped when empty and not ready")
