@@ -98,7 +98,11 @@ std::vector<budget_run> run_budgets(const budget_request& q) {
     const envelope env = default_envelope(e.spec);
     e.budget = analyse(e.spec, conditions_for(env));
     e.sim = simulate(e.spec, env, q.simulation, q.progress);
-    if (q.recordings) {
+    // The recordings hold one sensor's readings and the recorded angles (cross_check_recording's
+    // precondition): dual-sensor and accelerometer specs are budgeted on the simulation only.
+    const bool recordable =
+        e.spec.sensors == 1 && e.spec.attitude == fixed::attitude_source::angles;
+    if (q.recordings && recordable) {
       e.recordings.push_back(cross_check_recording(
           e.spec, ref::load_sunsided(q.data_dir + "/sunsided-fullsphere"), env));
       e.recordings.push_back(
