@@ -223,14 +223,13 @@ void emit_input_and_calibration(body& b, const fixed::pipeline_spec& s, const wi
           << "ye = " << sext(in + "y", mw, dw) << ", " << m << "ze = " << sext(in + "z", mw, dw)
           << ";\n  wire " << sw(dw) << " " << o << "xe = " << sext(off + "x", ow, dw) << ", " << o
           << "ye = " << sext(off + "y", ow, dw) << ", " << o << "ze = " << sext(off + "z", ow, dw)
-          << ";\n  reg " << sw(dw) << " " << numbered("d", 3 * n) << ", "
-          << numbered("d", 3 * n + 1) << ", " << numbered("d", 3 * n + 2) << ";\n";
+          << ";\n  reg " << sw(dw) << " d" << 3 * n << ", d" << 3 * n + 1 << ", d" << 3 * n + 2
+          << ";\n";
     if (n == 0) b.out << "  reg dvld;\n";
     b.out << "  always @(posedge clk) if (v0) begin";
     for (int i = 0; i < 3; ++i) {
       const std::string a = std::string(1, "xyz"[i]);
-      b.out << (i ? " " : " ") << "d" << 3 * n + i << " <= (" << m << a << "e <<< " << of << ") - "
-            << o << a << "e;";
+      b.out << " d" << 3 * n + i << " <= (" << m << a << "e <<< " << of << ") - " << o << a << "e;";
     }
     b.out << " end\n";
   }
