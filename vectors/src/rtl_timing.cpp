@@ -28,8 +28,8 @@ class model_run {
   /// (with `last`: until every record is out).
   void feed(std::span<const fixed::pipeline_input> in, bool last,
             std::vector<std::uint64_t>& cycles, std::vector<fixed::pipeline_stages>& stages) {
-    const std::uint64_t stall_limit =
-        static_cast<std::uint64_t>(m_.cycles_per_sample() + m_.latency() + 4);
+    const std::uint64_t stall_limit = static_cast<std::uint64_t>(m_.cycles_per_sample()) +
+                                      static_cast<std::uint64_t>(m_.latency()) + 4U;
     std::size_t next = 0;
     offered_ += in.size();
     while (next < in.size() || (last && out_ < offered_)) {
