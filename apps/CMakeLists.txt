@@ -9,8 +9,6 @@ add_library(magfx_cli OBJECT ${magfx_cli_sources})
 magfx_set_warnings(magfx_cli)
 target_include_directories(magfx_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/magfx)
 target_link_libraries(magfx_cli PUBLIC Boost::program_options magfx::vectors)
-# --site/--date read the shipped World Magnetic Model (site_options.cpp).
-target_compile_definitions(magfx_cli PRIVATE MAGFX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 set(magfx_app_sources
   magfx/budget_search.cpp

@@ -26,7 +26,7 @@ namespace {
 int run_world_map(const command_options& o) {
   const auto spec =
       mp::load_spec(o.has("spec") ? o.get<std::vector<std::string>>("spec").front() : "default-16");
-  const std::vector<ref::wmm_model> models = ref::load_wmm_models(MAGFX_DATA_DIR "/wmm");
+  const std::vector<ref::wmm_model> models = ref::load_wmm_models(ref::shipped_path("data/wmm"));
   const mp::world_map m =
       mp::bound_map(spec, models, date_or_newest_epoch(o, models), o.get<double>("counts-per-ut"));
   const double limit = o.get<double>("limit-lsb");

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "magfx/ref/share_dir.hpp"
+
 namespace magfx::app {
 
 ref::calendar_date date_or_newest_epoch(const command_options& o,
@@ -31,7 +33,7 @@ std::optional<analysis::region_conditions> region_conditions_of(const command_op
   if (!o.has("region") && !o.has("site")) return std::nullopt;
   if (o.has("region") && o.has("site"))
     throw std::invalid_argument("--site and --region both give the field: use one");
-  const std::vector<ref::wmm_model> models = ref::load_wmm_models(MAGFX_DATA_DIR "/wmm");
+  const std::vector<ref::wmm_model> models = ref::load_wmm_models(ref::shipped_path("data/wmm"));
   analysis::region_conditions rc;
   rc.counts_per_ut = o.get<double>("counts-per-ut");
   if (o.has("site")) {

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "magfx/ref/share_dir.hpp"
+
 namespace magfx::app {
 
 void add_site_options(command_options& o, const std::string& what) {
@@ -17,7 +19,7 @@ std::optional<ref::site_field> site_field_of(const command_options& o) {
   if (!o.has("site") || !o.has("date"))
     throw std::invalid_argument(std::string(o.has("site") ? "--site needs --date YYYY-MM-DD"
                                                           : "--date needs --site LAT,LON"));
-  return ref::field_at(MAGFX_DATA_DIR "/wmm", ref::parse_site(o.get<std::string>("site")),
+  return ref::field_at(ref::shipped_path("data/wmm"), ref::parse_site(o.get<std::string>("site")),
                        ref::parse_date(o.get<std::string>("date")));
 }
 

@@ -1,7 +1,7 @@
 // World Magnetic Model synthesis: the main geomagnetic field at a geodetic (WGS-84) site and date,
 // from the model's spherical harmonic expansion (docs/wmm.md has the equations and frames).
 //
-//   std::vector<wmm_model> models = load_wmm_models(MAGFX_DATA_DIR "/wmm");
+//   std::vector<wmm_model> models = load_wmm_models(shipped_path("data/wmm"));
 //   const double t = decimal_year("2026-03-01");
 //   geomagnetic_field b = wmm_field(model_covering(models, t), {48.1, 11.6, 0.5}, t);
 //   double declination = b.declination_deg;        // east positive, for true_heading_deg()

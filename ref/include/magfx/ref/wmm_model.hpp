@@ -1,7 +1,7 @@
 // World Magnetic Model coefficient sets: loading NOAA's coefficients from JSON (data/wmm/) and
 // choosing the model whose validity window covers a date.
 //
-//   std::vector<wmm_model> models = load_wmm_models(MAGFX_DATA_DIR "/wmm");   // WMM-2020, -2025
+//   std::vector<wmm_model> models = load_wmm_models(shipped_path("data/wmm"));   // WMM-2020, -2025
 //   const wmm_model& m = model_covering(models, decimal_year("2026-03-01"));  // WMM-2025
 //
 // The JSON holds the Gauss coefficients g, h (nT) and their secular variation (nT/year) as four

@@ -2,7 +2,7 @@
 // parsed and checked, the field from the shipped model covering the date, and its report (text
 // and JSON) for `magfx wmm`.
 //
-//   site_field f = field_at(MAGFX_DATA_DIR "/wmm", parse_site("48.1,11.6,0.5"), parse_date(d));
+//   site_field f = field_at(shipped_path("data/wmm"), parse_site("48.1,11.6,0.5"), parse_date(d));
 //   f.field.declination_deg;   // what `--site --date` give `magfx heading` for --declination
 #pragma once
 
