@@ -13,8 +13,13 @@ namespace {
 using namespace magfx::analysis;
 
 void check(const magfx::ref::recording& rec) {
+  std::size_t checked = 0;
   for (const std::string& name : shipped_spec_names()) {
     const auto spec = load_spec(name);
+    // A recording holds one sensor with angles: dual-sensor and accelerometer specs have no
+    // real data to run on (budget_report.cpp budgets them on the simulation only).
+    if (spec.sensors != 1 || spec.attitude != magfx::fixed::attitude_source::angles) continue;
+    ++checked;
     const envelope env = default_envelope(spec);
     const cross_check_result r = cross_check_recording(spec, rec, env);
     std::printf("%s", cross_check_table(spec, analyse(spec, conditions_for(env)), r).c_str());
@@ -25,6 +30,7 @@ void check(const magfx::ref::recording& rec) {
     for (const auto& [site, c] : r.overflow)
       EXPECT_EQ(c.saturations + c.wraps, 0U) << name << " " << site;
   }
+  EXPECT_GE(checked, 4U);  // low-power-12, default-16, precise-24, rounded-16
 }
 
 TEST(RealDataCrossCheck, sunsided_full_sphere_is_within_the_datapath_bound) {
