@@ -49,7 +49,13 @@ foreach(sim ${hdl_sims})
                        ${spec} ${arch} ${CMAKE_CURRENT_BINARY_DIR}/work/${sim}-${tag}-${arch}
                        ${PROJECT_SOURCE_DIR}/vectors/golden ${records}
                        $<TARGET_FILE:hdl_handshake_trace>)
-      set_tests_properties(${name} PROPERTIES LABELS "hdl" TIMEOUT 600)
+      # The mode matrix in Verilator (12 runs, ~35 s each) is left to the long run: Icarus runs
+      # it in every CI run, and Verilator runs every shipped spec.
+      if(sim STREQUAL "verilator" AND spec MATCHES "^modes/")
+        set_tests_properties(${name} PROPERTIES LABELS "hdl;long" TIMEOUT 600)
+      else()
+        set_tests_properties(${name} PROPERTIES LABELS "hdl" TIMEOUT 600)
+      endif()
     endforeach()
   endforeach()
 endforeach()
