@@ -19,7 +19,8 @@ for arch in pipelined serial; do
   "$magfx" hdl --spec "$spec" --arch "$arch" --out "$w/rtl" >/dev/null
   "$magfx" vectors --spec "$spec" --scenario random --count "$records" --seed 1 --out "$w/vectors" >/dev/null
   # 2. Their simulation: drive the inputs, dump the outputs.
-  iverilog -g2012 -s equivalence_tb -o "$w/sim" "$w/rtl/magfx_prims.v" "$w/rtl/magfx_heading.v" \
+  mapfile -t rtl < <(sed "s|^|$w/rtl/|" "$w/rtl/magfx_sources.f")  # the files magfx hdl wrote
+  iverilog -g2012 -s equivalence_tb -o "$w/sim" "${rtl[@]}" \
     .ci/equivalence_tb.sv 2>"$w/iverilog.log"
   mkdir -p "$w/results"
   vvp -n "$w/sim" +vectors="$w/vectors" +results="$w/results" +n="$records" >"$w/sim.log"

@@ -16,12 +16,14 @@ if [[ -n $mutant ]]; then
   python3 "$here/flip_output_bit.py" "$work/design/magfx_heading.v" "${mutant%%:*}" "${mutant##*:}"
 fi
 defines=()
+# The design's files, as `magfx hdl` lists them (names relative to its folder).
+mapfile -t design_files < <(sed "s|^|$work/design/|" "$work/design/magfx_sources.f")
 grep -qw out_ready "$work/design/magfx_heading.v" && defines+=(+define+MAGFX_HAS_OUT_READY)
 # The testbench's 64-bit signals meet spec-width ports: WIDTH warnings are expected.
 verilator --binary -Wno-fatal -Wno-lint -Wno-style "${defines[@]}" --top-module tb_magfx_scoreboard \
   -Mdir "$work/obj" -j 2 -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0" \
   -LDFLAGS "$lib -Wl,-rpath,$(dirname "$lib")" \
-  "$pkg" "$work/design/magfx_prims.v" "$work/design/magfx_heading.v" \
+  "$pkg" "${design_files[@]}" \
   "$(dirname "$pkg")/tb_magfx_scoreboard.sv" \
   >"$work/verilator.log" 2>&1 || { cat "$work/verilator.log"; exit 1; }
 rc=0

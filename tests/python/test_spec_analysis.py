@@ -9,7 +9,8 @@ import magfx
 
 def test_shipped_specs_load_and_round_trip():
     names = magfx.shipped_spec_names()
-    assert names == ["default-16", "low-power-12", "precise-24"]
+    assert names == sorted(names)
+    assert {"default-16", "low-power-12", "precise-24", "dual-16", "accel-16", "rounded-16"} <= set(names)
     for name in names:
         spec = magfx.load_spec(name)
         assert spec.name == name
