@@ -24,7 +24,7 @@ module equivalence_tb;
       .dev_a(k[12]), .dev_b(k[13]), .dev_c(k[14]), .dev_d(k[15]), .dev_e(k[16]), .decl(k[17]),
       .cal_valid(), .cal_x(), .cal_y(), .cal_z(), .lvl_valid(), .lvl_x(), .lvl_y(),
       .mh_valid(), .mag_heading(),
-      .out_valid(out_valid), .heading(), .correction());
+      .out_valid(out_valid), .out_ready(1'b1), .heading(), .correction());
   always #5 clk = ~clk;
 
   string dir, res;

@@ -10,11 +10,12 @@ mkdir -p "$work"
 sources=("$src"/tests/vectors/tool/vectors_gen.cpp "$src"/analysis/src/spec_json.cpp
          "$src"/apps/magfx/options.cpp "$src"/apps/magfx/vectors_options.cpp
          "$src"/apps/magfx/site_options.cpp)
-for f in sha256 hex_io blocks reading_synthesis scenarios generate manifest provenance args; do
+for f in sha256 hex_io blocks reading_synthesis scenarios generate manifest provenance args start_value; do
   sources+=("$src/vectors/src/$f.cpp")
 done
-# The JSON text helpers it shares with magfx::ref, and the WMM behind --site/--date.
-for f in json_text json_reader wmm wmm_date wmm_model wmm_site; do
+# The JSON text helpers it shares with magfx::ref, the WMM behind --site/--date, and the
+# run-time lookup of the shipped specs (share_dir).
+for f in json_text json_reader wmm wmm_date wmm_model wmm_site share_dir; do
   sources+=("$src/ref/src/$f.cpp")
 done
 flags=(-std=c++20 -ffp-contract=off -I"$src"/fixed/include -I"$src"/analysis/include
