@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "magfx/analysis/parallel_for.hpp"
@@ -34,9 +36,10 @@ TEST(ParallelFor, no_items_is_fine) {
 }
 
 TEST(ParallelFor, rethrows_the_first_exception_and_stops_handing_out_items) {
+  // One worker: items are taken in order, so exactly 0..10 run.
   std::atomic<int> calls{0};
   try {
-    parallel_for(100000, 2, [&](std::size_t i, int) {
+    parallel_for(100000, 1, [&](std::size_t i, int) {
       ++calls;
       if (i == 10) throw std::runtime_error("item 10");
     });
@@ -44,7 +47,32 @@ TEST(ParallelFor, rethrows_the_first_exception_and_stops_handing_out_items) {
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), "item 10");
   }
-  EXPECT_LT(calls.load(), 100000);
+  EXPECT_EQ(calls.load(), 11);
+}
+
+TEST(ParallelFor, other_workers_stop_once_an_item_has_thrown) {
+  // Two workers. The items after 10 wait until item 10 is about to throw and then take 1 ms each,
+  // so the other worker can only run a few of them while the exception unwinds; without the stop
+  // it would run all 99989 (100 s). No item can wait forever: 10 is claimed before any later one.
+  std::atomic<int> calls{0};
+  std::atomic<bool> item_10_throws{false};
+  try {
+    parallel_for(100000, 2, [&](std::size_t i, int) {
+      ++calls;
+      if (i == 10) {
+        item_10_throws = true;
+        throw std::runtime_error("item 10");
+      }
+      if (i > 10) {
+        while (!item_10_throws) std::this_thread::yield();
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+    });
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "item 10");
+  }
+  EXPECT_LT(calls.load(), 1000);
 }
 
 TEST(ParallelFor, refuses_thread_counts_outside_the_range) {
