@@ -118,6 +118,7 @@ budget_conditions conditions_for(const envelope& env) {
   c.h_min_counts = env.h_min();
   c.max_field_counts = env.max_field_counts;
   c.max_inclination_deg = env.max_inclination_deg;
+  c.max_roll_deg = env.max_roll_deg;  // the simulated specific force is exactly 1 g
   // MR = misalignment^T soft^-1 diag(scale)^-1: norms within 1 / ((1 - scale)(1 - 2 soft)).
   const double g = 1.0 / ((1.0 - env.max_scale_dev) * (1.0 - 2.0 * env.max_soft_offdiag));
   c.matrix_norm = g;

@@ -98,6 +98,31 @@ budget_model::budget_model(const pipeline_spec& spec, const budget_conditions& c
   if (e.deviation_sincos) dev_trig_err_ = sincos_err(*e.deviation_sincos);
   if (e.tilt_pitch_rotate) pitch_rot_.emplace(*e.tilt_pitch_rotate);
   if (e.tilt_roll_rotate) roll_rot_.emplace(*e.tilt_roll_rotate);
+  if (e.attitude_pitch && e.attitude_roll) attitude_cordic_rad_ = attitude_cordic_error(e);
+}
+
+double budget_model::attitude_cordic_error(const fixed::elaborated_spec& e) const {
+  // pitch = atan2(a_x, -a_z) on |(a_x, a_z)| = |a| cos(roll); roll = atan2(-a_y, r) with r the
+  // pitch unit's magnitude, rounded to counts. Each rounded axis moves |a| by at most sqrt(3)/2.
+  const double a_min = c_.min_accel_g * std::ldexp(1.0, s_.accel_bits - 2) - std::sqrt(3.0) / 2.0;
+  const double max_roll = c_.max_roll_deg * std::numbers::pi / 180.0;
+  const double att_lsb = 2.0 * std::numbers::pi / std::ldexp(1.0, s_.attitude_bits);
+  auto angle_bound = [&](const fixed::cordic_atan2_config& u, double magnitude) {
+    return fixed::cordic_atan2_error_bound_lsb(u.angle_bits, u.iterations, u.xy_guard_bits,
+                                               u.angle_guard_bits, u.final_rounding, magnitude) *
+           att_lsb;
+  };
+  const fixed::cordic_atan2_config& p = *e.attitude_pitch;
+  const double r_min = a_min * std::cos(max_roll);
+  // Magnitude error of the pitch unit (docs/error-budget.md): output rounding, the datapath's
+  // 2n LSB of 2^-G (after the inverse gain), the residual angle and the gain constant.
+  const double r_max = a_min / std::cos(max_roll) + 1.0;  // loose: only scales tiny terms
+  const double dr = fixed::final_rounding_error_lsb(p.final_rounding) +
+                    2.0 * p.iterations * std::ldexp(1.0, -p.xy_guard_bits) +
+                    r_max * (std::ldexp(1.0, -30) + std::ldexp(1.0, -2 * (p.iterations - 1)));
+  // d roll / d r = -sin(roll) / |(a_y, r)|, |roll| <= max roll.
+  const double roll_from_r = dr * std::sin(max_roll) / (a_min - dr);
+  return angle_bound(p, r_min) + angle_bound(*e.attitude_roll, a_min - dr) + roll_from_r;
 }
 
 namespace {
@@ -215,6 +240,15 @@ double budget_model::level_bound(double cal, double m, budget_scope scope,
   lev += term(
       "level", "datapath", [&] { return std::string("reference double arithmetic"); }, ref_rel * m,
       "counts");
+  if (s_.attitude == fixed::attitude_source::accelerometer) {
+    // An angle error d turns the rotations' output by at most d |M1| each.
+    lev += term(
+        "level", "datapath",
+        [&] {
+          return std::string("attitude CORDIC (pitch, roll and the rounded magnitude) x |M1|");
+        },
+        attitude_cordic_rad_ * m, "counts");
+  }
   if (e2e) {
     const double da = 0.5 * 2.0 * std::numbers::pi / std::ldexp(1.0, s_.attitude_bits);
     lev += term(

@@ -29,6 +29,16 @@ TEST(CrossCheck, precise24_datapath_error_is_within_budget) {
   test::check_spec_against_budget("precise-24", 50000);
 }
 
+TEST(CrossCheck, accel16_datapath_error_is_within_budget) {
+  // Attitude from the accelerometer: the budget carries the attitude CORDIC term (pitch, roll and
+  // the rounded magnitude); without it the bound (1.83 LSB) fell below the errors seen (1.98).
+  test::check_spec_against_budget("accel-16", 100000);
+}
+
+TEST(CrossCheck, rounded16_datapath_error_is_within_budget) {
+  test::check_spec_against_budget("rounded-16", 50000);
+}
+
 cross_check_result small_run(int threads, int shard = 0, int shards = 1) {
   const auto spec = load_spec("default-16");
   cross_check_options o;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "magfx/fixed/cordic_rotate.hpp"
+#include "magfx/fixed/elaborated_spec.hpp"
 #include "magfx/fixed/pipeline_spec.hpp"
 #include "magfx/ref/deviation.hpp"
 
@@ -27,6 +28,10 @@ struct budget_conditions {
   double declination_deg = 0.0;
   double noise_counts = 0.0;  ///< magnetometer noise sd per axis, counts (end to end)
   double noise_sigmas = 6.0;  ///< noise is bounded at this many sd of its 3-D norm
+  /// Accelerometer attitude: |a| >= this many g (1 g = 2^(accel_bits - 2) counts), and
+  /// |roll| <= max_roll_deg, so the pitch CORDIC sees |(a_x, a_z)| >= |a| cos(max roll).
+  double min_accel_g = 1.0;
+  double max_roll_deg = 60.0;
 };
 
 /// One term of the budget, in the unit of its stage.
@@ -76,12 +81,15 @@ class budget_model {
   double level_bound(double cal, double m, budget_scope scope, std::vector<budget_term>* out) const;
   double magnetic_bound(double h, double lev, std::vector<budget_term>* out) const;
   double heading_bound(double ck, budget_scope scope, std::vector<budget_term>* out) const;
+  // Bound (radians) on pitch error + roll error of the accelerometer attitude units.
+  [[nodiscard]] double attitude_cordic_error(const fixed::elaborated_spec& e) const;
 
   fixed::pipeline_spec s_;
   budget_conditions c_;
   double lsb_rad_ = 0, lsb_per_deg_ = 0;
   double tilt_trig_err_ = 0, dev_trig_err_ = 0;  // sin/cos component bounds, fractions of 1
   std::optional<fixed::cordic_rotate> pitch_rot_, roll_rot_;  // cordic_rotation tilt form
+  double attitude_cordic_rad_ = 0;  // accelerometer attitude: pitch + roll CORDIC error bound
 };
 
 /// Exact worst sin/cos component error (fraction of 1) of the CORDIC sin/cos unit `c` over
