@@ -14,8 +14,10 @@ set(ref_sources
   src/fit_geometric.cpp
   src/fit_quality.cpp
   src/fit_six_parameter.cpp
+  src/fit_stream.cpp
   src/heading.cpp
   src/heading_pipeline.cpp
+  src/input_file.cpp
   src/json_reader.cpp
   src/json_text.cpp
   src/recording.cpp

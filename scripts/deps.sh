@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build g++ clang           # build; clang++ for the cross-compiler determinism test
+  libclang-rt-14-dev                    # libFuzzer and the sanitizer runtimes of clang (preset fuzz)
   clang-format clang-tidy               # scripts/lint.sh (style checks, run by .ci/run)
   python3                               # lint.sh reads the compile database; snapshot-outputs.sh
   libeigen3-dev                         # ref/: double-precision reference model

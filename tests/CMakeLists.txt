@@ -60,7 +60,7 @@ foreach(source ${test_sources})
   get_filename_component(dir ${source} DIRECTORY)
   get_filename_component(dir ${dir} NAME)
   if(dir STREQUAL "fuzz")
-    continue()  # libFuzzer harnesses, built by tests/fuzz/CMakeLists.txt under MAGFX_FUZZ
+    continue()  # libFuzzer harnesses: the top-level CMakeLists.txt builds them under MAGFX_FUZZ
   endif()
   string(REGEX MATCH "^[a-z]+" tier ${stem})
   if(NOT tier IN_LIST magfx_test_tiers)
@@ -87,7 +87,7 @@ foreach(source ${test_sources})
 endforeach()
 
 # Directories with extra test targets (compile-fail checks, HDL runs, install) add them here.
-foreach(dir fixed hdl vectors dpi python install cli fuzz)
+foreach(dir fixed hdl vectors dpi python install cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -5,6 +5,7 @@
 
 #include "magfx/ref/calibration_json.hpp"
 #include "magfx/ref/fit.hpp"
+#include "magfx/ref/fit_stream.hpp"
 #include "magfx/ref/samples_io.hpp"
 #include "options.hpp"
 
@@ -14,7 +15,11 @@ int cmd_calibrate(int argc, char** argv) {
   command_options opts(
       "magfx calibrate: fit offset, 3x3 matrix and field radius (eq. 7, M1 = MR (M - MR0)) to raw\n"
       "magnetometer samples (x y z per line, comma or blank separated, '#' comments, optional\n"
-      "header; a header naming x, y, z selects those columns, e.g. t_s,x,y,z)");
+      "header; a header naming x, y, z selects those columns, e.g. t_s,x,y,z).\n"
+      "The file is read once, in memory that does not grow with its length: up to 65536 samples\n"
+      "the fit is the batch fit of them all; beyond, the algebraic fits (six, ellipsoid) use the\n"
+      "moments of all samples, and the LM refinement and the quality figures a uniform seeded\n"
+      "reservoir of 65536 (docs/calibration.md)");
   std::string in, out, method_name = "ellipsoid-lm";
   opts.add()("in", po::value(&in)->required(), "samples file")(
       "method", po::value(&method_name)->default_value(method_name),
@@ -29,10 +34,11 @@ int cmd_calibrate(int argc, char** argv) {
                                 "': expected six, ellipsoid or ellipsoid-lm");
   ref::fit_options options;
   options.allow_poor_coverage = opts.has("allow-poor-coverage");
-  const auto raw = ref::read_samples(in);
+  ref::fit_stream samples;
+  ref::for_each_sample(in, [&samples](const ref::vec3& m) { samples.add(m); });
   ref::fit_result r;
   try {
-    r = ref::fit(raw, *method, options);
+    r = samples.fit(*method, options);
   } catch (const ref::fit_error& e) {
     throw std::runtime_error(in + ": " + e.what());
   }

@@ -8,6 +8,8 @@
 #include <string>
 #include <system_error>
 
+#include "magfx/ref/input_file.hpp"
+
 namespace magfx::ref {
 
 namespace {
@@ -71,8 +73,7 @@ std::vector<attitude_angles> parse_attitudes_deg(std::istream& in, const std::st
 }
 
 std::vector<attitude_angles> read_attitudes_deg(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::ifstream in = open_input_file(path);
   return parse_attitudes_deg(in, path);
 }
 

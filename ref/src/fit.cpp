@@ -49,27 +49,36 @@ fit_result fit(const std::vector<vec3>& raw, fit_method method, const fit_option
 
 namespace detail {
 
+void refuse_not_finite(std::size_t index) {
+  throw fit_error(fit_refusal::not_finite,
+                  "sample " + std::to_string(index + 1) + " is NaN or Inf");
+}
+
 Frame check_and_frame(const std::vector<vec3>& raw, fit_method method, const fit_options& options) {
   for (std::size_t i = 0; i < raw.size(); ++i)
-    if (!raw[i].allFinite())
-      throw fit_error(fit_refusal::not_finite,
-                      "sample " + std::to_string(i + 1) + " is NaN or Inf");
-  if (raw.size() < min_samples(method))
+    if (!raw[i].allFinite()) refuse_not_finite(i);
+  vec3 centre = vec3::Zero();
+  for (const vec3& m : raw) centre += m;
+  centre /= static_cast<double>(raw.size());
+  mat3 cov = mat3::Zero();
+  for (const vec3& m : raw) cov += (m - centre) * (m - centre).transpose();
+  cov /= static_cast<double>(raw.size());
+  return frame_of_moments(raw.size(), centre, cov, method, options);
+}
+
+Frame frame_of_moments(std::size_t count, const vec3& mean, const mat3& covariance,
+                       fit_method method, const fit_options& options) {
+  if (count < min_samples(method))
     throw fit_error(fit_refusal::too_few_samples,
-                    std::to_string(raw.size()) + " samples; the " + std::string(to_string(method)) +
+                    std::to_string(count) + " samples; the " + std::string(to_string(method)) +
                         " fit needs at least " + std::to_string(min_samples(method)));
   Frame f;
-  f.centre.setZero();
-  for (const vec3& m : raw) f.centre += m;
-  f.centre /= static_cast<double>(raw.size());
-  mat3 cov = mat3::Zero();
-  for (const vec3& m : raw) cov += (m - f.centre) * (m - f.centre).transpose();
-  cov /= static_cast<double>(raw.size());
-  f.scale = std::sqrt(cov.trace());
+  f.centre = mean;
+  f.scale = std::sqrt(covariance.trace());
   if (!(f.scale > 0))
     throw fit_error(fit_refusal::poor_coverage, "all samples are equal: the sensor did not move");
   const vec3 lambda =
-      Eigen::SelfAdjointEigenSolver<mat3>(cov, Eigen::EigenvaluesOnly).eigenvalues();
+      Eigen::SelfAdjointEigenSolver<mat3>(covariance, Eigen::EigenvaluesOnly).eigenvalues();
   const double ratio = lambda(0) / lambda(2);
   if (!options.allow_poor_coverage && !(ratio >= options.min_spread_ratio))
     throw fit_error(fit_refusal::poor_coverage,

@@ -7,13 +7,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "magfx/ref/input_file.hpp"
+
 namespace magfx::ref {
 
 namespace json = boost::json;
 
 std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::ifstream in = open_input_file(path);
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();

@@ -7,9 +7,12 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
+
+#include "magfx/ref/input_file.hpp"
 
 namespace magfx::ref {
 
@@ -124,10 +127,11 @@ std::vector<double> data_values(const std::vector<std::string>& fields,
   return values;
 }
 
-/// Rows of the wanted columns ([t_s,] x, y, z) of a samples file.
-std::vector<std::vector<double>> parse_rows(std::istream& in, const std::string& name,
-                                            bool time_column) {
-  std::vector<std::vector<double>> out;
+/// Hands each row of the wanted columns ([t_s,] x, y, z) of a samples file to `row`, in order;
+/// returns the number of rows.
+std::size_t parse_rows(std::istream& in, const std::string& name, bool time_column,
+                       const std::function<void(const std::vector<double>&)>& row) {
+  std::size_t rows = 0;
   std::vector<std::size_t> columns;
   std::size_t expected = 0;  // fields per line, fixed by the header or the first data line
   bool first = true;
@@ -144,19 +148,18 @@ std::vector<std::vector<double>> parse_rows(std::istream& in, const std::string&
       columns = first_line_columns(fields, header, time_column, where);
       if (header) continue;
     }
-    out.push_back(data_values(fields, columns, expected, where));
+    row(data_values(fields, columns, expected, where));
+    ++rows;
   }
   if (in.bad()) throw std::runtime_error(name + ": read error");
-  if (out.empty())
+  if (rows == 0)
     throw std::runtime_error(name +
                              (first ? ": no samples (empty file)" : ": no samples (header only)"));
-  return out;
+  return rows;
 }
 
 std::ifstream open(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  return in;
+  return open_input_file(path);
 }
 
 /// The header of a column table: every field a name, lower-cased.
@@ -206,17 +209,29 @@ column_table read_column_table(const std::string& path) {
   return parse_column_table(in, path);
 }
 
+std::size_t for_each_sample(std::istream& in, const std::string& name,
+                            const std::function<void(const vec3&)>& sample) {
+  return parse_rows(in, name, false,
+                    [&](const std::vector<double>& r) { sample(vec3(r[0], r[1], r[2])); });
+}
+
+std::size_t for_each_sample(const std::string& path,
+                            const std::function<void(const vec3&)>& sample) {
+  std::ifstream in = open(path);
+  return for_each_sample(in, path, sample);
+}
+
 std::vector<vec3> parse_samples(std::istream& in, const std::string& name) {
   std::vector<vec3> out;
-  for (const std::vector<double>& r : parse_rows(in, name, false))
-    out.emplace_back(r[0], r[1], r[2]);
+  for_each_sample(in, name, [&](const vec3& m) { out.push_back(m); });
   return out;
 }
 
 std::vector<stamped_sample> parse_stamped_samples(std::istream& in, const std::string& name) {
   std::vector<stamped_sample> out;
-  for (const std::vector<double>& r : parse_rows(in, name, true))
+  parse_rows(in, name, true, [&](const std::vector<double>& r) {
     out.push_back({r[0], vec3(r[1], r[2], r[3])});
+  });
   return out;
 }
 

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "magfx/ref/input_file.hpp"
+
 namespace magfx::ref {
 
 namespace {
@@ -105,8 +107,7 @@ wmm_model parse_wmm_model(const std::string& json_text, const std::string& name)
 }
 
 wmm_model read_wmm_model(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open");
+  std::ifstream in = open_input_file(path.string());
   std::ostringstream ss;
   ss << in.rdbuf();
   return parse_wmm_model(ss.str(), path.string());

@@ -79,7 +79,7 @@ TEST(SamplesIo, missing_file_is_named) {
     magfx::ref::read_samples("/nonexistent/mag.txt");
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/mag.txt: cannot open");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/mag.txt: cannot open: no such file");
   }
 }
 

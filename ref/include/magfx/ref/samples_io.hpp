@@ -13,6 +13,8 @@
 //   "mag.csv: no samples (empty file)"
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <istream>
 #include <string>
 #include <vector>
@@ -24,6 +26,13 @@ namespace magfx::ref {
 std::vector<vec3> read_samples(const std::string& path);
 // The same from a stream; `name` is used in messages in place of the path.
 std::vector<vec3> parse_samples(std::istream& in, const std::string& name);
+/// The same, one sample at a time (memory flat in the file's length): `sample` gets each in file
+/// order, and the count is returned. The errors are those of read_samples, thrown when reached
+/// (after the samples before the bad line were handed over).
+std::size_t for_each_sample(const std::string& path,
+                            const std::function<void(const vec3&)>& sample);
+std::size_t for_each_sample(std::istream& in, const std::string& name,
+                            const std::function<void(const vec3&)>& sample);
 
 /// A sample and its time stamp (column t_s, seconds).
 struct stamped_sample {
