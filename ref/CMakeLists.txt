@@ -18,6 +18,7 @@ set(ref_sources
   src/heading_pipeline.cpp
   src/json_reader.cpp
   src/json_text.cpp
+  src/number_text.cpp
   src/recording.cpp
   src/samples_io.cpp
   src/share_dir.cpp

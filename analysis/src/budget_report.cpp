@@ -11,6 +11,7 @@
 #include "magfx/analysis/cross_check_json.hpp"
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/analysis/text_file.hpp"
+#include "magfx/ref/json_reader.hpp"
 
 namespace json = boost::json;
 
@@ -31,8 +32,10 @@ json::object run_json(const budget_run& e) {
 
 /// Adds one run of a JSON file: a new spec, or a shard of one merged before.
 void merge_run(std::vector<budget_run>& runs, const json::value& rv, const std::string& path) {
-  const fixed::pipeline_spec spec = parse_spec(json::serialize(rv.at("spec")), path);
-  cross_check_result r = result_from_json(rv.at("simulation"), path);
+  const ref::json_reader rd(path);
+  const json::object& run = rd.object(rv, "runs[]");
+  const fixed::pipeline_spec spec = parse_spec(json::serialize(rd.at(run, "spec")), path);
+  cross_check_result r = result_from_json(rd.at(run, "simulation"), path);
   auto it = std::find_if(runs.begin(), runs.end(),
                          [&](const budget_run& e) { return e.spec.name == spec.name; });
   if (it == runs.end()) {
@@ -123,10 +126,11 @@ std::vector<budget_run> run_budgets(const budget_request& q) {
 std::vector<budget_run> merge_budget_files(const std::vector<std::string>& paths) {
   std::vector<budget_run> runs;
   for (const std::string& path : paths) {
-    const json::value doc = json::parse(read_text_file(path));
-    if (!doc.is_object() || !doc.as_object().contains("runs") || !doc.at("runs").is_array())
+    const json::value doc = ref::parse_json(ref::read_text_file(path), path);
+    if (!doc.is_object() || !doc.as_object().contains("runs") ||
+        !doc.as_object().at("runs").is_array())
       throw std::runtime_error(path + ": not a magfx budget JSON file (no \"runs\" array)");
-    for (const json::value& rv : doc.at("runs").as_array()) merge_run(runs, rv, path);
+    for (const json::value& rv : doc.as_object().at("runs").as_array()) merge_run(runs, rv, path);
   }
   return runs;
 }

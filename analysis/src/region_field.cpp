@@ -9,22 +9,11 @@
 #include <vector>
 
 #include "appendf.hpp"
+#include "magfx/ref/number_text.hpp"
 
 namespace magfx::analysis {
 
 namespace {
-
-double region_number(std::string_view text, std::string_view part, const char* what) {
-  double v = 0;
-  const char* first = part.data();
-  const char* last = part.data() + part.size();
-  if (!part.empty() && part.front() == '+') ++first;
-  const auto r = std::from_chars(first, last, v);
-  if (part.empty() || r.ec != std::errc{} || r.ptr != last || !std::isfinite(v))
-    throw std::invalid_argument("region '" + std::string(text) + "': " + what + " '" +
-                                std::string(part) + "' is not a finite number");
-  return v;
-}
 
 /// n + 1 equally spaced values from a to b (n steps of at most kRegionGridDeg; one value if a = b).
 std::vector<double> grid(double a, double b) {
@@ -47,10 +36,10 @@ geo_region parse_region(std::string_view text) {
   if (parts.size() != 4)
     throw std::invalid_argument(quoted + "expected LAT0,LAT1,LON0,LON1 (degrees)");
   geo_region g;
-  g.lat0 = region_number(text, parts[0], "LAT0");
-  g.lat1 = region_number(text, parts[1], "LAT1");
-  g.lon0 = region_number(text, parts[2], "LON0");
-  g.lon1 = region_number(text, parts[3], "LON1");
+  g.lat0 = ref::list_number("region", text, parts[0], "LAT0");
+  g.lat1 = ref::list_number("region", text, parts[1], "LAT1");
+  g.lon0 = ref::list_number("region", text, parts[2], "LON0");
+  g.lon1 = ref::list_number("region", text, parts[3], "LON1");
   if (!(-90 <= g.lat0 && g.lat0 <= g.lat1 && g.lat1 <= 90))
     throw std::invalid_argument(quoted + "need -90 <= LAT0 <= LAT1 <= 90");
   if (!(g.lon0 <= g.lon1 && g.lon1 - g.lon0 <= 360))

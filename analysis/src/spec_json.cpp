@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <boost/json.hpp>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <set>
-#include <sstream>
 
+#include "magfx/fixed/elaborated_spec.hpp"
+#include "magfx/ref/json_reader.hpp"
 #include "magfx/ref/json_text.hpp"
 #include "magfx/ref/share_dir.hpp"
 
@@ -123,6 +123,9 @@ fixed::qformat read_format(object_reader& parent, std::string_view key) {
   fixed::qformat f;
   f.width = r.integer("width");
   f.frac = r.integer("frac");
+  if (f.frac < 0 || f.frac > f.width)  // validate() checks it too, under the field's name
+    r.fail(r.key_path("frac"), std::to_string(f.frac) + " is outside 0.." +
+                                   std::to_string(f.width) + " (0 <= frac <= width)");
   f.is_signed = r.has("signed") ? r.boolean("signed") : true;
   f.round = read_rounding(r, "rounding");
   f.ovf = read_overflow(r, "overflow");
@@ -138,25 +141,6 @@ fixed::cordic_spec read_cordic(object_reader& parent, std::string_view key) {
   c.angle_guard_bits = r.integer("angle_guard_bits");
   r.finish();
   return c;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw spec_error(path + ": cannot open spec file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-/// "line L, column C" of a byte offset, for parse errors.
-std::string position(std::string_view text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  const auto line =
-      1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n');
-  const auto last_nl = text.rfind('\n', offset == 0 ? 0 : offset - 1);
-  const std::size_t col =
-      last_nl == std::string_view::npos || offset == 0 ? offset + 1 : offset - last_nl;
-  return "line " + std::to_string(line) + ", column " + std::to_string(col);
 }
 
 /// The shipped specs: found at run time (magfx/ref/share_dir.hpp), never a compiled-in path.
@@ -241,15 +225,12 @@ void read_deviation(object_reader& top, fixed::pipeline_spec& s) {
 }  // namespace
 
 fixed::pipeline_spec parse_spec(std::string_view text, const std::string& origin) {
-  boost::system::error_code ec;
-  json::parse_options opt;
-  opt.allow_comments = false;
-  json::stream_parser p({}, opt);
-  const std::size_t used = p.write_some(text.data(), text.size(), ec);
-  if (!ec) p.finish(ec);
-  if (ec)
-    throw spec_error(origin + ": " + position(text, used) + ": invalid JSON: " + ec.message());
-  const json::value root = p.release();
+  json::value root;
+  try {
+    root = ref::parse_json(text, origin);
+  } catch (const std::runtime_error& e) {
+    throw spec_error(e.what());
+  }
 
   object_reader top(root, "", origin);
   fixed::pipeline_spec s;
@@ -271,7 +252,7 @@ fixed::pipeline_spec parse_spec(std::string_view text, const std::string& origin
   read_deviation(top, s);
   top.finish();
   try {
-    s.validate();
+    (void)fixed::elaborated_spec(s);  // validates, and checks every CORDIC unit's config
   } catch (const spec_error& e) {
     throw spec_error(origin + ": " + e.what());
   }
@@ -297,7 +278,13 @@ fixed::pipeline_spec load_spec(const std::string& name_or_path) {
     }
     p = shipped;
   }
-  return parse_spec(read_file(p.string()), p.string());
+  std::string text;
+  try {
+    text = ref::read_text_file(p.string());
+  } catch (const std::runtime_error& e) {
+    throw spec_error(std::string(e.what()) + " (a spec file)");
+  }
+  return parse_spec(text, p.string());
 }
 
 std::vector<std::string> shipped_spec_names() {

@@ -15,13 +15,14 @@ void add_search_options(command_options& o, analysis::search_request& q, std::st
           "search the cheapest spec with an implementation bound within this")(
       "hmin", po::value<double>(),
       "weakest horizontal field for the search (counts; default 300 cos 75)")(
-      "mag-bits", po::value(&q.mag_bits)->default_value(16), "search: magnetometer width")(
-      "attitude-bits", po::value(&q.attitude_bits)->default_value(16),
+      "mag-bits", whole_number("mag-bits", &q.mag_bits, 4, 28), "search: magnetometer width")(
+      "attitude-bits", whole_number("attitude-bits", &q.attitude_bits, 6, 30),
       "search: attitude angle width")("cost", po::value(&cost)->default_value("area"),
                                       "search cost model: area (full adders) or bits")(
       "margin", po::value(&q.margin)->default_value(1.0),
       "search: accept when bound * margin <= target")(
-      "confirm-samples", po::value(&q.confirm_samples)->default_value(200000),
+      "confirm-samples",
+      whole_number<std::uint64_t>("confirm-samples", &q.confirm_samples, 1, max_count),
       "search: cross-check samples of the confirmation")(
       "pareto", "search: also print the Pareto front of cost against bound")(
       "name", po::value(&q.name)->default_value("search"), "search: name of the spec in --out");

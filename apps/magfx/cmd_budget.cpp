@@ -66,6 +66,9 @@ int cmd_budget(int argc, char** argv) {
   add_site_options(o, "whose WMM field the budget holds for");
   add_region_options(o);
   if (!o.parse(argc, argv)) return 0;
+  if (o.has("update-readme") && !o.has("readme-table") && !o.has("world-map"))
+    throw std::invalid_argument(
+        "--update-readme FILE needs --readme-table (or --world-map): it replaces their section");
   if (o.has("world-map")) return run_world_map(o);
   q.region = sq.region = region_conditions_of(o);
   if (q.region) std::cout << mp::region_text(*q.region);

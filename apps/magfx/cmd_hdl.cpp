@@ -25,8 +25,9 @@ int cmd_hdl(int argc, char** argv) {
       .out(&out, "output folder (created if missing)")
       .json(&json, "also write the design's facts (top, latency, interval, files) as JSON here");
   opts.add()("arch", po::value(&arch_name)->default_value("pipelined"), "pipelined or serial")(
-      "small-atan2-bits", po::value(&small_bits)->default_value(0),
-      "pipelined: also put magfx_atan2_small (the heading CORDIC with inputs this wide) into\n"
+      "small-atan2-bits", whole_number("small-atan2-bits", &small_bits, 0, 32),
+      "pipelined (0: none): also put magfx_atan2_small (the heading CORDIC with inputs this wide) "
+      "into\n"
       "tb_magfx_blocks.sv, for `magfx vectors --scenario exhaustive --bits N` sets");
   if (!opts.parse(argc, argv)) return 0;
   const fixed::pipeline_spec spec = analysis::load_spec(spec_name);

@@ -59,11 +59,12 @@ int cmd_rtl(int argc, char** argv) {
       .deprecated("samples", "count");
   o.add()("arch", po::value(&arch)->default_value(arch), "pipelined | serial")(
       "vcd", po::value(&r.vcd), "write a VCD waveform of the first --vcd-samples samples")(
-      "vcd-samples", po::value(&r.vcd_samples)->default_value(r.vcd_samples), "samples in the VCD")(
-      "top", po::value(&r.top)->default_value(r.top), "registers listed by toggle count")(
+      "vcd-samples", whole_number<std::uint64_t>("vcd-samples", &r.vcd_samples, 1, max_count),
+      "samples in the VCD (at most --count)")("top",
+                                              whole_number<std::size_t>("top", &r.top, 0, 1000000),
+                                              "registers listed by toggle count")(
       "listing", po::bool_switch(&r.listing), "print every stage / microcode word and register");
   if (!o.parse(argc, argv)) return 0;
-  if (r.samples == 0) throw std::invalid_argument("--count must be at least 1");
   const auto a = rtl_model::parse_architecture(cli_value("arch", arch));
   if (!a) throw std::invalid_argument("--arch " + arch + ": expected pipelined or serial");
   const fixed::pipeline_spec spec = analysis::load_spec(spec_name);

@@ -2,29 +2,45 @@
 #include "options.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
+#include <climits>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
+#include "magfx/analysis/parallel_for.hpp"
+#include "magfx/ref/number_text.hpp"
+
 namespace magfx::app {
+
+std::uint64_t parse_whole_number(const std::string& option, const std::string& text,
+                                 std::uint64_t lo, std::uint64_t hi) {
+  const std::string shown = ref::shown_text(text);
+  std::uint64_t n = 0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  const auto r = std::from_chars(b, e, n);
+  const bool digits = !text.empty() && std::isdigit(static_cast<unsigned char>(text[0])) != 0;
+  if (!digits || r.ptr != e || (r.ec != std::errc{} && r.ec != std::errc::result_out_of_range))
+    throw std::invalid_argument("--" + option + " '" + shown + "': not a whole number" +
+                                (text.starts_with('-') ? " (it must not be negative)" : ""));
+  if (r.ec == std::errc::result_out_of_range || n < lo || n > hi)
+    throw std::invalid_argument("--" + option + " " + shown + ": must be " + std::to_string(lo) +
+                                ".." + std::to_string(hi));
+  return n;
+}
 
 shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
-  const char* b = text.data();
-  const char* e = b + text.size();
-  shard s{-1, -1};
-  const bool has_slash = slash != std::string::npos;
-  const auto r1 = std::from_chars(b, has_slash ? b + slash : e, s.index);
-  const auto r2 = has_slash ? std::from_chars(b + slash + 1, e, s.count) : r1;
-  if (!has_slash || r1.ec != std::errc{} || r2.ec != std::errc{} || r1.ptr != b + slash ||
-      r2.ptr != e)
-    throw std::invalid_argument("--shard '" + text + "': expected i/n, e.g. 0/4");
-  if (s.count < 1 || s.index < 0 || s.index >= s.count)
-    throw std::invalid_argument("--shard " + text + ": need 0 <= i < n");
-  return s;
+  if (slash == std::string::npos)
+    throw std::invalid_argument("--shard '" + ref::shown_text(text) + "': expected i/n, e.g. 0/4");
+  const std::uint64_t n = parse_whole_number("shard", text.substr(slash + 1), 1, max_shards);
+  const std::uint64_t i = parse_whole_number("shard", text.substr(0, slash), 0, max_shards - 1);
+  if (i >= n) throw std::invalid_argument("--shard " + text + ": need 0 <= i < n");
+  return {static_cast<int>(i), static_cast<int>(n)};
 }
 
 std::string cli_value(const std::string& option, const std::string& value) {
@@ -59,18 +75,24 @@ command_options& command_options::specs(const std::string& what) {
 
 command_options& command_options::seed(std::uint64_t* seed, std::uint64_t default_seed,
                                        const std::string& what) {
-  desc_.add_options()("seed", po::value(seed)->default_value(default_seed), what.c_str());
+  *seed = default_seed;
+  desc_.add_options()("seed", whole_number<std::uint64_t>("seed", seed, 0, UINT64_MAX),
+                      what.c_str());
   return *this;
 }
 
 command_options& command_options::count(std::uint64_t* count, std::uint64_t default_count,
                                         const std::string& what) {
-  desc_.add_options()("count", po::value(count)->default_value(default_count), what.c_str());
+  *count = default_count;
+  desc_.add_options()("count", whole_number<std::uint64_t>("count", count, 1, max_count),
+                      what.c_str());
   return *this;
 }
 
-command_options& command_options::count(std::string* count, const std::string& what) {
-  desc_.add_options()("count", po::value(count), what.c_str());
+command_options& command_options::count(std::optional<std::uint64_t>* count,
+                                        const std::string& what) {
+  desc_.add_options()("count", whole_number<std::uint64_t>("count", count, 1, max_count),
+                      what.c_str());
   return *this;
 }
 
@@ -80,9 +102,11 @@ command_options& command_options::shard(const std::string& what) {
 }
 
 command_options& command_options::threads(int* threads, int default_threads) {
-  desc_.add_options()("threads", po::value(threads)->default_value(default_threads),
+  *threads = default_threads;
+  // parallel_for's limit, so that every --threads is refused by the same rule and message.
+  desc_.add_options()("threads",
+                      whole_number<int>("threads", threads, 1, analysis::max_parallel_threads),
                       "worker threads");
-  threads_ = threads;
   return *this;
 }
 
@@ -122,8 +146,6 @@ bool command_options::parse(std::vector<std::string> args) {
     return false;
   }
   po::notify(vm_);
-  if (threads_ != nullptr && *threads_ < 1)
-    throw std::invalid_argument("--threads must be at least 1");
   return true;
 }
 

@@ -5,7 +5,9 @@
 
 #include <boost/program_options.hpp>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace magfx::app {
@@ -17,8 +19,45 @@ struct shard {
   int index = 0, count = 1;
 };
 
-/// Parses "i/n" with 0 <= i < n; throws std::invalid_argument naming the value otherwise.
+/// Parses "i/n" with 0 <= i < n <= max_shards; throws std::invalid_argument naming the value
+/// otherwise.
 shard parse_shard(const std::string& text);
+inline constexpr std::uint64_t max_shards = 1000000;
+
+/// The value of an unsigned whole-number option --`option`: decimal digits only, so "-1" is
+/// refused instead of being read as 2^64 - 1, and within lo..hi. Throws std::invalid_argument
+/// "--option 'TEXT': not a whole number" or "--option N: must be lo..hi". The one rule of every
+/// count, width, seed and thread option.
+std::uint64_t parse_whole_number(const std::string& option, const std::string& text,
+                                 std::uint64_t lo, std::uint64_t hi);
+
+/// A Program_options value for such an option: read as text, checked by parse_whole_number when
+/// command_options::parse() stores it into *target.
+template <class T>
+po::typed_value<std::string>* whole_number(const std::string& option, T* target, T lo, T hi) {
+  static_assert(std::is_integral_v<T>);
+  auto* v = po::value<std::string>()->default_value(std::to_string(*target));
+  v->notifier([=](const std::string& text) {
+    *target = static_cast<T>(parse_whole_number(option, text, static_cast<std::uint64_t>(lo),
+                                                static_cast<std::uint64_t>(hi)));
+  });
+  return v;
+}
+/// The same without a default: *target stays nullopt unless the option is given.
+template <class T>
+po::typed_value<std::string>* whole_number(const std::string& option, std::optional<T>* target,
+                                           T lo, T hi) {
+  static_assert(std::is_integral_v<T>);
+  auto* v = po::value<std::string>();
+  v->notifier([=](const std::string& text) {
+    *target = static_cast<T>(parse_whole_number(option, text, static_cast<std::uint64_t>(lo),
+                                                static_cast<std::uint64_t>(hi)));
+  });
+  return v;
+}
+
+/// The largest --count a command takes: more is a typo, not a run anyone waits for.
+inline constexpr std::uint64_t max_count = 1000000000000;
 
 /// A mode value in the CLI spelling (words joined by '-', e.g. half-to-even); the old spelling
 /// with '_' is accepted with a deprecation warning on stderr naming `option`.
@@ -38,8 +77,9 @@ class command_options {
   command_options& seed(std::uint64_t* seed, std::uint64_t default_seed, const std::string& what);
   command_options& count(std::uint64_t* count, std::uint64_t default_count,
                          const std::string& what);
-  command_options& count(std::string* count, const std::string& what);  // no default
-  command_options& shard(const std::string& what);                      // read with get_shard()
+  command_options& count(std::optional<std::uint64_t>* count,
+                         const std::string& what);  // no default
+  command_options& shard(const std::string& what);  // read with get_shard()
   command_options& threads(int* threads, int default_threads);
   command_options& out(std::string* path, const std::string& what, bool required = true);
   command_options& json(std::string* path, const std::string& what);
@@ -66,7 +106,6 @@ class command_options {
   po::options_description desc_;
   std::vector<std::pair<std::string, std::string>> deprecated_;
   po::variables_map vm_;
-  int* threads_ = nullptr;
 };
 
 /// Default worker threads: the hardware's, at most `limit`, at least one.

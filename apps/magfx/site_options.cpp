@@ -1,6 +1,8 @@
 // --site and --date (site_options.hpp).
 #include "site_options.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -28,7 +30,16 @@ std::optional<double> declination_of(const command_options& o) {
   if (typed && (o.has("site") || o.has("date")))
     throw std::invalid_argument(
         "--declination and --site/--date both give the declination: use one");
-  if (typed) return o.get<double>("declination");
+  if (typed) {
+    const double d = o.get<double>("declination");
+    if (!(std::fabs(d) <= 180)) {  // also refuses nan
+      char shown[32];
+      std::snprintf(shown, sizeof shown, "%g", d);
+      throw std::invalid_argument(std::string("--declination ") + shown +
+                                  ": must be -180..180 degrees");
+    }
+    return d;
+  }
   if (const auto f = site_field_of(o)) return f->field.declination_deg;
   return std::nullopt;
 }

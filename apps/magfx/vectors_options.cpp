@@ -1,40 +1,26 @@
 // `magfx vectors` option parsing (vectors_options.hpp).
 #include "vectors_options.hpp"
 
-#include <charconv>
 #include <stdexcept>
 
 #include "site_options.hpp"
 
 namespace magfx::app {
 
-namespace {
-
-std::uint64_t whole_number(const std::string& option, const std::string& text) {
-  std::uint64_t n = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), n);
-  if (r.ec != std::errc{} || r.ptr != text.data() + text.size())
-    throw std::invalid_argument("--" + option + " '" + text + "': not a whole number");
-  return n;
-}
-
-}  // namespace
-
 std::optional<vectors::vectors_args> parse_vectors_args(const std::vector<std::string>& args) {
   vectors::vectors_args a;
-  std::string count;
   command_options opts(
       "magfx vectors: golden test vectors for RTL testbenches ($readmemh hex + manifest.json)\n"
       "Scenarios: random, sweep, corners, replay, cordic-atan2, cordic-sincos, matvec, exhaustive\n"
       "(docs/vectors.md describes every file). Options");
   opts.spec(&a.spec, "pipeline spec: shipped name (default-16) or JSON file");
   opts.add()("scenario", po::value(&a.scenario)->required(), "which inputs (see above)");
-  opts.count(&count,
+  opts.count(&a.count,
              "records (required for random, sweep, cordic-*, matvec; "
              "others default to their own size)");
   opts.seed(&a.seed, 1, "seed of the random records").out(&a.out, "output folder (created)");
   opts.shard("i/n: write only part i (0-based) of n; parts concatenate to the set");
-  opts.add()("bits", po::value(&a.bits)->default_value(8),
+  opts.add()("bits", whole_number("bits", &a.bits, 2, 12),
              "exhaustive: input width of the atan2 unit (2..12)")(
       "calib", po::value(&a.calib), "calibration JSON (magfx calibrate); default: docs/vectors.md")(
       "deviation", po::value(&a.deviation), "deviation JSON, A..E in degrees (with --calib)")(
@@ -53,7 +39,6 @@ std::optional<vectors::vectors_args> parse_vectors_args(const std::vector<std::s
   a.scenario = cli_value("scenario", a.scenario);
   a.no_rtl = opts.has("no-rtl");
   if (const auto d = declination_of(opts)) a.declination = *d;
-  if (!count.empty()) a.count = whole_number("count", count);
   const shard s = opts.get_shard();
   a.shard_index = s.index;
   a.shard_count = s.count;

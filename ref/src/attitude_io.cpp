@@ -1,12 +1,13 @@
 // Attitude file reader (pitch roll in degrees per line).
 #include "magfx/ref/attitude_io.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
+
+#include "magfx/ref/number_text.hpp"
 
 namespace magfx::ref {
 
@@ -26,11 +27,9 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 bool to_double(const std::string& s, double& v) {
-  const char* b = s.data();
-  const char* e = b + s.size();
-  if (b != e && *b == '+') ++b;
-  const auto r = std::from_chars(b, e, v);
-  return r.ec == std::errc() && r.ptr == e;
+  const parsed_number n = parse_decimal(s);
+  v = n.value;
+  return n.problem != number_problem::not_a_number;
 }
 }  // namespace
 
@@ -57,12 +56,14 @@ std::vector<attitude_angles> parse_attitudes_deg(std::istream& in, const std::st
       throw std::runtime_error(where + "expected 2 fields (pitch roll, degrees), found " +
                                std::to_string(f.size()));
     for (std::size_t i = 0; i < 2; ++i) {
-      if (!to_double(f[i], v[i]))
-        throw std::runtime_error(where + "field " + std::to_string(i + 1) + ": '" + f[i] +
-                                 "': not a number");
-      if (!std::isfinite(v[i]))
-        throw std::runtime_error(where + "field " + std::to_string(i + 1) + ": '" + f[i] +
-                                 "': not a finite number");
+      const std::string field =
+          where + "field " + std::to_string(i + 1) + ": '" + shown_text(f[i]) + "': ";
+      const parsed_number a = parse_decimal(f[i]);
+      if (a.problem != number_problem::none) throw std::runtime_error(field + describe(a.problem));
+      // Beyond a turn is no attitude but a unit or scale mistake (1e308 degrees was accepted).
+      if (std::fabs(a.value) > max_attitude_deg)
+        throw std::runtime_error(field + "outside -360..360 degrees");
+      v[i] = a.value;
     }
     out.push_back({deg2rad(v[0]), deg2rad(v[1])});
   }

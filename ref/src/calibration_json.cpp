@@ -2,12 +2,16 @@
 // reading.
 #include "magfx/ref/calibration_json.hpp"
 
+#include <Eigen/SVD>
+#include <algorithm>
 #include <boost/json.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "magfx/ref/json_reader.hpp"
 
@@ -18,6 +22,38 @@ std::string num(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
+}
+
+constexpr std::string_view calibration_keys[] = {
+    "method",        "offset",           "matrix",  "field_radius", "residual_spread_pct",
+    "fit_error_pct", "condition_number", "samples", "iterations",   "coverage"};
+
+/// `v` to 3 significant digits, for messages.
+std::string short_num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+/// MR must be invertible and of the fits' scale (det(MR) = 1, so near the identity): a singular,
+/// ill-conditioned or absurdly scaled matrix gives headings of 0 or NaN, never an error.
+void check_matrix(const json_reader& rd, const mat3& m) {
+  const Eigen::JacobiSVD<mat3> svd(m);
+  const vec3 sigma = svd.singularValues();  // descending
+  int rank = 0;
+  for (int i = 0; i < 3; ++i) rank += sigma(i) > 1e-12 * sigma(0) && sigma(i) > 0 ? 1 : 0;
+  if (rank < 3)
+    rd.fail("matrix",
+            "singular (rank " + std::to_string(rank) + " of 3): no calibration inverts it");
+  const double condition = sigma(0) / sigma(2);
+  if (condition > max_calibration_condition)
+    rd.fail("matrix", "ill-conditioned (condition number " + short_num(condition) + ", above " +
+                          short_num(max_calibration_condition) + ")");
+  if (sigma(0) > max_calibration_gain || sigma(2) < 1 / max_calibration_gain)
+    rd.fail("matrix", "singular values " + short_num(sigma(2)) + " .. " + short_num(sigma(0)) +
+                          " outside " + short_num(1 / max_calibration_gain) + " .. " +
+                          short_num(max_calibration_gain) +
+                          " (a fit gives det = 1, near the identity)");
 }
 
 }  // namespace
@@ -58,6 +94,13 @@ sensor_calibration parse_calibration_json(const std::string& text, const std::st
   if (!doc.is_object()) throw std::runtime_error(name + ": expected a JSON object");
   const auto& o = doc.as_object();
   const json_reader rd(name);
+  // A misspelt key ("matrx") would otherwise leave its value unread and the file half-taken.
+  for (const auto& kv : o)
+    if (std::find(std::begin(calibration_keys), std::end(calibration_keys), kv.key()) ==
+        std::end(calibration_keys))
+      rd.fail(std::string(kv.key()),
+              "unknown key (a calibration has method, offset, matrix, "
+              "field_radius and the fit's quality figures)");
 
   const auto& method = rd.at(o, "method");
   if (!method.is_string() || !parse_fit_method(std::string(method.as_string())))
@@ -82,6 +125,7 @@ sensor_calibration parse_calibration_json(const std::string& text, const std::st
       c.matrix(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) =
           rd.finite_number(row.as_array()[k], "matrix");
   }
+  check_matrix(rd, c.matrix);
 
   c.field_radius = rd.finite_number(o, "field_radius");
   if (!(c.field_radius > 0)) rd.fail("field_radius", "must be positive");

@@ -6,14 +6,24 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
-#include <optional>
 #include <stdexcept>
 #include <string_view>
+#include <system_error>
+
+#include "magfx/ref/number_text.hpp"
 
 namespace magfx::ref {
 
 namespace {
+
+std::string shown_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 // Fields separated by commas and/or blanks; "a, b" and "a b" are both two fields, but an empty
 // field between two commas ("a,,b") is kept so it is reported rather than silently skipped.
@@ -43,14 +53,8 @@ std::vector<std::string> split(std::string_view line) {
   return fields;
 }
 
-std::optional<double> to_number(const std::string& s) {
-  double v = 0;
-  const char* first = s.data();
-  if (!s.empty() && s[0] == '+') ++first;  // from_chars does not take a leading '+'
-  const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size() || first == s.data() + s.size())
-    return std::nullopt;
-  return v;
+bool is_number(const std::string& s) {
+  return parse_decimal(s).problem != number_problem::not_a_number;
 }
 
 std::string lower(std::string s) {
@@ -59,24 +63,28 @@ std::string lower(std::string s) {
   return s;
 }
 
-/// The columns a header names, in the order of `wanted`; nullopt if one is missing.
-std::optional<std::vector<std::size_t>> named_columns(const std::vector<std::string>& fields,
-                                                      const std::vector<std::string>& wanted) {
-  std::vector<std::size_t> columns;
-  for (const std::string& w : wanted) {
-    const auto it = std::find_if(fields.begin(), fields.end(),
-                                 [&w](const std::string& f) { return lower(f) == w; });
-    if (it == fields.end()) return std::nullopt;
-    columns.push_back(static_cast<std::size_t>(it - fields.begin()));
-  }
-  return columns;
-}
-
 bool is_header(const std::vector<std::string>& fields) {
   // A header has only names: a line mixing numbers and junk ("1 2x 3", "1,,3") is a malformed
   // data line and must be reported, not skipped.
   return std::all_of(fields.begin(), fields.end(),
-                     [](const std::string& f) { return !f.empty() && !to_number(f); });
+                     [](const std::string& f) { return !f.empty() && !is_number(f); });
+}
+
+/// The names of a header line, lower-cased; a name given twice is refused (which column would be
+/// read is a guess).
+std::vector<std::string> header_names(const std::vector<std::string>& fields,
+                                      const std::string& where) {
+  std::vector<std::string> names;
+  for (const std::string& f : fields) {
+    const std::string n = lower(f);
+    const auto twice = std::find(names.begin(), names.end(), n);
+    if (twice != names.end())
+      throw std::runtime_error(where + ": header names column '" + shown_text(f) +
+                               "' twice (fields " + std::to_string(twice - names.begin() + 1) +
+                               " and " + std::to_string(names.size() + 1) + ")");
+    names.push_back(n);
+  }
+  return names;
 }
 
 /// The columns of the first line, or throws. Headerless files hold just x y z (time_column false).
@@ -86,7 +94,14 @@ std::vector<std::size_t> first_line_columns(const std::vector<std::string>& fiel
                                               ? std::vector<std::string>{"t_s", "x", "y", "z"}
                                               : std::vector<std::string>{"x", "y", "z"};
   if (header) {
-    if (auto found = named_columns(fields, wanted)) return *found;
+    const std::vector<std::string> names = header_names(fields, where);
+    std::vector<std::size_t> columns;
+    for (const std::string& w : wanted) {
+      const auto it = std::find(names.begin(), names.end(), w);
+      if (it == names.end()) break;
+      columns.push_back(static_cast<std::size_t>(it - names.begin()));
+    }
+    if (columns.size() == wanted.size()) return columns;
     if (time_column)
       throw std::runtime_error(where + ": header does not name columns t_s, x, y and z");
     if (fields.size() != 3)
@@ -113,16 +128,69 @@ std::vector<double> data_values(const std::vector<std::string>& fields,
   std::vector<double> values(columns.size());
   for (std::size_t k = 0; k < fields.size(); ++k) {
     const auto column = std::find(columns.begin(), columns.end(), k);
-    const std::optional<double> x = to_number(fields[k]);
+    const parsed_number x = parse_decimal(fields[k]);
     const std::string field =
-        where + ": field " + std::to_string(k + 1) + ": '" + fields[k] + "': ";
-    if (!x) throw std::runtime_error(field + "not a number");
+        where + ": field " + std::to_string(k + 1) + ": '" + shown_text(fields[k]) + "': ";
+    if (x.problem == number_problem::not_a_number || x.problem == number_problem::out_of_range)
+      throw std::runtime_error(field + describe(x.problem));
     if (column == columns.end()) continue;  // a column we do not read (e.g. t_s), still checked
-    if (!std::isfinite(*x)) throw std::runtime_error(field + "not a finite number");
-    values[static_cast<std::size_t>(column - columns.begin())] = *x;
+    if (x.problem != number_problem::none) throw std::runtime_error(field + describe(x.problem));
+    if (std::fabs(x.value) > max_sample_magnitude)
+      throw std::runtime_error(field + "magnitude above " + shown_number(max_sample_magnitude) +
+                               " (no sensor reads this; is the file's scale wrong?)");
+    values[static_cast<std::size_t>(column - columns.begin())] = x.value;
   }
   return values;
 }
+
+/// The lines of a text stream as fields: comments and blank lines skipped, a UTF-8 byte-order
+/// mark skipped, and UTF-16 or binary input (a NUL byte) refused at once, so that /dev/zero is not
+/// read to the end hunting for a newline.
+class record_reader {
+ public:
+  record_reader(std::istream& in, std::string name) : in_(in), name_(std::move(name)) {}
+
+  /// The next line that holds fields (false at the end).
+  bool next(std::vector<std::string>& fields) {
+    std::string line;
+    while (read_line(line)) {
+      if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+      fields = split(line);
+      if (!fields.empty()) return true;
+    }
+    if (in_.bad()) throw std::runtime_error(name_ + ": read error");
+    return false;
+  }
+  [[nodiscard]] std::string where() const { return name_ + ":" + std::to_string(number_); }
+  [[nodiscard]] std::size_t line() const { return number_; }
+
+ private:
+  bool read_line(std::string& line) {
+    line.clear();
+    std::streambuf* buf = in_.rdbuf();
+    int c = buf == nullptr ? EOF : buf->sbumpc();
+    if (c == EOF) return false;
+    ++number_;
+    for (; c != EOF && c != '\n'; c = buf->sbumpc()) {
+      if (c == 0) refuse_nul(line);
+      line.push_back(static_cast<char>(c));
+    }
+    if (number_ == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);  // UTF-8 BOM
+    return true;
+  }
+  [[noreturn]] void refuse_nul(const std::string& before) const {
+    if (number_ == 1 && (before.starts_with("\xFF\xFE") || before.starts_with("\xFE\xFF")))
+      throw std::runtime_error(where() +
+                               ": UTF-16 text (byte-order mark): save it as ASCII or UTF-8");
+    throw std::runtime_error(where() + ": NUL byte at column " + std::to_string(before.size() + 1) +
+                             ": not a text file (UTF-16 or binary data?); samples are ASCII or "
+                             "UTF-8 text");
+  }
+
+  std::istream& in_;
+  std::string name_;
+  std::size_t number_ = 0;
+};
 
 /// Rows of the wanted columns ([t_s,] x, y, z) of a samples file.
 std::vector<std::vector<double>> parse_rows(std::istream& in, const std::string& name,
@@ -131,22 +199,17 @@ std::vector<std::vector<double>> parse_rows(std::istream& in, const std::string&
   std::vector<std::size_t> columns;
   std::size_t expected = 0;  // fields per line, fixed by the header or the first data line
   bool first = true;
-  std::string line;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
-    const std::string where = name + ":" + std::to_string(number);
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    const std::vector<std::string> fields = split(line);
-    if (fields.empty()) continue;
+  record_reader lines(in, name);
+  for (std::vector<std::string> fields; lines.next(fields);) {
     if (first) {
       first = false;
       expected = fields.size();
       const bool header = is_header(fields);
-      columns = first_line_columns(fields, header, time_column, where);
+      columns = first_line_columns(fields, header, time_column, lines.where());
       if (header) continue;
     }
-    out.push_back(data_values(fields, columns, expected, where));
+    out.push_back(data_values(fields, columns, expected, lines.where()));
   }
-  if (in.bad()) throw std::runtime_error(name + ": read error");
   if (out.empty())
     throw std::runtime_error(name +
                              (first ? ": no samples (empty file)" : ": no samples (header only)"));
@@ -154,19 +217,12 @@ std::vector<std::vector<double>> parse_rows(std::istream& in, const std::string&
 }
 
 std::ifstream open(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path + ": is a directory, not a samples file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open");
   return in;
-}
-
-/// The header of a column table: every field a name, lower-cased.
-std::vector<std::string> table_header(const std::vector<std::string>& fields,
-                                      const std::string& where) {
-  if (!is_header(fields))
-    throw std::runtime_error(where + ": expected a header naming the columns, found data");
-  std::vector<std::string> names;
-  for (const std::string& f : fields) names.push_back(lower(f));
-  return names;
 }
 
 }  // namespace
@@ -180,21 +236,19 @@ column_table parse_column_table(std::istream& in, const std::string& name) {
   column_table t;
   t.name = name;
   std::vector<std::size_t> all;
-  std::string line;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
-    const std::string where = name + ":" + std::to_string(number);
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    const std::vector<std::string> fields = split(line);
-    if (fields.empty()) continue;
+  record_reader lines(in, name);
+  for (std::vector<std::string> fields; lines.next(fields);) {
     if (t.columns.empty()) {
-      t.columns = table_header(fields, where);
+      if (!is_header(fields))
+        throw std::runtime_error(lines.where() +
+                                 ": expected a header naming the columns, found data");
+      t.columns = header_names(fields, lines.where());
       for (std::size_t k = 0; k < fields.size(); ++k) all.push_back(k);
       continue;
     }
-    t.rows.push_back(data_values(fields, all, t.columns.size(), where));
-    t.lines.push_back(number);
+    t.rows.push_back(data_values(fields, all, t.columns.size(), lines.where()));
+    t.lines.push_back(lines.line());
   }
-  if (in.bad()) throw std::runtime_error(name + ": read error");
   if (t.rows.empty())
     throw std::runtime_error(
         name + (t.columns.empty() ? ": no samples (empty file)" : ": no samples (header only)"));

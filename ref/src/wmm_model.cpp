@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "magfx/ref/json_reader.hpp"
+
 namespace magfx::ref {
 
 namespace {
@@ -76,9 +78,7 @@ std::string wmm_model::describe() const {
 }
 
 wmm_model parse_wmm_model(const std::string& json_text, const std::string& name) {
-  boost::system::error_code ec;
-  const boost::json::value doc = boost::json::parse(json_text, ec);
-  if (ec) throw std::runtime_error(name + ": not valid JSON: " + ec.message());
+  const boost::json::value doc = parse_json(json_text, name);
   if (!doc.is_object()) throw std::runtime_error(name + ": expected a JSON object");
   const auto& o = doc.as_object();
   wmm_model m;

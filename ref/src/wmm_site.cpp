@@ -8,22 +8,11 @@
 #include <vector>
 
 #include "magfx/ref/json_text.hpp"
+#include "magfx/ref/number_text.hpp"
 
 namespace magfx::ref {
 
 namespace {
-
-double site_number(std::string_view text, std::string_view part, const char* what) {
-  double v = 0;
-  const char* first = part.data();
-  const char* last = part.data() + part.size();
-  if (!part.empty() && part.front() == '+') ++first;
-  const auto r = std::from_chars(first, last, v);
-  if (part.empty() || r.ec != std::errc{} || r.ptr != last)
-    throw std::invalid_argument("site '" + std::string(text) + "': " + what + " '" +
-                                std::string(part) + "' is not a number");
-  return v;
-}
 
 std::string shortest(double v) {
   char buf[32];
@@ -44,9 +33,9 @@ geodetic_site parse_site(std::string_view text) {
     throw std::invalid_argument("site '" + std::string(text) +
                                 "': expected LAT,LON or LAT,LON,ALT_KM (degrees, km)");
   geodetic_site s;
-  s.latitude_deg = site_number(text, parts[0], "latitude");
-  s.longitude_deg = site_number(text, parts[1], "longitude");
-  if (parts.size() == 3) s.altitude_km = site_number(text, parts[2], "altitude");
+  s.latitude_deg = list_number("site", text, parts[0], "latitude");
+  s.longitude_deg = list_number("site", text, parts[1], "longitude");
+  if (parts.size() == 3) s.altitude_km = list_number("site", text, parts[2], "altitude");
   return s;
 }
 

@@ -114,7 +114,10 @@ TEST(BudgetRegion, search_picks_a_wider_spec_at_high_latitude_and_its_cross_chec
 
 TEST(BudgetRegion, malformed_regions_and_scales_are_refused_by_name) {
   EXPECT_EQ(refusal("60,80,0"), "region '60,80,0': expected LAT0,LAT1,LON0,LON1 (degrees)");
-  EXPECT_EQ(refusal("60,x,0,1"), "region '60,x,0,1': LAT1 'x' is not a finite number");
+  EXPECT_EQ(refusal("60,x,0,1"), "region '60,x,0,1': LAT1 'x' is not a number");
+  EXPECT_EQ(refusal("60,inf,0,1"), "region '60,inf,0,1': LAT1 'inf' is not a finite number");
+  EXPECT_EQ(refusal("60,80,1e999,1"),
+            "region '60,80,1e999,1': LON0 '1e999' is out of range for a double");
   EXPECT_EQ(refusal("80,60,0,1"), "region '80,60,0,1': need -90 <= LAT0 <= LAT1 <= 90");
   EXPECT_EQ(refusal("0,1,10,0"), "region '0,1,10,0': need LON0 <= LON1 <= LON0 + 360");
   const fixed::pipeline_spec spec = load_spec("low-power-12");

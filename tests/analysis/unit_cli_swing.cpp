@@ -66,7 +66,7 @@ TEST(CliWmm, prints_the_field_and_zone_and_refuses_a_date_outside_the_models) {
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* key : {"\nX ", "\nY ", "\nZ ", "\nH ", "\nF ", "\nD ", "\nI ", "\nzone usable"})
     EXPECT_NE(r.output.find(key), std::string::npos) << key << "\n" << r.output;
-  const auto j = run_magfx("wmm --site 89.9,0 --date 2026-03-01 --json");
+  const auto j = run_magfx("wmm --site 89.9,0 --date 2026-03-01 --json -");
   EXPECT_NE(j.output.find("\"zone\": \"blackout\""), std::string::npos) << j.output;
   const auto late = run_magfx("wmm --site 0,0 --date 2031-01-01");
   EXPECT_EQ(late.status, 1);
@@ -94,7 +94,7 @@ TEST(CliWmm, heading_with_site_and_date_adds_the_model_declination) {
     std::ofstream(dir / "mag.txt") << "1 0 0.5\n";  // level, pointing at magnetic north
     std::ofstream(dir / "att.txt") << "0 0\n";
   }
-  const auto w = run_magfx("wmm --site 60,-100 --date 2026-03-01 --json");
+  const auto w = run_magfx("wmm --site 60,-100 --date 2026-03-01 --json -");
   ASSERT_EQ(w.status, 0) << w.output;
   const auto at = w.output.find("\"declination_deg\": ");
   ASSERT_NE(at, std::string::npos) << w.output;

@@ -37,6 +37,13 @@ const std::string good =
     R"({"method": "six", "offset": [1, 2, 3], "matrix": [[1,0,0],[0,1,0],[0,0,1]],
         "field_radius": 5})";
 
+/// `good` with one substring replaced.
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = good;
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
 // Within one ulp per number, not bit-exact: %.17g is written exactly, but Boost.JSON 1.81's
 // parser is not correctly rounded (its precise number mode arrived in Boost 1.83).
 bool within_one_ulp(double a, double b) {
@@ -72,12 +79,8 @@ TEST(CalibrationJson, reads_a_minimal_file) {
 }
 
 TEST(CalibrationJson, bad_files_are_refused_naming_the_key) {
-  auto with = [](const std::string& from, const std::string& to) {
-    std::string s = good;
-    s.replace(s.find(from), from.size(), to);
-    return s;
-  };
-  EXPECT_NE(error_of("{").find("c.json: not valid JSON"), std::string::npos);
+  EXPECT_NE(error_of("{").find("c.json: incomplete JSON"), std::string::npos);
+  EXPECT_NE(error_of("{]").find("c.json: line 1 column 2: not valid JSON"), std::string::npos);
   EXPECT_NE(error_of(with("\"six\"", "\"fast\"")).find("key 'method'"), std::string::npos);
   EXPECT_NE(error_of(with("[1, 2, 3]", "[1, 2]")).find("key 'offset'"), std::string::npos);
   EXPECT_NE(error_of(with("[0,1,0]", "[0,1]")).find("key 'matrix': row 2"), std::string::npos);
@@ -85,8 +88,44 @@ TEST(CalibrationJson, bad_files_are_refused_naming_the_key) {
   EXPECT_NE(
       error_of(with("\"field_radius\": 5", "\"field_radius\": -5")).find("key 'field_radius'"),
       std::string::npos);
-  EXPECT_NE(error_of(with("\"field_radius\"", "\"radius\"")).find("key 'field_radius': missing"),
+  EXPECT_NE(error_of(with("\"field_radius\"", "\"radius\"")).find("key 'radius': unknown key"),
             std::string::npos);
+  EXPECT_NE(
+      error_of(R"({"method": "six", "offset": [1, 2, 3], "matrix": [[1,0,0],[0,1,0],[0,0,1]]})")
+          .find("key 'field_radius': missing"),
+      std::string::npos);
+}
+
+// Issue 15: a misspelt key, a repeated key, and matrices that invert nothing were accepted.
+TEST(CalibrationJson, misspelt_and_repeated_keys_are_refused_by_name) {
+  EXPECT_EQ(error_of(with("\"matrix\"", "\"matrx\": 0, \"matrix\"")),
+            "c.json: key 'matrx': unknown key (a calibration has method, offset, matrix, "
+            "field_radius and the fit's quality figures)");
+  const std::string twice =
+      error_of(with("\"field_radius\": 5", "\"field_radius\": 5, \"field_radius\": 6"));
+  EXPECT_NE(twice.find("c.json: line 2 column"), std::string::npos) << twice;
+  EXPECT_NE(twice.find("duplicate key 'field_radius'"), std::string::npos) << twice;
+  EXPECT_EQ(error_of(good + " x"),
+            "c.json: trailing characters after the JSON value at line 2 column 28");
+}
+
+TEST(CalibrationJson, singular_ill_conditioned_and_absurd_matrices_are_refused) {
+  const std::string identity = "[[1,0,0],[0,1,0],[0,0,1]]";
+  EXPECT_EQ(error_of(with(identity, "[[0,0,0],[0,0,0],[0,0,0]]")),
+            "c.json: key 'matrix': singular (rank 0 of 3): no calibration inverts it");
+  EXPECT_EQ(error_of(with(identity, "[[1,0,0],[0,1,0],[1,1,0]]")),
+            "c.json: key 'matrix': singular (rank 2 of 3): no calibration inverts it");
+  EXPECT_NE(error_of(with(identity, "[[1,0,0],[0,1,0],[0,0,1e-8]]"))
+                .find("key 'matrix': ill-conditioned (condition number 1e+08, above 1e+06)"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(identity, "[[1e308,0,0],[0,1e308,0],[0,0,1e308]]"))
+                .find("key 'matrix': singular values 1e+308 .. 1e+308 outside 1e-06 .. 1e+06"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(with(identity, "[[1,0,0],[0,1,0],[0,0,1e999]]")).find("key 'matrix': not a finite"),
+      std::string::npos);
+  // A fit's matrix (det 1, near the identity, some soft iron) is taken.
+  EXPECT_EQ(error_of(with(identity, "[[1.2,0.1,0],[0.1,0.9,0.05],[0,0.05,0.95]]")), "");
 }
 
 }  // namespace

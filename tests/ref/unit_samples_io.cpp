@@ -74,6 +74,89 @@ TEST(SamplesIo, unread_columns_are_still_checked) {
   EXPECT_EQ(error_of("t,x,y,z\nabc,1,2,3\n"), "t.txt:2: field 1: 'abc': not a number");
 }
 
+// Issue 15's recordings rows: each input below was accepted, misread or badly named.
+TEST(SamplesIo, a_column_named_twice_is_refused) {
+  EXPECT_EQ(error_of("x,y,z,x\n1,2,3,4\n"),
+            "t.txt:1: header names column 'x' twice (fields 1 and 4)");
+  EXPECT_EQ(error_of("# c\nX y Z z\n1 2 3 4\n"),
+            "t.txt:2: header names column 'z' twice (fields 3 and 4)");
+  std::istringstream table("heading,x,Heading\n1,2,3\n");
+  EXPECT_THROW(magfx::ref::parse_column_table(table, "s.csv"), std::runtime_error);
+}
+
+TEST(SamplesIo, huge_values_name_the_line_not_a_fit_failure) {
+  EXPECT_EQ(error_of("1 2 3\n1e308 0 0\n"),
+            "t.txt:2: field 1: '1e308': magnitude above 1e+15 (no sensor reads this; is the file's "
+            "scale wrong?)");
+  EXPECT_NE(error_of("1e300 0 0\n0 1e300 0\n").find("t.txt:1: field 1: '1e300': magnitude"),
+            std::string::npos);
+  EXPECT_EQ(error_of("1 2 3\n0 0 -1e15\n"), "");  // the limit itself is taken
+}
+
+TEST(SamplesIo, beyond_double_is_out_of_range_not_not_a_number) {
+  EXPECT_EQ(error_of("1 2 3\n1e400 2 3\n"), "t.txt:2: field 1: '1e400': out of range for a double");
+  EXPECT_EQ(error_of("1 2 3\n1 -1e400 3\n"),
+            "t.txt:2: field 2: '-1e400': out of range for a double");
+}
+
+TEST(SamplesIo, utf8_byte_order_mark_is_skipped) {
+  const auto v = parse(
+      "\xEF\xBB\xBF"
+      "1 2 3\n4 5 6\n");
+  ASSERT_EQ(v.size(), 2U);
+  EXPECT_EQ(v[0], magfx::ref::vec3(1, 2, 3));
+  EXPECT_EQ(parse("\xEF\xBB\xBFx,y,z\n7,8,9\n").at(0), magfx::ref::vec3(7, 8, 9));
+  // Only at the start of the file: elsewhere it is a malformed field.
+  EXPECT_NE(error_of("1 2 3\n\xEF\xBB\xBF"
+                     "4 5 6\n")
+                .find("t.txt:2: field 1"),
+            std::string::npos);
+}
+
+TEST(SamplesIo, utf16_and_nul_bytes_are_refused_at_the_first_nul) {
+  const std::string le(
+      "\xFF\xFE"
+      "1\0 \0"
+      "2\0\n\0",
+      10);
+  EXPECT_EQ(error_of(le), "t.txt:1: UTF-16 text (byte-order mark): save it as ASCII or UTF-8");
+  const std::string be(
+      "\xFE\xFF\0"
+      "1\0 ",
+      6);
+  EXPECT_EQ(error_of(be), "t.txt:1: UTF-16 text (byte-order mark): save it as ASCII or UTF-8");
+  const std::string bare("1 2 3\n4\0 5 6\n", 13);
+  EXPECT_EQ(error_of(bare),
+            "t.txt:2: NUL byte at column 2: not a text file (UTF-16 or binary data?); samples are "
+            "ASCII or UTF-8 text");
+}
+
+TEST(SamplesIo, dev_zero_is_refused_without_reading_it) {
+  // /dev/zero never ends: the reader must stop at the first NUL, not look for a newline.
+  try {
+    magfx::ref::read_samples("/dev/zero");
+    FAIL() << "accepted /dev/zero";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero:1: NUL byte at column 1"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(SamplesIo, a_long_field_is_shown_cut) {
+  const std::string field(5000000, 'a');
+  const std::string e = error_of("1 " + field + " 3\n");
+  EXPECT_EQ(e, "t.txt:1: field 2: '" + std::string(40, 'a') + "... (5000000 bytes)': not a number");
+}
+
+TEST(SamplesIo, a_directory_is_named_as_one) {
+  try {
+    magfx::ref::read_samples("/");
+    FAIL() << "accepted a directory";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "/: is a directory, not a samples file");
+  }
+}
+
 TEST(SamplesIo, missing_file_is_named) {
   try {
     magfx::ref::read_samples("/nonexistent/mag.txt");

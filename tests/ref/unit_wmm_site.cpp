@@ -36,6 +36,10 @@ TEST(WmmSite, malformed_sites_are_refused_naming_the_part) {
   EXPECT_EQ(refusal("north,2"), "site 'north,2': latitude 'north' is not a number");
   EXPECT_EQ(refusal("1,"), "site '1,': longitude '' is not a number");
   EXPECT_EQ(refusal("1,2,3km"), "site '1,2,3km': altitude '3km' is not a number");
+  // The one number parser of ref/number_text.hpp: range and finiteness named apart.
+  EXPECT_EQ(refusal("1e400,2"), "site '1e400,2': latitude '1e400' is out of range for a double");
+  EXPECT_EQ(refusal("nan,2"), "site 'nan,2': latitude 'nan' is not a finite number");
+  EXPECT_EQ(refusal("1,-inf"), "site '1,-inf': longitude '-inf' is not a finite number");
 }
 
 TEST(WmmSite, field_at_uses_the_model_covering_the_date) {

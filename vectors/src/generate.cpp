@@ -79,6 +79,11 @@ void size_the_set(const generate_options& o, const scenario& sc, generate_result
   }
   if (res.total == 0) throw std::invalid_argument("--count 0: a vector set needs records");
   std::tie(res.first, res.count) = shard_range(res.total, o.shard_index, o.shard_count);
+  if (res.count == 0)  // an empty part is refused like --count 0
+    throw std::invalid_argument(
+        "--shard " + std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count) +
+        ": part " + std::to_string(o.shard_index) + " of " + std::to_string(res.total) +
+        " records is empty (use at most " + std::to_string(res.total) + " parts)");
 }
 
 /// The block's input and output columns, then one cycle column per rtl-model architecture

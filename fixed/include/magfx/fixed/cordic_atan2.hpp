@@ -56,7 +56,9 @@ struct cordic_atan2_config {
                                   std::to_string(v) + " outside " + range);
     };
     if (input_bits < 2 || input_bits > 32) fail("input_bits", input_bits, "2..32");
-    if (angle_bits < 3 || angle_bits > 40) fail("angle_bits", angle_bits, "3..40");
+    if (angle_bits < cordic_min_angle_bits || angle_bits > cordic_max_angle_bits)
+      fail("angle_bits", angle_bits, "3..40");  // cordic_sizing.hpp's constants
+    static_assert(cordic_min_angle_bits == 3 && cordic_max_angle_bits == 40);
     if (iterations < 1 || iterations > 48) fail("iterations", iterations, "1..48");
     if (xy_guard_bits < 0 || datapath_bits() > 62)
       fail("xy_guard_bits", xy_guard_bits, "0..(60 - input_bits)");

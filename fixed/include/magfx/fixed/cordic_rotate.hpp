@@ -18,6 +18,7 @@
 
 #include "magfx/fixed/binary_angle.hpp"
 #include "magfx/fixed/cordic_lanes.hpp"
+#include "magfx/fixed/cordic_sizing.hpp"
 #include "magfx/fixed/cordic_table.hpp"
 #include "magfx/fixed/int128.hpp"
 #include "magfx/fixed/rounding.hpp"
@@ -59,7 +60,9 @@ struct cordic_rotate_config {
                                   std::to_string(v) + " outside " + range);
     };
     if (vector_bits < 3 || vector_bits > 30) fail("vector_bits", vector_bits, "3..30");
-    if (angle_bits < 3 || angle_bits > 40) fail("angle_bits", angle_bits, "3..40");
+    if (angle_bits < cordic_min_angle_bits || angle_bits > cordic_max_angle_bits)
+      fail("angle_bits", angle_bits, "3..40");  // cordic_sizing.hpp's constants
+    static_assert(cordic_min_angle_bits == 3 && cordic_max_angle_bits == 40);
     if (iterations < 1 || iterations > 48) fail("iterations", iterations, "1..48");
     if (xy_guard_bits < 0 || datapath_bits() + inverse_gain_bits > 62)
       fail("xy_guard_bits", xy_guard_bits, "0..(30 - vector_bits)");

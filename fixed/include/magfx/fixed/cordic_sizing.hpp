@@ -37,6 +37,11 @@ inline double cordic_atan2_error_bound_lsb(int angle_bits, int iterations, int x
   return final_rounding_error_lsb(final) + resid + table + path;
 }
 
+/// Binary-angle widths a CORDIC unit takes (atan2 and rotation, and their sizing): the one range
+/// every message states.
+inline constexpr int cordic_min_angle_bits = 3;
+inline constexpr int cordic_max_angle_bits = 40;
+
 /// One accuracy requirement: max error <= max_error_lsb for every input of length >= 2^min_log2.
 struct cordic_accuracy_target {
   double max_error_lsb;    ///< allowed max error, output LSB (must exceed the final rounding's)
@@ -59,9 +64,10 @@ struct cordic_sizing {
 inline cordic_sizing size_cordic_atan2(int angle_bits,
                                        std::span<const cordic_accuracy_target> targets,
                                        rounding final) {
-  if (angle_bits < 3 || angle_bits > 60)
+  if (angle_bits < cordic_min_angle_bits || angle_bits > cordic_max_angle_bits)
     throw std::invalid_argument("size_cordic_atan2: angle_bits = " + std::to_string(angle_bits) +
-                                " outside 3..60");
+                                " outside " + std::to_string(cordic_min_angle_bits) + ".." +
+                                std::to_string(cordic_max_angle_bits));
   const double lsb_rad = 2.0 * std::numbers::pi / std::ldexp(1.0, angle_bits);
   cordic_sizing s{1, 0, 0};
   for (const auto& t : targets) {

@@ -117,20 +117,36 @@ inline Config cordic_config(const cordic_spec& c, int angle_bits, rounding r) {
   return cfg;
 }
 
-inline cordic_rotate_config rotate_config(const cordic_spec& c, int vector_bits, int angle_bits,
-                                          rounding r) {
+/// cfg.validate(), its refusal as a spec_error naming the spec's key ("heading.cordic.guard_bits")
+/// rather than only the unit's config field.
+template <class Config>
+inline void validate_unit(const Config& cfg, const char* unit) {
+  try {
+    cfg.validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const char* key = what.find(": xy_guard_bits =") != std::string::npos      ? ".guard_bits"
+                      : what.find(": angle_guard_bits =") != std::string::npos ? ".angle_guard_bits"
+                      : what.find(": iterations =") != std::string::npos       ? ".iterations"
+                                                                               : "";
+    throw spec_error(std::string(unit) + key + ": " + what);
+  }
+}
+
+inline cordic_rotate_config rotate_config(const char* unit, const cordic_spec& c, int vector_bits,
+                                          int angle_bits, rounding r) {
   auto cfg = cordic_config<cordic_rotate_config>(c, angle_bits, r);
   cfg.vector_bits = vector_bits;
-  cfg.validate();
+  validate_unit(cfg, unit);
   return cfg;
 }
 
-inline cordic_atan2_config atan2_config(const cordic_spec& c, int input_bits, int angle_bits,
-                                        rounding r, bool compensate_gain) {
+inline cordic_atan2_config atan2_config(const char* unit, const cordic_spec& c, int input_bits,
+                                        int angle_bits, rounding r, bool compensate_gain) {
   auto cfg = cordic_config<cordic_atan2_config>(c, angle_bits, r);
   cfg.input_bits = input_bits;
   cfg.compensate_gain = compensate_gain;
-  cfg.validate();
+  validate_unit(cfg, unit);
   return cfg;
 }
 
@@ -140,8 +156,8 @@ inline elaborated_spec::elaborated_spec(const pipeline_spec& s) {
   s.validate();
   // The heading unit first, then the matrix, then the other units: the order in which their
   // errors have always been reported.
-  heading_atan2 = detail::atan2_config(s.heading_cordic, s.level.width, s.heading_bits,
-                                       s.heading_rounding, false);
+  heading_atan2 = detail::atan2_config("heading.cordic", s.heading_cordic, s.level.width,
+                                       s.heading_bits, s.heading_rounding, false);
   derive_calibration(s);
   derive_cordic_units(s);
   derive_sum_widths(s);
@@ -159,25 +175,28 @@ inline void elaborated_spec::derive_calibration(const pipeline_spec& s) {
 
 inline void elaborated_spec::derive_cordic_units(const pipeline_spec& s) {
   if (s.deviation)
-    deviation_sincos = detail::rotate_config(s.deviation_cordic, s.deviation_trig.width,
-                                             s.heading_bits, s.deviation_trig.round);
+    deviation_sincos =
+        detail::rotate_config("deviation.cordic", s.deviation_cordic, s.deviation_trig.width,
+                              s.heading_bits, s.deviation_trig.round);
   if (s.attitude == attitude_source::accelerometer) {
     attitude_magnitude_bits = s.accel_bits + 2;
-    attitude_pitch = detail::atan2_config(s.attitude_cordic, s.accel_bits + 1, s.attitude_bits,
-                                          s.attitude_rounding, true);
-    attitude_roll = detail::atan2_config(s.attitude_cordic, attitude_magnitude_bits,
-                                         s.attitude_bits, s.attitude_rounding, false);
+    attitude_pitch = detail::atan2_config("attitude.cordic", s.attitude_cordic, s.accel_bits + 1,
+                                          s.attitude_bits, s.attitude_rounding, true);
+    attitude_roll =
+        detail::atan2_config("attitude.cordic", s.attitude_cordic, attitude_magnitude_bits,
+                             s.attitude_bits, s.attitude_rounding, false);
   }
-  tilt_sincos = detail::rotate_config(s.tilt_cordic, s.trig.width, s.attitude_bits, s.trig.round);
+  tilt_sincos = detail::rotate_config("tilt.cordic", s.tilt_cordic, s.trig.width, s.attitude_bits,
+                                      s.trig.round);
   // A rotation's output is one bit wider than its input (|R v| <= sqrt2 |v|), so the roll
   // rotation, fed with the pitch rotation's z', takes and gives one bit more again.
   pitch_rotated_bits = pitch_rotated_width(s);
   roll_rotated_bits = pitch_rotated_bits + 1;
   if (s.tilt == tilt_form::cordic_rotation) {
-    tilt_pitch_rotate =
-        detail::rotate_config(s.tilt_cordic, s.calibrated.width, s.attitude_bits, s.level.round);
-    tilt_roll_rotate =
-        detail::rotate_config(s.tilt_cordic, pitch_rotated_bits, s.attitude_bits, s.level.round);
+    tilt_pitch_rotate = detail::rotate_config("tilt.cordic", s.tilt_cordic, s.calibrated.width,
+                                              s.attitude_bits, s.level.round);
+    tilt_roll_rotate = detail::rotate_config("tilt.cordic", s.tilt_cordic, pitch_rotated_bits,
+                                             s.attitude_bits, s.level.round);
   }
 }
 

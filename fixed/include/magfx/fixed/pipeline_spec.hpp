@@ -4,6 +4,7 @@
 // describes each field and the datapath it configures.
 #pragma once
 
+#include <cctype>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -96,7 +97,45 @@ inline void check_format(const char* field, const qformat& f, bool must_be_signe
   if (const std::string e = f.validate(); !e.empty())
     throw spec_error(std::string(field) + ": " + e);
   check_range((std::string(field) + ".width").c_str(), f.width, 2, 40);
+  // Fraction bits beyond the word, or negative ones, describe no register of the datapath.
+  check_range((std::string(field) + ".frac").c_str(), f.frac, 0, f.width);
   if (must_be_signed && !f.is_signed) throw spec_error(std::string(field) + " must be signed");
+}
+/// `text` with bytes outside printable ASCII written as \xNN, cut after 60 characters, for
+/// messages.
+inline std::string escaped(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7F && c != '\\') {
+      out += ch;
+    } else {
+      static constexpr char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  if (out.size() > 60) out = out.substr(0, 60) + "... (" + std::to_string(text.size()) + " bytes)";
+  return out;
+}
+/// The name and description go verbatim into Verilog comments, hex headers and VCD files: only
+/// printable ASCII, and nothing that ends a comment ("*/") or starts a VCD keyword ('$').
+inline void check_text(const char* field, const std::string& text, bool is_name) {
+  auto fail = [&](const std::string& why) {
+    throw spec_error(std::string(field) + " '" + escaped(text) + "': " + why);
+  };
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c >= 0x7F) fail("only printable ASCII characters are allowed");
+    if (ch == '$') fail("'$' is not allowed (it starts VCD keywords)");
+    if (is_name && !std::isalnum(c) && ch != '-' && ch != '_' && ch != '.' && ch != '+' &&
+        ch != '/')
+      fail("a name holds letters, digits and - _ . + / only");
+  }
+  if (text.find("*/") != std::string::npos || text.find("/*") != std::string::npos)
+    fail("'/*' and '*/' are not allowed (they open and close Verilog comments)");
+  if (text.size() > 1000) fail("longer than 1000 characters");
 }
 inline void check_cordic(const char* field, const cordic_spec& c) {
   const std::string f = field;
@@ -110,6 +149,8 @@ inline void pipeline_spec::validate() const {
   using detail::check_cordic;
   using detail::check_format;
   using detail::check_range;
+  detail::check_text("name", name, true);
+  detail::check_text("description", description, false);
   check_range("sensors", sensors, 1, 2);
   check_range("magnetometer.bits", mag_bits, 4, 28);
   check_range("attitude.bits", attitude_bits, 6, 30);

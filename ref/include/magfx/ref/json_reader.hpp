@@ -11,10 +11,14 @@
 
 namespace magfx::ref {
 
-/// The text of the file at `path`; std::runtime_error "<path>: cannot open" if it cannot be read.
+/// The text of the file at `path`; std::runtime_error "<path>: cannot open" if it cannot be read,
+/// "<path>: is a directory, not a file" for a folder.
 std::string read_text_file(const std::string& path);
 
-/// `text` parsed; std::runtime_error "<origin>: not valid JSON: <reason>" if it is not JSON.
+/// `text` parsed strictly, the one JSON parser of magfx's inputs. std::runtime_error naming origin
+/// and position otherwise: "<origin>: line L column C: not valid JSON: <reason>", "<origin>:
+/// line L column C: duplicate key 'k'" (Boost.JSON would keep the last value), "<origin>: trailing
+/// characters after the JSON value at line L column C", "<origin>: incomplete JSON: ...".
 boost::json::value parse_json(std::string_view text, const std::string& origin);
 
 /// Typed access to JSON values; every refusal is a std::runtime_error naming origin and key.

@@ -7,8 +7,14 @@
 // columns are read and the others ignored (so "t_s,x,y,z" reads the last three); a header without
 // those names must have exactly 3 fields; without a header every line has exactly 3 fields. Every
 // data line must have as many fields as the header (or the first line). Values must be finite
-// numbers. Errors throw std::runtime_error naming file, line, field (1-based) and value:
+// numbers of magnitude at most max_sample_magnitude (a larger one is a corrupt line or a file in
+// the wrong scale, and would turn the fits into NaN). A header naming a column twice is refused.
+// Text only: a UTF-8 byte-order mark at the start is skipped; UTF-16 (or any NUL byte) is refused
+// at the first NUL, never read on. A field longer than 40 characters is shown cut in messages.
+// Errors throw std::runtime_error naming file, line, field (1-based) and value:
 //   "mag.csv:17: field 2: 'nan': not a finite number"
+//   "mag.csv:3: field 1: '1e400': out of range for a double"
+//   "mag.csv:1: header names column 'x' twice (fields 1 and 4)"
 //   "mag.csv:9: expected 3 fields, found 2"
 //   "mag.csv: no samples (empty file)"
 #pragma once
@@ -20,6 +26,10 @@
 #include "magfx/ref/types.hpp"
 
 namespace magfx::ref {
+
+/// The largest |value| a sample may have: far above any sensor's counts or physical units, far
+/// below where the fits' sums of squares overflow.
+inline constexpr double max_sample_magnitude = 1e15;
 
 std::vector<vec3> read_samples(const std::string& path);
 // The same from a stream; `name` is used in messages in place of the path.
