@@ -20,6 +20,7 @@ set(ref_sources
   src/input_file.cpp
   src/json_reader.cpp
   src/json_text.cpp
+  src/number_text.cpp
   src/recording.cpp
   src/samples_io.cpp
   src/share_dir.cpp
