@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -62,7 +63,7 @@ TEST(FitStream, equals_the_batch_fit_bit_for_bit_while_the_reservoir_holds_every
 // Beyond the reservoir the algebraic fits solve the same least-squares problem from the moment
 // matrix D^T D (normal equations, accumulated in a provisional frame and mapped to the final one)
 // instead of a QR/SVD of D: the same solution up to rounding, amplified by the squared condition
-// number of D (about 10^2 to 10^3 here), so 1e-9 of the field radius.
+// number of D: measured 2e-15 to 7e-14 of the field radius, required 1e-11.
 TEST(FitStream, moment_fits_beyond_the_reservoir_match_the_batch_fit_of_all_samples) {
   for (const auto& path : {bazhin, hmc}) {
     const auto raw = magfx::ref::read_samples(path);
@@ -72,13 +73,17 @@ TEST(FitStream, moment_fits_beyond_the_reservoir_match_the_batch_fit_of_all_samp
       const fit_result batch = magfx::ref::fit(raw, method);
       const fit_result streamed = s.fit(method);
       const double r = batch.calibration.field_radius;
-      EXPECT_LE((streamed.calibration.offset - batch.calibration.offset).norm(), 1e-9 * r) << path;
-      EXPECT_LE((streamed.calibration.matrix - batch.calibration.matrix).norm(), 1e-9) << path;
-      EXPECT_NEAR(streamed.calibration.field_radius, r, 1e-9 * r) << path;
+      EXPECT_LE((streamed.calibration.offset - batch.calibration.offset).norm(), 1e-11 * r) << path;
+      EXPECT_LE((streamed.calibration.matrix - batch.calibration.matrix).norm(), 1e-11) << path;
+      EXPECT_NEAR(streamed.calibration.field_radius, r, 1e-11 * r) << path;
       EXPECT_NEAR(streamed.quality.condition_number, batch.quality.condition_number,
                   1e-6 * batch.quality.condition_number)
           << path;
       EXPECT_EQ(streamed.quality.samples, raw.size()) << path;
+      std::printf("%s %s: moments vs batch: offset %.3g, matrix %.3g of the radius\n",
+                  path.substr(path.rfind('/') + 1).c_str(), std::string(to_string(method)).c_str(),
+                  (streamed.calibration.offset - batch.calibration.offset).norm() / r,
+                  (streamed.calibration.matrix - batch.calibration.matrix).norm());
     }
   }
 }
@@ -93,7 +98,11 @@ TEST(FitStream, lm_on_the_reservoir_calibrates_like_the_batch_refinement) {
   ASSERT_FALSE(s.holds_all());
   const fit_result batch = magfx::ref::fit(raw, fit_method::ellipsoid_lm);
   const fit_result streamed = s.fit(fit_method::ellipsoid_lm);
-  EXPECT_LE(largest_calibrated_difference(raw, batch, streamed), 0.002);
+  const double difference = largest_calibrated_difference(raw, batch, streamed);
+  std::printf(
+      "LM on 2048 of %zu samples vs all: largest calibrated difference %.3g of the radius\n",
+      raw.size(), difference);
+  EXPECT_LE(difference, 0.002);
   EXPECT_EQ(streamed.quality.samples, raw.size());
   EXPECT_GT(streamed.iterations, 0);
   // Seeded: the same samples give the same reservoir and the same bits.
