@@ -9,6 +9,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -83,6 +84,9 @@ struct elaborated_spec {
   /// they differ only by the margin each consumer has always used.
   int hdl_correction_bits = 0;
 
+  /// The raw thresholds of status bits 4 and 5 (status_word.hpp), from spec.status.
+  status_thresholds status;
+
   int64_plan plan;
 
   // The width rules that callers need before (or without) validating a spec, e.g. a cost model
@@ -101,6 +105,7 @@ struct elaborated_spec {
   void derive_cordic_units(const pipeline_spec& s);
   void derive_sum_widths(const pipeline_spec& s);
   void choose_accumulators(const pipeline_spec& s) noexcept;
+  void derive_status(const pipeline_spec& s) noexcept;
 };
 
 namespace detail {
@@ -146,6 +151,7 @@ inline elaborated_spec::elaborated_spec(const pipeline_spec& s) {
   derive_cordic_units(s);
   derive_sum_widths(s);
   choose_accumulators(s);
+  derive_status(s);
 }
 
 inline void elaborated_spec::derive_calibration(const pipeline_spec& s) {
@@ -210,6 +216,19 @@ inline void elaborated_spec::choose_accumulators(const pipeline_spec& s) noexcep
               int64_shift(cf + f - s.level.frac);
   plan.correct = s.deviation_coef.width + s.deviation_trig.width + 1 <= 63 &&
                  int64_shift(s.deviation_coef.frac + s.deviation_trig.frac);
+}
+
+inline void elaborated_spec::derive_status(const pipeline_spec& s) noexcept {
+  // The heading CORDIC's x ends as K_n |(Mx2, My2)| (no gain compensation), so the threshold in
+  // its units is K_n H_min in level LSBs; K_n = 2^30 / inverse_gain, the constant the hardware
+  // uses elsewhere. Rounded up: a magnitude at or above it has H >= H_min before the CORDIC's
+  // own error (docs/error-budget.md accounts for that).
+  const double k_scaled = std::ldexp(s.status.min_horizontal, s.level.frac + inverse_gain_bits) /
+                          static_cast<double>(inverse_gain(s.heading_cordic.iterations));
+  status.min_horizontal_magnitude = static_cast<std::int64_t>(std::ceil(k_scaled));
+  const int g = s.accel_bits - 2;  // 1 g in counts: 2^(accelerometer_bits - 2)
+  status.accel_lo = static_cast<std::int64_t>(std::ceil(std::ldexp(s.status.accel_window_lo, g)));
+  status.accel_hi = static_cast<std::int64_t>(std::floor(std::ldexp(s.status.accel_window_hi, g)));
 }
 
 }  // namespace magfx::fixed

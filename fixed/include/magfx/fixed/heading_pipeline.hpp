@@ -23,6 +23,7 @@
 #include "magfx/fixed/matrix.hpp"
 #include "magfx/fixed/pipeline_spec.hpp"
 #include "magfx/fixed/sincos_table.hpp"
+#include "magfx/fixed/status_word.hpp"
 #include "magfx/fixed/telemetry.hpp"
 
 namespace magfx::fixed {
@@ -63,6 +64,7 @@ struct pipeline_stages {
   std::int64_t cos_heading = 0, sin_heading = 0, cos_2heading = 0, sin_2heading = 0;
   std::int64_t correction = 0;  ///< round(Delta(CK) + declination): signed heading LSBs
   std::uint64_t heading = 0;    ///< CK + correction mod 2^heading_bits
+  std::uint8_t status = 0;      ///< status word: OR of status_mask(status_bit) (status_word.hpp)
   friend bool operator==(const pipeline_stages&, const pipeline_stages&) = default;
 };
 

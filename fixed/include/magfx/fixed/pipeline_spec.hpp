@@ -4,6 +4,7 @@
 // describes each field and the datapath it configures.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,7 @@
 #include "magfx/fixed/matrix.hpp"
 #include "magfx/fixed/qformat.hpp"
 #include "magfx/fixed/rounding.hpp"
+#include "magfx/fixed/status_word.hpp"
 
 namespace magfx::fixed {
 
@@ -82,6 +84,8 @@ struct pipeline_spec {
   rounding deviation_rounding =
       rounding::half_to_even;  ///< the one rounding of Delta + declination
 
+  status_spec status{};  ///< the envelope behind status bits 4 and 5 (status_word.hpp)
+
   /// Throws spec_error naming the first field that is out of range or inconsistent.
   void validate() const;
 };
@@ -150,6 +154,14 @@ inline void pipeline_spec::validate() const {
                        ": CORDIC sin/cos are Q2.(width-2)");
     check_cordic("deviation.cordic", deviation_cordic);
   }
+  // Finite, and small enough that the raw thresholds stay far inside 64 bits.
+  if (!(status.min_horizontal >= 0 && status.min_horizontal <= std::ldexp(1.0, 40)))
+    throw spec_error("status.min_horizontal = " + std::to_string(status.min_horizontal) +
+                     " is outside 0..2^40 counts");
+  if (!(status.accel_window_lo >= 0 && status.accel_window_lo <= status.accel_window_hi &&
+        status.accel_window_hi <= 4))
+    throw spec_error("status.accel_window = [" + std::to_string(status.accel_window_lo) + ", " +
+                     std::to_string(status.accel_window_hi) + "] is not 0 <= lo <= hi <= 4 g");
 }
 
 }  // namespace magfx::fixed
