@@ -69,7 +69,8 @@ void envelope_note(std::ostream& os, const std::vector<budget_run>& runs) {
   os << "\nSimulated envelope: " << s.samples << " samples per spec (seed " << s.seed
      << "), all headings, pitch and roll uniform in ±60°, inclination in ±75°, |B| log-uniform "
         "from 300 counts to what fits the magnetometer (30000 counts for 16 bits), noise 0.5 "
-        "counts sd; bound at H_min = 300 cos 75° = 77.6 counts. ";
+        "counts sd; bound for the samples whose status bit 4 is clear (threshold H_min = 300 cos "
+        "75° = 77.6 counts), at the weakest H such a sample can have (docs/error-budget.md). ";
   for (const budget_run& e : runs)
     for (const auto& r : e.recordings)
       os << "`" << e.spec.name << "` on " << r.source << " (" << r.evaluated

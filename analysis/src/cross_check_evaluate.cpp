@@ -123,8 +123,19 @@ void evaluate(const pipeline_spec& s, const models& m, const budget_model& bm, c
           .heading_lsb;
   if (err > bound) ++r.bound_violations;
   r.worst_bound_ratio = std::max(r.worst_bound_ratio, err / bound);
+  for (std::size_t b = 0; b < r.status_counts.size(); ++b)
+    r.status_counts[b] += (st.status >> b) & 1U;
+  const bool clear =
+      (st.status & fixed::status_mask(fixed::status_bit::weak_horizontal_field)) == 0;
+  if (clear) r.worst_clear_datapath_lsb = std::max(r.worst_clear_datapath_lsb, err);
   ++r.evaluated;
-  if (c.has_truth) compare_with_truth(s, m, c, st, err, r);
+  if (c.has_truth) {
+    compare_with_truth(s, m, c, st, err, r);
+    if (clear)
+      r.worst_clear_truth_lsb =
+          std::max(r.worst_clear_truth_lsb,
+                   std::abs(angle_err_lsb(st.heading, s.heading_bits, c.heading_true_deg)));
+  }
 }
 
 void collect_telemetry(const fixed::overflow_telemetry& t, cross_check_result& r) {

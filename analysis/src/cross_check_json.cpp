@@ -122,6 +122,11 @@ json::object to_json(const cross_check_result& r) {
   o["ref_truth"] = stages_json(r.ref_truth);
   o["bound_violations"] = r.bound_violations;
   o["worst_bound_ratio"] = hexf(r.worst_bound_ratio);
+  json::array status;
+  for (const std::uint64_t n : r.status_counts) status.push_back(n);
+  o["status_counts"] = std::move(status);
+  o["worst_clear_datapath_lsb"] = hexf(r.worst_clear_datapath_lsb);
+  o["worst_clear_truth_lsb"] = hexf(r.worst_clear_truth_lsb);
   json::object ov;
   for (const auto& [k, v] : r.overflow)
     ov[k] = {{"samples", v.samples}, {"saturations", v.saturations}, {"wraps", v.wraps}};
@@ -158,6 +163,18 @@ cross_check_result result_from_json(const json::value& v, const std::string& ori
   r.ref_truth = stages_from(rd, rd.at(o, "ref_truth"), "ref_truth");
   r.bound_violations = rd.unsigned_integer(rd.at(o, "bound_violations"), "bound_violations");
   r.worst_bound_ratio = hex(rd, rd.at(o, "worst_bound_ratio"), "worst_bound_ratio");
+  // The status keys came with the status word; results written before it have none.
+  if (o.contains("status_counts")) {
+    const json::array& a = rd.array(rd.at(o, "status_counts"), "status_counts");
+    if (a.size() != r.status_counts.size())
+      rd.fail("status_counts", "needs " + std::to_string(r.status_counts.size()) +
+                                   " entries, has " + std::to_string(a.size()));
+    for (std::size_t i = 0; i < a.size(); ++i)
+      r.status_counts[i] = rd.unsigned_integer(a[i], "status_counts[]");
+    r.worst_clear_datapath_lsb =
+        hex(rd, rd.at(o, "worst_clear_datapath_lsb"), "worst_clear_datapath_lsb");
+    r.worst_clear_truth_lsb = hex(rd, rd.at(o, "worst_clear_truth_lsb"), "worst_clear_truth_lsb");
+  }
   for (const auto& kv : rd.object(rd.at(o, "overflow"), "overflow")) {
     const std::string key = "overflow." + std::string(kv.key());
     const json::object& s = rd.object(kv.value(), key);

@@ -23,6 +23,11 @@ void detail::merge_into(cross_check_result& into, const cross_check_result& p) {
   into.ref_truth.merge(p.ref_truth);
   into.bound_violations += p.bound_violations;
   into.worst_bound_ratio = std::max(into.worst_bound_ratio, p.worst_bound_ratio);
+  for (std::size_t b = 0; b < into.status_counts.size(); ++b)
+    into.status_counts[b] += p.status_counts[b];
+  into.worst_clear_datapath_lsb =
+      std::max(into.worst_clear_datapath_lsb, p.worst_clear_datapath_lsb);
+  into.worst_clear_truth_lsb = std::max(into.worst_clear_truth_lsb, p.worst_clear_truth_lsb);
   for (const auto& [k, v] : p.overflow) {
     site_counts& c = into.overflow[k];
     c.samples += v.samples;

@@ -43,6 +43,15 @@ std::string cross_check_table(const fixed::pipeline_spec& spec, const error_budg
   }
   os << "samples over their own datapath bound: " << r.bound_violations
      << "; worst error / own bound: " << r.worst_bound_ratio << "\n";
+  os << "status bit 4 (weak horizontal field) set on " << r.status_counts[4]
+     << " samples; with it clear, worst datapath error " << r.worst_clear_datapath_lsb
+     << " LSB (bound " << b.datapath.heading_lsb << ")";
+  if (r.fixed_truth.heading.count != 0)
+    os << ", worst fixed-vs-truth " << r.worst_clear_truth_lsb << " LSB (bound "
+       << b.end_to_end.heading_lsb << ")";
+  os << "\nstatus bits set (0..7):";
+  for (const std::uint64_t n : r.status_counts) os << ' ' << n;
+  os << '\n';
   os << "overflow telemetry:";
   for (const auto& [k, v] : r.overflow)
     os << ' ' << k << " " << v.saturations << " saturations " << v.wraps << " wraps /" << v.samples

@@ -120,6 +120,24 @@ class term_sink {
 
 }  // namespace
 
+double budget_model::weakest_clear_h(double m, budget_scope scope) const {
+  // Bit 4 clear: mag = sr(x_n, G) >= T, T = horizontal_threshold(H_min) (the budget's H_min is the
+  // status threshold). x_n <= K_n |L| 2^G + e_x: each floor shift of a micro-rotation is off by
+  // < 1 register LSB in x and in y, and a y error reaches x scaled by at most the gain, so
+  // e_x < 1.65 sqrt2 n (the angle bound's datapath term); the final rounding adds its own.
+  const auto& hc = s_.heading_cordic;
+  const std::int64_t t = fixed::elaborated_spec::horizontal_threshold(s_, c_.h_min_counts);
+  const double e_mag = fixed::final_rounding_error_lsb(s_.heading_rounding) +
+                       1.65 * std::sqrt(2.0) * hc.iterations * std::ldexp(1.0, -hc.guard_bits);
+  // K_n from the same constant, widened by its rounding (< 2^-30 relative).
+  const double kn = std::ldexp(1.0, fixed::inverse_gain_bits) /
+                    static_cast<double>(fixed::inverse_gain(hc.iterations)) * (1.0 + 0x1p-29);
+  const double level_min = (static_cast<double>(t) - e_mag) / kn * std::ldexp(1.0, -s_.level.frac);
+  // The reference (or the truth) differs from |(level_x, level_y)| by at most the level bound.
+  const double lev = level_bound(calibrated_bound(m, scope, nullptr), m, scope, nullptr);
+  return std::max(level_min - lev, 1e-9);
+}
+
 stage_bounds budget_model::at(double h, double m, budget_scope scope,
                               std::vector<budget_term>* out) const {
   stage_bounds r;
@@ -281,29 +299,34 @@ error_budget analyse(const pipeline_spec& spec, const budget_conditions& c) {
   error_budget out;
   out.conditions = c;
   out.lsb_deg = 360.0 / std::ldexp(1.0, spec.heading_bits);
-  const double h = c.h_min_counts;
-  const double m_h =
-      std::min(h / std::cos(c.max_inclination_deg * std::numbers::pi / 180.0), c.max_field_counts);
+  const double cos_i = std::cos(c.max_inclination_deg * std::numbers::pi / 180.0);
   const double m_max = c.max_field_counts;
-  auto bounds = [&](budget_scope sc, std::vector<budget_term>* terms) {
+  // |M| of a sample near the threshold: H <= H_min plus the end-to-end level error, over cos I.
+  const double m0 = std::min(c.h_min_counts / cos_i, m_max);
+  const double m_h = std::min(
+      (c.h_min_counts + ev.at(c.h_min_counts, m0, budget_scope::end_to_end).level_counts) / cos_i,
+      m_max);
+  auto bounds = [&](budget_scope sc, double& clear_h, std::vector<budget_term>* terms) {
     // Field stages at the largest field (where the |M|-proportional terms peak); angle stages at
-    // the weakest horizontal field, where e / H peaks.
-    const stage_bounds big = ev.at(std::min(h, m_max), m_max, sc, nullptr);
-    stage_bounds weak = ev.at(h, m_h, sc, terms);
+    // the weakest horizontal field a sample with status bit 4 clear can have, where e / H peaks.
+    clear_h = ev.weakest_clear_h(m_h, sc);
+    const stage_bounds big = ev.at(std::min(clear_h, m_max), m_max, sc, nullptr);
+    stage_bounds weak = ev.at(clear_h, m_h, sc, terms);
     weak.calibrated_counts = std::max(weak.calibrated_counts, big.calibrated_counts);
     weak.level_counts = std::max(weak.level_counts, big.level_counts);
     return weak;
   };
-  out.datapath = bounds(budget_scope::datapath, nullptr);
-  out.implementation = bounds(budget_scope::implementation, nullptr);
-  out.end_to_end = bounds(budget_scope::end_to_end, &out.terms);
+  out.datapath = bounds(budget_scope::datapath, out.clear_h_datapath, nullptr);
+  out.implementation = bounds(budget_scope::implementation, out.clear_h_implementation, nullptr);
+  out.end_to_end = bounds(budget_scope::end_to_end, out.clear_h_end_to_end, &out.terms);
   return out;
 }
 
 std::string budget_text(const error_budget& b) {
   std::ostringstream os;
-  os << "analytic budget at H_min = " << b.conditions.h_min_counts
-     << " counts, |M| <= " << b.conditions.max_field_counts
+  os << "analytic budget for status bit 4 clear (threshold H_min = " << b.conditions.h_min_counts
+     << " counts; weakest H then " << b.clear_h_datapath << " datapath, " << b.clear_h_end_to_end
+     << " end to end), |M| <= " << b.conditions.max_field_counts
      << " counts, inclination <= " << b.conditions.max_inclination_deg
      << " deg (LSB = " << b.lsb_deg << " deg)\n";
   for (const budget_term& t : b.terms)

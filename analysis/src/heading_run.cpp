@@ -113,12 +113,15 @@ void write_bit_exact_headings(const fixed::pipeline_spec& spec, const ref::pipel
     throw std::invalid_argument(spec.name +
                                 " takes its attitude from an accelerometer: give --accel");
   const fixed::heading_pipeline p(spec, constants_for(spec, config));
-  out << (stages ? "# heading_deg heading_raw magnetic_raw correction pitch_raw roll_raw "
-                   "m1x m1y m1z m2x m2y (raw, formats in docs/pipeline.md)\n"
-                 : "# heading_deg heading_raw\n");
+  // status: the sample's status word as an unsigned integer (bits in docs/status.md).
+  out << (stages ? "# heading_deg heading_raw status magnetic_raw correction pitch_raw roll_raw "
+                   "m1x m1y m1z m2x m2y (raw, formats in docs/pipeline.md; status bits in "
+                   "docs/status.md)\n"
+                 : "# heading_deg heading_raw status (status bits in docs/status.md)\n");
   for (std::size_t i = 0; i < s.mag.size(); ++i) {
     const fixed::pipeline_stages st = p.run(raw_input(spec, s, i));
-    out << fixed::angle_to_degrees(st.heading, spec.heading_bits) << ' ' << st.heading;
+    out << fixed::angle_to_degrees(st.heading, spec.heading_bits) << ' ' << st.heading << ' '
+        << static_cast<unsigned>(st.status);
     if (stages)
       out << ' ' << st.magnetic_heading << ' ' << st.correction << ' ' << st.pitch << ' ' << st.roll
           << ' ' << st.calibrated[0] << ' ' << st.calibrated[1] << ' ' << st.calibrated[2] << ' '

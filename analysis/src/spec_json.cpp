@@ -3,7 +3,9 @@
 #include "magfx/analysis/spec_json.hpp"
 
 #include <algorithm>
+#include <array>
 #include <boost/json.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -64,6 +66,16 @@ class object_reader {
       fail(key_path(key), json::serialize(v) + " is out of range");
     return static_cast<int>(i);
   }
+  /// A finite JSON number (integer or not).
+  double number(std::string_view key) { return number_of(get(key), key_path(key)); }
+  /// A JSON array of exactly two finite numbers.
+  std::array<double, 2> number_pair(std::string_view key) {
+    const json::value& v = get(key);
+    const std::string path = key_path(key);
+    if (!v.is_array() || v.as_array().size() != 2)
+      fail(path, quoted(v) + " is not an array of two numbers");
+    return {number_of(v.as_array()[0], path + "[0]"), number_of(v.as_array()[1], path + "[1]")};
+  }
   bool boolean(std::string_view key) {
     const json::value& v = get(key);
     if (!v.is_bool()) fail(key_path(key), quoted(v) + " is not true or false");
@@ -94,6 +106,13 @@ class object_reader {
   }
 
  private:
+  double number_of(const json::value& v, const std::string& path) const {
+    if (!v.is_number()) fail(path, quoted(v) + " is not a number");
+    const double d = v.to_number<double>();
+    if (!std::isfinite(d)) fail(path, quoted(v) + " is out of range");
+    return d;
+  }
+
   const json::object* obj_ = nullptr;
   std::string path_;
   const std::string& origin_;
@@ -238,6 +257,19 @@ void read_deviation(object_reader& top, fixed::pipeline_spec& s) {
   d.finish();
 }
 
+/// The optional status object (docs/status.md); absent keys keep their defaults.
+void read_status(object_reader& top, fixed::pipeline_spec& s) {
+  if (!top.has("status")) return;
+  object_reader st = top.child("status");
+  if (st.has("min_horizontal")) s.status.min_horizontal = st.number("min_horizontal");
+  if (st.has("accel_window")) {
+    const std::array<double, 2> w = st.number_pair("accel_window");
+    s.status.accel_window_lo = w[0];
+    s.status.accel_window_hi = w[1];
+  }
+  st.finish();
+}
+
 }  // namespace
 
 fixed::pipeline_spec parse_spec(std::string_view text, const std::string& origin) {
@@ -269,6 +301,7 @@ fixed::pipeline_spec parse_spec(std::string_view text, const std::string& origin
   s.level = read_format(top, "level");
   read_heading(top, s);
   read_deviation(top, s);
+  read_status(top, s);
   top.finish();
   try {
     s.validate();
@@ -351,6 +384,12 @@ std::string spec_to_json(const fixed::pipeline_spec& s) {
     dev["rounding"] = std::string(fixed::name(s.deviation_rounding));
   }
   o["deviation"] = std::move(dev);
+  // Written only when it differs from the defaults, so specs without it keep their canonical text
+  // (and every manifest and header that records it).
+  if (s.status != fixed::status_spec{})
+    o["status"] = {
+        {"min_horizontal", s.status.min_horizontal},
+        {"accel_window", json::array{s.status.accel_window_lo, s.status.accel_window_hi}}};
   // Canonical text: keys in insertion order, two-space indentation, leaf objects on one line.
   return ref::pretty_json(o, ref::json_layout::leaf_objects_flat);
 }

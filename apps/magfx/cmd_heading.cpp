@@ -45,7 +45,7 @@ int cmd_heading(int argc, char** argv) {
   o.spec(&spec_name,
          "run the bit-exact pipeline of this spec (shipped name or JSON file) instead of the "
          "reference: samples must be integer counts; attitude in degrees is rounded to the spec's "
-         "binary angles; output adds the raw heading",
+         "binary angles; output adds the raw heading and the status word (docs/status.md)",
          false);
   add_site_options(o, "whose WMM declination replaces --declination");
   if (!o.parse(argc, argv)) return 0;

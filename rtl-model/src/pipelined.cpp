@@ -114,6 +114,7 @@ bool pipelined_model::step(const input_port& in) {
   t0.valid = accept;
   if (accept) {
     t0.in = in.data;
+    t0.st.status = 0;  // the status register starts clear with each sample; stages OR into it
     if (pl_.spec().attitude == attitude_source::angles)
       pl_.attitude(t0.in, t0.st);  // a register copy
   }
@@ -138,19 +139,24 @@ void pipelined_model::exec_calibration_attitude(const op& o, token& t) const {
     case pk::mat_mul: {
       const mac_config& m = pl_.calibration_mac();
       const std::size_t n3 = 3 * static_cast<std::size_t>(s.sensors);
+      bool clipped = false;
       for (std::size_t j = 0; j < 3; ++j)
         for (std::size_t k = 0; k < n3; ++k)
-          t.prod[j * n3 + k] = mac_product(coef_[j][k], t.st.centred[k / 3][k % 3], m);
+          t.prod[j * n3 + k] = mac_product(coef_[j][k], t.st.centred[k / 3][k % 3], m, &clipped);
+      t.st.status |= status_if(clipped, status_bit::calibrated_clipped);
       return;
     }
     case pk::mat_add: {
       const mac_config& m = pl_.calibration_mac();
       const std::size_t n3 = 3 * static_cast<std::size_t>(s.sensors);
+      bool clipped = false;
       for (std::size_t j = 0; j < 3; ++j) {
         i128 acc = 0;
-        for (std::size_t k = 0; k < n3; ++k) acc = mac_accumulate(acc, t.prod[j * n3 + k], m);
-        t.st.calibrated[j] = mac_result(acc, m);
+        for (std::size_t k = 0; k < n3; ++k)
+          acc = mac_accumulate(acc, t.prod[j * n3 + k], m, &clipped);
+        t.st.calibrated[j] = mac_result(acc, m, nullptr, &clipped);
       }
+      t.st.status |= status_if(clipped, status_bit::calibrated_clipped);
       return;
     }
     case pk::att_pitch_pre:
@@ -162,9 +168,8 @@ void pipelined_model::exec_calibration_attitude(const op& o, token& t) const {
       return;
     case pk::att_pitch_finish: {
       const cordic_atan2_result r = pl_.attitude_pitch_unit()->finish(t.att);
-      t.st.pitch = r.angle;
+      pl_.attitude_pitch_result(t.st, r);
       t.att_mag = r.magnitude;
-      t.st.attitude_magnitude = r.magnitude;
       return;
     }
     case pk::att_roll_pre:
@@ -242,7 +247,7 @@ void pipelined_model::exec_heading_deviation(const op& o, token& t) const {
       t.hd = pl_.heading_unit().iterate(t.hd, o.iter);
       return;
     case pk::hd_finish:
-      t.st.magnetic_heading = negate_angle(pl_.heading_unit().finish(t.hd).angle, s.heading_bits);
+      pl_.heading_result(t.st, pl_.heading_unit().finish(t.hd));
       if (!s.deviation) pl_.correct(t.st);  // heading = magnetic heading (wiring)
       return;
     case pk::dev_start:

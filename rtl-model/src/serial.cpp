@@ -174,6 +174,7 @@ bool serial_model::step(const input_port& in) {
   if (in.out_ready) r_.out_valid = false;  // taken (or nothing held)
   if (accept) {
     r_.in = in.data;
+    r_.st.status = 0;  // the status register starts clear with each sample; steps OR into it
     if (pl_.spec().attitude == attitude_source::angles)
       pl_.attitude(r_.in, r_.st);  // register load
     r_.busy = true;
@@ -198,13 +199,12 @@ void serial_model::finish_vectoring(const serial_step& w) {
   auto& st = r_.st;
   const cordic_atan2_result r = vec_unit(w.unit).finish(r_.cordic);
   if (w.unit == 0) {
-    st.pitch = r.angle;
+    pl_.attitude_pitch_result(st, r);
     r_.att_mag = r.magnitude;
-    r_.st.attitude_magnitude = r.magnitude;
   } else if (w.unit == 1) {
     st.roll = r.angle;
   } else {
-    st.magnetic_heading = negate_angle(r.angle, s.heading_bits);
+    pl_.heading_result(st, r);
     if (!s.deviation) pl_.correct(st);  // heading = magnetic heading (wiring)
   }
 }
@@ -248,13 +248,20 @@ void serial_model::exec(const serial_step& w) {
     case serial_op::mac: {
       const auto j = static_cast<std::size_t>(w.arg / 8), k = static_cast<std::size_t>(w.arg % 8);
       const mac_config& m = pl_.calibration_mac();
+      bool clipped = false;
       r_.acc = mac_accumulate(k == 0 ? i128{0} : r_.acc,
-                              mac_product(coef_[j][k], st.centred[k / 3][k % 3], m), m);
+                              mac_product(coef_[j][k], st.centred[k / 3][k % 3], m, &clipped), m,
+                              &clipped);
+      st.status |= status_if(clipped, status_bit::calibrated_clipped);
       return;
     }
-    case serial_op::mac_round:
-      st.calibrated[static_cast<std::size_t>(w.arg)] = mac_result(r_.acc, pl_.calibration_mac());
+    case serial_op::mac_round: {
+      bool clipped = false;
+      st.calibrated[static_cast<std::size_t>(w.arg)] =
+          mac_result(r_.acc, pl_.calibration_mac(), nullptr, &clipped);
+      st.status |= status_if(clipped, status_bit::calibrated_clipped);
       return;
+    }
     case serial_op::vec_pre:
       if (w.unit == 0)
         r_.cordic = vec_unit(0).pre_rotate(r_.in.accel[0], -r_.in.accel[2]);

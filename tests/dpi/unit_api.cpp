@@ -14,6 +14,7 @@
 #include "magfx/dpi/magfx_dpi.h"
 #include "magfx/fixed/cordic_atan2.hpp"
 #include "magfx/fixed/cordic_rotate.hpp"
+#include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/fixed/matrix.hpp"
 #include "magfx/vectors/blocks.hpp"
 #include "magfx/vectors/inputs_io.hpp"
@@ -117,6 +118,32 @@ TEST(dpi_model, columns_and_constants_by_name) {
   EXPECT_EQ(v, k.deviation[4]);
   ASSERT_EQ(magfx_dpi_model_constant(m.h, "decl", &v), MAGFX_DPI_OK);
   EXPECT_EQ(v, k.declination);
+}
+
+TEST(dpi_model, status_word_is_an_output) {
+  // docs/status.md: an unsigned 8-bit output column; a rail (bit 6) and a weak field (bit 4) set
+  // it, a clean sample leaves it 0, as fixed::heading_pipeline computes it.
+  handle m;
+  ASSERT_EQ(magfx_dpi_model_create("default-16", "", "", 0.0, &m.h), MAGFX_DPI_OK);
+  const int st = magfx_dpi_model_output_index(m.h, "status");
+  ASSERT_GE(st, 0) << last_error();
+  EXPECT_EQ(magfx_dpi_model_output_width(m.h, st), 8);
+  EXPECT_EQ(magfx_dpi_model_output_signed(m.h, st), 0);
+  const auto spec = analysis::load_spec("default-16");
+  const fixed::heading_pipeline p(spec, vectors::default_constants(spec));
+  std::uint8_t seen = 0;
+  for (const std::array<long long, 3> mag :
+       {std::array<long long, 3>{32767, 0, 0}, {3000, -2000, 500}, {-800, 300, 1000}}) {
+    std::array<long long, MAGFX_DPI_MAX_COLUMNS> in{}, out{};
+    for (std::size_t i = 0; i < 3; ++i) in[i] = mag[i];
+    ASSERT_EQ(magfx_dpi_model_run(m.h, in.data(), out.data()), MAGFX_DPI_OK) << last_error();
+    fixed::pipeline_input x;
+    x.mag[0] = {mag[0], mag[1], mag[2]};
+    const std::uint8_t want = p.run(x).status;
+    EXPECT_EQ(out[static_cast<std::size_t>(st)], want) << mag[0];
+    seen |= want;
+  }
+  EXPECT_NE(seen & fixed::status_mask(fixed::status_bit::input_at_rail), 0);
 }
 
 TEST(dpi_model, constants_from_a_calibration_file_as_magfx_vectors_quantises_them) {

@@ -51,3 +51,20 @@ def test_bad_inputs_are_named():
         pipe.run({**ok, "mag_x": [1.5, 2.0]})
     with pytest.raises(ValueError, match="mag_z"):
         pipe.run({**ok, "mag_z": [5]})
+
+
+def test_status_word_is_an_output_column():
+    # docs/status.md: bit 2 level_clipped (MR = 1.5 I saturates level_x at 2^15 counts, issue 15),
+    # bit 4 weak horizontal field, bit 6 an input at its rail; a clean sample gives 0.
+    spec = magfx.load_spec("default-16")
+    k = magfx.default_constants(spec)
+    pipe = magfx.Pipeline(spec)
+    col = {c["name"]: c for c in pipe.outputs}["status"]
+    assert (col["width"], col["signed"]) == (8, False)
+    k.matrix = [round(1.5 * (1 << spec.matrix.frac)) if i % 4 == 0 else 0 for i in range(9)]
+    k.offset = [0, 0, 0]
+    out = magfx.Pipeline(spec, k).run({"mag_x": [30000, 3000, 5, 32767],
+                                       "mag_y": [-20000, -2000, 0, 0],
+                                       "mag_z": [0, 0, 300, 0],
+                                       "pitch": [0, 0, 0, 0], "roll": [0, 0, 0, 0]})
+    assert list(out["status"]) == [4, 0, 16, 64 | 4]

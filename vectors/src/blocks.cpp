@@ -194,6 +194,10 @@ class pipeline_block final : public block {
     out_.push_back(col("heading", "output", out, s.heading_bits, 0, false,
                        angle_units(s.heading_bits),
                        "CK + correction mod 2^heading_bits, [0, 360)"));
+    out_.push_back(col("status", "output", out, fixed::status_word_bits, 0, false, "flags",
+                       "status word: bit 0 calibrated, 1 trig, 2 level, 3 correction clipped, 4 "
+                       "weak horizontal field, 5 acceleration out of window, 6 input at rail "
+                       "(docs/status.md)"));
   }
 
   pipeline_spec spec_;
@@ -371,6 +375,7 @@ void pipeline_outputs_from_stages(const pipeline_spec& spec_, const fixed::pipel
   }
   out[k++] = st.correction;
   out[k++] = static_cast<std::int64_t>(st.heading);
+  out[k++] = st.status;
 }
 
 fixed::pipeline_input pipeline_input_from_row(const pipeline_spec& s, const std::int64_t* row) {

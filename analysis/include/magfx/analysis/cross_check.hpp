@@ -22,6 +22,7 @@
 #include "magfx/analysis/error_budget.hpp"
 #include "magfx/analysis/error_stats.hpp"
 #include "magfx/fixed/pipeline_spec.hpp"
+#include "magfx/fixed/status_word.hpp"
 #include "magfx/ref/attitude.hpp"
 #include "magfx/ref/calibration.hpp"
 #include "magfx/ref/datasets.hpp"
@@ -96,6 +97,11 @@ struct cross_check_result {
   stage_errors datapath, implementation, fixed_truth, ref_truth;
   std::uint64_t bound_violations = 0;  ///< samples whose datapath heading error > own bound
   double worst_bound_ratio = 0;        ///< max over samples of error / own datapath bound
+  /// Samples with each status bit set (fixed/status_word.hpp), by bit number.
+  std::array<std::uint64_t, fixed::status_word_bits> status_counts{};
+  /// Largest datapath and fixed-vs-truth heading errors (LSB) over the samples whose status bit
+  /// 4 is clear: what the stated bound covers (docs/error-budget.md).
+  double worst_clear_datapath_lsb = 0, worst_clear_truth_lsb = 0;
   std::map<std::string, site_counts> overflow;    ///< per telemetry site
   std::array<double, 360> datapath_by_heading{};  ///< max datapath error (LSB) per degree of truth
   std::array<double, 360> truth_by_heading{};     ///< max fixed-vs-truth error (LSB) per degree

@@ -54,6 +54,9 @@ struct error_budget {
   stage_bounds implementation;     ///< + coefficient quantisation (reference with exact constants)
   stage_bounds end_to_end;         ///< + input quantisation and noise (fixed vs truth)
   double lsb_deg = 0;              ///< one output LSB in degrees
+  /// The weakest horizontal field (counts) a sample whose status bit 4 is clear can have, per
+  /// comparison: where the angle stages are evaluated (budget_model::weakest_clear_h).
+  double clear_h_datapath = 0, clear_h_implementation = 0, clear_h_end_to_end = 0;
 };
 
 /// Which comparison a bound is for.
@@ -69,6 +72,11 @@ class budget_model {
   [[nodiscard]] stage_bounds at(double h, double m, budget_scope scope,
                                 std::vector<budget_term>* out = nullptr) const;
   [[nodiscard]] const fixed::pipeline_spec& spec() const noexcept { return s_; }
+  /// The weakest reference (datapath, implementation) or true (end to end) horizontal field of a
+  /// sample whose status bit 4 is clear: the heading CORDIC's magnitude >= the spec's threshold
+  /// bounds |(level_x, level_y)| from below (less the CORDIC's magnitude error), and the level
+  /// error of the scope at |M| = m (noise included end to end) bounds the reference from it.
+  [[nodiscard]] double weakest_clear_h(double m, budget_scope scope) const;
 
  private:
   // The stages of at(), in pipeline order: each takes the previous stage's bound.

@@ -95,6 +95,15 @@ struct elaborated_spec {
   [[nodiscard]] static int centred_width(const pipeline_spec& s) noexcept {
     return std::max(s.mag_bits + s.offset.frac, s.offset.width) + 1;
   }
+  /// Status bit 4's raw threshold for a horizontal field of `counts`: the heading CORDIC's x
+  /// ends as K_n |(Mx2, My2)| (no gain compensation), so the threshold in its units is K_n
+  /// counts in level LSBs, K_n = 2^30 / inverse_gain (the hardware's constant), rounded up.
+  [[nodiscard]] static std::int64_t horizontal_threshold(const pipeline_spec& s, double counts) {
+    const double k_scaled = std::ldexp(counts, s.level.frac + inverse_gain_bits) /
+                            static_cast<double>(inverse_gain(s.heading_cordic.iterations));
+    // Above 2^62 no magnitude reaches it (the registers have <= 62 bits): the bit is always set.
+    return static_cast<std::int64_t>(std::ceil(std::min(k_scaled, 0x1p62)));
+  }
   /// calibrated.width + 1: the pitch rotation's outputs, the roll rotation's inputs.
   [[nodiscard]] static int pitch_rotated_width(const pipeline_spec& s) noexcept {
     return s.calibrated.width + 1;
@@ -105,7 +114,7 @@ struct elaborated_spec {
   void derive_cordic_units(const pipeline_spec& s);
   void derive_sum_widths(const pipeline_spec& s);
   void choose_accumulators(const pipeline_spec& s) noexcept;
-  void derive_status(const pipeline_spec& s) noexcept;
+  void derive_status(const pipeline_spec& s);
 };
 
 namespace detail {
@@ -218,14 +227,10 @@ inline void elaborated_spec::choose_accumulators(const pipeline_spec& s) noexcep
                  int64_shift(s.deviation_coef.frac + s.deviation_trig.frac);
 }
 
-inline void elaborated_spec::derive_status(const pipeline_spec& s) noexcept {
-  // The heading CORDIC's x ends as K_n |(Mx2, My2)| (no gain compensation), so the threshold in
-  // its units is K_n H_min in level LSBs; K_n = 2^30 / inverse_gain, the constant the hardware
-  // uses elsewhere. Rounded up: a magnitude at or above it has H >= H_min before the CORDIC's
-  // own error (docs/error-budget.md accounts for that).
-  const double k_scaled = std::ldexp(s.status.min_horizontal, s.level.frac + inverse_gain_bits) /
-                          static_cast<double>(inverse_gain(s.heading_cordic.iterations));
-  status.min_horizontal_magnitude = static_cast<std::int64_t>(std::ceil(k_scaled));
+inline void elaborated_spec::derive_status(const pipeline_spec& s) {
+  // Rounded up: a magnitude at or above it has H >= min_horizontal before the CORDIC's own error
+  // (docs/error-budget.md accounts for that).
+  status.min_horizontal_magnitude = horizontal_threshold(s, s.status.min_horizontal);
   const int g = s.accel_bits - 2;  // 1 g in counts: 2^(accelerometer_bits - 2)
   status.accel_lo = static_cast<std::int64_t>(std::ceil(std::ldexp(s.status.accel_window_lo, g)));
   status.accel_hi = static_cast<std::int64_t>(std::floor(std::ldexp(s.status.accel_window_hi, g)));

@@ -138,6 +138,11 @@ class heading_pipeline {
   /// cordic_rotation: rotated_z, level_x, level_y from r1 = R(-pitch)(x, z), r2 = R(roll)(y, z').
   void tilt_level_rotated(pipeline_stages& st, const cordic_vec2& r1,
                           const cordic_vec2& r2) const noexcept;
+  /// accelerometer: pitch, attitude_magnitude and status bit 5 from the pitch atan2's result.
+  void attitude_pitch_result(pipeline_stages& st, const cordic_atan2_result& r) const noexcept;
+  /// magnetic_heading and status bit 4 from the heading atan2's result (its magnitude is
+  /// K_n |(level_x, level_y)|).
+  void heading_result(pipeline_stages& st, const cordic_atan2_result& r) const noexcept;
   /// deviation: correction and heading from t1 = (cos, sin) CK and t2 = (cos, sin) 2CK.
   void correct_sum(pipeline_stages& st, const cordic_vec2& t1,
                    const cordic_vec2& t2) const noexcept;
@@ -202,7 +207,7 @@ class heading_pipeline {
   void tilt_block(pipeline_stages* out, std::size_t n) const;
   void heading_block(pipeline_stages* out, std::size_t n) const;
   void correct_block(pipeline_stages* out, std::size_t n) const;
-  /// st = {} as a copy of a zero constant: GCC turns the value-initialisation of this 184-byte
+  /// st = {} as a copy of a zero constant: GCC turns the value-initialisation of this 192-byte
   /// struct into `rep stos`, which cost a tenth of the whole pipeline; the copy is plain stores.
   static void clear(pipeline_stages& st) noexcept {
     static constexpr pipeline_stages zero{};

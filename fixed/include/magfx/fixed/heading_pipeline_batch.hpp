@@ -179,8 +179,7 @@ inline void heading_pipeline::heading_block(pipeline_stages* out, std::size_t n)
   for (std::size_t k = 0; k < n; ++k)
     hs[k] = heading_atan2_.pre_rotate(out[k].level_y, out[k].level_x);
   detail::atan2_iterate_states(heading_atan2_, hs.data(), n);
-  for (std::size_t k = 0; k < n; ++k)
-    out[k].magnetic_heading = negate_angle(heading_atan2_.finish(hs[k]).angle, spec_.heading_bits);
+  for (std::size_t k = 0; k < n; ++k) heading_result(out[k], heading_atan2_.finish(hs[k]));
 }
 
 inline void heading_pipeline::correct_block(pipeline_stages* out, std::size_t n) const {

@@ -28,11 +28,18 @@ inline void check_constant(const std::string& field, std::int64_t raw, const qfo
 /// pipeline's plan checked its shift once), an i128 one the general requantize.
 template <class Acc>
 [[gnu::always_inline]] constexpr std::int64_t requantize_acc(Acc v, int raw_frac, const qformat& to,
-                                                             overflow_site* site) noexcept {
+                                                             overflow_site* site,
+                                                             bool* clipped) noexcept {
   if constexpr (is_int64_accumulator<Acc>)
-    return requantize_int64(v, raw_frac - to.frac, to, site);
+    return requantize_int64(v, raw_frac - to.frac, to, site, clipped);
   else
-    return requantize(v, raw_frac, to, site);
+    return requantize(v, raw_frac, to, site, clipped);
+}
+
+/// True if a signed `bits`-bit input word sits at its minimum or maximum.
+constexpr bool at_rail(std::int64_t v, int bits) noexcept {
+  const std::int64_t lim = std::int64_t{1} << (bits - 1);
+  return v == -lim || v == lim - 1;
 }
 
 /// f.template operator()<Acc>() with Acc = std::int64_t if `int64`, else i128: one test that
@@ -119,12 +126,18 @@ inline void heading_pipeline::check_input(const pipeline_input& in) const {
 }
 
 inline void heading_pipeline::centre(const pipeline_input& in, pipeline_stages& st) const noexcept {
+  bool rail = false;
   for (int n = 0; n < spec_.sensors; ++n) {
     const auto s = static_cast<std::size_t>(n);
-    for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t i = 0; i < 3; ++i) {
       st.centred[s][i] =
           in.mag[s][i] * (std::int64_t{1} << spec_.offset.frac) - k_.sensor[s].offset[i];
+      rail = rail || detail::at_rail(in.mag[s][i], spec_.mag_bits);
+    }
   }
+  if (spec_.attitude == attitude_source::accelerometer)
+    for (const std::int64_t a : in.accel) rail = rail || detail::at_rail(a, spec_.accel_bits);
+  st.status |= status_if(rail, status_bit::input_at_rail);
 }
 
 inline void heading_pipeline::calibrate(pipeline_stages& st) const noexcept {
@@ -138,15 +151,18 @@ inline void heading_pipeline::calibrate_in(pipeline_stages& st) const noexcept {
   const auto sensors = static_cast<std::size_t>(spec_.sensors);
   const mac_config& mac = elab_.calibration_mac;
   const int acc_frac = mac.acc_frac();
+  bool clipped = false;  // any product, accumulator or output fit of the stage (status bit 0)
   for (std::size_t j = 0; j < 3; ++j) {
     Acc acc = 0;
     for (std::size_t sn = 0; sn < sensors; ++sn) {
       const auto& m = k_.sensor[sn].matrix;
       for (std::size_t i = 0; i < 3; ++i)
-        acc = mac_accumulate<Acc>(acc, mac_product<Acc>(m[3 * j + i], st.centred[sn][i], mac), mac);
+        acc = mac_accumulate<Acc>(
+            acc, mac_product<Acc>(m[3 * j + i], st.centred[sn][i], mac, &clipped), mac, &clipped);
     }
-    st.calibrated[j] = detail::requantize_acc(acc, acc_frac, mac.out, sites_.calibrated);
+    st.calibrated[j] = detail::requantize_acc(acc, acc_frac, mac.out, sites_.calibrated, &clipped);
   }
+  st.status |= status_if(clipped, status_bit::calibrated_clipped);
 }
 
 inline void heading_pipeline::attitude(const pipeline_input& in, pipeline_stages& st) const {
@@ -157,10 +173,17 @@ inline void heading_pipeline::attitude(const pipeline_input& in, pipeline_stages
   }
   // Gravity g = -a (docs/conventions.md): pitch = atan2(-g_x, g_z), roll = atan2(g_y, |(g_x,
   // g_z)|).
-  const cordic_atan2_result p = (*pitch_atan2_)(in.accel[0], -in.accel[2]);
-  st.pitch = p.angle;
-  st.attitude_magnitude = p.magnitude;
-  st.roll = (*roll_atan2_)(-in.accel[1], p.magnitude).angle;
+  attitude_pitch_result(st, (*pitch_atan2_)(in.accel[0], -in.accel[2]));
+  st.roll = (*roll_atan2_)(-in.accel[1], st.attitude_magnitude).angle;
+}
+
+inline void heading_pipeline::attitude_pitch_result(pipeline_stages& st,
+                                                    const cordic_atan2_result& r) const noexcept {
+  st.pitch = r.angle;
+  st.attitude_magnitude = r.magnitude;
+  const status_thresholds& t = elab_.status;
+  st.status |= status_if(r.magnitude < t.accel_lo || r.magnitude > t.accel_hi,
+                         status_bit::acceleration_out_of_window);
 }
 
 inline void heading_pipeline::tilt(pipeline_stages& st) const {
@@ -189,8 +212,10 @@ inline void heading_pipeline::tilt_level_rotated(pipeline_stages& st, const cord
   st.rotated_x = r1.x;
   st.rotated_z = r1.y;
   st.rolled_y = r2.x;
-  st.level_x = requantize(static_cast<i128>(r1.x), cf, spec_.level, sites_.level);
-  st.level_y = requantize(static_cast<i128>(r2.x), cf, spec_.level, sites_.level);
+  bool clipped = false;
+  st.level_x = requantize(static_cast<i128>(r1.x), cf, spec_.level, sites_.level, &clipped);
+  st.level_y = requantize(static_cast<i128>(r2.x), cf, spec_.level, sites_.level, &clipped);
+  st.status |= status_if(clipped, status_bit::level_clipped);
 }
 
 inline void heading_pipeline::tilt_products(pipeline_stages& st) const noexcept {
@@ -200,10 +225,12 @@ inline void heading_pipeline::tilt_products(pipeline_stages& st) const noexcept 
 template <class Acc>
 inline void heading_pipeline::tilt_products_in(pipeline_stages& st) const noexcept {
   const int tf2 = 2 * spec_.trig.frac;
+  bool clipped = false;
   st.sin_roll_sin_pitch = detail::requantize_acc(Acc{st.sin_roll} * st.sin_pitch, tf2,
-                                                 spec_.trig_product, sites_.trig_product);
+                                                 spec_.trig_product, sites_.trig_product, &clipped);
   st.sin_roll_cos_pitch = detail::requantize_acc(Acc{st.sin_roll} * st.cos_pitch, tf2,
-                                                 spec_.trig_product, sites_.trig_product);
+                                                 spec_.trig_product, sites_.trig_product, &clipped);
+  st.status |= status_if(clipped, status_bit::trig_clipped);
 }
 
 inline void heading_pipeline::tilt_level(pipeline_stages& st) const noexcept {
@@ -215,20 +242,28 @@ inline void heading_pipeline::tilt_level_in(pipeline_stages& st) const noexcept 
   const auto& c = st.calibrated;
   const int cf = spec_.calibrated.frac, tf = spec_.trig.frac, pf = spec_.trig_product.frac;
   // Mx2 = Mx1 cos(pitch) + Mz1 sin(pitch), exact, one rounding.
+  bool clipped = false;
   const Acc mx2 = Acc{c[0]} * st.cos_pitch + Acc{c[2]} * st.sin_pitch;
-  st.level_x = detail::requantize_acc(mx2, cf + tf, spec_.level, sites_.level);
+  st.level_x = detail::requantize_acc(mx2, cf + tf, spec_.level, sites_.level, &clipped);
   // My2 = Mx1 sin(roll)sin(pitch) + My1 cos(roll) - Mz1 sin(roll)cos(pitch), terms aligned exactly.
   const int f = std::max(tf, pf);
   const Acc my2 = (Acc{c[0]} * st.sin_roll_sin_pitch - Acc{c[2]} * st.sin_roll_cos_pitch) *
                       (Acc{1} << (f - pf)) +
                   Acc{c[1]} * st.cos_roll * (Acc{1} << (f - tf));
-  st.level_y = detail::requantize_acc(my2, cf + f, spec_.level, sites_.level);
+  st.level_y = detail::requantize_acc(my2, cf + f, spec_.level, sites_.level, &clipped);
+  st.status |= status_if(clipped, status_bit::level_clipped);
 }
 
 inline void heading_pipeline::heading(pipeline_stages& st) const {
   // Heading clockwise from north: psi = atan2(-My2, Mx2) = -atan2(My2, Mx2) mod one turn.
-  const std::uint64_t a = heading_atan2_(st.level_y, st.level_x).angle;
-  st.magnetic_heading = negate_angle(a, spec_.heading_bits);
+  heading_result(st, heading_atan2_(st.level_y, st.level_x));
+}
+
+inline void heading_pipeline::heading_result(pipeline_stages& st,
+                                             const cordic_atan2_result& r) const noexcept {
+  st.magnetic_heading = negate_angle(r.angle, spec_.heading_bits);
+  st.status |= status_if(r.magnitude < elab_.status.min_horizontal_magnitude,
+                         status_bit::weak_horizontal_field);
 }
 
 inline void heading_pipeline::correct(pipeline_stages& st) const noexcept {

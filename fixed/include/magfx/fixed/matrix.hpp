@@ -94,10 +94,12 @@ inline constexpr bool is_int64_accumulator = std::is_same_v<Acc, std::int64_t>;
 /// or rounded to c.acc.product when round_products (a multiply-accumulate unit's first step).
 template <class Acc = i128>
 [[gnu::always_inline]] constexpr Acc mac_product(std::int64_t a, std::int64_t b,
-                                                 const mac_config& c) noexcept {
+                                                 const mac_config& c,
+                                                 bool* clipped = nullptr) noexcept {
   Acc p = static_cast<Acc>(a) * static_cast<Acc>(b);  // exact: <= 126 bits (i128)
   if constexpr (!is_int64_accumulator<Acc>) {
-    if (c.acc.round_products) p = requantize(p, c.a.frac + c.b.frac, c.acc.product);
+    if (c.acc.round_products)
+      p = requantize(p, c.a.frac + c.b.frac, c.acc.product, nullptr, clipped);
   }
   return p;
 }
@@ -106,18 +108,23 @@ template <class Acc = i128>
 template <class Acc = i128>
 [[gnu::always_inline]] constexpr Acc mac_accumulate(std::type_identity_t<Acc> s,
                                                     std::type_identity_t<Acc> p,
-                                                    const mac_config& c) noexcept {
+                                                    const mac_config& c,
+                                                    bool* clipped = nullptr) noexcept {
   s += p;  // full precision: |s| < 2^126 by validate() (i128), < 2^63 by exact_in_int64
   if constexpr (!is_int64_accumulator<Acc>) {
-    if (c.acc.acc_width > 0) s = fit_to_width(s, c.acc.acc_width, true, c.acc.acc_ovf);
+    if (c.acc.acc_width > 0) {
+      const Acc fitted = fit_to_width(s, c.acc.acc_width, true, c.acc.acc_ovf);
+      if (clipped != nullptr) *clipped |= fitted != s;
+      s = fitted;
+    }
   }
   return s;
 }
 
-/// The single output rounding of an accumulated sum into c.out.
-constexpr std::int64_t mac_result(i128 s, const mac_config& c,
-                                  overflow_site* site = nullptr) noexcept {
-  return requantize(s, c.acc_frac(), c.out, site);
+/// The single output rounding of an accumulated sum into c.out (`clipped` as requantize's).
+constexpr std::int64_t mac_result(i128 s, const mac_config& c, overflow_site* site = nullptr,
+                                  bool* clipped = nullptr) noexcept {
+  return requantize(s, c.acc_frac(), c.out, site, clipped);
 }
 
 namespace detail {

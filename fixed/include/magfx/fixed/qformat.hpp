@@ -113,10 +113,13 @@ namespace detail {
 /// path: shift_right's 64-bit and 128-bit forms agree on every value.
 [[gnu::always_inline]] constexpr std::int64_t requantize_int64(std::int64_t raw, int shift,
                                                                const qformat& to,
-                                                               overflow_site* site) noexcept {
+                                                               overflow_site* site,
+                                                               bool* clipped = nullptr) noexcept {
   const std::int64_t v = shift > 0 ? shift_right(raw, shift, to.round) : raw;
   if (site != nullptr) site->observe(v, to.width, to.is_signed, to.ovf);
-  return fit_to_width64(v, to.width, to.is_signed, to.ovf);
+  const std::int64_t r = fit_to_width64(v, to.width, to.is_signed, to.ovf);
+  if (clipped != nullptr) *clipped |= r != v;  // the overflow mode changed the value
+  return r;
 }
 
 /// True if requantize() may take requantize_int64: the shift is in [0, 63).
@@ -126,26 +129,28 @@ constexpr bool int64_shift(int shift) noexcept {
 
 /// requantize() beyond its 64-bit fast path: 128-bit values, long shifts, left shifts.
 constexpr std::int64_t requantize_general(i128 raw, int raw_frac, const qformat& to,
-                                          overflow_site* site) noexcept;
+                                          overflow_site* site, bool* clipped) noexcept;
 
 }  // namespace detail
 
 /// Requantise `raw` (a value raw * 2^-raw_frac) into format `to`: shift by raw_frac - to.frac with
 /// to.round (left shifts are exact), then fit_to_width with to.ovf. If `site` is non-null the
-/// pre-overflow value is recorded there. `to` must be valid.
+/// pre-overflow value is recorded there. If `clipped` is non-null, *clipped is set (never cleared)
+/// when the overflow mode changed the value (saturation or wrap). `to` must be valid.
 [[gnu::always_inline]] constexpr std::int64_t requantize(i128 raw, int raw_frac, const qformat& to,
-                                                         overflow_site* site = nullptr) noexcept {
+                                                         overflow_site* site = nullptr,
+                                                         bool* clipped = nullptr) noexcept {
   const int shift = raw_frac - to.frac;
   // 64-bit fast path, inlined (the formats are often constants, and then it folds to a few
   // instructions).
   if (detail::int64_shift(shift) && raw >= std::numeric_limits<std::int64_t>::min() &&
       raw <= std::numeric_limits<std::int64_t>::max())
-    return detail::requantize_int64(static_cast<std::int64_t>(raw), shift, to, site);
-  return detail::requantize_general(raw, raw_frac, to, site);
+    return detail::requantize_int64(static_cast<std::int64_t>(raw), shift, to, site, clipped);
+  return detail::requantize_general(raw, raw_frac, to, site, clipped);
 }
 
 constexpr std::int64_t detail::requantize_general(i128 raw, int raw_frac, const qformat& to,
-                                                  overflow_site* site) noexcept {
+                                                  overflow_site* site, bool* clipped) noexcept {
   const int shift = raw_frac - to.frac;
   i128 v = raw;
   if (shift > 0) {
@@ -157,11 +162,14 @@ constexpr std::int64_t detail::requantize_general(i128 raw, int raw_frac, const 
       // Only the low bits matter for wrap; an unsigned shift gives them (0 once n >= 128).
       const i128 low = -shift < 128 ? static_cast<i128>(static_cast<u128>(raw) << -shift) : 0;
       if (site != nullptr) site->observe(v, to.width, to.is_signed, to.ovf);
+      if (clipped != nullptr) *clipped = true;  // the shift itself lost high bits
       return static_cast<std::int64_t>(wrap_to_width(low, to.width, to.is_signed));
     }
   }
   if (site != nullptr) site->observe(v, to.width, to.is_signed, to.ovf);
-  return fit_to_width(v, to.width, to.is_signed, to.ovf);
+  const std::int64_t r = fit_to_width(v, to.width, to.is_signed, to.ovf);
+  if (clipped != nullptr) *clipped |= r != v;
+  return r;
 }
 
 /// Requantise a raw value of format `from` into format `to`.
