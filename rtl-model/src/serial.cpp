@@ -174,7 +174,6 @@ bool serial_model::step(const input_port& in) {
   if (in.out_ready) r_.out_valid = false;  // taken (or nothing held)
   if (accept) {
     r_.in = in.data;
-    r_.st.status = 0;  // the status register starts clear with each sample; steps OR into it
     if (pl_.spec().attitude == attitude_source::angles)
       pl_.attitude(r_.in, r_.st);  // register load
     r_.busy = true;
@@ -243,6 +242,7 @@ void serial_model::exec(const serial_step& w) {
   auto& st = r_.st;
   switch (w.op) {
     case serial_op::centre:
+      st.status = 0;  // the status register starts clear with each sample; later steps OR into it
       pl_.centre(r_.in, st);
       return;
     case serial_op::mac: {

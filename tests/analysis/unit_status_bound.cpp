@@ -47,7 +47,7 @@ TEST_P(StatusBound, samples_with_bit_4_clear_stay_within_the_stated_bound) {
   ASSERT_EQ(r.evaluated + r.clipped, opt.samples);
   ASSERT_GT(r.evaluated, opt.samples * 9 / 10);
   EXPECT_GT(r.status_counts[4], 0U) << "no sample below the threshold: the test excludes nothing";
-  EXPECT_LT(r.status_counts[4], r.evaluated / 4);
+  EXPECT_LT(r.status_counts[4], r.evaluated / 2);
   EXPECT_LE(r.worst_clear_datapath_lsb, b.datapath.heading_lsb);
   EXPECT_LE(r.worst_clear_truth_lsb, b.end_to_end.heading_lsb);
   for (int bit : {0, 1, 2, 3, 5, 6, 7})

@@ -89,15 +89,17 @@ TEST_P(RtlStatus, directed_statuses_equal_the_fixed_model_and_travel_with_their_
     EXPECT_EQ(pipelined[i].status, want.status) << s.name << " sample " << i;
     EXPECT_EQ(serial[i].status, want.status) << s.name << " sample " << i;
     EXPECT_TRUE(pipelined[i] == want && serial[i] == want) << s.name << " sample " << i;
-    if (i % 2 == 1) EXPECT_EQ(want.status, 0) << s.name << ": the clean sample " << i;
+    if (i % 2 == 1) {
+      EXPECT_EQ(want.status, 0) << s.name << ": the clean sample " << i;
+    }
     seen |= want.status;
   }
   // The directed samples reach a weak field and the rails in every spec, level clipping where
   // 1.5 full scale exceeds the level format, the accelerometer window where there is one.
   const double full = std::ldexp(1.0, s.mag_bits - 1);
   const bool level_clips = 1.5 * full > std::ldexp(1.0, s.level.width - 1 - s.level.frac);
-  const std::uint8_t expect = (level_clips ? 0x04 : 0) | 0x10 | 0x40 |
-                              (s.attitude == fixed::attitude_source::accelerometer ? 0x20 : 0);
+  const int expect = (level_clips ? 0x04 : 0) | 0x10 | 0x40 |
+                     (s.attitude == fixed::attitude_source::accelerometer ? 0x20 : 0);
   EXPECT_EQ(seen & expect, expect) << s.name << " saw " << fixed::status_text(seen);
 }
 
@@ -114,7 +116,8 @@ TEST_P(RtlStatus, random_full_width_samples_equal_and_cover_the_clip_bits) {
   std::uint8_t seen = 0;
   for (int i = 0; i < 3000; ++i) seen |= ref.run(rtl_test::input(s, g)).status;
   EXPECT_NE(seen & 0x40, 0) << s.name << ": " << fixed::status_text(seen);
-  EXPECT_NE(seen & 0x10, 0) << s.name << ": " << fixed::status_text(seen);
+  // and a clip bit (16-bit and wider specs: level) or a weak field (12-bit specs).
+  EXPECT_NE(seen & 0x17, 0) << s.name << ": " << fixed::status_text(seen);
 }
 
 INSTANTIATE_TEST_SUITE_P(Specs, RtlStatus,

@@ -87,10 +87,11 @@ error_bound pipeline_error_bound(const fixed::pipeline_spec& spec,
       "on the same inputs and constants";
   e.note =
       "worst case over the envelope: |field| 300..30000 counts x 2^(mag_bits-16), "
-      "inclination <= 75 degrees (H >= " +
+      "inclination <= 75 degrees, status bit 4 clear (threshold H_min = " +
       std::to_string(c.h_min_counts) +
-      " counts); corner records outside it (zero or tiny fields, clipped readings) are "
-      "bit-exact checks only";
+      " counts; the bound is taken at H = " + std::to_string(b.clear_h_datapath) +
+      " counts, the weakest a sample with the bit clear can have); records with a status bit set "
+      "(zero or tiny fields, clipped readings) are bit-exact checks only";
   return e;
 }
 
