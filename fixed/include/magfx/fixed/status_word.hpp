@@ -33,9 +33,8 @@ inline constexpr int status_defined_bits = 7;
 
 /// The bits' names in bit order (docs, --help, the magfx heading report).
 inline constexpr std::array<std::string_view, status_defined_bits> status_bit_names = {
-    "calibrated_clipped",    "trig_clipped",
-    "level_clipped",         "correction_clipped",
-    "weak_horizontal_field", "acceleration_out_of_window",
+    "calibrated_clipped", "trig_clipped",          "level_clipped",
+    "correction_clipped", "weak_horizontal_field", "acceleration_out_of_window",
     "input_at_rail"};
 
 /// The word with only bit b set.
