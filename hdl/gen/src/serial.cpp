@@ -424,21 +424,15 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
   if (w.accel)
     b.out << "  localparam signed [31:0] IGA = 32'sd" << fixed::inverse_gain(w.pitch_att.iterations)
           << ";\n";
-  // The CORDIC shift register holds only the shifts the program uses (0 .. iterations - 1):
-  // each bit of it is one mux level of the barrel shifters xs, ys (place and route, docs/hdl.md).
-  int max_shift = 0;
-  for (const word& x : prog) max_shift = std::max(max_shift, x.shift);
-  const int shw = bits_for(static_cast<std::size_t>(max_shift));
   const std::string last = ulit(pcw, static_cast<std::uint64_t>(np - 1));
   // stall: the last word waits for out_ready (emit_sequencer); pc, and so its decode, holds.
   b.out << "  wire stall = busy && pc == " << last << " && out_valid && !out_ready;\n  wire "
         << uw(pcw) << " pc_next = (rst || !busy) ? " << ulit(pcw, 0)
         << " : stall ? pc : (pc == " << last << ") ? " << ulit(pcw, 0) << " : pc + " << ulit(pcw, 1)
-        << ";\n  reg " << uw(sa) << " sel_a;\n  reg " << uw(sbw) << " sel_b;\n  reg " << uw(shw)
-        << " sh;\n  reg " << sw(d.zwm) << " T;\n  reg vec, asel, it;\n"
+        << ";\n  reg " << uw(sa) << " sel_a;\n  reg " << uw(sbw)
+        << " sel_b;\n  reg [5:0] sh;\n  reg " << sw(d.zwm) << " T;\n  reg vec, asel, it;\n"
         << "  always @(posedge clk) begin\n    sel_a <= " << ulit(sa, 0)
-        << "; sel_b <= " << ulit(sbw, 0) << "; sh <= " << ulit(shw, 0)
-        << "; T <= " << slit(d.zwm, 0)
+        << "; sel_b <= " << ulit(sbw, 0) << "; sh <= 6'd0; T <= " << slit(d.zwm, 0)
         << "; vec <= 1'b0; asel <= 1'b0; it <= 1'b0;\n    case (pc_next)\n";
   for (int a = 0; a < np; ++a) {
     const word& x = prog[static_cast<std::size_t>(a)];
@@ -449,8 +443,7 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
             << "; sel_b <= " << ulit(sbw, static_cast<std::uint64_t>(select_code(opb, x.mb)))
             << ";";
     if (x.shift >= 0)
-      b.out << " sh <= " << ulit(shw, static_cast<std::uint64_t>(x.shift))
-            << "; T <= " << slit(d.zwm, x.table) << "; it <= 1'b1;"
+      b.out << " sh <= 6'd" << x.shift << "; T <= " << slit(d.zwm, x.table) << "; it <= 1'b1;"
             << (x.vectoring ? " vec <= 1'b1;" : "");
     if (x.asel) b.out << " asel <= 1'b1;";
     b.out << " end\n";
@@ -561,21 +554,13 @@ void emit_heading(body& b, const widths& w, const serial_dims& d) {
   b.out << "  wire " << sw(nb + 1) << " hxe = " << sext("lx", nb, nb + 1)
         << ", hye = " << sext("ly", nb, nb + 1) << ";\n"
         << "  wire " << uw(nb + 1) << " hax = hxe[" << nb << "] ? -hxe : hxe, hay = hye[" << nb
-        << "] ? -hye : hye;\n"
-        // The swap |ly| > |lx| compares lx and ly themselves (~v = -v - 1), one carry chain in
-        // parallel with the absolute values, not after them (place and route, docs/hdl.md).
-        // Exact in three sign cases; with lx < 0 <= ly it swaps on |ly| >= |lx|, which changes
-        // nothing: on a tie hhi = hlo and the fold flags say 45 degrees (fpre[4], 1/8 turn on
-        // either side of the unfold).
-        << "  wire " << sw(nb + 1) << " hnx = ~hxe, hny = ~hye;\n"
-        << "  wire hswp = lx[" << nb - 1 << "] ? (ly[" << nb - 1
-        << "] ? (hxe > hye) : (hye > hnx)) : (ly[" << nb - 1 << "] ? !(hxe > hny) : (hye > hxe));\n"
+        << "] ? -hye : hye;\n  wire hswp = hay > hax;\n"
         << "  wire " << uw(nb + 1) << " hhi = hswp ? hay : hax, hlo = hswp ? hax : hay;\n"
         << "  wire " << sw(d.dwm) << " hx = " << zext("hhi", nb + 1, d.dwm) << " <<< " << g
         << ", hy = " << zext("hlo", nb + 1, d.dwm) << " <<< " << g << ";\n"
-        << "  wire [4:0] fpre = {(hax == hay) && (lx != " << slit(nb, 0)
-        << "), (lx == " << slit(nb, 0) << ") || (ly == " << slit(nb, 0) << "), ly[" << nb - 1
-        << "], lx[" << nb - 1 << "], hswp};\n";
+        << "  wire [4:0] fpre = {(hlo == hhi) && (hlo != " << ulit(nb + 1, 0)
+        << "), hlo == " << ulit(nb + 1, 0) << ", ly[" << nb - 1 << "], lx[" << nb - 1
+        << "], hswp};\n";
   // The first-octant angle modulo one turn: its low hw bits (wrap keeps exactly those).
   b.requant("hr_w", "Z", d.zwm, hc.angle_guard_bits, hw, hc.final_rounding, fixed::overflow::wrap);
   b.out << "  wire " << uw(hw) << " hr1 = F[3] ? " << ulit(hw, 0) << " : F[4] ? "
