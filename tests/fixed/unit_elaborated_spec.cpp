@@ -121,6 +121,22 @@ void tilt_rows(std::vector<derived_row>& r) {
       {"eq. 5 exact level sum", "`calibrated.width + max(trig.width, trig_product.width) + 2`", eq5,
        [](S s) { return s.calibrated.width + std::max(s.trig.width, s.trig_product.width) + 2; },
        [](E e) { return e.tilt_sum_bits; }});
+  r.push_back({"eq. 5 level_x sum (Verilog)", "`calibrated.width + trig.width + 1`", eq5,
+               [](S s) { return s.calibrated.width + s.trig.width + 1; },
+               [](E e) { return e.level_x_sum_bits; }});
+  r.push_back({"eq. 5 level_y sum (Verilog)",
+               "`max(calibrated.width + trig_product.width + 1 + f - trig_product.frac, "
+               "calibrated.width + trig.width + f - trig.frac) + 1`, f = `max(trig.frac, "
+               "trig_product.frac)`",
+               eq5,
+               [](S s) {
+                 const int f = std::max(s.trig.frac, s.trig_product.frac);
+                 return std::max(s.calibrated.width + s.trig_product.width + 1 +
+                                     (f - s.trig_product.frac),
+                                 s.calibrated.width + s.trig.width + (f - s.trig.frac)) +
+                        1;
+               },
+               [](E e) { return e.level_y_sum_bits; }});
   r.push_back({"pitch rotation vector_bits", "`calibrated.width`", rotation,
                [](S s) { return s.calibrated.width; },
                [](E e) { return e.tilt_pitch_rotate->vector_bits; }});
@@ -158,6 +174,10 @@ void heading_rows(std::vector<derived_row>& r) {
   r.push_back({"deviation exact sum", "`deviation.coef.width + deviation.trig.width + 3`",
                deviation, [](S s) { return s.deviation_coef.width + s.deviation_trig.width + 3; },
                [](E e) { return e.deviation_sum_bits; }});
+  r.push_back({"deviation constant term (A + declination) 2^tf",
+               "`deviation.coef.width + 1 + deviation.trig.frac`", deviation,
+               [](S s) { return s.deviation_coef.width + 1 + s.deviation_trig.frac; },
+               [](E e) { return e.deviation_constant_bits; }});
   r.push_back({"correction (rtl-model register)",
                "`deviation.coef.width - deviation.coef.frac + 3`", deviation,
                [](S s) { return s.deviation_coef.width - s.deviation_coef.frac + 3; },
@@ -165,8 +185,12 @@ void heading_rows(std::vector<derived_row>& r) {
   r.push_back({"correction (vector column)", "`deviation.coef.width - deviation.coef.frac + 4`",
                deviation, [](S s) { return s.deviation_coef.width - s.deviation_coef.frac + 4; },
                [](E e) { return e.vector_correction_bits; }});
+  // The port is the sum width less the rounding shift, plus one: this row checks that the
+  // elaborated spec's correction_bits + 3 is that width for every spec variant.
   r.push_back({"correction (Verilog port)",
-               "`deviation exact sum - (deviation.coef.frac + deviation.trig.frac) + 1`", deviation,
+               "`deviation exact sum - (deviation.coef.frac + deviation.trig.frac) + 1` (= "
+               "`deviation.coef.width - deviation.coef.frac + 6`)",
+               deviation,
                [](S s) {
                  return s.deviation_coef.width + s.deviation_trig.width + 3 -
                         (s.deviation_coef.frac + s.deviation_trig.frac) + 1;

@@ -17,6 +17,10 @@ struct widths {
   int att = 0;      ///< pitch, roll binary angles
   int head = 0;     ///< heading binary angle
   int corr = 0;     ///< correction output (signed heading LSBs, full width)
+  /// eq5_sincos: the exact level_x and level_y sums (elaborated_spec::level_x_sum_bits, ...).
+  int level_x_sum = 0, level_y_sum = 0;
+  /// Deviation: the exact sum and its first term (A + declination) 2^tf (elaborated_spec).
+  int deviation_sum = 0, deviation_constant = 0;
   int sensors = 1;  ///< 1, or 2 (dual: the six products of a row summed, coefficients halved)
   fixed::cordic_rotate_config tilt_sincos, pitch_rot, roll_rot, dev_sincos;
   fixed::cordic_atan2_config heading;

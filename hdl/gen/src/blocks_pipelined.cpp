@@ -297,12 +297,10 @@ std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec&
 
 std::string pipelined_tilt_eq5(const std::string& mod, const fixed::pipeline_spec& sp,
                                const widths& w) {
-  (void)w;
   const int cw = sp.calibrated.width, bt = sp.trig.width, pw = sp.trig_product.width;
   const int tf = sp.trig.frac, pf = sp.trig_product.frac, cf = sp.calibrated.frac;
   const int f = std::max(tf, pf), lf = sp.level.frac;
-  const int xw = cw + bt + 1;
-  const int yw = std::max(cw + pw + 1 + (f - pf), cw + bt + (f - tf)) + 1;
+  const int xw = w.level_x_sum, yw = w.level_y_sum;
   body b;
   b.out << "// Tilt compensation, eq. 5 with sin/cos: trig products, products, sums rounded to "
         << sp.level.name() << "; latency 2.\n"
@@ -341,8 +339,7 @@ std::string pipelined_deviation(const std::string& mod, const std::string& sinco
                                 const fixed::pipeline_spec& sp, const widths& w) {
   const int hw = w.head, kw = sp.deviation_coef.width, db = sp.deviation_trig.width;
   const int dtf = sp.deviation_trig.frac, kf = sp.deviation_coef.frac;
-  const int qw = std::max(kw + 1 + dtf, kw + db);
-  const int sum_w = qw + 3, sh = kf + dtf;
+  const int qw = w.deviation_constant, sum_w = w.deviation_sum, sh = kf + dtf;
   const int lat = rotation_latency(w.dev_sincos);
   body b;
   b.out << "// Deviation (eq. 4) + declination: sin/cos of CK and 2 CK, products, one rounding to "
@@ -365,11 +362,11 @@ std::string pipelined_deviation(const std::string& mod, const std::string& sinco
   b.delay("ckd", "ck", uw(hw), lat);
   b.out << "  wire " << sw(kw + 1) << " ae = " << sext("dev_a", kw, kw + 1)
         << ", de = " << sext("decl", kw, kw + 1) << ", ade = ae + de;\n"
-        << "  wire " << sw(kw + 1 + dtf)
+        << "  wire " << sw(qw)
         << " q0 = " << (dtf > 0 ? "{ade, " + ulit(dtf, 0) + "}" : std::string("ade")) << ";\n"
         << "  wire " << sw(kw + db) << " q1 = dev_b * s1, q2 = dev_c * c1, q3 = dev_d * s2,"
         << " q4 = dev_e * c2;\n"
-        << "  wire " << sw(sum_w) << " sum = " << sext("q0", kw + 1 + dtf, sum_w);
+        << "  wire " << sw(sum_w) << " sum = " << sext("q0", qw, sum_w);
   for (const char* q : {"q1", "q2", "q3", "q4"}) b.out << " + " << sext(q, kw + db, sum_w);
   b.out << ";\n";
   b.requant("corr_w", "sum", sum_w, sh, w.corr, sp.deviation_rounding, fixed::overflow::wrap);

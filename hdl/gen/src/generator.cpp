@@ -45,6 +45,10 @@ widths derive(const fixed::pipeline_spec& s) {
     w.roll_att = *e.attitude_roll;
   }
   w.corr = e.hdl_correction_bits;
+  w.level_x_sum = e.level_x_sum_bits;
+  w.level_y_sum = e.level_y_sum_bits;
+  w.deviation_sum = e.deviation_sum_bits;
+  w.deviation_constant = e.deviation_constant_bits;
   if (s.deviation && s.deviation_coef.frac + s.deviation_trig.frac >= e.deviation_sum_bits)
     throw std::invalid_argument("magfx hdl: spec '" + s.name +
                                 "': deviation.coef.frac + deviation.trig.frac = " +

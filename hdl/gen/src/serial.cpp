@@ -133,9 +133,7 @@ serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
   // matrix x centred products (exact, rounded or in the narrow accumulator: 3 x sensors of
   // them), the eq. 5 sums (as the pipelined magfx_tilt), the deviation sum.
   d.cal_sum = mac_sum_bits(w);
-  d.lx_sum = d.cw + d.bt + 1;
-  d.ly_sum = std::max(d.cw + d.pw + 1 + (d.f - d.pf), d.cw + d.bt + (d.f - d.tf)) + 1;
-  d.dev_sum = std::max(d.kw + 1 + d.dtf, d.kw + d.db) + 3;
+  d.lx_sum = w.level_x_sum, d.ly_sum = w.level_y_sum, d.dev_sum = w.deviation_sum;
   d.acw = d.cal_sum;
   if (d.eq5) d.acw = std::max({d.acw, d.lx_sum, d.ly_sum});
   if (sp.deviation) d.acw = std::max(d.acw, d.dev_sum);
@@ -326,7 +324,7 @@ void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const
   const std::size_t ds =
       add_sincos_pair(p, w.dev_sincos, "X <= dv_x; Y <= dv_y; Z <= dv_z;",
                       {"c1 <= dcx_w; s1 <= dcy_w;", "c2 <= dcx_w; s2 <= dcy_w;"});
-  const int qw = d.kw + 1 + d.dtf;
+  const int qw = w.deviation_constant;
   p.issue(ds, "dev_b", d.kw, "s1", d.db);
   p.also(ds + 1, "acc <= " + sext("q0", qw, d.acw) + " + Pe;");
   p.issue(ds + 1, "dev_c", d.kw, "c1", d.db);
@@ -629,7 +627,7 @@ void emit_attitude(body& b, const widths& w, const serial_dims& d) {
 void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
                     const serial_dims& d) {
   const auto& dv = w.dev_sincos;
-  const int qw = d.kw + 1 + d.dtf;
+  const int qw = w.deviation_constant;
   b.out << "  wire " << uw(w.head) << " ck2 = {ck[" << w.head - 2 << ":0], 1'b0};\n";
   rot_pre(b, "dv", dv, true, "asel ? ck2 : ck", "", "", 0, d.dwm, d.zwm);
   b.requant("dcx_w", "X", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap);

@@ -64,6 +64,12 @@ struct elaborated_spec {
   int roll_rotated_bits = 0;
   /// eq5_sincos: the exact aligned sum of My2 (and Mx2) before its rounding to level.
   int tilt_sum_bits = 0;
+  /// eq5_sincos, the sums as the generated Verilog holds them (both architectures): Mx2 = c_x
+  /// cos p + c_z sin p, two products of calibrated.width + trig.width bits, one bit more.
+  int level_x_sum_bits = 0;
+  /// My2 = (c_x srsp - c_z srcp) 2^(f - trig_product.frac) + c_y cos r 2^(f - trig.frac), f =
+  /// max(trig.frac, trig_product.frac): one bit above the wider of its two aligned parts.
+  int level_y_sum_bits = 0;
 
   /// Heading atan2(My2, Mx2): inputs level.width bits, no gain compensation (the magnitude is
   /// unused).
@@ -73,14 +79,18 @@ struct elaborated_spec {
   std::optional<cordic_rotate_config> deviation_sincos;
   /// The exact deviation sum (A + declination) 2^tf + B sin + C cos + D sin2 + E cos2.
   int deviation_sum_bits = 0;
+  /// Its first term (A + declination) 2^tf: the coefficients' sum (one bit more) aligned to tf.
+  int deviation_constant_bits = 0;
   /// The correction round(sum / 2^(coef.frac + tf)) as a value: |corr| <= 3 2^(coef.width -
   /// coef.frac) (the rtl-models' register).
   int correction_bits = 0;
-  /// The golden vectors' correction column: coef.width - coef.frac + 4 (2 without deviation).
+  /// The golden vectors' correction column: correction_bits + 1 (2 without deviation).
   int vector_correction_bits = 0;
-  /// The generated Verilog's correction port: the sum width less the rounding shift, plus one
-  /// (2 without deviation, the constant 0). The three correction widths hold the same value;
-  /// they differ only by the margin each consumer has always used.
+  /// The generated Verilog's correction port: correction_bits + 3 (2 without deviation, the
+  /// constant 0), which is the sum width less the rounding shift, plus one. The three correction
+  /// widths come from the one value rule above and hold the same value; they differ only by the
+  /// margin each consumer has always used (making them equal changes the Verilog port and the
+  /// golden sets' column width).
   int hdl_correction_bits = 0;
 
   int64_plan plan;
@@ -185,13 +195,20 @@ inline void elaborated_spec::derive_sum_widths(const pipeline_spec& s) {
   // |Mx1 sin sin| + |My1 cos| + |Mz1 sin cos| < 3 2^(cw + f - 2) with the terms aligned to
   // f = max(trig.frac, trig_product.frac): two bits above the widest product.
   tilt_sum_bits = s.calibrated.width + std::max(s.trig.width, s.trig_product.width) + 2;
+  const int cw = s.calibrated.width, tw = s.trig.width, pw = s.trig_product.width;
+  const int tf = s.trig.frac, pf = s.trig_product.frac, f = std::max(tf, pf);
+  level_x_sum_bits = cw + tw + 1;
+  level_y_sum_bits = std::max(cw + pw + 1 + (f - pf), cw + tw + (f - tf)) + 1;
   // |A + declination| 2^tf < 2^(kw + tw - 2) and four products <= 2^(kw + tw - 3) each (|trig|
   // <= 1): the sum fits kw + tw + 1 bits; the registers keep two more.
   const int kw = s.deviation_coef.width, kf = s.deviation_coef.frac;
   deviation_sum_bits = kw + s.deviation_trig.width + 3;
+  deviation_constant_bits = kw + 1 + s.deviation_trig.frac;
   correction_bits = kw - kf + 3;
-  vector_correction_bits = s.deviation ? kw - kf + 4 : 2;
-  hdl_correction_bits = s.deviation ? deviation_sum_bits - (kf + s.deviation_trig.frac) + 1 : 2;
+  // deviation.trig is Q2.(width-2) (validated), so the port's sum width less the rounding
+  // shift, plus one, is kw + tw + 3 - (kf + tw - 2) + 1 = correction_bits + 3.
+  vector_correction_bits = s.deviation ? correction_bits + 1 : 2;
+  hdl_correction_bits = s.deviation ? correction_bits + 3 : 2;
 }
 
 inline void elaborated_spec::choose_accumulators(const pipeline_spec& s) noexcept {
