@@ -18,6 +18,8 @@ set(ref_sources
   src/heading_pipeline.cpp
   src/json_reader.cpp
   src/json_text.cpp
+  src/output_file.cpp
+  src/output_folder.cpp
   src/recording.cpp
   src/samples_io.cpp
   src/share_dir.cpp

@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "gnuplot.hpp"
 #include "magfx/analysis/text_file.hpp"
+#include "magfx/ref/output_file.hpp"
 
 namespace magfx::analysis {
 
@@ -16,18 +16,22 @@ namespace {
 
 void write_heading_data(const std::string& path, const budget_run& e) {
   const double d = e.budget.lsb_deg;
-  std::ofstream f(path);
+  ref::output_file out(path);
+  std::ostream& f = out.stream();
   f << "# truth heading (deg)  max datapath error (deg)  max fixed-vs-truth error (deg)\n";
   for (std::size_t i = 0; i < 360; ++i)
     f << static_cast<double>(i) + 0.5 << ' ' << e.sim.datapath_by_heading[i] * d << ' '
       << e.sim.truth_by_heading[i] * d << '\n';
+  out.commit();
 }
 
 void write_word_length_data(const std::string& path, const std::vector<word_length_point>& pts) {
-  std::ofstream f(path);
+  ref::output_file out(path);
+  std::ostream& f = out.stream();
   f << "# field frac bits  datapath bound (deg)  measured datapath max (deg)\n";
   for (const auto& p : pts)
     f << p.field_frac << ' ' << p.bound_deg << ' ' << p.measured_max_deg << '\n';
+  out.commit();
 }
 
 std::string gnuplot_script(const std::string& stem, const std::string& name) {

@@ -1,10 +1,8 @@
 // Whole text files read and written in one call (text_file.hpp).
 #include "magfx/analysis/text_file.hpp"
 
-#include <fstream>
-#include <stdexcept>
-
 #include "magfx/ref/json_reader.hpp"
+#include "magfx/ref/output_file.hpp"
 
 namespace magfx::analysis {
 
@@ -14,8 +12,7 @@ std::string read_text_file(const std::string& path) {
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out || !(out << text)) throw std::runtime_error(path + ": cannot write");
+  ref::write_file(path, text);
 }
 
 }  // namespace magfx::analysis

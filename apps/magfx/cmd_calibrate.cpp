@@ -5,6 +5,7 @@
 
 #include "magfx/ref/calibration_json.hpp"
 #include "magfx/ref/fit.hpp"
+#include "magfx/ref/output_file.hpp"
 #include "magfx/ref/samples_io.hpp"
 #include "options.hpp"
 
@@ -22,6 +23,7 @@ int cmd_calibrate(int argc, char** argv) {
       "allow-poor-coverage", "fit even if the samples lie nearly in a plane");
   opts.out(&out, "write the calibration JSON here", false);
   if (!opts.parse(argc, argv)) return 0;
+  ref::refuse_output_over_input("out", out, {{"in", in}});
 
   const auto method = ref::parse_fit_method(cli_value("method", method_name));
   if (!method)

@@ -7,6 +7,7 @@
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/analysis/text_file.hpp"
 #include "magfx/hdl/generator.hpp"
+#include "magfx/ref/output_folder.hpp"
 #include "options.hpp"
 
 namespace magfx::app {
@@ -22,9 +23,13 @@ int cmd_hdl(int argc, char** argv) {
       "iCE40 UP5K pins magfx_pnr_up5k.pcf (docs/hdl.md);\n"
       "prints latency and interval");
   opts.spec(&spec_name, "shipped spec name (default-16) or JSON file")
-      .out(&out, "output folder (created if missing)")
+      .out(&out,
+           "output folder: new or empty (created), or an earlier `magfx hdl` output with --force")
       .json(&json, "also write the design's facts (top, latency, interval, files) as JSON here");
   opts.add()("arch", po::value(&arch_name)->default_value("pipelined"), "pipelined or serial")(
+      "force",
+      "--out may hold an earlier design: the files its magfx_sources.f names and the\n"
+      "testbenches and place-and-route files are replaced; other files are kept")(
       "small-atan2-bits", po::value(&small_bits)->default_value(0),
       "pipelined: also put magfx_atan2_small (the heading CORDIC with inputs this wide) into\n"
       "tb_magfx_blocks.sv, for `magfx vectors --scenario exhaustive --bits N` sets");
@@ -37,6 +42,11 @@ int cmd_hdl(int argc, char** argv) {
   o.small_atan2_bits = small_bits;
   const hdl::design d =
       hdl::generate(spec, hdl::parse_architecture(cli_value("arch", arch_name)), o);
+  const std::vector<std::string> kept = ref::prepare_output_folder(
+      out, opts.has("force"), {"magfx_sources.f", hdl::design_files_listed_in, true});
+  for (const auto& k : kept)
+    std::fprintf(stderr, "magfx hdl: note: kept %s/%s (not a file magfx hdl writes)\n", out.c_str(),
+                 k.c_str());
   hdl::write_design(d, out);
   for (const auto& f : d.files) std::printf("wrote %s/%s\n", out.c_str(), f.name.c_str());
   std::printf("spec %s, architecture %s: latency %d clocks, one sample every %d clocks\n",

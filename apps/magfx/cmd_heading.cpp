@@ -2,8 +2,8 @@
 // or with --spec the bit-exact fixed-point pipeline of that spec (magfx/analysis/heading_run.hpp).
 #include <boost/json.hpp>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +12,7 @@
 #include "magfx/analysis/text_file.hpp"
 #include "magfx/ref/calibration_json.hpp"
 #include "magfx/ref/deviation_json.hpp"
+#include "magfx/ref/output_file.hpp"
 #include "site_options.hpp"
 
 namespace magfx::app {
@@ -49,6 +50,21 @@ int cmd_heading(int argc, char** argv) {
          false);
   add_site_options(o, "whose WMM declination replaces --declination");
   if (!o.parse(argc, argv)) return 0;
+  ref::refuse_output_over_input("out", out,
+                                {{"in", in},
+                                 {"calib", calib},
+                                 {"attitude", attitude},
+                                 {"accel", accel},
+                                 {"deviation", deviation},
+                                 {"spec", spec_name}});
+  ref::refuse_output_over_input("json", json,
+                                {{"in", in},
+                                 {"calib", calib},
+                                 {"attitude", attitude},
+                                 {"accel", accel},
+                                 {"deviation", deviation},
+                                 {"spec", spec_name},
+                                 {"out", out}});
   const double declination = declination_of(o).value_or(0.0);
   const analysis::heading_samples s = analysis::read_heading_samples(in, attitude, accel);
   ref::pipeline_config cfg;
@@ -56,12 +72,9 @@ int cmd_heading(int argc, char** argv) {
   if (!deviation.empty()) cfg.deviation = ref::read_deviation_json(deviation);
   cfg.declination_deg = declination;
 
-  std::ofstream file;
-  if (out != "-") {
-    file.open(out);
-    if (!file) throw std::runtime_error(out + ": cannot open for writing");
-  }
-  std::ostream& os = out == "-" ? std::cout : file;
+  std::optional<ref::output_file> file;
+  if (out != "-") file.emplace(out);
+  std::ostream& os = file ? file->stream() : std::cout;
   const bool stages = o.has("stages");
   std::string through;  // " through SPEC (bit-exact)" in the summary
   if (!spec_name.empty()) {
@@ -76,8 +89,11 @@ int cmd_heading(int argc, char** argv) {
        << "\n";
     analysis::write_reference_headings(cfg, s, stages, os);
   }
-  if (!os) throw std::runtime_error(out + ": write failed");
-  os.flush();
+  if (file) {
+    file->commit();  // throws "OUT: write failed: REASON"
+  } else if (!os.flush()) {
+    throw std::runtime_error("standard output: write failed");
+  }
   // With the samples on stdout, the summary goes to stderr.
   std::fprintf(out == "-" ? stderr : stdout, "magfx heading: %zu samples%s -> %s\n", s.mag.size(),
                through.c_str(), out == "-" ? "standard output" : out.c_str());

@@ -6,6 +6,7 @@
 
 #include "magfx/analysis/heeling_plot.hpp"
 #include "magfx/analysis/swing_report.hpp"
+#include "magfx/ref/output_file.hpp"
 #include "options.hpp"
 
 namespace magfx::app {
@@ -28,6 +29,7 @@ int cmd_swing(int argc, char** argv) {
       "inclination-deg", po::value(&heeling.inclination_deg)->default_value(65.0),
       "heeling plot: inclination of the simulated field");
   if (!o.parse(argc, argv)) return 0;
+  ref::refuse_output_over_input("out", q.out, {{"in", q.in}, {"calib", q.calib}});
   if (!heeling_dir.empty()) {
     std::cout << "wrote " << analysis::write_heeling_plot(heeling_dir, heeling) << "\n";
     return 0;

@@ -32,7 +32,8 @@ std::optional<vectors::vectors_args> parse_vectors_args(const std::vector<std::s
   opts.count(&count,
              "records (required for random, sweep, cordic-*, matvec; "
              "others default to their own size)");
-  opts.seed(&a.seed, 1, "seed of the random records").out(&a.out, "output folder (created)");
+  opts.seed(&a.seed, 1, "seed of the random records")
+      .out(&a.out, "output folder: new or empty (created), or an earlier set's with --force");
   opts.shard("i/n: write only part i (0-based) of n; parts concatenate to the set");
   opts.add()("bits", po::value(&a.bits)->default_value(8),
              "exhaustive: input width of the atan2 unit (2..12)")(
@@ -44,6 +45,9 @@ std::optional<vectors::vectors_args> parse_vectors_args(const std::vector<std::s
       "sunsided full-sphere recording)")(
       "accel", po::value(&a.accel), "replay: accelerometer counts x y z per line, one per sample")(
       "no-rtl", "do not write the rtl-model cycle files")(
+      "force",
+      "--out may hold an earlier set: its files (those its manifest.json lists) are replaced;\n"
+      "also writes a set larger than the free space or the 64 GiB cap")(
       "progress", "show progress on stderr (percentage, records/s) even when it is not a terminal");
   opts.threads(&a.threads, 2);
   add_site_options(opts, "whose WMM declination replaces --declination (with --calib)");
@@ -52,6 +56,7 @@ std::optional<vectors::vectors_args> parse_vectors_args(const std::vector<std::s
   if (!opts.parse(argv)) return std::nullopt;
   a.scenario = cli_value("scenario", a.scenario);
   a.no_rtl = opts.has("no-rtl");
+  a.force = opts.has("force");
   if (const auto d = declination_of(opts)) a.declination = *d;
   if (!count.empty()) a.count = whole_number("count", count);
   const shard s = opts.get_shard();
@@ -59,7 +64,8 @@ std::optional<vectors::vectors_args> parse_vectors_args(const std::vector<std::s
   a.shard_count = s.count;
   a.command_line = "magfx vectors";
   for (std::size_t i = 0; i < args.size(); ++i) {  // how to run is not what is made
-    if (args[i] == "--progress" || args[i].starts_with("--threads=")) continue;
+    if (args[i] == "--progress" || args[i] == "--force" || args[i].starts_with("--threads="))
+      continue;
     if (args[i] == "--threads") {
       ++i;
       continue;

@@ -14,4 +14,4 @@ set(hdl_sources
   src/testbench.cpp
   src/testbench_blocks.cpp)
 magfx_add_library(hdl SOURCES ${hdl_sources} ${CMAKE_CURRENT_BINARY_DIR}/prims_embed.cpp
-                  DEPENDS magfx::fixed)
+                  DEPENDS magfx::fixed magfx::ref)  # ref: output_file

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "magfx/ref/json_reader.hpp"
+#include "magfx/ref/output_file.hpp"
 
 namespace magfx::ref {
 
@@ -46,11 +47,7 @@ std::string calibration_to_json(const fit_result& r) {
 }
 
 void write_calibration_json(const fit_result& result, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out << calibration_to_json(result);
-  out.close();
-  if (!out) throw std::runtime_error(path + ": write failed");
+  write_file(path, calibration_to_json(result));
 }
 
 sensor_calibration parse_calibration_json(const std::string& text, const std::string& name) {

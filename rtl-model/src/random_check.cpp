@@ -96,6 +96,13 @@ std::unique_ptr<vcd_writer> open_vcd(const fixed::pipeline_spec& spec, const Mod
       "magfx rtl --spec " + spec.name + " --seed " + std::to_string(o.seed));
 }
 
+/// Closes the VCD file; a write error (a full disk) is an error naming it.
+void close_vcd(std::ofstream& file, const std::string& path) {
+  file.flush();
+  file.close();
+  if (!file) throw std::runtime_error("--vcd " + path + ": write failed (disk full or I/O error)");
+}
+
 template <class Model>
 random_check_report run(const fixed::pipeline_spec& spec, const fixed::pipeline_constants& k,
                         const random_check_options& o) {
@@ -128,9 +135,10 @@ random_check_report run(const fixed::pipeline_spec& spec, const fixed::pipeline_
     if (!expect.empty()) expect.pop_front();
     if (++received == o.vcd_samples && vcd) {
       pr.vcd = nullptr;  // waveforms of the first samples only; activity continues
-      vcd_file.close();
+      close_vcd(vcd_file, o.vcd);
     }
   }
+  if (vcd_file.is_open()) close_vcd(vcd_file, o.vcd);
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rep.width_violations = pr.width_violations;
   appendf(rep.text, "activity (seed %llu, %llu random samples):\n%s\n", static_cast<ull>(o.seed),

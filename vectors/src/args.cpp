@@ -19,6 +19,7 @@ generate_options options_with_defaults(const vectors_args& a) {
   o.shard_count = a.shard_count;
   o.exhaustive_bits = a.bits;
   o.out_dir = a.out;
+  o.force = a.force;
   o.command_line = a.command_line;
   return o;
 }

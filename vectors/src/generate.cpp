@@ -2,8 +2,8 @@
 #include "magfx/vectors/generate.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <future>
 #include <map>
 #include <optional>
@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/ref/output_file.hpp"
+#include "magfx/ref/output_folder.hpp"
 #include "magfx/vectors/hex_io.hpp"
 #include "magfx/vectors/manifest.hpp"
 #include "provenance.hpp"
@@ -52,15 +54,19 @@ void write_header(hex_writer& w, const column& c, const std::vector<std::string>
   for (const std::string& l : common) w.comment(l);
 }
 
-/// A small file of constants (one word per line), returned hash.
+using writer_list = std::vector<std::unique_ptr<hex_writer>>;
+
+/// A small file of constants (one word per line), closed into `staged`; returns its hash.
 std::string write_constants(const std::string& path, const column& c,
                             const std::vector<std::int64_t>& values,
-                            const std::vector<std::string>& common, const std::string& order) {
-  hex_writer w(path, c);
+                            const std::vector<std::string>& common, const std::string& order,
+                            writer_list& staged) {
+  staged.push_back(std::make_unique<hex_writer>(path, c));
+  hex_writer& w = *staged.back();
   write_header(w, c, common);
   w.comment("order: " + order);
   for (const std::int64_t v : values) w.put(v);
-  return w.finish();
+  return w.close();
 }
 
 /// The set's record count (the scenario's own, or --count) and this shard's records.
@@ -92,8 +98,6 @@ std::vector<column> set_columns(const generate_options& o, const block& blk, boo
                     "clock cycles after reset", "rtl-model " + cs.arch + ": " + cs.description});
   return cols;
 }
-
-using writer_list = std::vector<std::unique_ptr<hex_writer>>;
 
 /// The rtl-model runs of the cycle columns (writers from `first_writer` on), fed chunk by chunk.
 class cycle_writers {
@@ -200,7 +204,7 @@ void write_records(const generate_options& o, const scenario& sc, const block& b
 
 /// Constants the testbench loads as parameters (pipeline block only).
 void write_pipeline_constants(const generate_options& o, const std::vector<std::string>& common,
-                              generate_result& res) {
+                              generate_result& res, writer_list& staged) {
   const auto& s = o.spec;
   std::vector<std::int64_t> off, mat, dev;
   for (std::size_t n = 0; n < static_cast<std::size_t>(s.sensors); ++n) {
@@ -214,23 +218,26 @@ void write_pipeline_constants(const generate_options& o, const std::vector<std::
       path("const_offset.hex"),
       {"const_offset", "constant", direction::input, s.offset.width, s.offset.frac, true,
        "magnetometer counts", "MR0, hard-iron offset (eq. 7)"},
-      off, common, "sensor 1 x, y, z" + std::string(s.sensors == 2 ? ", sensor 2 x, y, z" : ""));
+      off, common, "sensor 1 x, y, z" + std::string(s.sensors == 2 ? ", sensor 2 x, y, z" : ""),
+      staged);
   res.files["const_matrix.hex"] = write_constants(
       path("const_matrix.hex"),
       {"const_matrix", "constant", direction::input, s.matrix.width, s.matrix.frac, true,
        "dimensionless", "MR, calibration matrix (eq. 7)"},
       mat, common,
-      "row-major m00 m01 m02 m10 .. m22" + std::string(s.sensors == 2 ? ", sensor 1 then 2" : ""));
+      "row-major m00 m01 m02 m10 .. m22" + std::string(s.sensors == 2 ? ", sensor 1 then 2" : ""),
+      staged);
   res.files["const_deviation.hex"] = write_constants(
       path("const_deviation.hex"),
       {"const_deviation", "constant", direction::input, s.deviation_coef.width,
        s.deviation_coef.frac, true, "heading LSBs", "eq. 4 coefficients and declination"},
-      dev, common, "A, B, C, D, E, declination (east positive)");
+      dev, common, "A, B, C, D, E, declination (east positive)", staged);
 }
 
-/// manifest.json of the written set.
-void write_set_manifest(const generate_options& o, const block& blk,
-                        const std::vector<column>& cols, const generate_result& res) {
+/// manifest.json of the written set, closed under its temporary name.
+std::unique_ptr<ref::output_file> write_set_manifest(const generate_options& o, const block& blk,
+                                                     const std::vector<column>& cols,
+                                                     const generate_result& res) {
   manifest m;
   m.command = o.command_line;
   m.spec_json = analysis::spec_to_json(o.spec);
@@ -252,7 +259,66 @@ void write_set_manifest(const generate_options& o, const block& blk,
   if (const fixed::overflow_telemetry* t = blk.telemetry())
     for (const auto& site : t->sites())
       m.telemetry.push_back({site->name, site->samples, site->saturations, site->wraps});
-  write_manifest(m, (fs::path(o.out_dir) / "manifest.json").string());
+  auto f = std::make_unique<ref::output_file>((fs::path(o.out_dir) / "manifest.json").string(),
+                                              ref::link_rule::refuse);
+  f->write(manifest_text(m));
+  f->close();
+  return f;
+}
+
+/// Free bytes where `dir` is (or would be created).
+std::uintmax_t free_bytes_at(const fs::path& dir) {
+  fs::path p = fs::absolute(dir);
+  std::error_code ec;
+  while (!fs::exists(p, ec) && p.has_parent_path() && p != p.parent_path()) p = p.parent_path();
+  const fs::space_info si = fs::space(p, ec);
+  return ec ? ~std::uintmax_t{0} : si.available;
+}
+
+/// Refuses a set whose files would not fit (or exceed the hard cap) unless `force`.
+void check_size(const generate_options& o, const std::vector<column>& cols,
+                const generate_result& res) {
+  const std::uintmax_t bytes = estimated_set_bytes(cols, res.count, o.command_line);
+  const std::uintmax_t free = free_bytes_at(o.out_dir);
+  const auto gib = [](std::uintmax_t b) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g GiB", static_cast<double>(b) / (1ULL << 30));
+    return std::string(buf);
+  };
+  if (o.force) return;
+  if (bytes > free)
+    throw std::invalid_argument("--count " + std::to_string(res.total) + ": the files need about " +
+                                gib(bytes) + ", the file system of " + o.out_dir + " has " +
+                                gib(free) + " free (--force writes anyway)");
+  if (bytes > max_set_bytes)
+    throw std::invalid_argument("--count " + std::to_string(res.total) + ": the files need about " +
+                                gib(bytes) + ", more than the " + gib(max_set_bytes) +
+                                " a set may take without --force");
+}
+
+}  // namespace
+
+std::uintmax_t estimated_set_bytes(const std::vector<column>& cols, std::uint64_t records,
+                                   const std::string& command_line) {
+  // Per file: the header (about 600 bytes and the command line), then one line per record.
+  const std::uintmax_t header = 1024 + command_line.size();
+  std::uintmax_t bytes = 4 * header + (std::uintmax_t{64} << 10);  // constants and manifest
+  for (const column& c : cols) {
+    const auto line = static_cast<std::uintmax_t>(c.hex_digits()) + 1;
+    const std::uintmax_t most = ~std::uintmax_t{0} / 2;
+    bytes += header + (records > most / line ? most : records * line);
+    if (bytes > most) return most;
+  }
+  return bytes;
+}
+
+namespace {
+
+/// The earlier run's files: the manifest's sha256 keys.
+std::vector<std::string> manifest_files(const std::string& path) {
+  std::vector<std::string> names;
+  for (const auto& [name, hash] : read_manifest(path).files) names.push_back(name);
+  return names;
 }
 
 }  // namespace
@@ -266,12 +332,11 @@ generate_result generate(const generate_options& o) {
   generate_result res;
   size_the_set(o, *sc, res);
 
-  std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (ec) throw std::runtime_error(o.out_dir + ": cannot create folder: " + ec.message());
-
   const bool timed = blk->kind() == "pipeline" && !o.cycles.empty();
   const std::vector<column> cols = set_columns(o, *blk, timed);
+  check_size(o, cols, res);
+  ref::prepare_output_folder(o.out_dir, o.force, {"manifest.json", manifest_files, false});
+
   const auto common = common_header(o, res.first, res.count, res.total);
   writer_list writers;
   for (const column& c : cols) {
@@ -281,14 +346,17 @@ generate_result generate(const generate_options& o) {
   }
   write_records(o, *sc, *blk, res, writers, timed);
   for (std::size_t i = 0; i < cols.size(); ++i)
-    res.files[cols[i].name + ".hex"] = writers[i]->finish();
-  writers.clear();
+    res.files[cols[i].name + ".hex"] = writers[i]->close();
 
-  if (blk->kind() == "pipeline") write_pipeline_constants(o, common, res);
+  if (blk->kind() == "pipeline") write_pipeline_constants(o, common, res, writers);
 
   res.bound = blk->kind() == "pipeline" && o.pipeline_bound ? *o.pipeline_bound : blk->bound();
   if (const fixed::overflow_telemetry* t = blk->telemetry()) res.telemetry_text = t->report();
-  write_set_manifest(o, *blk, cols, res);
+  const std::unique_ptr<ref::output_file> manifest_file = write_set_manifest(o, *blk, cols, res);
+  // Every file is complete: they get their names, the manifest last, so a folder with a
+  // manifest always holds the files it lists.
+  for (const auto& w : writers) w->commit();
+  manifest_file->commit();
   return res;
 }
 

@@ -19,16 +19,16 @@ int hexval(char c) {
 }  // namespace
 
 hex_writer::hex_writer(const std::string& path, const column& col)
-    : path_(path), buf_(buffer_bytes), mask_(col.mask()), digits_(col.hex_digits()) {
-  f_ = std::fopen(path.c_str(), "wb");
-  if (f_ == nullptr) throw std::runtime_error(path + ": cannot open for writing");
+    : path_(path),
+      file_(path, ref::link_rule::refuse),
+      buf_(buffer_bytes),
+      mask_(col.mask()),
+      digits_(col.hex_digits()) {
   pos_ = buf_.data();
   end_ = buf_.data() + buf_.size();
 }
 
-hex_writer::~hex_writer() {
-  if (f_ != nullptr) std::fclose(f_);
-}
+hex_writer::~hex_writer() = default;
 
 void hex_writer::comment(const std::string& text) {
   const std::string line = "// " + text + "\n";
@@ -42,16 +42,20 @@ void hex_writer::flush_buffer() {
   const auto n = static_cast<std::size_t>(pos_ - buf_.data());
   if (n == 0) return;
   hash_.update(buf_.data(), n);
-  if (std::fwrite(buf_.data(), 1, n, f_) != n) throw std::runtime_error(path_ + ": write failed");
+  file_.write(std::string_view(buf_.data(), n));
   pos_ = buf_.data();
 }
 
-std::string hex_writer::finish() {
+std::string hex_writer::close() {
   flush_buffer();
-  const int rc = std::fclose(f_);
-  f_ = nullptr;
-  if (rc != 0) throw std::runtime_error(path_ + ": write failed on close");
+  file_.close();
   return hash_.hex_digest();
+}
+
+std::string hex_writer::finish() {
+  std::string h = close();
+  commit();
+  return h;
 }
 
 hex_reader::hex_reader(const std::string& path, int max_digits)

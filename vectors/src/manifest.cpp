@@ -2,12 +2,14 @@
 #include "magfx/vectors/manifest.hpp"
 
 #include <boost/json.hpp>
-#include <fstream>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
 #include "magfx/ref/json_reader.hpp"
 #include "magfx/ref/json_text.hpp"
+#include "magfx/ref/output_file.hpp"
+#include "magfx/ref/output_folder.hpp"
 #include "provenance.hpp"
 
 namespace magfx::vectors {
@@ -75,7 +77,7 @@ json::array columns_json(const manifest& m) {
 
 }  // namespace
 
-void write_manifest(const manifest& m, const std::string& path) {
+std::string manifest_text(const manifest& m) {
   json::object o;
   o["format"] = m.format;
   json::object g;
@@ -122,13 +124,23 @@ void write_manifest(const manifest& m, const std::string& path) {
   json::object f;
   for (const auto& [name, hash] : m.files) f[name] = hash;
   o["sha256"] = std::move(f);
-  std::ofstream os(path, std::ios::binary);
-  if (!os) throw std::runtime_error(path + ": cannot open for writing");
-  os << ref::pretty_json(o);
-  if (!os) throw std::runtime_error(path + ": write failed");
+  return ref::pretty_json(o);
+}
+
+void write_manifest(const manifest& m, const std::string& path) {
+  ref::write_file(path, manifest_text(m), ref::link_rule::refuse);
 }
 
 manifest read_manifest(const std::string& path) {
+  // Only a plain file of a plausible size is read: a link to /dev/zero would never end.
+  std::error_code ec;
+  const auto st = std::filesystem::symlink_status(path, ec);
+  if (!std::filesystem::exists(st)) throw std::runtime_error(path + ": cannot open (no such file)");
+  if (!std::filesystem::is_regular_file(st))
+    throw std::runtime_error(path + ": not a plain file (a link, device or folder); refused");
+  if (std::filesystem::file_size(path, ec) > max_manifest_bytes)
+    throw std::runtime_error(path + ": larger than " + std::to_string(max_manifest_bytes >> 20) +
+                             " MiB, not a manifest; refused");
   const json::value v = ref::parse_json(ref::read_text_file(path), path);
   if (!v.is_object()) throw std::runtime_error(path + ": not a JSON object");
   const reader rd(path);
@@ -171,6 +183,11 @@ manifest read_manifest(const std::string& path) {
     const auto& co = cv.as_object();
     column col;
     col.name = rd.string(co, "name");
+    if (col.name.empty() || !ref::is_plain_file_name(col.name + ".hex") ||
+        col.name.find("..") != std::string::npos)
+      rd.fail("columns", "name '" + col.name + "' is not a plain file name");
+    for (const column& earlier : m.columns)
+      if (earlier.name == col.name) rd.fail("columns", "'" + col.name + "' is listed twice");
     const std::string dir = rd.string(co, "direction");
     if (dir != "input" && dir != "output")
       rd.fail("columns." + col.name + ".direction", "'" + dir + "'");
@@ -194,6 +211,9 @@ manifest read_manifest(const std::string& path) {
   m.bound.source = rd.string(b, "source");
   m.bound.note = rd.string(b, "note");
   for (const auto& [name, hash] : rd.object(o, "sha256")) {
+    if (!ref::is_plain_file_name(name) || name == "manifest.json")
+      rd.fail("sha256", "'" + std::string(name) +
+                            "' is not a plain file name of the folder (no '/', no '..'); refused");
     if (!hash.is_string()) rd.fail("sha256." + std::string(name), "not a string");
     m.files[std::string(name)] = std::string(hash.as_string());
   }

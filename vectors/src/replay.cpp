@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/architecture.hpp"
 #include "magfx/fixed/int128.hpp"
 #include "magfx/vectors/hex_io.hpp"
 #include "magfx/vectors/sha256.hpp"
@@ -38,6 +39,10 @@ std::string mismatch::text() const {
      << word_hex(expected, hex_digits);
   if (found == ~std::uint64_t{0}) {
     os << ", found no word (file ends early)";
+  } else if (width < 64 && (found >> width) != 0) {
+    int digits = hex_digits;
+    while (digits < 16 && (found >> (4 * digits)) != 0) ++digits;
+    os << ", found " << word_hex(found, digits) << ", wider than the column's " << width << " bits";
   } else {
     os << ", found " << word_hex(found, hex_digits) << "; bit";
     const std::uint64_t x = expected ^ found;
@@ -76,18 +81,101 @@ struct folder {
 
 constexpr std::size_t chunk_records = 16384;
 
+/// Room for a file's `//` header (the command line and the descriptions) beyond its records.
+constexpr std::uintmax_t header_bytes = std::uintmax_t{1} << 20;
+
+/// The most bytes file `name` of the folder may have: its records' lines and a header.
+std::uintmax_t size_limit(const folder& f, const std::string& name) {
+  for (const column& c : f.m.columns)
+    if (c.name + ".hex" == name) {
+      const auto line = static_cast<std::uintmax_t>(c.hex_digits()) + 1;
+      if (f.m.count > (~std::uintmax_t{0} - header_bytes) / line) return ~std::uintmax_t{0};
+      return header_bytes + f.m.count * line;
+    }
+  return header_bytes;  // a constants file: a few words
+}
+
+/// Why file `name` of the folder must not be read ("": it may): only a plain file inside the
+/// folder (no link: it could name /dev/zero or a file elsewhere), no larger than its records.
+std::string plain_file_problem(const folder& f, const std::string& name) {
+  const fs::path p = f.dir / name;
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(p, ec);
+  if (!fs::exists(st)) return p.string() + ": cannot open (no such file)";
+  if (fs::is_symlink(st))
+    return p.string() + ": a symbolic link; replay reads only plain files inside the folder";
+  if (!fs::is_regular_file(st)) return p.string() + ": not a plain file; refused";
+  const std::uintmax_t size = fs::file_size(p, ec), limit = size_limit(f, name);
+  if (ec) return p.string() + ": cannot read its size: " + ec.message();
+  if (size > limit)
+    return p.string() + ": " + std::to_string(size) + " bytes, more than " + std::to_string(limit) +
+           " for the manifest's " + std::to_string(f.m.count) + " records; refused unread";
+  return "";
+}
+
+// 0. The folder holds only the manifest and the files it lists: anything else is left over
+// from an earlier run (or put there), and would be taken for part of the set.
+void check_entries(const folder& f, replay_report& rep) {
+  std::vector<std::string> extra;
+  for (const auto& e : fs::directory_iterator(f.dir)) {
+    const std::string n = e.path().filename().string();
+    if (n != "manifest.json" && !f.m.files.count(n)) extra.push_back(n);
+  }
+  std::sort(extra.begin(), extra.end());
+  for (const std::string& n : extra) {
+    const std::string p = (f.dir / n).string() +
+                          ": in the folder but not listed in the manifest (left from an earlier "
+                          "run?); a vector folder holds only its manifest's files";
+    rep.problems.push_back(p);
+    rep.cases.push_back({"folder", n, p, std::nullopt});
+  }
+}
+
+/// The columns a folder of `blk` has: its inputs and outputs, then cycle_<architecture> columns.
+std::string column_set_problem(const manifest& m, const block& blk) {
+  std::vector<column> want = blk.inputs();
+  want.insert(want.end(), blk.outputs().begin(), blk.outputs().end());
+  std::string missing;
+  for (const column& w : want)
+    if (std::none_of(m.columns.begin(), m.columns.end(),
+                     [&](const column& c) { return c.name == w.name; }))
+      missing += (missing.empty() ? "" : ", ") + w.name;
+  if (!missing.empty())
+    return "columns: block " + m.block + " has column(s) " + missing +
+           " that the manifest does not list";
+  for (std::size_t i = 0; i < m.columns.size(); ++i) {
+    const column& c = m.columns[i];
+    if (i < want.size()) {
+      const column& w = want[i];
+      if (c.name != w.name)
+        return "columns: column " + std::to_string(i) + " is '" + c.name + "', block " + m.block +
+               " has '" + w.name + "' there";
+      if (c.dir != w.dir || c.width != w.width || c.frac != w.frac || c.is_signed != w.is_signed)
+        return "columns: " + c.name + " is " + c.format_text() + ", block " + m.block + " has " +
+               w.format_text();
+      continue;
+    }
+    const bool cycle = c.name.starts_with("cycle_") && m.block == "pipeline" &&
+                       fixed::parse_architecture(c.name.substr(6)).has_value();
+    if (!cycle)
+      return "columns: '" + c.name + "' is not a column of block " + m.block +
+             " (its inputs, outputs and, for the pipeline, cycle_pipelined and cycle_serial)";
+  }
+  return "";
+}
+
 // 1. Hashes of every file the manifest lists.
 void check_hashes(const folder& f, replay_report& rep) {
   std::size_t hashed = 0;
   for (const auto& [name, hash] : f.m.files) {
     const std::string path = (f.dir / name).string();
-    std::string failure;
-    try {
-      const std::string h = sha256_file(path);
-      if (h != hash) failure = name + ": SHA-256 " + h + " differs from the manifest's " + hash;
-    } catch (const std::exception& e) {
-      failure = e.what();
-    }
+    std::string failure = plain_file_problem(f, name);
+    if (failure.empty()) try {
+        const std::string h = sha256_file(path);
+        if (h != hash) failure = name + ": SHA-256 " + h + " differs from the manifest's " + hash;
+      } catch (const std::exception& e) {
+        failure = e.what();
+      }
     if (failure.empty())
       ++hashed;
     else
@@ -124,9 +212,14 @@ void check_columns(folder& f, replay_report& rep) {
     f.files.push_back(m.columns[c].name + ".hex");
     const std::string& file = f.files.back();
     std::string failure;
-    if (!m.files.count(file)) {
+    if (!m.files.count(file))
       failure = file + ": column listed but has no SHA-256 in the manifest";
+    else
+      failure = plain_file_problem(f, file);
+    if (!failure.empty()) {  // never read
       rep.problems.push_back(failure);
+      rep.cases.push_back({"format", file, failure, std::nullopt});
+      continue;
     }
     try {
       const std::string p = column_problem(f, c);
@@ -139,6 +232,25 @@ void check_columns(folder& f, replay_report& rep) {
     }
     rep.cases.push_back({"format", file, failure, std::nullopt});
   }
+}
+
+// 3. The column set against the block's (a dropped, renamed or foreign column is refused).
+void check_column_set(const folder& f, replay_report& rep) {
+  std::string failure;
+  try {
+    const block_params bp{
+        analysis::parse_spec(f.m.spec_json, (f.dir / "manifest.json").string() + ": spec"),
+        f.m.constants, f.m.exhaustive_bits};
+    failure = column_set_problem(f.m, *make_block(f.m.block, bp));
+  } catch (const std::exception& e) {
+    failure = std::string("columns: ") + e.what();
+  }
+  if (failure.empty())
+    rep.checked.push_back("columns: the " + std::to_string(f.m.columns.size()) +
+                          " columns of block " + f.m.block);
+  else
+    rep.problems.push_back(failure);
+  rep.cases.push_back({"columns", "manifest.json", failure, std::nullopt});
 }
 
 /// One comparison (a model, or the results) over some columns, fed record by record: the first
@@ -170,6 +282,7 @@ class comparison {
     mm.expected = expected;
     mm.found = found.value_or(~std::uint64_t{0});
     mm.hex_digits = s.col.hex_digits();
+    mm.width = s.col.width;
     s.first = mm;
     if (!first_) first_ = mm;
   }
@@ -272,6 +385,7 @@ struct results_file {
   std::size_t col = 0, slot = 0;
   std::unique_ptr<hex_reader> reader;
   bool ended = false;
+  std::string path;
 };
 
 /// Every streamed comparison of one replay.
@@ -342,6 +456,11 @@ void set_up_results(streamed& s) {
     for (const auto& e : fs::directory_iterator(s.o.results))
       if (e.path().extension() == ".hex") paths.push_back(e.path().string());
     std::sort(paths.begin(), paths.end());
+    if (paths.empty())
+      s.results_problems.push_back(s.o.results +
+                                   ": the results folder holds no .hex file: nothing compared");
+  } else if (!fs::exists(s.o.results)) {
+    s.results_problems.push_back(s.o.results + ": no such results file or folder");
   } else {
     paths.push_back(s.o.results);
   }
@@ -356,6 +475,10 @@ void set_up_results(streamed& s) {
                                    ")");
       continue;
     }
+    if (!fs::is_regular_file(p)) {  // a device or pipe could be endless
+      s.results_problems.push_back(p + ": not a plain file; refused");
+      continue;
+    }
     try {  // read through once, so that a format error is a problem before any comparison
       hex_reader r(p, 16);
       std::uint64_t w = 0;
@@ -367,10 +490,13 @@ void set_up_results(streamed& s) {
       s.results_problems.push_back(e.what());
     }
   }
+  if (!paths.empty() && matched.empty() && s.results_problems.empty())
+    s.results_problems.push_back(
+        s.o.results + ": no results file matches a loaded column: " + "nothing compared");
   std::sort(matched.begin(), matched.end());  // compared in column order, as the folder's
   for (const auto& [c, p] : matched)
     s.results.push_back(
-        {c, s.res.add(m.columns[c], p), std::make_unique<hex_reader>(p, 16), false});
+        {c, s.res.add(m.columns[c], p), std::make_unique<hex_reader>(p, 16), false, p});
 }
 
 /// Computes one chunk with every model (on threads of their own when asked).
@@ -445,6 +571,20 @@ void compare_chunk(streamed& s, std::uint64_t k0, std::size_t n,
                  rf.ended ? std::nullopt : std::optional<std::uint64_t>(w), line);
     }
     s.res.end_record();
+  }
+}
+
+/// A results file with words after the folder's last record is wrong too.
+void check_results_end(streamed& s) {
+  for (results_file& rf : s.results) {
+    std::uint64_t w = 0;
+    std::uint32_t line = 0;
+    if (rf.ended || !rf.reader->next(w, line)) continue;
+    std::uint64_t extra = 1;
+    while (rf.reader->next(w, line)) ++extra;
+    s.results_problems.push_back(rf.path + ": " + std::to_string(extra) +
+                                 " record(s) more than the folder's " +
+                                 std::to_string(s.f.m.count));
   }
 }
 
@@ -529,12 +669,15 @@ replay_report replay(const replay_options& o) {
   f.m = read_manifest((f.dir / "manifest.json").string());
   rep.vectors_dir = o.vectors_dir;
   rep.records = f.m.count;
+  check_entries(f, rep);
   check_hashes(f, rep);
   check_columns(f, rep);
+  check_column_set(f, rep);
   streamed s(f, o);
   set_up_fixed(s, rep);
   if (!o.results.empty()) set_up_results(s);
   stream_comparisons(s);
+  check_results_end(s);
   report_comparisons(s, rep);
   return rep;
 }

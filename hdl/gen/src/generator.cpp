@@ -12,6 +12,7 @@
 #include "blocks.hpp"
 #include "magfx/fixed/elaborated_spec.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
+#include "magfx/ref/output_file.hpp"
 #include "verilog_text.hpp"
 
 namespace magfx::hdl {
@@ -379,13 +380,24 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
 
 void write_design(const design& d, const std::string& dir) {
   std::filesystem::create_directories(dir);
-  for (const auto& f : d.files) {
-    const std::filesystem::path p = std::filesystem::path(dir) / f.name;
-    std::ofstream out(p, std::ios::binary);
-    out << f.text;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + p.string());
+  for (const auto& f : d.files)
+    ref::write_file((std::filesystem::path(dir) / f.name).string(), f.text, ref::link_rule::refuse);
+}
+
+std::vector<std::string> design_files_listed_in(const std::string& sources_list) {
+  std::ifstream in(sources_list, std::ios::binary);
+  if (!in) throw std::runtime_error(sources_list + ": cannot open");
+  std::vector<std::string> names{"magfx_sources.f", "tb_magfx_heading.sv", "tb_magfx_blocks.sv",
+                                 "magfx_pnr_top.v", "magfx_pnr_up5k.pcf"};
+  std::string line;
+  std::size_t bytes = 0;
+  while (std::getline(in, line)) {
+    bytes += line.size() + 1;
+    if (bytes > (std::size_t{1} << 20))
+      throw std::runtime_error(sources_list + ": over 1 MiB, not a list of design files");
+    if (!line.empty()) names.push_back(line);
   }
+  return names;
 }
 
 }  // namespace magfx::hdl

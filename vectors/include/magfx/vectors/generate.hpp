@@ -46,7 +46,10 @@ struct generate_options {
   int shard_index = 0;  ///< 0-based shard number, < shard_count
   int shard_count = 1;
   int exhaustive_bits = 8;  ///< exhaustive scenario: input width of the unit
-  std::string out_dir;
+  std::string out_dir;      ///< new or empty, or `force` (docs/vectors.md "Output folders")
+  /// Replace an earlier set in out_dir (only the files its manifest lists are removed), and
+  /// write a set larger than the free space or max_set_bytes.
+  bool force = false;
   std::string command_line;                   ///< recorded verbatim in the manifest and headers
   const recording* rec = nullptr;             ///< replay scenario
   std::optional<error_bound> pipeline_bound;  ///< the analytic heading bound (pipeline scenarios)
@@ -69,6 +72,13 @@ struct generate_result {
 /// Records [first, first + count) of shard `index` of `n` of a `total`-record set:
 /// first = floor(index * total / n), so the shards in order are the unsharded set.
 std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t total, int index, int n);
+
+/// A set's files may take this much without `force`.
+inline constexpr std::uintmax_t max_set_bytes = std::uintmax_t{64} << 30;
+
+/// About how many bytes the files of `records` records of `cols` take (at least that much).
+std::uintmax_t estimated_set_bytes(const std::vector<column>& cols, std::uint64_t records,
+                                   const std::string& command_line);
 
 /// Writes the folder. Throws std::invalid_argument for inconsistent options and
 /// std::runtime_error for file errors (each naming the option or file).

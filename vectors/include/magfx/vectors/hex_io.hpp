@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "magfx/ref/output_file.hpp"
 #include "magfx/vectors/column.hpp"
 #include "magfx/vectors/sha256.hpp"
 
@@ -27,7 +28,9 @@ inline constexpr std::array<char, 512> hex_pairs = [] {
 }();
 }  // namespace detail
 
-/// Writes one column's file. Every byte written goes through the SHA-256 as well.
+/// Writes one column's file. Every byte written goes through the SHA-256 as well. The file is a
+/// magfx::ref::output_file: it appears under its name only when committed (a failed run leaves
+/// none), and a symbolic link in its place is refused.
 class hex_writer {
  public:
   /// Opens `path` for writing (std::runtime_error naming it on failure).
@@ -56,14 +59,19 @@ class hex_writer {
     if (d == 1) *--p = "0123456789abcdef"[w & 0xFU];
     pos_ += digits_ + 1;
   }
-  /// Flushes, closes and returns the file's SHA-256 (hex). Throws on a write error.
+  /// Flushes and closes the file (still under its temporary name); returns its SHA-256 (hex).
+  /// Throws on a write error.
+  std::string close();
+  /// Gives the closed file its name.
+  void commit() { file_.commit(); }
+  /// close() and commit().
   std::string finish();
 
  private:
   void flush_buffer();
 
   std::string path_;
-  std::FILE* f_ = nullptr;
+  ref::output_file file_;
   std::vector<char> buf_;
   char* pos_ = nullptr;
   char* end_ = nullptr;

@@ -39,9 +39,15 @@ struct manifest {
   std::vector<telemetry_entry> telemetry;
 };
 
-/// Writes `m` as indented JSON to `path`.
+/// `m` as indented JSON.
+std::string manifest_text(const manifest& m);
+/// Writes manifest_text(m) to `path` (atomically; a symbolic link there is refused).
 void write_manifest(const manifest& m, const std::string& path);
+/// A manifest larger than this is refused unread.
+inline constexpr std::uintmax_t max_manifest_bytes = std::uintmax_t{64} << 20;
 /// Reads a manifest; std::runtime_error "path: key 'x': problem" on anything missing or malformed.
+/// Only a plain file is read (no link, device or folder); file names (sha256 keys, columns) must be
+/// plain names inside the folder, and no column is listed twice.
 manifest read_manifest(const std::string& path);
 
 }  // namespace magfx::vectors

@@ -25,6 +25,7 @@ struct mismatch {
   std::string column, stage;
   std::uint64_t expected = 0, found = 0;  ///< words
   int hex_digits = 1;
+  int width = 64;                        ///< the column's bits: a wider found word is named so
   std::uint64_t mismatched_records = 0;  ///< records with at least one difference
   /// "results: record 17 (level_x.hex line 25), column level_x, stage tilt: expected 0x.., found
   /// 0x..; bits 2, 5 differ".
@@ -80,7 +81,10 @@ struct replay_report {
 
 /// Runs the checks, streaming every file chunk by chunk (memory does not grow with the record
 /// count); file-format errors in the folder are problems, not exceptions. Throws only if the
-/// manifest itself cannot be read.
+/// manifest itself cannot be read. Only plain files inside the folder are read (no links), each
+/// no larger than its records allow; a file the manifest does not list, a column set other than
+/// the block's, a results folder with nothing to compare and results with extra records are
+/// problems.
 replay_report replay(const replay_options& o);
 
 /// JUnit XML of a report: one testsuite per check, one testcase per file or column; a failure

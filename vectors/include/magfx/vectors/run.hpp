@@ -23,6 +23,7 @@ struct vectors_args {
   int bits = 8;
   std::optional<double> declination;
   bool no_rtl = false;
+  bool force = false;  ///< generate_options::force (never recorded: it changes where, not what)
   int threads = 2;  ///< generate_options::threads (never recorded: the bytes do not depend on it)
   std::function<void(std::uint64_t, std::uint64_t)> progress;  ///< after each chunk, if set
   /// "magfx vectors" + the arguments as given, space separated (without --threads and

@@ -60,8 +60,13 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
 /// The hand-written parameterised primitives (hdl/rtl/magfx_requant.v), embedded at build time.
 const std::string& primitives_source();
 
-/// Writes every file of `d` into `dir` (created if missing); throws std::runtime_error naming the
-/// file that could not be written.
+/// Writes every file of `d` into `dir` (created if missing), each atomically; throws
+/// std::runtime_error naming the file that could not be written or is a symbolic link.
 void write_design(const design& d, const std::string& dir);
+
+/// The files an earlier write_design left beside its magfx_sources.f (at `sources_list`): the
+/// sources it lists, itself, and every testbench and place-and-route file the generator writes.
+/// What `magfx hdl --force` may replace.
+std::vector<std::string> design_files_listed_in(const std::string& sources_list);
 
 }  // namespace magfx::hdl
