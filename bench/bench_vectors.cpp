@@ -24,6 +24,7 @@ vectors::generate_options bench_options(const std::string& scenario, const std::
   o.count = records;
   o.seed = 1;
   o.out_dir = dir;
+  o.force = true;  // every iteration replaces the last one's set
   o.command_line = "bench";
   return o;
 }

@@ -13,6 +13,6 @@ while read -r spec scenario extra; do
   out=vectors/golden/$spec/$scenario
   rm -rf "$out"
   # shellcheck disable=SC2086
-  "$magfx" vectors --spec "$spec" --scenario "$scenario" $extra --out "$out" >/dev/null
+  "$magfx" vectors --spec "$spec" --scenario "$scenario" $extra --out "$out" --force >/dev/null
   echo "regenerated $out"
 done < vectors/golden/sets.txt

@@ -2,8 +2,10 @@
 // fresh folder and names the record, stage and bit of a flipped bit or a wrong RTL result.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "magfx/vectors/hex_io.hpp"
@@ -220,6 +222,146 @@ TEST(Vectors, bad_options_are_refused_by_name) {
       msg({"--spec", "default-16", "--scenario", "exhaustive", "--count", "70000", "--out", out})
           .find("only 65536"),
       std::string::npos);
+}
+
+std::string generate_error(const std::vector<std::string>& a) {
+  try {
+    gen(a);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+bool has(const replay_report& r, const std::string& words) {
+  return std::any_of(r.problems.begin(), r.problems.end(),
+                     [&](const std::string& p) { return p.find(words) != std::string::npos; });
+}
+
+TEST(VectorFolders, a_second_run_needs_force_and_leaves_no_stale_files) {
+  const fs::path d = scratch("second");
+  gen({"--spec", "default-16", "--scenario", "random", "--count", "20", "--out", d.string()});
+  const auto first = std::distance(fs::directory_iterator(d), fs::directory_iterator());
+  EXPECT_NE(generate_error({"--spec", "default-16", "--scenario", "random", "--count", "20",
+                            "--out", d.string()})
+                .find("not empty"),
+            std::string::npos);
+  // A smaller set (no rtl cycle files) replaces it: the earlier cycle files go.
+  gen({"--spec", "default-16", "--scenario", "random", "--count", "20", "--no-rtl", "--force",
+       "--out", d.string()});
+  const auto second = std::distance(fs::directory_iterator(d), fs::directory_iterator());
+  EXPECT_EQ(second + 2, first);
+  EXPECT_FALSE(fs::exists(d / "cycle_serial.hex"));
+  EXPECT_TRUE(replay(opts(d)).ok()) << replay(opts(d)).text();
+  // --force is how, not what: it is not recorded.
+  EXPECT_EQ(read_manifest((d / "manifest.json").string()).command.find("--force"),
+            std::string::npos);
+}
+
+TEST(VectorFolders, replay_refuses_links_devices_and_files_the_manifest_does_not_list) {
+  const fs::path d = scratch("links");
+  gen({"--spec", "default-16", "--scenario", "corners", "--no-rtl", "--out", d.string()});
+  fs::remove(d / "heading.hex");
+  fs::create_symlink("/dev/zero", d / "heading.hex");
+  std::ofstream(d / "stale.hex") << "0\n";
+  const replay_report r = replay(opts(d));  // finishes: /dev/zero is never read
+  EXPECT_TRUE(has(r, "heading.hex: a symbolic link")) << r.text();
+  EXPECT_TRUE(has(r, "stale.hex: in the folder but not listed")) << r.text();
+}
+
+TEST(VectorFolders, replay_refuses_a_file_larger_than_its_records_unread) {
+  const fs::path d = scratch("large");
+  gen({"--spec", "default-16", "--scenario", "corners", "--no-rtl", "--out", d.string()});
+  fs::resize_file(d / "heading.hex", std::uintmax_t{64} << 20);  // sparse: no disk used
+  const replay_report r = replay(opts(d));
+  EXPECT_TRUE(has(r, "heading.hex: 67108864 bytes, more than")) << r.text();
+}
+
+/// Rewrites the folder's manifest through `edit`.
+void edit_manifest(const fs::path& d, const std::function<void(manifest&)>& edit) {
+  manifest m = read_manifest((d / "manifest.json").string());
+  edit(m);
+  fs::remove(d / "manifest.json");
+  write_manifest(m, (d / "manifest.json").string());
+}
+
+TEST(VectorFolders, replay_refuses_a_column_set_other_than_the_blocks) {
+  const fs::path d = scratch("columns");
+  gen({"--spec", "default-16", "--scenario", "corners", "--no-rtl", "--out", d.string()});
+  edit_manifest(d, [](manifest& m) {
+    m.columns.erase(std::find_if(m.columns.begin(), m.columns.end(),
+                                 [](const column& c) { return c.name == "heading"; }));
+    m.files.erase("heading.hex");
+  });
+  fs::remove(d / "heading.hex");
+  EXPECT_TRUE(has(replay(opts(d)), "block pipeline has column(s) heading that the manifest does"))
+      << replay(opts(d)).text();
+  edit_manifest(d, [](manifest& m) { m.columns.back().name = "renamed"; });
+  EXPECT_FALSE(replay(opts(d)).ok());
+}
+
+TEST(VectorFolders, a_manifest_naming_files_outside_the_folder_is_refused_by_name) {
+  const fs::path d = scratch("outside");
+  gen({"--spec", "default-16", "--scenario", "corners", "--no-rtl", "--out", d.string()});
+  for (const std::string bad : {"../../../../etc/passwd", "/etc/hostname"}) {
+    edit_manifest(d, [&](manifest& m) { m.files[bad] = "00"; });
+    try {
+      (void)replay(opts(d));
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + bad + "' is not a plain file name"),
+                std::string::npos)
+          << e.what();
+    }
+    fs::remove_all(d);
+    gen({"--spec", "default-16", "--scenario", "corners", "--no-rtl", "--out", d.string()});
+  }
+}
+
+TEST(VectorFolders, results_with_extra_records_or_nothing_to_compare_fail) {
+  const fs::path d = scratch("res_set"), res = scratch("res_files");
+  gen({"--spec", "default-16", "--scenario", "sweep", "--count", "30", "--no-rtl", "--out",
+       d.string()});
+  fs::create_directories(res);
+  replay_options o = opts(d);
+  o.models = false;
+  o.results = res.string();
+  EXPECT_TRUE(has(replay(o), "holds no .hex file: nothing compared"));
+  std::ofstream(res / "notes.hex") << "0\n";
+  EXPECT_TRUE(has(replay(o), "does not name a column"));
+  fs::remove(res / "notes.hex");
+  fs::copy_file(d / "heading.hex", res / "heading.hex");
+  EXPECT_TRUE(replay(o).ok()) << replay(o).text();
+  std::ofstream(res / "heading.hex", std::ios::app) << "0000\n0000\n0000\n";
+  EXPECT_TRUE(has(replay(o), "heading.hex: 3 record(s) more than the folder's 30"))
+      << replay(o).text();
+}
+
+TEST(VectorFolders, a_results_word_wider_than_its_column_is_named_so) {
+  const fs::path d = scratch("wide_set"), res = scratch("wide_files");
+  gen({"--spec", "default-16", "--scenario", "sweep", "--count", "30", "--no-rtl", "--out",
+       d.string()});
+  fs::create_directories(res);
+  const hex_file h = read_hex_file((d / "heading.hex").string());
+  std::ofstream out(res / "heading.hex");
+  for (std::size_t i = 0; i < h.words.size(); ++i)
+    out << std::hex << (h.words[i] | (i == 4 ? 0x10000U : 0U)) << "\n";
+  out.close();
+  replay_options o = opts(d);
+  o.models = false;
+  o.results = res.string();
+  const replay_report r = replay(o);
+  ASSERT_TRUE(r.first_results_mismatch.has_value()) << r.text();
+  EXPECT_EQ(r.first_results_mismatch->record, 4U);
+  EXPECT_NE(r.text().find("wider than the column's 16 bits"), std::string::npos) << r.text();
+}
+
+TEST(VectorFolders, a_set_larger_than_the_free_space_is_refused_before_writing) {
+  const fs::path d = scratch("huge");
+  const std::string e = generate_error({"--spec", "default-16", "--scenario", "random", "--count",
+                                        "1000000000000", "--out", d.string()});
+  EXPECT_NE(e.find("--count 1000000000000: the files need about"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(d));
 }
 
 }  // namespace
