@@ -47,7 +47,8 @@ std::optional<vectors::vectors_args> parse_vectors_args(const std::vector<std::s
       "no-rtl", "do not write the rtl-model cycle files")(
       "force",
       "--out may hold an earlier set: its files (those its manifest.json lists) are replaced;\n"
-      "also writes a set larger than the free space or the 64 GiB cap")(
+      "also lifts the 64 GiB cap on a set's size (a set larger than the free space is\n"
+      "always refused)")(
       "progress", "show progress on stderr (percentage, records/s) even when it is not a terminal");
   opts.threads(&a.threads, 2);
   add_site_options(opts, "whose WMM declination replaces --declination (with --calib)");

@@ -275,7 +275,7 @@ std::uintmax_t free_bytes_at(const fs::path& dir) {
   return ec ? ~std::uintmax_t{0} : si.available;
 }
 
-/// Refuses a set whose files would not fit (or exceed the hard cap) unless `force`.
+/// Refuses a set whose files would not fit, or exceed max_set_bytes unless `force`.
 void check_size(const generate_options& o, const std::vector<column>& cols,
                 const generate_result& res) {
   const std::uintmax_t bytes = estimated_set_bytes(cols, res.count, o.command_line);
@@ -285,12 +285,12 @@ void check_size(const generate_options& o, const std::vector<column>& cols,
     std::snprintf(buf, sizeof buf, "%.3g GiB", static_cast<double>(b) / (1ULL << 30));
     return std::string(buf);
   };
-  if (o.force) return;
+  // The free space is a hard limit: such a run could only fail part-way.
   if (bytes > free)
     throw std::invalid_argument("--count " + std::to_string(res.total) + ": the files need about " +
                                 gib(bytes) + ", the file system of " + o.out_dir + " has " +
-                                gib(free) + " free (--force writes anyway)");
-  if (bytes > max_set_bytes)
+                                gib(free) + " free");
+  if (bytes > max_set_bytes && !o.force)
     throw std::invalid_argument("--count " + std::to_string(res.total) + ": the files need about " +
                                 gib(bytes) + ", more than the " + gib(max_set_bytes) +
                                 " a set may take without --force");

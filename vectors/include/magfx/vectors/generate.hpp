@@ -48,7 +48,7 @@ struct generate_options {
   int exhaustive_bits = 8;  ///< exhaustive scenario: input width of the unit
   std::string out_dir;      ///< new or empty, or `force` (docs/vectors.md "Output folders")
   /// Replace an earlier set in out_dir (only the files its manifest lists are removed), and
-  /// write a set larger than the free space or max_set_bytes.
+  /// write a set larger than max_set_bytes (never one larger than the free space).
   bool force = false;
   std::string command_line;                   ///< recorded verbatim in the manifest and headers
   const recording* rec = nullptr;             ///< replay scenario
