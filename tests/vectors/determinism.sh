@@ -1,33 +1,46 @@
 #!/usr/bin/env bash
 # Builds the minimal vectors generator twice, g++ -O0 and clang++ -O3 (both -ffp-contract=off as
 # the magfx_vectors target), runs both with the same arguments and requires byte-identical files.
-# Usage: determinism.sh SOURCE_DIR WORK_DIR
+# The sources are the ones CMake's own link of the same tool took (tests/vectors/CMakeLists.txt):
+# every magfx_cli source, and each library member its link map names, found in CMake's source
+# list; so a new source file of a library needs no change here.
+# Usage: determinism.sh SOURCE_DIR WORK_DIR SOURCES_TXT LINK_MAP
 set -euo pipefail
 src=$1
 work=$2
+list=$3
+map=$4
+[[ -f $list && -f $map ]] || {
+  echo "determinism: $list or $map missing: build the target vectors_determinism_gen first" >&2
+  exit 1
+}
 rm -rf "$work"
 mkdir -p "$work"
-sources=("$src"/tests/vectors/tool/vectors_gen.cpp "$src"/analysis/src/spec_json.cpp
-         "$src"/apps/magfx/options.cpp "$src"/apps/magfx/vectors_options.cpp
-         "$src"/apps/magfx/site_options.cpp)
-for f in sha256 hex_io blocks reading_synthesis scenarios generate manifest provenance args start_value; do
-  sources+=("$src/vectors/src/$f.cpp")
-done
-# The JSON text helpers it shares with magfx::ref, the WMM behind --site/--date, and the
-# run-time lookup of the shipped specs (share_dir).
-for f in json_text json_reader wmm wmm_date wmm_model wmm_site share_dir; do
-  sources+=("$src/ref/src/$f.cpp")
-done
+sources=("$src"/tests/vectors/tool/vectors_gen.cpp)
+while read -r lib path; do
+  [[ $lib == magfx_cli ]] && sources+=("$path")
+done <"$list"
+# "libmagfx_ref.a(json_text.cpp.o)": library magfx_ref, source basename json_text.cpp.
+while read -r lib file; do
+  mapfile -t hit < <(awk -v l="$lib" -v f="$file" '{ n = split($2, p, "/"); if ($1 == l && p[n] == f) print $2 }' "$list")
+  if [[ ${#hit[@]} -ne 1 ]]; then
+    echo "determinism: $lib member $file matches ${#hit[@]} sources in $list" >&2
+    exit 1
+  fi
+  sources+=("${hit[0]}")
+done < <(grep -o 'lib\(magfx_[a-z_]*\)\.a(\([A-Za-z0-9_]*\.cpp\)\.o)' "$map" |
+         sed 's/^lib\(magfx_[a-z_]*\)\.a(\(.*\)\.o)$/\1 \2/' | sort -u)
+echo "determinism: ${#sources[@]} sources from CMake's link of vectors_determinism_gen"
 flags=(-std=c++20 -ffp-contract=off -I"$src"/fixed/include -I"$src"/analysis/include
-       -I"$src"/ref/include -I/usr/include/eigen3
+       -I"$src"/ref/include -I"$src"/rtl-model/include -I/usr/include/eigen3
        -I"$src"/vectors/include -I"$src"/apps/magfx -DMAGFX_SPECS_DIR=\""$src"/specs\"
        -DMAGFX_INSTALLED_SPECS_DIR=\"/nonexistent\" -DMAGFX_DATA_DIR=\""$src"/data\" -DMAGFX_VECTORS_VERSION=\"check\")
 libs=(-lboost_json -lboost_program_options -lcrypto)
 build() {  # compiler opt output
-  local objs=()
+  local objs=() i=0
   mkdir -p "$work/$3.o"
   for s in "${sources[@]}"; do
-    local o="$work/$3.o/$(basename "$s" .cpp).o"
+    local o="$work/$3.o/$((i++))-$(basename "$s" .cpp).o"  # numbered: basenames may repeat
     "$1" "$2" "${flags[@]}" -c "$s" -o "$o"
     objs+=("$o")
   done
