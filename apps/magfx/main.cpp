@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <iostream>
 
 #include "commands.hpp"
 
@@ -59,7 +60,14 @@ int main(int argc, char** argv) {
   for (const auto& c : magfx::app::all_commands()) {
     if (c.name == name) {
       try {
-        return c.run(argc - 1, argv + 1);
+        const int rc = c.run(argc - 1, argv + 1);
+        // A report lost to a full disk or a closed pipe is a failure, not a success.
+        std::cout.flush();
+        if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || !std::cout) {
+          std::fprintf(stderr, "magfx %s: error: standard output: write failed\n", argv[1]);
+          return rc == 0 ? 1 : rc;
+        }
+        return rc;
       } catch (const std::exception& e) {
         std::fprintf(stderr, "magfx %s: error: %s\n", argv[1], e.what());
         return 1;
