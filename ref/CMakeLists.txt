@@ -21,6 +21,8 @@ set(ref_sources
   src/json_reader.cpp
   src/json_text.cpp
   src/number_text.cpp
+  src/output_file.cpp
+  src/output_folder.cpp
   src/recording.cpp
   src/samples_io.cpp
   src/share_dir.cpp
