@@ -5,10 +5,11 @@
 # and the exhaustive cordic-atan2-small with the pipelined blocks' testbench) and a self-check
 # set from fixed/. A copy with one flipped bit in an expected stream, and one in an input stream,
 # must both FAIL (and one of a block set). Then the seeded stress run (idle gaps with junk data,
-# out_ready stalls, mid-run resets; seed MAGFX_SEED, default 1, printed) on the self-check set,
-# whose per-edge trace must agree with the rtl-model (TRACE_TOOL, hdl_handshake_trace), and two
-# protocol bugs that the testbench must FAIL (back to back or stressed; the old testbench passed
-# both): in_ready high during reset, and one extra output.
+# out_ready stalls, mid-run resets, idle pauses; seed MAGFX_SEED, default 1, printed) on the
+# self-check set, whose per-edge trace must agree with the rtl-model (TRACE_TOOL,
+# hdl_handshake_trace), and three protocol bugs planted in the design that the stress run must
+# FAIL (the old testbench passed all three): in_ready high during reset, one extra output, and
+# one missing output.
 #   run_hdl_sim.sh SIM GENERATOR SELFCHECK SPEC ARCH WORKDIR GOLDEN_ROOT COUNT TRACE_TOOL
 set -euo pipefail
 sim=$1 gen=$2 selfcheck=$3 spec=$4 arch=$5 work=$6 golden=$7 count=$8 trace_tool=$9
@@ -148,6 +149,7 @@ check "$self" top "${stress[@]}" +trace="$work/stress.trace" || fail=1
 
 # Protocol bugs the stress testbench must catch (the back-to-back golden runs do not).
 mutant() {  # name, perl substitution: a design copy with it applied must FAIL the stress run
+  # (whatever the back-to-back run says, which is printed too)
   local name=$1 expr=$2 d="$work/bug-$1-src"
   rm -rf "$d"; cp -r "$work/design" "$d"
   perl -0pi -e "$expr" "$d/magfx_heading.v"
@@ -161,10 +163,10 @@ mutant() {  # name, perl substitution: a design copy with it applied must FAIL t
   local b2b=PASS st=PASS
   check "$self" "bug-$name" >/dev/null || b2b=FAIL
   check "$self" "bug-$name" "${stress[@]}" >/dev/null || st=FAIL
-  if [[ $b2b == PASS && $st == PASS ]]; then
-    echo "  protocol bug $name: PASSED, expected FAIL"; fail=1
+  if [[ $st == PASS ]]; then
+    echo "  protocol bug $name: the stress run PASSED, expected FAIL (back to back: $b2b)"; fail=1
   else
-    echo "  protocol bug $name: FAIL as expected (back to back: $b2b, stress: $st)"
+    echo "  protocol bug $name: the stress run FAILs as expected (back to back: $b2b)"
   fi
 }
 mutant in-ready-in-reset 's/assign in_ready = !rst && /assign in_ready = /'
@@ -172,5 +174,11 @@ if [[ $arch == serial ]]; then  # the result is shown once more when the source 
   mutant extra-output 's/reg busy;/reg busy; reg xt = 1\x27b0;/; s/if \(out_ready\) out_valid <= 1\x27b0;/if (out_ready) out_valid <= out_valid && !xt && !in_valid; xt <= out_valid && out_ready && !in_valid;/'
 else  # one more out_valid when the pipeline runs empty
   mutant extra-output 's/assign out_valid = pipe_valid \|\| !ob_empty;/reg xt = 1\x27b0;\n  always \@(posedge clk) xt <= pipe_valid && ob_flight == 1 && !accept;\n  assign out_valid = pipe_valid || !ob_empty || xt;/'
+fi
+# One missing output: a result that finds out_ready low is dropped (back to back never stalls).
+if [[ $arch == serial ]]; then
+  mutant missing-output 's/if \(out_ready\) out_valid <= 1\x27b0;/out_valid <= 1\x27b0;/'
+else
+  mutant missing-output 's/wire ob_push = pipe_valid && !\(ob_empty && out_ready\);/wire ob_push = pipe_valid \&\& !ob_empty;/'
 fi
 exit $fail

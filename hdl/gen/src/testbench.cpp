@@ -96,8 +96,8 @@ void emit_header(std::ostringstream& o, const tb_streams& t, int latency, int in
        "FAIL.\n"
        "// +stress=1: seeded stress run (+seed=<n>, printed; +gap=<% idle clocks, junk data>,\n"
        "// +stall=<% clocks out_ready low, plus long stalls>, +resets=<mid-run resets of 1-3\n"
-       "// clocks>): the source holds a record until accepted; a reset loses every record "
-       "accepted\n"
+       "// clocks>, +pauses=<idle spells, out_ready high, long enough to empty the design>): the\n"
+       "// source holds a record until accepted; a reset loses every record accepted\n"
        "// and not yet taken at each output (docs/hdl.md). Always: in-order scoreboard, X checks,\n"
        "// in_ready low in reset, and a drain that fails on any extra output. +trace=<file>: one\n"
        "// line per edge (rst in_valid record in_ready out_ready out_valid heading) for\n"
@@ -108,6 +108,7 @@ void emit_header(std::ostringstream& o, const tb_streams& t, int latency, int in
     << "  reg clk = 1'b0;\n  always #5 clk = ~clk;\n  reg rst = 1'b1;\n"
     << "  integer n, ii, cycle, errors, first_cycle, lost, resets_done, stalls, drain;\n"
     << "  integer stress, gap, stall, resets, next_reset, rst_left, burst, tfd;\n"
+    << "  integer pauses, next_pause, pause_left, pauses_done;\n"
     << "  reg [63:0] seed, rng;\n  reg started, offer;\n  string dir, path;\n"
     << "  reg have_cycles;\n  reg [63:0] exp_cycle [0:MAXN-1];\n  integer in_cycle [0:MAXN-1];\n"
     << "  reg [63:0] kmem [0:" << t.konst.size() - 1 << "];\n";
@@ -156,11 +157,13 @@ void emit_stress_args(std::ostringstream& o) {
     << "    if (!$value$plusargs(\"gap=%d\", gap)) gap = stress ? 30 : 0;\n"
     << "    if (!$value$plusargs(\"stall=%d\", stall)) stall = stress ? 30 : 0;\n"
     << "    if (!$value$plusargs(\"resets=%d\", resets)) resets = stress ? 3 : 0;\n"
+    << "    if (!$value$plusargs(\"pauses=%d\", pauses)) pauses = stress ? 3 : 0;\n"
     << "    rng = seed ^ 64'h9e3779b97f4a7c15;\n    if (rng == 64'd0) rng = 64'd1;\n"
     << "    next_reset = -1; rst_left = 3; burst = 0; lost = 0; resets_done = 0; stalls = 0;\n"
+    << "    next_pause = -1; pause_left = 0; pauses_done = 0;\n"
     << "    drain = -1; started = 1'b0; offer = 1'b0;\n"
-    << "    if (stress) $display(\"stress run: seed %0d, %0d%% idle, %0d%% stalls, %0d resets\","
-       " seed, gap, stall, resets);\n"
+    << "    if (stress) $display(\"stress run: seed %0d, %0d%% idle, %0d%% stalls, %0d resets, "
+       "%0d pauses\", seed, gap, stall, resets, pauses);\n"
     << "    tfd = 0;\n    if ($value$plusargs(\"trace=%s\", path)) tfd = $fopen(path, \"w\");\n";
 }
 
@@ -282,9 +285,21 @@ void emit_stimulus(std::ostringstream& o, const tb_streams& t) {
     << "      rng = next_rng(rng); rst_left = 1 + (rng[40:9] % 3); next_reset = -1;\n"
     << "      resets_done = resets_done + 1;\n    end\n"
     << "    rst <= rst_left > 0;\n"
+    << "    // Pauses at seeded points: the source idles and out_ready is high for longer than "
+       "the\n"
+    << "    // design needs to empty (pipeline and output buffer), so an extra output shows "
+       "mid-run.\n"
+    << "    if (pause_left > 0) pause_left = pause_left - 1;\n"
+    << "    else if (stress && next_pause < 0 && pauses_done < pauses) begin\n"
+    << "      rng = next_rng(rng);\n"
+    << "      next_pause = cycle + 1 + (rng[40:9] % (2 * n * INTERVAL / (pauses + 1) + 1));\n"
+    << "    end else if (next_pause >= 0 && cycle >= next_pause && !offer && ii < n) begin\n"
+    << "      rng = next_rng(rng); pause_left = 3 * LATENCY + 2 * INTERVAL + 8 + "
+       "(rng[40:9] % (LATENCY + 1));\n"
+    << "      next_pause = -1; pauses_done = pauses_done + 1;\n    end\n"
     << "    // The source: holds its record until accepted; else idles (junk data) or offers the "
        "next.\n"
-    << "    if (!offer && ii < n) begin\n      rng = next_rng(rng);\n"
+    << "    if (!offer && ii < n && pause_left == 0) begin\n      rng = next_rng(rng);\n"
     << "      if (rng[40:9] % 100 >= gap) offer = 1'b1;\n    end\n"
     << "    in_valid <= offer;\n    rng = next_rng(rng);\n";
   int bit = 0;
@@ -298,7 +313,9 @@ void emit_stimulus(std::ostringstream& o, const tb_streams& t) {
     << "    if (burst > 0) burst = burst - 1;\n"
     << "    else if (stall > 0 && rng[40:9] % (4 * LATENCY + 4) == 0) begin\n"
     << "      burst = 1 + (rng[60:41] % (2 * LATENCY + 2)); stalls = stalls + 1; end\n"
-    << "    out_ready <= !(burst > 0 || rng[8:2] % 100 < stall);\n";
+    << "    // (high in a pause and in the final drain, so the design empties and any extra "
+       "shows)\n"
+    << "    out_ready <= pause_left > 0 || drain >= 0 || !(burst > 0 || rng[8:2] % 100 < stall);\n";
 }
 
 // "oc0 <sep> oc1 ..." over every group's counter (oc3 is the result's, docs/hdl.md).
@@ -337,8 +354,9 @@ void emit_finish(std::ostringstream& o, const tb_streams& t) {
     << "      if (tfd != 0) $fclose(tfd);\n"
     << "      if (errors == 0 && " << counters(t, " == n", " && ") << ") begin\n"
     << "        $display(\"PASS: %0d records (%0d lost to %0d mid-run resets), every present "
-       "stream bit-exact, latency %0d, seed %0d, %0d long stalls, quiet drain\", n, lost, "
-       "resets_done, LATENCY, seed, stalls);\n        $finish;\n"
+       "stream bit-exact, latency %0d, seed %0d, %0d long stalls, %0d pauses, quiet drain\", n, "
+       "lost, "
+       "resets_done, LATENCY, seed, stalls, pauses_done);\n        $finish;\n"
     << "      end else begin $display(\"FAIL: %0d errors (records seen at each output: "
     << counters(t, " %0d", "") << " of %0d)\", errors, " << counters(t, "", ", ")
     << ", n); $fatal(1); end\n    end\n"
