@@ -175,6 +175,65 @@ def width_argument(kind, line):
     return None
 
 
+def angle_tie_argument(kind, line, text):
+    """A proof by exhaustion that a round-to-nearest mode change at the rounding of a CORDIC
+    vectoring angle changes nothing: the angle is a sum of +-T_i over the vectoring table (it starts
+    at 0), so its dropped bits are a residue of that sum mod 2^SH; when no choice of the signs
+    (a superset of the reachable ones) gives the tie 2^(SH-1), the modes that differ only on ties
+    agree on every input."""
+    m = re.search(r"\.SH\((\d+)\), .*\.RND\((\d)\).*\.v\((\w+)\)", line)
+    if kind != "rounding" or not m or int(m.group(2)) < 2 or RND_ALT[int(m.group(2))] < 2:
+        return None  # (modes 0 and 1 truncate: they differ off ties too)
+    sh, acc = int(m.group(1)), m.group(3)
+    if re.fullmatch(r"z\d+", acc):  # pipelined: the unit's stage localparams
+        table = [int(v) for v in re.findall(r"localparam signed \[\d+:0\] T\d+ = \d+'sd(\d+);",
+                                            text)]
+    elif acc == "Z" and re.search(r"Z <= \d+'sd0; F <= fpre;", text):  # serial: the vectoring words
+        table = [int(v) for v in re.findall(r"T <= \d+'sd(\d+); it <= 1'b1; vec <= 1'b1;", text)]
+    else:
+        return None
+    if not table or sh < 1:
+        return None
+    mod = 1 << sh
+    residues = {0}
+    for t in table:
+        residues = {(r + t) % mod for r in residues} | {(r - t) % mod for r in residues}
+    if mod // 2 in residues:
+        return None
+    return (f"the angle {acc} is a sum of +-T over {len(table)} table entries; no choice of signs "
+            f"leaves the tie {mod // 2} in its low {sh} bits (all 2^{len(table)} tried), so the "
+            f"round-to-nearest modes agree")
+
+
+def first_octant_argument(kind, line, text):
+    """The heading atan2 folds its input into the first octant (0 <= y0 <= x0: `lo`, `hi` of |x|,
+    |y|), so after iteration 0 (y1 = y0 - x0 <= 0) the non-negative branch of iteration 1 runs only
+    with y1 = 0, where every shift of y1 is 0: a changed shift of y1 there changes nothing."""
+    if kind != "shift" or "lo = swp ? ax : ay" not in text:
+        return None
+    if not re.search(r"if \(!y1\[\d+\]\) begin x2 <= x1 \+ \(y1 >>> \d+\);", line):
+        return None
+    return ("first-octant input: y1 = y0 - x0 <= 0, so this branch runs only with y1 = 0, whose "
+            "every shift is 0")
+
+
+def decode_freeze_argument(kind, line, new, text):
+    """The serial design's `stall` wire freezes the decode and the product register while the
+    last microcode word N waits for out_ready (for power: that word reads neither, and releases
+    with pc_next = 0; see EQUIVALENT). Moving the freeze to word N - 1 (the constant mutant)
+    only swaps the decoded word seen during word N for word N - 1's and holds the product
+    register one clock early: equivalent when word N - 1 is no CORDIC step (no `it`), since word
+    N reads neither and word N - 1 has already read its product."""
+    m = re.search(r"wire stall = busy && pc == (\d+)'d(\d+) &&", line)
+    if kind != "constant" or not m or f"pc == {m.group(1)}'d{int(m.group(2)) - 1} &&" not in new:
+        return None
+    prev = re.search(rf"{m.group(1)}'d{int(m.group(2)) - 1}: begin([^\n]*)end", text)
+    if prev and "it <= 1'b1" in prev.group(1):
+        return None
+    return (f"the decode freeze moved to word {int(m.group(2)) - 1}, no CORDIC step: the last "
+            "word reads neither the decoded operands nor the product register")
+
+
 def sample(ms):
     kept = []
     for kind in dict.fromkeys(m[3] for m in ms):
@@ -202,6 +261,14 @@ def sets_of(args, spec):
     sets.append((args.selfcheck_dir(spec, "random"), []))
     sets.append((args.selfcheck_dir(spec, "random"), ["+stress=1", f"+seed={args.seed}"]))
     return sets
+
+
+def trace_disagrees(args, spec, arch, folder, trace):
+    """The stress run's per-edge trace replayed into the rtl-model: a mutant that changes only
+    the timing of in_ready or out_valid (data intact) fails here."""
+    r = subprocess.run([args.trace_tool, spec, arch, folder, trace], capture_output=True,
+                       text=True, timeout=1800)
+    return r.returncode != 0
 
 
 def records(folder):
@@ -232,15 +299,29 @@ def build(sim, work, design_dir, tag):
     return [os.path.join(mdir, "Vtb_magfx_heading"), "+verilator+rand+reset+2"]
 
 
-def killed_by(cmd, sets):
-    """The first set (and mode) whose run FAILs, or None."""
+def killed_by(args, spec, arch, work, cmd, sets):
+    """The first set (and mode) whose run FAILs, or None. A stress run is also replayed into the
+    rtl-model (hdl_handshake_trace)."""
     for folder, extra in sets:
-        r = subprocess.run(cmd + [f"+n={records(folder)}", f"+vectors={folder}"] + extra,
+        trace = [f"+trace={os.path.join(work, 'stress.trace')}"] if extra else []
+        r = subprocess.run(cmd + [f"+n={records(folder)}", f"+vectors={folder}"] + extra + trace,
                            capture_output=True, text=True, timeout=1800)
         verdict = next((ln for ln in r.stdout.splitlines() if ln.startswith(("PASS", "FAIL"))), "")
         if r.returncode != 0 or not verdict.startswith("PASS"):
             return os.path.basename(folder) + (" stress" if extra else "")
+        if extra and trace_disagrees(args, spec, arch, folder, trace[0][len("+trace="):]):
+            return os.path.basename(folder) + " stress trace (rtl-model)"
     return None
+
+
+def equivalence(arch, kind, desc, text, line, new):
+    """The argument that a mutant is equivalent, or None: listed in EQUIVALENT, or mechanical."""
+    dead = dead_constant(text, line)
+    return (EQUIVALENT.get((arch, kind, re.sub(r" \([\w.]+:\d+\)$", "", desc)))
+            or (f"{dead} is never used (dead localparam)" if dead else None)
+            or width_argument(kind, line) or angle_tie_argument(kind, line, text)
+            or first_octant_argument(kind, line, text)
+            or decode_freeze_argument(kind, line, new, text))
 
 
 def run_design(args, spec, arch, sim, report):
@@ -250,7 +331,7 @@ def run_design(args, spec, arch, sim, report):
     design = os.path.join(work, "design")
     subprocess.run([args.generator, spec, arch, design], check=True, capture_output=True)
     sets = sets_of(args, spec)
-    if killed_by(build(sim, work, design, "orig"), sets) is not None:
+    if killed_by(args, spec, arch, work, build(sim, work, design, "orig"), sets) is not None:
         sys.exit(f"mutate-hdl: the unmutated {spec} {arch} design fails in {sim}")
     texts, ms = {}, []
     for fname in design_files(design):
@@ -276,20 +357,14 @@ def run_design(args, spec, arch, sim, report):
         with open(os.path.join(mdir, fname), "w") as f:
             f.write("\n".join(lines[:i] + [new] + lines[i + 1:]))
         t0 = time.time()
-        known = EQUIVALENT.get((arch, kind, re.sub(r" \([\w.]+:\d+\)$", "", desc)))
-        known = known or dead_constant(text, old) or width_argument(kind, old)
-        if known and not args.simulate_equivalent:
+        eq = equivalence(arch, kind, desc, text, old, new)
+        if eq and not args.simulate_equivalent:
             by = None  # proven equivalent: not simulated (--simulate-equivalent runs them too)
         else:
             try:
-                by = killed_by(build(sim, work, mdir, "mutant"), sets)
+                by = killed_by(args, spec, arch, work, build(sim, work, mdir, "mutant"), sets)
             except subprocess.CalledProcessError:
                 by = "compile error"
-        eq = EQUIVALENT.get((arch, kind, re.sub(r" \([\w.]+:\d+\)$", "", desc)))
-        dead = dead_constant(text, old)
-        if dead:
-            eq = f"{dead} is never used (dead localparam)"
-        eq = eq or width_argument(kind, old)
         if eq and by:
             print(f"  warning: {desc} is listed as equivalent but was killed by {by}")
         verdict = "killed" if by else ("equivalent" if eq else "SURVIVED")
@@ -319,6 +394,7 @@ def main():
     tools = os.path.join(args.build, "tests", "hdl")
     args.generator = os.path.join(tools, "hdl_generate")
     selfcheck = os.path.join(tools, "hdl_selfcheck_vectors")
+    args.trace_tool = os.path.join(tools, "hdl_handshake_trace")
     args.golden = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "vectors",
                                "golden")
     args.work = args.work or os.path.join(args.build, "mutate-hdl")

@@ -293,7 +293,8 @@ void emit_stimulus(std::ostringstream& o, const tb_streams& t) {
     << "    else if (stress && next_pause < 0 && pauses_done < pauses) begin\n"
     << "      rng = next_rng(rng);\n"
     << "      next_pause = cycle + 1 + (rng[40:9] % (2 * n * INTERVAL / (pauses + 1) + 1));\n"
-    << "    end else if (next_pause >= 0 && cycle >= next_pause && !offer && ii < n) begin\n"
+    << "    end else if (next_pause >= 0 && cycle >= next_pause && !offer && ii < n && burst == 0) "
+       "begin\n"
     << "      rng = next_rng(rng); pause_left = 3 * LATENCY + 2 * INTERVAL + 8 + "
        "(rng[40:9] % (LATENCY + 1));\n"
     << "      next_pause = -1; pauses_done = pauses_done + 1;\n    end\n"
@@ -308,11 +309,17 @@ void emit_stimulus(std::ostringstream& o, const tb_streams& t) {
       << ":" << bit << "];\n";
     bit = (bit + st.width) % 32;
   }
-  o << "    // out_ready: random stalls, and now and then a long one that fills the output.\n"
+  o << "    // out_ready: random stalls, and now and then a long one that fills the output; every\n"
+    << "    // other long one (the first by a quarter of the records) outlasts the design's "
+       "credits,\n"
+    << "    // so in_ready drops while in_valid is high.\n"
     << "    rng = next_rng(rng);\n"
-    << "    if (burst > 0) burst = burst - 1;\n"
-    << "    else if (stall > 0 && rng[40:9] % (4 * LATENCY + 4) == 0) begin\n"
-    << "      burst = 1 + (rng[60:41] % (2 * LATENCY + 2)); stalls = stalls + 1; end\n"
+    << "    // (A long stall waits for a pause to end.)\n"
+    << "    if (burst > 0 && pause_left == 0) burst = burst - 1;\n"
+    << "    else if (burst == 0 && pause_left == 0 && stall > 0 && (rng[40:9] % (4 * LATENCY + 4) "
+       "== 0 || (stalls == 0 && 4 * ii >= n))) begin\n"
+    << "      burst = (stalls % 2 == 0 ? 2 * LATENCY + 4 : 1) + (rng[60:41] % (2 * LATENCY + 2));\n"
+    << "      stalls = stalls + 1;\n    end\n"
     << "    // (high in a pause and in the final drain, so the design empties and any extra "
        "shows)\n"
     << "    out_ready <= pause_left > 0 || drain >= 0 || !(burst > 0 || rng[8:2] % 100 < stall);\n";
