@@ -81,16 +81,16 @@ endif()
 target_link_libraries(hdl_unit_generator PRIVATE magfx::hdl)
 
 # Mutation testing (scripts/mutate-hdl.sh, docs/hdl.md): a cheap subset under the label
-# `mutation` (Icarus, default-16, one mutant of each kind per architecture, 38 s), the whole catalogue
-# (default-16 and low-power-12, both architectures, both simulators) under `long`.
+# `mutation` (and `hdl`: out of the sanitizer run), in the default run (Icarus, default-16, the first mutant of each kind per
+# architecture, 16 mutants, about 2 min on 2 busy cores), the whole catalogue (default-16 and
+# low-power-12, both architectures, both simulators) under `long`.
 find_package(Python3 COMPONENTS Interpreter)
 if(MAGFX_IVERILOG AND MAGFX_VVP AND Python3_Interpreter_FOUND)
   add_test(NAME hdl_mutation_quick
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutate_hdl.py --quick
                    --build ${PROJECT_BINARY_DIR} --specs default-16 --sims iverilog
                    --work ${CMAKE_CURRENT_BINARY_DIR}/work/mutation-quick)
-  # (Also labelled long, so out of the default run, while survivors remain: docs/hdl.md.)
-  set_tests_properties(hdl_mutation_quick PROPERTIES LABELS "mutation;long" TIMEOUT 900)
+  set_tests_properties(hdl_mutation_quick PROPERTIES LABELS "hdl;mutation" TIMEOUT 900)
   if(MAGFX_VERILATOR)
     add_test(NAME hdl_mutation_full
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutate_hdl.py
