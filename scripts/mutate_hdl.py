@@ -99,7 +99,8 @@ def mutants(text, fname=""):
             if v < 2:
                 continue
             new = ln[:m.start(3)] + str(v - 1) + ln[m.end(3):]
-            add(i, new, "constant", f"{m.group(0)} -> {v - 1}")
+            neg = "-" if ln[:m.start()].endswith("-") else ""  # (names the occurrence)
+            add(i, new, "constant", f"{neg}{m.group(0)} -> {neg}{v - 1}")
         # Operators: the first binary + or - of an expression, and comparisons.
         if s.startswith(("wire", "assign")) or "<=" in s:
             m = re.search(r"(?<=[\w)\]]) ([+-]) (?=[\w(])", ln)

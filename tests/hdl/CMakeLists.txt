@@ -2,7 +2,7 @@
 # Verilog and Verilator against vector folders, plus one-flipped-bit checks that must fail.
 add_executable(hdl_selfcheck_vectors tools/hdl_selfcheck_vectors.cpp)
 magfx_set_warnings(hdl_selfcheck_vectors)
-target_link_libraries(hdl_selfcheck_vectors PRIVATE magfx::fixed magfx::analysis)
+target_link_libraries(hdl_selfcheck_vectors PRIVATE magfx::fixed magfx::analysis magfx::vectors)
 add_executable(hdl_handshake_trace tools/hdl_handshake_trace.cpp)
 magfx_set_warnings(hdl_handshake_trace)
 target_link_libraries(hdl_handshake_trace PRIVATE magfx::rtl_model magfx::analysis)

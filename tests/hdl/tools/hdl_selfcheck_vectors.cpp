@@ -24,6 +24,7 @@
 
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
+#include "magfx/vectors/start_value.hpp"
 
 namespace mf = magfx::fixed;
 
@@ -105,6 +106,61 @@ std::vector<site> rounding_and_overflow_sites(const mf::pipeline_spec& s) {
   return v;
 }
 
+// The quarter turn a sin/cos unit pre-rotates an angle by (cordic_rotate::pre_rotate): the
+// generated Verilog has one start constant per quarter (+x0, +x0 on y, -x0, -x0 on y).
+unsigned quarter_of(const mf::cordic_rotate& unit, std::uint64_t angle) {
+  const int w = unit.config().angle_bits;
+  const std::uint64_t a = angle & ((std::uint64_t{1} << w) - 1U);
+  return static_cast<unsigned>(((a + (std::uint64_t{1} << (w - 3))) >> (w - 2)) & 3U);
+}
+
+// Start-value records per quarter (vectors/start_value.hpp): for each sin/cos unit, quarter and
+// start value x0 + 1, x0 - 1, inputs whose sin/cos words change under it (four for the tilt unit,
+// pitch twice and roll twice; twelve for the deviation unit, magnetic headings or twice them in
+// that quarter, as the correction's rounding hides about half of such changes), so a one-LSB
+// change of any one of the four start constants of a unit shows at an output.
+void add_start_value_records(const mf::heading_pipeline& p, std::mt19937_64& g,
+                             std::vector<mf::pipeline_input>& out) {
+  const mf::pipeline_spec& spec = p.spec();
+  const int per_rule = 4;
+  if (spec.tilt == mf::tilt_form::eq5_sincos) {
+    const mf::cordic_rotate& u = p.tilt_sincos_unit();
+    const std::uint64_t amask = (std::uint64_t{1} << spec.attitude_bits) - 1U;
+    for (const std::int64_t delta : {-1, 1})
+      for (unsigned q = 0; q < 4; ++q) {
+        int found = 0;
+        for (std::uint64_t a = 0; a <= amask && found < per_rule; ++a) {
+          if (quarter_of(u, a) != q || !magfx::vectors::start_value_visible(u, a, delta)) continue;
+          mf::pipeline_input x = random_input(spec, g);
+          (found % 2 == 0 ? x.pitch : x.roll) = a;
+          out.push_back(x);
+          ++found;
+        }
+        std::fprintf(stderr, "directed: tilt start value %+lld, quarter %u: %d records\n",
+                     static_cast<long long>(delta), q, found);
+      }
+  }
+  const mf::cordic_rotate* dev = p.deviation_unit();
+  if (dev == nullptr) return;
+  for (const std::int64_t delta : {-1, 1})
+    for (unsigned q = 0; q < 4; ++q) {
+      int found = 0;
+      for (long t = 0; t < 200000 && found < 3 * per_rule; ++t) {
+        const mf::pipeline_input x = random_input(spec, g);
+        const std::uint64_t ck = p.run(x).magnetic_heading;
+        const std::uint64_t twice = ck << 1;
+        if ((quarter_of(*dev, ck) == q && magfx::vectors::start_value_visible(*dev, ck, delta)) ||
+            (quarter_of(*dev, twice) == q &&
+             magfx::vectors::start_value_visible(*dev, twice, delta))) {
+          out.push_back(x);
+          ++found;
+        }
+      }
+      std::fprintf(stderr, "directed: deviation start value %+lld, quarter %u: %d records\n",
+                   static_cast<long long>(delta), q, found);
+    }
+}
+
 // Records of the directed set: the 45-degree grid of the attitude, then for every site up to
 // `hits` inputs that tell the site's mode from its alternative (with mag_x one LSB either side).
 std::vector<mf::pipeline_input> directed_inputs(const mf::pipeline_spec& spec,
@@ -124,6 +180,7 @@ std::vector<mf::pipeline_input> directed_inputs(const mf::pipeline_spec& spec,
       out.push_back(x);
     }
   const mf::heading_pipeline p(spec, k);
+  add_start_value_records(p, g, out);
   const std::int64_t mhi = (std::int64_t{1} << (spec.mag_bits - 1)) - 1;
   for (const site& st : rounding_and_overflow_sites(spec)) {
     const mf::heading_pipeline alt(st.changed, k);
@@ -251,7 +308,9 @@ int main(int argc, char** argv) try {
     sc.matrix[1] = 0;
     sc.offset[1] = sc.offset[0];
   }
-  const std::int64_t dmax = std::int64_t{1} << (spec.deviation_coef.width - 5);
+  // (directed: deviation coefficients to half their range, so that one LSB of a deviation sin/cos
+  // word moves the correction by about half an LSB and the start-value records reach the output)
+  const std::int64_t dmax = std::int64_t{1} << (spec.deviation_coef.width - (big ? 2 : 5));
   for (auto& d : k.deviation) d = uniform(g, -dmax, dmax);
   k.declination = uniform(g, -dmax, dmax);
   const mf::heading_pipeline p(spec, k);
