@@ -64,6 +64,17 @@ mf::pipeline_input random_input(const mf::pipeline_spec& spec, std::mt19937_64& 
   return x;
 }
 
+// The words the HDL testbench compares (a trig word that changes but reaches no output kills no
+// mutant): calibrated, level, magnetic heading, correction (modulo 2^heading_bits), heading.
+bool outputs_equal(const mf::pipeline_spec& spec, const mf::pipeline_stages& a,
+                   const mf::pipeline_stages& b) {
+  const std::uint64_t hmask = (std::uint64_t{1} << spec.heading_bits) - 1U;
+  return a.calibrated == b.calibrated && a.level_x == b.level_x && a.level_y == b.level_y &&
+         a.magnetic_heading == b.magnetic_heading && a.heading == b.heading &&
+         ((static_cast<std::uint64_t>(a.correction) ^ static_cast<std::uint64_t>(b.correction)) &
+          hmask) == 0;
+}
+
 // The rounding mode that differs from r on ties only (and on half of them): the mutant's choice.
 mf::rounding tie_alternative(mf::rounding r) {
   return r == mf::rounding::half_away_from_zero ? mf::rounding::half_to_even
@@ -210,7 +221,7 @@ std::vector<mf::pipeline_input> directed_inputs(const mf::pipeline_spec& spec,
         else if (t % 2 == 1)  // small fields too: ties are as likely, saturation is not
           m /= 64;
       }
-      if (p.run(x) == alt.run(x)) continue;
+      if (outputs_equal(spec, p.run(x), alt.run(x))) continue;
       ++found;
       for (const std::int64_t d : {-1, 0, 1}) {
         mf::pipeline_input y = x;
@@ -311,7 +322,12 @@ int main(int argc, char** argv) try {
   // (directed: deviation coefficients to half their range, so that one LSB of a deviation sin/cos
   // word moves the correction by about half an LSB and the start-value records reach the output)
   const std::int64_t dmax = std::int64_t{1} << (spec.deviation_coef.width - (big ? 2 : 5));
-  for (auto& d : k.deviation) d = uniform(g, -dmax, dmax);
+  for (auto& d : k.deviation) {
+    d = uniform(g, -dmax, dmax);
+    // (directed: low bits clear, so the correction sum has fewer random low bits and exact ties
+    // at the deviation rounding are within reach of the search)
+    if (big) d -= d % (std::int64_t{1} << (spec.deviation_coef.width / 2));
+  }
   k.declination = uniform(g, -dmax, dmax);
   const mf::heading_pipeline p(spec, k);
 
