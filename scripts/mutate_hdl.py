@@ -38,9 +38,10 @@ EQUIVALENT[("serial", "handshake",
     "the last microcode word only rounds acc (it reads neither the decoded operands nor the "
     "product register), and at its release pc_next is 0 either way, so freezing them is for "
     "power only")
-EQUIVALENT[("pipelined", "overflow", "m_w OVF 0 -> 1")] = (
-    "m_w drives mag_o of magfx_atan2_heading, which magfx_heading leaves unconnected (the block "
-    "testbench's output only)")
+for _kind, _what in (("overflow", "OVF 0 -> 1"), ("rounding", "RND 6 -> 4")):
+    EQUIVALENT[("pipelined", _kind, f"m_w {_what}")] = (
+        "m_w drives mag_o of magfx_atan2_heading, which magfx_heading leaves unconnected (the "
+        "block testbench's output only)")
 
 RND_ALT = {0: 1, 1: 0, 2: 5, 3: 4, 4: 3, 5: 2, 6: 4, 7: 6}  # a mode differing on ties only
 
@@ -235,6 +236,35 @@ def decode_freeze_argument(kind, line, new, text):
             "word reads neither the decoded operands nor the product register")
 
 
+def accept_reset_argument(kind, line, text):
+    """A valid bit whose next value is `accept` needs no reset: accept = in_valid && in_ready, and
+    in_ready is low while rst is high, so it loads 0 in reset either way."""
+    if kind != "reset" or not re.search(r"(\w+) <= rst \? 1'b0 : accept;", line):
+        return None
+    if "wire accept = in_valid && in_ready;" not in text or "assign in_ready = !rst && " not in text:
+        return None
+    return "its next value is accept, which is 0 while rst is high (in_ready = !rst && ...)"
+
+
+def magnitude_only_argument(line, new, text):
+    """A mutant of a vectoring stage's x update whose register nothing reads but the magnitude
+    requantiser (`.v(xN), .y(m_w)`, and m_w is mag_o, unconnected in magfx_heading): the last
+    stage of the heading atan2, whose x is the magnitude only."""
+    m = re.search(r"begin (x\d+) <= [^;]*;", line)
+    if not m or new[:m.start()] != line[:m.start()] or new[m.end() + len(new) - len(line):] != \
+            line[m.end():]:
+        return None  # (the mutant must change the x assignment only)
+    reg = m.group(1)
+    reads = re.findall(rf"[^\n]*\b{reg}\b[^\n]*", text)
+    for r in reads:
+        if re.search(rf"reg signed \[\d+:0\] {reg};|\b{reg} <= |\.v\({reg}\), \.y\(m_w\)", r):
+            continue
+        return None
+    if "mag_o <= m_w" not in text:
+        return None
+    return f"{reg} is read only by the magnitude m_w (mag_o, unconnected in magfx_heading)"
+
+
 def sample(ms):
     kept = []
     for kind in dict.fromkeys(m[3] for m in ms):
@@ -322,7 +352,9 @@ def equivalence(arch, kind, desc, text, line, new):
             or (f"{dead} is never used (dead localparam)" if dead else None)
             or width_argument(kind, line) or angle_tie_argument(kind, line, text)
             or first_octant_argument(kind, line, text)
-            or decode_freeze_argument(kind, line, new, text))
+            or decode_freeze_argument(kind, line, new, text)
+            or accept_reset_argument(kind, line, text)
+            or (arch == "pipelined" and magnitude_only_argument(line, new, text)))
 
 
 def run_design(args, spec, arch, sim, report):
@@ -341,6 +373,8 @@ def run_design(args, spec, arch, sim, report):
         texts[fname] = open(os.path.join(design, fname)).read()
         ms += [m + (fname,) for m in mutants(texts[fname], fname)]
     ms = sample(ms)
+    if args.only:  # re-run chosen mutants (substring of the description)
+        ms = [m for m in ms if any(o in m[4] for o in args.only)]
     if args.quick:  # the cheap subset: one mutant of each kind
         seen, sub = set(), []
         for m in ms:
@@ -384,6 +418,8 @@ def main():
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--simulate-equivalent", action="store_true",
                    help="simulate the mutants proven equivalent too (they must survive)")
+    p.add_argument("--only", action="append", default=[], metavar="TEXT",
+                   help="only the mutants whose description contains TEXT (repeatable)")
     p.add_argument("--work", default=None)
     p.add_argument("--table", default=None, help="write the score table (markdown) here")
     p.add_argument("--list", default=None, metavar="FILE", help="print the mutants of FILE")

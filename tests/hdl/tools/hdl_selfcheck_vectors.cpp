@@ -64,15 +64,23 @@ mf::pipeline_input random_input(const mf::pipeline_spec& spec, std::mt19937_64& 
   return x;
 }
 
-// The words the HDL testbench compares (a trig word that changes but reaches no output kills no
-// mutant): calibrated, level, magnetic heading, correction (modulo 2^heading_bits), heading.
-bool outputs_equal(const mf::pipeline_spec& spec, const mf::pipeline_stages& a,
-                   const mf::pipeline_stages& b) {
+// The words the HDL testbench compares that differ, as bits (a trig word that changes but reaches
+// no output kills no mutant): calibrated x, y, z (bits 0-2), level x, y (3, 4), magnetic heading,
+// correction (modulo 2^heading_bits), heading.
+unsigned differing_outputs(const mf::pipeline_spec& spec, const mf::pipeline_stages& a,
+                           const mf::pipeline_stages& b) {
   const std::uint64_t hmask = (std::uint64_t{1} << spec.heading_bits) - 1U;
-  return a.calibrated == b.calibrated && a.level_x == b.level_x && a.level_y == b.level_y &&
-         a.magnetic_heading == b.magnetic_heading && a.heading == b.heading &&
-         ((static_cast<std::uint64_t>(a.correction) ^ static_cast<std::uint64_t>(b.correction)) &
-          hmask) == 0;
+  unsigned m = 0;
+  for (std::size_t i = 0; i < 3; ++i)
+    if (a.calibrated[i] != b.calibrated[i]) m |= 1U << i;
+  if (a.level_x != b.level_x) m |= 8U;
+  if (a.level_y != b.level_y) m |= 16U;
+  if (a.magnetic_heading != b.magnetic_heading) m |= 32U;
+  if (((static_cast<std::uint64_t>(a.correction) ^ static_cast<std::uint64_t>(b.correction)) &
+       hmask) != 0)
+    m |= 64U;
+  if (a.heading != b.heading) m |= 128U;
+  return m;
 }
 
 // The rounding mode that differs from r on ties only (and on half of them): the mutant's choice.
@@ -212,7 +220,13 @@ std::vector<mf::pipeline_input> directed_inputs(const mf::pipeline_spec& spec,
                    found);
       continue;
     }
-    for (long t = 0; t < 1000000 && found < 6; ++t) {
+    // Per-axis sites (the pipelined design has one requantiser per axis): until each axis differs.
+    const std::string name = st.name;
+    const unsigned wanted = name.rfind("calibrated", 0) == 0 ? 7U
+                            : name.rfind("level", 0) == 0    ? 24U
+                                                             : 0U;
+    unsigned covered = 0;
+    for (long t = 0; t < 1000000 && (found < 6 || (wanted & ~covered) != 0); ++t) {
       mf::pipeline_input x = random_input(spec, g);
       const bool ovf = std::string(st.name).find("overflow") != std::string::npos;
       for (auto& m : x.mag[0]) {
@@ -221,7 +235,9 @@ std::vector<mf::pipeline_input> directed_inputs(const mf::pipeline_spec& spec,
         else if (t % 2 == 1)  // small fields too: ties are as likely, saturation is not
           m /= 64;
       }
-      if (outputs_equal(spec, p.run(x), alt.run(x))) continue;
+      const unsigned diff = differing_outputs(spec, p.run(x), alt.run(x));
+      if (diff == 0 || (found >= 6 && (diff & wanted & ~covered) == 0)) continue;
+      covered |= diff;
       ++found;
       for (const std::int64_t d : {-1, 0, 1}) {
         mf::pipeline_input y = x;
@@ -229,7 +245,8 @@ std::vector<mf::pipeline_input> directed_inputs(const mf::pipeline_spec& spec,
         out.push_back(y);
       }
     }
-    std::fprintf(stderr, "directed: %s: %d distinguishing records\n", st.name, found);
+    std::fprintf(stderr, "directed: %s: %d distinguishing records (outputs differing: 0x%02x)\n",
+                 st.name, found, covered);
   }
   return out;
 }
