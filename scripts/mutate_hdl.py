@@ -265,6 +265,17 @@ def magnitude_only_argument(line, new, text):
     return f"{reg} is read only by the magnitude m_w (mag_o, unconnected in magfx_heading)"
 
 
+def unused_module_argument(fname, texts):
+    """A module file of the design that no other file instantiates (and not the top): nothing of
+    it reaches a port, so every mutant in it is equivalent."""
+    name = os.path.splitext(fname)[0]
+    if name == "magfx_heading":
+        return None
+    if any(re.search(rf"\b{name}\b", t) for f, t in texts.items() if f != fname):
+        return None
+    return f"module {name} is instantiated nowhere in the design (dead module)"
+
+
 def sample(ms):
     kept = []
     for kind in dict.fromkeys(m[3] for m in ms):
@@ -392,7 +403,7 @@ def run_design(args, spec, arch, sim, report):
         with open(os.path.join(mdir, fname), "w") as f:
             f.write("\n".join(lines[:i] + [new] + lines[i + 1:]))
         t0 = time.time()
-        eq = equivalence(arch, kind, desc, text, old, new)
+        eq = equivalence(arch, kind, desc, text, old, new) or unused_module_argument(fname, texts)
         if eq and not args.simulate_equivalent:
             by = None  # proven equivalent: not simulated (--simulate-equivalent runs them too)
         else:
