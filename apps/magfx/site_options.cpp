@@ -2,10 +2,10 @@
 #include "site_options.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
+#include "magfx/ref/number_text.hpp"
 #include "magfx/ref/share_dir.hpp"
 
 namespace magfx::app {
@@ -32,12 +32,9 @@ std::optional<double> declination_of(const command_options& o) {
         "--declination and --site/--date both give the declination: use one");
   if (typed) {
     const double d = o.get<double>("declination");
-    if (!(std::fabs(d) <= 180)) {  // also refuses nan
-      char shown[32];
-      std::snprintf(shown, sizeof shown, "%g", d);
-      throw std::invalid_argument(std::string("--declination ") + shown +
+    if (!(std::fabs(d) <= 180))  // also refuses nan
+      throw std::invalid_argument("--declination " + ref::shown_number(d) +
                                   ": must be -180..180 degrees");
-    }
     return d;
   }
   if (const auto f = site_field_of(o)) return f->field.declination_deg;

@@ -2,12 +2,14 @@
 #include "magfx/ref/attitude_io.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
 #include "magfx/ref/number_text.hpp"
+#include "text_lines.hpp"
 
 namespace magfx::ref {
 
@@ -36,10 +38,8 @@ bool to_double(const std::string& s, double& v) {
 std::vector<attitude_angles> parse_attitudes_deg(std::istream& in, const std::string& name) {
   std::vector<attitude_angles> out;
   std::string line;
-  std::size_t n = 0;
   bool first = true;
-  while (std::getline(in, line)) {
-    ++n;
+  for (detail::text_lines lines(in, name); lines.next(line);) {
     if (const auto h = line.find('#'); h != std::string::npos) line.erase(h);
     const std::vector<std::string> f = split(line);
     if (f.empty()) continue;
@@ -51,7 +51,7 @@ std::vector<attitude_angles> parse_attitudes_deg(std::istream& in, const std::st
       continue;
     }
     first = false;
-    const std::string where = name + ":" + std::to_string(n) + ": ";
+    const std::string where = lines.where() + ": ";
     if (f.size() != 2)
       throw std::runtime_error(where + "expected 2 fields (pitch roll, degrees), found " +
                                std::to_string(f.size()));
@@ -72,7 +72,10 @@ std::vector<attitude_angles> parse_attitudes_deg(std::istream& in, const std::st
 }
 
 std::vector<attitude_angles> read_attitudes_deg(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path + ": is a directory, not an attitude file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open");
   return parse_attitudes_deg(in, path);
 }

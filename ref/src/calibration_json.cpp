@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "magfx/ref/json_reader.hpp"
+#include "magfx/ref/number_text.hpp"
 
 namespace magfx::ref {
 
@@ -28,13 +29,6 @@ constexpr std::string_view calibration_keys[] = {
     "method",        "offset",           "matrix",  "field_radius", "residual_spread_pct",
     "fit_error_pct", "condition_number", "samples", "iterations",   "coverage"};
 
-/// `v` to 3 significant digits, for messages.
-std::string short_num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
-
 /// MR must be invertible and of the fits' scale (det(MR) = 1, so near the identity): a singular,
 /// ill-conditioned or absurdly scaled matrix gives headings of 0 or NaN, never an error.
 void check_matrix(const json_reader& rd, const mat3& m) {
@@ -47,13 +41,13 @@ void check_matrix(const json_reader& rd, const mat3& m) {
             "singular (rank " + std::to_string(rank) + " of 3): no calibration inverts it");
   const double condition = sigma(0) / sigma(2);
   if (condition > max_calibration_condition)
-    rd.fail("matrix", "ill-conditioned (condition number " + short_num(condition) + ", above " +
-                          short_num(max_calibration_condition) + ")");
+    rd.fail("matrix", "ill-conditioned (condition number " + shown_number(condition) + ", above " +
+                          shown_number(max_calibration_condition) + ")");
   if (sigma(0) > max_calibration_gain || sigma(2) < 1 / max_calibration_gain)
-    rd.fail("matrix", "singular values " + short_num(sigma(2)) + " .. " + short_num(sigma(0)) +
-                          " outside " + short_num(1 / max_calibration_gain) + " .. " +
-                          short_num(max_calibration_gain) +
-                          " (a fit gives det = 1, near the identity)");
+    rd.fail("matrix",
+            "singular values " + shown_number(sigma(2)) + " .. " + shown_number(sigma(0)) +
+                " outside " + shown_number(1 / max_calibration_gain) + " .. " +
+                shown_number(max_calibration_gain) + " (a fit gives det = 1, near the identity)");
 }
 
 }  // namespace

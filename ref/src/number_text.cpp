@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <system_error>
 
@@ -44,6 +45,12 @@ std::string shown_text(std::string_view text) {
   constexpr std::size_t shown = 40;
   if (text.size() <= shown) return std::string(text);
   return std::string(text.substr(0, shown)) + "... (" + std::to_string(text.size()) + " bytes)";
+}
+
+std::string shown_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 double list_number(std::string_view kind, std::string_view text, std::string_view part,

@@ -14,16 +14,11 @@
 #include <system_error>
 
 #include "magfx/ref/number_text.hpp"
+#include "text_lines.hpp"
 
 namespace magfx::ref {
 
 namespace {
-
-std::string shown_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 // Fields separated by commas and/or blanks; "a, b" and "a b" are both two fields, but an empty
 // field between two commas ("a,,b") is kept so it is reported rather than silently skipped.
@@ -143,53 +138,27 @@ std::vector<double> data_values(const std::vector<std::string>& fields,
   return values;
 }
 
-/// The lines of a text stream as fields: comments and blank lines skipped, a UTF-8 byte-order
-/// mark skipped, and UTF-16 or binary input (a NUL byte) refused at once, so that /dev/zero is not
-/// read to the end hunting for a newline.
+/// The lines of a text stream as fields: comments and blank lines skipped (text_lines.hpp for
+/// byte-order marks and NUL bytes).
 class record_reader {
  public:
-  record_reader(std::istream& in, std::string name) : in_(in), name_(std::move(name)) {}
+  record_reader(std::istream& in, std::string name) : lines_(in, std::move(name)) {}
 
   /// The next line that holds fields (false at the end).
   bool next(std::vector<std::string>& fields) {
     std::string line;
-    while (read_line(line)) {
+    while (lines_.next(line)) {
       if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
       fields = split(line);
       if (!fields.empty()) return true;
     }
-    if (in_.bad()) throw std::runtime_error(name_ + ": read error");
     return false;
   }
-  [[nodiscard]] std::string where() const { return name_ + ":" + std::to_string(number_); }
-  [[nodiscard]] std::size_t line() const { return number_; }
+  [[nodiscard]] std::string where() const { return lines_.where(); }
+  [[nodiscard]] std::size_t line() const { return lines_.line(); }
 
  private:
-  bool read_line(std::string& line) {
-    line.clear();
-    std::streambuf* buf = in_.rdbuf();
-    int c = buf == nullptr ? EOF : buf->sbumpc();
-    if (c == EOF) return false;
-    ++number_;
-    for (; c != EOF && c != '\n'; c = buf->sbumpc()) {
-      if (c == 0) refuse_nul(line);
-      line.push_back(static_cast<char>(c));
-    }
-    if (number_ == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);  // UTF-8 BOM
-    return true;
-  }
-  [[noreturn]] void refuse_nul(const std::string& before) const {
-    if (number_ == 1 && (before.starts_with("\xFF\xFE") || before.starts_with("\xFE\xFF")))
-      throw std::runtime_error(where() +
-                               ": UTF-16 text (byte-order mark): save it as ASCII or UTF-8");
-    throw std::runtime_error(where() + ": NUL byte at column " + std::to_string(before.size() + 1) +
-                             ": not a text file (UTF-16 or binary data?); samples are ASCII or "
-                             "UTF-8 text");
-  }
-
-  std::istream& in_;
-  std::string name_;
-  std::size_t number_ = 0;
+  detail::text_lines lines_;
 };
 
 /// Rows of the wanted columns ([t_s,] x, y, z) of a samples file.

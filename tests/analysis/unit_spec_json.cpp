@@ -166,7 +166,8 @@ TEST(SpecJson, name_and_description_are_kept_to_a_safe_character_set) {
   EXPECT_EQ(error_of(default_with("\"name\": \"default-16\"", "\"name\": \"a\\nb\"")),
             "test.json: name 'a\\x0ab': only printable ASCII characters are allowed");
   EXPECT_EQ(error_of(default_with("\"name\": \"default-16\"", "\"name\": \"a*/b\"")),
-            "test.json: name 'a*/b': a name holds letters, digits and - _ . + / only");
+            "test.json: name 'a*/b': '/*' and '*/' are not allowed (they open and close Verilog "
+            "comments)");
   const std::string d = error_of(default_with("\"description\": \"", "\"description\": \"x */ y "));
   EXPECT_NE(d.find("test.json: description 'x */ y "), std::string::npos) << d;
   EXPECT_NE(d.find("'/*' and '*/' are not allowed"), std::string::npos) << d;

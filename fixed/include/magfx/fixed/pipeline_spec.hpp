@@ -4,7 +4,6 @@
 // describes each field and the datapath it configures.
 #pragma once
 
-#include <cctype>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -121,7 +120,7 @@ inline std::string escaped(const std::string& text) {
 }
 /// The name and description go verbatim into Verilog comments, hex headers and VCD files: only
 /// printable ASCII, and nothing that ends a comment ("*/") or starts a VCD keyword ('$').
-inline void check_text(const char* field, const std::string& text, bool is_name) {
+inline void check_text(const char* field, const std::string& text) {
   auto fail = [&](const std::string& why) {
     throw spec_error(std::string(field) + " '" + escaped(text) + "': " + why);
   };
@@ -129,9 +128,6 @@ inline void check_text(const char* field, const std::string& text, bool is_name)
     const auto c = static_cast<unsigned char>(ch);
     if (c < 0x20 || c >= 0x7F) fail("only printable ASCII characters are allowed");
     if (ch == '$') fail("'$' is not allowed (it starts VCD keywords)");
-    if (is_name && !std::isalnum(c) && ch != '-' && ch != '_' && ch != '.' && ch != '+' &&
-        ch != '/')
-      fail("a name holds letters, digits and - _ . + / only");
   }
   if (text.find("*/") != std::string::npos || text.find("/*") != std::string::npos)
     fail("'/*' and '*/' are not allowed (they open and close Verilog comments)");
@@ -149,8 +145,8 @@ inline void pipeline_spec::validate() const {
   using detail::check_cordic;
   using detail::check_format;
   using detail::check_range;
-  detail::check_text("name", name, true);
-  detail::check_text("description", description, false);
+  detail::check_text("name", name);
+  detail::check_text("description", description);
   check_range("sensors", sensors, 1, 2);
   check_range("magnetometer.bits", mag_bits, 4, 28);
   check_range("attitude.bits", attitude_bits, 6, 30);

@@ -30,6 +30,9 @@ std::string describe(number_problem p);
 /// "... (N bytes)", so that a 50 MB field does not flood the terminal.
 std::string shown_text(std::string_view text);
 
+/// `v` in messages: printf's %g (6 significant digits, "1e+15", "nan").
+std::string shown_number(double v);
+
 /// Part `what` of a comma list (e.g. "latitude" of --site 'TEXT') as a finite number; else
 /// std::invalid_argument "<kind> '<text>': <what> '<part>' is <problem>".
 double list_number(std::string_view kind, std::string_view text, std::string_view part,
