@@ -8,6 +8,9 @@
 // RND: 0 trunc_to_neg_inf, 1 trunc_to_zero, 2 half_to_pos_inf, 3 half_to_zero,
 //      4 half_away_from_zero, 5 half_to_neg_inf, 6 half_to_even, 7 half_to_odd.
 // OVF: 0 wrap, 1 saturate, 2 saturate_to_zero, 3 saturate_symmetric. Signed in and out.
+// clipped: the rounded value did not fit the overflow mode's range, so y is saturated, zeroed
+// or wrapped (saturate_symmetric's range is [-max, max]: its in-range minimum counts too), the
+// test of fixed::overflow_site::observe; the status word ORs it per site group (docs/status.md).
 module magfx_requant #(
   parameter integer WI = 8,
   parameter integer SH = 0,
@@ -16,7 +19,8 @@ module magfx_requant #(
   parameter integer OVF = 1
 ) (
   input  wire signed [WI-1:0] v,
-  output wire signed [WO-1:0] y
+  output wire signed [WO-1:0] y,
+  output wire clipped
 );
   // Width of the shifted value before fitting: one bit more than the quotient, for the round-up.
   localparam integer WT = (SH > 0) ? (WI - SH + 1) : (WI - SH);
@@ -50,11 +54,14 @@ module magfx_requant #(
   localparam signed [WO-1:0] MAXV = {1'b0, {(WO-1){1'b1}}};
   localparam signed [WO-1:0] MINV = {1'b1, {(WO-1){1'b0}}};
   wire signed [WO-1:0] fitted;
+  wire out_of_range;
   generate
     if (WT == WO) begin : g_same
       assign fitted = t;
+      assign out_of_range = 1'b0;
     end else if (WT < WO) begin : g_wide
       assign fitted = {{(WO-WT){t[WT-1]}}, t};  // sign-extended
+      assign out_of_range = 1'b0;
     end else begin : g_narrow
       // In range iff the bits above WO-1 all equal the sign bit of the WO-bit result.
       wire [WT-WO:0] top = t[WT-1:WO-1];
@@ -64,10 +71,13 @@ module magfx_requant #(
                       (OVF == 2) ? {WO{1'b0}} :
                       (OVF == 3) ? (t[WT-1] ? -MAXV : MAXV) :
                       (t[WT-1] ? MINV : MAXV);
+      assign out_of_range = ovf;
     end
   endgenerate
   // saturate_symmetric also maps the in-range minimum to -max.
-  assign y = (OVF == 3 && fitted == MINV) ? -MAXV : fitted;
+  wire sym_min = OVF == 3 && fitted == MINV;
+  assign y = sym_min ? -MAXV : fitted;
+  assign clipped = out_of_range | sym_min;
 endmodule
 
 `endif

@@ -1,6 +1,9 @@
 // The generator's building blocks: each returns the Verilog text of one module (internal).
 #pragma once
 
+#include <array>
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "magfx/fixed/cordic_atan2.hpp"
@@ -25,7 +28,33 @@ struct widths {
   fixed::cordic_atan2_config pitch_att, roll_att;
   bool accel = false;     ///< attitude from the accelerometer
   fixed::mac_config mac;  ///< the calibration matrix's multiply-accumulate (as fixed/ builds it)
+  /// Status word limits (fixed::elaborated_spec): weak horizontal field when the heading
+  /// CORDIC's final x is below weak_below; accelerometer out of window when the pitch unit's
+  /// magnitude is outside [accel_lo, accel_hi].
+  std::int64_t weak_below = 0, accel_lo = 0, accel_hi = 0;
 };
+
+/// The status word's bits (docs/status.md), as the rtl-model and the vectors number them.
+namespace status_bit {
+constexpr int calibrated_clipped = 0, trig_clipped = 1, level_clipped = 2, correction_clipped = 3,
+              weak_horizontal_field = 4, acceleration_out_of_window = 5, input_at_rail = 6;
+constexpr int width = 8;
+}  // namespace status_bit
+
+/// The expressions of the status word's bits, by bit number; an empty one is a constant 0.
+using status_terms = std::array<std::string, status_bit::width>;
+
+/// "{b7, ..., b0}" of the terms (each a 1-bit expression or empty for 1'b0).
+std::string status_word(const status_terms& t);
+
+/// Declares `wire acc_out_w`: the non-negative magnitude `mag` (`bits` wide, signed or not)
+/// outside [w.accel_lo, w.accel_hi] (status bit acceleration_out_of_window); a bound the
+/// magnitude cannot pass is left out (a constant comparison).
+std::string accel_window(const widths& w, const std::string& mag, int bits, bool is_signed);
+
+/// Declares `wire rail_w`: any raw input word of the input register (in_mx .., in_ax ..) at the
+/// minimum or maximum of its format (status bit input_at_rail).
+std::string rail_compare(const widths& w);
 
 /// Bits of one matrix product as the accumulator receives it (rounded or exact).
 inline int mac_product_bits(const widths& w) {
@@ -51,11 +80,14 @@ widths derive(const fixed::pipeline_spec& s);
 /// Fully pipelined CORDIC rotation, one micro-rotation per stage, latency iterations + 2.
 /// sincos: input angle, outputs cos_o, sin_o (vector_bits); else inputs x_i, y_i (vector_bits)
 /// and outputs x_o, y_o (vector_bits + 2), gain compensated.
+/// clip_flags adds xc_o, yc_o: the clipped flags of the two output roundings (status word).
 std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotate_config& c,
-                               bool sincos);
+                               bool sincos, bool clip_flags = false);
 
 /// Fully pipelined CORDIC vectoring atan2(y_i, x_i) -> angle_o, latency iterations + 2.
-std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_config& c);
+/// With weak_below, also weak_o: the final x register below it (status word, heading unit).
+std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_config& c,
+                            const std::optional<std::int64_t>& weak_below = std::nullopt);
 
 /// Centred field d (3 x centred bits) times the matrix: products stage, sum + round stage.
 std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec& s,
@@ -96,6 +128,7 @@ inline int output_buffer_depth(int latency) {
 /// The pipelined top's output buffer (hdl/gen/src/output_buffer.cpp): takes pipe_valid,
 /// pipe_heading, pipe_corr, drives out_valid, heading, correction under out_ready and in_ready
 /// (low in reset and while `depth` samples are accepted but not taken).
+/// The status word (pipe_status, status) travels with its heading.
 std::string output_buffer(int depth, int heading_bits, int corr_bits);
 
 /// The word-serial top-level module magfx_heading (hdl/gen/src/serial.cpp); sets `cycles` to

@@ -2,6 +2,7 @@
 // stage, the matrix x vector, the eq. 5 tilt and the deviation stage. Each is the exact integer
 // formula of docs/pipeline.md with a register after every step of fixed/'s micro-steps.
 #include <algorithm>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -72,7 +73,7 @@ void stage_registers(body& b, int n, int dw, int zw, char skip, bool with_flags)
 }  // namespace
 
 std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotate_config& c,
-                               bool sincos) {
+                               bool sincos, bool clip_flags) {
   const int bv = c.vector_bits, w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
   const int n = c.iterations, dw = c.datapath_bits(), zw = w + ga + 1;
   const int ow = sincos ? bv : bv + 2;
@@ -84,7 +85,8 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
         << "  input wire " << uw(w) << " angle,\n";
   if (!sincos) b.out << "  input wire " << sw(bv) << " x_i, input wire " << sw(bv) << " y_i,\n";
   b.out << "  output wire out_valid,\n  output reg " << sw(ow) << (sincos ? " cos_o" : " x_o")
-        << ", output reg " << sw(ow) << (sincos ? " sin_o" : " y_o") << "\n);\n";
+        << ", output reg " << sw(ow) << (sincos ? " sin_o" : " y_o")
+        << (clip_flags ? ",\n  output reg xc_o, output reg yc_o" : "") << "\n);\n";
   table(b, n - 1, w + ga, zw);  // the last micro-rotation leaves z alone: no T<n-1>
   // Quarter-turn pre-rotation: k = nearest multiple of 90 degrees, phi = angle - k/4 turn.
   // k: the top two bits of angle + 1/8 turn, i.e. angle[w-1:w-2] plus the carry angle[w-3].
@@ -115,18 +117,20 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
   }
   stage_registers(b, n, dw, zw, 'z', false);
   const std::string xn = cat("x", n), yn = cat("y", n);
+  // The output roundings' clipped flags (status word), when the spec's status watches them.
+  const std::string xc = clip_flags ? "xc_w" : "", yc = clip_flags ? "yc_w" : "";
   if (sincos) {
-    b.requant("cos_w", xn, dw, g, ow, c.final_rounding, fixed::overflow::wrap);
-    b.requant("sin_w", yn, dw, g, ow, c.final_rounding, fixed::overflow::wrap);
+    b.requant("cos_w", xn, dw, g, ow, c.final_rounding, fixed::overflow::wrap, xc);
+    b.requant("sin_w", yn, dw, g, ow, c.final_rounding, fixed::overflow::wrap, yc);
   } else {
     // Gain compensation: one multiply by round(2^30 / K_n), rounded once.
     const int pw = dw + 32;
     b.out << "  localparam signed [31:0] IG = 32'sd" << fixed::inverse_gain(n) << ";\n"
           << "  wire " << sw(pw) << " gx = " << xn << " * IG, gy = " << yn << " * IG;\n";
     b.requant("x_w", "gx", pw, g + fixed::inverse_gain_bits, ow, c.final_rounding,
-              fixed::overflow::wrap);
+              fixed::overflow::wrap, xc);
     b.requant("y_w", "gy", pw, g + fixed::inverse_gain_bits, ow, c.final_rounding,
-              fixed::overflow::wrap);
+              fixed::overflow::wrap, yc);
   }
   b.valid_chain("vld", "in_valid", n + 2);
   // Every stage loads only when the sample entering it is valid (clock enable), as the rtl-model.
@@ -137,16 +141,16 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
     b.out << "    if (vld[" << i << "]) begin\n"
           << micro_rotation(i, cat("z", i) + "[" + s(zw - 1) + "]", true, i + 1 == n ? 'z' : 0)
           << "    end\n";
-  if (sincos)
-    b.out << "    if (vld[" << n << "]) begin cos_o <= cos_w; sin_o <= sin_w; end\n";
-  else
-    b.out << "    if (vld[" << n << "]) begin x_o <= x_w; y_o <= y_w; end\n";
+  b.out << "    if (vld[" << n << "]) begin "
+        << (sincos ? "cos_o <= cos_w; sin_o <= sin_w;" : "x_o <= x_w; y_o <= y_w;")
+        << (clip_flags ? " xc_o <= xc_w; yc_o <= yc_w;" : "") << " end\n";
   b.out << "  end\n";
   b.out << "  assign out_valid = vld[" << n + 1 << "];\nendmodule\n\n";
   return b.out.str();
 }
 
-std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_config& c) {
+std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_config& c,
+                            const std::optional<std::int64_t>& weak_below) {
   const int nb = c.input_bits, w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
   const int n = c.iterations, dw = c.datapath_bits(), zw = w + ga + 1;
   body b;
@@ -156,7 +160,7 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
         << "module " << mod << " (\n  input wire clk, input wire rst, input wire in_valid,\n"
         << "  input wire " << sw(nb) << " y_i, input wire " << sw(nb) << " x_i,\n"
         << "  output wire out_valid, output reg " << uw(w) << " angle_o, output reg " << uw(nb + 1)
-        << " mag_o\n);\n";
+        << " mag_o" << (weak_below ? ", output reg weak_o" : "") << "\n);\n";
   table(b, n, w + ga, zw);
   // Octant fold: x' = max(|x|, |y|) 2^G, y' = min(|x|, |y|) 2^G, flags for the exact unfold.
   b.out << "  wire " << sw(nb + 1) << " xe = " << sext("x_i", nb, nb + 1)
@@ -201,7 +205,10 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
         << "  wire " << uw(w) << " a2 = " << fn << "[1] ? " << ulit(w, std::uint64_t{1} << (w - 1))
         << " - a1 : a1;\n"
         << "  wire " << uw(w) << " a3 = " << fn << "[2] ? -a2 : a2;\n"
-        << "  always @(posedge clk) if (vld[" << n << "]) begin angle_o <= a3; mag_o <= m_w; end\n";
+        << "  always @(posedge clk) if (vld[" << n << "]) begin angle_o <= a3; mag_o <= m_w;";
+  // Weak horizontal field (status): the final x, K_n |(x, y)| 2^G, below the threshold.
+  if (weak_below) b.out << " weak_o <= " << cat("x", n) << " < " << slit(dw, *weak_below) << ";";
+  b.out << " end\n";
   b.out << "  assign out_valid = vld[" << n + 1 << "];\nendmodule\n\n";
   return b.out.str();
 }
@@ -262,7 +269,7 @@ std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec&
           << sw(dw) << " d5,\n";
   for (int i = 0; i < 3 * n; ++i) b.out << "  input wire " << sw(cw) << " m" << i << ",\n";
   b.out << "  output wire out_valid,\n  output reg " << sw(ow) << " c0, output reg " << sw(ow)
-        << " c1, output reg " << sw(ow) << " c2\n);\n";
+        << " c1, output reg " << sw(ow) << " c2, output reg clip_o\n);\n";
   for (int j = 0; j < 3; ++j)
     for (int k = 0; k < n; ++k) b.out << "  reg " << sw(pw) << " p" << j << k << ";\n";
   // Operand k of row j: sensor k / 3, column k % 3 of that sensor's matrix.
@@ -288,9 +295,10 @@ std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec&
   for (int j = 0; j < 3; ++j) {
     const std::string sum = matvec_row_sum(b, w, j, n);
     const int sum_w = w.mac.acc.acc_width > 0 ? w.mac.acc.acc_width : mac_sum_bits(w);
-    b.requant("c" + s(j) + "_w", sum, sum_w, mac_output_shift(w), sp.calibrated);
+    b.requant("c" + s(j) + "_w", sum, sum_w, mac_output_shift(w), sp.calibrated, "c" + s(j) + "_c");
   }
-  b.out << "  always @(posedge clk) if (vld[0]) begin c0 <= c0_w; c1 <= c1_w; c2 <= c2_w; end\n";
+  b.out << "  always @(posedge clk) if (vld[0]) begin c0 <= c0_w; c1 <= c1_w; c2 <= c2_w;"
+           " clip_o <= c0_c | c1_c | c2_c; end\n";
   b.out << "  assign out_valid = vld[1];\nendmodule\n\n";
   return b.out.str();
 }
@@ -311,15 +319,17 @@ std::string pipelined_tilt_eq5(const std::string& mod, const fixed::pipeline_spe
         << " c2,\n  input wire " << sw(bt) << " cp, input wire " << sw(bt) << " sp, input wire "
         << sw(bt) << " cr, input wire " << sw(bt) << " sr,\n"
         << "  output wire out_valid, output reg " << sw(sp.level.width) << " lx, output reg "
-        << sw(sp.level.width) << " ly\n);\n";
+        << sw(sp.level.width) << " ly,\n  output reg tp_clip_o, output reg lvl_clip_o\n);\n";
   b.valid_chain("vld", "in_valid", 2);
   // Stage 1: sin(roll) sin(pitch), sin(roll) cos(pitch) rounded to trig_product.
   b.out << "  wire " << sw(2 * bt) << " ss = sr * sp, sc = sr * cp;\n";
-  b.requant("ss_w", "ss", 2 * bt, 2 * tf - pf, sp.trig_product);
-  b.requant("sc_w", "sc", 2 * bt, 2 * tf - pf, sp.trig_product);
+  b.requant("ss_w", "ss", 2 * bt, 2 * tf - pf, sp.trig_product, "ss_c");
+  b.requant("sc_w", "sc", 2 * bt, 2 * tf - pf, sp.trig_product, "sc_c");
   b.out << "  reg " << sw(pw) << " srsp, srcp;\n  reg " << sw(cw) << " a0, a1, a2;\n  reg "
-        << sw(bt) << " acp, asp, acr;\n"
-        << "  always @(posedge clk) if (in_valid) begin srsp <= ss_w; srcp <= sc_w; a0 <= c0;"
+        << sw(bt) << " acp, asp, acr;\n  reg tpc;\n"
+        << "  always @(posedge clk) if (in_valid) begin srsp <= ss_w; srcp <= sc_w; tpc <= ss_c | "
+           "sc_c;"
+        << " a0 <= c0;"
         << " a1 <= c1; a2 <= c2; acp <= cp; asp <= sp; acr <= cr; end\n";
   // Stage 2: Mx2 = cx cp + cz sp; My2 = cx srsp - cz srcp + cy cr: exact products, aligned
   // exactly, one rounding each.
@@ -330,9 +340,10 @@ std::string pipelined_tilt_eq5(const std::string& mod, const fixed::pipeline_spe
         << "  wire " << sw(yw) << " sy = ((" << sext("py1", cw + pw, yw) << " - "
         << sext("py2", cw + pw, yw) << ") <<< " << f - pf << ") + (" << sext("py3", cw + bt, yw)
         << " <<< " << f - tf << ");\n";
-  b.requant("lx_w", "sx", xw, cf + tf - lf, sp.level);
-  b.requant("ly_w", "sy", yw, cf + f - lf, sp.level);
-  b.out << "  always @(posedge clk) if (vld[0]) begin lx <= lx_w; ly <= ly_w; end\n";
+  b.requant("lx_w", "sx", xw, cf + tf - lf, sp.level, "lx_c");
+  b.requant("ly_w", "sy", yw, cf + f - lf, sp.level, "ly_c");
+  b.out << "  always @(posedge clk) if (vld[0]) begin lx <= lx_w; ly <= ly_w; tp_clip_o <= tpc;"
+           " lvl_clip_o <= lx_c | ly_c; end\n";
   b.out << "  assign out_valid = vld[1];\nendmodule\n\n";
   return b.out.str();
 }
@@ -353,15 +364,16 @@ std::string pipelined_deviation(const std::string& mod, const std::string& sinco
   for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"})
     b.out << "  input wire " << sw(kw) << " " << k << ",\n";
   b.out << "  output wire out_valid, output reg " << uw(hw) << " heading_o, output reg "
-        << sw(w.corr) << " corr_o\n);\n"
+        << sw(w.corr) << " corr_o, output reg clip_o\n);\n"
         << "  wire " << uw(hw) << " ck2 = {ck[" << hw - 2 << ":0], 1'b0};\n"
         << "  wire v1;\n  // v2 equals v1: both units start together and have the same latency.\n"
         << "  /* verilator lint_off UNUSEDSIGNAL */\n  wire v2;\n"
         << "  /* verilator lint_on UNUSEDSIGNAL */\n  wire " << sw(db) << " c1, s1, c2, s2;\n"
+        << "  wire c1c, s1c, c2c, s2c;\n"
         << "  " << sincos_mod << " u_t1 (.clk(clk), .rst(rst), .in_valid(in_valid), .angle(ck),"
-        << " .out_valid(v1), .cos_o(c1), .sin_o(s1));\n"
+        << " .out_valid(v1), .cos_o(c1), .sin_o(s1), .xc_o(c1c), .yc_o(s1c));\n"
         << "  " << sincos_mod << " u_t2 (.clk(clk), .rst(rst), .in_valid(in_valid), .angle(ck2),"
-        << " .out_valid(v2), .cos_o(c2), .sin_o(s2));\n";
+        << " .out_valid(v2), .cos_o(c2), .sin_o(s2), .xc_o(c2c), .yc_o(s2c));\n";
   b.delay("ckd", "ck", uw(hw), lat);
   b.out << "  wire " << sw(kw + 1) << " ae = " << sext("dev_a", kw, kw + 1)
         << ", de = " << sext("decl", kw, kw + 1) << ", ade = ae + de;\n"
@@ -372,9 +384,10 @@ std::string pipelined_deviation(const std::string& mod, const std::string& sinco
         << "  wire " << sw(sum_w) << " sum = " << sext("q0", kw + 1 + dtf, sum_w);
   for (const char* q : {"q1", "q2", "q3", "q4"}) b.out << " + " << sext(q, kw + db, sum_w);
   b.out << ";\n";
-  b.requant("corr_w", "sum", sum_w, sh, w.corr, sp.deviation_rounding, fixed::overflow::wrap);
+  b.requant("corr_w", "sum", sum_w, sh, w.corr, sp.deviation_rounding, fixed::overflow::wrap,
+            "corr_c");
   b.out << "  always @(posedge clk) if (v1) begin heading_o <= ckd + corr_w[" << hw - 1
-        << ":0]; corr_o <= corr_w; end\n";
+        << ":0]; corr_o <= corr_w; clip_o <= corr_c | c1c | s1c | c2c | s2c; end\n";
   b.valid_chain("vld", "v1", 1);
   b.out << "  assign out_valid = vld;\nendmodule\n\n";
   return b.out.str();

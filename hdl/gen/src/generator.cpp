@@ -45,6 +45,10 @@ widths derive(const fixed::pipeline_spec& s) {
     w.roll_att = *e.attitude_roll;
   }
   w.corr = e.hdl_correction_bits;
+  // Status limits: provisional until fixed::elaborated_spec derives them (status-model).
+  w.weak_below = 0;
+  w.accel_lo = 0;
+  w.accel_hi = w.accel ? (std::int64_t{1} << w.pitch_att.input_bits) - 1 : 0;
   if (s.deviation && s.deviation_coef.frac + s.deviation_trig.frac >= e.deviation_sum_bits)
     throw std::invalid_argument("magfx hdl: spec '" + s.name +
                                 "': deviation.coef.frac + deviation.trig.frac = " +
@@ -87,8 +91,61 @@ std::string top_ports(const fixed::pipeline_spec& s, const widths& w, bool regis
     << " lvl_y,\n"
     << "  " << valid << " mh_valid, output wire " << uw(w.head) << " mag_heading,\n"
     << "  " << valid << " out_valid, " << valid << " " << uw(w.head) << " heading, output wire "
-    << sw(w.corr) << " correction\n);\n";
+    << sw(w.corr) << " correction,\n  " << valid << " " << uw(status_bit::width) << " status\n);\n";
   return o.str();
+}
+
+std::string status_word(const status_terms& t) {
+  std::string r = "{";
+  for (int i = status_bit::width - 1; i >= 0; --i) {
+    const std::string& x = t[static_cast<std::size_t>(i)];
+    r.append(x.empty() ? "1'b0" : x).append(i > 0 ? ", " : "}");
+  }
+  return r;
+}
+
+std::string accel_window(const widths& w, const std::string& mag, int bits, bool is_signed) {
+  const int vb = is_signed ? bits - 1 : bits;  // value bits of a non-negative magnitude
+  const std::int64_t top = (std::int64_t{1} << vb) - 1;
+  auto lit = [&](std::int64_t v) {
+    return is_signed ? slit(bits, v) : ulit(bits, static_cast<std::uint64_t>(v));
+  };
+  std::string r;
+  if (w.accel_lo > top || w.accel_hi < 0 || w.accel_lo > w.accel_hi) {
+    r = "1'b1";  // an empty window
+  } else {
+    if (w.accel_lo > 0) r = mag + " < " + lit(w.accel_lo);
+    if (w.accel_hi < top) r += (r.empty() ? "" : " || ") + mag + " > " + lit(w.accel_hi);
+  }
+  return "  wire acc_out_w = " + (r.empty() ? std::string("1'b0") : r) + ";\n";
+}
+
+std::string rail_compare(const widths& w) {
+  // A word at a rail: every bit below the sign equals the inverted sign (max 01..1, min 10..0).
+  auto at_rail = [](const std::string& x, int bits) {
+    const std::string top = std::to_string(bits - 1);
+    return std::string("(")
+        .append(x)
+        .append("[")
+        .append(std::to_string(bits - 2))
+        .append(":0] == {")
+        .append(top)
+        .append("{~")
+        .append(x)
+        .append("[")
+        .append(top)
+        .append("]}})");
+  };
+  std::string r;
+  auto add = [&](const std::string& x, int bits) {
+    r.append(r.empty() ? "" : " || ").append(at_rail(x, bits));
+  };
+  for (const char* a : {"in_mx", "in_my", "in_mz"}) add(a, w.mag);
+  if (w.sensors == 2)
+    for (const char* a : {"in_m2x", "in_m2y", "in_m2z"}) add(a, w.mag);
+  if (w.accel)
+    for (const char* a : {"in_ax", "in_ay", "in_az"}) add(a, w.pitch_att.input_bits - 1);
+  return "  wire rail_w = " + r + ";\n";
 }
 
 std::string input_latch(const widths& w) {
@@ -103,6 +160,30 @@ namespace {
 
 // Clocks from acceptance to the calibrated outputs (stage 0 register, centre, matvec).
 constexpr int calibration_latency = 3;
+
+// The status flags of a pipelined sample, each a 1-bit expression at the stage where it is
+// computed; status() delays them all to the result's stage and ORs them per bit.
+struct stage_flags {
+  struct flag {
+    int bit;
+    std::string expr;
+    int stage;
+  };
+  std::vector<flag> flags;
+  void add(int bit, std::string expr, int stage) { flags.push_back({bit, std::move(expr), stage}); }
+  // Declares every delayed flag (st<i>) and returns the status word at stage `at`.
+  std::string status(body& b, int at) const {
+    status_terms t;
+    for (std::size_t i = 0; i < flags.size(); ++i) {
+      const flag& f = flags[i];
+      const std::string name = numbered("st", static_cast<long long>(i));
+      b.delay(name, f.expr, "", at - f.stage);
+      std::string& term = t[static_cast<std::size_t>(f.bit)];
+      term = term.empty() ? name : term + " | " + name;
+    }
+    return status_word(t);
+  }
+};
 
 // Pitch and roll as the tilt stage reads them: valid, the two angles, and their stage.
 struct attitude_signals {
@@ -120,7 +201,7 @@ std::string delayed(body& b, const std::string& name, const std::string& in,
 
 // Accelerometer attitude: pitch = atan2(a_x, -a_z) from stage 0, then roll = atan2(-a_y, the
 // pitch unit's gain-compensated magnitude); both at the roll unit's output stage.
-attitude_signals emit_attitude(body& b, const widths& w) {
+attitude_signals emit_attitude(body& b, const widths& w, stage_flags& f) {
   const int ab = w.pitch_att.input_bits - 1, na = atan2_latency(w.pitch_att);
   const int nbp = w.pitch_att.input_bits, nbr = w.roll_att.input_bits;
   b.out << "  wire " << sw(nbp) << " ap_y = " << sext("in_ax", ab, nbp)
@@ -129,6 +210,9 @@ attitude_signals emit_attitude(body& b, const widths& w) {
         << "  wire vap;\n  wire " << uw(w.att) << " ap_a;\n  wire " << uw(nbp + 1) << " ap_m;\n"
         << "  magfx_atan2_pitch u_ap (.clk(clk), .rst(rst), .in_valid(v0), .y_i(ap_y),"
            " .x_i(ap_x), .out_valid(vap), .angle_o(ap_a), .mag_o(ap_m));\n";
+  // Free fall or shock: the pitch unit's gain-compensated magnitude outside the window.
+  b.out << accel_window(w, "ap_m", nbp + 1, false);
+  f.add(status_bit::acceleration_out_of_window, "acc_out_w", na);
   b.delay("ayd", "in_ay", sw(ab), na);
   b.delay("apd", "ap_a", uw(w.att), na);
   // The roll unit's magnitude output serves nothing here.
@@ -145,7 +229,7 @@ attitude_signals emit_attitude(body& b, const widths& w) {
 // eq5_sincos tilt: sin/cos of pitch and roll, the calibrated field delayed to meet them, then
 // eq. 5; returns the level outputs' latency.
 int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w,
-                  const attitude_signals& a) {
+                  const attitude_signals& a, stage_flags& f) {
   const int cw = s.calibrated.width, cal_t = calibration_latency;
   const int bt = s.trig.width, trig_t = a.stage + rotation_latency(w.tilt_sincos);
   b.out << "  wire vp;\n  // vr equals vp: both units start together and have the same latency.\n"
@@ -158,9 +242,12 @@ int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w,
   b.delay("cxd", "cal_x", sw(cw), trig_t - cal_t);
   b.delay("cyd", "cal_y", sw(cw), trig_t - cal_t);
   b.delay("czd", "cal_z", sw(cw), trig_t - cal_t);
-  b.out << "  magfx_tilt u_tilt (.clk(clk), .rst(rst), .in_valid(vp), .c0(cxd), .c1(cyd), .c2(czd),"
+  b.out << "  wire tp_clip, lvl_clip;\n  magfx_tilt u_tilt (.clk(clk), .rst(rst), .in_valid(vp), "
+           ".c0(cxd), .c1(cyd), .c2(czd),"
            " .cp(cp), .sp(sp), .cr(cr), .sr(sr),\n    .out_valid(lvl_valid), .lx(lvl_x), "
-           ".ly(lvl_y));\n";
+           ".ly(lvl_y), .tp_clip_o(tp_clip), .lvl_clip_o(lvl_clip));\n";
+  f.add(status_bit::trig_clipped, "tp_clip", trig_t + 2);
+  f.add(status_bit::level_clipped, "lvl_clip", trig_t + 2);
   return trig_t + 2;
 }
 
@@ -168,7 +255,7 @@ int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w,
 // starting when both the calibrated field and the attitude are ready; returns the level
 // outputs' latency.
 int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w,
-                        const attitude_signals& a) {
+                        const attitude_signals& a, stage_flags& f) {
   const int cw = s.calibrated.width, lw = s.level.width, cal_t = calibration_latency;
   const int r_t = rotation_latency(w.pitch_rot), base = std::max(a.stage, cal_t);
   const std::string pd = delayed(b, "pd", a.pitch, uw(w.att), base - a.stage);
@@ -181,30 +268,38 @@ int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w,
   b.out << "  wire " << uw(w.att) << " negp = -" << pd << ";\n  wire v1, v2;\n  wire " << sw(cw + 2)
         << " r1x;\n  wire " << sw(cw + 3) << " r2x;\n  /* verilator lint_off UNUSEDSIGNAL */\n"
         << "  wire " << sw(cw + 2) << " r1y;\n  wire " << sw(cw + 3) << " r2y;\n"
+        << "  wire r1xc, r1yc, r2xc;\n  wire r2yc;  // y of the roll rotation: not computed by "
+           "fixed/\n"
         << "  /* verilator lint_on UNUSEDSIGNAL */\n"
         << "  magfx_rotate_pitch u_rp (.clk(clk), .rst(rst), .in_valid(" << v
         << "), .angle(negp), .x_i(" << cx << "), .y_i(" << cz
-        << "), .out_valid(v1), .x_o(r1x), .y_o(r1y));\n";
+        << "), .out_valid(v1), .x_o(r1x), .y_o(r1y), .xc_o(r1xc), .yc_o(r1yc));\n";
   b.delay("cyd", "cal_y", sw(cw), base - cal_t + r_t);
   b.delay("rdd", rd, uw(w.att), r_t);
   b.out << "  wire " << sw(cw + 1) << " cye = " << sext("cyd", cw, cw + 1) << ";\n  wire "
         << sw(cw + 1) << " zr = r1y[" << cw << ":0];\n"
         << "  magfx_rotate_roll u_rr (.clk(clk), .rst(rst), .in_valid(v1), .angle(rdd),"
-           " .x_i(cye), .y_i(zr), .out_valid(v2), .x_o(r2x), .y_o(r2y));\n";
+           " .x_i(cye), .y_i(zr), .out_valid(v2), .x_o(r2x), .y_o(r2y), .xc_o(r2xc),"
+           " .yc_o(r2yc));\n";
+  f.add(status_bit::trig_clipped, "r1xc | r1yc", base + r_t);
+  f.add(status_bit::trig_clipped, "r2xc", base + 2 * r_t);
   b.delay("r1xd", "r1x", sw(cw + 2), r_t);
   const int sh = s.calibrated.frac - s.level.frac;
-  b.requant("lx_w", "r1xd", cw + 2, sh, s.level);
-  b.requant("ly_w", "r2x", cw + 3, sh, s.level);
-  b.out << "  reg " << sw(lw) << " lx_r, ly_r;\n  reg lv_r;\n"
-        << "  always @(posedge clk) if (v2) begin lx_r <= lx_w; ly_r <= ly_w; end\n"
+  b.requant("lx_w", "r1xd", cw + 2, sh, s.level, "lx_c");
+  b.requant("ly_w", "r2x", cw + 3, sh, s.level, "ly_c");
+  b.out << "  reg " << sw(lw) << " lx_r, ly_r;\n  reg lv_r, lc_r;\n"
+        << "  always @(posedge clk) if (v2) begin lx_r <= lx_w; ly_r <= ly_w; lc_r <= lx_c | ly_c;"
+           " end\n"
         << "  always @(posedge clk) lv_r <= rst ? 1'b0 : v2;\n"
         << "  assign lvl_x = lx_r;\n  assign lvl_y = ly_r;\n  assign lvl_valid = lv_r;\n";
+  f.add(status_bit::level_clipped, "lc_r", base + 2 * r_t + 1);
   return base + 2 * r_t + 1;
 }
 
 // Stage 0 (the input register, loaded on acceptance) and stage 1 (centre, d = m 2^offset.frac
 // - MR0, exact, per sensor), then the matrix block.
-void emit_input_and_calibration(body& b, const fixed::pipeline_spec& s, const widths& w) {
+void emit_input_and_calibration(body& b, const fixed::pipeline_spec& s, const widths& w,
+                                stage_flags& f) {
   const int dw = w.centred, of = s.offset.frac, mw = w.mag, ow = s.offset.width;
   b.out << "  reg " << sw(w.mag) << " in_mx, in_my, in_mz;\n";
   if (w.sensors == 2) b.out << "  reg " << sw(w.mag) << " in_m2x, in_m2y, in_m2z;\n";
@@ -214,7 +309,9 @@ void emit_input_and_calibration(body& b, const fixed::pipeline_spec& s, const wi
     b.out << "  reg " << uw(w.att) << " in_p, in_r;\n";
   b.out << "  reg v0;\n"
         << "  always @(posedge clk) if (accept) begin " << input_latch(w) << " end\n"
-        << "  always @(posedge clk) v0 <= rst ? 1'b0 : accept;\n";
+        << "  always @(posedge clk) v0 <= rst ? 1'b0 : accept;\n"
+        << rail_compare(w);
+  f.add(status_bit::input_at_rail, "rail_w", 0);
   // Centre, per sensor: d = m 2^offset.frac - MR0, exact.
   for (int n = 0; n < w.sensors; ++n) {
     const std::string m = n == 0 ? "m" : "m2", o = n == 0 ? "o" : "o2";
@@ -233,11 +330,13 @@ void emit_input_and_calibration(body& b, const fixed::pipeline_spec& s, const wi
     }
     b.out << " end\n";
   }
-  b.out << "  always @(posedge clk) dvld <= rst ? 1'b0 : v0;\n"
+  b.out << "  always @(posedge clk) dvld <= rst ? 1'b0 : v0;\n  wire cal_clip;\n"
         << "  magfx_matvec u_mv (.clk(clk), .rst(rst), .in_valid(dvld), .d0(d0), .d1(d1), .d2(d2)";
   for (int i = 3; i < 3 * w.sensors; ++i) b.out << ", .d" << i << "(d" << i << ")";
   for (int i = 0; i < 9 * w.sensors; ++i) b.out << ", .m" << i << "(mr" << i << ")";
-  b.out << ",\n    .out_valid(cal_valid), .c0(cal_x), .c1(cal_y), .c2(cal_z));\n";
+  b.out
+      << ",\n    .out_valid(cal_valid), .c0(cal_x), .c1(cal_y), .c2(cal_z), .clip_o(cal_clip));\n";
+  f.add(status_bit::calibrated_clipped, "cal_clip", calibration_latency);
 }
 
 std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& latency) {
@@ -253,33 +352,42 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
            "// load only under their stage's valid; only valid bits are reset. Constants are\n"
            "// quasi-static inputs.\n"
         << top_ports(s, w, false) << "  wire accept = in_valid && in_ready;\n";
-  emit_input_and_calibration(b, s, w);
+  stage_flags flags;
+  emit_input_and_calibration(b, s, w, flags);
   const attitude_signals att =
-      w.accel ? emit_attitude(b, w) : attitude_signals{"v0", "in_p", "in_r", 0};
-  const int level_t = s.tilt == fixed::tilt_form::eq5_sincos ? emit_tilt_eq5(b, s, w, att)
-                                                             : emit_tilt_rotations(b, s, w, att);
+      w.accel ? emit_attitude(b, w, flags) : attitude_signals{"v0", "in_p", "in_r", 0};
+  const int level_t = s.tilt == fixed::tilt_form::eq5_sincos
+                          ? emit_tilt_eq5(b, s, w, att, flags)
+                          : emit_tilt_rotations(b, s, w, att, flags);
   // Heading: CK = -atan2(My2, Mx2) modulo one turn.
   // The heading unit's magnitude output serves its block vectors only.
-  b.out << "  wire " << uw(w.head) << " ha;\n  /* verilator lint_off UNUSEDSIGNAL */\n  wire "
+  b.out << "  wire " << uw(w.head)
+        << " ha;\n  wire weak_f;\n  /* verilator lint_off UNUSEDSIGNAL */\n  wire "
         << uw(w.heading.input_bits + 1) << " ha_mag;\n  /* verilator lint_on UNUSEDSIGNAL */\n"
         << "  magfx_atan2_heading u_h (.clk(clk), .rst(rst), .in_valid(lvl_valid), .y_i(lvl_y),"
-           " .x_i(lvl_x), .out_valid(mh_valid), .angle_o(ha), .mag_o(ha_mag));\n"
+           " .x_i(lvl_x), .out_valid(mh_valid), .angle_o(ha), .mag_o(ha_mag), .weak_o(weak_f));\n"
         << "  assign mag_heading = -ha;\n";
   const int mh_t = level_t + atan2_latency(w.heading);
+  flags.add(status_bit::weak_horizontal_field, "weak_f", mh_t);
   b.out << "  wire pipe_valid;\n  wire " << uw(w.head) << " pipe_heading;\n  wire " << sw(w.corr)
         << " pipe_corr;\n";
   if (s.deviation) {
-    b.out << "  magfx_deviation u_dev (.clk(clk), .rst(rst), .in_valid(mh_valid), .ck(mag_heading),"
+    b.out << "  wire dev_clip;\n  magfx_deviation u_dev (.clk(clk), .rst(rst), "
+             ".in_valid(mh_valid), .ck(mag_heading),"
              " .dev_a(dev_a), .dev_b(dev_b), .dev_c(dev_c), .dev_d(dev_d), .dev_e(dev_e),"
              " .decl(decl),\n    .out_valid(pipe_valid), .heading_o(pipe_heading), "
-             ".corr_o(pipe_corr));\n";
+             ".corr_o(pipe_corr), .clip_o(dev_clip));\n";
     latency = mh_t + rotation_latency(w.dev_sincos) + 1;
+    flags.add(status_bit::correction_clipped, "dev_clip", latency);
   } else {
     b.out << "  assign pipe_valid = mh_valid;\n  assign pipe_heading = mag_heading;\n"
           << "  assign pipe_corr = " << slit(w.corr, 0) << ";\n";
     latency = mh_t;
   }
-  b.out << output_buffer(output_buffer_depth(latency), w.head, w.corr) << "endmodule\n";
+  // The status word travels with its sample: each flag delayed from its stage to the result's.
+  const std::string word = flags.status(b, latency);
+  b.out << "  wire " << uw(status_bit::width) << " pipe_status = " << word << ";\n"
+        << output_buffer(output_buffer_depth(latency), w.head, w.corr) << "endmodule\n";
   return b.out.str();
 }
 
@@ -324,15 +432,16 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
     }
     block("magfx_sincos_tilt", pipelined_rotation("magfx_sincos_tilt", w.tilt_sincos, true));
     if (spec.tilt == fixed::tilt_form::cordic_rotation) {
-      block("magfx_rotate_pitch", pipelined_rotation("magfx_rotate_pitch", w.pitch_rot, false));
-      block("magfx_rotate_roll", pipelined_rotation("magfx_rotate_roll", w.roll_rot, false));
+      block("magfx_rotate_pitch",
+            pipelined_rotation("magfx_rotate_pitch", w.pitch_rot, false, true));
+      block("magfx_rotate_roll", pipelined_rotation("magfx_rotate_roll", w.roll_rot, false, true));
     }
-    block("magfx_atan2_heading", pipelined_atan2("magfx_atan2_heading", w.heading));
+    block("magfx_atan2_heading", pipelined_atan2("magfx_atan2_heading", w.heading, w.weak_below));
     block("magfx_matvec", pipelined_matvec("magfx_matvec", spec, w));
     if (spec.tilt == fixed::tilt_form::eq5_sincos)
       block("magfx_tilt", pipelined_tilt_eq5("magfx_tilt", spec, w));
     if (spec.deviation) {
-      block("magfx_sincos_dev", pipelined_rotation("magfx_sincos_dev", w.dev_sincos, true));
+      block("magfx_sincos_dev", pipelined_rotation("magfx_sincos_dev", w.dev_sincos, true, true));
       block("magfx_deviation", pipelined_deviation("magfx_deviation", "magfx_sincos_dev", spec, w));
     }
     modules.emplace_back("magfx_heading", pipelined_top(spec, w, d.latency));

@@ -15,7 +15,7 @@ std::string output_buffer(int depth, int heading_bits, int corr_bits) {
   while ((1 << aw) < depth) ++aw;
   int cb = 1;  // counter bits: 0 .. depth
   while ((1 << cb) <= depth) ++cb;
-  const int dw = heading_bits + corr_bits;
+  const int sb = status_bit::width, dw = heading_bits + corr_bits + sb;
   const std::string last = ulit(aw, static_cast<std::uint64_t>(depth - 1));
   auto ext = [cb](const std::string& bit) {  // a 1-bit signal zero-extended to the counter width
     return "{" + std::to_string(cb - 1) + "'d0, " + bit + "}";
@@ -31,14 +31,17 @@ std::string output_buffer(int depth, int heading_bits, int corr_bits) {
     << "  wire ob_empty = ob_count == " << ulit(cb, 0) << ";\n"
     << "  assign out_valid = pipe_valid || !ob_empty;\n"
     << "  assign heading = ob_empty ? pipe_heading : ob_mem[ob_rd][" << heading_bits - 1 << ":0];\n"
-    << "  assign correction = ob_empty ? pipe_corr : ob_mem[ob_rd][" << dw - 1 << ":"
+    << "  assign correction = ob_empty ? pipe_corr : ob_mem[ob_rd][" << dw - sb - 1 << ":"
     << heading_bits << "];\n"
+    << "  assign status = ob_empty ? pipe_status : ob_mem[ob_rd][" << dw - 1 << ":" << dw - sb
+    << "];\n"
     << "  wire ob_push = pipe_valid && !(ob_empty && out_ready);\n"
     << "  wire ob_pop = !ob_empty && out_ready;\n"
     << "  wire " << uw(cb + 1) << " ob_used = {1'b0, ob_flight} + {1'b0, ob_count};\n"
     << "  assign in_ready = !rst && ob_used < " << ulit(cb + 1, static_cast<std::uint64_t>(depth))
     << ";\n"
-    << "  always @(posedge clk) if (ob_push) ob_mem[ob_wr] <= {pipe_corr, pipe_heading};\n"
+    << "  always @(posedge clk) if (ob_push) ob_mem[ob_wr] <= {pipe_status, pipe_corr, "
+       "pipe_heading};\n"
     << "  always @(posedge clk) begin\n"
     << "    if (rst) begin\n"
     << "      ob_rd <= " << ulit(aw, 0) << "; ob_wr <= " << ulit(aw, 0)

@@ -70,7 +70,7 @@ void loader(std::ostringstream& o, const std::string& reg, const std::string& en
 
 std::string pnr_wrapper(const fixed::pipeline_spec& s, const widths& w) {
   const auto consts = constant_fields(s), samples = sample_fields(s, w);
-  const int nr = w.corr + w.head, cw = s.calibrated.width, lw = s.level.width;
+  const int nr = status_bit::width + w.corr + w.head, cw = s.calibrated.width, lw = s.level.width;
   std::ostringstream o;
   o << "// Place-and-route wrapper of magfx_heading (12 pins, magfx_pnr_up5k.pcf):\n"
     << "//   cfg_en/cfg_d: at each clock with cfg_en, cfg_d is shifted into the constant "
@@ -82,8 +82,8 @@ std::string pnr_wrapper(const fixed::pipeline_spec& s, const widths& w) {
     << "//   smp_en/smp_d: the same for the sample register, " << names_of(samples) << " ("
     << total_bits(samples) << " bits);\n"
     << "//   in_valid/in_ready: the core's handshake, with the sample register as its data.\n"
-    << "//   out_valid/out_ready: the core's; when both are 1, {correction, heading} (" << nr
-    << " bits) is\n"
+    << "//   out_valid/out_ready: the core's; when both are 1, {status, correction, heading} ("
+    << nr << " bits) is\n"
     << "//     captured into the result register, which res_en shifts out MSB first on res_q.\n"
     << "module magfx_pnr_top (\n  input wire clk, input wire rst,\n"
     << "  input wire cfg_en, input wire cfg_d, input wire smp_en, input wire smp_d,\n"
@@ -98,16 +98,18 @@ std::string pnr_wrapper(const fixed::pipeline_spec& s, const widths& w) {
     << " lvl_x, lvl_y;\n  wire " << uw(w.head) << " mag_heading;\n"
     << (w.accel ? "  wire att_v;\n  wire " + uw(w.att) + " att_pitch, att_roll;\n" : "")
     << "  /* verilator lint_on UNUSEDSIGNAL */\n"
-    << "  wire " << uw(w.head) << " heading;\n  wire " << sw(w.corr) << " correction;\n"
+    << "  wire " << uw(w.head) << " heading;\n  wire " << sw(w.corr) << " correction;\n  wire "
+    << uw(status_bit::width) << " status;\n"
     << "  magfx_heading u_core (.clk(clk), .rst(rst), .in_valid(in_valid), .in_ready(in_ready),"
     << " .out_ready(out_ready)" << conns
     << ",\n    .cal_valid(cal_v), .cal_x(cal_x), .cal_y(cal_y), .cal_z(cal_z),"
     << (w.accel ? " .att_valid(att_v), .att_pitch(att_pitch), .att_roll(att_roll)," : "")
     << " .lvl_valid(lvl_v), .lvl_x(lvl_x), .lvl_y(lvl_y),\n    .mh_valid(mh_v),"
     << " .mag_heading(mag_heading), .out_valid(out_valid), .heading(heading),"
-    << " .correction(correction));\n"
+    << " .correction(correction), .status(status));\n"
     << "  reg " << uw(nr) << " res;\n"
-    << "  always @(posedge clk)\n    if (out_valid && out_ready) res <= {correction, heading};\n"
+    << "  always @(posedge clk)\n    if (out_valid && out_ready) res <= {status, correction, "
+       "heading};\n"
     << "    else if (res_en) res <= {res[" << nr - 2 << ":0], 1'b0};\n"
     << "  assign res_q = res[" << nr - 1 << "];\nendmodule\n";
   return o.str();

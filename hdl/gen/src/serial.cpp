@@ -85,7 +85,7 @@ void rot_pre(body& b, const std::string& p, const fixed::cordic_rotate_config& c
 
 // The widths of the shared hardware, derived once from the spec.
 struct serial_dims {
-  bool eq5 = false;
+  bool eq5 = false, dev = false;                       // eq5_sincos tilt; deviation on
   int cw = 0, lw = 0, kw = 0, bt = 0, pw = 0, db = 0;  // calibrated, level, coef, trig widths
   int tf = 0, pf = 0, cf = 0, f = 0, lf = 0, dtf = 0;  // fraction bits (f: max(trig, product))
   int dwm = 0, zwm = 0;                                // shared CORDIC x/y and z registers
@@ -97,6 +97,7 @@ struct serial_dims {
 serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
   serial_dims d;
   d.eq5 = sp.tilt == fixed::tilt_form::eq5_sincos;
+  d.dev = sp.deviation;
   d.cw = sp.calibrated.width, d.lw = sp.level.width, d.kw = sp.deviation_coef.width;
   d.bt = sp.trig.width, d.pw = sp.trig_product.width, d.db = sp.deviation_trig.width;
   d.tf = sp.trig.frac, d.pf = sp.trig_product.frac, d.cf = sp.calibrated.frac;
@@ -216,8 +217,11 @@ void add_calibration(program& p, const fixed::pipeline_spec& sp, const widths& w
       p.also(at + 2, k == 0 ? "acc <= mac0_w;" : "acc <= mac1_w;");
   }
   const char* regs[] = {"c0", "c1c", "c2c"};  // c1, c2: the deviation cosines
+  // The status flag of the calibrated roundings: the first row sets it, the others OR into it.
   for (std::size_t j = 0; j < 3; ++j)
-    p.also(b0 + 2 + static_cast<std::size_t>(n3) * (j + 1), std::string(regs[j]) + " <= cal_w;");
+    p.also(
+        b0 + 2 + static_cast<std::size_t>(n3) * (j + 1),
+        std::string(regs[j]) + " <= cal_w; st_cal <= " + (j == 0 ? "cal_c;" : "st_cal | cal_c;"));
   p.also(b0 + static_cast<std::size_t>(words), "cal_valid <= 1'b1;");
 }
 
@@ -239,7 +243,8 @@ void add_attitude(program& p, const widths& w, const serial_dims& d) {
   const std::size_t f =
       add_vectoring(p, w.pitch_att, "X <= ap_x; Y <= ap_y" + z0 + "; F <= ap_f;", "in_p <= apa_w;");
   p.issue(f, "X", d.dwm, "IGA", 32);
-  add_vectoring(p, w.roll_att, "X <= ar_x; Y <= ar_y" + z0 + "; F <= ar_f;",
+  // The roll fold word reads the pitch magnitude (apm_w): the accelerometer window test too.
+  add_vectoring(p, w.roll_att, "X <= ar_x; Y <= ar_y" + z0 + "; F <= ar_f; st_acc <= acc_out_w;",
                 "in_r <= ara_w; att_valid <= 1'b1;");
 }
 
@@ -285,27 +290,31 @@ void add_tilt_eq5(program& p, const widths& w, const serial_dims& d) {
   p.also(rs + 1, "acc <= Pe;");
   p.issue(rs + 1, "c2c", d.cw, "sp", d.bt);
   p.also(rs + 2, "acc <= acc + Pe;");
-  p.also(rs + 3, "lx <= lx_w;");
+  p.also(rs + 3, "lx <= lx_w; st_lvl <= lx_c;");
   const std::string al = s(d.f - d.pf);
   const std::size_t t0 = p.add("");
   p.issue(t0, "sr", d.bt, "sp", d.bt);
-  p.issue(p.add("srsp <= tp_w;"), "sr", d.bt, "cp", d.bt);
-  p.issue(p.add("srcp <= tp_w;"), "c1c", d.cw, "cr", d.bt);
+  p.issue(p.add("srsp <= tp_w; st_trig <= tp_c;"), "sr", d.bt, "cp", d.bt);
+  p.issue(p.add("srcp <= tp_w; st_trig <= st_trig | tp_c;"), "c1c", d.cw, "cr", d.bt);
   p.issue(p.add("acc <= Pe <<< " + s(d.f - d.tf) + ";"), "c0", d.cw, "srsp", d.pw);
   p.issue(p.add("acc <= acc + (Pe <<< " + al + ");"), "c2c", d.cw, "srcp", d.pw);
   p.add("acc <= acc - (Pe <<< " + al + ");");
-  p.add("ly <= ly_w; lvl_valid <= 1'b1;");
+  p.add("ly <= ly_w; lvl_valid <= 1'b1; st_lvl <= st_lvl | ly_c;");
 }
 
 // Two gain-compensated vector rotations; the roll rotation starts from the pitch rotation's y
 // as it leaves the gain rounding (rf1_w), the levels are rounded from the finishes.
 void add_tilt_rotations(program& p, const widths& w, const serial_dims& d) {
+  // rf1_w is the pitch rotation's x in the word that stores r1x, its y in the roll start word;
+  // each sets or ORs the trig status flag, and the last word adds the roll rotation's x.
   add_rotation(p, w.pitch_rot, "X <= r1_x; Y <= r1_y; Z <= r1_z;", 0);
   p.issue(p.add(""), "X", d.dwm, "IG1", 32);
-  p.issue(p.add("r1x <= rf1_w;"), "Y", d.dwm, "IG1", 32);
-  add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z;", 0);
+  p.issue(p.add("r1x <= rf1_w; st_trig <= rf1_c;"), "Y", d.dwm, "IG1", 32);
+  add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z; st_trig <= st_trig | rf1_c;", 0);
   p.issue(p.add(""), "X", d.dwm, "IG2", 32);
-  p.add("lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;");
+  p.add(
+      "lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1; st_trig <= st_trig | rf2_c;"
+      " st_lvl <= lxr_c | lyr_c;");
 }
 
 // Heading vectoring, then the deviation correction (eq. 4) when the spec has one: the B and C
@@ -319,13 +328,16 @@ void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const
     hcfg.iterations = hc.iterations;
     p.iterate(hcfg, true, hc.angle_bits + hc.angle_guard_bits);
   }
+  // The last word loads the result and its status word (status_w: the flags of this sample).
   p.add(std::string("ck <= ck_w; mh_valid <= 1'b1;") +
-        (sp.deviation ? "" : " heading <= ck_w; corr <= " + slit(w.corr, 0) + ";"));
+        (sp.deviation ? " st_weak <= weak_w;"
+                      : " heading <= ck_w; corr <= " + slit(w.corr, 0) + "; status <= status_w;"));
   if (!sp.deviation) return;
   require_iterations(w.dev_sincos, 1, "deviation");
   const std::size_t ds =
       add_sincos_pair(p, w.dev_sincos, "X <= dv_x; Y <= dv_y; Z <= dv_z;",
-                      {"c1 <= dcx_w; s1 <= dcy_w;", "c2 <= dcx_w; s2 <= dcy_w;"});
+                      {"c1 <= dcx_w; s1 <= dcy_w; st_corr <= dcx_c | dcy_c;",
+                       "c2 <= dcx_w; s2 <= dcy_w; st_corr <= st_corr | dcx_c | dcy_c;"});
   const int qw = d.kw + 1 + d.dtf;
   p.issue(ds, "dev_b", d.kw, "s1", d.db);
   p.also(ds + 1, "acc <= " + sext("q0", qw, d.acw) + " + Pe;");
@@ -334,7 +346,7 @@ void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const
   p.issue(p.add(""), "dev_d", d.kw, "s2", d.db);
   p.issue(p.add("acc <= acc + Pe;"), "dev_e", d.kw, "c2", d.db);
   p.add("acc <= acc + Pe;");
-  p.add("corr <= corr_w; heading <= ck + corr_w[" + s(w.head - 1) + ":0];");
+  p.add("corr <= corr_w; heading <= ck + corr_w[" + s(w.head - 1) + ":0]; status <= status_w;");
 }
 
 std::vector<word> serial_program(const fixed::pipeline_spec& sp, const widths& w,
@@ -374,6 +386,9 @@ void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
   else
     b.out << "  reg " << sw(d.cw + 2) << " r1x;\n";
   b.out << "  reg " << sw(d.db) << " c1, s1, c2, s2;\n";
+  // Status flags of the sample in flight, set by the words that compute them.
+  b.out << "  reg st_cal, st_trig, st_lvl" << (d.dev ? ", st_corr, st_weak" : "")
+        << (w.accel ? ", st_acc" : "") << ";\n";
 }
 
 // The distinct operands of one multiplier side over the program, in first use order; select
@@ -508,7 +523,7 @@ void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
   emit_mac(b, w, d);
   const int cs = std::min(d.cal_sum, d.acw);
   b.requant("cal_w", low_bits(b, "acc_cal", "acc", d.acw, cs), cs, mac_output_shift(w),
-            sp.calibrated);
+            sp.calibrated, "cal_c");
 }
 
 // Tilt wires: the sin/cos start and eq. 5 sums, or the two rotations' starts and finishes.
@@ -521,9 +536,11 @@ void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const s
     b.requant("tcy_w", "Y", d.dwm, ts.xy_guard_bits, d.bt, ts.final_rounding,
               fixed::overflow::wrap);
     const int tw = std::min(2 * d.bt, d.prr), xs = std::min(d.lx_sum, d.acw);
-    b.requant("tp_w", low_bits(b, "Pr_tp", "Pr", d.prr, tw), tw, 2 * d.tf - d.pf, sp.trig_product);
-    b.requant("lx_w", low_bits(b, "acc_lx", "acc", d.acw, xs), xs, d.cf + d.tf - d.lf, sp.level);
-    b.requant("ly_w", "acc", d.acw, d.cf + d.f - d.lf, sp.level);
+    b.requant("tp_w", low_bits(b, "Pr_tp", "Pr", d.prr, tw), tw, 2 * d.tf - d.pf, sp.trig_product,
+              "tp_c");
+    b.requant("lx_w", low_bits(b, "acc_lx", "acc", d.acw, xs), xs, d.cf + d.tf - d.lf, sp.level,
+              "lx_c");
+    b.requant("ly_w", "acc", d.acw, d.cf + d.f - d.lf, sp.level, "ly_c");
     return;
   }
   const auto& r1 = w.pitch_rot;
@@ -538,13 +555,13 @@ void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const s
   const int gw = std::min(d.dwm + 32, d.prr);  // a CORDIC register times 2^30 / K_n
   const std::string pg = low_bits(b, "Pr_g", "Pr", d.prr, gw);
   b.requant("rf1_w", pg, gw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2, r1.final_rounding,
-            fixed::overflow::wrap);
+            fixed::overflow::wrap, "rf1_c");
   b.out << "  wire " << sw(cw + 1) << " r1y = rf1_w[" << cw << ":0];\n";
   rot_pre(b, "r2", r2, false, "in_r", "c1e", "r1y", cw + 1, d.dwm, d.zwm);
   b.requant("rf2_w", pg, gw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3, r2.final_rounding,
-            fixed::overflow::wrap);
-  b.requant("lxr_w", "r1x", cw + 2, d.cf - d.lf, sp.level);
-  b.requant("lyr_w", "rf2_w", cw + 3, d.cf - d.lf, sp.level);
+            fixed::overflow::wrap, "rf2_c");
+  b.requant("lxr_w", "r1x", cw + 2, d.cf - d.lf, sp.level, "lxr_c");
+  b.requant("lyr_w", "rf2_w", cw + 3, d.cf - d.lf, sp.level, "lyr_c");
 }
 
 // Heading vectoring: octant fold of (lx, ly), finish and unfold, CK = -atan2.
@@ -623,6 +640,8 @@ void emit_attitude(body& b, const widths& w, const serial_dims& d) {
   vec_fold(b, "ar", "-ar_y0", sext("apm_w", ab + 2, ab + 3), rc, d.dwm);
   vec_finish(b, "ap", pc, d);
   vec_finish(b, "ar", rc, d);
+  // Free fall or shock: the gain-compensated magnitude outside the window (status word).
+  b.out << accel_window(w, "apm_w", ab + 2, true);
 }
 
 // Deviation wires: the sin/cos start of CK and 2 CK, and the correction sum's rounding.
@@ -632,15 +651,33 @@ void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
   const int qw = d.kw + 1 + d.dtf;
   b.out << "  wire " << uw(w.head) << " ck2 = {ck[" << w.head - 2 << ":0], 1'b0};\n";
   rot_pre(b, "dv", dv, true, "asel ? ck2 : ck", "", "", 0, d.dwm, d.zwm);
-  b.requant("dcx_w", "X", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap);
-  b.requant("dcy_w", "Y", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap);
+  b.requant("dcx_w", "X", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap,
+            "dcx_c");
+  b.requant("dcy_w", "Y", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap,
+            "dcy_c");
   b.out << "  wire " << sw(d.kw + 1) << " ae = " << sext("dev_a", d.kw, d.kw + 1)
         << ", de = " << sext("decl", d.kw, d.kw + 1) << ", ade = ae + de;\n"
         << "  wire " << sw(qw)
         << " q0 = " << (d.dtf > 0 ? "{ade, " + ulit(d.dtf, 0) + "}" : std::string("ade")) << ";\n";
   const int ds = std::min(d.dev_sum, d.acw);
   b.requant("corr_w", low_bits(b, "acc_dev", "acc", d.acw, ds), ds, sp.deviation_coef.frac + d.dtf,
-            w.corr, sp.deviation_rounding, fixed::overflow::wrap);
+            w.corr, sp.deviation_rounding, fixed::overflow::wrap, "corr_c");
+}
+
+// The status word the last word loads: the flags the words set, the weak-field test of the
+// heading unit's final x (in the finish word, X holds it), the deviation flags of the last word,
+// the rail test of the input register (it holds the sample until the next one is accepted).
+void emit_status(body& b, const widths& w, const serial_dims& d) {
+  b.out << "  wire weak_w = X < " << slit(d.dwm, w.weak_below) << ";\n" << rail_compare(w);
+  status_terms t;
+  t[status_bit::calibrated_clipped] = "st_cal";
+  t[status_bit::trig_clipped] = "st_trig";
+  t[status_bit::level_clipped] = "st_lvl";
+  if (d.dev) t[status_bit::correction_clipped] = "st_corr | corr_c";
+  t[status_bit::weak_horizontal_field] = d.dev ? "st_weak" : "weak_w";
+  if (w.accel) t[status_bit::acceleration_out_of_window] = "st_acc";
+  t[status_bit::input_at_rail] = "rail_w";
+  b.out << "  wire " << uw(status_bit::width) << " status_w = " << status_word(t) << ";\n";
 }
 
 // Sequencer: one word per clock while busy.
@@ -707,6 +744,7 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
   emit_tilt(b, sp, w, d);
   emit_heading(b, w, d);
   if (sp.deviation) emit_deviation(b, sp, w, d);
+  emit_status(b, w, d);
   emit_sequencer(b, w, prog, pcw);
   return b.out.str();
 }

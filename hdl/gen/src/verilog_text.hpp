@@ -76,29 +76,37 @@ class body {
  public:
   std::ostringstream out;
   /// `magfx_requant` instance: y (declared here, signed wo bits) = requant(v of wi bits, sh).
+  /// `clip` (declared here when not empty) is its clipped flag, for the status word; without
+  /// one the flag is left open (a site no status bit watches).
   void requant(const std::string& y, const std::string& v, int wi, int sh, int wo,
-               fixed::rounding r, fixed::overflow o) {
-    out << "  wire " << sw(wo) << " " << y << ";\n"
-        << "  magfx_requant #(.WI(" << wi << "), .SH(" << sh << "), .WO(" << wo << "), .RND("
+               fixed::rounding r, fixed::overflow o, const std::string& clip = "") {
+    out << "  wire " << sw(wo) << " " << y << ";\n";
+    if (clip.empty())
+      out << "  /* verilator lint_off PINCONNECTEMPTY */\n";
+    else
+      out << "  wire " << clip << ";\n";
+    out << "  magfx_requant #(.WI(" << wi << "), .SH(" << sh << "), .WO(" << wo << "), .RND("
         << code(r) << "), .OVF(" << code(o) << ")) u_rq" << n_++ << " (.v(" << v << "), .y(" << y
-        << "));\n";
+        << "), .clipped(" << clip << "));\n";
+    if (clip.empty()) out << "  /* verilator lint_on PINCONNECTEMPTY */\n";
   }
   /// Requantise into a spec format (its rounding and overflow).
-  void requant(const std::string& y, const std::string& v, int wi, int sh,
-               const fixed::qformat& f) {
-    requant(y, v, wi, sh, f.width, f.round, f.ovf);
+  void requant(const std::string& y, const std::string& v, int wi, int sh, const fixed::qformat& f,
+               const std::string& clip = "") {
+    requant(y, v, wi, sh, f.width, f.round, f.ovf, clip);
   }
   /// out = in delayed by `depth` clocks (depth 0: a wire). Declares `out`.
   void delay(const std::string& outn, const std::string& in, const std::string& type, int depth) {
+    const std::string t = type.empty() ? "" : type + " ";  // type "" for one bit
     if (depth <= 0) {
-      out << "  wire " << type << " " << outn << " = " << in << ";\n";
+      out << "  wire " << t << outn << " = " << in << ";\n";
       return;
     }
-    for (int i = 0; i < depth; ++i) out << "  reg " << type << " " << outn << "_d" << i << ";\n";
+    for (int i = 0; i < depth; ++i) out << "  reg " << t << outn << "_d" << i << ";\n";
     out << "  always @(posedge clk) begin\n    " << outn << "_d0 <= " << in << ";\n";
     for (int i = 1; i < depth; ++i)
       out << "    " << outn << "_d" << i << " <= " << outn << "_d" << i - 1 << ";\n";
-    out << "  end\n  wire " << type << " " << outn << " = " << outn << "_d" << depth - 1 << ";\n";
+    out << "  end\n  wire " << t << outn << " = " << outn << "_d" << depth - 1 << ";\n";
   }
   /// A valid shift register of `depth` stages fed by `in`, reset by rst; declares reg [depth-1:0]
   /// `name` (bit k = stage k+1 valid).
