@@ -28,9 +28,9 @@ struct widths {
   fixed::cordic_atan2_config pitch_att, roll_att;
   bool accel = false;     ///< attitude from the accelerometer
   fixed::mac_config mac;  ///< the calibration matrix's multiply-accumulate (as fixed/ builds it)
-  /// Status word limits (fixed::elaborated_spec): weak horizontal field when the heading
-  /// CORDIC's final x is below weak_below; accelerometer out of window when the pitch unit's
-  /// magnitude is outside [accel_lo, accel_hi].
+  /// Status word limits (fixed::elaborated_spec::status): weak horizontal field when the
+  /// heading unit's magnitude K_n |(level_x, level_y)| (level LSBs) is below weak_below;
+  /// accelerometer out of window when the pitch unit's magnitude is outside [accel_lo, accel_hi].
   std::int64_t weak_below = 0, accel_lo = 0, accel_hi = 0;
 };
 
@@ -47,10 +47,11 @@ using status_terms = std::array<std::string, status_bit::width>;
 /// "{b7, ..., b0}" of the terms (each a 1-bit expression or empty for 1'b0).
 std::string status_word(const status_terms& t);
 
-/// Declares `wire acc_out_w`: the non-negative magnitude `mag` (`bits` wide, signed or not)
-/// outside [w.accel_lo, w.accel_hi] (status bit acceleration_out_of_window); a bound the
-/// magnitude cannot pass is left out (a constant comparison).
-std::string accel_window(const widths& w, const std::string& mag, int bits, bool is_signed);
+/// Declares `wire name`: the non-negative magnitude `mag` (`bits` wide, signed or not) below
+/// lo or above hi (status bits weak_horizontal_field and acceleration_out_of_window); a bound
+/// the magnitude cannot pass is left out (no constant comparison).
+std::string magnitude_flag(const std::string& name, const std::string& mag, int bits,
+                           bool is_signed, std::int64_t lo, std::optional<std::int64_t> hi);
 
 /// Declares `wire rail_w`: any raw input word of the input register (in_mx .., in_ax ..) at the
 /// minimum or maximum of its format (status bit input_at_rail).
@@ -85,9 +86,7 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
                                bool sincos, bool clip_flags = false);
 
 /// Fully pipelined CORDIC vectoring atan2(y_i, x_i) -> angle_o, latency iterations + 2.
-/// With weak_below, also weak_o: the final x register below it (status word, heading unit).
-std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_config& c,
-                            const std::optional<std::int64_t>& weak_below = std::nullopt);
+std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_config& c);
 
 /// Centred field d (3 x centred bits) times the matrix: products stage, sum + round stage.
 std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec& s,

@@ -2,7 +2,6 @@
 // stage, the matrix x vector, the eq. 5 tilt and the deviation stage. Each is the exact integer
 // formula of docs/pipeline.md with a register after every step of fixed/'s micro-steps.
 #include <algorithm>
-#include <optional>
 #include <sstream>
 #include <string>
 
@@ -149,8 +148,7 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
   return b.out.str();
 }
 
-std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_config& c,
-                            const std::optional<std::int64_t>& weak_below) {
+std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_config& c) {
   const int nb = c.input_bits, w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
   const int n = c.iterations, dw = c.datapath_bits(), zw = w + ga + 1;
   body b;
@@ -160,7 +158,7 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
         << "module " << mod << " (\n  input wire clk, input wire rst, input wire in_valid,\n"
         << "  input wire " << sw(nb) << " y_i, input wire " << sw(nb) << " x_i,\n"
         << "  output wire out_valid, output reg " << uw(w) << " angle_o, output reg " << uw(nb + 1)
-        << " mag_o" << (weak_below ? ", output reg weak_o" : "") << "\n);\n";
+        << " mag_o\n);\n";
   table(b, n, w + ga, zw);
   // Octant fold: x' = max(|x|, |y|) 2^G, y' = min(|x|, |y|) 2^G, flags for the exact unfold.
   b.out << "  wire " << sw(nb + 1) << " xe = " << sext("x_i", nb, nb + 1)
@@ -205,10 +203,7 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
         << "  wire " << uw(w) << " a2 = " << fn << "[1] ? " << ulit(w, std::uint64_t{1} << (w - 1))
         << " - a1 : a1;\n"
         << "  wire " << uw(w) << " a3 = " << fn << "[2] ? -a2 : a2;\n"
-        << "  always @(posedge clk) if (vld[" << n << "]) begin angle_o <= a3; mag_o <= m_w;";
-  // Weak horizontal field (status): the final x, K_n |(x, y)| 2^G, below the threshold.
-  if (weak_below) b.out << " weak_o <= " << cat("x", n) << " < " << slit(dw, *weak_below) << ";";
-  b.out << " end\n";
+        << "  always @(posedge clk) if (vld[" << n << "]) begin angle_o <= a3; mag_o <= m_w; end\n";
   b.out << "  assign out_valid = vld[" << n + 1 << "];\nendmodule\n\n";
   return b.out.str();
 }
@@ -217,8 +212,8 @@ namespace {
 
 // Row j's sum of the products p<j><k>, k < n: exact, or through the narrow accumulator (each
 // addition fitted to its width by its overflow mode, in operand order as fixed/ adds them).
-// Declares and returns the name of the sum wire.
-std::string matvec_row_sum(body& b, const widths& w, int j, int n) {
+// Declares and returns the name of the sum wire; ORs the fits' clipped flags into `clips`.
+std::string matvec_row_sum(body& b, const widths& w, int j, int n, std::string& clips) {
   const int pw = mac_product_bits(w), aw = w.mac.acc.acc_width;
   const std::string js = s(j), prod = "p" + js;
   if (aw == 0) {
@@ -230,13 +225,15 @@ std::string matvec_row_sum(body& b, const widths& w, int j, int n) {
   }
   const fixed::overflow o = w.mac.acc.acc_ovf;
   std::string acc = "a" + js + "_0";
-  b.requant(acc, prod + "0", pw, 0, aw, fixed::rounding::trunc_to_neg_inf, o);
+  b.requant(acc, prod + "0", pw, 0, aw, fixed::rounding::trunc_to_neg_inf, o, acc + "_c");
+  clips += (clips.empty() ? "" : " | ") + acc + "_c";
   for (int k = 1; k < n; ++k) {
     const int tw = std::max(aw, pw) + 1;
     const std::string t = "t" + js + "_" + s(k), next = "a" + js + "_" + s(k);
     b.out << "  wire " << sw(tw) << " " << t << " = " << sext(acc, aw, tw) << " + "
           << sext(prod + s(k), pw, tw) << ";\n";
-    b.requant(next, t, tw, 0, aw, fixed::rounding::trunc_to_neg_inf, o);
+    b.requant(next, t, tw, 0, aw, fixed::rounding::trunc_to_neg_inf, o, next + "_c");
+    clips += " | " + next + "_c";  // after a0_0_c
     acc = next;
   }
   return acc;
@@ -279,10 +276,19 @@ std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec&
       for (int k = 0; k < n; ++k) {
         const std::string x = numbered(numbered("x", j), k);
         b.out << "  wire " << sw(xw) << " " << x << " = m" << coef(j, k) << " * d" << k << ";\n";
-        b.requant(x + "_w", x, xw, mac_product_shift(w), w.mac.acc.product);
+        b.requant(x + "_w", x, xw, mac_product_shift(w), w.mac.acc.product, x + "_c");
       }
+  // Status: the calibrated roundings, and with matrix.accumulation each product's rounding
+  // (registered with the products) and each fit to the accumulator (docs/status.md, bit 0).
+  std::string product_clips;
+  if (rounded)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < n; ++k)
+        product_clips += (product_clips.empty() ? "" : " | ") + numbered(numbered("x", j), k, "_c");
+  if (rounded) b.out << "  reg pclip;\n";
   b.valid_chain("vld", "in_valid", 2);
   b.out << "  always @(posedge clk) if (in_valid) begin\n";
+  if (rounded) b.out << "    pclip <= " << product_clips << ";\n";
   for (int j = 0; j < 3; ++j)
     for (int k = 0; k < n; ++k) {
       b.out << "    p" << j << k << " <= ";
@@ -292,13 +298,16 @@ std::string pipelined_matvec(const std::string& mod, const fixed::pipeline_spec&
         b.out << "m" << coef(j, k) << " * d" << k << ";\n";
     }
   b.out << "  end\n";
+  std::string clips = rounded ? "pclip" : "";
   for (int j = 0; j < 3; ++j) {
-    const std::string sum = matvec_row_sum(b, w, j, n);
+    const std::string sum = matvec_row_sum(b, w, j, n, clips);
     const int sum_w = w.mac.acc.acc_width > 0 ? w.mac.acc.acc_width : mac_sum_bits(w);
     b.requant("c" + s(j) + "_w", sum, sum_w, mac_output_shift(w), sp.calibrated, "c" + s(j) + "_c");
+    clips += (clips.empty() ? "" : " | ") + ("c" + s(j) + "_c");
   }
   b.out << "  always @(posedge clk) if (vld[0]) begin c0 <= c0_w; c1 <= c1_w; c2 <= c2_w;"
-           " clip_o <= c0_c | c1_c | c2_c; end\n";
+           " clip_o <= "
+        << clips << "; end\n";
   b.out << "  assign out_valid = vld[1];\nendmodule\n\n";
   return b.out.str();
 }

@@ -104,20 +104,21 @@ std::string status_word(const status_terms& t) {
   return r;
 }
 
-std::string accel_window(const widths& w, const std::string& mag, int bits, bool is_signed) {
+std::string magnitude_flag(const std::string& name, const std::string& mag, int bits,
+                           bool is_signed, std::int64_t lo, std::optional<std::int64_t> hi) {
   const int vb = is_signed ? bits - 1 : bits;  // value bits of a non-negative magnitude
   const std::int64_t top = (std::int64_t{1} << vb) - 1;
   auto lit = [&](std::int64_t v) {
     return is_signed ? slit(bits, v) : ulit(bits, static_cast<std::uint64_t>(v));
   };
   std::string r;
-  if (w.accel_lo > top || w.accel_hi < 0 || w.accel_lo > w.accel_hi) {
-    r = "1'b1";  // an empty window
+  if (lo > top || (hi && (*hi < 0 || lo > *hi))) {
+    r = "1'b1";  // every magnitude is outside
   } else {
-    if (w.accel_lo > 0) r = mag + " < " + lit(w.accel_lo);
-    if (w.accel_hi < top) r += (r.empty() ? "" : " || ") + mag + " > " + lit(w.accel_hi);
+    if (lo > 0) r = mag + " < " + lit(lo);
+    if (hi && *hi < top) r += (r.empty() ? "" : " || ") + mag + " > " + lit(*hi);
   }
-  return "  wire acc_out_w = " + (r.empty() ? std::string("1'b0") : r) + ";\n";
+  return "  wire " + name + " = " + (r.empty() ? std::string("1'b0") : r) + ";\n";
 }
 
 std::string rail_compare(const widths& w) {
@@ -211,7 +212,7 @@ attitude_signals emit_attitude(body& b, const widths& w, stage_flags& f) {
         << "  magfx_atan2_pitch u_ap (.clk(clk), .rst(rst), .in_valid(v0), .y_i(ap_y),"
            " .x_i(ap_x), .out_valid(vap), .angle_o(ap_a), .mag_o(ap_m));\n";
   // Free fall or shock: the pitch unit's gain-compensated magnitude outside the window.
-  b.out << accel_window(w, "ap_m", nbp + 1, false);
+  b.out << magnitude_flag("acc_out_w", "ap_m", nbp + 1, false, w.accel_lo, w.accel_hi);
   f.add(status_bit::acceleration_out_of_window, "acc_out_w", na);
   b.delay("ayd", "in_ay", sw(ab), na);
   b.delay("apd", "ap_a", uw(w.att), na);
@@ -268,21 +269,16 @@ int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w,
   b.out << "  wire " << uw(w.att) << " negp = -" << pd << ";\n  wire v1, v2;\n  wire " << sw(cw + 2)
         << " r1x;\n  wire " << sw(cw + 3) << " r2x;\n  /* verilator lint_off UNUSEDSIGNAL */\n"
         << "  wire " << sw(cw + 2) << " r1y;\n  wire " << sw(cw + 3) << " r2y;\n"
-        << "  wire r1xc, r1yc, r2xc;\n  wire r2yc;  // y of the roll rotation: not computed by "
-           "fixed/\n"
         << "  /* verilator lint_on UNUSEDSIGNAL */\n"
         << "  magfx_rotate_pitch u_rp (.clk(clk), .rst(rst), .in_valid(" << v
         << "), .angle(negp), .x_i(" << cx << "), .y_i(" << cz
-        << "), .out_valid(v1), .x_o(r1x), .y_o(r1y), .xc_o(r1xc), .yc_o(r1yc));\n";
+        << "), .out_valid(v1), .x_o(r1x), .y_o(r1y));\n";
   b.delay("cyd", "cal_y", sw(cw), base - cal_t + r_t);
   b.delay("rdd", rd, uw(w.att), r_t);
   b.out << "  wire " << sw(cw + 1) << " cye = " << sext("cyd", cw, cw + 1) << ";\n  wire "
         << sw(cw + 1) << " zr = r1y[" << cw << ":0];\n"
         << "  magfx_rotate_roll u_rr (.clk(clk), .rst(rst), .in_valid(v1), .angle(rdd),"
-           " .x_i(cye), .y_i(zr), .out_valid(v2), .x_o(r2x), .y_o(r2y), .xc_o(r2xc),"
-           " .yc_o(r2yc));\n";
-  f.add(status_bit::trig_clipped, "r1xc | r1yc", base + r_t);
-  f.add(status_bit::trig_clipped, "r2xc", base + 2 * r_t);
+           " .x_i(cye), .y_i(zr), .out_valid(v2), .x_o(r2x), .y_o(r2y));\n";
   b.delay("r1xd", "r1x", sw(cw + 2), r_t);
   const int sh = s.calibrated.frac - s.level.frac;
   b.requant("lx_w", "r1xd", cw + 2, sh, s.level, "lx_c");
@@ -361,14 +357,15 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
                           : emit_tilt_rotations(b, s, w, att, flags);
   // Heading: CK = -atan2(My2, Mx2) modulo one turn.
   // The heading unit's magnitude output serves its block vectors only.
-  b.out << "  wire " << uw(w.head)
-        << " ha;\n  wire weak_f;\n  /* verilator lint_off UNUSEDSIGNAL */\n  wire "
-        << uw(w.heading.input_bits + 1) << " ha_mag;\n  /* verilator lint_on UNUSEDSIGNAL */\n"
+  b.out << "  wire " << uw(w.head) << " ha;\n  wire " << uw(w.heading.input_bits + 1)
+        << " ha_mag;\n"
         << "  magfx_atan2_heading u_h (.clk(clk), .rst(rst), .in_valid(lvl_valid), .y_i(lvl_y),"
-           " .x_i(lvl_x), .out_valid(mh_valid), .angle_o(ha), .mag_o(ha_mag), .weak_o(weak_f));\n"
+           " .x_i(lvl_x), .out_valid(mh_valid), .angle_o(ha), .mag_o(ha_mag));\n"
         << "  assign mag_heading = -ha;\n";
   const int mh_t = level_t + atan2_latency(w.heading);
-  flags.add(status_bit::weak_horizontal_field, "weak_f", mh_t);
+  // Weak horizontal field: the unit's K_n |(level_x, level_y)| below the spec's threshold.
+  b.out << magnitude_flag("weak_w", "ha_mag", w.heading.input_bits + 1, false, w.weak_below, {});
+  flags.add(status_bit::weak_horizontal_field, "weak_w", mh_t);
   b.out << "  wire pipe_valid;\n  wire " << uw(w.head) << " pipe_heading;\n  wire " << sw(w.corr)
         << " pipe_corr;\n";
   if (s.deviation) {
@@ -432,11 +429,10 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
     }
     block("magfx_sincos_tilt", pipelined_rotation("magfx_sincos_tilt", w.tilt_sincos, true));
     if (spec.tilt == fixed::tilt_form::cordic_rotation) {
-      block("magfx_rotate_pitch",
-            pipelined_rotation("magfx_rotate_pitch", w.pitch_rot, false, true));
-      block("magfx_rotate_roll", pipelined_rotation("magfx_rotate_roll", w.roll_rot, false, true));
+      block("magfx_rotate_pitch", pipelined_rotation("magfx_rotate_pitch", w.pitch_rot, false));
+      block("magfx_rotate_roll", pipelined_rotation("magfx_rotate_roll", w.roll_rot, false));
     }
-    block("magfx_atan2_heading", pipelined_atan2("magfx_atan2_heading", w.heading, w.weak_below));
+    block("magfx_atan2_heading", pipelined_atan2("magfx_atan2_heading", w.heading));
     block("magfx_matvec", pipelined_matvec("magfx_matvec", spec, w));
     if (spec.tilt == fixed::tilt_form::eq5_sincos)
       block("magfx_tilt", pipelined_tilt_eq5("magfx_tilt", spec, w));

@@ -5,6 +5,7 @@
 // out_ready takes the result (the last word waits while the previous result is not taken).
 #include <algorithm>
 #include <array>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -206,22 +207,32 @@ void add_calibration(program& p, const fixed::pipeline_spec& sp, const widths& w
   const std::size_t b0 = p.add(centre);
   for (int i = 0; i < words; ++i) p.add("");
   const bool plain = !w.mac.acc.round_products && w.mac.acc.acc_width == 0;
+  // Status bit 0 terms per word: each MAC word's clipped flag (matrix.accumulation) and each
+  // row's calibrated rounding; a row is rounded in the word where the next row starts.
+  std::map<std::size_t, std::string> flags;
+  auto flag = [&](std::size_t at, const std::string& term) {
+    std::string& f = flags[at];
+    f += (f.empty() ? "" : " | ") + term;
+  };
   for (int t = 0; t < 3 * n3; ++t) {
     const auto at = b0 + static_cast<std::size_t>(t);
     const int j = t / n3, k = t % n3;  // row j, operand k: sensor k / 3, column k % 3
     p.issue(at + 1, numbered("mr", 9 * (k / 3) + 3 * j + k % 3), sp.matrix.width, numbered("d", k),
             w.centred);
-    if (plain)
+    if (plain) {
       p.also(at + 2, k == 0 ? "acc <= Pe;" : "acc <= acc + Pe;");
-    else
+    } else {
       p.also(at + 2, k == 0 ? "acc <= mac0_w;" : "acc <= mac1_w;");
+      flag(at + 2, k == 0 ? "mac0_c" : "mac1_c");
+    }
   }
   const char* regs[] = {"c0", "c1c", "c2c"};  // c1, c2: the deviation cosines
-  // The status flag of the calibrated roundings: the first row sets it, the others OR into it.
-  for (std::size_t j = 0; j < 3; ++j)
-    p.also(
-        b0 + 2 + static_cast<std::size_t>(n3) * (j + 1),
-        std::string(regs[j]) + " <= cal_w; st_cal <= " + (j == 0 ? "cal_c;" : "st_cal | cal_c;"));
+  for (std::size_t j = 0; j < 3; ++j) {
+    p.also(b0 + 2 + static_cast<std::size_t>(n3) * (j + 1), std::string(regs[j]) + " <= cal_w;");
+    flag(b0 + 2 + static_cast<std::size_t>(n3) * (j + 1), "cal_c");
+  }
+  for (const auto& [at, terms] : flags)  // the first word sets st_cal, the others OR into it
+    p.also(at, "st_cal <= " + (at == flags.begin()->first ? terms : "st_cal | " + terms) + ";");
   p.also(b0 + static_cast<std::size_t>(words), "cal_valid <= 1'b1;");
 }
 
@@ -305,15 +316,13 @@ void add_tilt_eq5(program& p, const widths& w, const serial_dims& d) {
 // Two gain-compensated vector rotations; the roll rotation starts from the pitch rotation's y
 // as it leaves the gain rounding (rf1_w), the levels are rounded from the finishes.
 void add_tilt_rotations(program& p, const widths& w, const serial_dims& d) {
-  // rf1_w is the pitch rotation's x in the word that stores r1x, its y in the roll start word;
-  // each sets or ORs the trig status flag, and the last word adds the roll rotation's x.
   add_rotation(p, w.pitch_rot, "X <= r1_x; Y <= r1_y; Z <= r1_z;", 0);
   p.issue(p.add(""), "X", d.dwm, "IG1", 32);
-  p.issue(p.add("r1x <= rf1_w; st_trig <= rf1_c;"), "Y", d.dwm, "IG1", 32);
-  add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z; st_trig <= st_trig | rf1_c;", 0);
+  p.issue(p.add("r1x <= rf1_w;"), "Y", d.dwm, "IG1", 32);
+  add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z;", 0);
   p.issue(p.add(""), "X", d.dwm, "IG2", 32);
   p.add(
-      "lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1; st_trig <= st_trig | rf2_c;"
+      "lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;"
       " st_lvl <= lxr_c | lyr_c;");
 }
 
@@ -387,8 +396,8 @@ void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
     b.out << "  reg " << sw(d.cw + 2) << " r1x;\n";
   b.out << "  reg " << sw(d.db) << " c1, s1, c2, s2;\n";
   // Status flags of the sample in flight, set by the words that compute them.
-  b.out << "  reg st_cal, st_trig, st_lvl" << (d.dev ? ", st_corr, st_weak" : "")
-        << (w.accel ? ", st_acc" : "") << ";\n";
+  b.out << "  reg st_cal, st_lvl" << (d.eq5 ? ", st_trig" : "")
+        << (d.dev ? ", st_corr, st_weak" : "") << (w.accel ? ", st_acc" : "") << ";\n";
 }
 
 // The distinct operands of one multiplier side over the program, in first use order; select
@@ -478,23 +487,27 @@ void emit_mac(body& b, const widths& w, const serial_dims& d) {
   std::string prod = low_bits(b, "Pr_mac", "Pr", d.prr, xw);
   int pw = xw;
   if (acc.round_products) {
-    b.requant("mp_w", prod, xw, mac_product_shift(w), acc.product);
+    b.requant("mp_w", prod, xw, mac_product_shift(w), acc.product, "mp_c");
     prod = "mp_w";
     pw = acc.product.width;
   }
   if (acc.acc_width == 0) {  // rounded products, exact sum
     b.out << "  wire " << sw(d.acw) << " mac0_w = " << sext(prod, pw, d.acw) << ", mac1_w = acc + "
-          << sext(prod, pw, d.acw) << ";\n";
+          << sext(prod, pw, d.acw) << ";\n  wire mac0_c = mp_c, mac1_c = mp_c;\n";
     return;
   }
   const int aw = acc.acc_width, tw = std::max(aw, pw) + 1;
-  b.requant("mac0_n", prod, pw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
+  b.requant("mac0_n", prod, pw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf, "mac0_nc");
   const std::string acc_n = low_bits(b, "acc_n", "acc", d.acw, aw);  // declared before use
   b.out << "  wire " << sw(tw) << " mac_t = " << sext(acc_n, aw, tw) << " + " << sext(prod, pw, tw)
         << ";\n";
-  b.requant("mac1_n", "mac_t", tw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
+  b.requant("mac1_n", "mac_t", tw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf,
+            "mac1_nc");
+  // The status flags of each MAC word (bit 0): the product's rounding and the accumulator's fit.
+  const std::string pc = acc.round_products ? "mp_c | " : "";
   b.out << "  wire " << sw(d.acw) << " mac0_w = " << sext("mac0_n", aw, d.acw)
-        << ", mac1_w = " << sext("mac1_n", aw, d.acw) << ";\n";
+        << ", mac1_w = " << sext("mac1_n", aw, d.acw) << ";\n  wire mac0_c = " << pc
+        << "mac0_nc, mac1_c = " << pc << "mac1_nc;\n";
 }
 
 // The one multiplier, the one CORDIC stage, and the centre and calibration rounding.
@@ -555,11 +568,11 @@ void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const s
   const int gw = std::min(d.dwm + 32, d.prr);  // a CORDIC register times 2^30 / K_n
   const std::string pg = low_bits(b, "Pr_g", "Pr", d.prr, gw);
   b.requant("rf1_w", pg, gw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2, r1.final_rounding,
-            fixed::overflow::wrap, "rf1_c");
+            fixed::overflow::wrap);
   b.out << "  wire " << sw(cw + 1) << " r1y = rf1_w[" << cw << ":0];\n";
   rot_pre(b, "r2", r2, false, "in_r", "c1e", "r1y", cw + 1, d.dwm, d.zwm);
   b.requant("rf2_w", pg, gw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3, r2.final_rounding,
-            fixed::overflow::wrap, "rf2_c");
+            fixed::overflow::wrap);
   b.requant("lxr_w", "r1x", cw + 2, d.cf - d.lf, sp.level, "lxr_c");
   b.requant("lyr_w", "rf2_w", cw + 3, d.cf - d.lf, sp.level, "lyr_c");
 }
@@ -641,7 +654,7 @@ void emit_attitude(body& b, const widths& w, const serial_dims& d) {
   vec_finish(b, "ap", pc, d);
   vec_finish(b, "ar", rc, d);
   // Free fall or shock: the gain-compensated magnitude outside the window (status word).
-  b.out << accel_window(w, "apm_w", ab + 2, true);
+  b.out << magnitude_flag("acc_out_w", "apm_w", ab + 2, true, w.accel_lo, w.accel_hi);
 }
 
 // Deviation wires: the sin/cos start of CK and 2 CK, and the correction sum's rounding.
@@ -668,10 +681,16 @@ void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
 // heading unit's final x (in the finish word, X holds it), the deviation flags of the last word,
 // the rail test of the input register (it holds the sample until the next one is accepted).
 void emit_status(body& b, const widths& w, const serial_dims& d) {
-  b.out << "  wire weak_w = X < " << slit(d.dwm, w.weak_below) << ";\n" << rail_compare(w);
+  // K_n |(level_x, level_y)|: the final x with the guard bits rounded off, as the pipelined
+  // unit's magnitude (one bit wider: no wrap).
+  const auto& hc = w.heading;
+  b.requant("hm_w", "X", d.dwm, hc.xy_guard_bits, hc.input_bits + 2, hc.final_rounding,
+            fixed::overflow::wrap);
+  b.out << magnitude_flag("weak_w", "hm_w", hc.input_bits + 2, true, w.weak_below, {})
+        << rail_compare(w);
   status_terms t;
   t[status_bit::calibrated_clipped] = "st_cal";
-  t[status_bit::trig_clipped] = "st_trig";
+  if (d.eq5) t[status_bit::trig_clipped] = "st_trig";  // no rotation output clips
   t[status_bit::level_clipped] = "st_lvl";
   if (d.dev) t[status_bit::correction_clipped] = "st_corr | corr_c";
   t[status_bit::weak_horizontal_field] = d.dev ? "st_weak" : "weak_w";
