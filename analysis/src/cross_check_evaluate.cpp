@@ -123,8 +123,8 @@ void evaluate(const pipeline_spec& s, const models& m, const budget_model& bm, c
           .heading_lsb;
   if (err > bound) ++r.bound_violations;
   r.worst_bound_ratio = std::max(r.worst_bound_ratio, err / bound);
-  for (std::size_t b = 0; b < r.status_counts.size(); ++b)
-    r.status_counts[b] += (st.status >> b) & 1U;
+  for (std::size_t bit = 0; bit < r.status_counts.size(); ++bit)
+    r.status_counts[bit] += (st.status >> bit) & 1U;
   const bool clear =
       (st.status & fixed::status_mask(fixed::status_bit::weak_horizontal_field)) == 0;
   if (clear) r.worst_clear_datapath_lsb = std::max(r.worst_clear_datapath_lsb, err);

@@ -10,6 +10,7 @@
 #include "magfx/fixed/cordic_rotate.hpp"
 #include "magfx/fixed/matrix.hpp"
 #include "magfx/fixed/pipeline_spec.hpp"
+#include "magfx/fixed/status_word.hpp"
 
 namespace magfx::hdl::detail {
 
@@ -34,15 +35,12 @@ struct widths {
   std::int64_t weak_below = 0, accel_lo = 0, accel_hi = 0;
 };
 
-/// The status word's bits (docs/status.md), as the rtl-model and the vectors number them.
-namespace status_bit {
-constexpr int calibrated_clipped = 0, trig_clipped = 1, level_clipped = 2, correction_clipped = 3,
-              weak_horizontal_field = 4, acceleration_out_of_window = 5, input_at_rail = 6;
-constexpr int width = 8;
-}  // namespace status_bit
-
-/// The expressions of the status word's bits, by bit number; an empty one is a constant 0.
-using status_terms = std::array<std::string, status_bit::width>;
+/// The expressions of the status word's bits (fixed::status_bit, docs/status.md), by bit
+/// number; an empty one is a constant 0.
+struct status_terms {
+  std::array<std::string, fixed::status_word_bits> bits;
+  std::string& operator[](fixed::status_bit b) { return bits.at(static_cast<std::size_t>(b)); }
+};
 
 /// "{b7, ..., b0}" of the terms (each a 1-bit expression or empty for 1'b0).
 std::string status_word(const status_terms& t);

@@ -45,10 +45,9 @@ widths derive(const fixed::pipeline_spec& s) {
     w.roll_att = *e.attitude_roll;
   }
   w.corr = e.hdl_correction_bits;
-  // Status limits: provisional until fixed::elaborated_spec derives them (status-model).
-  w.weak_below = 0;
-  w.accel_lo = 0;
-  w.accel_hi = w.accel ? (std::int64_t{1} << w.pitch_att.input_bits) - 1 : 0;
+  w.weak_below = e.status.min_horizontal_magnitude;
+  w.accel_lo = e.status.accel_lo;
+  w.accel_hi = e.status.accel_hi;
   if (s.deviation && s.deviation_coef.frac + s.deviation_trig.frac >= e.deviation_sum_bits)
     throw std::invalid_argument("magfx hdl: spec '" + s.name +
                                 "': deviation.coef.frac + deviation.trig.frac = " +
@@ -91,14 +90,15 @@ std::string top_ports(const fixed::pipeline_spec& s, const widths& w, bool regis
     << " lvl_y,\n"
     << "  " << valid << " mh_valid, output wire " << uw(w.head) << " mag_heading,\n"
     << "  " << valid << " out_valid, " << valid << " " << uw(w.head) << " heading, output wire "
-    << sw(w.corr) << " correction,\n  " << valid << " " << uw(status_bit::width) << " status\n);\n";
+    << sw(w.corr) << " correction,\n  " << valid << " " << uw(fixed::status_word_bits)
+    << " status\n);\n";
   return o.str();
 }
 
 std::string status_word(const status_terms& t) {
   std::string r = "{";
-  for (int i = status_bit::width - 1; i >= 0; --i) {
-    const std::string& x = t[static_cast<std::size_t>(i)];
+  for (int i = fixed::status_word_bits - 1; i >= 0; --i) {
+    const std::string& x = t.bits[static_cast<std::size_t>(i)];
     r.append(x.empty() ? "1'b0" : x).append(i > 0 ? ", " : "}");
   }
   return r;
@@ -166,12 +166,14 @@ constexpr int calibration_latency = 3;
 // computed; status() delays them all to the result's stage and ORs them per bit.
 struct stage_flags {
   struct flag {
-    int bit;
+    fixed::status_bit bit;
     std::string expr;
     int stage;
   };
   std::vector<flag> flags;
-  void add(int bit, std::string expr, int stage) { flags.push_back({bit, std::move(expr), stage}); }
+  void add(fixed::status_bit bit, std::string expr, int stage) {
+    flags.push_back({bit, std::move(expr), stage});
+  }
   // Declares every delayed flag (st<i>) and returns the status word at stage `at`.
   std::string status(body& b, int at) const {
     status_terms t;
@@ -179,7 +181,7 @@ struct stage_flags {
       const flag& f = flags[i];
       const std::string name = numbered("st", static_cast<long long>(i));
       b.delay(name, f.expr, "", at - f.stage);
-      std::string& term = t[static_cast<std::size_t>(f.bit)];
+      std::string& term = t[f.bit];
       term = term.empty() ? name : term + " | " + name;
     }
     return status_word(t);
@@ -213,7 +215,7 @@ attitude_signals emit_attitude(body& b, const widths& w, stage_flags& f) {
            " .x_i(ap_x), .out_valid(vap), .angle_o(ap_a), .mag_o(ap_m));\n";
   // Free fall or shock: the pitch unit's gain-compensated magnitude outside the window.
   b.out << magnitude_flag("acc_out_w", "ap_m", nbp + 1, false, w.accel_lo, w.accel_hi);
-  f.add(status_bit::acceleration_out_of_window, "acc_out_w", na);
+  f.add(fixed::status_bit::acceleration_out_of_window, "acc_out_w", na);
   b.delay("ayd", "in_ay", sw(ab), na);
   b.delay("apd", "ap_a", uw(w.att), na);
   // The roll unit's magnitude output serves nothing here.
@@ -247,8 +249,8 @@ int emit_tilt_eq5(body& b, const fixed::pipeline_spec& s, const widths& w,
            ".c0(cxd), .c1(cyd), .c2(czd),"
            " .cp(cp), .sp(sp), .cr(cr), .sr(sr),\n    .out_valid(lvl_valid), .lx(lvl_x), "
            ".ly(lvl_y), .tp_clip_o(tp_clip), .lvl_clip_o(lvl_clip));\n";
-  f.add(status_bit::trig_clipped, "tp_clip", trig_t + 2);
-  f.add(status_bit::level_clipped, "lvl_clip", trig_t + 2);
+  f.add(fixed::status_bit::trig_clipped, "tp_clip", trig_t + 2);
+  f.add(fixed::status_bit::level_clipped, "lvl_clip", trig_t + 2);
   return trig_t + 2;
 }
 
@@ -288,7 +290,7 @@ int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w,
            " end\n"
         << "  always @(posedge clk) lv_r <= rst ? 1'b0 : v2;\n"
         << "  assign lvl_x = lx_r;\n  assign lvl_y = ly_r;\n  assign lvl_valid = lv_r;\n";
-  f.add(status_bit::level_clipped, "lc_r", base + 2 * r_t + 1);
+  f.add(fixed::status_bit::level_clipped, "lc_r", base + 2 * r_t + 1);
   return base + 2 * r_t + 1;
 }
 
@@ -307,7 +309,7 @@ void emit_input_and_calibration(body& b, const fixed::pipeline_spec& s, const wi
         << "  always @(posedge clk) if (accept) begin " << input_latch(w) << " end\n"
         << "  always @(posedge clk) v0 <= rst ? 1'b0 : accept;\n"
         << rail_compare(w);
-  f.add(status_bit::input_at_rail, "rail_w", 0);
+  f.add(fixed::status_bit::input_at_rail, "rail_w", 0);
   // Centre, per sensor: d = m 2^offset.frac - MR0, exact.
   for (int n = 0; n < w.sensors; ++n) {
     const std::string m = n == 0 ? "m" : "m2", o = n == 0 ? "o" : "o2";
@@ -332,7 +334,7 @@ void emit_input_and_calibration(body& b, const fixed::pipeline_spec& s, const wi
   for (int i = 0; i < 9 * w.sensors; ++i) b.out << ", .m" << i << "(mr" << i << ")";
   b.out
       << ",\n    .out_valid(cal_valid), .c0(cal_x), .c1(cal_y), .c2(cal_z), .clip_o(cal_clip));\n";
-  f.add(status_bit::calibrated_clipped, "cal_clip", calibration_latency);
+  f.add(fixed::status_bit::calibrated_clipped, "cal_clip", calibration_latency);
 }
 
 std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& latency) {
@@ -365,7 +367,7 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
   const int mh_t = level_t + atan2_latency(w.heading);
   // Weak horizontal field: the unit's K_n |(level_x, level_y)| below the spec's threshold.
   b.out << magnitude_flag("weak_w", "ha_mag", w.heading.input_bits + 1, false, w.weak_below, {});
-  flags.add(status_bit::weak_horizontal_field, "weak_w", mh_t);
+  flags.add(fixed::status_bit::weak_horizontal_field, "weak_w", mh_t);
   b.out << "  wire pipe_valid;\n  wire " << uw(w.head) << " pipe_heading;\n  wire " << sw(w.corr)
         << " pipe_corr;\n";
   if (s.deviation) {
@@ -375,7 +377,7 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
              " .decl(decl),\n    .out_valid(pipe_valid), .heading_o(pipe_heading), "
              ".corr_o(pipe_corr), .clip_o(dev_clip));\n";
     latency = mh_t + rotation_latency(w.dev_sincos) + 1;
-    flags.add(status_bit::correction_clipped, "dev_clip", latency);
+    flags.add(fixed::status_bit::correction_clipped, "dev_clip", latency);
   } else {
     b.out << "  assign pipe_valid = mh_valid;\n  assign pipe_heading = mag_heading;\n"
           << "  assign pipe_corr = " << slit(w.corr, 0) << ";\n";
@@ -383,7 +385,7 @@ std::string pipelined_top(const fixed::pipeline_spec& s, const widths& w, int& l
   }
   // The status word travels with its sample: each flag delayed from its stage to the result's.
   const std::string word = flags.status(b, latency);
-  b.out << "  wire " << uw(status_bit::width) << " pipe_status = " << word << ";\n"
+  b.out << "  wire " << uw(fixed::status_word_bits) << " pipe_status = " << word << ";\n"
         << output_buffer(output_buffer_depth(latency), w.head, w.corr) << "endmodule\n";
   return b.out.str();
 }

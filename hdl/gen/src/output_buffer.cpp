@@ -15,7 +15,7 @@ std::string output_buffer(int depth, int heading_bits, int corr_bits) {
   while ((1 << aw) < depth) ++aw;
   int cb = 1;  // counter bits: 0 .. depth
   while ((1 << cb) <= depth) ++cb;
-  const int sb = status_bit::width, dw = heading_bits + corr_bits + sb;
+  const int sb = fixed::status_word_bits, dw = heading_bits + corr_bits + sb;
   const std::string last = ulit(aw, static_cast<std::uint64_t>(depth - 1));
   auto ext = [cb](const std::string& bit) {  // a 1-bit signal zero-extended to the counter width
     return "{" + std::to_string(cb - 1) + "'d0, " + bit + "}";

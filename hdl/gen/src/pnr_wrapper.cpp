@@ -70,7 +70,8 @@ void loader(std::ostringstream& o, const std::string& reg, const std::string& en
 
 std::string pnr_wrapper(const fixed::pipeline_spec& s, const widths& w) {
   const auto consts = constant_fields(s), samples = sample_fields(s, w);
-  const int nr = status_bit::width + w.corr + w.head, cw = s.calibrated.width, lw = s.level.width;
+  const int nr = fixed::status_word_bits + w.corr + w.head, cw = s.calibrated.width,
+            lw = s.level.width;
   std::ostringstream o;
   o << "// Place-and-route wrapper of magfx_heading (12 pins, magfx_pnr_up5k.pcf):\n"
     << "//   cfg_en/cfg_d: at each clock with cfg_en, cfg_d is shifted into the constant "
@@ -99,7 +100,7 @@ std::string pnr_wrapper(const fixed::pipeline_spec& s, const widths& w) {
     << (w.accel ? "  wire att_v;\n  wire " + uw(w.att) + " att_pitch, att_roll;\n" : "")
     << "  /* verilator lint_on UNUSEDSIGNAL */\n"
     << "  wire " << uw(w.head) << " heading;\n  wire " << sw(w.corr) << " correction;\n  wire "
-    << uw(status_bit::width) << " status;\n"
+    << uw(fixed::status_word_bits) << " status;\n"
     << "  magfx_heading u_core (.clk(clk), .rst(rst), .in_valid(in_valid), .in_ready(in_ready),"
     << " .out_ready(out_ready)" << conns
     << ",\n    .cal_valid(cal_v), .cal_x(cal_x), .cal_y(cal_y), .cal_z(cal_z),"

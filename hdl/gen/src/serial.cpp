@@ -689,14 +689,14 @@ void emit_status(body& b, const widths& w, const serial_dims& d) {
   b.out << magnitude_flag("weak_w", "hm_w", hc.input_bits + 2, true, w.weak_below, {})
         << rail_compare(w);
   status_terms t;
-  t[status_bit::calibrated_clipped] = "st_cal";
-  if (d.eq5) t[status_bit::trig_clipped] = "st_trig";  // no rotation output clips
-  t[status_bit::level_clipped] = "st_lvl";
-  if (d.dev) t[status_bit::correction_clipped] = "st_corr | corr_c";
-  t[status_bit::weak_horizontal_field] = d.dev ? "st_weak" : "weak_w";
-  if (w.accel) t[status_bit::acceleration_out_of_window] = "st_acc";
-  t[status_bit::input_at_rail] = "rail_w";
-  b.out << "  wire " << uw(status_bit::width) << " status_w = " << status_word(t) << ";\n";
+  t[fixed::status_bit::calibrated_clipped] = "st_cal";
+  if (d.eq5) t[fixed::status_bit::trig_clipped] = "st_trig";  // no rotation output clips
+  t[fixed::status_bit::level_clipped] = "st_lvl";
+  if (d.dev) t[fixed::status_bit::correction_clipped] = "st_corr | corr_c";
+  t[fixed::status_bit::weak_horizontal_field] = d.dev ? "st_weak" : "weak_w";
+  if (w.accel) t[fixed::status_bit::acceleration_out_of_window] = "st_acc";
+  t[fixed::status_bit::input_at_rail] = "rail_w";
+  b.out << "  wire " << uw(fixed::status_word_bits) << " status_w = " << status_word(t) << ";\n";
 }
 
 // Sequencer: one word per clock while busy.

@@ -50,11 +50,11 @@ tb_streams streams_of(const fixed::pipeline_spec& s, const widths& w) {
   for (int i = 0; i < 9 * w.sensors; ++i) t.konst.push_back(numbered("mr", i));
   for (const char* k : {"dev_a", "dev_b", "dev_c", "dev_d", "dev_e", "decl"}) t.konst.push_back(k);
   const int cw = s.calibrated.width, lw = s.level.width;
-  t.groups = {
-      {"cal_valid", {{"calibrated_x", cw}, {"calibrated_y", cw}, {"calibrated_z", cw}}},
-      {"lvl_valid", {{"level_x", lw}, {"level_y", lw}}},
-      {"mh_valid", {{"magnetic_heading", w.head}}},
-      {"out_valid", {{"heading", w.head}, {"correction", w.corr}, {"status", status_bit::width}}}};
+  t.groups = {{"cal_valid", {{"calibrated_x", cw}, {"calibrated_y", cw}, {"calibrated_z", cw}}},
+              {"lvl_valid", {{"level_x", lw}, {"level_y", lw}}},
+              {"mh_valid", {{"magnetic_heading", w.head}}},
+              {"out_valid",
+               {{"heading", w.head}, {"correction", w.corr}, {"status", fixed::status_word_bits}}}};
   // Accelerometer attitude: pitch and roll are outputs (group after out_valid, whose checker
   // is oc3).
   if (w.accel) t.groups.push_back({"att_valid", {{"pitch", w.att}, {"roll", w.att}}});

@@ -24,6 +24,7 @@
 
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
+#include "magfx/fixed/status_word.hpp"
 
 namespace mf = magfx::fixed;
 
@@ -268,10 +269,10 @@ int main(int argc, char** argv) try {
   else
     in.insert(in.end(), {{"pitch", ab, {}}, {"roll", ab, {}}});
   const int cw = spec.calibrated.width, lw = spec.level.width, hw = spec.heading_bits;
-  std::vector<column> ex = {{"calibrated_x", cw, {}}, {"calibrated_y", cw, {}},
-                            {"calibrated_z", cw, {}}, {"level_x", lw, {}},
-                            {"level_y", lw, {}},      {"magnetic_heading", hw, {}},
-                            {"correction", 64, {}},   {"heading", hw, {}}};
+  std::vector<column> ex = {
+      {"calibrated_x", cw, {}}, {"calibrated_y", cw, {}}, {"calibrated_z", cw, {}},
+      {"level_x", lw, {}},      {"level_y", lw, {}},      {"magnetic_heading", hw, {}},
+      {"correction", 64, {}},   {"heading", hw, {}},      {"status", mf::status_word_bits, {}}};
   if (accel) ex.insert(ex.end(), {{"pitch", ab, {}}, {"roll", ab, {}}});
   const std::int64_t corners[] = {0, 1, -1, mlo, mhi, mhi / 2, mlo / 2};
   std::vector<mf::pipeline_input> inputs;
@@ -304,8 +305,8 @@ int main(int argc, char** argv) try {
     if (accel) {
       for (std::size_t i = 0; i < 3; ++i)
         in[c++].v.push_back(static_cast<std::uint64_t>(x.accel[i]));
-      ex[8].v.push_back(st.pitch);
-      ex[9].v.push_back(st.roll);
+      ex[9].v.push_back(st.pitch);
+      ex[10].v.push_back(st.roll);
     } else {
       in[c++].v.push_back(x.pitch);
       in[c++].v.push_back(x.roll);
@@ -317,6 +318,7 @@ int main(int argc, char** argv) try {
     ex[5].v.push_back(st.magnetic_heading);
     ex[6].v.push_back(static_cast<std::uint64_t>(st.correction));
     ex[7].v.push_back(st.heading);
+    ex[8].v.push_back(st.status);
   }
   for (const auto& c : in) write_hex(dir, c);
   for (const auto& c : ex) write_hex(dir, c);
