@@ -39,8 +39,9 @@ EQUIVALENT[("serial", "handshake",
     "product register), and at its release pc_next is 0 either way, so freezing them is for "
     "power only")
 EQUIVALENT[("pipelined", "overflow", "m_w OVF 0 -> 1")] = (
-    "m_w drives mag_o of magfx_atan2_heading, which magfx_heading leaves unconnected (the block "
-    "testbench's output only)")
+    "m_w drives mag_o of magfx_atan2_heading, read as unsigned by magfx_heading only in the "
+    "weak-field compare (status bit 4): saturating at 2^nb - 1 instead of wrapping changes no "
+    "compare with a threshold below 2^nb (the block testbench's output otherwise)")
 
 RND_ALT = {0: 1, 1: 0, 2: 5, 3: 4, 4: 3, 5: 2, 6: 4, 7: 6}  # a mode differing on ties only
 

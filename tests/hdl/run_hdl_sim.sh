@@ -138,6 +138,7 @@ corrupt() {  # folder, stream: a copy with one flipped bit must FAIL
 }
 corrupt "${sets[0]}" heading
 corrupt "${sets[0]}" mag_x
+corrupt "$work/selfcheck/random" status
 [[ ${#block_sets[@]} -gt 0 ]] && corrupt "${block_sets[0]}" "$(first_out "${block_sets[0]}")"
 
 # Stress run, and the rtl-model replay of its handshake trace.
@@ -172,5 +173,30 @@ if [[ $arch == serial ]]; then  # the result is shown once more when the source 
   mutant extra-output 's/reg busy;/reg busy; reg xt = 1\x27b0;/; s/if \(out_ready\) out_valid <= 1\x27b0;/if (out_ready) out_valid <= out_valid && !xt && !in_valid; xt <= out_valid && out_ready && !in_valid;/'
 else  # one more out_valid when the pipeline runs empty
   mutant extra-output 's/assign out_valid = pipe_valid \|\| !ob_empty;/reg xt = 1\x27b0;\n  always \@(posedge clk) xt <= pipe_valid && ob_flight == 1 && !accept;\n  assign out_valid = pipe_valid || !ob_empty || xt;/'
+fi
+
+# A status bug the vector sets must catch: the weak-field compare (bit 4) off by one. The
+# directed set holds records at the threshold and one below it (one sensor, angle attitude).
+status_bug() {  # name, perl substitution: a design copy with it applied must FAIL some set
+  local name=$1 expr=$2 d="$work/bug-$1-src"
+  rm -rf "$d"; cp -r "$work/design" "$d"
+  perl -0pi -e "$expr" "$d/magfx_heading.v"
+  if cmp -s "$d/magfx_heading.v" "$work/design/magfx_heading.v"; then
+    echo "  status bug $name: the substitution matched nothing"; fail=1; return
+  fi
+  local bug_srcs
+  mapfile -t bug_srcs < <(sed "s|^|$d/|" "$d/magfx_sources.f")
+  build tb_magfx_heading "bug-$name" "${bug_srcs[@]}" "$d/tb_magfx_heading.sv"
+  echo tb_magfx_heading >"$work/bug-$name.top"
+  local s
+  for s in "$work/selfcheck/directed" "${sets[@]}"; do
+    if ! check "$s" "bug-$name" >/dev/null; then
+      echo "  status bug $name: FAIL as expected ($(basename "$s"))"; return
+    fi
+  done
+  echo "  status bug $name: PASSED every set, expected FAIL"; fail=1
+}
+if [[ -d "$work/selfcheck/directed" ]]; then
+  status_bug weak-compare-off-by-one 's/(wire weak_w = \w+) < /$1 <= /'
 fi
 exit $fail

@@ -2,10 +2,12 @@
 // CORDIC tables taken from fixed/, every spec feature generated (no refusal).
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/fixed/cordic_table.hpp"
+#include "magfx/fixed/elaborated_spec.hpp"
 #include "magfx/hdl/generator.hpp"
 #include "magfx/rtl_model/pipelined.hpp"
 #include "magfx/rtl_model/serial.hpp"
@@ -97,6 +99,44 @@ TEST(HdlGenerator, every_spec_feature_is_generated_with_its_ports) {
     // The product rounding (RND 7) and the accumulator fit (WO 34, OVF 3) are instantiated.
     EXPECT_NE(m.find(".WO(36), .RND(7), .OVF(0)"), std::string::npos);
     EXPECT_NE(m.find(".SH(0), .WO(34), .RND(0), .OVF(3)"), std::string::npos);
+  }
+}
+
+TEST(HdlGenerator, status_port_and_thresholds_come_from_the_elaborated_spec) {
+  // Changed status keys move the literals the generated compares use: they are read from
+  // elaborated_spec::status, not re-derived; the status port is 8 bits in both architectures.
+  mf::pipeline_spec accel = magfx::analysis::load_spec("accel-16");
+  accel.status.min_horizontal = 123.0;
+  accel.status.accel_window_lo = 0.5;
+  accel.status.accel_window_hi = 1.25;
+  const mf::elaborated_spec e(accel);
+  ASSERT_GT(e.status.min_horizontal_magnitude, 0);
+  ASSERT_LT(e.status.accel_lo, e.status.accel_hi);
+  const auto ends_with_literal = [](const std::string& text, const std::string& lhs,
+                                    std::int64_t v) {
+    // "<lhs> <width>'sd<v>" or "<lhs> <width>'d<v>", followed by ';' or ' '
+    for (std::size_t at = text.find(lhs); at != std::string::npos; at = text.find(lhs, at + 1)) {
+      const std::size_t q = text.find('d', at + lhs.size());
+      const std::string digits = std::to_string(v);
+      if (q != std::string::npos && text.compare(q + 1, digits.size(), digits) == 0 &&
+          (text[q + 1 + digits.size()] == ';' || text[q + 1 + digits.size()] == ' '))
+        return true;
+    }
+    return false;
+  };
+  for (const auto arch : {hdl::architecture::pipelined, hdl::architecture::serial}) {
+    const std::string v = file_named(hdl::generate(accel, arch, {}), "magfx_heading.v").text;
+    EXPECT_NE(v.find(arch == hdl::architecture::serial ? "output reg [7:0] status"
+                                                       : "output wire [7:0] status"),
+              std::string::npos);
+    const char* mag = arch == hdl::architecture::serial ? "hm_w < " : "ha_mag < ";
+    EXPECT_TRUE(ends_with_literal(v, mag, e.status.min_horizontal_magnitude)) << name(arch);
+    const char* acc = arch == hdl::architecture::serial ? "apm_w " : "ap_m ";
+    EXPECT_TRUE(ends_with_literal(v, std::string(acc) + "< ", e.status.accel_lo)) << name(arch);
+    EXPECT_TRUE(ends_with_literal(v, std::string(acc) + "> ", e.status.accel_hi)) << name(arch);
+    EXPECT_NE(file_named(hdl::generate(accel, arch, {}), "magfx_pnr_top.v")
+                  .text.find("{status, correction, heading}"),
+              std::string::npos);
   }
 }
 

@@ -102,7 +102,7 @@ void emit_header(std::ostringstream& o, const tb_streams& t, int latency, int in
        "accepted\n"
        "// and not yet taken at each output (docs/hdl.md). Always: in-order scoreboard, X checks,\n"
        "// in_ready low in reset, and a drain that fails on any extra output. +trace=<file>: one\n"
-       "// line per edge (rst in_valid record in_ready out_ready out_valid heading) for\n"
+       "// line per edge (rst in_valid record in_ready out_ready out_valid heading status) for\n"
        "// hdl_handshake_trace, which replays it into the rtl-model.\n"
     << "`timescale 1ns/1ps\nmodule tb_magfx_heading;\n"
     << "  parameter integer MAXN = 65536;\n"
@@ -315,8 +315,9 @@ void emit_edge(std::ostringstream& o, const tb_streams& t) {
   o << "  integer " << counters(t, " = 0", ", ") << ";\n"
     << "  always @(posedge clk) begin\n";
   emit_protocol(o, t);
-  o << "    if (tfd != 0) $fdisplay(tfd, \"%0d %0d %0d %0d %0d %0d %0d\", rst, in_valid, offer ?"
-       " ii : -1, in_ready, out_ready, out_valid, out_valid ? heading : 0);\n"
+  o << "    if (tfd != 0) $fdisplay(tfd, \"%0d %0d %0d %0d %0d %0d %0d %0d\", rst, in_valid,"
+       " offer ? ii : -1, in_ready, out_ready, out_valid, out_valid ? heading : 0,"
+       " out_valid ? status : 0);\n"
     << "    if (rst) begin\n"
     << "      // Reset: every record accepted and not yet seen at an output is lost there.\n"
     << "      if (started) lost = lost + (ii - oc3);\n"

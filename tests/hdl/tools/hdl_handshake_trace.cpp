@@ -3,7 +3,8 @@
 // handshake signal at every edge: in_ready (low while rst is high), out_valid, and the heading
 // while out_valid is high. The model sees the same rst, in_valid, record and out_ready.
 //   hdl_handshake_trace SPEC pipelined|serial VECTOR_DIR TRACE
-// Trace lines: rst in_valid record(-1: junk) in_ready out_ready out_valid heading (decimal).
+// Trace lines: rst in_valid record(-1: junk) in_ready out_ready out_valid heading status
+// (decimal).
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -90,7 +91,8 @@ folder read_folder(const magfx::fixed::pipeline_spec& spec, const std::string& d
 
 // One trace line; fields that are X in the simulator read as -2.
 struct edge_line {
-  long rst = 0, in_valid = 0, record = -1, in_ready = 0, out_ready = 0, out_valid = 0, heading = 0;
+  long rst = 0, in_valid = 0, record = -1, in_ready = 0, out_ready = 0, out_valid = 0, heading = 0,
+       status = 0;
 };
 
 long field(std::istringstream& s, const std::string& where) {
@@ -118,8 +120,8 @@ int replay(Model& m, const folder& f, int heading_bits, const std::string& trace
     std::istringstream s(line);
     const std::string where = trace + ":" + std::to_string(edge + 1);
     edge_line e;
-    for (long* p :
-         {&e.rst, &e.in_valid, &e.record, &e.in_ready, &e.out_ready, &e.out_valid, &e.heading})
+    for (long* p : {&e.rst, &e.in_valid, &e.record, &e.in_ready, &e.out_ready, &e.out_valid,
+                    &e.heading, &e.status})
       *p = field(s, where);
     const bool ready = e.rst == 0 && m.in_ready();
     if (e.in_ready != (ready ? 1 : 0)) fail("in_ready", e.in_ready, ready ? 1 : 0);
@@ -130,6 +132,8 @@ int replay(Model& m, const folder& f, int heading_bits, const std::string& trace
         ++outputs;
         const auto want = static_cast<long>(m.output().stages->heading & mask);
         if (e.heading != want) fail("heading", e.heading, want);
+        const auto want_status = static_cast<long>(m.output().stages->status);
+        if (e.status != want_status) fail("status", e.status, want_status);
         if (e.out_ready == 0) ++stalled;
       }
     }
@@ -147,10 +151,10 @@ int replay(Model& m, const folder& f, int heading_bits, const std::string& trace
     port.out_ready = e.out_ready == 1;
     m.step(port);
   }
-  std::printf(
-      "handshake trace %s: %ld edges, %ld output clocks (%ld stalled): %s\n", trace.c_str(), edge,
-      outputs, stalled,
-      errors == 0 ? "rtl-model and Verilog agree on in_ready, out_valid, heading" : "MISMATCH");
+  std::printf("handshake trace %s: %ld edges, %ld output clocks (%ld stalled): %s\n", trace.c_str(),
+              edge, outputs, stalled,
+              errors == 0 ? "rtl-model and Verilog agree on in_ready, out_valid, heading, status"
+                          : "MISMATCH");
   return errors == 0 && outputs > 0 ? 0 : 1;
 }
 

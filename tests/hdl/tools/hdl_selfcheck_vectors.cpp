@@ -23,6 +23,8 @@
 #include <vector>
 
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/cordic_atan2.hpp"
+#include "magfx/fixed/elaborated_spec.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/fixed/status_word.hpp"
 
@@ -106,6 +108,32 @@ std::vector<site> rounding_and_overflow_sites(const mf::pipeline_spec& s) {
   return v;
 }
 
+// Status bit 4 at its edge: records whose heading-unit magnitude K_n |(level_x, level_y)| is
+// exactly the threshold (bit clear) and one below it (bit set), searched with fields of about
+// H_min around the offsets, so that a compare off by one in either direction fails.
+void weak_field_edges(const mf::pipeline_spec& spec, const mf::pipeline_constants& k,
+                      std::mt19937_64& g, std::vector<mf::pipeline_input>& out) {
+  const mf::elaborated_spec e(spec);
+  const mf::heading_pipeline p(spec, k);
+  const mf::cordic_atan2 heading_unit(e.heading_atan2);
+  const std::int64_t thr = e.status.min_horizontal_magnitude;
+  const auto reach = static_cast<std::int64_t>(4.0 * spec.status.min_horizontal) + 2;
+  int found[2] = {0, 0};  // magnitude == thr - 1, == thr
+  for (long t = 0; t < 2000000 && found[0] + found[1] < 8; ++t) {
+    mf::pipeline_input x = random_input(spec, g);
+    for (std::size_t i = 0; i < 3; ++i)
+      x.mag[0][i] = (k.sensor[0].offset[i] >> spec.offset.frac) + uniform(g, -reach, reach);
+    const mf::pipeline_stages st = p.run(x);
+    const std::int64_t m = heading_unit(st.level_y, st.level_x).magnitude;
+    const int c = m == thr - 1 ? 0 : m == thr ? 1 : -1;
+    if (c < 0 || found[c] >= 4) continue;
+    ++found[c];
+    out.push_back(x);
+  }
+  std::fprintf(stderr, "directed: weak field edge: %d records at threshold - 1, %d at threshold\n",
+               found[0], found[1]);
+}
+
 // Records of the directed set: the 45-degree grid of the attitude, then for every site up to
 // `hits` inputs that tell the site's mode from its alternative (with mag_x one LSB either side).
 std::vector<mf::pipeline_input> directed_inputs(const mf::pipeline_spec& spec,
@@ -164,6 +192,7 @@ std::vector<mf::pipeline_input> directed_inputs(const mf::pipeline_spec& spec,
     }
     std::fprintf(stderr, "directed: %s: %d distinguishing records\n", st.name, found);
   }
+  weak_field_edges(spec, k, g, out);
   return out;
 }
 
