@@ -148,17 +148,24 @@ check "$self" top "${stress[@]}" +trace="$work/stress.trace" || fail=1
 "$trace_tool" "$spec" "$arch" "$self" "$work/stress.trace" || fail=1
 
 # Protocol bugs the stress testbench must catch (the back-to-back golden runs do not).
-mutant() {  # name, perl substitution: a design copy with it applied must FAIL the stress run
+bug_design() {  # name, perl substitution: builds model bug-<name> of a patched design copy;
+  # returns 1 when the substitution matched nothing
   local name=$1 expr=$2 d="$work/bug-$1-src"
   rm -rf "$d"; cp -r "$work/design" "$d"
   perl -0pi -e "$expr" "$d/magfx_heading.v"
-  if cmp -s "$d/magfx_heading.v" "$work/design/magfx_heading.v"; then
-    echo "  protocol bug $name: the substitution matched nothing"; fail=1; return
-  fi
+  cmp -s "$d/magfx_heading.v" "$work/design/magfx_heading.v" && return 1
   local bug_srcs
   mapfile -t bug_srcs < <(sed "s|^|$d/|" "$d/magfx_sources.f")
-  build tb_magfx_heading "bug-$name" "${bug_srcs[@]}" "$d/tb_magfx_heading.sv"
+  # (called in a condition, so set -e is off here: a build failure ends the test itself)
+  build tb_magfx_heading "bug-$name" "${bug_srcs[@]}" "$d/tb_magfx_heading.sv" ||
+    { echo "  bug $name: the patched design does not build"; exit 1; }
   echo tb_magfx_heading >"$work/bug-$name.top"
+}
+mutant() {  # name, perl substitution: a design copy with it applied must FAIL the stress run
+  local name=$1
+  if ! bug_design "$1" "$2"; then
+    echo "  protocol bug $name: the substitution matched nothing"; fail=1; return
+  fi
   local b2b=PASS st=PASS
   check "$self" "bug-$name" >/dev/null || b2b=FAIL
   check "$self" "bug-$name" "${stress[@]}" >/dev/null || st=FAIL
@@ -178,16 +185,10 @@ fi
 # A status bug the vector sets must catch: the weak-field compare (bit 4) off by one. The
 # directed set holds records at the threshold and one below it (one sensor, angle attitude).
 status_bug() {  # name, perl substitution: a design copy with it applied must FAIL some set
-  local name=$1 expr=$2 d="$work/bug-$1-src"
-  rm -rf "$d"; cp -r "$work/design" "$d"
-  perl -0pi -e "$expr" "$d/magfx_heading.v"
-  if cmp -s "$d/magfx_heading.v" "$work/design/magfx_heading.v"; then
+  local name=$1
+  if ! bug_design "$1" "$2"; then
     echo "  status bug $name: the substitution matched nothing"; fail=1; return
   fi
-  local bug_srcs
-  mapfile -t bug_srcs < <(sed "s|^|$d/|" "$d/magfx_sources.f")
-  build tb_magfx_heading "bug-$name" "${bug_srcs[@]}" "$d/tb_magfx_heading.sv"
-  echo tb_magfx_heading >"$work/bug-$name.top"
   local s
   for s in "$work/selfcheck/directed" "${sets[@]}"; do
     if ! check "$s" "bug-$name" >/dev/null; then
