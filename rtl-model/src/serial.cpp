@@ -174,14 +174,20 @@ bool serial_model::step(const input_port& in) {
   if (in.out_ready) r_.out_valid = false;  // taken (or nothing held)
   if (accept) {
     r_.in = in.data;
-    r_.st.status = 0;  // the status register starts clear with each sample; steps OR into it
+    r_.status_flags = 0;  // the flags start clear with each sample; steps OR into them
     if (pl_.spec().attitude == attitude_source::angles)
       pl_.attitude(r_.in, r_.st);  // register load
     r_.busy = true;
     r_.pc = 0;
   } else if (r_.busy && !(r_.pc + 1 == program_.size() && r_.out_valid)) {
     // (the last word waits while the previous result is held)
+    // The steps OR into st.status: they see the flags of this sample, and st.status keeps the
+    // held result's word until the last word loads the new one.
+    const std::uint8_t held = r_.st.status;
+    r_.st.status = r_.status_flags;
     exec(program_[r_.pc]);
+    r_.status_flags = r_.st.status;
+    if (r_.pc + 1 != program_.size()) r_.st.status = held;
     if (++r_.pc == program_.size()) {
       r_.busy = false;
       r_.out_valid = true;

@@ -89,7 +89,9 @@ TEST_P(RtlStatus, directed_statuses_equal_the_fixed_model_and_travel_with_their_
     EXPECT_EQ(pipelined[i].status, want.status) << s.name << " sample " << i;
     EXPECT_EQ(serial[i].status, want.status) << s.name << " sample " << i;
     EXPECT_TRUE(pipelined[i] == want && serial[i] == want) << s.name << " sample " << i;
-    if (i % 2 == 1) EXPECT_EQ(want.status, 0) << s.name << ": the clean sample " << i;
+    if (i % 2 == 1) {
+      EXPECT_EQ(want.status, 0) << s.name << ": the clean sample " << i;
+    }
     seen |= want.status;
   }
   // The directed samples reach a weak field and the rails in every spec, level clipping where

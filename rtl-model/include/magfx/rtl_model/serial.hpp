@@ -52,6 +52,9 @@ struct serial_registers {
   fixed::i128 acc = 0;                  ///< multiply-accumulate register
   std::int64_t att_mag = 0;             ///< |(a_x, -a_z)| from the pitch vectoring
   fixed::cordic_vec2 res_a{}, res_b{};  ///< held CORDIC results: tilt r1, r2 or deviation t1, t2
+  /// Status flags of the sample in flight; the last word loads them into st.status, the output
+  /// register held with `heading` (as the Verilog's `status`, docs/hdl.md).
+  std::uint8_t status_flags = 0;
 };
 
 /// Cycle-accurate model of the word-serial datapath of one spec.
