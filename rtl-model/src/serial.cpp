@@ -249,6 +249,7 @@ void serial_model::exec(const serial_step& w) {
   auto& st = r_.st;
   switch (w.op) {
     case serial_op::centre:
+      st.status = 0;  // the status register starts clear with each sample; later steps OR into it
       pl_.centre(r_.in, st);
       return;
     case serial_op::mac: {
