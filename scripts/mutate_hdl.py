@@ -38,10 +38,10 @@ EQUIVALENT[("serial", "handshake",
     "the last microcode word only rounds acc (it reads neither the decoded operands nor the "
     "product register), and at its release pc_next is 0 either way, so freezing them is for "
     "power only")
-for _kind, _what in (("overflow", "OVF 0 -> 1"), ("rounding", "RND 6 -> 4")):
-    EQUIVALENT[("pipelined", _kind, f"m_w {_what}")] = (
-        "m_w drives mag_o of magfx_atan2_heading, which magfx_heading leaves unconnected (the "
-        "block testbench's output only)")
+EQUIVALENT[("pipelined", "overflow", "m_w OVF 0 -> 1")] = (
+    "m_w drives mag_o of magfx_atan2_heading, read as unsigned by magfx_heading only in the "
+    "weak-field compare (status bit 4): saturating at 2^nb - 1 instead of wrapping changes no "
+    "compare with a threshold below 2^nb (the block testbench's output otherwise)")
 
 RND_ALT = {0: 1, 1: 0, 2: 5, 3: 4, 4: 3, 5: 2, 6: 4, 7: 6}  # a mode differing on ties only
 
@@ -246,25 +246,6 @@ def accept_reset_argument(kind, line, text):
     return "its next value is accept, which is 0 while rst is high (in_ready = !rst && ...)"
 
 
-def magnitude_only_argument(line, new, text):
-    """A mutant of a vectoring stage's x update whose register nothing reads but the magnitude
-    requantiser (`.v(xN), .y(m_w)`, and m_w is mag_o, unconnected in magfx_heading): the last
-    stage of the heading atan2, whose x is the magnitude only."""
-    m = re.search(r"begin (x\d+) <= [^;]*;", line)
-    if not m or new[:m.start()] != line[:m.start()] or new[m.end() + len(new) - len(line):] != \
-            line[m.end():]:
-        return None  # (the mutant must change the x assignment only)
-    reg = m.group(1)
-    reads = re.findall(rf"[^\n]*\b{reg}\b[^\n]*", text)
-    for r in reads:
-        if re.search(rf"reg signed \[\d+:0\] {reg};|\b{reg} <= |\.v\({reg}\), \.y\(m_w\)", r):
-            continue
-        return None
-    if "mag_o <= m_w" not in text:
-        return None
-    return f"{reg} is read only by the magnitude m_w (mag_o, unconnected in magfx_heading)"
-
-
 def unused_module_argument(fname, texts):
     """A module file of the design that no other file instantiates (and not the top): nothing of
     it reaches a port, so every mutant in it is equivalent."""
@@ -364,8 +345,7 @@ def equivalence(arch, kind, desc, text, line, new):
             or width_argument(kind, line) or angle_tie_argument(kind, line, text)
             or first_octant_argument(kind, line, text)
             or decode_freeze_argument(kind, line, new, text)
-            or accept_reset_argument(kind, line, text)
-            or (arch == "pipelined" and magnitude_only_argument(line, new, text)))
+            or accept_reset_argument(kind, line, text))
 
 
 def run_design(args, spec, arch, sim, report):

@@ -5,6 +5,7 @@
 // out_ready takes the result (the last word waits while the previous result is not taken).
 #include <algorithm>
 #include <array>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -85,7 +86,7 @@ void rot_pre(body& b, const std::string& p, const fixed::cordic_rotate_config& c
 
 // The widths of the shared hardware, derived once from the spec.
 struct serial_dims {
-  bool eq5 = false;
+  bool eq5 = false, dev = false;                       // eq5_sincos tilt; deviation on
   int cw = 0, lw = 0, kw = 0, bt = 0, pw = 0, db = 0;  // calibrated, level, coef, trig widths
   int tf = 0, pf = 0, cf = 0, f = 0, lf = 0, dtf = 0;  // fraction bits (f: max(trig, product))
   int dwm = 0, zwm = 0;                                // shared CORDIC x/y and z registers
@@ -97,6 +98,7 @@ struct serial_dims {
 serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
   serial_dims d;
   d.eq5 = sp.tilt == fixed::tilt_form::eq5_sincos;
+  d.dev = sp.deviation;
   d.cw = sp.calibrated.width, d.lw = sp.level.width, d.kw = sp.deviation_coef.width;
   d.bt = sp.trig.width, d.pw = sp.trig_product.width, d.db = sp.deviation_trig.width;
   d.tf = sp.trig.frac, d.pf = sp.trig_product.frac, d.cf = sp.calibrated.frac;
@@ -203,19 +205,32 @@ void add_calibration(program& p, const fixed::pipeline_spec& sp, const widths& w
   const std::size_t b0 = p.add(centre);
   for (int i = 0; i < words; ++i) p.add("");
   const bool plain = !w.mac.acc.round_products && w.mac.acc.acc_width == 0;
+  // Status bit 0 terms per word: each MAC word's clipped flag (matrix.accumulation) and each
+  // row's calibrated rounding; a row is rounded in the word where the next row starts.
+  std::map<std::size_t, std::string> flags;
+  auto flag = [&](std::size_t at, const std::string& term) {
+    std::string& f = flags[at];
+    f += (f.empty() ? "" : " | ") + term;
+  };
   for (int t = 0; t < 3 * n3; ++t) {
     const auto at = b0 + static_cast<std::size_t>(t);
     const int j = t / n3, k = t % n3;  // row j, operand k: sensor k / 3, column k % 3
     p.issue(at + 1, numbered("mr", 9 * (k / 3) + 3 * j + k % 3), sp.matrix.width, numbered("d", k),
             w.centred);
-    if (plain)
+    if (plain) {
       p.also(at + 2, k == 0 ? "acc <= Pe;" : "acc <= acc + Pe;");
-    else
+    } else {
       p.also(at + 2, k == 0 ? "acc <= mac0_w;" : "acc <= mac1_w;");
+      flag(at + 2, k == 0 ? "mac0_c" : "mac1_c");
+    }
   }
   const char* regs[] = {"c0", "c1c", "c2c"};  // c1, c2: the deviation cosines
-  for (std::size_t j = 0; j < 3; ++j)
+  for (std::size_t j = 0; j < 3; ++j) {
     p.also(b0 + 2 + static_cast<std::size_t>(n3) * (j + 1), std::string(regs[j]) + " <= cal_w;");
+    flag(b0 + 2 + static_cast<std::size_t>(n3) * (j + 1), "cal_c");
+  }
+  for (const auto& [at, terms] : flags)  // the first word sets st_cal, the others OR into it
+    p.also(at, "st_cal <= " + (at == flags.begin()->first ? terms : "st_cal | " + terms) + ";");
   p.also(b0 + static_cast<std::size_t>(words), "cal_valid <= 1'b1;");
 }
 
@@ -237,7 +252,8 @@ void add_attitude(program& p, const widths& w, const serial_dims& d) {
   const std::size_t f =
       add_vectoring(p, w.pitch_att, "X <= ap_x; Y <= ap_y" + z0 + "; F <= ap_f;", "in_p <= apa_w;");
   p.issue(f, "X", d.dwm, "IGA", 32);
-  add_vectoring(p, w.roll_att, "X <= ar_x; Y <= ar_y" + z0 + "; F <= ar_f;",
+  // The roll fold word reads the pitch magnitude (apm_w): the accelerometer window test too.
+  add_vectoring(p, w.roll_att, "X <= ar_x; Y <= ar_y" + z0 + "; F <= ar_f; st_acc <= acc_out_w;",
                 "in_r <= ara_w; att_valid <= 1'b1;");
 }
 
@@ -283,16 +299,16 @@ void add_tilt_eq5(program& p, const widths& w, const serial_dims& d) {
   p.also(rs + 1, "acc <= Pe;");
   p.issue(rs + 1, "c2c", d.cw, "sp", d.bt);
   p.also(rs + 2, "acc <= acc + Pe;");
-  p.also(rs + 3, "lx <= lx_w;");
+  p.also(rs + 3, "lx <= lx_w; st_lvl <= lx_c;");
   const std::string al = s(d.f - d.pf);
   const std::size_t t0 = p.add("");
   p.issue(t0, "sr", d.bt, "sp", d.bt);
-  p.issue(p.add("srsp <= tp_w;"), "sr", d.bt, "cp", d.bt);
-  p.issue(p.add("srcp <= tp_w;"), "c1c", d.cw, "cr", d.bt);
+  p.issue(p.add("srsp <= tp_w; st_trig <= tp_c;"), "sr", d.bt, "cp", d.bt);
+  p.issue(p.add("srcp <= tp_w; st_trig <= st_trig | tp_c;"), "c1c", d.cw, "cr", d.bt);
   p.issue(p.add("acc <= Pe <<< " + s(d.f - d.tf) + ";"), "c0", d.cw, "srsp", d.pw);
   p.issue(p.add("acc <= acc + (Pe <<< " + al + ");"), "c2c", d.cw, "srcp", d.pw);
   p.add("acc <= acc - (Pe <<< " + al + ");");
-  p.add("ly <= ly_w; lvl_valid <= 1'b1;");
+  p.add("ly <= ly_w; lvl_valid <= 1'b1; st_lvl <= st_lvl | ly_c;");
 }
 
 // Two gain-compensated vector rotations; the roll rotation starts from the pitch rotation's y
@@ -303,7 +319,9 @@ void add_tilt_rotations(program& p, const widths& w, const serial_dims& d) {
   p.issue(p.add("r1x <= rf1_w;"), "Y", d.dwm, "IG1", 32);
   add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z;", 0);
   p.issue(p.add(""), "X", d.dwm, "IG2", 32);
-  p.add("lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;");
+  p.add(
+      "lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;"
+      " st_lvl <= lxr_c | lyr_c;");
 }
 
 // Heading vectoring, then the deviation correction (eq. 4) when the spec has one: the B and C
@@ -317,13 +335,16 @@ void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const
     hcfg.iterations = hc.iterations;
     p.iterate(hcfg, true, hc.angle_bits + hc.angle_guard_bits);
   }
+  // The last word loads the result and its status word (status_w: the flags of this sample).
   p.add(std::string("ck <= ck_w; mh_valid <= 1'b1;") +
-        (sp.deviation ? "" : " heading <= ck_w; corr <= " + slit(w.corr, 0) + ";"));
+        (sp.deviation ? " st_weak <= weak_w;"
+                      : " heading <= ck_w; corr <= " + slit(w.corr, 0) + "; status <= status_w;"));
   if (!sp.deviation) return;
   require_iterations(w.dev_sincos, 1, "deviation");
   const std::size_t ds =
       add_sincos_pair(p, w.dev_sincos, "X <= dv_x; Y <= dv_y; Z <= dv_z;",
-                      {"c1 <= dcx_w; s1 <= dcy_w;", "c2 <= dcx_w; s2 <= dcy_w;"});
+                      {"c1 <= dcx_w; s1 <= dcy_w; st_corr <= dcx_c | dcy_c;",
+                       "c2 <= dcx_w; s2 <= dcy_w; st_corr <= st_corr | dcx_c | dcy_c;"});
   const int qw = w.deviation_constant;
   p.issue(ds, "dev_b", d.kw, "s1", d.db);
   p.also(ds + 1, "acc <= " + sext("q0", qw, d.acw) + " + Pe;");
@@ -332,7 +353,7 @@ void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const
   p.issue(p.add(""), "dev_d", d.kw, "s2", d.db);
   p.issue(p.add("acc <= acc + Pe;"), "dev_e", d.kw, "c2", d.db);
   p.add("acc <= acc + Pe;");
-  p.add("corr <= corr_w; heading <= ck + corr_w[" + s(w.head - 1) + ":0];");
+  p.add("corr <= corr_w; heading <= ck + corr_w[" + s(w.head - 1) + ":0]; status <= status_w;");
 }
 
 std::vector<word> serial_program(const fixed::pipeline_spec& sp, const widths& w,
@@ -372,6 +393,9 @@ void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
   else
     b.out << "  reg " << sw(d.cw + 2) << " r1x;\n";
   b.out << "  reg " << sw(d.db) << " c1, s1, c2, s2;\n";
+  // Status flags of the sample in flight, set by the words that compute them.
+  b.out << "  reg st_cal, st_lvl" << (d.eq5 ? ", st_trig" : "")
+        << (d.dev ? ", st_corr, st_weak" : "") << (w.accel ? ", st_acc" : "") << ";\n";
 }
 
 // The distinct operands of one multiplier side over the program, in first use order; select
@@ -461,23 +485,27 @@ void emit_mac(body& b, const widths& w, const serial_dims& d) {
   std::string prod = low_bits(b, "Pr_mac", "Pr", d.prr, xw);
   int pw = xw;
   if (acc.round_products) {
-    b.requant("mp_w", prod, xw, mac_product_shift(w), acc.product);
+    b.requant("mp_w", prod, xw, mac_product_shift(w), acc.product, "mp_c");
     prod = "mp_w";
     pw = acc.product.width;
   }
   if (acc.acc_width == 0) {  // rounded products, exact sum
     b.out << "  wire " << sw(d.acw) << " mac0_w = " << sext(prod, pw, d.acw) << ", mac1_w = acc + "
-          << sext(prod, pw, d.acw) << ";\n";
+          << sext(prod, pw, d.acw) << ";\n  wire mac0_c = mp_c, mac1_c = mp_c;\n";
     return;
   }
   const int aw = acc.acc_width, tw = std::max(aw, pw) + 1;
-  b.requant("mac0_n", prod, pw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
+  b.requant("mac0_n", prod, pw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf, "mac0_nc");
   const std::string acc_n = low_bits(b, "acc_n", "acc", d.acw, aw);  // declared before use
   b.out << "  wire " << sw(tw) << " mac_t = " << sext(acc_n, aw, tw) << " + " << sext(prod, pw, tw)
         << ";\n";
-  b.requant("mac1_n", "mac_t", tw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf);
+  b.requant("mac1_n", "mac_t", tw, 0, aw, fixed::rounding::trunc_to_neg_inf, acc.acc_ovf,
+            "mac1_nc");
+  // The status flags of each MAC word (bit 0): the product's rounding and the accumulator's fit.
+  const std::string pc = acc.round_products ? "mp_c | " : "";
   b.out << "  wire " << sw(d.acw) << " mac0_w = " << sext("mac0_n", aw, d.acw)
-        << ", mac1_w = " << sext("mac1_n", aw, d.acw) << ";\n";
+        << ", mac1_w = " << sext("mac1_n", aw, d.acw) << ";\n  wire mac0_c = " << pc
+        << "mac0_nc, mac1_c = " << pc << "mac1_nc;\n";
 }
 
 // The one multiplier, the one CORDIC stage, and the centre and calibration rounding.
@@ -506,7 +534,7 @@ void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
   emit_mac(b, w, d);
   const int cs = std::min(d.cal_sum, d.acw);
   b.requant("cal_w", low_bits(b, "acc_cal", "acc", d.acw, cs), cs, mac_output_shift(w),
-            sp.calibrated);
+            sp.calibrated, "cal_c");
 }
 
 // Tilt wires: the sin/cos start and eq. 5 sums, or the two rotations' starts and finishes.
@@ -519,9 +547,11 @@ void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const s
     b.requant("tcy_w", "Y", d.dwm, ts.xy_guard_bits, d.bt, ts.final_rounding,
               fixed::overflow::wrap);
     const int tw = std::min(2 * d.bt, d.prr), xs = std::min(d.lx_sum, d.acw);
-    b.requant("tp_w", low_bits(b, "Pr_tp", "Pr", d.prr, tw), tw, 2 * d.tf - d.pf, sp.trig_product);
-    b.requant("lx_w", low_bits(b, "acc_lx", "acc", d.acw, xs), xs, d.cf + d.tf - d.lf, sp.level);
-    b.requant("ly_w", "acc", d.acw, d.cf + d.f - d.lf, sp.level);
+    b.requant("tp_w", low_bits(b, "Pr_tp", "Pr", d.prr, tw), tw, 2 * d.tf - d.pf, sp.trig_product,
+              "tp_c");
+    b.requant("lx_w", low_bits(b, "acc_lx", "acc", d.acw, xs), xs, d.cf + d.tf - d.lf, sp.level,
+              "lx_c");
+    b.requant("ly_w", "acc", d.acw, d.cf + d.f - d.lf, sp.level, "ly_c");
     return;
   }
   const auto& r1 = w.pitch_rot;
@@ -541,8 +571,8 @@ void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const s
   rot_pre(b, "r2", r2, false, "in_r", "c1e", "r1y", cw + 1, d.dwm, d.zwm);
   b.requant("rf2_w", pg, gw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3, r2.final_rounding,
             fixed::overflow::wrap);
-  b.requant("lxr_w", "r1x", cw + 2, d.cf - d.lf, sp.level);
-  b.requant("lyr_w", "rf2_w", cw + 3, d.cf - d.lf, sp.level);
+  b.requant("lxr_w", "r1x", cw + 2, d.cf - d.lf, sp.level, "lxr_c");
+  b.requant("lyr_w", "rf2_w", cw + 3, d.cf - d.lf, sp.level, "lyr_c");
 }
 
 // Heading vectoring: octant fold of (lx, ly), finish and unfold, CK = -atan2.
@@ -621,6 +651,8 @@ void emit_attitude(body& b, const widths& w, const serial_dims& d) {
   vec_fold(b, "ar", "-ar_y0", sext("apm_w", ab + 2, ab + 3), rc, d.dwm);
   vec_finish(b, "ap", pc, d);
   vec_finish(b, "ar", rc, d);
+  // Free fall or shock: the gain-compensated magnitude outside the window (status word).
+  b.out << magnitude_flag("acc_out_w", "apm_w", ab + 2, true, w.accel_lo, w.accel_hi);
 }
 
 // Deviation wires: the sin/cos start of CK and 2 CK, and the correction sum's rounding.
@@ -630,15 +662,39 @@ void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
   const int qw = w.deviation_constant;
   b.out << "  wire " << uw(w.head) << " ck2 = {ck[" << w.head - 2 << ":0], 1'b0};\n";
   rot_pre(b, "dv", dv, true, "asel ? ck2 : ck", "", "", 0, d.dwm, d.zwm);
-  b.requant("dcx_w", "X", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap);
-  b.requant("dcy_w", "Y", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap);
+  b.requant("dcx_w", "X", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap,
+            "dcx_c");
+  b.requant("dcy_w", "Y", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap,
+            "dcy_c");
   b.out << "  wire " << sw(d.kw + 1) << " ae = " << sext("dev_a", d.kw, d.kw + 1)
         << ", de = " << sext("decl", d.kw, d.kw + 1) << ", ade = ae + de;\n"
         << "  wire " << sw(qw)
         << " q0 = " << (d.dtf > 0 ? "{ade, " + ulit(d.dtf, 0) + "}" : std::string("ade")) << ";\n";
   const int ds = std::min(d.dev_sum, d.acw);
   b.requant("corr_w", low_bits(b, "acc_dev", "acc", d.acw, ds), ds, sp.deviation_coef.frac + d.dtf,
-            w.corr, sp.deviation_rounding, fixed::overflow::wrap);
+            w.corr, sp.deviation_rounding, fixed::overflow::wrap, "corr_c");
+}
+
+// The status word the last word loads: the flags the words set, the weak-field test of the
+// heading unit's final x (in the finish word, X holds it), the deviation flags of the last word,
+// the rail test of the input register (it holds the sample until the next one is accepted).
+void emit_status(body& b, const widths& w, const serial_dims& d) {
+  // K_n |(level_x, level_y)|: the final x with the guard bits rounded off, as the pipelined
+  // unit's magnitude (one bit wider: no wrap).
+  const auto& hc = w.heading;
+  b.requant("hm_w", "X", d.dwm, hc.xy_guard_bits, hc.input_bits + 2, hc.final_rounding,
+            fixed::overflow::wrap);
+  b.out << magnitude_flag("weak_w", "hm_w", hc.input_bits + 2, true, w.weak_below, {})
+        << rail_compare(w);
+  status_terms t;
+  t[fixed::status_bit::calibrated_clipped] = "st_cal";
+  if (d.eq5) t[fixed::status_bit::trig_clipped] = "st_trig";  // no rotation output clips
+  t[fixed::status_bit::level_clipped] = "st_lvl";
+  if (d.dev) t[fixed::status_bit::correction_clipped] = "st_corr | corr_c";
+  t[fixed::status_bit::weak_horizontal_field] = d.dev ? "st_weak" : "weak_w";
+  if (w.accel) t[fixed::status_bit::acceleration_out_of_window] = "st_acc";
+  t[fixed::status_bit::input_at_rail] = "rail_w";
+  b.out << "  wire " << uw(fixed::status_word_bits) << " status_w = " << status_word(t) << ";\n";
 }
 
 // Sequencer: one word per clock while busy.
@@ -705,6 +761,7 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
   emit_tilt(b, sp, w, d);
   emit_heading(b, w, d);
   if (sp.deviation) emit_deviation(b, sp, w, d);
+  emit_status(b, w, d);
   emit_sequencer(b, w, prog, pcw);
   return b.out.str();
 }

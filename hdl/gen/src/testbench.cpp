@@ -53,7 +53,8 @@ tb_streams streams_of(const fixed::pipeline_spec& s, const widths& w) {
   t.groups = {{"cal_valid", {{"calibrated_x", cw}, {"calibrated_y", cw}, {"calibrated_z", cw}}},
               {"lvl_valid", {{"level_x", lw}, {"level_y", lw}}},
               {"mh_valid", {{"magnetic_heading", w.head}}},
-              {"out_valid", {{"heading", w.head}, {"correction", w.corr}}}};
+              {"out_valid",
+               {{"heading", w.head}, {"correction", w.corr}, {"status", fixed::status_word_bits}}}};
   // Accelerometer attitude: pitch and roll are outputs (group after out_valid, whose checker
   // is oc3).
   if (w.accel) t.groups.push_back({"att_valid", {{"pitch", w.att}, {"roll", w.att}}});
@@ -90,7 +91,8 @@ void emit_header(std::ostringstream& o, const tb_streams& t, int latency, int in
        "// pitch roll; constants const_offset const_matrix const_deviation; expected streams, "
        "each\n"
        "// compared when present: calibrated_x/y/z level_x/y magnetic_heading correction (modulo\n"
-       "// 2^heading_bits) heading (required); cycle_<arch> (or +cycles=<file>): the edge after\n"
+       "// 2^heading_bits) status heading (required); cycle_<arch> (or +cycles=<file>): the edge "
+       "after\n"
        "// which out_valid carries each record, edge 0 = first edge after reset, records offered\n"
        "// back to back. Every record's latency is checked too. Prints PASS or FAIL; $fatal on "
        "FAIL.\n"
@@ -100,7 +102,7 @@ void emit_header(std::ostringstream& o, const tb_streams& t, int latency, int in
        "// source holds a record until accepted; a reset loses every record accepted\n"
        "// and not yet taken at each output (docs/hdl.md). Always: in-order scoreboard, X checks,\n"
        "// in_ready low in reset, and a drain that fails on any extra output. +trace=<file>: one\n"
-       "// line per edge (rst in_valid record in_ready out_ready out_valid heading) for\n"
+       "// line per edge (rst in_valid record in_ready out_ready out_valid heading status) for\n"
        "// hdl_handshake_trace, which replays it into the rtl-model.\n"
     << "`timescale 1ns/1ps\nmodule tb_magfx_heading;\n"
     << "  parameter integer MAXN = 65536;\n"
@@ -342,8 +344,9 @@ void emit_edge(std::ostringstream& o, const tb_streams& t) {
   o << "  integer " << counters(t, " = 0", ", ") << ";\n"
     << "  always @(posedge clk) begin\n";
   emit_protocol(o, t);
-  o << "    if (tfd != 0) $fdisplay(tfd, \"%0d %0d %0d %0d %0d %0d %0d\", rst, in_valid, offer ?"
-       " ii : -1, in_ready, out_ready, out_valid, out_valid ? heading : 0);\n"
+  o << "    if (tfd != 0) $fdisplay(tfd, \"%0d %0d %0d %0d %0d %0d %0d %0d\", rst, in_valid,"
+       " offer ? ii : -1, in_ready, out_ready, out_valid, out_valid ? heading : 0,"
+       " out_valid ? status : 0);\n"
     << "    if (rst) begin\n"
     << "      // Reset: every record accepted and not yet seen at an output is lost there.\n"
     << "      if (started) lost = lost + (ii - oc3);\n"

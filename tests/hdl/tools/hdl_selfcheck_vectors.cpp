@@ -23,8 +23,11 @@
 #include <vector>
 
 #include "magfx/analysis/spec_json.hpp"
+#include "magfx/fixed/cordic_atan2.hpp"
+#include "magfx/fixed/elaborated_spec.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/vectors/start_value.hpp"
+#include "magfx/fixed/status_word.hpp"
 
 namespace mf = magfx::fixed;
 
@@ -178,6 +181,30 @@ void add_start_value_records(const mf::heading_pipeline& p, std::mt19937_64& g,
       std::fprintf(stderr, "directed: deviation start value %+lld, quarter %u: %d records\n",
                    static_cast<long long>(delta), q, found);
     }
+// Status bit 4 at its edge: records whose heading-unit magnitude K_n |(level_x, level_y)| is
+// exactly the threshold (bit clear) and one below it (bit set), searched with fields of about
+// H_min around the offsets, so that a compare off by one in either direction fails.
+void weak_field_edges(const mf::pipeline_spec& spec, const mf::pipeline_constants& k,
+                      std::mt19937_64& g, std::vector<mf::pipeline_input>& out) {
+  const mf::elaborated_spec e(spec);
+  const mf::heading_pipeline p(spec, k);
+  const mf::cordic_atan2 heading_unit(e.heading_atan2);
+  const std::int64_t thr = e.status.min_horizontal_magnitude;
+  const auto reach = static_cast<std::int64_t>(4.0 * spec.status.min_horizontal) + 2;
+  int found[2] = {0, 0};  // magnitude == thr - 1, == thr
+  for (long t = 0; t < 2000000 && found[0] + found[1] < 8; ++t) {
+    mf::pipeline_input x = random_input(spec, g);
+    for (std::size_t i = 0; i < 3; ++i)
+      x.mag[0][i] = (k.sensor[0].offset[i] >> spec.offset.frac) + uniform(g, -reach, reach);
+    const mf::pipeline_stages st = p.run(x);
+    const std::int64_t m = heading_unit(st.level_y, st.level_x).magnitude;
+    const int c = m == thr - 1 ? 0 : m == thr ? 1 : -1;
+    if (c < 0 || found[c] >= 4) continue;
+    ++found[c];
+    out.push_back(x);
+  }
+  std::fprintf(stderr, "directed: weak field edge: %d records at threshold - 1, %d at threshold\n",
+               found[0], found[1]);
 }
 
 // Records of the directed set: the 45-degree grid of the attitude, then for every site up to
@@ -248,6 +275,7 @@ std::vector<mf::pipeline_input> directed_inputs(const mf::pipeline_spec& spec,
     std::fprintf(stderr, "directed: %s: %d distinguishing records (outputs differing: 0x%02x)\n",
                  st.name, found, covered);
   }
+  weak_field_edges(spec, k, g, out);
   return out;
 }
 
@@ -360,10 +388,10 @@ int main(int argc, char** argv) try {
   else
     in.insert(in.end(), {{"pitch", ab, {}}, {"roll", ab, {}}});
   const int cw = spec.calibrated.width, lw = spec.level.width, hw = spec.heading_bits;
-  std::vector<column> ex = {{"calibrated_x", cw, {}}, {"calibrated_y", cw, {}},
-                            {"calibrated_z", cw, {}}, {"level_x", lw, {}},
-                            {"level_y", lw, {}},      {"magnetic_heading", hw, {}},
-                            {"correction", 64, {}},   {"heading", hw, {}}};
+  std::vector<column> ex = {
+      {"calibrated_x", cw, {}}, {"calibrated_y", cw, {}}, {"calibrated_z", cw, {}},
+      {"level_x", lw, {}},      {"level_y", lw, {}},      {"magnetic_heading", hw, {}},
+      {"correction", 64, {}},   {"heading", hw, {}},      {"status", mf::status_word_bits, {}}};
   if (accel) ex.insert(ex.end(), {{"pitch", ab, {}}, {"roll", ab, {}}});
   const std::int64_t corners[] = {0, 1, -1, mlo, mhi, mhi / 2, mlo / 2};
   std::vector<mf::pipeline_input> inputs;
@@ -396,8 +424,8 @@ int main(int argc, char** argv) try {
     if (accel) {
       for (std::size_t i = 0; i < 3; ++i)
         in[c++].v.push_back(static_cast<std::uint64_t>(x.accel[i]));
-      ex[8].v.push_back(st.pitch);
-      ex[9].v.push_back(st.roll);
+      ex[9].v.push_back(st.pitch);
+      ex[10].v.push_back(st.roll);
     } else {
       in[c++].v.push_back(x.pitch);
       in[c++].v.push_back(x.roll);
@@ -409,6 +437,7 @@ int main(int argc, char** argv) try {
     ex[5].v.push_back(st.magnetic_heading);
     ex[6].v.push_back(static_cast<std::uint64_t>(st.correction));
     ex[7].v.push_back(st.heading);
+    ex[8].v.push_back(st.status);
   }
   for (const auto& c : in) write_hex(dir, c);
   for (const auto& c : ex) write_hex(dir, c);
