@@ -109,7 +109,7 @@ class cordic_atan2 {
   [[nodiscard]] std::int64_t inverse_gain_q30() const noexcept { return inverse_gain_; }
 
   /// Throws std::out_of_range unless v fits input_bits signed bits.
-  void check_input(std::int64_t v, const char* name) const {
+  [[gnu::cold]] void check_input(std::int64_t v, const char* name) const {
     const std::int64_t lim = std::int64_t{1} << (cfg_.input_bits - 1);
     if (v < -lim || v >= lim)
       throw std::out_of_range(std::string("cordic_atan2: input ") + name + " = " +
@@ -119,8 +119,13 @@ class cordic_atan2 {
 
   /// Octant fold: x' = max(|x|, |y|) 2^G, y' = min(|x|, |y|) 2^G, z = 0, flags recorded.
   [[nodiscard]] cordic_atan2_state pre_rotate(std::int64_t y, std::int64_t x) const {
-    check_input(y, "y");
-    check_input(x, "x");
+    // One unsigned compare per input (v + lim < 2 lim); check_input names the offender.
+    const auto lim = std::uint64_t{1} << (cfg_.input_bits - 1);
+    if (static_cast<std::uint64_t>(y) + lim >= 2 * lim ||
+        static_cast<std::uint64_t>(x) + lim >= 2 * lim) [[unlikely]] {
+      check_input(y, "y");
+      check_input(x, "x");
+    }
     const std::int64_t ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
     const bool swap = ay > ax;
     const std::int64_t hi = swap ? ay : ax, lo = swap ? ax : ay;
@@ -132,13 +137,7 @@ class cordic_atan2 {
   /// x += y >> i, y -= x >> i, z += t_i; y < 0 the opposite). Branchless: m = sign mask of y and
   /// (v ^ m) - m is v or -v, as the batch lanes do.
   [[nodiscard]] cordic_atan2_state iterate(cordic_atan2_state s, int i) const noexcept {
-    const std::int64_t xs = s.x >> i, ys = s.y >> i;  // arithmetic shift = floor (C++20)
-    const std::int64_t t = table_[static_cast<std::size_t>(i)];
-    const std::int64_t m = s.y >> 63;  // 0 when y >= 0, -1 when y < 0
-    s.x += (ys ^ m) - m;
-    s.y -= (xs ^ m) - m;
-    s.z += (t ^ m) - m;
-    return s;
+    return rotate_toward_zero(s, i, table_[static_cast<std::size_t>(i)]);
   }
 
   /// Round the accumulator to W bits (final_rounding), apply the exact axis/diagonal values,
@@ -187,6 +186,17 @@ class cordic_atan2 {
              std::span<std::uint32_t> angle) const;
 
  private:
+  /// iterate(s, i) with table entry t.
+  [[gnu::always_inline]] static cordic_atan2_state rotate_toward_zero(cordic_atan2_state s, int i,
+                                                                      std::int64_t t) noexcept {
+    const std::int64_t xs = s.x >> i, ys = s.y >> i;  // arithmetic shift = floor (C++20)
+    const std::int64_t m = s.y >> 63;                 // 0 when y >= 0, -1 when y < 0
+    s.x += (ys ^ m) - m;
+    s.y -= (xs ^ m) - m;
+    s.z += (t ^ m) - m;
+    return s;
+  }
+
   template <rounding R, simd_path P>
   void batch_block32(const std::int32_t* y, const std::int32_t* x, std::uint32_t* out,
                      std::size_t count) const noexcept;
@@ -232,7 +242,9 @@ void cordic_atan2::batch_block32(const std::int32_t* y, const std::int32_t* x, s
     detail::cordic_iterate_lanes<true, P>(bx, by, bz, table32_.data(), n);
     std::uint32_t res[block];
     for (std::size_t k = 0; k < block; ++k) {
-      auto r = static_cast<std::int32_t>(shift_right<R>(std::int64_t{bz[k]}, ga));
+      // int32 rounding (the accumulator fits 30 bits): no int128 fallback, so the loop
+      // vectorises.
+      std::int32_t r = detail::shift_right_impl<std::int32_t, std::uint32_t>(bz[k], ga, R);
       const std::int32_t f = flags[k];
       const std::int32_t axis = -((f >> 3) & 1), diag = -((f >> 4) & 1);
       r = (r & ~axis) & ~diag;

@@ -24,41 +24,56 @@ inline constexpr int cordic_lanes = P == simd_path::sse2   ? 16
                                     : P == simd_path::avx2 ? static_cast<int>(128 / sizeof(T))
                                                            : static_cast<int>(256 / sizeof(T));
 
+/// Bytes of one vector register of path P: 16 (xmm), 32 (ymm), 64 (zmm).
+template <simd_path P>
+inline constexpr std::size_t simd_register_bytes = P == simd_path::sse2   ? 16
+                                                   : P == simd_path::avx2 ? 32
+                                                                          : 64;
+
 /// Micro-rotations i = 0..n-1 on lanes bx, by, bz (cordic_lanes<P, T> each) with angle table
 /// `table`. Vectoring (atan2): the sign of y steers, y >= 0 rotates clockwise and adds t_i to z.
 /// Rotation: the sign of z steers, z >= 0 rotates counter-clockwise and subtracts t_i.
-/// Branchless: with m the sign mask, (v ^ m) - m is v or -v. GCC vector types (the
-/// auto-vectoriser does not take this loop nest reliably); always inlined, so the caller's
-/// instruction set (with_simd_path) decides the registers.
+/// Branchless: with m the sign mask, (v ^ m) - m is v or -v. Each register is an array of
+/// vectors of exactly the path's register width: GCC splits a wider vector type through memory
+/// (that made AVX2 slower than SSE2), and the auto-vectoriser does not take this loop nest
+/// reliably. Always inlined, so the caller's instruction set (with_simd_path) decides the
+/// registers.
 template <bool Vectoring, simd_path P, class T>
 [[gnu::always_inline]] inline void cordic_iterate_lanes(T* bx, T* by, T* bz, const T* table,
                                                         int n) noexcept {
   constexpr std::size_t lanes = cordic_lanes<P, T>;
-  using V [[gnu::vector_size(lanes * sizeof(T))]] = T;
+  constexpr std::size_t width = simd_register_bytes<P> / sizeof(T);  // lanes per vector
+  constexpr std::size_t count = lanes / width;                       // vectors per register
+  using V [[gnu::vector_size(simd_register_bytes<P>)]] = T;
   constexpr int sign_shift = static_cast<int>(sizeof(T) * 8 - 1);
-  V x, y, z;
+  V x[count], y[count], z[count];
   std::memcpy(&x, bx, sizeof x);
   std::memcpy(&y, by, sizeof y);
   std::memcpy(&z, bz, sizeof z);
   for (int i = 0; i < n; ++i) {
     const T t = table[i];
-    const V xs = x >> i, ys = y >> i;  // arithmetic shift = floor
-    if constexpr (Vectoring) {
-      const V m = y >> sign_shift;  // 0 when y >= 0, -1 when y < 0
-      x += (ys ^ m) - m;
-      y -= (xs ^ m) - m;
-      z += (t ^ m) - m;
-    } else {
-      const V m = z >> sign_shift;  // 0 when z >= 0, -1 when z < 0
-      x -= (ys ^ m) - m;
-      y += (xs ^ m) - m;
-      z -= (t ^ m) - m;
+#pragma GCC unroll 8
+    for (std::size_t j = 0; j < count; ++j) {
+      const V xs = x[j] >> i, ys = y[j] >> i;  // arithmetic shift = floor
+      if constexpr (Vectoring) {
+        const V m = y[j] >> sign_shift;  // 0 when y >= 0, -1 when y < 0
+        x[j] += (ys ^ m) - m;
+        y[j] -= (xs ^ m) - m;
+        z[j] += (t ^ m) - m;
+      } else {
+        const V m = z[j] >> sign_shift;  // 0 when z >= 0, -1 when z < 0
+        x[j] -= (ys ^ m) - m;
+        y[j] += (xs ^ m) - m;
+        z[j] -= (t ^ m) - m;
+      }
     }
   }
 #ifdef MAGFX_TEST_BREAK_SIMD_PATH  // tests/fixed/unit_simd_paths_broken.cpp only
   if constexpr (P == simd_path::MAGFX_TEST_BREAK_SIMD_PATH) {  // a wrong angle and length
-    z += 1024;
-    x += x >> 3;
+    for (std::size_t j = 0; j < count; ++j) {
+      z[j] += 1024;
+      x[j] += x[j] >> 3;
+    }
   }
 #endif
   std::memcpy(bx, &x, sizeof x);
