@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "magfx/analysis/heading_run.hpp"
 #include "magfx/analysis/spec_json.hpp"
@@ -22,6 +23,14 @@ namespace {
 std::string site_note(const command_options& o) {
   if (!o.has("site")) return "";
   return " (WMM at " + o.get<std::string>("site") + " on " + o.get<std::string>("date") + ")";
+}
+
+/// --out and --json must not replace an input (nor --json the --out file).
+void refuse_outputs_over_inputs(const std::string& out, const std::string& json,
+                                std::vector<ref::named_input> inputs) {
+  ref::refuse_output_over_input("out", out, inputs);
+  inputs.push_back({"out", out});
+  ref::refuse_output_over_input("json", json, inputs);
 }
 }  // namespace
 
@@ -50,21 +59,13 @@ int cmd_heading(int argc, char** argv) {
          false);
   add_site_options(o, "whose WMM declination replaces --declination");
   if (!o.parse(argc, argv)) return 0;
-  ref::refuse_output_over_input("out", out,
-                                {{"in", in},
-                                 {"calib", calib},
-                                 {"attitude", attitude},
-                                 {"accel", accel},
-                                 {"deviation", deviation},
-                                 {"spec", spec_name}});
-  ref::refuse_output_over_input("json", json,
-                                {{"in", in},
-                                 {"calib", calib},
-                                 {"attitude", attitude},
-                                 {"accel", accel},
-                                 {"deviation", deviation},
-                                 {"spec", spec_name},
-                                 {"out", out}});
+  refuse_outputs_over_inputs(out, json,
+                             {{"in", in},
+                              {"calib", calib},
+                              {"attitude", attitude},
+                              {"accel", accel},
+                              {"deviation", deviation},
+                              {"spec", spec_name}});
   const double declination = declination_of(o).value_or(0.0);
   const analysis::heading_samples s = analysis::read_heading_samples(in, attitude, accel);
   ref::pipeline_config cfg;

@@ -75,6 +75,47 @@ json::array columns_json(const manifest& m) {
   return cols;
 }
 
+/// Only a plain file of a plausible size is read: a link to /dev/zero would never end.
+void check_manifest_file(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::symlink_status(path, ec);
+  if (!std::filesystem::exists(st)) throw std::runtime_error(path + ": cannot open (no such file)");
+  if (!std::filesystem::is_regular_file(st))
+    throw std::runtime_error(path + ": not a plain file (a link, device or folder); refused");
+  if (std::filesystem::file_size(path, ec) > max_manifest_bytes)
+    throw std::runtime_error(path + ": larger than " + std::to_string(max_manifest_bytes >> 20) +
+                             " MiB, not a manifest; refused");
+}
+
+/// The "columns" entries: plain, distinct names.
+std::vector<column> read_columns(const reader& rd, const json::object& o) {
+  std::vector<column> cols;
+  for (const auto& cv : rd.array(o, "columns")) {
+    if (!cv.is_object()) rd.fail("columns", "entry is not an object");
+    const auto& co = cv.as_object();
+    column col;
+    col.name = rd.string(co, "name");
+    if (col.name.empty() || !ref::is_plain_file_name(col.name + ".hex") ||
+        col.name.find("..") != std::string::npos)
+      rd.fail("columns", "name '" + col.name + "' is not a plain file name");
+    for (const column& earlier : cols)
+      if (earlier.name == col.name) rd.fail("columns", "'" + col.name + "' is listed twice");
+    const std::string dir = rd.string(co, "direction");
+    if (dir != "input" && dir != "output")
+      rd.fail("columns." + col.name + ".direction", "'" + dir + "'");
+    col.dir = dir == "input" ? direction::input : direction::output;
+    col.stage = rd.string(co, "stage");
+    col.width = static_cast<int>(rd.integer(co, "width"));
+    if (col.width < 1 || col.width > 63) rd.fail("columns." + col.name + ".width", "outside 1..63");
+    col.frac = static_cast<int>(rd.integer(co, "frac"));
+    col.is_signed = rd.boolean(co, "signed");
+    col.units = rd.string(co, "units");
+    col.description = rd.string(co, "description");
+    cols.push_back(col);
+  }
+  return cols;
+}
+
 }  // namespace
 
 std::string manifest_text(const manifest& m) {
@@ -132,15 +173,7 @@ void write_manifest(const manifest& m, const std::string& path) {
 }
 
 manifest read_manifest(const std::string& path) {
-  // Only a plain file of a plausible size is read: a link to /dev/zero would never end.
-  std::error_code ec;
-  const auto st = std::filesystem::symlink_status(path, ec);
-  if (!std::filesystem::exists(st)) throw std::runtime_error(path + ": cannot open (no such file)");
-  if (!std::filesystem::is_regular_file(st))
-    throw std::runtime_error(path + ": not a plain file (a link, device or folder); refused");
-  if (std::filesystem::file_size(path, ec) > max_manifest_bytes)
-    throw std::runtime_error(path + ": larger than " + std::to_string(max_manifest_bytes >> 20) +
-                             " MiB, not a manifest; refused");
+  check_manifest_file(path);
   const json::value v = ref::parse_json(ref::read_text_file(path), path);
   if (!v.is_object()) throw std::runtime_error(path + ": not a JSON object");
   const reader rd(path);
@@ -178,29 +211,7 @@ manifest read_manifest(const std::string& path) {
   fill(rd, c, "deviation", m.constants.deviation);
   m.constants.declination = rd.integer(c, "declination");
   if (o.contains("recording")) m.recording_source = rd.string(o, "recording");
-  for (const auto& cv : rd.array(o, "columns")) {
-    if (!cv.is_object()) rd.fail("columns", "entry is not an object");
-    const auto& co = cv.as_object();
-    column col;
-    col.name = rd.string(co, "name");
-    if (col.name.empty() || !ref::is_plain_file_name(col.name + ".hex") ||
-        col.name.find("..") != std::string::npos)
-      rd.fail("columns", "name '" + col.name + "' is not a plain file name");
-    for (const column& earlier : m.columns)
-      if (earlier.name == col.name) rd.fail("columns", "'" + col.name + "' is listed twice");
-    const std::string dir = rd.string(co, "direction");
-    if (dir != "input" && dir != "output")
-      rd.fail("columns." + col.name + ".direction", "'" + dir + "'");
-    col.dir = dir == "input" ? direction::input : direction::output;
-    col.stage = rd.string(co, "stage");
-    col.width = static_cast<int>(rd.integer(co, "width"));
-    if (col.width < 1 || col.width > 63) rd.fail("columns." + col.name + ".width", "outside 1..63");
-    col.frac = static_cast<int>(rd.integer(co, "frac"));
-    col.is_signed = rd.boolean(co, "signed");
-    col.units = rd.string(co, "units");
-    col.description = rd.string(co, "description");
-    m.columns.push_back(col);
-  }
+  m.columns = read_columns(rd, o);
   const auto& b = rd.object(o, "error_bound");
   m.bound.known = rd.boolean(b, "known");
   if (m.bound.known) {
