@@ -9,3 +9,6 @@ foreach(mode find-package add-subdirectory)
   # 77: the source tree cannot be hidden here (no private mount namespace): skipped, not passed.
   set_tests_properties(install_${mode} PROPERTIES LABELS install TIMEOUT 900 SKIP_RETURN_CODE 77)
 endforeach()
+# add_subdirectory builds the libraries again from source (about 5 of CI's 45 minutes): run with
+# `ctest --preset long`; the default run keeps the installed-package test.
+set_tests_properties(install_add-subdirectory PROPERTIES LABELS "install;long")
