@@ -181,6 +181,8 @@ void add_start_value_records(const mf::heading_pipeline& p, std::mt19937_64& g,
       std::fprintf(stderr, "directed: deviation start value %+lld, quarter %u: %d records\n",
                    static_cast<long long>(delta), q, found);
     }
+}
+
 // Status bit 4 at its edge: records whose heading-unit magnitude K_n |(level_x, level_y)| is
 // exactly the threshold (bit clear) and one below it (bit set), searched with fields of about
 // H_min around the offsets, so that a compare off by one in either direction fails.
