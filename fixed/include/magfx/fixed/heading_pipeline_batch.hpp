@@ -175,27 +175,8 @@ inline void heading_pipeline::tilt_block(pipeline_stages* out, std::size_t n) co
 
 inline void heading_pipeline::heading_block(pipeline_stages* out, std::size_t n) const {
   constexpr std::size_t B = detail::pipeline_batch_block;
-  if (heading_atan2_.batch_uses_int32()) {
-    // The whole unit in int32 lanes (fold, micro-rotations, rounding and unfold): batch() equals
-    // operator() angle for angle. The levels are requantised to the unit's input width (<= 29
-    // bits here); a level that does not fit int32 anyway takes the scalar path, which throws.
-    std::array<std::int32_t, B> ly, lx;
-    std::array<std::uint32_t, B> a;
-    bool fits = true;
-    for (std::size_t k = 0; k < n; ++k) {
-      ly[k] = static_cast<std::int32_t>(out[k].level_y);
-      lx[k] = static_cast<std::int32_t>(out[k].level_x);
-      fits = fits && ly[k] == out[k].level_y && lx[k] == out[k].level_x;
-    }
-    if (fits) {
-      heading_atan2_.batch(std::span(ly.data(), n), std::span(lx.data(), n),
-                           std::span(a.data(), n));
-      for (std::size_t k = 0; k < n; ++k)
-        out[k].magnetic_heading = negate_angle(a[k], spec_.heading_bits);
-      return;
-    }
-  }
-  // heading(): pre_rotate and finish scalar, the micro-rotations in lanes.
+  // pre_rotate and finish scalar, the micro-rotations in lanes: finish() gives the magnitude
+  // that status bit 4 compares, which the angle-only cordic_atan2::batch() does not.
   std::array<cordic_atan2_state, B> hs;
   for (std::size_t k = 0; k < n; ++k)
     hs[k] = heading_atan2_.pre_rotate(out[k].level_y, out[k].level_x);
