@@ -54,7 +54,10 @@ TEST(WorldMap, bound_at_a_point_is_the_budget_of_that_site) {
   const region_conditions site{sample_region(models, region_of({45, 10, 0}), date),
                                kDefaultCountsPerMicrotesla};
   const error_budget b = analyse(spec, conditions_for(region_envelope(spec, site)));
-  EXPECT_NEAR(p.bound_lsb, b.datapath.heading_lsb, 1e-6 * b.datapath.heading_lsb);
+  // analyse() states its bound at the weakest H a sample with status bit 4 clear can have, a hair
+  // below the site's own H (the datapath's magnitude error), so it is the larger, by < 1e-4.
+  EXPECT_GE(b.datapath.heading_lsb, p.bound_lsb);
+  EXPECT_NEAR(p.bound_lsb, b.datapath.heading_lsb, 1e-4 * b.datapath.heading_lsb);
   // The summary names the share of the surface and the band around the equator.
   const std::string s = map_summary(m, 2.0);
   EXPECT_NE(s.find("default-16 keeps its 2-LSB"), std::string::npos) << s;

@@ -157,7 +157,7 @@ TEST(SpecJson, a_directory_is_named_as_one) {
     load_spec(dir);
     FAIL() << "accepted a directory";
   } catch (const spec_error& e) {
-    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a file (a spec file)");
+    EXPECT_EQ(std::string(e.what()), dir + ": cannot open: a directory, not a file (a spec file)");
   }
 }
 

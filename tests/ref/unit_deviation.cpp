@@ -213,7 +213,7 @@ TEST(Deviation, json_errors_name_file_and_key) {
   EXPECT_EQ(message(R"({"A":1,"B":2,"D":4,"E":5})"), "dev.json: key 'C': missing");
   EXPECT_EQ(message(R"({"A":1,"B":2,"C":"x","D":4,"E":5})"),
             "dev.json: key 'C': not a number: \"x\"");
-  EXPECT_NE(message("{\"A\":").find("dev.json: not valid JSON"), std::string::npos);
+  EXPECT_NE(message("{\"A\":").find("dev.json: incomplete JSON"), std::string::npos);
   EXPECT_THROW(read_deviation_json("/nonexistent/dev.json"), std::runtime_error);
 }
 

@@ -153,7 +153,7 @@ TEST(SamplesIo, a_directory_is_named_as_one) {
     magfx::ref::read_samples("/");
     FAIL() << "accepted a directory";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "/: is a directory, not a samples file");
+    EXPECT_EQ(std::string(e.what()), "/: cannot open: a directory, not a file");
   }
 }
 

@@ -248,7 +248,7 @@ TEST(Wmm, model_file_errors_name_file_and_key) {
   EXPECT_EQ(message(R"({"name": "x", "epoch": 2025, "n_max": 1, "n_max_sec_var": 1,
                         "main_field_coeff_g": [0, 1]})"),
             "m.json: key 'main_field_coeff_g': expected an array of 3 numbers");
-  EXPECT_NE(message("{").find("m.json: not valid JSON"), std::string::npos);
+  EXPECT_NE(message("{").find("m.json: incomplete JSON"), std::string::npos);
   EXPECT_THROW(read_wmm_model("/nonexistent/wmm.json"), std::runtime_error);
   EXPECT_THROW(load_wmm_models("/nonexistent"), std::runtime_error);
 }
