@@ -9,7 +9,8 @@ set(MAGFX_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz ctest runs its harness
 # (with rtl-model, which vectors links): a third of the sanitizer build. The ref part keeps the
 # flags of magfx_ref, so ccache shares its objects with a full fuzz build.
 set(fuzz_ref_sources calibration calibration_json fit fit_ellipsoid fit_error fit_geometric
-    fit_quality fit_six_parameter input_file json_reader json_text samples_io share_dir)
+    fit_quality fit_six_parameter input_file json_reader json_text number_text output_file
+    output_folder samples_io share_dir)
 list(TRANSFORM fuzz_ref_sources PREPEND ${PROJECT_SOURCE_DIR}/ref/src/)
 list(TRANSFORM fuzz_ref_sources APPEND .cpp)
 add_library(magfx_fuzz_ref STATIC ${fuzz_ref_sources})
