@@ -50,10 +50,10 @@ constexpr std::uint8_t status_if(bool set, status_bit b) noexcept {
 /// The names of the set bits joined by '|', or "ok" for 0.
 inline std::string status_text(std::uint8_t word) {
   std::string out;
-  for (int b = 0; b < status_defined_bits; ++b)
-    if ((word >> b) & 1U) {
+  for (unsigned b = 0; b < static_cast<unsigned>(status_defined_bits); ++b)
+    if (((static_cast<unsigned>(word) >> b) & 1U) != 0U) {
       if (!out.empty()) out += '|';
-      out += status_bit_names[static_cast<std::size_t>(b)];
+      out += status_bit_names[b];
     }
   return out.empty() ? "ok" : out;
 }
