@@ -26,8 +26,8 @@
 #include "magfx/fixed/cordic_atan2.hpp"
 #include "magfx/fixed/elaborated_spec.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
-#include "magfx/vectors/start_value.hpp"
 #include "magfx/fixed/status_word.hpp"
+#include "magfx/vectors/start_value.hpp"
 
 namespace mf = magfx::fixed;
 
