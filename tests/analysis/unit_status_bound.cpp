@@ -11,6 +11,7 @@
 #include "magfx/analysis/error_budget.hpp"
 #include "magfx/analysis/spec_json.hpp"
 #include "support/seed.hpp"
+#include "support/test_name.hpp"
 
 namespace {
 
@@ -55,11 +56,6 @@ TEST_P(StatusBound, samples_with_bit_4_clear_stay_within_the_stated_bound) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Specs, StatusBound, ::testing::Values("default-16", "precise-24"),
-                         [](const auto& p) {
-                           std::string n = p.param;
-                           for (auto& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
+                         [](const auto& p) { return magfx::test_support::gtest_name(p.param); });
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "magfx/fixed/heading_pipeline.hpp"
 #include "pipeline_test_inputs.hpp"
 #include "support/seed.hpp"
+#include "support/test_name.hpp"
 
 namespace {
 
@@ -33,11 +34,9 @@ struct variant {
 };
 
 std::string variant_name(const ::testing::TestParamInfo<variant>& info) {
-  std::string n = info.param.spec + (info.param.sensors == 2 ? "_dual" : "") +
-                  (info.param.accelerometer ? "_accel" : "");
-  for (char& c : n)
-    if (c == '-') c = '_';
-  return n;
+  return magfx::test_support::gtest_name(info.param.spec +
+                                         (info.param.sensors == 2 ? "_dual" : "") +
+                                         (info.param.accelerometer ? "_accel" : ""));
 }
 
 fixed::pipeline_spec load_variant(const variant& v) {

@@ -11,6 +11,7 @@
 #include "magfx/rtl_model/serial.hpp"
 #include "rtl_test_support.hpp"
 #include "support/seed.hpp"
+#include "support/test_name.hpp"
 
 namespace {
 
@@ -51,11 +52,8 @@ INSTANTIATE_TEST_SUITE_P(ArchitecturesAndSpecs, Equivalence,
                                                               "precise-24", "dual-16", "accel-16",
                                                               "accel-rot-12")),
                          [](const auto& p) {
-                           std::string n =
-                               std::string(std::get<0>(p.param).name) + "_" + std::get<1>(p.param);
-                           for (auto& c : n)
-                             if (c == '-') c = '_';
-                           return n;
+                           return magfx::test_support::gtest_name(
+                               std::string(std::get<0>(p.param).name) + "_" + std::get<1>(p.param));
                          });
 
 }  // namespace

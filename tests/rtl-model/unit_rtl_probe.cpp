@@ -11,6 +11,7 @@
 #include "magfx/rtl_model/vcd_writer.hpp"
 #include "rtl_test_support.hpp"
 #include "support/seed.hpp"
+#include "support/test_name.hpp"
 
 namespace {
 
@@ -181,11 +182,6 @@ TEST(Probe, activity_top_lists_registers_by_toggles) {
 INSTANTIATE_TEST_SUITE_P(Specs, Probe,
                          ::testing::Values("default-16", "low-power-12", "precise-24", "dual-16",
                                            "accel-16", "accel-rot-12"),
-                         [](const auto& p) {
-                           std::string n = p.param;
-                           for (auto& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
+                         [](const auto& p) { return magfx::test_support::gtest_name(p.param); });
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "magfx/rtl_model/serial.hpp"
 #include "rtl_test_support.hpp"
 #include "support/seed.hpp"
+#include "support/test_name.hpp"
 
 namespace {
 
@@ -123,11 +124,6 @@ TEST_P(RtlStatus, random_full_width_samples_equal_and_cover_the_clip_bits) {
 INSTANTIATE_TEST_SUITE_P(Specs, RtlStatus,
                          ::testing::Values("default-16", "low-power-12", "precise-24", "dual-16",
                                            "accel-16", "accel-rot-12", "rounded-16"),
-                         [](const auto& p) {
-                           std::string n = p.param;
-                           for (auto& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
+                         [](const auto& p) { return magfx::test_support::gtest_name(p.param); });
 
 }  // namespace

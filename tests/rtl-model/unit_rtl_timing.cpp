@@ -8,6 +8,7 @@
 #include "magfx/rtl_model/serial.hpp"
 #include "rtl_test_support.hpp"
 #include "support/seed.hpp"
+#include "support/test_name.hpp"
 
 namespace {
 
@@ -214,11 +215,6 @@ TEST(Timing, out_of_range_input_is_refused_with_its_field_named) {
 INSTANTIATE_TEST_SUITE_P(Specs, Timing,
                          ::testing::Values("default-16", "low-power-12", "precise-24", "dual-16",
                                            "accel-16", "accel-rot-12"),
-                         [](const auto& p) {
-                           std::string n = p.param;
-                           for (auto& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
+                         [](const auto& p) { return magfx::test_support::gtest_name(p.param); });
 
 }  // namespace
