@@ -3,8 +3,8 @@
 # be compared with `diff -r`:
 #   golden/   every golden set of vectors/golden/sets.txt, regenerated (manifest "generator" block,
 #             which names the revision and command line, removed)
-#   hdl/      `magfx hdl` of every shipped spec and architecture (and the exhaustive set's
-#             --small-atan2-bits variant)
+#   hdl/      `magfx hdl` of every shipped spec and mode-matrix spec (specs/modes/*, as modes-m0 ..),
+#             both architectures (and the exhaustive set's --small-atan2-bits variant)
 #   readme/   the README's generated tables (budget table at 10^5 samples per spec, to keep it quick)
 # Usage: scripts/snapshot-outputs.sh OUT_DIR [path/to/magfx]    (default build/release/apps/magfx)
 set -euo pipefail
@@ -33,6 +33,14 @@ for spec in pipeline/specs/*.json specs/*.json; do
   name=$(basename "$spec" .json)
   for arch in pipelined serial; do
     "$magfx" hdl --spec "$name" --arch "$arch" --out "$out/hdl/$name-$arch" >"$out/hdl/$name-$arch.stdout"
+  done
+done
+# The mode-matrix specs load as modes/m0 ..; their folders are named modes-m0-<arch> ..
+for spec in specs/modes/*.json; do
+  name=modes/$(basename "$spec" .json)
+  for arch in pipelined serial; do
+    dir=$out/hdl/${name//\//-}-$arch
+    "$magfx" hdl --spec "$name" --arch "$arch" --out "$dir" >"$dir.stdout"
   done
 done
 "$magfx" hdl --spec default-16 --arch pipelined --small-atan2-bits 6 --out "$out/hdl/default-16-small6" \
