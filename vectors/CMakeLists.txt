@@ -12,7 +12,10 @@ set(vectors_sources
   src/provenance.cpp
   src/reading_synthesis.cpp
   src/replay.cpp
+  src/replay_comparison.cpp
+  src/replay_folder.cpp
   src/replay_formats.cpp
+  src/replay_stream.cpp
   src/rtl_timing.cpp
   src/run.cpp
   src/scenarios.cpp

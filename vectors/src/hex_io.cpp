@@ -18,6 +18,13 @@ int hexval(char c) {
 }
 }  // namespace
 
+std::string word_text(std::uint64_t w, int digits) {
+  std::string s(static_cast<std::size_t>(digits), '0');
+  for (int i = digits - 1; i >= 0; --i, w >>= 4)
+    s[static_cast<std::size_t>(i)] = "0123456789abcdef"[w & 15U];
+  return "0x" + s;
+}
+
 hex_writer::hex_writer(const std::string& path, const column& col)
     : path_(path),
       file_(path, ref::link_rule::refuse),

@@ -28,6 +28,9 @@ inline constexpr std::array<char, 512> hex_pairs = [] {
 }();
 }  // namespace detail
 
+/// A word as messages show it: "0x" and its low 4 * `digits` bits as `digits` lower-case digits.
+std::string word_text(std::uint64_t w, int digits);
+
 /// Writes one column's file. Every byte written goes through the SHA-256 as well. The file is a
 /// magfx::ref::output_file: it appears under its name only when committed (a failed run leaves
 /// none), and a symbolic link in its place is refused.
