@@ -3,6 +3,7 @@
 set(analysis_sources
   src/budget_plots.cpp
   src/budget_report.cpp
+  src/cordic_command.cpp
   src/cordic_report.cpp
   src/cross_check.cpp
   src/cross_check_envelope.cpp
