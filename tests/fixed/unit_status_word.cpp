@@ -13,25 +13,18 @@
 #include "magfx/fixed/binary_angle.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/fixed/status_word.hpp"
+#include "support/scaled_identity.hpp"
 #include "support/seed.hpp"
 
 namespace {
 
+using magfx::test_support::scaled_identity;
 using namespace magfx;
 using fixed::heading_pipeline;
 using fixed::pipeline_input;
 using fixed::pipeline_spec;
 using fixed::status_bit;
 using fixed::status_mask;
-
-/// Offsets 0, MR = scale * I, no deviation or declination.
-fixed::pipeline_constants scaled_identity(const pipeline_spec& s, double scale) {
-  fixed::pipeline_constants k;
-  for (auto& sc : k.sensor)
-    for (std::size_t i = 0; i < 3; ++i)
-      sc.matrix[4 * i] = std::llround(std::ldexp(scale, s.matrix.frac));
-  return k;
-}
 
 /// A level sample of raw magnetometer counts (angles source: pitch = roll = 0).
 pipeline_input level_input(std::int64_t x, std::int64_t y, std::int64_t z) {

@@ -10,22 +10,20 @@
 
 #include "magfx/ref/output_file.hpp"
 #include "magfx/ref/output_folder.hpp"
+#include "support/scratch.hpp"
 
 namespace {
 
+using magfx::test_support::file_bytes;
+using magfx::test_support::scratch_path;
 using namespace magfx::ref;
 namespace fs = std::filesystem;
 
+/// An empty folder of this suite's.
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("magfx_output_file_" + name);
-  fs::remove_all(p);
+  const fs::path p = scratch_path("output_file", name);
   fs::create_directories(p);
   return p;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 std::string error_of(const std::function<void()>& f) {
@@ -51,10 +49,10 @@ TEST(OutputFile, the_old_file_stays_until_commit_and_an_uncommitted_file_leaves_
     output_file f((d / "a.txt").string());
     f.stream() << "new";
     f.close();
-    EXPECT_EQ(slurp(d / "a.txt"), "old");
+    EXPECT_EQ(file_bytes(d / "a.txt"), "old");
     f.commit();
   }
-  EXPECT_EQ(slurp(d / "a.txt"), "new");
+  EXPECT_EQ(file_bytes(d / "a.txt"), "new");
   {
     output_file g((d / "b.txt").string());
     g.write("half");
@@ -82,10 +80,10 @@ TEST(OutputFile, a_link_is_refused_inside_folders_and_followed_for_a_named_file)
   const std::string e =
       error_of([&] { write_file((d / "link.txt").string(), "x", link_rule::refuse); });
   EXPECT_NE(e.find("symbolic link"), std::string::npos) << e;
-  EXPECT_EQ(slurp(d / "target.txt"), "outside");
+  EXPECT_EQ(file_bytes(d / "target.txt"), "outside");
   write_file((d / "link.txt").string(), "through", link_rule::follow);
   EXPECT_TRUE(fs::is_symlink(d / "link.txt"));
-  EXPECT_EQ(slurp(d / "target.txt"), "through");
+  EXPECT_EQ(file_bytes(d / "target.txt"), "through");
 }
 
 TEST(OutputFile, an_output_equal_to_an_input_is_refused_by_option_and_path) {
@@ -163,7 +161,7 @@ TEST(OutputFolder, force_removes_only_listed_files_and_links_themselves) {
       prepare_output_folder(out.string(), true, listing_of({"a.hex", "b.hex", "c.hex"}, true));
   EXPECT_EQ(kept, std::vector<std::string>{"mine.txt"});
   EXPECT_EQ(names_in(out), std::vector<std::string>{"mine.txt"});
-  EXPECT_EQ(slurp(d / "victim.txt"), "keep me");  // the link went, not what it named
+  EXPECT_EQ(file_bytes(d / "victim.txt"), "keep me");  // the link went, not what it named
 }
 
 TEST(OutputFolder, a_listing_naming_a_path_outside_the_folder_removes_nothing) {

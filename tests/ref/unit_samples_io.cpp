@@ -26,6 +26,16 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
+/// The error of reading the file at `path` ("" when it was read).
+std::string file_error_of(const std::string& path) {
+  try {
+    magfx::ref::read_samples(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(SamplesIo, reads_space_and_comma_separated_with_comments) {
   const auto v = parse("# a comment\n1 2 3\n\n4,5,6  # trailing\n 7 , 8 ,9\n-1e3\t+2.5 0\n");
   ASSERT_EQ(v.size(), 4u);
@@ -133,13 +143,8 @@ TEST(SamplesIo, utf16_and_nul_bytes_are_refused_at_the_first_nul) {
 
 TEST(SamplesIo, dev_zero_is_refused_without_reading_it) {
   // /dev/zero never ends: the reader must stop at the first NUL, not look for a newline.
-  try {
-    magfx::ref::read_samples("/dev/zero");
-    FAIL() << "accepted /dev/zero";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/dev/zero:1: NUL byte at column 1"), std::string::npos)
-        << e.what();
-  }
+  const std::string e = file_error_of("/dev/zero");
+  EXPECT_NE(e.find("/dev/zero:1: NUL byte at column 1"), std::string::npos) << e;
 }
 
 TEST(SamplesIo, a_long_field_is_shown_cut) {
@@ -149,21 +154,12 @@ TEST(SamplesIo, a_long_field_is_shown_cut) {
 }
 
 TEST(SamplesIo, a_directory_is_named_as_one) {
-  try {
-    magfx::ref::read_samples("/");
-    FAIL() << "accepted a directory";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "/: cannot open: a directory, not a file");
-  }
+  EXPECT_EQ(file_error_of("/"), "/: cannot open: a directory, not a file");
 }
 
 TEST(SamplesIo, missing_file_is_named) {
-  try {
-    magfx::ref::read_samples("/nonexistent/mag.txt");
-    FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/mag.txt: cannot open: no such file");
-  }
+  EXPECT_EQ(file_error_of("/nonexistent/mag.txt"),
+            "/nonexistent/mag.txt: cannot open: no such file");
 }
 
 }  // namespace

@@ -14,11 +14,13 @@
 #include "magfx/rtl_model/pipelined.hpp"
 #include "magfx/rtl_model/serial.hpp"
 #include "rtl_test_support.hpp"
+#include "support/scaled_identity.hpp"
 #include "support/seed.hpp"
 #include "support/test_name.hpp"
 
 namespace {
 
+using magfx::test_support::scaled_identity;
 using namespace magfx;
 using fixed::pipeline_input;
 using fixed::pipeline_spec;
@@ -39,14 +41,6 @@ std::vector<pipeline_stages> stream(const pipeline_spec& s, const fixed::pipelin
     if (m.output().valid) out.push_back(*m.output().stages);
   }
   return out;
-}
-
-fixed::pipeline_constants identity(const pipeline_spec& s, double scale) {
-  fixed::pipeline_constants k;
-  for (auto& sc : k.sensor)
-    for (std::size_t i = 0; i < 3; ++i)
-      sc.matrix[4 * i] = std::llround(std::ldexp(scale, s.matrix.frac));
-  return k;
 }
 
 /// Directed samples for spec s, alternating with a clean one: level clip (MR = 1.5 I makes
@@ -77,7 +71,7 @@ class RtlStatus : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RtlStatus, directed_statuses_equal_the_fixed_model_and_travel_with_their_sample) {
   const pipeline_spec s = rtl_test::spec(GetParam());
-  const auto k = identity(s, 1.5);
+  const auto k = scaled_identity(s, 1.5);
   const fixed::heading_pipeline ref(s, k);
   const std::vector<pipeline_input> ins = directed(s);
   const auto pipelined = stream<rtl_model::pipelined_model>(s, k, ins);

@@ -9,10 +9,13 @@
 #include <sstream>
 
 #include "magfx/vectors/replay.hpp"
+#include "support/scratch.hpp"
 #include "vectors_options.hpp"
 
 namespace {
 
+using magfx::test_support::file_bytes;
+using magfx::test_support::scratch_path;
 using namespace magfx::vectors;
 namespace fs = std::filesystem;
 
@@ -38,13 +41,8 @@ std::vector<golden_set> sets() {
   return out;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 boost::json::value manifest_without_generator(const fs::path& p) {
-  boost::json::value v = boost::json::parse(slurp(p));
+  boost::json::value v = boost::json::parse(file_bytes(p));
   v.as_object().erase("generator");
   return v;
 }
@@ -60,8 +58,7 @@ TEST(GoldenVectors, sets_file_lists_every_shipped_spec) {
 
 TEST(GoldenVectors, regenerated_sets_equal_the_committed_files) {
   const fs::path src = fs::path(MAGFX_SOURCE_DIR);
-  const fs::path tmp = fs::temp_directory_path() / "magfx_golden_regen";
-  fs::remove_all(tmp);
+  const fs::path tmp = scratch_path("golden", "regen");
   fs::create_directories(tmp);
   const fs::path cwd = fs::current_path();
   fs::current_path(tmp);  // the recorded --out is relative, as in scripts/regen-golden.sh
@@ -78,7 +75,7 @@ TEST(GoldenVectors, regenerated_sets_equal_the_committed_files) {
                   manifest_without_generator(tmp / rel / name))
             << rel / name << " differs: scripts/regen-golden.sh regenerates it";
       } else {
-        EXPECT_TRUE(slurp(e.path()) == slurp(tmp / rel / name))
+        EXPECT_TRUE(file_bytes(e.path()) == file_bytes(tmp / rel / name))
             << rel / name << " differs: scripts/regen-golden.sh regenerates it";
         ++files;
       }

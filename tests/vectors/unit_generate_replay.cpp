@@ -12,26 +12,22 @@
 #include "magfx/vectors/manifest.hpp"
 #include "magfx/vectors/replay.hpp"
 #include "magfx/vectors/rtl_timing.hpp"
+#include "support/scratch.hpp"
 #include "vectors_options.hpp"
 
 namespace {
 
+using magfx::test_support::file_bytes;
+using magfx::test_support::scratch_path;
 using namespace magfx::vectors;
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("magfx_vectors_test_" + name);
-  fs::remove_all(p);
-  return p;
+  return scratch_path("vectors_test", name);
 }
 
 generate_result gen(const std::vector<std::string>& args) {
   return run_vectors(*magfx::app::parse_vectors_args(args), nullptr);
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 replay_options opts(const fs::path& d) {
@@ -42,7 +38,7 @@ replay_options opts(const fs::path& d) {
 
 /// The file without its `//` lines.
 std::string records_only(const fs::path& p) {
-  std::istringstream in(slurp(p));
+  std::istringstream in(file_bytes(p));
   std::string line, out;
   while (std::getline(in, line))
     if (line.rfind("//", 0) != 0) out += line + "\n";
@@ -51,7 +47,7 @@ std::string records_only(const fs::path& p) {
 
 /// Flips bit `bit` of record `record` of a hex file in place.
 void flip(const fs::path& p, std::size_t record, int bit) {
-  std::istringstream in(slurp(p));
+  std::istringstream in(file_bytes(p));
   std::string line, out;
   std::size_t k = 0;
   while (std::getline(in, line)) {
@@ -80,7 +76,7 @@ TEST(Vectors, same_command_writes_identical_bytes) {
   fs::current_path(cwd);
   std::size_t n = 0;
   for (const auto& e : fs::directory_iterator(a / "v")) {
-    EXPECT_EQ(slurp(e.path()), slurp(b / "v" / e.path().filename())) << e.path();
+    EXPECT_EQ(file_bytes(e.path()), file_bytes(b / "v" / e.path().filename())) << e.path();
     ++n;
   }
   EXPECT_GT(n, 20U);

@@ -5,18 +5,17 @@
 #include <fstream>
 
 #include "magfx/vectors/hex_io.hpp"
+#include "support/scratch.hpp"
 
 namespace {
 
+using magfx::test_support::file_bytes;
+using magfx::test_support::scratch_path;
 using namespace magfx::vectors;
 namespace fs = std::filesystem;
 
 std::string temp_file(const std::string& name) {
-  return (fs::temp_directory_path() / ("magfx_hexio_" + name)).string();
-}
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return scratch_path("hexio", name).string();
 }
 
 TEST(HexIo, negative_values_are_masked_to_the_width_with_fixed_digit_count) {
@@ -26,7 +25,7 @@ TEST(HexIo, negative_values_are_masked_to_the_width_with_fixed_digit_count) {
   w.comment("header");
   for (const std::int64_t v : {0, 1, -1, -131072, 131071, 255}) w.put(v);
   const std::string hash = w.finish();
-  EXPECT_EQ(slurp(p), "// header\n00000\n00001\n3ffff\n20000\n1ffff\n000ff\n");
+  EXPECT_EQ(file_bytes(p), "// header\n00000\n00001\n3ffff\n20000\n1ffff\n000ff\n");
   EXPECT_EQ(hash, sha256_file(p));
   const hex_file f = read_hex_file(p, c.hex_digits());
   ASSERT_EQ(f.words.size(), 6U);
