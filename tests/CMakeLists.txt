@@ -16,8 +16,16 @@ function(magfx_add_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
-                       DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests writes PROPERTIES out as one flat list, so a list value such as several
+  # labels kept only its first item (and the rest shifted TIMEOUT out of place). The labels are
+  # set once discovery is done instead, by a ctest include file run after the discovered tests'.
+  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} DISCOVERY_TIMEOUT 60
+                       TEST_LIST ${name}_TESTS)
+  set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${labels_file} "if(${name}_TESTS)\n"
+       "  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\n"
+       "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
 endfunction()
 
 # What the tests of each folder link: their own component, plus what they honestly need (so an
@@ -45,8 +53,7 @@ set(magfx_test_depends_fixed_exhaustive_cordic_atan2_16 magfx::analysis)
 set(magfx_test_depends_fixed_golden_rounding_table magfx::analysis)
 
 # Extra labels of single test files: <dir>_<stem> -> labels. release-only: too slow under
-# ASan/UBSan (the debug preset leaves the 16-bit sweep out by name, CordicAtan2Exhaustive16, as
-# gtest_discover_tests keeps only the first label of a list; it runs the smaller widths instead).
+# ASan/UBSan (the debug preset leaves it out by this label; it runs the smaller widths instead).
 set(magfx_test_labels_fixed_exhaustive_cordic_atan2_16 release-only)  # 2^32 pairs, folded
 
 # Every tests/<dir>/<tier>_<what>.cpp is one test executable <dir>_<tier>_<what>, labelled with
