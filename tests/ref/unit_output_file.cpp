@@ -14,8 +14,7 @@
 
 namespace {
 
-using magfx::test_support::file_bytes;
-using magfx::test_support::scratch_path;
+using namespace magfx::test_support;
 using namespace magfx::ref;
 namespace fs = std::filesystem;
 

@@ -17,14 +17,9 @@
 
 namespace {
 
-using magfx::test_support::file_bytes;
-using magfx::test_support::scratch_path;
+using namespace magfx::test_support;
 using namespace magfx::vectors;
 namespace fs = std::filesystem;
-
-fs::path scratch(const std::string& name) {
-  return scratch_path("vectors_test", name);
-}
 
 generate_result gen(const std::vector<std::string>& args) {
   return run_vectors(*magfx::app::parse_vectors_args(args), nullptr);
@@ -63,7 +58,7 @@ void flip(const fs::path& p, std::size_t record, int bit) {
 }
 
 TEST(Vectors, same_command_writes_identical_bytes) {
-  const fs::path a = scratch("same"), b = a.string() + "_b";
+  const fs::path a = scratch_path("vectors_test", "same"), b = a.string() + "_b";
   fs::remove_all(b);
   // Same --out string in two working directories so the recorded command lines agree.
   const fs::path cwd = fs::current_path();
@@ -83,7 +78,8 @@ TEST(Vectors, same_command_writes_identical_bytes) {
 }
 
 TEST(Vectors, different_seeds_give_different_inputs) {
-  const fs::path a = scratch("seed1"), b = scratch("seed2");
+  const fs::path a = scratch_path("vectors_test", "seed1"),
+                 b = scratch_path("vectors_test", "seed2");
   gen({"--spec", "default-16", "--scenario", "random", "--count", "50", "--seed", "1", "--out",
        a.string()});
   gen({"--spec", "default-16", "--scenario", "random", "--count", "50", "--seed", "2", "--out",
@@ -93,7 +89,7 @@ TEST(Vectors, different_seeds_give_different_inputs) {
 
 TEST(Vectors, shards_concatenate_to_the_unsharded_set) {
   for (const std::string scenario : {"random", "corners", "cordic-atan2"}) {
-    const fs::path whole = scratch("whole_" + scenario);
+    const fs::path whole = scratch_path("vectors_test", "whole_" + scenario);
     std::vector<std::string> base{"--spec", "default-16", "--scenario", scenario, "--seed", "3"};
     if (scenario != "corners") base.insert(base.end(), {"--count", "301"});
     auto args = base;
@@ -101,7 +97,7 @@ TEST(Vectors, shards_concatenate_to_the_unsharded_set) {
     const generate_result r = gen(args);
     std::vector<fs::path> parts;
     for (int i = 0; i < 3; ++i) {
-      parts.push_back(scratch("part" + std::to_string(i) + "_" + scenario));
+      parts.push_back(scratch_path("vectors_test", "part" + std::to_string(i) + "_" + scenario));
       auto a = base;
       a.insert(a.end(), {"--shard", std::to_string(i) + "/3", "--out", parts.back().string()});
       gen(a);
@@ -120,7 +116,7 @@ TEST(Vectors, shards_concatenate_to_the_unsharded_set) {
 }
 
 TEST(Vectors, replay_passes_a_fresh_folder_and_checks_every_model) {
-  const fs::path d = scratch("fresh");
+  const fs::path d = scratch_path("vectors_test", "fresh");
   gen({"--spec", "low-power-12", "--scenario", "corners", "--out", d.string()});
   replay_options o = opts(d);
   o.extra_models = rtl_replay_models();
@@ -130,7 +126,7 @@ TEST(Vectors, replay_passes_a_fresh_folder_and_checks_every_model) {
 }
 
 TEST(Vectors, replay_detects_one_flipped_bit_in_an_output_and_names_it) {
-  const fs::path d = scratch("flip_out");
+  const fs::path d = scratch_path("vectors_test", "flip_out");
   gen({"--spec", "default-16", "--scenario", "random", "--count", "100", "--out", d.string()});
   flip(d / "level_y.hex", 42, 3);
   const replay_report r = replay(opts(d));
@@ -144,7 +140,7 @@ TEST(Vectors, replay_detects_one_flipped_bit_in_an_output_and_names_it) {
 }
 
 TEST(Vectors, replay_detects_one_flipped_bit_in_an_input_by_hash_and_by_model) {
-  const fs::path d = scratch("flip_in");
+  const fs::path d = scratch_path("vectors_test", "flip_in");
   gen({"--spec", "default-16", "--scenario", "cordic-atan2", "--count", "100", "--out",
        d.string()});
   flip(d / "x.hex", 90, 0);
@@ -156,7 +152,8 @@ TEST(Vectors, replay_detects_one_flipped_bit_in_an_input_by_hash_and_by_model) {
 }
 
 TEST(Vectors, results_file_mismatch_names_record_stage_and_bit) {
-  const fs::path d = scratch("results"), res = scratch("results_rtl");
+  const fs::path d = scratch_path("vectors_test", "results"),
+                 res = scratch_path("vectors_test", "results_rtl");
   gen({"--spec", "default-16", "--scenario", "sweep", "--count", "90", "--out", d.string()});
   fs::create_directories(res);
   fs::copy_file(d / "heading.hex", res / "heading.hex");
@@ -179,7 +176,7 @@ TEST(Vectors, results_file_mismatch_names_record_stage_and_bit) {
 }
 
 TEST(Vectors, manifest_records_provenance_formats_and_hashes) {
-  const fs::path d = scratch("manifest");
+  const fs::path d = scratch_path("vectors_test", "manifest");
   gen({"--spec", "default-16", "--scenario", "random", "--count", "10", "--seed", "5", "--out",
        d.string()});
   const manifest m = read_manifest((d / "manifest.json").string());
@@ -204,7 +201,7 @@ TEST(Vectors, bad_options_are_refused_by_name) {
     }
     return std::string("accepted");
   };
-  const std::string out = scratch("bad").string();
+  const std::string out = scratch_path("vectors_test", "bad").string();
   EXPECT_NE(msg({"--spec", "default-16", "--scenario", "random", "--out", out}).find("--count"),
             std::string::npos);
   EXPECT_NE(msg({"--spec", "default-16", "--scenario", "nope", "--count", "3", "--out", out})
@@ -235,7 +232,7 @@ bool has(const replay_report& r, const std::string& words) {
 }
 
 TEST(VectorFolders, a_second_run_needs_force_and_leaves_no_stale_files) {
-  const fs::path d = scratch("second");
+  const fs::path d = scratch_path("vectors_test", "second");
   gen({"--spec", "default-16", "--scenario", "random", "--count", "20", "--out", d.string()});
   const auto first = std::distance(fs::directory_iterator(d), fs::directory_iterator());
   EXPECT_NE(generate_error({"--spec", "default-16", "--scenario", "random", "--count", "20",
@@ -255,7 +252,7 @@ TEST(VectorFolders, a_second_run_needs_force_and_leaves_no_stale_files) {
 }
 
 TEST(VectorFolders, replay_refuses_links_devices_and_files_the_manifest_does_not_list) {
-  const fs::path d = scratch("links");
+  const fs::path d = scratch_path("vectors_test", "links");
   gen({"--spec", "default-16", "--scenario", "corners", "--no-rtl", "--out", d.string()});
   fs::remove(d / "heading.hex");
   fs::create_symlink("/dev/zero", d / "heading.hex");
@@ -266,7 +263,7 @@ TEST(VectorFolders, replay_refuses_links_devices_and_files_the_manifest_does_not
 }
 
 TEST(VectorFolders, replay_refuses_a_file_larger_than_its_records_unread) {
-  const fs::path d = scratch("large");
+  const fs::path d = scratch_path("vectors_test", "large");
   gen({"--spec", "default-16", "--scenario", "corners", "--no-rtl", "--out", d.string()});
   fs::resize_file(d / "heading.hex", std::uintmax_t{64} << 20);  // sparse: no disk used
   const replay_report r = replay(opts(d));
@@ -282,7 +279,7 @@ void edit_manifest(const fs::path& d, const std::function<void(manifest&)>& edit
 }
 
 TEST(VectorFolders, replay_refuses_a_column_set_other_than_the_blocks) {
-  const fs::path d = scratch("columns");
+  const fs::path d = scratch_path("vectors_test", "columns");
   gen({"--spec", "default-16", "--scenario", "corners", "--no-rtl", "--out", d.string()});
   edit_manifest(d, [](manifest& m) {
     m.columns.erase(std::find_if(m.columns.begin(), m.columns.end(),
@@ -297,7 +294,7 @@ TEST(VectorFolders, replay_refuses_a_column_set_other_than_the_blocks) {
 }
 
 TEST(VectorFolders, a_manifest_naming_files_outside_the_folder_is_refused_by_name) {
-  const fs::path d = scratch("outside");
+  const fs::path d = scratch_path("vectors_test", "outside");
   gen({"--spec", "default-16", "--scenario", "corners", "--no-rtl", "--out", d.string()});
   for (const std::string bad : {"../../../../etc/passwd", "/etc/hostname"}) {
     edit_manifest(d, [&](manifest& m) { m.files[bad] = "00"; });
@@ -314,14 +311,29 @@ TEST(VectorFolders, a_manifest_naming_files_outside_the_folder_is_refused_by_nam
   }
 }
 
-TEST(VectorFolders, results_with_extra_records_or_nothing_to_compare_fail) {
-  const fs::path d = scratch("res_set"), res = scratch("res_files");
+/// A 30-record sweep set NAME_set, an empty results folder NAME_files, and the options that
+/// compare only the results (no models).
+struct results_case {
+  fs::path set, results;
+  replay_options options;
+};
+results_case results_case_of(const std::string& name) {
+  results_case c{scratch_path("vectors_test", name + "_set"),
+                 scratch_path("vectors_test", name + "_files"),
+                 {}};
   gen({"--spec", "default-16", "--scenario", "sweep", "--count", "30", "--no-rtl", "--out",
-       d.string()});
-  fs::create_directories(res);
-  replay_options o = opts(d);
-  o.models = false;
-  o.results = res.string();
+       c.set.string()});
+  fs::create_directories(c.results);
+  c.options = opts(c.set);
+  c.options.models = false;
+  c.options.results = c.results.string();
+  return c;
+}
+
+TEST(VectorFolders, results_with_extra_records_or_nothing_to_compare_fail) {
+  const results_case c = results_case_of("res");
+  const fs::path &d = c.set, &res = c.results;
+  const replay_options& o = c.options;
   EXPECT_TRUE(has(replay(o), "holds no .hex file: nothing compared"));
   std::ofstream(res / "notes.hex") << "0\n";
   EXPECT_TRUE(has(replay(o), "does not name a column"));
@@ -334,26 +346,21 @@ TEST(VectorFolders, results_with_extra_records_or_nothing_to_compare_fail) {
 }
 
 TEST(VectorFolders, a_results_word_wider_than_its_column_is_named_so) {
-  const fs::path d = scratch("wide_set"), res = scratch("wide_files");
-  gen({"--spec", "default-16", "--scenario", "sweep", "--count", "30", "--no-rtl", "--out",
-       d.string()});
-  fs::create_directories(res);
+  const results_case c = results_case_of("wide");
+  const fs::path &d = c.set, &res = c.results;
   const hex_file h = read_hex_file((d / "heading.hex").string());
   std::ofstream out(res / "heading.hex");
   for (std::size_t i = 0; i < h.words.size(); ++i)
     out << std::hex << (h.words[i] | (i == 4 ? 0x10000U : 0U)) << "\n";
   out.close();
-  replay_options o = opts(d);
-  o.models = false;
-  o.results = res.string();
-  const replay_report r = replay(o);
+  const replay_report r = replay(c.options);
   ASSERT_TRUE(r.first_results_mismatch.has_value()) << r.text();
   EXPECT_EQ(r.first_results_mismatch->record, 4U);
   EXPECT_NE(r.text().find("wider than the column's 16 bits"), std::string::npos) << r.text();
 }
 
 TEST(VectorFolders, a_set_larger_than_the_free_space_is_refused_before_writing) {
-  const fs::path d = scratch("huge");
+  const fs::path d = scratch_path("vectors_test", "huge");
   const std::string e = generate_error({"--spec", "default-16", "--scenario", "random", "--count",
                                         "1000000000000", "--out", d.string()});
   EXPECT_NE(e.find("--count 1000000000000: the files need about"), std::string::npos) << e;

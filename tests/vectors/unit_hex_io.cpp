@@ -9,18 +9,13 @@
 
 namespace {
 
-using magfx::test_support::file_bytes;
-using magfx::test_support::scratch_path;
+using namespace magfx::test_support;
 using namespace magfx::vectors;
 namespace fs = std::filesystem;
 
-std::string temp_file(const std::string& name) {
-  return scratch_path("hexio", name).string();
-}
-
 TEST(HexIo, negative_values_are_masked_to_the_width_with_fixed_digit_count) {
   const column c{"v", "input", direction::input, 18, 0, true, "counts", "test"};
-  const std::string p = temp_file("mask.hex");
+  const std::string p = scratch_path("hexio", "mask.hex").string();
   hex_writer w(p, c);
   w.comment("header");
   for (const std::int64_t v : {0, 1, -1, -131072, 131071, 255}) w.put(v);
@@ -39,7 +34,7 @@ TEST(HexIo, every_width_round_trips_through_write_and_read) {
   for (int width = 1; width <= 40; ++width)
     for (const bool is_signed : {true, false}) {
       const column c{"v", "s", direction::output, width, 0, is_signed, "", ""};
-      const std::string p = temp_file("rt.hex");
+      const std::string p = scratch_path("hexio", "rt.hex").string();
       hex_writer w(p, c);
       const std::int64_t lo = is_signed ? -(std::int64_t{1} << (width - 1)) : 0;
       const std::int64_t hi =
@@ -55,7 +50,7 @@ TEST(HexIo, every_width_round_trips_through_write_and_read) {
 }
 
 TEST(HexIo, reader_accepts_verilog_comments_underscores_and_contiguous_addresses) {
-  const std::string p = temp_file("verilog.hex");
+  const std::string p = scratch_path("hexio", "verilog.hex").string();
   std::ofstream(p) << "// a\n@0\n0a_b /* x\n y */ 0C\n@2 ff // tail\n\n";
   const hex_file f = read_hex_file(p, 4);
   ASSERT_EQ(f.words.size(), 3U);
@@ -66,7 +61,7 @@ TEST(HexIo, reader_accepts_verilog_comments_underscores_and_contiguous_addresses
 }
 
 TEST(HexIo, reader_names_file_line_and_text_of_a_bad_word) {
-  const std::string p = temp_file("bad.hex");
+  const std::string p = scratch_path("hexio", "bad.hex").string();
   std::ofstream(p) << "// h\n0001\n00x2\n";
   try {
     (void)read_hex_file(p, 4);
