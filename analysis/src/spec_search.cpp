@@ -18,12 +18,13 @@ constexpr auto hte = fixed::rounding::half_to_even;
 constexpr auto sat = fixed::overflow::saturate;
 
 double cordic_cost(const fixed::cordic_spec& c, int xy_bits, int angle_bits) {
-  const double wxy = xy_bits + 2 + c.guard_bits, wz = angle_bits + c.angle_guard_bits;
+  const double wxy = fixed::cordic_register_bits(xy_bits, c.guard_bits),
+               wz = angle_bits + c.angle_guard_bits;
   return c.iterations * (2.0 * wxy + wz);
 }
 
 double cordic_bits(const fixed::cordic_spec& c, int xy_bits, int angle_bits) {
-  return 2.0 * (xy_bits + 2 + c.guard_bits) + angle_bits + c.angle_guard_bits;
+  return 2.0 * fixed::cordic_register_bits(xy_bits, c.guard_bits) + angle_bits + c.angle_guard_bits;
 }
 
 double cost_value(const spec_cost& c, cost_model m) {

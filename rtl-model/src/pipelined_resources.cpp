@@ -120,9 +120,9 @@ class cost_counter {
         rep_.add(K::add_sub, u.config().angle_bits, 0, o.kind == pk::hd_finish ? 5 : 4,
                  "vectoring finish (round, unfold octant)");
         if (o.kind == pk::att_pitch_finish) {
-          rep_.add(K::const_mult, u.config().datapath_bits(), inverse_gain_bits + 1, 1,
+          rep_.add(K::const_mult, u.config().datapath_bits(), inverse_gain_signed_bits, 1,
                    "magnitude gain");
-          rep_.add(K::add_sub, u.config().input_bits + 1, 0, 1, "magnitude rounding");
+          rep_.add(K::add_sub, u.config().magnitude_bits(), 0, 1, "magnitude rounding");
           rep_.constant_bits += inverse_gain_bits;
         }
         break;
@@ -175,9 +175,10 @@ class cost_counter {
       case pk::rot2_finish: {
         const cordic_rotate& u =
             o.kind == pk::rot1_finish ? *pl_.tilt_pitch_unit() : *pl_.tilt_roll_unit();
-        rep_.add(K::const_mult, u.config().datapath_bits(), inverse_gain_bits + 1, 2,
+        rep_.add(K::const_mult, u.config().datapath_bits(), inverse_gain_signed_bits, 2,
                  "rotation gain");
-        rep_.add(K::add_sub, u.config().vector_bits + 1, 0, 2, "rotation rounding");
+        rep_.add(K::add_sub, cordic_rotate_config::rotated_bits(u.config().vector_bits), 0, 2,
+                 "rotation rounding");
         rep_.constant_bits += inverse_gain_bits;
         break;
       }

@@ -55,7 +55,7 @@ void measure_vectoring(unit_widths& u, const heading_pipeline& pl, const serial_
   if (w.op == serial_op::vec_iter) u.tables.insert({c.iterations, c.accumulator_bits()});
   if (w.op == serial_op::vec_finish && c.compensate_gain) {
     widen(u.mul_a, c.datapath_bits());
-    widen(u.mul_b, inverse_gain_bits + 1);
+    widen(u.mul_b, inverse_gain_signed_bits);
     u.gains.insert({c.iterations, 0});
   }
 }
@@ -70,12 +70,12 @@ void measure_rotation(unit_widths& u, const heading_pipeline& pl, const serial_s
   widen(u.cordic_xy, r.config().datapath_bits());
   widen(u.cordic_z, rot_z_bits(r));
   widen(u.rot_angle, r.config().angle_bits);
-  widen(u.rot_round, r.config().vector_bits + 2);
+  widen(u.rot_round, r.config().result_bits());
   if (w.op == serial_op::rot_iter) u.tables.insert({r.config().iterations, rot_z_bits(r) + 1});
   if (w.op == serial_op::sincos_start) u.start_vectors.insert(r.start_sincos(0).x);
   if (w.op == serial_op::rot_finish_x) {
     widen(u.mul_a, r.config().datapath_bits());
-    widen(u.mul_b, inverse_gain_bits + 1);
+    widen(u.mul_b, inverse_gain_signed_bits);
     u.gains.insert({r.config().iterations, 1});
   }
 }

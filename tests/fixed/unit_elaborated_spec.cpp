@@ -143,12 +143,18 @@ void tilt_rows(std::vector<derived_row>& r) {
   r.push_back({"pitch rotation outputs (x', rotated_z)", "`calibrated.width + 1`", rotation,
                [](S s) { return s.calibrated.width + 1; },
                [](E e) { return e.pitch_rotated_bits; }});
+  r.push_back({"pitch rotation result register (Verilog x_o, y_o)", "`calibrated.width + 2`",
+               rotation, [](S s) { return s.calibrated.width + 2; },
+               [](E e) { return e.tilt_pitch_rotate->result_bits(); }});
   r.push_back({"roll rotation vector_bits", "`calibrated.width + 1`", rotation,
                [](S s) { return s.calibrated.width + 1; },
                [](E e) { return e.tilt_roll_rotate->vector_bits; }});
   r.push_back({"roll rotation outputs", "`calibrated.width + 2`", rotation,
                [](S s) { return s.calibrated.width + 2; },
                [](E e) { return e.roll_rotated_bits; }});
+  r.push_back({"roll rotation result register (Verilog x_o, y_o)", "`calibrated.width + 3`",
+               rotation, [](S s) { return s.calibrated.width + 3; },
+               [](E e) { return e.tilt_roll_rotate->result_bits(); }});
   r.push_back({"roll rotation datapath (x, y registers)", "`calibrated.width + 1 + 2 + guard_bits`",
                rotation, [](S s) { return s.calibrated.width + 3 + s.tilt_cordic.guard_bits; },
                [](E e) { return e.tilt_roll_rotate->datapath_bits(); }});
@@ -174,6 +180,9 @@ void heading_rows(std::vector<derived_row>& r) {
   r.push_back({"deviation exact sum", "`deviation.coef.width + deviation.trig.width + 3`",
                deviation, [](S s) { return s.deviation_coef.width + s.deviation_trig.width + 3; },
                [](E e) { return e.deviation_sum_bits; }});
+  r.push_back({"A + declination", "`deviation.coef.width + 1`", deviation,
+               [](S s) { return s.deviation_coef.width + 1; },
+               [](E e) { return e.deviation_offset_sum_bits; }});
   r.push_back({"deviation constant term (A + declination) 2^tf",
                "`deviation.coef.width + 1 + deviation.trig.frac`", deviation,
                [](S s) { return s.deviation_coef.width + 1 + s.deviation_trig.frac; },

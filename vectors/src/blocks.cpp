@@ -217,8 +217,7 @@ class atan2_block final : public block {
     in_.push_back(col("x", "input", in, c.input_bits, 0, true, "input units", "atan2 x input"));
     out_.push_back(col("angle", "atan2", out, c.angle_bits, 0, false, angle_units(c.angle_bits),
                        "atan2(y, x) counter-clockwise from +x, 0 for (0, 0)"));
-    // |(x, y)| K_n < 2.33 * 2^(N-1) < 2^(N+1): N+1 unsigned bits.
-    out_.push_back(col("magnitude", "atan2", out, c.input_bits + 1, 0, false, "input units x K_n",
+    out_.push_back(col("magnitude", "atan2", out, c.magnitude_bits(), 0, false, "input units x K_n",
                        "final x register without gain compensation: K_n |(x, y)| rounded"));
   }
   static fixed::cordic_atan2_config config(const pipeline_spec& s, int input_bits) {

@@ -263,14 +263,14 @@ class replay_scenario final : public listed_scenario {
     // angles.
     const int ab = rec.accel_bits;
     fixed::cordic_atan2_config c1;
-    c1.input_bits = ab + 1;
+    c1.input_bits = fixed::elaborated_spec::attitude_pitch_input_width(ab);
     c1.angle_bits = 32;
     c1.iterations = 34;
     c1.xy_guard_bits = 6;
     c1.angle_guard_bits = 6;
     c1.compensate_gain = true;
     fixed::cordic_atan2_config c2 = c1;
-    c2.input_bits = ab + 2;
+    c2.input_bits = c1.magnitude_bits();
     c2.compensate_gain = false;
     const fixed::cordic_atan2 pitch_unit(c1), roll_unit(c2);
     const std::int64_t lim = std::int64_t{1} << (ab - 1);

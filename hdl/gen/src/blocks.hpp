@@ -8,9 +8,11 @@
 
 #include "magfx/fixed/cordic_atan2.hpp"
 #include "magfx/fixed/cordic_rotate.hpp"
+#include "magfx/fixed/cordic_table.hpp"
 #include "magfx/fixed/matrix.hpp"
 #include "magfx/fixed/pipeline_spec.hpp"
 #include "magfx/fixed/status_word.hpp"
+#include "verilog_text.hpp"
 
 namespace magfx::hdl::detail {
 
@@ -23,8 +25,9 @@ struct widths {
   int corr = 0;     ///< correction output (signed heading LSBs, full width)
   /// eq5_sincos: the exact level_x and level_y sums (elaborated_spec::level_x_sum_bits, ...).
   int level_x_sum = 0, level_y_sum = 0;
-  /// Deviation: the exact sum and its first term (A + declination) 2^tf (elaborated_spec).
-  int deviation_sum = 0, deviation_constant = 0;
+  /// Deviation: the exact sum, A + declination and the sum's first term (A + declination) 2^tf
+  /// (elaborated_spec).
+  int deviation_sum = 0, deviation_offset_sum = 0, deviation_constant = 0;
   int sensors = 1;  ///< 1, or 2 (dual: the six products of a row summed, coefficients halved)
   fixed::cordic_rotate_config tilt_sincos, pitch_rot, roll_rot, dev_sincos;
   fixed::cordic_atan2_config heading;
@@ -82,7 +85,7 @@ widths derive(const fixed::pipeline_spec& s);
 
 /// Fully pipelined CORDIC rotation, one micro-rotation per stage, latency iterations + 2.
 /// sincos: input angle, outputs cos_o, sin_o (vector_bits); else inputs x_i, y_i (vector_bits)
-/// and outputs x_o, y_o (vector_bits + 2), gain compensated.
+/// and outputs x_o, y_o (c.result_bits()), gain compensated.
 /// clip_flags adds xc_o, yc_o: the clipped flags of the two output roundings (status word).
 std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotate_config& c,
                                bool sincos, bool clip_flags = false);
@@ -109,6 +112,19 @@ inline int rotation_latency(const fixed::cordic_rotate_config& c) {
 }
 inline int atan2_latency(const fixed::cordic_atan2_config& c) {
   return c.iterations + 2;
+}
+
+/// Declares the gain constant round(2^30 / K_n) of an `iterations`-step unit as a signed
+/// localparam `name` of fixed::inverse_gain_operand_bits.
+inline std::string gain_localparam(const std::string& name, int iterations) {
+  const int w = fixed::inverse_gain_operand_bits;
+  return std::string("  localparam ")
+      .append(sw(w))
+      .append(" ")
+      .append(name)
+      .append(" = ")
+      .append(slit(w, fixed::inverse_gain(iterations)))
+      .append(";\n");
 }
 
 /// The port list of the top-level module magfx_heading, "module magfx_heading (" to ");". The

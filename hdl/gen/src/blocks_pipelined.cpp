@@ -75,7 +75,7 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
                                bool sincos, bool clip_flags) {
   const int bv = c.vector_bits, w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
   const int n = c.iterations, dw = c.datapath_bits(), zw = w + ga + 1;
-  const int ow = sincos ? bv : bv + 2;
+  const int ow = sincos ? bv : c.result_bits();
   body b;
   b.out << "// CORDIC rotation" << (sincos ? " (sin/cos)" : "") << ": vector_bits " << bv
         << ", angle_bits " << w << ", " << n << " iterations, G " << g << ", Ga " << ga
@@ -123,9 +123,9 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
     b.requant("sin_w", yn, dw, g, ow, c.final_rounding, fixed::overflow::wrap, yc);
   } else {
     // Gain compensation: one multiply by round(2^30 / K_n), rounded once.
-    const int pw = dw + 32;
-    b.out << "  localparam signed [31:0] IG = 32'sd" << fixed::inverse_gain(n) << ";\n"
-          << "  wire " << sw(pw) << " gx = " << xn << " * IG, gy = " << yn << " * IG;\n";
+    const int pw = fixed::gain_product_bits(dw);
+    b.out << gain_localparam("IG", n) << "  wire " << sw(pw) << " gx = " << xn
+          << " * IG, gy = " << yn << " * IG;\n";
     b.requant("x_w", "gx", pw, g + fixed::inverse_gain_bits, ow, c.final_rounding,
               fixed::overflow::wrap, xc);
     b.requant("y_w", "gy", pw, g + fixed::inverse_gain_bits, ow, c.final_rounding,
@@ -157,8 +157,8 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
         << "; latency " << n + 2 << ".\n"
         << "module " << mod << " (\n  input wire clk, input wire rst, input wire in_valid,\n"
         << "  input wire " << sw(nb) << " y_i, input wire " << sw(nb) << " x_i,\n"
-        << "  output wire out_valid, output reg " << uw(w) << " angle_o, output reg " << uw(nb + 1)
-        << " mag_o\n);\n";
+        << "  output wire out_valid, output reg " << uw(w) << " angle_o, output reg "
+        << uw(c.magnitude_bits()) << " mag_o\n);\n";
   table(b, n, w + ga, zw);
   // Octant fold: x' = max(|x|, |y|) 2^G, y' = min(|x|, |y|) 2^G, flags for the exact unfold.
   b.out << "  wire " << sw(nb + 1) << " xe = " << sext("x_i", nb, nb + 1)
@@ -188,13 +188,15 @@ std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_co
   b.requant("r_w", zn, zw, ga, w, c.final_rounding, fixed::overflow::wrap);
   if (c.compensate_gain) {
     // Magnitude |(x, y)|: the x register times round(2^30 / K_n), rounded once.
-    b.out << "  localparam signed [31:0] IG = 32'sd" << fixed::inverse_gain(n) << ";\n"
-          << "  wire " << sw(dw + 32) << " gx = " << cat("x", n) << " * IG;\n";
-    b.requant("m_w", "gx", dw + 32, g + fixed::inverse_gain_bits, nb + 1, c.final_rounding,
+    const int pw = fixed::gain_product_bits(dw);
+    b.out << gain_localparam("IG", n) << "  wire " << sw(pw) << " gx = " << cat("x", n)
+          << " * IG;\n";
+    b.requant("m_w", "gx", pw, g + fixed::inverse_gain_bits, c.magnitude_bits(), c.final_rounding,
               fixed::overflow::wrap);
   } else {
     // Magnitude without gain compensation: K_n |(x, y)|, the x register with G removed.
-    b.requant("m_w", cat("x", n), dw, g, nb + 1, c.final_rounding, fixed::overflow::wrap);
+    b.requant("m_w", cat("x", n), dw, g, c.magnitude_bits(), c.final_rounding,
+              fixed::overflow::wrap);
   }
   b.out << "  wire " << uw(w) << " r1 = " << fn << "[3] ? " << ulit(w, 0) << " : " << fn << "[4] ? "
         << ulit(w, std::uint64_t{1} << (w - 3)) << " : r_w;\n"
@@ -381,8 +383,9 @@ std::string pipelined_deviation(const std::string& mod, const std::string& sinco
         << "  " << sincos_mod << " u_t2 (.clk(clk), .rst(rst), .in_valid(in_valid), .angle(ck2),"
         << " .out_valid(v2), .cos_o(c2), .sin_o(s2), .xc_o(c2c), .yc_o(s2c));\n";
   b.delay("ckd", "ck", uw(hw), lat);
-  b.out << "  wire " << sw(kw + 1) << " ae = " << sext("dev_a", kw, kw + 1)
-        << ", de = " << sext("decl", kw, kw + 1) << ", ade = ae + de;\n"
+  const int aw = w.deviation_offset_sum;  // A + declination
+  b.out << "  wire " << sw(aw) << " ae = " << sext("dev_a", kw, aw)
+        << ", de = " << sext("decl", kw, aw) << ", ade = ae + de;\n"
         << "  wire " << sw(qw)
         << " q0 = " << (dtf > 0 ? "{ade, " + ulit(dtf, 0) + "}" : std::string("ade")) << ";\n"
         << "  wire " << sw(kw + db) << " q1 = dev_b * s1, q2 = dev_c * c1, q3 = dev_d * s2,"

@@ -49,6 +49,7 @@ widths derive(const fixed::pipeline_spec& s) {
   w.level_x_sum = e.level_x_sum_bits;
   w.level_y_sum = e.level_y_sum_bits;
   w.deviation_sum = e.deviation_sum_bits;
+  w.deviation_offset_sum = e.deviation_offset_sum_bits;
   w.deviation_constant = e.deviation_constant_bits;
   w.weak_below = e.status.min_horizontal_magnitude;
   w.accel_lo = e.status.accel_lo;
@@ -266,30 +267,33 @@ int emit_tilt_rotations(body& b, const fixed::pipeline_spec& s, const widths& w,
                         const attitude_signals& a, stage_flags& f) {
   const int cw = s.calibrated.width, lw = s.level.width, cal_t = calibration_latency;
   const int r_t = rotation_latency(w.pitch_rot), base = std::max(a.stage, cal_t);
+  // Each rotation's rounded outputs, and the roll unit's inputs (z' passed on at that width).
+  const int r1w = w.pitch_rot.result_bits(), r2w = w.roll_rot.result_bits();
+  const int zw = w.roll_rot.vector_bits;
   const std::string pd = delayed(b, "pd", a.pitch, uw(w.att), base - a.stage);
   const std::string rd = delayed(b, "rd", a.roll, uw(w.att), base - a.stage);
   const std::string cx = delayed(b, "cxa", "cal_x", sw(cw), base - cal_t);
   const std::string cz = delayed(b, "cza", "cal_z", sw(cw), base - cal_t);
   const std::string v = base == cal_t ? "cal_valid" : a.valid;
   // Only x of the roll rotation is used, and z' = y of the pitch rotation fits the roll unit's
-  // cw + 1 bit input (fixed/ passes it on at that width).
-  b.out << "  wire " << uw(w.att) << " negp = -" << pd << ";\n  wire v1, v2;\n  wire " << sw(cw + 2)
-        << " r1x;\n  wire " << sw(cw + 3) << " r2x;\n  /* verilator lint_off UNUSEDSIGNAL */\n"
-        << "  wire " << sw(cw + 2) << " r1y;\n  wire " << sw(cw + 3) << " r2y;\n"
+  // input (fixed/ passes it on at that width).
+  b.out << "  wire " << uw(w.att) << " negp = -" << pd << ";\n  wire v1, v2;\n  wire " << sw(r1w)
+        << " r1x;\n  wire " << sw(r2w) << " r2x;\n  /* verilator lint_off UNUSEDSIGNAL */\n"
+        << "  wire " << sw(r1w) << " r1y;\n  wire " << sw(r2w) << " r2y;\n"
         << "  /* verilator lint_on UNUSEDSIGNAL */\n"
         << "  magfx_rotate_pitch u_rp (.clk(clk), .rst(rst), .in_valid(" << v
         << "), .angle(negp), .x_i(" << cx << "), .y_i(" << cz
         << "), .out_valid(v1), .x_o(r1x), .y_o(r1y));\n";
   b.delay("cyd", "cal_y", sw(cw), base - cal_t + r_t);
   b.delay("rdd", rd, uw(w.att), r_t);
-  b.out << "  wire " << sw(cw + 1) << " cye = " << sext("cyd", cw, cw + 1) << ";\n  wire "
-        << sw(cw + 1) << " zr = r1y[" << cw << ":0];\n"
+  b.out << "  wire " << sw(zw) << " cye = " << sext("cyd", cw, zw) << ";\n  wire " << sw(zw)
+        << " zr = r1y[" << zw - 1 << ":0];\n"
         << "  magfx_rotate_roll u_rr (.clk(clk), .rst(rst), .in_valid(v1), .angle(rdd),"
            " .x_i(cye), .y_i(zr), .out_valid(v2), .x_o(r2x), .y_o(r2y));\n";
-  b.delay("r1xd", "r1x", sw(cw + 2), r_t);
+  b.delay("r1xd", "r1x", sw(r1w), r_t);
   const int sh = s.calibrated.frac - s.level.frac;
-  b.requant("lx_w", "r1xd", cw + 2, sh, s.level, "lx_c");
-  b.requant("ly_w", "r2x", cw + 3, sh, s.level, "ly_c");
+  b.requant("lx_w", "r1xd", r1w, sh, s.level, "lx_c");
+  b.requant("ly_w", "r2x", r2w, sh, s.level, "ly_c");
   b.out << "  reg " << sw(lw) << " lx_r, ly_r;\n  reg lv_r, lc_r;\n"
         << "  always @(posedge clk) if (v2) begin lx_r <= lx_w; ly_r <= ly_w; lc_r <= lx_c | ly_c;"
            " end\n"

@@ -140,10 +140,10 @@ serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
   if (d.eq5) d.acw = std::max({d.acw, d.lx_sum, d.ly_sum});
   if (sp.deviation) d.acw = std::max(d.acw, d.dev_sum);
   // Products read: accumulated ones (they fit acw), the trig products (2 trig widths), the
-  // gain multiplies (a CORDIC register times 2^30 / K_n: dwm + 32 bits), the exact matrix
+  // gain multiplies (a CORDIC register times 2^30 / K_n: gain_product_bits), the exact matrix
   // products a rounding reads whole.
-  int read = d.eq5 ? 2 * d.bt : d.dwm + 32;
-  if (w.accel) read = std::max(read, d.dwm + 32);
+  int read = d.eq5 ? 2 * d.bt : fixed::gain_product_bits(d.dwm);
+  if (w.accel) read = std::max(read, fixed::gain_product_bits(d.dwm));
   if (w.mac.acc.round_products || w.mac.acc.acc_width > 0)
     read = std::max(read, w.mac.a.width + w.mac.b.width);
   d.prr = std::min(d.prw, std::max(d.acw, read));
@@ -391,7 +391,7 @@ void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
   if (d.eq5)
     b.out << "  reg " << sw(d.bt) << " cp, sp, cr, sr;\n  reg " << sw(d.pw) << " srsp, srcp;\n";
   else
-    b.out << "  reg " << sw(d.cw + 2) << " r1x;\n";
+    b.out << "  reg " << sw(w.pitch_rot.result_bits()) << " r1x;\n";
   b.out << "  reg " << sw(d.db) << " c1, s1, c2, s2;\n";
   // Status flags of the sample in flight, set by the words that compute them.
   b.out << "  reg st_cal, st_lvl" << (d.eq5 ? ", st_trig" : "")
@@ -556,23 +556,23 @@ void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const s
   }
   const auto& r1 = w.pitch_rot;
   const auto& r2 = w.roll_rot;
-  const int cw = d.cw;
-  b.out << "  wire " << uw(w.att) << " negp = -in_p;\n  wire " << sw(cw + 1)
-        << " c1e = " << sext("c1c", cw, cw + 1) << ";\n";
+  const int cw = d.cw, zw = r2.vector_bits, r1w = r1.result_bits(), r2w = r2.result_bits();
+  b.out << "  wire " << uw(w.att) << " negp = -in_p;\n  wire " << sw(zw)
+        << " c1e = " << sext("c1c", cw, zw) << ";\n";
   rot_pre(b, "r1", r1, false, "negp", "c0", "c2c", cw, d.dwm, d.zwm);
   // The gain roundings of the registered product: the pitch rotation's x and y (y, as it
-  // leaves the rounding, starts the roll rotation: cw + 1 bits, as fixed/ passes it on), and
+  // leaves the rounding, starts the roll rotation: zw bits, as fixed/ passes it on), and
   // the roll rotation's x, rounded on to level_y at once.
-  const int gw = std::min(d.dwm + 32, d.prr);  // a CORDIC register times 2^30 / K_n
+  const int gw = std::min(fixed::gain_product_bits(d.dwm), d.prr);
   const std::string pg = low_bits(b, "Pr_g", "Pr", d.prr, gw);
-  b.requant("rf1_w", pg, gw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2, r1.final_rounding,
+  b.requant("rf1_w", pg, gw, r1.xy_guard_bits + fixed::inverse_gain_bits, r1w, r1.final_rounding,
             fixed::overflow::wrap);
-  b.out << "  wire " << sw(cw + 1) << " r1y = rf1_w[" << cw << ":0];\n";
-  rot_pre(b, "r2", r2, false, "in_r", "c1e", "r1y", cw + 1, d.dwm, d.zwm);
-  b.requant("rf2_w", pg, gw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3, r2.final_rounding,
+  b.out << "  wire " << sw(zw) << " r1y = rf1_w[" << zw - 1 << ":0];\n";
+  rot_pre(b, "r2", r2, false, "in_r", "c1e", "r1y", zw, d.dwm, d.zwm);
+  b.requant("rf2_w", pg, gw, r2.xy_guard_bits + fixed::inverse_gain_bits, r2w, r2.final_rounding,
             fixed::overflow::wrap);
-  b.requant("lxr_w", "r1x", cw + 2, d.cf - d.lf, sp.level, "lxr_c");
-  b.requant("lyr_w", "rf2_w", cw + 3, d.cf - d.lf, sp.level, "lyr_c");
+  b.requant("lxr_w", "r1x", r1w, d.cf - d.lf, sp.level, "lxr_c");
+  b.requant("lyr_w", "rf2_w", r2w, d.cf - d.lf, sp.level, "lyr_c");
 }
 
 // Heading vectoring: octant fold of (lx, ly), finish and unfold, CK = -atan2.
@@ -641,7 +641,7 @@ void emit_attitude(body& b, const widths& w, const serial_dims& d) {
   const auto& pc = w.pitch_att;
   const auto& rc = w.roll_att;
   const int ab = pc.input_bits - 1;
-  const int gw = std::min(d.dwm + 32, d.prr);  // x times 2^30 / K_n
+  const int gw = std::min(fixed::gain_product_bits(d.dwm), d.prr);  // x times 2^30 / K_n
   b.requant("apm_w", low_bits(b, "Pr_ga", "Pr", d.prr, gw), gw,
             pc.xy_guard_bits + fixed::inverse_gain_bits, ab + 2, pc.final_rounding,
             fixed::overflow::wrap);
@@ -666,8 +666,9 @@ void emit_deviation(body& b, const fixed::pipeline_spec& sp, const widths& w,
             "dcx_c");
   b.requant("dcy_w", "Y", d.dwm, dv.xy_guard_bits, d.db, dv.final_rounding, fixed::overflow::wrap,
             "dcy_c");
-  b.out << "  wire " << sw(d.kw + 1) << " ae = " << sext("dev_a", d.kw, d.kw + 1)
-        << ", de = " << sext("decl", d.kw, d.kw + 1) << ", ade = ae + de;\n"
+  b.out << "  wire " << sw(w.deviation_offset_sum)
+        << " ae = " << sext("dev_a", d.kw, w.deviation_offset_sum)
+        << ", de = " << sext("decl", d.kw, w.deviation_offset_sum) << ", ade = ae + de;\n"
         << "  wire " << sw(qw)
         << " q0 = " << (d.dtf > 0 ? "{ade, " + ulit(d.dtf, 0) + "}" : std::string("ade")) << ";\n";
   const int ds = std::min(d.dev_sum, d.acw);

@@ -45,7 +45,12 @@ struct cordic_atan2_config {
   }
 
   /// Internal signed x/y register width: input_bits + 2 + G (|v| <= sqrt2 2^(N-1), gain < 1.65).
-  [[nodiscard]] int datapath_bits() const noexcept { return input_bits + 2 + xy_guard_bits; }
+  [[nodiscard]] int datapath_bits() const noexcept {
+    return cordic_register_bits(input_bits, xy_guard_bits);
+  }
+  /// Unsigned width of the magnitude output: K_n |v| <= 1.65 sqrt2 2^(N-1) < 2^(N+1), N + 1 bits
+  /// (gain compensated or not).
+  [[nodiscard]] int magnitude_bits() const noexcept { return input_bits + 1; }
   /// Accumulator fraction bits per turn: W + Ga (signed accumulator, |z| < 2^(W+Ga-1)).
   [[nodiscard]] int accumulator_bits() const noexcept { return angle_bits + angle_guard_bits; }
 

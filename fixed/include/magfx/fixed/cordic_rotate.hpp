@@ -51,7 +51,16 @@ struct cordic_rotate_config {
   /// Fraction bits of sin/cos: B - 2 (so +-1 is representable in B signed bits).
   [[nodiscard]] int sincos_frac_bits() const noexcept { return vector_bits - 2; }
   /// Internal signed x/y register width: B + 2 + G (pre-rotation negation and gain < 1.65).
-  [[nodiscard]] int datapath_bits() const noexcept { return vector_bits + 2 + xy_guard_bits; }
+  [[nodiscard]] int datapath_bits() const noexcept {
+    return cordic_register_bits(vector_bits, xy_guard_bits);
+  }
+  /// Width the gain-compensated rotation is rounded into: the x/y register less its G guard
+  /// bits, B + 2 (the value itself fits rotated_bits).
+  [[nodiscard]] int result_bits() const noexcept { return datapath_bits() - xy_guard_bits; }
+  /// Width of a rotated vector's components: |R v| <= sqrt2 2^(B-1) < 2^B, signed B + 1 bits.
+  [[nodiscard]] static constexpr int rotated_bits(int vector_bits) noexcept {
+    return vector_bits + 1;
+  }
 
   /// Throws std::invalid_argument naming the first invalid field and its value.
   void validate() const {

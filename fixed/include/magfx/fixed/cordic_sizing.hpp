@@ -37,6 +37,13 @@ inline double cordic_atan2_error_bound_lsb(int angle_bits, int iterations, int x
   return final_rounding_error_lsb(final) + resid + table + path;
 }
 
+/// Signed width of a CORDIC unit's x/y registers for operands of `operand_bits` (rotation:
+/// vector_bits, vectoring: input_bits) and G guard bits: |v| <= sqrt2 2^(B-1) grows by the gain
+/// K_n < 1.65 (and the pre-rotation negates -2^(B-1)), so below 2^(B+1): B + 2 + G.
+constexpr int cordic_register_bits(int operand_bits, int guard_bits) noexcept {
+  return operand_bits + 2 + guard_bits;
+}
+
 /// Binary-angle widths a CORDIC unit takes (atan2 and rotation, and their sizing): the one range
 /// every message states.
 inline constexpr int cordic_min_angle_bits = 3;

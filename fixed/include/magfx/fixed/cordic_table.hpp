@@ -109,6 +109,15 @@ constexpr i128 two_pi_scaled(int frac_bits) {
 
 /// Fraction bits of inverse_gain(): K^-1 is given as an unsigned Q0.30 constant.
 inline constexpr int inverse_gain_bits = 30;
+/// Signed width of round(2^30 / K_n) < 2^30 (K_n >= sqrt 2): one bit above its fraction bits.
+inline constexpr int inverse_gain_signed_bits = inverse_gain_bits + 1;
+/// The generated Verilog's gain operand (`localparam signed [31:0] IG`): the signed constant
+/// and one spare bit, the width the hardware has always given it.
+inline constexpr int inverse_gain_operand_bits = inverse_gain_signed_bits + 1;
+/// A gain multiply's product: a CORDIC register of `register_bits` times that operand.
+constexpr int gain_product_bits(int register_bits) noexcept {
+  return register_bits + inverse_gain_operand_bits;
+}
 
 /// round(2^inverse_gain_bits / K_n) with the CORDIC gain K_n = prod_{i<n} sqrt(1 + 2^-2i), n >= 1.
 /// P = K_n^2 is accumulated exactly enough in Q.60 (one truncation per factor), then the result

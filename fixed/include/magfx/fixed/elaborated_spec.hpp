@@ -48,7 +48,7 @@ struct elaborated_spec {
   std::optional<cordic_atan2_config> attitude_pitch;
   /// roll = atan2(-a_y, r), r = |(a_x, -a_z)| < 2^(accel_bits + 1/2): two more bits.
   std::optional<cordic_atan2_config> attitude_roll;
-  /// Width of the accelerometer magnitude r (the pitch unit's gain-compensated magnitude).
+  /// Width of the accelerometer magnitude r: the pitch unit's magnitude_bits (accel_bits + 2).
   int attitude_magnitude_bits = 0;
 
   /// Tilt sin/cos of pitch and roll: Q2.(trig.width-2), rounded to the trig format (always built).
@@ -58,10 +58,11 @@ struct elaborated_spec {
   /// cordic_rotation only: R(roll)(My1, z'), z' being the pitch rotation's (B+1)-bit output.
   std::optional<cordic_rotate_config> tilt_roll_rotate;
   /// Width of the pitch rotation's outputs (x' and rotated_z): calibrated.width + 1 (defined for
-  /// every spec; used by cordic_rotation).
+  /// every spec; used by cordic_rotation). The Verilog rounds them into the unit's result_bits()
+  /// (calibrated.width + 2) and passes z' on at this width.
   int pitch_rotated_bits = 0;
   /// Width of the roll rotation's outputs: calibrated.width + 2 (the serial rtl-model's result
-  /// registers take it for every spec).
+  /// registers take it for every spec); its result_bits() register is calibrated.width + 3.
   int roll_rotated_bits = 0;
   /// eq5_sincos: the exact aligned sum of My2 (and Mx2) before its rounding to level.
   int tilt_sum_bits = 0;
@@ -80,7 +81,9 @@ struct elaborated_spec {
   std::optional<cordic_rotate_config> deviation_sincos;
   /// The exact deviation sum (A + declination) 2^tf + B sin + C cos + D sin2 + E cos2.
   int deviation_sum_bits = 0;
-  /// Its first term (A + declination) 2^tf: the coefficients' sum (one bit more) aligned to tf.
+  /// A + declination: the sum of two deviation.coef words, one bit more.
+  int deviation_offset_sum_bits = 0;
+  /// The sum's first term (A + declination) 2^tf: deviation_offset_sum_bits aligned to tf.
   int deviation_constant_bits = 0;
   /// The correction round(sum / 2^(coef.frac + tf)) as a value: |corr| <= 3 2^(coef.width -
   /// coef.frac) (the rtl-models' register).
@@ -116,7 +119,12 @@ struct elaborated_spec {
   }
   /// calibrated.width + 1: the pitch rotation's outputs, the roll rotation's inputs.
   [[nodiscard]] static int pitch_rotated_width(const pipeline_spec& s) noexcept {
-    return s.calibrated.width + 1;
+    return cordic_rotate_config::rotated_bits(s.calibrated.width);
+  }
+  /// The pitch atan2's input width: -a_z of the most negative a_z needs one bit more than the
+  /// accelerometer's `accel_bits`.
+  [[nodiscard]] static int attitude_pitch_input_width(int accel_bits) noexcept {
+    return accel_bits + 1;
   }
 
  private:
@@ -204,9 +212,10 @@ inline void elaborated_spec::derive_cordic_units(const pipeline_spec& s) {
         detail::rotate_config("deviation.cordic", s.deviation_cordic, s.deviation_trig.width,
                               s.heading_bits, s.deviation_trig.round);
   if (s.attitude == attitude_source::accelerometer) {
-    attitude_magnitude_bits = s.accel_bits + 2;
-    attitude_pitch = detail::atan2_config("attitude.cordic", s.attitude_cordic, s.accel_bits + 1,
-                                          s.attitude_bits, s.attitude_rounding, true);
+    attitude_pitch = detail::atan2_config("attitude.cordic", s.attitude_cordic,
+                                          attitude_pitch_input_width(s.accel_bits), s.attitude_bits,
+                                          s.attitude_rounding, true);
+    attitude_magnitude_bits = attitude_pitch->magnitude_bits();
     attitude_roll =
         detail::atan2_config("attitude.cordic", s.attitude_cordic, attitude_magnitude_bits,
                              s.attitude_bits, s.attitude_rounding, false);
@@ -216,7 +225,7 @@ inline void elaborated_spec::derive_cordic_units(const pipeline_spec& s) {
   // A rotation's output is one bit wider than its input (|R v| <= sqrt2 |v|), so the roll
   // rotation, fed with the pitch rotation's z', takes and gives one bit more again.
   pitch_rotated_bits = pitch_rotated_width(s);
-  roll_rotated_bits = pitch_rotated_bits + 1;
+  roll_rotated_bits = cordic_rotate_config::rotated_bits(pitch_rotated_bits);
   if (s.tilt == tilt_form::cordic_rotation) {
     tilt_pitch_rotate = detail::rotate_config("tilt.cordic", s.tilt_cordic, s.calibrated.width,
                                               s.attitude_bits, s.level.round);
@@ -237,7 +246,8 @@ inline void elaborated_spec::derive_sum_widths(const pipeline_spec& s) {
   // <= 1): the sum fits kw + tw + 1 bits; the registers keep two more.
   const int kw = s.deviation_coef.width, kf = s.deviation_coef.frac;
   deviation_sum_bits = kw + s.deviation_trig.width + 3;
-  deviation_constant_bits = kw + 1 + s.deviation_trig.frac;
+  deviation_offset_sum_bits = kw + 1;
+  deviation_constant_bits = deviation_offset_sum_bits + s.deviation_trig.frac;
   correction_bits = kw - kf + 3;
   // deviation.trig is Q2.(width-2) (validated), so the port's sum width less the rounding
   // shift, plus one, is kw + tw + 3 - (kf + tw - 2) + 1 = correction_bits + 3.
