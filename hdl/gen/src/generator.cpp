@@ -438,7 +438,9 @@ design generate(const fixed::pipeline_spec& spec, architecture arch, const optio
       block("magfx_atan2_pitch", pipelined_atan2("magfx_atan2_pitch", w.pitch_att));
       block("magfx_atan2_roll", pipelined_atan2("magfx_atan2_roll", w.roll_att));
     }
-    block("magfx_sincos_tilt", pipelined_rotation("magfx_sincos_tilt", w.tilt_sincos, true));
+    // The tilt sin/cos unit only where eq. 5 instantiates it (the rotation form has none).
+    if (spec.tilt == fixed::tilt_form::eq5_sincos)
+      block("magfx_sincos_tilt", pipelined_rotation("magfx_sincos_tilt", w.tilt_sincos, true));
     if (spec.tilt == fixed::tilt_form::cordic_rotation) {
       block("magfx_rotate_pitch", pipelined_rotation("magfx_rotate_pitch", w.pitch_rot, false));
       block("magfx_rotate_roll", pipelined_rotation("magfx_rotate_roll", w.roll_rot, false));

@@ -26,29 +26,32 @@ struct unit {
   std::vector<port> ins, outs;
 };
 
-// The units under test: the heading atan2, the tilt sin/cos, the matvec (and the small atan2).
+// The units under test: the heading atan2, the tilt sin/cos (eq. 5 only: the rotation form has
+// no such module), the matvec (and the small atan2).
 std::vector<unit> units_of(const fixed::pipeline_spec& s, const widths& w,
                            const fixed::cordic_atan2_config* small) {
   const int nb = w.heading.input_bits, hw = w.head, bt = s.trig.width;
-  std::vector<unit> units = {{"cordic-atan2",
-                              "magfx_atan2_heading",
-                              atan2_latency(w.heading) - 1,
-                              {{"y", "y_i", nb}, {"x", "x_i", nb}},
-                              {{"angle", "angle_o", hw}, {"magnitude", "mag_o", nb + 1}}},
-                             {"cordic-sincos",
-                              "magfx_sincos_tilt",
-                              rotation_latency(w.tilt_sincos) - 1,
-                              {{"angle", "angle", w.att}},
-                              {{"cos", "cos_o", bt}, {"sin", "sin_o", bt}}},
-                             {"matvec", "magfx_matvec", 1, {}, {}}};
+  std::vector<unit> units = {
+      {"cordic-atan2",
+       "magfx_atan2_heading",
+       atan2_latency(w.heading) - 1,
+       {{"y", "y_i", nb}, {"x", "x_i", nb}},
+       {{"angle", "angle_o", hw}, {"magnitude", "mag_o", w.heading.magnitude_bits()}}}};
+  if (s.tilt == fixed::tilt_form::eq5_sincos)
+    units.push_back({"cordic-sincos",
+                     "magfx_sincos_tilt",
+                     rotation_latency(w.tilt_sincos) - 1,
+                     {{"angle", "angle", w.att}},
+                     {{"cos", "cos_o", bt}, {"sin", "sin_o", bt}}});
+  unit& matvec = units.emplace_back(unit{"matvec", "magfx_matvec", 1, {}, {}});
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
-      units[2].ins.push_back(
+      matvec.ins.push_back(
           {numbered(numbered("m", r), c), numbered("m", 3 * r + c), s.matrix.width});
   const char* xyz[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
-    units[2].ins.push_back({std::string("v_") + xyz[i], numbered("d", i), w.centred});
-    units[2].outs.push_back({std::string("out_") + xyz[i], numbered("c", i), s.calibrated.width});
+    matvec.ins.push_back({std::string("v_") + xyz[i], numbered("d", i), w.centred});
+    matvec.outs.push_back({std::string("out_") + xyz[i], numbered("c", i), s.calibrated.width});
   }
   if (small != nullptr) {
     const int sb = small->input_bits;
@@ -56,7 +59,7 @@ std::vector<unit> units_of(const fixed::pipeline_spec& s, const widths& w,
                      "magfx_atan2_small",
                      atan2_latency(*small) - 1,
                      {{"y", "y_i", sb}, {"x", "x_i", sb}},
-                     {{"angle", "angle_o", hw}, {"magnitude", "mag_o", sb + 1}}});
+                     {{"angle", "angle_o", hw}, {"magnitude", "mag_o", small->magnitude_bits()}}});
   }
   return units;
 }

@@ -155,8 +155,8 @@ inline void pipeline_spec::validate() const {
   check_range("magnetometer.bits", mag_bits, 4, 28);
   check_range("attitude.bits", attitude_bits, 6, 30);
   if (attitude == attitude_source::accelerometer) {
-    check_range("accelerometer.bits", accel_bits, 4, 28);
-    check_cordic("accelerometer.cordic", attitude_cordic);
+    check_range("attitude.accelerometer_bits", accel_bits, 4, 28);
+    check_cordic("attitude.cordic", attitude_cordic);
   }
   check_format("offset", offset);
   check_format("matrix", matrix);
@@ -164,13 +164,14 @@ inline void pipeline_spec::validate() const {
   check_range("offset.frac", offset.frac, 0, 24);
   check_range("magnetometer.bits + offset.frac", mag_bits + offset.frac, 4, 40);
   if (matrix_accumulation.round_products) {
-    check_format("matrix.product", matrix_accumulation.product);
+    check_format("matrix.accumulation.product", matrix_accumulation.product);
     if (matrix_accumulation.product.frac > matrix.frac + offset.frac)
-      throw spec_error("matrix.product.frac = " + std::to_string(matrix_accumulation.product.frac) +
-                       " exceeds the exact product's " + std::to_string(matrix.frac + offset.frac));
+      throw spec_error(
+          "matrix.accumulation.product.frac = " + std::to_string(matrix_accumulation.product.frac) +
+          " exceeds the exact product's " + std::to_string(matrix.frac + offset.frac));
   }
   if (matrix_accumulation.acc_width != 0)
-    check_range("matrix.accumulator_bits", matrix_accumulation.acc_width, 8, 62);
+    check_range("matrix.accumulation.accumulator_bits", matrix_accumulation.acc_width, 8, 62);
   check_format("tilt.trig", trig);
   if (trig.int_bits() != 2)
     throw spec_error("tilt.trig = " + trig.name() + ": CORDIC sin/cos are Q2.(width-2)");
