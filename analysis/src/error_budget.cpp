@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <sstream>
@@ -98,31 +99,91 @@ budget_model::budget_model(const pipeline_spec& spec, const budget_conditions& c
   if (e.deviation_sincos) dev_trig_err_ = sincos_err(*e.deviation_sincos);
   if (e.tilt_pitch_rotate) pitch_rot_.emplace(*e.tilt_pitch_rotate);
   if (e.tilt_roll_rotate) roll_rot_.emplace(*e.tilt_roll_rotate);
-  if (e.attitude_pitch && e.attitude_roll) attitude_cordic_rad_ = attitude_cordic_error(e);
+  if (e.attitude_pitch && e.attitude_roll) {
+    attitude_ = attitude_cordic_error(e);
+    attitude_cordic_rad_ = attitude_.pitch_rad + attitude_.roll_rad;
+  }
 }
 
-double budget_model::attitude_cordic_error(const fixed::elaborated_spec& e) const {
+namespace {
+
+/// The floor shifts of a vectoring unit of n micro-rotations: step i >= 1 (step 0 shifts by 0,
+/// exactly) adds an error e_i of both coordinates, |e_i| < sqrt2 register LSB, which the later
+/// steps grow by K_n / K_(i+1). Returns S = sum_{i=1}^{n-1} 1 / K_(i+1), rounded up.
+double floor_growth_sum(int n) {
+  double s = 0, k2 = 1;  // k2 = K_(i+1)^2 after step i
+  for (int i = 0; i < n; ++i) {
+    k2 *= 1.0 + std::ldexp(1.0, -2 * i);
+    if (i >= 1) s += 1.0 / std::sqrt(k2);
+  }
+  return s * (1.0 + 0x1p-40);
+}
+
+/// The floor shifts' share of a vectoring unit's angle error (radians) at input length |v|
+/// (register LSB, > sqrt2 S): v_n = K_n R(-Z) v_0 + E with |E| <= sqrt2 K_n S, so Z is off the
+/// angle of v_0 by the final vector's angle |phi_n| plus asin(sqrt2 S / |v|); and each e_i turns
+/// the vector by at most asin(sqrt2 / (K_(i+1) |v| (1 - d))), d = sqrt2 S / |v|, which the later
+/// decisions leave in |phi_n| beyond the residual 2^-(n-1) (|phi_(i+1)| <= max(|phi_i| - a_i, a_i)
+/// + that turn).
+struct vectoring_floor_error {
+  double decisions_rad = 0;  ///< what the turns leave in |phi_n|
+  double final_rad = 0;      ///< asin(sqrt2 S / |v|)
+};
+vectoring_floor_error floor_angle_error(int n, double v) {
+  const double s = floor_growth_sum(n), d = std::sqrt(2.0) * s / v;
+  vectoring_floor_error r;
+  r.final_rad = std::asin(std::min(1.0, d));
+  double k2 = 1;
+  for (int i = 0; i < n; ++i) {
+    k2 *= 1.0 + std::ldexp(1.0, -2 * i);
+    if (i >= 1) r.decisions_rad += std::asin(std::min(1.0, std::sqrt(2.0 / k2) / (v * (1 - d))));
+  }
+  // Double rounding of the sums (a few ulp of each term).
+  r.decisions_rad *= 1.0 + 0x1p-40;
+  r.final_rad *= 1.0 + 0x1p-40;
+  return r;
+}
+
+}  // namespace
+
+attitude_cordic_bounds budget_model::attitude_cordic_error(const fixed::elaborated_spec& e) const {
   // pitch = atan2(a_x, -a_z) on |(a_x, a_z)| = |a| cos(roll); roll = atan2(-a_y, r) with r the
   // pitch unit's magnitude, rounded to counts. Each rounded axis moves |a| by at most sqrt(3)/2.
   const double a_min = c_.min_accel_g * std::ldexp(1.0, s_.accel_bits - 2) - std::sqrt(3.0) / 2.0;
   const double max_roll = c_.max_roll_deg * std::numbers::pi / 180.0;
   const double att_lsb = 2.0 * std::numbers::pi / std::ldexp(1.0, s_.attitude_bits);
+  // A unit's angle bound at input length `magnitude` (counts): the documented rounding, residual
+  // and table terms (the documented bound without its floor-shift term, i.e. at infinite length)
+  // and the floor shifts' two shares above.
   auto angle_bound = [&](const fixed::cordic_atan2_config& u, double magnitude) {
+    const vectoring_floor_error f =
+        floor_angle_error(u.iterations, std::ldexp(magnitude, u.xy_guard_bits));
     return fixed::cordic_atan2_error_bound_lsb(u.angle_bits, u.iterations, u.xy_guard_bits,
-                                               u.angle_guard_bits, u.final_rounding, magnitude) *
-           att_lsb;
+                                               u.angle_guard_bits, u.final_rounding,
+                                               std::numeric_limits<double>::infinity()) *
+               att_lsb +
+           f.decisions_rad + f.final_rad;
   };
   const fixed::cordic_atan2_config& p = *e.attitude_pitch;
   const double r_min = a_min * std::cos(max_roll);
-  // Magnitude error of the pitch unit (docs/error-budget.md): output rounding, the datapath's
-  // 2n LSB of 2^-G (after the inverse gain), the residual angle and the gain constant.
-  const double r_max = a_min / std::cos(max_roll) + 1.0;  // loose: only scales tiny terms
-  const double dr = fixed::final_rounding_error_lsb(p.final_rounding) +
-                    2.0 * p.iterations * std::ldexp(1.0, -p.xy_guard_bits) +
-                    r_max * (std::ldexp(1.0, -30) + std::ldexp(1.0, -2 * (p.iterations - 1)));
+  // Magnitude error of the pitch unit: x_n = |v_n| cos(phi_n) with ||v_n| - K_n |v_0|| <= sqrt2
+  // K_n S, times round(2^30 / K_n) (within 2^-31 of 2^30 / K_n, so r 2^-30 relative), then the
+  // output rounding; phi_n (the residual and the turns) costs r phi_n^2 / 2.
+  const double r_max = std::ldexp(1.0, s_.accel_bits);  // |(a_x, a_z)| < sqrt2 2^(bits-1)
+  const double phi_n =
+      std::ldexp(1.0, -(p.iterations - 1)) +
+      floor_angle_error(p.iterations, std::ldexp(r_min, p.xy_guard_bits)).decisions_rad;
+  attitude_cordic_bounds b;
+  b.magnitude_counts = fixed::final_rounding_error_lsb(p.final_rounding) +
+                       std::sqrt(2.0) * floor_growth_sum(p.iterations) *
+                           std::ldexp(1.0, -p.xy_guard_bits) * (1.0 + 0x1p-30) +
+                       r_max * (std::ldexp(1.0, -30) + phi_n * phi_n / 2.0);
+  const double dr = b.magnitude_counts;
   // d roll / d r = -sin(roll) / |(a_y, r)|, |roll| <= max roll.
   const double roll_from_r = dr * std::sin(max_roll) / (a_min - dr);
-  return angle_bound(p, r_min) + angle_bound(*e.attitude_roll, a_min - dr) + roll_from_r;
+  b.pitch_rad = angle_bound(p, r_min);
+  b.roll_rad = angle_bound(*e.attitude_roll, a_min - dr) + roll_from_r;
+  return b;
 }
 
 namespace {

@@ -11,6 +11,8 @@
 #include "magfx/analysis/error_stats.hpp"
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/analysis/spec_search.hpp"
+#include "magfx/fixed/cordic_atan2.hpp"
+#include "magfx/fixed/elaborated_spec.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/ref/simulator.hpp"
 #include "support/seed.hpp"
@@ -114,6 +116,76 @@ TEST(ErrorBudget, default16_bound_is_within_two_lsb_over_the_envelope) {
   const envelope env = default_envelope(spec);
   EXPECT_NEAR(env.h_min(), 300 * std::cos(75 * std::numbers::pi / 180), 1e-9);
   EXPECT_LE(analyse(spec, conditions_for(env)).datapath.heading_lsb, 2.0);
+}
+
+// Directed attack on the accelerometer attitude bounds (accel-16, docs/error-budget.md): integer
+// accelerometer words at the weakest |a| and the largest roll the conditions allow, every octant
+// of (a_x, -a_z), and magnitudes on the pitch unit's rounding ties, checked unit by unit against
+// budget_model::attitude_bounds(). Each bound must hold; the magnitude's must be approached (the
+// output rounding alone reaches 1/2 count).
+TEST(ErrorBudget, accel16_attitude_bounds_hold_on_directed_worst_cases) {
+  const auto spec = load_spec("accel-16");
+  const budget_conditions c = conditions_for(default_envelope(spec));
+  const budget_model model(spec, c);
+  const attitude_cordic_bounds& b = model.attitude_bounds();
+  ASSERT_GT(b.magnitude_counts, 0.5);
+  const fixed::elaborated_spec e(spec);
+  const fixed::cordic_atan2 pitch_unit(*e.attitude_pitch), roll_unit(*e.attitude_roll);
+  const double pi = std::numbers::pi;
+  const double a_min = c.min_accel_g * std::ldexp(1.0, spec.accel_bits - 2) - std::sqrt(3.0) / 2.0;
+  const double max_roll = c.max_roll_deg * pi / 180.0;
+  const double turn = std::ldexp(1.0, spec.attitude_bits);
+  auto angle_error = [&](std::uint64_t a, double exact) {
+    return std::abs(std::remainder(static_cast<double>(a) / turn * 2.0 * pi - exact, 2.0 * pi));
+  };
+  double worst_pitch = 0, worst_mag = 0, worst_roll = 0;
+  std::size_t checked = 0;
+  auto check = [&](std::int64_t ax, std::int64_t ay, std::int64_t az) {
+    const double r = std::hypot(static_cast<double>(ax), static_cast<double>(az));
+    const double roll = std::atan2(-static_cast<double>(ay), r);
+    if (std::hypot(r, static_cast<double>(ay)) < a_min || std::abs(roll) > max_roll) return;
+    const fixed::cordic_atan2_result p = pitch_unit(ax, -az);
+    const double ep =
+        angle_error(p.angle, std::atan2(static_cast<double>(ax), -static_cast<double>(az)));
+    const double em = std::abs(static_cast<double>(p.magnitude) - r);
+    const double er = angle_error(roll_unit(-ay, p.magnitude).angle, roll);
+    EXPECT_LE(ep, b.pitch_rad) << ax << " " << ay << " " << az;
+    EXPECT_LE(em, b.magnitude_counts) << ax << " " << ay << " " << az;
+    EXPECT_LE(er, b.roll_rad) << ax << " " << ay << " " << az;
+    worst_pitch = std::max(worst_pitch, ep);
+    worst_mag = std::max(worst_mag, em);
+    worst_roll = std::max(worst_roll, er);
+    ++checked;
+  };
+  // The weakest |a| at rolls up to the largest, pitch around the circle (all octants).
+  for (const double mag : {a_min + 1.0, a_min + 2.0, a_min + 40.0}) {
+    for (const double roll_deg : {c.max_roll_deg - 0.01, c.max_roll_deg - 1.0, 30.0, 0.0}) {
+      for (int k = 0; k < 2048; ++k) {
+        const double th = 2.0 * pi * (k + 0.37) / 2048.0, ro = roll_deg * pi / 180.0;
+        const double rr = mag * std::cos(ro);
+        for (const double sgn : {1.0, -1.0})
+          check(std::llround(rr * std::sin(th)), std::llround(-sgn * mag * std::sin(ro)),
+                std::llround(-rr * std::cos(th)));
+      }
+    }
+  }
+  // Magnitudes within 1/64 count of a rounding tie k + 1/2, at the largest allowed roll.
+  for (std::int64_t ax = 0; ax < 16000; ax += 37) {
+    for (double rt = a_min * std::cos(max_roll) + 1.5; rt < 16000.0; rt += 997.0) {
+      const double tie = std::floor(rt) + 0.5;
+      if (tie <= static_cast<double>(ax)) continue;
+      const auto az = std::llround(std::sqrt(tie * tie - static_cast<double>(ax * ax)));
+      const double r = std::hypot(static_cast<double>(ax), static_cast<double>(az));
+      if (std::abs(r - std::floor(r) - 0.5) > 1.0 / 64) continue;
+      const auto ay = static_cast<std::int64_t>(std::floor(r * std::tan(max_roll)));
+      for (const std::int64_t y : {ay, -ay, ay / 2}) check(ax, y, az);
+    }
+  }
+  std::printf(
+      "%zu words: pitch %.3g of %.3g rad, magnitude %.3g of %.3g counts, roll %.3g of %.3g rad\n",
+      checked, worst_pitch, b.pitch_rad, worst_mag, b.magnitude_counts, worst_roll, b.roll_rad);
+  EXPECT_GT(checked, 20000U);
+  EXPECT_GT(worst_mag, 0.45);  // the attack reaches the output rounding's half count
 }
 
 TEST(SpecSearch, cost_grows_with_word_length) {

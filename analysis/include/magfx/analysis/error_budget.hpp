@@ -67,6 +67,14 @@ struct error_budget {
 /// Which comparison a bound is for.
 enum class budget_scope { datapath, implementation, end_to_end };
 
+/// The accelerometer attitude units' bounds (docs/error-budget.md, "Attitude from the
+/// accelerometer") over the budget's conditions: |a| >= min_accel_g, |roll| <= max_roll_deg.
+struct attitude_cordic_bounds {
+  double pitch_rad = 0;         ///< pitch unit: |pitch - atan2(a_x, -a_z)|
+  double magnitude_counts = 0;  ///< its magnitude r: |r - |(a_x, a_z)||, counts
+  double roll_rad = 0;  ///< |roll - atan2(-a_y, |(a_x, a_z)|)|: the roll unit's own and r's error
+};
+
 /// The bound as a function of (H, |M|) for one spec; constructed once (it builds the CORDIC units
 /// whose own bounds it uses), then cheap to evaluate per sample. Thread-safe (const).
 class budget_model {
@@ -82,6 +90,8 @@ class budget_model {
   /// bounds |(level_x, level_y)| from below (less the CORDIC's magnitude error), and the level
   /// error of the scope at |M| = m (noise included end to end) bounds the reference from it.
   [[nodiscard]] double weakest_clear_h(double m, budget_scope scope) const;
+  /// The accelerometer attitude units' bounds (all 0 for angle inputs).
+  [[nodiscard]] const attitude_cordic_bounds& attitude_bounds() const noexcept { return attitude_; }
 
  private:
   // The stages of at(), in pipeline order: each takes the previous stage's bound.
@@ -89,14 +99,15 @@ class budget_model {
   double level_bound(double cal, double m, budget_scope scope, std::vector<budget_term>* out) const;
   double magnetic_bound(double h, double lev, std::vector<budget_term>* out) const;
   double heading_bound(double ck, budget_scope scope, std::vector<budget_term>* out) const;
-  // Bound (radians) on pitch error + roll error of the accelerometer attitude units.
-  [[nodiscard]] double attitude_cordic_error(const fixed::elaborated_spec& e) const;
+  // Bounds of the accelerometer attitude units.
+  [[nodiscard]] attitude_cordic_bounds attitude_cordic_error(const fixed::elaborated_spec& e) const;
 
   fixed::pipeline_spec s_;
   budget_conditions c_;
   double lsb_rad_ = 0, lsb_per_deg_ = 0;
   double tilt_trig_err_ = 0, dev_trig_err_ = 0;  // sin/cos component bounds, fractions of 1
   std::optional<fixed::cordic_rotate> pitch_rot_, roll_rot_;  // cordic_rotation tilt form
+  attitude_cordic_bounds attitude_;
   double attitude_cordic_rad_ = 0;  // accelerometer attitude: pitch + roll CORDIC error bound
 };
 
