@@ -74,7 +74,7 @@ void stage_registers(body& b, int n, int dw, int zw, char skip, bool with_flags)
 std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotate_config& c,
                                bool sincos, bool clip_flags) {
   const int bv = c.vector_bits, w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
-  const int n = c.iterations, dw = c.datapath_bits(), zw = w + ga + 1;
+  const int n = c.iterations, dw = c.datapath_bits(), zw = c.angle_register_bits();
   const int ow = sincos ? bv : c.result_bits();
   body b;
   b.out << "// CORDIC rotation" << (sincos ? " (sin/cos)" : "") << ": vector_bits " << bv
@@ -150,7 +150,7 @@ std::string pipelined_rotation(const std::string& mod, const fixed::cordic_rotat
 
 std::string pipelined_atan2(const std::string& mod, const fixed::cordic_atan2_config& c) {
   const int nb = c.input_bits, w = c.angle_bits, g = c.xy_guard_bits, ga = c.angle_guard_bits;
-  const int n = c.iterations, dw = c.datapath_bits(), zw = w + ga + 1;
+  const int n = c.iterations, dw = c.datapath_bits(), zw = c.angle_register_bits();
   body b;
   b.out << "// CORDIC vectoring atan2(y, x): input_bits " << nb << ", angle_bits " << w << ", " << n
         << " iterations, G " << g << ", Ga " << ga << ", rounding " << fixed::name(c.final_rounding)

@@ -51,6 +51,10 @@ struct cordic_atan2_config {
   /// Unsigned width of the magnitude output: K_n |v| <= 1.65 sqrt2 2^(N-1) < 2^(N+1), N + 1 bits
   /// (gain compensated or not).
   [[nodiscard]] int magnitude_bits() const noexcept { return input_bits + 1; }
+  /// Signed angle register width: W + Ga + 1.
+  [[nodiscard]] int angle_register_bits() const noexcept {
+    return cordic_angle_register_bits(angle_bits, angle_guard_bits);
+  }
   /// Accumulator fraction bits per turn: W + Ga (signed accumulator, |z| < 2^(W+Ga-1)).
   [[nodiscard]] int accumulator_bits() const noexcept { return angle_bits + angle_guard_bits; }
 

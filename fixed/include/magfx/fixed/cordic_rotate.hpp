@@ -57,6 +57,10 @@ struct cordic_rotate_config {
   /// Width the gain-compensated rotation is rounded into: the x/y register less its G guard
   /// bits, B + 2 (the value itself fits rotated_bits).
   [[nodiscard]] int result_bits() const noexcept { return datapath_bits() - xy_guard_bits; }
+  /// Signed angle register width: W + Ga + 1.
+  [[nodiscard]] int angle_register_bits() const noexcept {
+    return cordic_angle_register_bits(angle_bits, angle_guard_bits);
+  }
   /// Width of a rotated vector's components: |R v| <= sqrt2 2^(B-1) < 2^B, signed B + 1 bits.
   [[nodiscard]] static constexpr int rotated_bits(int vector_bits) noexcept {
     return vector_bits + 1;

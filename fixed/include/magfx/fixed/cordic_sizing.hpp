@@ -44,6 +44,12 @@ constexpr int cordic_register_bits(int operand_bits, int guard_bits) noexcept {
   return operand_bits + 2 + guard_bits;
 }
 
+/// Signed width of a CORDIC unit's angle register (z): W + Ga bits per turn and a sign bit (the
+/// rotation's remaining angle and the vectoring's sum both stay within half a turn).
+constexpr int cordic_angle_register_bits(int angle_bits, int angle_guard_bits) noexcept {
+  return angle_bits + angle_guard_bits + 1;
+}
+
 /// Binary-angle widths a CORDIC unit takes (atan2 and rotation, and their sizing): the one range
 /// every message states.
 inline constexpr int cordic_min_angle_bits = 3;
