@@ -15,6 +15,7 @@ pipelined_model::pipelined_model(const pipeline_spec& spec, const pipeline_const
     : pl_(spec, constants) {
   coef_ = detail::matrix_operands(spec, constants);
   build_schedule();
+  build_plan();
   std::size_t cap = 1;
   while (cap < static_cast<std::size_t>(last_) + 1) cap <<= 1;
   slots_.assign(cap, token{});
@@ -91,6 +92,32 @@ void pipelined_model::build_schedule() {
                    [](const op& a, const op& b) { return a.stage < b.stage; });
 }
 
+namespace {
+bool is_micro_rotation(pk k) {
+  return k == pk::att_iter || k == pk::rot_iter_ab || k == pk::rot_iter_a || k == pk::hd_iter;
+}
+}  // namespace
+
+// A micro-rotation reads and writes only its unit's CORDIC registers, which no other operation of
+// its stage touches, so the run of one unit's micro-rotations can execute as one loop over the
+// samples in those stages (each loop pass is a different sample) without changing any register.
+void pipelined_model::build_plan() {
+  plan_.clear();
+  for (const op& o : ops_) {
+    if (is_micro_rotation(o.kind)) {
+      auto run = std::find_if(plan_.begin(), plan_.end(), [&](const op& r) {
+        return r.kind == o.kind && r.unit == o.unit && r.stage + r.count == o.stage &&
+               r.iter + r.count == o.iter;
+      });
+      if (run != plan_.end()) {
+        ++run->count;
+        continue;
+      }
+    }
+    plan_.push_back(o);
+  }
+}
+
 bool pipelined_model::step(const input_port& in) {
   const bool accept = in.valid && in_ready();
   if (accept) pl_.check_input(in.data);
@@ -118,7 +145,11 @@ bool pipelined_model::step(const input_port& in) {
     if (pl_.spec().attitude == attitude_source::angles)
       pl_.attitude(t0.in, t0.st);  // a register copy
   }
-  for (const op& o : ops_) {
+  for (const op& o : plan_) {
+    if (is_micro_rotation(o.kind)) {
+      exec_iterations(o);
+      continue;
+    }
     token& t = slots_[(head_ - static_cast<std::size_t>(o.stage)) & mask_];
     if (t.valid) exec(o, t);
   }
@@ -127,6 +158,49 @@ bool pipelined_model::step(const input_port& in) {
   out_.stages = held_ > 0 ? &buffer_[buf_head_] : &out.st;
   if (probe_ != nullptr) capture();
   return accept;
+}
+
+// One plan entry of micro-rotations: sample in stage o.stage + k gets iteration o.iter + k.
+void pipelined_model::exec_iterations(const op& o) {
+  // Stage o.stage + k is slot first - k of the ring: a walk down to slot 0, then down from the top.
+  auto each = [&](auto&& rotate) {
+    const std::size_t first = (head_ - static_cast<std::size_t>(o.stage)) & mask_;
+    const int below = static_cast<int>(std::min(static_cast<std::size_t>(o.count), first + 1));
+    token* t = slots_.data() + first;
+    int i = o.iter;
+    for (const int end = o.iter + below; i < end; ++i, --t)
+      if (t->valid) rotate(*t, i);
+    t = slots_.data() + mask_;
+    for (const int end = o.iter + o.count; i < end; ++i, --t)
+      if (t->valid) rotate(*t, i);
+  };
+  switch (o.kind) {
+    case pk::att_iter: {
+      const cordic_atan2& u = *(o.unit == 0 ? pl_.attitude_pitch_unit() : pl_.attitude_roll_unit());
+      each([&](token& t, int i) { t.att = u.iterate(t.att, i); });
+      return;
+    }
+    case pk::rot_iter_ab: {
+      const cordic_rotate& u = o.unit == 0 ? pl_.tilt_sincos_unit() : *pl_.deviation_unit();
+      each([&](token& t, int i) {
+        t.ra = u.iterate(t.ra, i);
+        t.rb = u.iterate(t.rb, i);
+      });
+      return;
+    }
+    case pk::rot_iter_a: {
+      const cordic_rotate& u = *(o.unit == 1 ? pl_.tilt_pitch_unit() : pl_.tilt_roll_unit());
+      each([&](token& t, int i) { t.ra = u.iterate(t.ra, i); });
+      return;
+    }
+    case pk::hd_iter: {
+      const cordic_atan2& u = pl_.heading_unit();
+      each([&](token& t, int i) { t.hd = u.iterate(t.hd, i); });
+      return;
+    }
+    default:
+      return;
+  }
 }
 
 // Centre, matrix product and sum; the accelerometer attitude CORDICs.
@@ -162,10 +236,6 @@ void pipelined_model::exec_calibration_attitude(const op& o, token& t) const {
     case pk::att_pitch_pre:
       t.att = pl_.attitude_pitch_unit()->pre_rotate(t.in.accel[0], -t.in.accel[2]);
       return;
-    case pk::att_iter:
-      t.att = (o.unit == 0 ? pl_.attitude_pitch_unit() : pl_.attitude_roll_unit())
-                  ->iterate(t.att, o.iter);
-      return;
     case pk::att_pitch_finish: {
       const cordic_atan2_result r = pl_.attitude_pitch_unit()->finish(t.att);
       pl_.attitude_pitch_result(t.st, r);
@@ -191,12 +261,6 @@ void pipelined_model::exec_tilt(const op& o, token& t) const {
       t.ra = pl_.tilt_sincos_unit().start_sincos(t.st.pitch);
       t.rb = pl_.tilt_sincos_unit().start_sincos(t.st.roll);
       return;
-    case pk::rot_iter_ab: {
-      const cordic_rotate& u = o.unit == 0 ? pl_.tilt_sincos_unit() : *pl_.deviation_unit();
-      t.ra = u.iterate(t.ra, o.iter);
-      t.rb = u.iterate(t.rb, o.iter);
-      return;
-    }
     case pk::sc_finish: {
       const cordic_vec2 p = pl_.tilt_sincos_unit().finish_sincos(t.ra);
       const cordic_vec2 r = pl_.tilt_sincos_unit().finish_sincos(t.rb);
@@ -215,9 +279,6 @@ void pipelined_model::exec_tilt(const op& o, token& t) const {
     case pk::rot1_start:
       t.ra = pl_.tilt_pitch_unit()->start_rotate(t.st.calibrated[0], t.st.calibrated[2],
                                                  negate_angle(t.st.pitch, s.attitude_bits));
-      return;
-    case pk::rot_iter_a:
-      t.ra = (o.unit == 1 ? pl_.tilt_pitch_unit() : pl_.tilt_roll_unit())->iterate(t.ra, o.iter);
       return;
     case pk::rot1_finish:
       t.r1 = pl_.tilt_pitch_unit()->finish_rotate(t.ra);
@@ -242,9 +303,6 @@ void pipelined_model::exec_heading_deviation(const op& o, token& t) const {
   switch (o.kind) {
     case pk::hd_pre:
       t.hd = pl_.heading_unit().pre_rotate(t.st.level_y, t.st.level_x);
-      return;
-    case pk::hd_iter:
-      t.hd = pl_.heading_unit().iterate(t.hd, o.iter);
       return;
     case pk::hd_finish:
       pl_.heading_result(t.st, pl_.heading_unit().finish(t.hd));

@@ -166,6 +166,9 @@ struct pipelined_model::op {
               // deviation
   int iter;   // micro-rotation index
   int stage;  // the stage whose register this operation loads
+  // step()'s plan only: micro-rotations iter .. iter+count-1 of one unit, loading stages
+  // stage .. stage+count-1 (the schedule ops_ has count 1 throughout).
+  int count = 1;
 };
 
 struct pipelined_model::token {

@@ -81,12 +81,15 @@ class pipelined_model {
   void exec_calibration_attitude(const op& o, token& t) const;
   void exec_tilt(const op& o, token& t) const;
   void exec_heading_deviation(const op& o, token& t) const;
+  void exec_iterations(const op& o);
+  void build_plan();
   void capture();
   void build_schedule();
   void build_registers();
 
   fixed::heading_pipeline pl_;
   std::vector<op> ops_;
+  std::vector<op> plan_;      // ops_ with each unit's consecutive micro-rotations as one entry
   std::vector<token> slots_;  // ring: the sample in stage s is slots_[(head_ - s) & mask_]
   std::size_t mask_ = 0, head_ = 0;
   int last_ = 0;
