@@ -171,7 +171,10 @@ class cordic_atan2 {
   /// atan2(y, x) and |(x, y)|: pre_rotate, iterations 0..n-1, finish.
   [[nodiscard]] cordic_atan2_result operator()(std::int64_t y, std::int64_t x) const {
     cordic_atan2_state s = pre_rotate(y, x);
-    for (int i = 0; i < cfg_.iterations; ++i) s = iterate(s, i);
+    // pre_rotate leaves 0 <= y <= x, so micro-rotation 0 is clockwise for every input: its
+    // direction needs no sign test (iterate(s, 0) computes the same state).
+    s = rotate_by_mask(s, 0, table_[0], 0);
+    for (int i = 1; i < cfg_.iterations; ++i) s = iterate(s, i);
     return finish(s);
   }
 
@@ -191,10 +194,19 @@ class cordic_atan2 {
   /// iterate(s, i) with table entry t.
   [[gnu::always_inline]] static cordic_atan2_state rotate_toward_zero(cordic_atan2_state s, int i,
                                                                       std::int64_t t) noexcept {
+    return rotate_by_mask(s, i, t, s.y >> 63);  // m: 0 when y >= 0, -1 when y < 0
+  }
+
+  /// Micro-rotation i in the direction of mask m (0 clockwise, -1 counter-clockwise). Written
+  /// (y + m) - (xs ^ m) rather than y - ((xs ^ m) - m): the same integer, but y + m and xs ^ m
+  /// run in parallel, so y's dependency chain (the sign test of the next iteration waits on it)
+  /// is 3 operations per iteration instead of 4; the scalar atan2 is bound by that chain.
+  [[gnu::always_inline]] static cordic_atan2_state rotate_by_mask(cordic_atan2_state s, int i,
+                                                                  std::int64_t t,
+                                                                  std::int64_t m) noexcept {
     const std::int64_t xs = s.x >> i, ys = s.y >> i;  // arithmetic shift = floor (C++20)
-    const std::int64_t m = s.y >> 63;                 // 0 when y >= 0, -1 when y < 0
-    s.x += (ys ^ m) - m;
-    s.y -= (xs ^ m) - m;
+    s.x = (s.x - m) + (ys ^ m);
+    s.y = (s.y + m) - (xs ^ m);
     s.z += (t ^ m) - m;
     return s;
   }
