@@ -171,13 +171,15 @@ struct pipelined_model::op {
   int count = 1;
 };
 
+// The valid bit and the CORDIC registers first: the micro-rotation loops, most of each edge,
+// touch only the token's first two cache lines.
 struct pipelined_model::token {
   bool valid = false;
+  cordic_rotate_state ra{}, rb{};  // rotation CORDIC lanes a and b
+  cordic_atan2_state att{}, hd{};  // attitude and heading vectoring CORDIC registers
   pipeline_input in{};
   pipeline_stages st{};
   std::array<i128, 18> prod{};         // matrix products, row j operand k at [j * 3 sensors + k]
-  cordic_atan2_state att{}, hd{};      // attitude and heading vectoring CORDIC registers
-  cordic_rotate_state ra{}, rb{};      // rotation CORDIC lanes a and b
   std::int64_t att_mag = 0;            // |(a_x, -a_z)| from the pitch CORDIC
   cordic_vec2 r1{}, r2{}, t1{}, t2{};  // tilt rotations' and deviation sin/cos results
 };
