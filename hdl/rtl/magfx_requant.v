@@ -24,7 +24,10 @@ module magfx_requant #(
 );
   // Width of the shifted value before fitting: one bit more than the quotient, for the round-up.
   localparam integer WT = (SH > 0) ? (WI - SH + 1) : (WI - SH);
-  wire signed [WT-1:0] t;
+  // The shifted value t = tq + up: tq before the round-up and the round-up itself, kept apart
+  // so that the overflow test below runs in parallel with the +1 carry (place and route).
+  wire signed [WT-1:0] tq;
+  wire up;
   generate
     if (SH > 0) begin : g_right
       wire signed [WI-SH-1:0] q = v[WI-1:SH];     // floor(v / 2^SH)
@@ -35,7 +38,7 @@ module magfx_requant #(
       wire above = half_bit & lo_nz;               // r > half
       wire tie = half_bit & ~lo_nz;                // r == half
       wire neg = v[WI-1];
-      wire up = (RND == 0) ? 1'b0 :
+      assign up = (RND == 0) ? 1'b0 :
                 (RND == 1) ? (neg & (|r)) :
                 (RND == 2) ? half_bit :
                 (RND == 3) ? (above | (tie & neg)) :
@@ -43,11 +46,13 @@ module magfx_requant #(
                 (RND == 5) ? above :
                 (RND == 6) ? (above | (tie & q[0])) :
                              (above | (tie & ~q[0]));
-      assign t = {q[WI-SH-1], q} + {{(WT-1){1'b0}}, up};  // q sign-extended to WT bits
+      assign tq = {q[WI-SH-1], q};  // q sign-extended to WT bits
     end else if (SH < 0) begin : g_left
-      assign t = {v, {(-SH){1'b0}}};  // exact: WT = WI - SH bits
+      assign tq = {v, {(-SH){1'b0}}};  // exact: WT = WI - SH bits
+      assign up = 1'b0;
     end else begin : g_none
-      assign t = v;
+      assign tq = v;
+      assign up = 1'b0;
     end
   endgenerate
 
@@ -57,20 +62,34 @@ module magfx_requant #(
   wire out_of_range;
   generate
     if (WT == WO) begin : g_same
-      assign fitted = t;
+      assign fitted = tq + {{(WT-1){1'b0}}, up};
       assign out_of_range = 1'b0;
     end else if (WT < WO) begin : g_wide
+      wire signed [WT-1:0] t = tq + {{(WT-1){1'b0}}, up};
       assign fitted = {{(WO-WT){t[WT-1]}}, t};  // sign-extended
       assign out_of_range = 1'b0;
     end else begin : g_narrow
-      // In range iff the bits above WO-1 all equal the sign bit of the WO-bit result.
-      wire [WT-WO:0] top = t[WT-1:WO-1];
-      wire ovf = ~((&top) | ~(|top));
-      wire signed [WO-1:0] low = t[WO-1:0];
+      // In range iff the bits of t above WO-1 all equal the sign bit of the WO-bit result.
+      // Those bits are tq's plus the carry of the round-up through tq's low WO-1 bits (all
+      // ones), so the test is decided from tq for both values of up while the +1 carry of the
+      // low WO bits runs. t has tq's sign whenever it overflows (tq + 1 changes the sign only
+      // at -1).
+      wire [WT-WO:0] top_q = tq[WT-1:WO-1];
+      wire low_ones;
+      if (WO > 1) begin : g_low
+        assign low_ones = &tq[WO-2:0];
+      end else begin : g_bit
+        assign low_ones = 1'b1;
+      end
+      wire [WT-WO:0] top_u = top_q + {{(WT-WO){1'b0}}, low_ones};
+      wire ovf_q = ~((&top_q) | ~(|top_q));
+      wire ovf_u = ~((&top_u) | ~(|top_u));
+      wire ovf = up ? ovf_u : ovf_q;
+      wire signed [WO-1:0] low = tq[WO-1:0] + {{(WO-1){1'b0}}, up};
       assign fitted = (!ovf || OVF == 0) ? low :
                       (OVF == 2) ? {WO{1'b0}} :
-                      (OVF == 3) ? (t[WT-1] ? -MAXV : MAXV) :
-                      (t[WT-1] ? MINV : MAXV);
+                      (OVF == 3) ? (tq[WT-1] ? -MAXV : MAXV) :
+                      (tq[WT-1] ? MINV : MAXV);
       assign out_of_range = ovf;
     end
   endgenerate

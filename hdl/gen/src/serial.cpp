@@ -43,6 +43,7 @@ struct word {
   bool vectoring = false;
   int asel = 0;        // angle select of the sin/cos start (0: first angle, 1: second)
   int wa = 0, wb = 0;  // widths of the operands ma, mb (sign-extended to the multiplier's)
+  std::array<std::string, 2> start = {};  // a CORDIC run's start values of X, Y (empty: none)
 };
 
 // Quarter-turn pre-rotation wires of a rotation unit, prefixed p: p_x, p_y (dwm), p_z (zwm).
@@ -234,11 +235,14 @@ void add_calibration(program& p, const fixed::pipeline_spec& sp, const widths& w
   p.also(b0 + static_cast<std::size_t>(words), "cal_valid <= 1'b1;");
 }
 
-// One vectoring run on the shared CORDIC unit: the fold word, one word per iteration, the
-// finish word; returns the index of the finish word.
-std::size_t add_vectoring(program& p, const fixed::cordic_atan2_config& c, const std::string& load,
-                          const std::string& finish) {
-  p.add(load);
+// One vectoring run on the shared CORDIC unit: the fold word (X, Y from the fold `unit`_x,
+// `unit`_y, the rest by `load`), one word per iteration, the finish word; returns the index of
+// the finish word.
+std::size_t add_vectoring(program& p, const fixed::cordic_atan2_config& c, const std::string& unit,
+                          const std::string& load, const std::string& finish) {
+  word fold{load, "", ""};
+  fold.start = {unit + "_x", unit + "_y"};
+  p.add(fold);
   fixed::cordic_rotate_config it;  // only iterations and table width matter for iterate()
   it.iterations = c.iterations;
   p.iterate(it, true, c.angle_bits + c.angle_guard_bits);
@@ -248,20 +252,21 @@ std::size_t add_vectoring(program& p, const fixed::cordic_atan2_config& c, const
 // Accelerometer attitude: pitch (its finish word issues x times 2^30 / K_n, so the magnitude
 // leaves the gain rounding in the next word), then roll, folded from -a_y and that magnitude.
 void add_attitude(program& p, const widths& w, const serial_dims& d) {
-  const std::string z0 = "; Z <= " + slit(d.zwm, 0);
-  const std::size_t f =
-      add_vectoring(p, w.pitch_att, "X <= ap_x; Y <= ap_y" + z0 + "; F <= ap_f;", "in_p <= apa_w;");
+  const std::string z0 = "Z <= " + slit(d.zwm, 0) + "; ";
+  const std::size_t f = add_vectoring(p, w.pitch_att, "ap", z0 + "F <= ap_f;", "in_p <= apa_w;");
   p.issue(f, "X", d.dwm, "IGA", 32);
   // The roll fold word reads the pitch magnitude (apm_w): the accelerometer window test too.
-  add_vectoring(p, w.roll_att, "X <= ar_x; Y <= ar_y" + z0 + "; F <= ar_f; st_acc <= acc_out_w;",
+  add_vectoring(p, w.roll_att, "ar", z0 + "F <= ar_f; st_acc <= acc_out_w;",
                 "in_r <= ara_w; att_valid <= 1'b1;");
 }
 
-// One rotation on the shared CORDIC unit: the word loading its start vector (`load`, angle
-// `asel`), then one word per iteration; returns the index of the start word.
-std::size_t add_rotation(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
+// One rotation on the shared CORDIC unit: the word loading its start vector (the pre-rotation
+// wires `unit`_x, _y, _z of rot_pre, angle `asel`), then one word per iteration; returns the
+// index of the start word.
+std::size_t add_rotation(program& p, const fixed::cordic_rotate_config& c, const std::string& unit,
                          int asel) {
-  word st{load, "", ""};
+  word st{"Z <= " + unit + "_z;", "", ""};
+  st.start = {unit + "_x", unit + "_y"};
   st.asel = asel;
   const std::size_t at = p.add(st);
   p.iterate(c, false, c.angle_bits + c.angle_guard_bits);
@@ -271,10 +276,10 @@ std::size_t add_rotation(program& p, const fixed::cordic_rotate_config& c, const
 // cos and sin of both angles of a sin/cos unit: a rotation per angle, its result stored by
 // stores[angle]; returns the start word of the second rotation.
 std::size_t add_sincos_pair(program& p, const fixed::cordic_rotate_config& c,
-                            const std::string& load, const std::array<std::string, 2>& stores) {
+                            const std::string& unit, const std::array<std::string, 2>& stores) {
   std::size_t second = 0;
   for (int u = 0; u < 2; ++u) {
-    second = add_rotation(p, c, load, u);
+    second = add_rotation(p, c, unit, u);
     p.add(stores[static_cast<std::size_t>(u)]);
   }
   return second;
@@ -292,9 +297,8 @@ void require_iterations(const fixed::cordic_rotate_config& c, int n, const char*
 // the trig products and level_y in the rtl-model's 2 + 5 words.
 void add_tilt_eq5(program& p, const widths& w, const serial_dims& d) {
   require_iterations(w.tilt_sincos, 2, "tilt");
-  const std::size_t rs =
-      add_sincos_pair(p, w.tilt_sincos, "X <= ts_x; Y <= ts_y; Z <= ts_z;",
-                      {"cp <= tcx_w; sp <= tcy_w;", "cr <= tcx_w; sr <= tcy_w;"});
+  const std::size_t rs = add_sincos_pair(
+      p, w.tilt_sincos, "ts", {"cp <= tcx_w; sp <= tcy_w;", "cr <= tcx_w; sr <= tcy_w;"});
   p.issue(rs, "c0", d.cw, "cp", d.bt);
   p.also(rs + 1, "acc <= Pe;");
   p.issue(rs + 1, "c2c", d.cw, "sp", d.bt);
@@ -314,10 +318,10 @@ void add_tilt_eq5(program& p, const widths& w, const serial_dims& d) {
 // Two gain-compensated vector rotations; the roll rotation starts from the pitch rotation's y
 // as it leaves the gain rounding (rf1_w), the levels are rounded from the finishes.
 void add_tilt_rotations(program& p, const widths& w, const serial_dims& d) {
-  add_rotation(p, w.pitch_rot, "X <= r1_x; Y <= r1_y; Z <= r1_z;", 0);
+  add_rotation(p, w.pitch_rot, "r1", 0);
   p.issue(p.add(""), "X", d.dwm, "IG1", 32);
   p.issue(p.add("r1x <= rf1_w;"), "Y", d.dwm, "IG1", 32);
-  add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z;", 0);
+  add_rotation(p, w.roll_rot, "r2", 0);
   p.issue(p.add(""), "X", d.dwm, "IG2", 32);
   p.add(
       "lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;"
@@ -329,7 +333,9 @@ void add_tilt_rotations(program& p, const widths& w, const serial_dims& d) {
 void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const widths& w,
                                const serial_dims& d) {
   const auto& hc = w.heading;
-  p.add("X <= hx; Y <= hy; Z <= " + slit(d.zwm, 0) + "; F <= fpre;");
+  word fold{"Z <= " + slit(d.zwm, 0) + "; F <= fpre;", "", ""};
+  fold.start = {"hx", "hy"};
+  p.add(fold);
   {
     fixed::cordic_rotate_config hcfg;  // only iterations and table width matter for iterate()
     hcfg.iterations = hc.iterations;
@@ -342,7 +348,7 @@ void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const
   if (!sp.deviation) return;
   require_iterations(w.dev_sincos, 1, "deviation");
   const std::size_t ds =
-      add_sincos_pair(p, w.dev_sincos, "X <= dv_x; Y <= dv_y; Z <= dv_z;",
+      add_sincos_pair(p, w.dev_sincos, "dv",
                       {"c1 <= dcx_w; s1 <= dcy_w; st_corr <= dcx_c | dcy_c;",
                        "c2 <= dcx_w; s2 <= dcy_w; st_corr <= st_corr | dcx_c | dcy_c;"});
   const int qw = w.deviation_constant;
@@ -418,6 +424,19 @@ int bits_for(std::size_t n) {  // bits of a code 0..n
   while ((std::size_t{1} << b) <= n) ++b;
   return b;
 }
+// The distinct CORDIC start values (X, Y) over the program, in first use order; code 0: no
+// start, start i has code i + 1.
+std::vector<std::array<std::string, 2>> starts(const std::vector<word>& prog) {
+  std::vector<std::array<std::string, 2>> v;
+  for (const word& x : prog)
+    if (!x.start[0].empty() && std::find(v.begin(), v.end(), x.start) == v.end())
+      v.push_back(x.start);
+  return v;
+}
+int start_code(const std::vector<std::array<std::string, 2>>& v, const word& x) {
+  const auto at = std::find(v.begin(), v.end(), x.start);
+  return at == v.end() ? 0 : static_cast<int>(at - v.begin()) + 1;
+}
 
 // One multiplier operand: a mux of the operands, sign-extended to `width`, by the select `sel`.
 void emit_operand_mux(body& b, const std::string& m, const std::string& sel, int width,
@@ -434,12 +453,14 @@ void emit_operand_mux(body& b, const std::string& m, const std::string& sel, int
 // Decode of the program counter, registered: at each edge the controls of the word that runs in
 // the next clock (pc_next) are loaded, so no path runs from pc through a decoder into the
 // multiplier or the CORDIC shifter. Multiplier operand selects, CORDIC shift, table entry,
-// mode, angle select.
+// mode, angle select, CORDIC start select.
 void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vector<word>& prog,
                  int pcw) {
   const int np = static_cast<int>(prog.size());
   const auto opa = operands(prog, true), opb = operands(prog, false);
   const int sa = bits_for(opa.size()), sbw = bits_for(opb.size());
+  const auto st = starts(prog);
+  const int ssw = bits_for(st.size());
   if (!d.eq5)
     b.out << "  localparam signed [31:0] IG1 = 32'sd" << fixed::inverse_gain(w.pitch_rot.iterations)
           << ", IG2 = 32'sd" << fixed::inverse_gain(w.roll_rot.iterations) << ";\n";
@@ -451,14 +472,15 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
   b.out << "  wire stall = busy && pc == " << last << " && out_valid && !out_ready;\n  wire "
         << uw(pcw) << " pc_next = (rst || !busy) ? " << ulit(pcw, 0)
         << " : stall ? pc : (pc == " << last << ") ? " << ulit(pcw, 0) << " : pc + " << ulit(pcw, 1)
-        << ";\n  reg " << uw(sa) << " sel_a;\n  reg " << uw(sbw)
-        << " sel_b;\n  reg [5:0] sh;\n  reg " << sw(d.zwm) << " T;\n  reg vec, asel, it;\n"
+        << ";\n  reg " << uw(sa) << " sel_a;\n  reg " << uw(sbw) << " sel_b;\n  reg " << uw(ssw)
+        << " sel_s;\n  reg [5:0] sh;\n  reg " << sw(d.zwm) << " T;\n  reg vec, asel, it;\n"
         << "  always @(posedge clk) begin\n    sel_a <= " << ulit(sa, 0)
-        << "; sel_b <= " << ulit(sbw, 0) << "; sh <= 6'd0; T <= " << slit(d.zwm, 0)
+        << "; sel_b <= " << ulit(sbw, 0) << "; sel_s <= " << ulit(ssw, 0)
+        << "; sh <= 6'd0; T <= " << slit(d.zwm, 0)
         << "; vec <= 1'b0; asel <= 1'b0; it <= 1'b0;\n    case (pc_next)\n";
   for (int a = 0; a < np; ++a) {
     const word& x = prog[static_cast<std::size_t>(a)];
-    if (x.ma.empty() && x.shift < 0 && x.asel == 0) continue;
+    if (x.ma.empty() && x.shift < 0 && x.asel == 0 && x.start[0].empty()) continue;
     b.out << "      " << ulit(pcw, static_cast<std::uint64_t>(a)) << ": begin";
     if (!x.ma.empty())
       b.out << " sel_a <= " << ulit(sa, static_cast<std::uint64_t>(select_code(opa, x.ma)))
@@ -468,6 +490,8 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
       b.out << " sh <= 6'd" << x.shift << "; T <= " << slit(d.zwm, x.table) << "; it <= 1'b1;"
             << (x.vectoring ? " vec <= 1'b1;" : "");
     if (x.asel) b.out << " asel <= 1'b1;";
+    if (!x.start[0].empty())
+      b.out << " sel_s <= " << ulit(ssw, static_cast<std::uint64_t>(start_code(st, x))) << ";";
     b.out << " end\n";
   }
   b.out << "      default: ;\n    endcase\n  end\n";
@@ -518,8 +542,13 @@ void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
         << (d.acw < d.prr ? "$signed(Pr[" + s(d.acw - 1) + ":0])" : sext("Pr", d.prr, d.acw))
         << ";\n"
         << "  wire " << sw(d.dwm) << " xs = X >>> sh, ys = Y >>> sh;\n"
-        << "  wire ccw = vec ? Y[" << d.dwm - 1 << "] : !Z[" << d.zwm - 1 << "];\n"
-        << "  wire " << sw(d.dwm) << " xn = ccw ? X - ys : X + ys, yn = ccw ? Y + xs : Y - xs;\n"
+        << "  wire ccw = vec ? Y[" << d.dwm - 1 << "] : !Z[" << d.zwm - 1
+        << "];\n"
+        // X - ys = ~(~X + ys): the add or subtract is chosen on X and on the sum (where it joins
+        // the start mux of emit_cordic_start), not behind the barrel shifter (docs/hdl.md).
+        << "  wire " << uw(d.dwm) << " cm = {" << d.dwm << "{ccw}};\n"
+        << "  wire " << sw(d.dwm) << " xsum = (X ^ cm) + ys, ysum = (Y ^ ~cm) + xs;\n"
+        << "  wire " << sw(d.dwm) << " xn = xsum ^ cm, yn = ysum ^ ~cm;\n"
         << "  wire " << sw(d.zwm) << " zn = ccw ? Z - T : Z + T;\n";
   const int cw = w.centred, mw = w.mag, ow = sp.offset.width;
   for (int n = 0; n < w.sensors; ++n) {
@@ -582,13 +611,21 @@ void emit_heading(body& b, const widths& w, const serial_dims& d) {
   b.out << "  wire " << sw(nb + 1) << " hxe = " << sext("lx", nb, nb + 1)
         << ", hye = " << sext("ly", nb, nb + 1) << ";\n"
         << "  wire " << uw(nb + 1) << " hax = hxe[" << nb << "] ? -hxe : hxe, hay = hye[" << nb
-        << "] ? -hye : hye;\n  wire hswp = hay > hax;\n"
+        << "] ? -hye : hye;\n"
+        // The swap |ly| > |lx| compares lx and ly themselves (~v = -v - 1), one carry chain in
+        // parallel with the absolute values, not after them (place and route, docs/hdl.md).
+        // Exact in three sign cases; with lx < 0 <= ly it swaps on |ly| >= |lx|, which changes
+        // nothing: on a tie hhi = hlo and the fold flags say 45 degrees (fpre[4], 1/8 turn on
+        // either side of the unfold).
+        << "  wire " << sw(nb + 1) << " hnx = ~hxe, hny = ~hye;\n"
+        << "  wire hswp = lx[" << nb - 1 << "] ? (ly[" << nb - 1
+        << "] ? (hxe > hye) : (hye > hnx)) : (ly[" << nb - 1 << "] ? !(hxe > hny) : (hye > hxe));\n"
         << "  wire " << uw(nb + 1) << " hhi = hswp ? hay : hax, hlo = hswp ? hax : hay;\n"
         << "  wire " << sw(d.dwm) << " hx = " << zext("hhi", nb + 1, d.dwm) << " <<< " << g
         << ", hy = " << zext("hlo", nb + 1, d.dwm) << " <<< " << g << ";\n"
-        << "  wire [4:0] fpre = {(hlo == hhi) && (hlo != " << ulit(nb + 1, 0)
-        << "), hlo == " << ulit(nb + 1, 0) << ", ly[" << nb - 1 << "], lx[" << nb - 1
-        << "], hswp};\n";
+        << "  wire [4:0] fpre = {(hax == hay) && (lx != " << slit(nb, 0)
+        << "), (lx == " << slit(nb, 0) << ") || (ly == " << slit(nb, 0) << "), ly[" << nb - 1
+        << "], lx[" << nb - 1 << "], hswp};\n";
   // The first-octant angle modulo one turn: its low hw bits (wrap keeps exactly those).
   b.requant("hr_w", "Z", d.zwm, hc.angle_guard_bits, hw, hc.final_rounding, fixed::overflow::wrap);
   b.out << "  wire " << uw(hw) << " hr1 = F[3] ? " << ulit(hw, 0) << " : F[4] ? "
@@ -697,6 +734,24 @@ void emit_status(body& b, const widths& w, const serial_dims& d) {
   b.out << "  wire " << uw(fixed::status_word_bits) << " status_w = " << status_word(t) << ";\n";
 }
 
+// X and Y: the micro-rotation or a run's start value, one mux after the adders (the start values
+// through the registered select sel_s, kept whole so that synthesis does not fold them into the
+// adder side). Written only by words that iterate or start, which run only while busy and never
+// in the waiting last word; like the sequencer, not while rst is high.
+void emit_cordic_start(body& b, const serial_dims& d, const std::vector<word>& prog) {
+  const auto st = starts(prog);
+  const int ssw = bits_for(st.size());
+  b.out << "  (* keep *) reg " << sw(d.dwm)
+        << " xl, yl;\n  always @* begin\n    xl = " << slit(d.dwm, 0) << "; yl = " << slit(d.dwm, 0)
+        << ";\n    case (sel_s)\n";
+  for (std::size_t i = 0; i < st.size(); ++i)
+    b.out << "      " << ulit(ssw, i + 1) << ": begin xl = " << st[i][0] << "; yl = " << st[i][1]
+          << "; end\n";
+  b.out << "      default: ;\n    endcase\n  end\n"
+        << "  always @(posedge clk) if (!rst && (it || sel_s != " << ulit(ssw, 0)
+        << ")) begin X <= it ? xn : xl; Y <= it ? yn : yl; end\n";
+}
+
 // Sequencer: one word per clock while busy.
 void emit_sequencer(body& b, const widths& w, const std::vector<word>& prog, int pcw) {
   const int np = static_cast<int>(prog.size());
@@ -724,10 +779,10 @@ void emit_sequencer(body& b, const widths& w, const std::vector<word>& prog, int
     b.out << ": begin " << act << " end\n";
     a = e + 1;
   }
-  // The micro-rotation last, so that xn, yn, zn pass one mux into X, Y, Z (`it` is decoded one
-  // clock ahead; no word that iterates loads X, Y or Z otherwise).
+  // The micro-rotation last, so that zn passes one mux into Z (`it` is decoded one clock ahead;
+  // no word that iterates loads Z otherwise); X and Y: emit_cordic_start.
   b.out << "          default: ;\n        endcase\n"
-        << "        if (it) begin X <= xn; Y <= yn; Z <= zn; end\n"
+        << "        if (it) Z <= zn;\n"
         << "        if (pc == " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
         << ") begin busy <= 1'b0; pc <= " << ulit(pcw, 0) << "; out_valid <= 1'b1; end\n"
         << "        else pc <= pc + " << ulit(pcw, 1)
@@ -762,6 +817,7 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
   emit_heading(b, w, d);
   if (sp.deviation) emit_deviation(b, sp, w, d);
   emit_status(b, w, d);
+  emit_cordic_start(b, d, prog);
   emit_sequencer(b, w, prog, pcw);
   return b.out.str();
 }
