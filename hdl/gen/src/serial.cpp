@@ -319,9 +319,11 @@ void add_tilt_eq5(program& p, const widths& w, const serial_dims& d) {
 // as it leaves the gain rounding (rf1_w), the levels are rounded from the finishes.
 void add_tilt_rotations(program& p, const widths& w, const serial_dims& d) {
   add_rotation(p, w.pitch_rot, "r1", 0);
-  p.issue(p.add(""), "X", d.dwm, "IG1", 32);
-  p.issue(p.add("r1x <= rf1_w;"), "Y", d.dwm, "IG1", 32);
-  add_rotation(p, w.roll_rot, "r2", 0);
+  // y first: the roll rotation starts from it, so it is rounded into a register (r1y) a word
+  // before that start, and x in the start word (place and route, docs/hdl.md).
+  p.issue(p.add(""), "Y", d.dwm, "IG1", 32);
+  p.issue(p.add("r1y <= rf1_w[" + s(d.cw) + ":0];"), "X", d.dwm, "IG1", 32);
+  p.also(add_rotation(p, w.roll_rot, "r2", 0), "r1x <= rf1_w;");
   p.issue(p.add(""), "X", d.dwm, "IG2", 32);
   p.add(
       "lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;"
@@ -397,7 +399,7 @@ void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
   if (d.eq5)
     b.out << "  reg " << sw(d.bt) << " cp, sp, cr, sr;\n  reg " << sw(d.pw) << " srsp, srcp;\n";
   else
-    b.out << "  reg " << sw(d.cw + 2) << " r1x;\n";
+    b.out << "  reg " << sw(d.cw + 2) << " r1x;\n  reg " << sw(d.cw + 1) << " r1y;\n";
   b.out << "  reg " << sw(d.db) << " c1, s1, c2, s2;\n";
   // Status flags of the sample in flight, set by the words that compute them.
   b.out << "  reg st_cal, st_lvl" << (d.eq5 ? ", st_trig" : "")
@@ -589,14 +591,13 @@ void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const s
   b.out << "  wire " << uw(w.att) << " negp = -in_p;\n  wire " << sw(cw + 1)
         << " c1e = " << sext("c1c", cw, cw + 1) << ";\n";
   rot_pre(b, "r1", r1, false, "negp", "c0", "c2c", cw, d.dwm, d.zwm);
-  // The gain roundings of the registered product: the pitch rotation's x and y (y, as it
-  // leaves the rounding, starts the roll rotation: cw + 1 bits, as fixed/ passes it on), and
+  // The gain roundings of the registered product: the pitch rotation's y and x (y, registered
+  // as r1y, starts the roll rotation: cw + 1 bits, as fixed/ passes it on), and
   // the roll rotation's x, rounded on to level_y at once.
   const int gw = std::min(d.dwm + 32, d.prr);  // a CORDIC register times 2^30 / K_n
   const std::string pg = low_bits(b, "Pr_g", "Pr", d.prr, gw);
   b.requant("rf1_w", pg, gw, r1.xy_guard_bits + fixed::inverse_gain_bits, cw + 2, r1.final_rounding,
             fixed::overflow::wrap);
-  b.out << "  wire " << sw(cw + 1) << " r1y = rf1_w[" << cw << ":0];\n";
   rot_pre(b, "r2", r2, false, "in_r", "c1e", "r1y", cw + 1, d.dwm, d.zwm);
   b.requant("rf2_w", pg, gw, r2.xy_guard_bits + fixed::inverse_gain_bits, cw + 3, r2.final_rounding,
             fixed::overflow::wrap);
