@@ -43,6 +43,7 @@ struct word {
   bool vectoring = false;
   int asel = 0;        // angle select of the sin/cos start (0: first angle, 1: second)
   int wa = 0, wb = 0;  // widths of the operands ma, mb (sign-extended to the multiplier's)
+  std::array<std::string, 2> start = {};  // a CORDIC run's start values of X, Y (empty: none)
 };
 
 // Quarter-turn pre-rotation wires of a rotation unit, prefixed p: p_x, p_y (dwm), p_z (zwm).
@@ -105,7 +106,7 @@ serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
   d.f = std::max(d.tf, d.pf), d.lf = sp.level.frac, d.dtf = sp.deviation_trig.frac;
   const auto& hc = w.heading;
   // Shared CORDIC register widths: the widest unit (narrower units' values fit unchanged).
-  d.dwm = hc.datapath_bits(), d.zwm = hc.angle_bits + hc.angle_guard_bits + 1;
+  d.dwm = hc.datapath_bits(), d.zwm = hc.angle_register_bits();
   std::vector<const fixed::cordic_rotate_config*> rots;
   if (d.eq5)
     rots.push_back(&w.tilt_sincos);
@@ -116,19 +117,19 @@ serial_dims derive_dims(const fixed::pipeline_spec& sp, const widths& w) {
   if (sp.deviation) rots.push_back(&w.dev_sincos);
   for (const auto* c : rots) {
     d.dwm = std::max(d.dwm, c->datapath_bits());
-    d.zwm = std::max(d.zwm, c->angle_bits + c->angle_guard_bits + 1);
+    d.zwm = std::max(d.zwm, c->angle_register_bits());
   }
   if (w.accel)
     for (const auto* c : {&w.pitch_att, &w.roll_att}) {
       d.dwm = std::max(d.dwm, c->datapath_bits());
-      d.zwm = std::max(d.zwm, c->angle_bits + c->angle_guard_bits + 1);
+      d.zwm = std::max(d.zwm, c->angle_register_bits());
     }
   // Multiplier operand widths: the widest operand of each side over the program.
   d.aw = std::max({sp.matrix.width, d.bt, d.cw, d.kw}), d.bwd = std::max({w.centred, d.bt, d.db});
   if (d.eq5) d.bwd = std::max(d.bwd, d.pw);
   if (!d.eq5 || w.accel) {  // gain-compensation multiplies: a CORDIC register times 2^30 / K_n
     d.aw = std::max(d.aw, d.dwm);
-    d.bwd = std::max(d.bwd, 32);
+    d.bwd = std::max(d.bwd, fixed::inverse_gain_operand_bits);
   }
   d.prw = d.aw + d.bwd;
   // The accumulator holds exact sums only, each as wide as its operands prove it needs: three
@@ -234,11 +235,14 @@ void add_calibration(program& p, const fixed::pipeline_spec& sp, const widths& w
   p.also(b0 + static_cast<std::size_t>(words), "cal_valid <= 1'b1;");
 }
 
-// One vectoring run on the shared CORDIC unit: the fold word, one word per iteration, the
-// finish word; returns the index of the finish word.
-std::size_t add_vectoring(program& p, const fixed::cordic_atan2_config& c, const std::string& load,
-                          const std::string& finish) {
-  p.add(load);
+// One vectoring run on the shared CORDIC unit: the fold word (X, Y from the fold `unit`_x,
+// `unit`_y, the rest by `load`), one word per iteration, the finish word; returns the index of
+// the finish word.
+std::size_t add_vectoring(program& p, const fixed::cordic_atan2_config& c, const std::string& unit,
+                          const std::string& load, const std::string& finish) {
+  word fold{load, "", ""};
+  fold.start = {unit + "_x", unit + "_y"};
+  p.add(fold);
   fixed::cordic_rotate_config it;  // only iterations and table width matter for iterate()
   it.iterations = c.iterations;
   p.iterate(it, true, c.angle_bits + c.angle_guard_bits);
@@ -248,20 +252,21 @@ std::size_t add_vectoring(program& p, const fixed::cordic_atan2_config& c, const
 // Accelerometer attitude: pitch (its finish word issues x times 2^30 / K_n, so the magnitude
 // leaves the gain rounding in the next word), then roll, folded from -a_y and that magnitude.
 void add_attitude(program& p, const widths& w, const serial_dims& d) {
-  const std::string z0 = "; Z <= " + slit(d.zwm, 0);
-  const std::size_t f =
-      add_vectoring(p, w.pitch_att, "X <= ap_x; Y <= ap_y" + z0 + "; F <= ap_f;", "in_p <= apa_w;");
-  p.issue(f, "X", d.dwm, "IGA", 32);
+  const std::string z0 = "Z <= " + slit(d.zwm, 0) + "; ";
+  const std::size_t f = add_vectoring(p, w.pitch_att, "ap", z0 + "F <= ap_f;", "in_p <= apa_w;");
+  p.issue(f, "X", d.dwm, "IGA", fixed::inverse_gain_operand_bits);
   // The roll fold word reads the pitch magnitude (apm_w): the accelerometer window test too.
-  add_vectoring(p, w.roll_att, "X <= ar_x; Y <= ar_y" + z0 + "; F <= ar_f; st_acc <= acc_out_w;",
+  add_vectoring(p, w.roll_att, "ar", z0 + "F <= ar_f; st_acc <= acc_out_w;",
                 "in_r <= ara_w; att_valid <= 1'b1;");
 }
 
-// One rotation on the shared CORDIC unit: the word loading its start vector (`load`, angle
-// `asel`), then one word per iteration; returns the index of the start word.
-std::size_t add_rotation(program& p, const fixed::cordic_rotate_config& c, const std::string& load,
+// One rotation on the shared CORDIC unit: the word loading its start vector (the pre-rotation
+// wires `unit`_x, _y, _z of rot_pre, angle `asel`), then one word per iteration; returns the
+// index of the start word.
+std::size_t add_rotation(program& p, const fixed::cordic_rotate_config& c, const std::string& unit,
                          int asel) {
-  word st{load, "", ""};
+  word st{"Z <= " + unit + "_z;", "", ""};
+  st.start = {unit + "_x", unit + "_y"};
   st.asel = asel;
   const std::size_t at = p.add(st);
   p.iterate(c, false, c.angle_bits + c.angle_guard_bits);
@@ -271,10 +276,10 @@ std::size_t add_rotation(program& p, const fixed::cordic_rotate_config& c, const
 // cos and sin of both angles of a sin/cos unit: a rotation per angle, its result stored by
 // stores[angle]; returns the start word of the second rotation.
 std::size_t add_sincos_pair(program& p, const fixed::cordic_rotate_config& c,
-                            const std::string& load, const std::array<std::string, 2>& stores) {
+                            const std::string& unit, const std::array<std::string, 2>& stores) {
   std::size_t second = 0;
   for (int u = 0; u < 2; ++u) {
-    second = add_rotation(p, c, load, u);
+    second = add_rotation(p, c, unit, u);
     p.add(stores[static_cast<std::size_t>(u)]);
   }
   return second;
@@ -292,9 +297,8 @@ void require_iterations(const fixed::cordic_rotate_config& c, int n, const char*
 // the trig products and level_y in the rtl-model's 2 + 5 words.
 void add_tilt_eq5(program& p, const widths& w, const serial_dims& d) {
   require_iterations(w.tilt_sincos, 2, "tilt");
-  const std::size_t rs =
-      add_sincos_pair(p, w.tilt_sincos, "X <= ts_x; Y <= ts_y; Z <= ts_z;",
-                      {"cp <= tcx_w; sp <= tcy_w;", "cr <= tcx_w; sr <= tcy_w;"});
+  const std::size_t rs = add_sincos_pair(
+      p, w.tilt_sincos, "ts", {"cp <= tcx_w; sp <= tcy_w;", "cr <= tcx_w; sr <= tcy_w;"});
   p.issue(rs, "c0", d.cw, "cp", d.bt);
   p.also(rs + 1, "acc <= Pe;");
   p.issue(rs + 1, "c2c", d.cw, "sp", d.bt);
@@ -314,11 +318,14 @@ void add_tilt_eq5(program& p, const widths& w, const serial_dims& d) {
 // Two gain-compensated vector rotations; the roll rotation starts from the pitch rotation's y
 // as it leaves the gain rounding (rf1_w), the levels are rounded from the finishes.
 void add_tilt_rotations(program& p, const widths& w, const serial_dims& d) {
-  add_rotation(p, w.pitch_rot, "X <= r1_x; Y <= r1_y; Z <= r1_z;", 0);
-  p.issue(p.add(""), "X", d.dwm, "IG1", 32);
-  p.issue(p.add("r1x <= rf1_w;"), "Y", d.dwm, "IG1", 32);
-  add_rotation(p, w.roll_rot, "X <= r2_x; Y <= r2_y; Z <= r2_z;", 0);
-  p.issue(p.add(""), "X", d.dwm, "IG2", 32);
+  add_rotation(p, w.pitch_rot, "r1", 0);
+  // y first: the roll rotation starts from it, so it is rounded into a register (r1y) a word
+  // before that start, and x in the start word (place and route, docs/hdl.md).
+  p.issue(p.add(""), "Y", d.dwm, "IG1", fixed::inverse_gain_operand_bits);
+  p.issue(p.add("r1y <= rf1_w[" + s(w.roll_rot.vector_bits - 1) + ":0];"), "X", d.dwm, "IG1",
+          fixed::inverse_gain_operand_bits);
+  p.also(add_rotation(p, w.roll_rot, "r2", 0), "r1x <= rf1_w;");
+  p.issue(p.add(""), "X", d.dwm, "IG2", fixed::inverse_gain_operand_bits);
   p.add(
       "lx <= lxr_w; ly <= lyr_w; lvl_valid <= 1'b1;"
       " st_lvl <= lxr_c | lyr_c;");
@@ -329,7 +336,9 @@ void add_tilt_rotations(program& p, const widths& w, const serial_dims& d) {
 void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const widths& w,
                                const serial_dims& d) {
   const auto& hc = w.heading;
-  p.add("X <= hx; Y <= hy; Z <= " + slit(d.zwm, 0) + "; F <= fpre;");
+  word fold{"Z <= " + slit(d.zwm, 0) + "; F <= fpre;", "", ""};
+  fold.start = {"hx", "hy"};
+  p.add(fold);
   {
     fixed::cordic_rotate_config hcfg;  // only iterations and table width matter for iterate()
     hcfg.iterations = hc.iterations;
@@ -342,7 +351,7 @@ void add_heading_and_deviation(program& p, const fixed::pipeline_spec& sp, const
   if (!sp.deviation) return;
   require_iterations(w.dev_sincos, 1, "deviation");
   const std::size_t ds =
-      add_sincos_pair(p, w.dev_sincos, "X <= dv_x; Y <= dv_y; Z <= dv_z;",
+      add_sincos_pair(p, w.dev_sincos, "dv",
                       {"c1 <= dcx_w; s1 <= dcy_w; st_corr <= dcx_c | dcy_c;",
                        "c2 <= dcx_w; s2 <= dcy_w; st_corr <= st_corr | dcx_c | dcy_c;"});
   const int qw = w.deviation_constant;
@@ -391,7 +400,8 @@ void emit_registers(body& b, const widths& w, const serial_dims& d, int pcw) {
   if (d.eq5)
     b.out << "  reg " << sw(d.bt) << " cp, sp, cr, sr;\n  reg " << sw(d.pw) << " srsp, srcp;\n";
   else
-    b.out << "  reg " << sw(w.pitch_rot.result_bits()) << " r1x;\n";
+    b.out << "  reg " << sw(w.pitch_rot.result_bits()) << " r1x;\n  reg "
+          << sw(w.roll_rot.vector_bits) << " r1y;\n";
   b.out << "  reg " << sw(d.db) << " c1, s1, c2, s2;\n";
   // Status flags of the sample in flight, set by the words that compute them.
   b.out << "  reg st_cal, st_lvl" << (d.eq5 ? ", st_trig" : "")
@@ -418,6 +428,19 @@ int bits_for(std::size_t n) {  // bits of a code 0..n
   while ((std::size_t{1} << b) <= n) ++b;
   return b;
 }
+// The distinct CORDIC start values (X, Y) over the program, in first use order; code 0: no
+// start, start i has code i + 1.
+std::vector<std::array<std::string, 2>> starts(const std::vector<word>& prog) {
+  std::vector<std::array<std::string, 2>> v;
+  for (const word& x : prog)
+    if (!x.start[0].empty() && std::find(v.begin(), v.end(), x.start) == v.end())
+      v.push_back(x.start);
+  return v;
+}
+int start_code(const std::vector<std::array<std::string, 2>>& v, const word& x) {
+  const auto at = std::find(v.begin(), v.end(), x.start);
+  return at == v.end() ? 0 : static_cast<int>(at - v.begin()) + 1;
+}
 
 // One multiplier operand: a mux of the operands, sign-extended to `width`, by the select `sel`.
 void emit_operand_mux(body& b, const std::string& m, const std::string& sel, int width,
@@ -434,12 +457,14 @@ void emit_operand_mux(body& b, const std::string& m, const std::string& sel, int
 // Decode of the program counter, registered: at each edge the controls of the word that runs in
 // the next clock (pc_next) are loaded, so no path runs from pc through a decoder into the
 // multiplier or the CORDIC shifter. Multiplier operand selects, CORDIC shift, table entry,
-// mode, angle select.
+// mode, angle select, CORDIC start select.
 void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vector<word>& prog,
                  int pcw) {
   const int np = static_cast<int>(prog.size());
   const auto opa = operands(prog, true), opb = operands(prog, false);
   const int sa = bits_for(opa.size()), sbw = bits_for(opb.size());
+  const auto st = starts(prog);
+  const int ssw = bits_for(st.size());
   if (!d.eq5)
     b.out << "  localparam signed [31:0] IG1 = 32'sd" << fixed::inverse_gain(w.pitch_rot.iterations)
           << ", IG2 = 32'sd" << fixed::inverse_gain(w.roll_rot.iterations) << ";\n";
@@ -451,14 +476,15 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
   b.out << "  wire stall = busy && pc == " << last << " && out_valid && !out_ready;\n  wire "
         << uw(pcw) << " pc_next = (rst || !busy) ? " << ulit(pcw, 0)
         << " : stall ? pc : (pc == " << last << ") ? " << ulit(pcw, 0) << " : pc + " << ulit(pcw, 1)
-        << ";\n  reg " << uw(sa) << " sel_a;\n  reg " << uw(sbw)
-        << " sel_b;\n  reg [5:0] sh;\n  reg " << sw(d.zwm) << " T;\n  reg vec, asel, it;\n"
+        << ";\n  reg " << uw(sa) << " sel_a;\n  reg " << uw(sbw) << " sel_b;\n  reg " << uw(ssw)
+        << " sel_s;\n  reg [5:0] sh;\n  reg " << sw(d.zwm) << " T;\n  reg vec, asel, it;\n"
         << "  always @(posedge clk) begin\n    sel_a <= " << ulit(sa, 0)
-        << "; sel_b <= " << ulit(sbw, 0) << "; sh <= 6'd0; T <= " << slit(d.zwm, 0)
+        << "; sel_b <= " << ulit(sbw, 0) << "; sel_s <= " << ulit(ssw, 0)
+        << "; sh <= 6'd0; T <= " << slit(d.zwm, 0)
         << "; vec <= 1'b0; asel <= 1'b0; it <= 1'b0;\n    case (pc_next)\n";
   for (int a = 0; a < np; ++a) {
     const word& x = prog[static_cast<std::size_t>(a)];
-    if (x.ma.empty() && x.shift < 0 && x.asel == 0) continue;
+    if (x.ma.empty() && x.shift < 0 && x.asel == 0 && x.start[0].empty()) continue;
     b.out << "      " << ulit(pcw, static_cast<std::uint64_t>(a)) << ": begin";
     if (!x.ma.empty())
       b.out << " sel_a <= " << ulit(sa, static_cast<std::uint64_t>(select_code(opa, x.ma)))
@@ -468,6 +494,8 @@ void emit_decode(body& b, const widths& w, const serial_dims& d, const std::vect
       b.out << " sh <= 6'd" << x.shift << "; T <= " << slit(d.zwm, x.table) << "; it <= 1'b1;"
             << (x.vectoring ? " vec <= 1'b1;" : "");
     if (x.asel) b.out << " asel <= 1'b1;";
+    if (!x.start[0].empty())
+      b.out << " sel_s <= " << ulit(ssw, static_cast<std::uint64_t>(start_code(st, x))) << ";";
     b.out << " end\n";
   }
   b.out << "      default: ;\n    endcase\n  end\n";
@@ -518,8 +546,13 @@ void emit_shared_units(body& b, const fixed::pipeline_spec& sp, const widths& w,
         << (d.acw < d.prr ? "$signed(Pr[" + s(d.acw - 1) + ":0])" : sext("Pr", d.prr, d.acw))
         << ";\n"
         << "  wire " << sw(d.dwm) << " xs = X >>> sh, ys = Y >>> sh;\n"
-        << "  wire ccw = vec ? Y[" << d.dwm - 1 << "] : !Z[" << d.zwm - 1 << "];\n"
-        << "  wire " << sw(d.dwm) << " xn = ccw ? X - ys : X + ys, yn = ccw ? Y + xs : Y - xs;\n"
+        << "  wire ccw = vec ? Y[" << d.dwm - 1 << "] : !Z[" << d.zwm - 1
+        << "];\n"
+        // X - ys = ~(~X + ys): the add or subtract is chosen on X and on the sum (where it joins
+        // the start mux of emit_cordic_start), not behind the barrel shifter (docs/hdl.md).
+        << "  wire " << uw(d.dwm) << " cm = {" << d.dwm << "{ccw}};\n"
+        << "  wire " << sw(d.dwm) << " xsum = (X ^ cm) + ys, ysum = (Y ^ ~cm) + xs;\n"
+        << "  wire " << sw(d.dwm) << " xn = xsum ^ cm, yn = ysum ^ ~cm;\n"
         << "  wire " << sw(d.zwm) << " zn = ccw ? Z - T : Z + T;\n";
   const int cw = w.centred, mw = w.mag, ow = sp.offset.width;
   for (int n = 0; n < w.sensors; ++n) {
@@ -560,14 +593,13 @@ void emit_tilt(body& b, const fixed::pipeline_spec& sp, const widths& w, const s
   b.out << "  wire " << uw(w.att) << " negp = -in_p;\n  wire " << sw(zw)
         << " c1e = " << sext("c1c", cw, zw) << ";\n";
   rot_pre(b, "r1", r1, false, "negp", "c0", "c2c", cw, d.dwm, d.zwm);
-  // The gain roundings of the registered product: the pitch rotation's x and y (y, as it
-  // leaves the rounding, starts the roll rotation: zw bits, as fixed/ passes it on), and
+  // The gain roundings of the registered product: the pitch rotation's y and x (y, registered
+  // as r1y, starts the roll rotation: zw bits, as fixed/ passes it on), and
   // the roll rotation's x, rounded on to level_y at once.
   const int gw = std::min(fixed::gain_product_bits(d.dwm), d.prr);
   const std::string pg = low_bits(b, "Pr_g", "Pr", d.prr, gw);
   b.requant("rf1_w", pg, gw, r1.xy_guard_bits + fixed::inverse_gain_bits, r1w, r1.final_rounding,
             fixed::overflow::wrap);
-  b.out << "  wire " << sw(zw) << " r1y = rf1_w[" << zw - 1 << ":0];\n";
   rot_pre(b, "r2", r2, false, "in_r", "c1e", "r1y", zw, d.dwm, d.zwm);
   b.requant("rf2_w", pg, gw, r2.xy_guard_bits + fixed::inverse_gain_bits, r2w, r2.final_rounding,
             fixed::overflow::wrap);
@@ -582,13 +614,21 @@ void emit_heading(body& b, const widths& w, const serial_dims& d) {
   b.out << "  wire " << sw(nb + 1) << " hxe = " << sext("lx", nb, nb + 1)
         << ", hye = " << sext("ly", nb, nb + 1) << ";\n"
         << "  wire " << uw(nb + 1) << " hax = hxe[" << nb << "] ? -hxe : hxe, hay = hye[" << nb
-        << "] ? -hye : hye;\n  wire hswp = hay > hax;\n"
+        << "] ? -hye : hye;\n"
+        // The swap |ly| > |lx| compares lx and ly themselves (~v = -v - 1), one carry chain in
+        // parallel with the absolute values, not after them (place and route, docs/hdl.md).
+        // Exact in three sign cases; with lx < 0 <= ly it swaps on |ly| >= |lx|, which changes
+        // nothing: on a tie hhi = hlo and the fold flags say 45 degrees (fpre[4], 1/8 turn on
+        // either side of the unfold).
+        << "  wire " << sw(nb + 1) << " hnx = ~hxe, hny = ~hye;\n"
+        << "  wire hswp = lx[" << nb - 1 << "] ? (ly[" << nb - 1
+        << "] ? (hxe > hye) : (hye > hnx)) : (ly[" << nb - 1 << "] ? !(hxe > hny) : (hye > hxe));\n"
         << "  wire " << uw(nb + 1) << " hhi = hswp ? hay : hax, hlo = hswp ? hax : hay;\n"
         << "  wire " << sw(d.dwm) << " hx = " << zext("hhi", nb + 1, d.dwm) << " <<< " << g
         << ", hy = " << zext("hlo", nb + 1, d.dwm) << " <<< " << g << ";\n"
-        << "  wire [4:0] fpre = {(hlo == hhi) && (hlo != " << ulit(nb + 1, 0)
-        << "), hlo == " << ulit(nb + 1, 0) << ", ly[" << nb - 1 << "], lx[" << nb - 1
-        << "], hswp};\n";
+        << "  wire [4:0] fpre = {(hax == hay) && (lx != " << slit(nb, 0)
+        << "), (lx == " << slit(nb, 0) << ") || (ly == " << slit(nb, 0) << "), ly[" << nb - 1
+        << "], lx[" << nb - 1 << "], hswp};\n";
   // The first-octant angle modulo one turn: its low hw bits (wrap keeps exactly those).
   b.requant("hr_w", "Z", d.zwm, hc.angle_guard_bits, hw, hc.final_rounding, fixed::overflow::wrap);
   b.out << "  wire " << uw(hw) << " hr1 = F[3] ? " << ulit(hw, 0) << " : F[4] ? "
@@ -640,19 +680,19 @@ void vec_finish(body& b, const std::string& p, const fixed::cordic_atan2_config&
 void emit_attitude(body& b, const widths& w, const serial_dims& d) {
   const auto& pc = w.pitch_att;
   const auto& rc = w.roll_att;
-  const int ab = pc.input_bits - 1;
+  const int ab = pc.input_bits - 1, am = pc.magnitude_bits(), ar = rc.input_bits + 1;
   const int gw = std::min(fixed::gain_product_bits(d.dwm), d.prr);  // x times 2^30 / K_n
   b.requant("apm_w", low_bits(b, "Pr_ga", "Pr", d.prr, gw), gw,
-            pc.xy_guard_bits + fixed::inverse_gain_bits, ab + 2, pc.final_rounding,
+            pc.xy_guard_bits + fixed::inverse_gain_bits, am, pc.final_rounding,
             fixed::overflow::wrap);
-  b.out << "  wire " << sw(ab + 2) << " ap_z = " << sext("in_az", ab, ab + 2) << ";\n  wire "
-        << sw(ab + 3) << " ar_y0 = " << sext("in_ay", ab, ab + 3) << ";\n";
-  vec_fold(b, "ap", sext("in_ax", ab, ab + 2), "-ap_z", pc, d.dwm);
-  vec_fold(b, "ar", "-ar_y0", sext("apm_w", ab + 2, ab + 3), rc, d.dwm);
+  b.out << "  wire " << sw(am) << " ap_z = " << sext("in_az", ab, am) << ";\n  wire " << sw(ar)
+        << " ar_y0 = " << sext("in_ay", ab, ar) << ";\n";
+  vec_fold(b, "ap", sext("in_ax", ab, am), "-ap_z", pc, d.dwm);
+  vec_fold(b, "ar", "-ar_y0", sext("apm_w", am, ar), rc, d.dwm);
   vec_finish(b, "ap", pc, d);
   vec_finish(b, "ar", rc, d);
   // Free fall or shock: the gain-compensated magnitude outside the window (status word).
-  b.out << magnitude_flag("acc_out_w", "apm_w", ab + 2, true, w.accel_lo, w.accel_hi);
+  b.out << magnitude_flag("acc_out_w", "apm_w", am, true, w.accel_lo, w.accel_hi);
 }
 
 // Deviation wires: the sin/cos start of CK and 2 CK, and the correction sum's rounding.
@@ -698,6 +738,24 @@ void emit_status(body& b, const widths& w, const serial_dims& d) {
   b.out << "  wire " << uw(fixed::status_word_bits) << " status_w = " << status_word(t) << ";\n";
 }
 
+// X and Y: the micro-rotation or a run's start value, one mux after the adders (the start values
+// through the registered select sel_s, kept whole so that synthesis does not fold them into the
+// adder side). Written only by words that iterate or start, which run only while busy and never
+// in the waiting last word; like the sequencer, not while rst is high.
+void emit_cordic_start(body& b, const serial_dims& d, const std::vector<word>& prog) {
+  const auto st = starts(prog);
+  const int ssw = bits_for(st.size());
+  b.out << "  (* keep *) reg " << sw(d.dwm)
+        << " xl, yl;\n  always @* begin\n    xl = " << slit(d.dwm, 0) << "; yl = " << slit(d.dwm, 0)
+        << ";\n    case (sel_s)\n";
+  for (std::size_t i = 0; i < st.size(); ++i)
+    b.out << "      " << ulit(ssw, i + 1) << ": begin xl = " << st[i][0] << "; yl = " << st[i][1]
+          << "; end\n";
+  b.out << "      default: ;\n    endcase\n  end\n"
+        << "  always @(posedge clk) if (!rst && (it || sel_s != " << ulit(ssw, 0)
+        << ")) begin X <= it ? xn : xl; Y <= it ? yn : yl; end\n";
+}
+
 // Sequencer: one word per clock while busy.
 void emit_sequencer(body& b, const widths& w, const std::vector<word>& prog, int pcw) {
   const int np = static_cast<int>(prog.size());
@@ -725,10 +783,10 @@ void emit_sequencer(body& b, const widths& w, const std::vector<word>& prog, int
     b.out << ": begin " << act << " end\n";
     a = e + 1;
   }
-  // The micro-rotation last, so that xn, yn, zn pass one mux into X, Y, Z (`it` is decoded one
-  // clock ahead; no word that iterates loads X, Y or Z otherwise).
+  // The micro-rotation last, so that zn passes one mux into Z (`it` is decoded one clock ahead;
+  // no word that iterates loads Z otherwise); X and Y: emit_cordic_start.
   b.out << "          default: ;\n        endcase\n"
-        << "        if (it) begin X <= xn; Y <= yn; Z <= zn; end\n"
+        << "        if (it) Z <= zn;\n"
         << "        if (pc == " << ulit(pcw, static_cast<std::uint64_t>(np - 1))
         << ") begin busy <= 1'b0; pc <= " << ulit(pcw, 0) << "; out_valid <= 1'b1; end\n"
         << "        else pc <= pc + " << ulit(pcw, 1)
@@ -763,6 +821,7 @@ std::string serial_top(const fixed::pipeline_spec& sp, const widths& w, int& cyc
   emit_heading(b, w, d);
   if (sp.deviation) emit_deviation(b, sp, w, d);
   emit_status(b, w, d);
+  emit_cordic_start(b, d, prog);
   emit_sequencer(b, w, prog, pcw);
   return b.out.str();
 }
