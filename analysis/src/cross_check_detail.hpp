@@ -49,6 +49,11 @@ struct models {
 /// Accumulates one sample's comparisons into `r`; `hash` chains the raw outputs.
 void evaluate(const fixed::pipeline_spec& s, const models& m, const budget_model& bm,
               const sample_case& c, cross_check_result& r, std::uint64_t& hash);
+/// The same with the fixed pipeline's stages of c already computed (st = m.fixed.run(c.in), e.g.
+/// by run_batch over many cases).
+void evaluate(const fixed::pipeline_spec& s, const models& m, const budget_model& bm,
+              const sample_case& c, const fixed::pipeline_stages& st, cross_check_result& r,
+              std::uint64_t& hash);
 
 /// Adds the telemetry's overflow counts into `r`.
 void collect_telemetry(const fixed::overflow_telemetry& t, cross_check_result& r);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <span>
+#include <vector>
 
 #include "cross_check_detail.hpp"
 #include "magfx/ref/heading.hpp"
@@ -138,6 +140,21 @@ void detail::simulate_chunk(const pipeline_spec& s, const envelope& env, const b
   const chunk_sensors sensors = draw_sensors(s, env, cs);
   const models m(s, sensors.constants);
   std::uint64_t hash = output_hash_basis;
+  // The fixed pipeline runs over blocks of simulated cases (run_batch: its SIMD lanes), then
+  // each case is evaluated in sample order, so the results equal one run() per sample.
+  constexpr std::size_t block = 256;
+  std::vector<detail::sample_case> cases;
+  std::vector<fixed::pipeline_input> inputs;
+  std::vector<fixed::pipeline_stages> stages(block);
+  cases.reserve(block);
+  inputs.reserve(block);
+  auto evaluate_block = [&] {
+    const auto k = cases.size();
+    m.fixed.run_batch(inputs, std::span(stages.data(), k));
+    for (std::size_t j = 0; j < k; ++j) evaluate(s, m, bm, cases[j], stages[j], r, hash);
+    cases.clear();
+    inputs.clear();
+  };
   for (std::uint64_t i = 0; i < n; ++i) {
     // The draws, in this order, are part of the seeded envelope: keep them so.
     const bool corner = u() < env.corner_fraction;
@@ -160,8 +177,11 @@ void detail::simulate_chunk(const pipeline_spec& s, const envelope& env, const b
       ++r.clipped;
       continue;
     }
-    evaluate(s, m, bm, c, r, hash);
+    inputs.push_back(c.in);
+    cases.push_back(c);
+    if (cases.size() == block) evaluate_block();
   }
+  evaluate_block();
   collect_telemetry(m.telemetry, r);
   r.output_hash += splitmix64(hash ^ chunk);  // a sum: the same for any chunk order
 }

@@ -109,7 +109,11 @@ ref::stage_outputs models::run(const ref::heading_pipeline& p, const sample_case
 
 void evaluate(const pipeline_spec& s, const models& m, const budget_model& bm, const sample_case& c,
               cross_check_result& r, std::uint64_t& hash) {
-  const fixed::pipeline_stages st = m.fixed.run(c.in);
+  evaluate(s, m, bm, c, m.fixed.run(c.in), r, hash);
+}
+
+void evaluate(const pipeline_spec& s, const models& m, const budget_model& bm, const sample_case& c,
+              const fixed::pipeline_stages& st, cross_check_result& r, std::uint64_t& hash) {
   hash = hash_stages(hash, st);
   const ref::stage_outputs a = models::run(m.ref_dq, c, c.att_q);
   const ref::stage_outputs b = models::run(m.ref_exact, c, c.att_q);

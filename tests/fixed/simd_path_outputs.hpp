@@ -27,6 +27,15 @@ struct lanes_outputs {
   friend bool operator==(const lanes_outputs&, const lanes_outputs&) = default;
 };
 
+/// Every shipped spec and the mode-matrix specs (every rounding and overflow mode, narrow
+/// formats that clip): run_batch's int64 lanes and its i128 / scalar fallbacks all run.
+inline std::vector<std::string> lanes_specs() {
+  std::vector<std::string> names = {"low-power-12", "default-16", "precise-24",
+                                    "accel-16",     "dual-16",    "rounded-16"};
+  for (int m = 0; m < 6; ++m) names.push_back("modes/m" + std::to_string(m));
+  return names;
+}
+
 /// The inputs: fixed seeds (the comparison is between paths, not over seeds). Sizes are not
 /// multiples of any path's block, so every path runs a short tail.
 struct lanes_inputs {
@@ -46,8 +55,14 @@ struct lanes_inputs {
     }
     for (std::uint64_t a = 0; a < 65536; ++a) angles16.push_back(a);
     for (std::size_t k = 0; k < count; ++k) angles24.push_back(rng() & 0xFFFFFFU);
-    for (const char* name : {"low-power-12", "default-16", "precise-24"}) {
-      specs.push_back(analysis::load_spec(name));
+    std::vector<pipeline_spec> all;
+    for (const std::string& name : lanes_specs()) all.push_back(analysis::load_spec(name));
+    // modes/m0 with an exact accumulation: its narrow calibrated format then clips in the int64
+    // calibrate lanes (the mode specs round their products, which takes i128).
+    all.push_back(all[6]);  // modes/m0
+    all.back().matrix_accumulation = accumulation::full();
+    for (const pipeline_spec& spec : all) {
+      specs.push_back(spec);
       constants.push_back(random_constants(specs.back(), rng));
       std::vector<pipeline_input> in(count);
       for (auto& v : in) v = random_input(specs.back(), rng);

@@ -14,6 +14,7 @@
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/fixed/cordic_rotate.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
+#include "magfx/fixed/telemetry.hpp"
 #include "pipeline_test_inputs.hpp"
 #include "support/seed.hpp"
 #include "support/test_name.hpp"
@@ -181,8 +182,51 @@ INSTANTIATE_TEST_SUITE_P(
     Specs, PipelineBatch,
     ::testing::Values(variant{"default-16", 1, false}, variant{"low-power-12", 1, false},
                       variant{"precise-24", 1, false}, variant{"default-16", 2, false},
-                      variant{"default-16", 1, true}, variant{"low-power-12", 2, true}),
+                      variant{"default-16", 1, true}, variant{"low-power-12", 2, true},
+                      // The mode matrix: every rounding and overflow mode in narrow formats that
+                      // clip, so the status bits of run_batch's int64 lanes are exercised.
+                      variant{"modes/m0", 1, false}, variant{"modes/m1", 1, false},
+                      variant{"modes/m2", 1, false}, variant{"modes/m3", 1, false},
+                      variant{"modes/m4", 1, false}, variant{"modes/m5", 1, false}),
     variant_name);
+
+// With telemetry attached, run_batch's lane loops observe every requantisation as run() does:
+// the same counts, saturations, wraps and ranges per site, on specs whose formats clip.
+TEST(PipelineBatchTelemetry, run_batch_records_the_same_telemetry_as_run) {
+  for (const char* name : {"default-16", "modes/m0", "modes/m3", "modes/m5"}) {
+    const auto spec = analysis::load_spec(name);
+    std::mt19937_64 rng(20261223);
+    const auto constants = random_constants(spec, rng);
+    std::vector<pipeline_input> in(5003);
+    for (auto& x : in) x = random_input(spec, rng);
+    fixed::overflow_telemetry by_run, by_batch;
+    heading_pipeline scalar(spec, constants), batch(spec, constants);
+    scalar.attach_telemetry(&by_run);
+    batch.attach_telemetry(&by_batch);
+    std::vector<pipeline_stages> out(in.size());
+    batch.run_batch(in, out);
+    std::size_t bad = 0;
+    for (std::size_t k = 0; k < in.size(); ++k) bad += out[k] == scalar.run(in[k]) ? 0U : 1U;
+    EXPECT_EQ(bad, 0U) << name;
+    std::uint64_t out_of_range = 0, observed = 0;
+    for (const char* site : {"calibrated", "tilt.trig_product", "level"}) {
+      const fixed::overflow_site* a = by_run.find(site);
+      const fixed::overflow_site* b = by_batch.find(site);
+      ASSERT_NE(a, nullptr) << name << " " << site;
+      ASSERT_NE(b, nullptr) << name << " " << site;
+      EXPECT_EQ(b->samples, a->samples) << name << " " << site;
+      observed += a->samples;  // a site the spec's tilt form does not use stays at 0
+      EXPECT_EQ(b->saturations, a->saturations) << name << " " << site;
+      EXPECT_EQ(b->wraps, a->wraps) << name << " " << site;
+      EXPECT_TRUE(b->min_seen == a->min_seen && b->max_seen == a->max_seen) << name << " " << site;
+      out_of_range += a->saturations + a->wraps;
+    }
+    EXPECT_GE(observed, 2 * in.size()) << name;
+    if (std::string(name) != "default-16") {
+      EXPECT_GT(out_of_range, 0U) << name << " never clips";
+    }
+  }
+}
 
 /// A rotation unit's configuration: vector bits B, angle bits W, n iterations, guard bits G, Ga.
 fixed::cordic_rotate_config rotate_cfg(int b, int w, int n, int g, int ga) {

@@ -3,8 +3,10 @@
 // heading_pipeline::run_batch (every stage field) on the shipped specs. Also MAGFX_SIMD's parser.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <stdexcept>
 
+#include "magfx/fixed/elaborated_spec.hpp"
 #include "magfx/fixed/simd_path.hpp"
 #include "simd_path_outputs.hpp"
 
@@ -40,6 +42,39 @@ TEST(SimdPaths, every_supported_path_equals_the_scalar_functions_and_every_other
   std::printf("compared %d paths (widest %s)\n", paths,
               magfx::fixed::simd_path_name(magfx::fixed::widest_simd_path()));
   EXPECT_GE(paths, 1);
+}
+
+// The comparison above means something for run_batch's int64 lane loops only if the compared
+// specs take them and clip in them: every lane loop runs on some spec, and the status bits it
+// computes (calibrated, trig, level clipped) are set on some samples of a spec that runs it.
+TEST(SimdPaths, the_compared_specs_run_every_int64_lane_loop_with_clipping) {
+  const ft::lanes_inputs& in = ft::shared_lanes_inputs();
+  const ft::lanes_outputs scalar = ft::compute_lanes_outputs(simd_path::sse2, true);
+  std::size_t calibrate = 0, tilt = 0, correct = 0, cal_clips = 0, trig_clips = 0, level_clips = 0;
+  for (std::size_t i = 0; i < in.specs.size(); ++i) {
+    const magfx::fixed::int64_plan& plan = magfx::fixed::elaborated_spec(in.specs[i]).plan;
+    const bool eq5 = in.specs[i].tilt == magfx::fixed::tilt_form::eq5_sincos;
+    calibrate += plan.calibrate ? 1U : 0U;
+    tilt += plan.tilt && eq5 ? 1U : 0U;
+    correct += plan.correct && in.specs[i].deviation ? 1U : 0U;
+    // Spec i's outputs: two runs (without and with memoised sin/cos) of in.count samples each.
+    for (std::size_t k = 2 * i * in.count; k < 2 * (i + 1) * in.count; ++k) {
+      const unsigned st = scalar.pipeline[k].status;
+      cal_clips += plan.calibrate && (st & 1U) != 0 ? 1U : 0U;
+      trig_clips += plan.tilt && eq5 && (st & 2U) != 0 ? 1U : 0U;
+      level_clips += plan.tilt && eq5 && (st & 4U) != 0 ? 1U : 0U;
+    }
+  }
+  std::printf(
+      "int64 lanes: calibrate on %zu, tilt on %zu, correct on %zu specs; clipped samples "
+      "in them: %zu calibrated, %zu trig, %zu level\n",
+      calibrate, tilt, correct, cal_clips, trig_clips, level_clips);
+  EXPECT_GT(calibrate, 0U);
+  EXPECT_GT(tilt, 0U);
+  EXPECT_GT(correct, 0U);
+  EXPECT_GT(cal_clips, 0U);
+  EXPECT_GT(trig_clips, 0U);
+  EXPECT_GT(level_clips, 0U);
 }
 
 TEST(SimdPaths, magfx_simd_names_parse_and_bad_values_are_rejected) {
