@@ -38,7 +38,6 @@ set(magfx_test_depends_fixed_unit_elaborated_spec magfx::analysis)  # shipped sp
 set(magfx_test_depends_fixed_unit_simd_paths magfx::analysis)  # shipped specs
 set(magfx_test_depends_fixed_unit_status_word magfx::analysis)  # shipped specs
 set(magfx_test_depends_fixed_unit_simd_paths_broken magfx::analysis)  # shipped specs
-set(magfx_test_depends_fixed_unit_simd_paths_broken_stages magfx::analysis)  # shipped specs
 # The accuracy sweeps and the generated rounding table use analysis/'s verification tooling
 # (cordic_accuracy.hpp with Boost.Multiprecision, the marked-section rewriter).
 set(magfx_test_depends_fixed_exhaustive_cordic_atan2 magfx::analysis)

@@ -28,7 +28,7 @@ struct lanes_outputs {
 };
 
 /// Every shipped spec and the mode-matrix specs (every rounding and overflow mode, narrow
-/// formats that clip): run_batch's int64 lanes and its i128 / scalar fallbacks all run.
+/// formats that clip): run_batch's int64 and i128 stage forms all run.
 inline std::vector<std::string> lanes_specs() {
   std::vector<std::string> names = {"low-power-12", "default-16", "precise-24",
                                     "accel-16",     "dual-16",    "rounded-16"};
@@ -58,7 +58,7 @@ struct lanes_inputs {
     std::vector<pipeline_spec> all;
     for (const std::string& name : lanes_specs()) all.push_back(analysis::load_spec(name));
     // modes/m0 with an exact accumulation: its narrow calibrated format then clips in the int64
-    // calibrate lanes (the mode specs round their products, which takes i128).
+    // calibrate stage (the mode specs round their products, which takes i128).
     all.push_back(all[6]);  // modes/m0
     all.back().matrix_accumulation = accumulation::full();
     for (const pipeline_spec& spec : all) {

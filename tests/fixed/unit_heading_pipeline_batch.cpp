@@ -184,13 +184,13 @@ INSTANTIATE_TEST_SUITE_P(
                       variant{"precise-24", 1, false}, variant{"default-16", 2, false},
                       variant{"default-16", 1, true}, variant{"low-power-12", 2, true},
                       // The mode matrix: every rounding and overflow mode in narrow formats that
-                      // clip, so the status bits of run_batch's int64 lanes are exercised.
+                      // clip, so run_batch's status bits are exercised.
                       variant{"modes/m0", 1, false}, variant{"modes/m1", 1, false},
                       variant{"modes/m2", 1, false}, variant{"modes/m3", 1, false},
                       variant{"modes/m4", 1, false}, variant{"modes/m5", 1, false}),
     variant_name);
 
-// With telemetry attached, run_batch's lane loops observe every requantisation as run() does:
+// With telemetry attached, run_batch observes every requantisation as run() does:
 // the same counts, saturations, wraps and ranges per site, on specs whose formats clip.
 TEST(PipelineBatchTelemetry, run_batch_records_the_same_telemetry_as_run) {
   for (const char* name : {"default-16", "modes/m0", "modes/m3", "modes/m5"}) {

@@ -44,10 +44,10 @@ TEST(SimdPaths, every_supported_path_equals_the_scalar_functions_and_every_other
   EXPECT_GE(paths, 1);
 }
 
-// The comparison above means something for run_batch's int64 lane loops only if the compared
-// specs take them and clip in them: every lane loop runs on some spec, and the status bits it
-// computes (calibrated, trig, level clipped) are set on some samples of a spec that runs it.
-TEST(SimdPaths, the_compared_specs_run_every_int64_lane_loop_with_clipping) {
+// The comparison above covers run_batch's int64 stage forms only if the compared specs take them
+// and clip in them: every int64 stage runs on some spec, and the status bits it computes
+// (calibrated, trig, level clipped) are set on some samples of a spec that runs it.
+TEST(SimdPaths, the_compared_specs_run_every_int64_stage_with_clipping) {
   const ft::lanes_inputs& in = ft::shared_lanes_inputs();
   const ft::lanes_outputs scalar = ft::compute_lanes_outputs(simd_path::sse2, true);
   std::size_t calibrate = 0, tilt = 0, correct = 0, cal_clips = 0, trig_clips = 0, level_clips = 0;
@@ -66,7 +66,7 @@ TEST(SimdPaths, the_compared_specs_run_every_int64_lane_loop_with_clipping) {
     }
   }
   std::printf(
-      "int64 lanes: calibrate on %zu, tilt on %zu, correct on %zu specs; clipped samples "
+      "int64 stages: calibrate on %zu, tilt on %zu, correct on %zu specs; clipped samples "
       "in them: %zu calibrated, %zu trig, %zu level\n",
       calibrate, tilt, correct, cal_clips, trig_clips, level_clips);
   EXPECT_GT(calibrate, 0U);

@@ -195,34 +195,6 @@ class heading_pipeline {
   template <class Acc>
   void correct_sum_in(pipeline_stages& st, const cordic_vec2& t1,
                       const cordic_vec2& t2) const noexcept;
-  // The same arithmetic on plain values, one output each (`clipped` as requantize's; Ovf:
-  // detail::runtime_overflow, or constant_overflow in the lane loops): the stages above and
-  // run_batch's lane loops (heading_pipeline_batch.hpp) share it. centred(sn, i) gives sensor
-  // sn's centred axis i.
-  template <class Acc, class Ovf, class Centred>
-  [[gnu::always_inline]] std::int64_t calibrated_value(std::size_t j, Centred centred,
-                                                       overflow_site* site,
-                                                       bool* clipped) const noexcept;
-  template <class Acc, class Ovf>
-  [[gnu::always_inline]] std::int64_t trig_product_value(std::int64_t a, std::int64_t b,
-                                                         overflow_site* site,
-                                                         bool* clipped) const noexcept;
-  template <class Acc, class Ovf>
-  [[gnu::always_inline]] std::int64_t level_x_value(std::int64_t x, std::int64_t z,
-                                                    std::int64_t cos_pitch, std::int64_t sin_pitch,
-                                                    overflow_site* site,
-                                                    bool* clipped) const noexcept;
-  template <class Acc, class Ovf>
-  [[gnu::always_inline]] std::int64_t level_y_value(std::int64_t x, std::int64_t y, std::int64_t z,
-                                                    std::int64_t cos_roll,
-                                                    std::int64_t sin_roll_sin_pitch,
-                                                    std::int64_t sin_roll_cos_pitch,
-                                                    overflow_site* site,
-                                                    bool* clipped) const noexcept;
-  template <class Acc>
-  [[gnu::always_inline]] std::int64_t correction_value(std::int64_t cos1, std::int64_t sin1,
-                                                       std::int64_t cos2,
-                                                       std::int64_t sin2) const noexcept;
   [[nodiscard]] cordic_vec2 tilt_trig(std::uint64_t angle) const noexcept {
     return tilt_table_ ? (*tilt_table_)(angle) : tilt_sincos_->sincos(angle);
   }
@@ -232,7 +204,6 @@ class heading_pipeline {
   // run_batch's steps over one block of n <= detail::pipeline_batch_block samples.
   void run_block(const pipeline_input* in, pipeline_stages* out, std::size_t n) const;
   void check_block(const pipeline_input* in, std::size_t n) const;
-  void calibrate_block(pipeline_stages* out, std::size_t n) const;
   void tilt_block(pipeline_stages* out, std::size_t n) const;
   void heading_block(pipeline_stages* out, std::size_t n) const;
   void correct_block(pipeline_stages* out, std::size_t n) const;
@@ -253,7 +224,5 @@ class heading_pipeline {
 
 }  // namespace magfx::fixed
 
-// The definitions first: run_batch's lane loops (the batch header) use their helpers.
-#include "magfx/fixed/heading_pipeline_impl.hpp"
-// (a separate include block, so that clang-format keeps this order)
 #include "magfx/fixed/heading_pipeline_batch.hpp"
+#include "magfx/fixed/heading_pipeline_impl.hpp"

@@ -108,18 +108,6 @@ struct block_sincos {
     sincos_block(u, t, upto(a1), upto(c1), upto(s1));
     sincos_block(u, t, upto(a2), upto(c2), upto(s2));
   }
-
-  /// Stores the four outputs of samples [0, n) into the given fields of st[k].
-  void store(pipeline_stages* st, std::size_t n, std::int64_t pipeline_stages::*cos1,
-             std::int64_t pipeline_stages::*sin1, std::int64_t pipeline_stages::*cos2,
-             std::int64_t pipeline_stages::*sin2) const noexcept {
-    for (std::size_t k = 0; k < n; ++k) {
-      st[k].*cos1 = c1[k];
-      st[k].*sin1 = s1[k];
-      st[k].*cos2 = c2[k];
-      st[k].*sin2 = s2[k];
-    }
-  }
 };
 
 /// Lowest and highest value of the given fields over samples in[0..n).
@@ -134,37 +122,6 @@ inline std::array<std::int64_t, 2> block_range(const pipeline_input* in, std::si
     });
   return {lo, hi};
 }
-
-/// The lane loop f.template operator()<Ovf>(site) of one requantisation site, compiled for the
-/// active SIMD path, with the loop-invariant tests taken once outside it: the overflow mode
-/// becomes the compile-time Ovf = constant_overflow<mode>, and without telemetry f runs with a
-/// null site constant. Inside, the mode's switch and the site test fold away, so the loop is
-/// straight-line code the vectoriser takes.
-template <class F>
-[[gnu::always_inline]] inline void lane_loop(overflow_site* site, overflow mode, F&& f) {
-  with_overflow(mode, [&]<overflow O>() {
-    using Ovf = constant_overflow<O>;
-    if (site != nullptr)
-      f.template operator()<Ovf>(site);
-    else
-      with_simd_path([&]<simd_path P>() {
-#ifdef MAGFX_TEST_BREAK_STAGE_LANES  // tests/fixed/unit_simd_paths_broken_stages.cpp only
-        struct broken : Ovf {
-          using unbroken = Ovf;
-        };
-        if constexpr (P == simd_path::MAGFX_TEST_BREAK_STAGE_LANES)
-          return f.template operator()<broken>(nullptr);
-#endif
-        f.template operator()<Ovf>(nullptr);
-      });
-  });
-}
-
-/// One field of every sample of a block, contiguous: what the lane loops read and write.
-using block_lane = std::array<std::int64_t, pipeline_batch_block>;
-
-/// Per-sample "the stage clipped" flags of a block (status bits).
-using block_flags = std::array<bool, pipeline_batch_block>;
 
 /// True if [lo, hi] lies inside the signed `bits`-bit range.
 inline bool fits_signed(const std::array<std::int64_t, 2>& range, int bits) noexcept {
@@ -197,34 +154,6 @@ inline void heading_pipeline::check_block(const pipeline_input* in, std::size_t 
     for (std::size_t k = 0; k < n; ++k) check_input(in[k]);
 }
 
-inline void heading_pipeline::calibrate_block(pipeline_stages* out, std::size_t n) const {
-  if (!elab_.plan.calibrate) {
-    for (std::size_t k = 0; k < n; ++k) calibrate(out[k]);
-    return;
-  }
-  // The int64 plan: each output component in lanes over the block (calibrated_value, the scalar
-  // stage's arithmetic), the centred field read once into contiguous lanes.
-  const auto sensors = static_cast<std::size_t>(spec_.sensors);
-  std::array<detail::block_lane, 6> d;  // [3 sn + i]: sensor sn's centred axis i
-  for (std::size_t sn = 0; sn < sensors; ++sn)
-    for (std::size_t i = 0; i < 3; ++i)
-      for (std::size_t k = 0; k < n; ++k) d[3 * sn + i][k] = out[k].centred[sn][i];
-  std::array<detail::block_lane, 3> c;
-  detail::block_flags clipped{};
-  detail::lane_loop(sites_.calibrated, elab_.calibration_mac.out.ovf,
-                    [&]<class Ovf>(overflow_site* site) {
-                      for (std::size_t j = 0; j < 3; ++j)
-                        for (std::size_t k = 0; k < n; ++k)
-                          c[j][k] = calibrated_value<std::int64_t, Ovf>(
-                              j, [&](std::size_t sn, std::size_t i) { return d[3 * sn + i][k]; },
-                              site, &clipped[k]);
-                    });
-  for (std::size_t k = 0; k < n; ++k) {
-    for (std::size_t j = 0; j < 3; ++j) out[k].calibrated[j] = c[j][k];
-    out[k].status |= status_if(clipped[k], status_bit::calibrated_clipped);
-  }
-}
-
 inline void heading_pipeline::tilt_block(pipeline_stages* out, std::size_t n) const {
   if (spec_.tilt == tilt_form::cordic_rotation) {
     for (std::size_t k = 0; k < n; ++k) tilt(out[k]);
@@ -233,46 +162,14 @@ inline void heading_pipeline::tilt_block(pipeline_stages* out, std::size_t n) co
   const detail::block_sincos trig(
       *tilt_sincos_, tilt_table_.get(), out, n, [](const pipeline_stages& st) { return st.pitch; },
       [](const pipeline_stages& st) { return st.roll; });
-  trig.store(out, n, &pipeline_stages::cos_pitch, &pipeline_stages::sin_pitch,
-             &pipeline_stages::cos_roll, &pipeline_stages::sin_roll);
-  if (!elab_.plan.tilt) {
-    for (std::size_t k = 0; k < n; ++k) {
-      tilt_products(out[k]);
-      tilt_level(out[k]);
-    }
-    return;
-  }
-  // The int64 plan in lanes: the products, then the level sums (the scalar stages' arithmetic).
-  std::array<detail::block_lane, 3> c;
-  for (std::size_t j = 0; j < 3; ++j)
-    for (std::size_t k = 0; k < n; ++k) c[j][k] = out[k].calibrated[j];
-  detail::block_lane srsp, srcp, lx, ly;
-  detail::block_flags trig_clipped{}, level_clipped{};
-  detail::lane_loop(
-      sites_.trig_product, spec_.trig_product.ovf, [&]<class Ovf>(overflow_site* site) {
-        for (std::size_t k = 0; k < n; ++k) {
-          srsp[k] =
-              trig_product_value<std::int64_t, Ovf>(trig.s2[k], trig.s1[k], site, &trig_clipped[k]);
-          srcp[k] =
-              trig_product_value<std::int64_t, Ovf>(trig.s2[k], trig.c1[k], site, &trig_clipped[k]);
-        }
-      });
-  detail::lane_loop(sites_.level, spec_.level.ovf, [&]<class Ovf>(overflow_site* site) {
-    for (std::size_t k = 0; k < n; ++k) {
-      lx[k] = level_x_value<std::int64_t, Ovf>(c[0][k], c[2][k], trig.c1[k], trig.s1[k], site,
-                                               &level_clipped[k]);
-      ly[k] = level_y_value<std::int64_t, Ovf>(c[0][k], c[1][k], c[2][k], trig.c2[k], srsp[k],
-                                               srcp[k], site, &level_clipped[k]);
-    }
-  });
   for (std::size_t k = 0; k < n; ++k) {
     pipeline_stages& st = out[k];
-    st.sin_roll_sin_pitch = srsp[k];
-    st.sin_roll_cos_pitch = srcp[k];
-    st.level_x = lx[k];
-    st.level_y = ly[k];
-    st.status |= static_cast<std::uint8_t>(status_if(trig_clipped[k], status_bit::trig_clipped) |
-                                           status_if(level_clipped[k], status_bit::level_clipped));
+    st.cos_pitch = trig.c1[k];
+    st.sin_pitch = trig.s1[k];
+    st.cos_roll = trig.c2[k];
+    st.sin_roll = trig.s2[k];
+    tilt_products(st);
+    tilt_level(st);
   }
 }
 
@@ -299,23 +196,8 @@ inline void heading_pipeline::correct_block(pipeline_stages* out, std::size_t n)
       [w](const pipeline_stages& st) {
         return wrap_angle(static_cast<std::int64_t>(st.magnetic_heading << 1), w);
       });
-  if (!elab_.plan.correct) {
-    for (std::size_t k = 0; k < n; ++k)
-      correct_sum(out[k], cordic_vec2{trig.c1[k], trig.s1[k]}, cordic_vec2{trig.c2[k], trig.s2[k]});
-    return;
-  }
-  // The int64 plan: the deviation sums in lanes (correction_value, the scalar stage's arithmetic).
-  detail::block_lane corr;
-  with_simd_path([&]<simd_path>() {
-    for (std::size_t k = 0; k < n; ++k)
-      corr[k] = correction_value<std::int64_t>(trig.c1[k], trig.s1[k], trig.c2[k], trig.s2[k]);
-  });
-  trig.store(out, n, &pipeline_stages::cos_heading, &pipeline_stages::sin_heading,
-             &pipeline_stages::cos_2heading, &pipeline_stages::sin_2heading);
-  for (std::size_t k = 0; k < n; ++k) {
-    out[k].correction = corr[k];
-    out[k].heading = wrap_angle(static_cast<std::int64_t>(out[k].magnetic_heading) + corr[k], w);
-  }
+  for (std::size_t k = 0; k < n; ++k)
+    correct_sum(out[k], cordic_vec2{trig.c1[k], trig.s1[k]}, cordic_vec2{trig.c2[k], trig.s2[k]});
 }
 
 inline void heading_pipeline::run_block(const pipeline_input* in, pipeline_stages* out,
@@ -325,9 +207,9 @@ inline void heading_pipeline::run_block(const pipeline_input* in, pipeline_stage
     pipeline_stages& st = out[k];
     clear(st);
     centre(in[k], st);
+    calibrate(st);
     attitude(in[k], st);
   }
-  calibrate_block(out, n);
   tilt_block(out, n);
   heading_block(out, n);
   correct_block(out, n);

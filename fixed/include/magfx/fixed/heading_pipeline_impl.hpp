@@ -24,55 +24,16 @@ inline void check_constant(const std::string& field, std::int64_t raw, const qfo
                      f.name() + " (" + std::to_string(f.width) + " bits)");
 }
 
-/// The overflow mode of a stage's requantisation: the format's own, read at run time.
-struct runtime_overflow {
-  static constexpr overflow of(const qformat& to) noexcept { return to.ovf; }
-};
-
-/// The overflow mode fixed at compile time to O (which must equal the format's): run_batch's
-/// lane loops, in which the mode's switch then folds away and the loop vectorises.
-template <overflow O>
-struct constant_overflow {
-  static constexpr overflow of(const qformat&) noexcept { return O; }
-};
-
 /// requantize for an accumulator of type Acc: an int64 one takes the 64-bit form directly (the
-/// pipeline's plan checked its shift once), an i128 one the general requantize. Ovf gives the
-/// overflow mode (runtime_overflow or constant_overflow).
-template <class Acc, class Ovf = runtime_overflow>
+/// pipeline's plan checked its shift once), an i128 one the general requantize.
+template <class Acc>
 [[gnu::always_inline]] constexpr std::int64_t requantize_acc(Acc v, int raw_frac, const qformat& to,
                                                              overflow_site* site,
                                                              bool* clipped) noexcept {
-#ifdef MAGFX_TEST_BREAK_STAGE_LANES  // tests/fixed/unit_simd_paths_broken_stages.cpp only
-  if constexpr (requires { typename Ovf::unbroken; })  // that path's lane loops: one LSB off
-    return requantize_acc<Acc, typename Ovf::unbroken>(v, raw_frac, to, site, clipped) + 1;
-#endif
-  if constexpr (!std::is_same_v<Ovf, runtime_overflow>) {
-    qformat f = to;
-    f.ovf = Ovf::of(to);
-    return requantize_acc(v, raw_frac, f, site, clipped);
-  } else if constexpr (is_int64_accumulator<Acc>) {
+  if constexpr (is_int64_accumulator<Acc>)
     return requantize_int64(v, raw_frac - to.frac, to, site, clipped);
-  } else {
+  else
     return requantize(v, raw_frac, to, site, clipped);
-  }
-}
-
-/// f.template operator()<O>() with O = mode: one switch that turns a runtime overflow mode into a
-/// compile-time one for a whole lane loop.
-template <class F>
-[[gnu::always_inline]] inline void with_overflow(overflow mode, F&& f) {
-  switch (mode) {
-    case overflow::wrap:
-      return f.template operator()<overflow::wrap>();
-    case overflow::saturate_to_zero:
-      return f.template operator()<overflow::saturate_to_zero>();
-    case overflow::saturate_symmetric:
-      return f.template operator()<overflow::saturate_symmetric>();
-    case overflow::saturate:
-      break;
-  }
-  f.template operator()<overflow::saturate>();
 }
 
 /// True if a signed `bits`-bit input word sits at its minimum or maximum.
@@ -185,30 +146,23 @@ inline void heading_pipeline::calibrate(pipeline_stages& st) const noexcept {
 
 template <class Acc>
 inline void heading_pipeline::calibrate_in(pipeline_stages& st) const noexcept {
-  bool clipped = false;  // any product, accumulator or output fit of the stage (status bit 0)
-  for (std::size_t j = 0; j < 3; ++j)
-    st.calibrated[j] = calibrated_value<Acc, detail::runtime_overflow>(
-        j, [&](std::size_t sn, std::size_t i) { return st.centred[sn][i]; }, sites_.calibrated,
-        &clipped);
-  st.status |= status_if(clipped, status_bit::calibrated_clipped);
-}
-
-template <class Acc, class Ovf, class Centred>
-inline std::int64_t heading_pipeline::calibrated_value(std::size_t j, Centred centred,
-                                                       overflow_site* site,
-                                                       bool* clipped) const noexcept {
   // c_j = rq(sum over sensors and axes of MR_ji d_i), the products in sensor-major order (the
   // order matters to a narrow accumulator).
   const auto sensors = static_cast<std::size_t>(spec_.sensors);
   const mac_config& mac = elab_.calibration_mac;
-  Acc acc = 0;
-  for (std::size_t sn = 0; sn < sensors; ++sn) {
-    const auto& m = k_.sensor[sn].matrix;
-    for (std::size_t i = 0; i < 3; ++i)
-      acc = mac_accumulate<Acc>(acc, mac_product<Acc>(m[3 * j + i], centred(sn, i), mac, clipped),
-                                mac, clipped);
+  const int acc_frac = mac.acc_frac();
+  bool clipped = false;  // any product, accumulator or output fit of the stage (status bit 0)
+  for (std::size_t j = 0; j < 3; ++j) {
+    Acc acc = 0;
+    for (std::size_t sn = 0; sn < sensors; ++sn) {
+      const auto& m = k_.sensor[sn].matrix;
+      for (std::size_t i = 0; i < 3; ++i)
+        acc = mac_accumulate<Acc>(
+            acc, mac_product<Acc>(m[3 * j + i], st.centred[sn][i], mac, &clipped), mac, &clipped);
+    }
+    st.calibrated[j] = detail::requantize_acc(acc, acc_frac, mac.out, sites_.calibrated, &clipped);
   }
-  return detail::requantize_acc<Acc, Ovf>(acc, mac.acc_frac(), mac.out, site, clipped);
+  st.status |= status_if(clipped, status_bit::calibrated_clipped);
 }
 
 inline void heading_pipeline::attitude(const pipeline_input& in, pipeline_stages& st) const {
@@ -270,20 +224,13 @@ inline void heading_pipeline::tilt_products(pipeline_stages& st) const noexcept 
 
 template <class Acc>
 inline void heading_pipeline::tilt_products_in(pipeline_stages& st) const noexcept {
+  const int tf2 = 2 * spec_.trig.frac;
   bool clipped = false;
-  st.sin_roll_sin_pitch = trig_product_value<Acc, detail::runtime_overflow>(
-      st.sin_roll, st.sin_pitch, sites_.trig_product, &clipped);
-  st.sin_roll_cos_pitch = trig_product_value<Acc, detail::runtime_overflow>(
-      st.sin_roll, st.cos_pitch, sites_.trig_product, &clipped);
+  st.sin_roll_sin_pitch = detail::requantize_acc(Acc{st.sin_roll} * st.sin_pitch, tf2,
+                                                 spec_.trig_product, sites_.trig_product, &clipped);
+  st.sin_roll_cos_pitch = detail::requantize_acc(Acc{st.sin_roll} * st.cos_pitch, tf2,
+                                                 spec_.trig_product, sites_.trig_product, &clipped);
   st.status |= status_if(clipped, status_bit::trig_clipped);
-}
-
-template <class Acc, class Ovf>
-inline std::int64_t heading_pipeline::trig_product_value(std::int64_t a, std::int64_t b,
-                                                         overflow_site* site,
-                                                         bool* clipped) const noexcept {
-  return detail::requantize_acc<Acc, Ovf>(Acc{a} * b, 2 * spec_.trig.frac, spec_.trig_product, site,
-                                          clipped);
 }
 
 inline void heading_pipeline::tilt_level(pipeline_stages& st) const noexcept {
@@ -293,41 +240,18 @@ inline void heading_pipeline::tilt_level(pipeline_stages& st) const noexcept {
 template <class Acc>
 inline void heading_pipeline::tilt_level_in(pipeline_stages& st) const noexcept {
   const auto& c = st.calibrated;
-  bool clipped = false;
-  st.level_x = level_x_value<Acc, detail::runtime_overflow>(c[0], c[2], st.cos_pitch, st.sin_pitch,
-                                                            sites_.level, &clipped);
-  st.level_y = level_y_value<Acc, detail::runtime_overflow>(
-      c[0], c[1], c[2], st.cos_roll, st.sin_roll_sin_pitch, st.sin_roll_cos_pitch, sites_.level,
-      &clipped);
-  st.status |= status_if(clipped, status_bit::level_clipped);
-}
-
-template <class Acc, class Ovf>
-inline std::int64_t heading_pipeline::level_x_value(std::int64_t x, std::int64_t z,
-                                                    std::int64_t cos_pitch, std::int64_t sin_pitch,
-                                                    overflow_site* site,
-                                                    bool* clipped) const noexcept {
+  const int cf = spec_.calibrated.frac, tf = spec_.trig.frac, pf = spec_.trig_product.frac;
   // Mx2 = Mx1 cos(pitch) + Mz1 sin(pitch), exact, one rounding.
-  const Acc mx2 = Acc{x} * cos_pitch + Acc{z} * sin_pitch;
-  return detail::requantize_acc<Acc, Ovf>(mx2, spec_.calibrated.frac + spec_.trig.frac, spec_.level,
-                                          site, clipped);
-}
-
-template <class Acc, class Ovf>
-inline std::int64_t heading_pipeline::level_y_value(std::int64_t x, std::int64_t y, std::int64_t z,
-                                                    std::int64_t cos_roll,
-                                                    std::int64_t sin_roll_sin_pitch,
-                                                    std::int64_t sin_roll_cos_pitch,
-                                                    overflow_site* site,
-                                                    bool* clipped) const noexcept {
+  bool clipped = false;
+  const Acc mx2 = Acc{c[0]} * st.cos_pitch + Acc{c[2]} * st.sin_pitch;
+  st.level_x = detail::requantize_acc(mx2, cf + tf, spec_.level, sites_.level, &clipped);
   // My2 = Mx1 sin(roll)sin(pitch) + My1 cos(roll) - Mz1 sin(roll)cos(pitch), terms aligned exactly.
-  const int tf = spec_.trig.frac, pf = spec_.trig_product.frac;
   const int f = std::max(tf, pf);
-  const Acc my2 =
-      (Acc{x} * sin_roll_sin_pitch - Acc{z} * sin_roll_cos_pitch) * (Acc{1} << (f - pf)) +
-      Acc{y} * cos_roll * (Acc{1} << (f - tf));
-  return detail::requantize_acc<Acc, Ovf>(my2, spec_.calibrated.frac + f, spec_.level, site,
-                                          clipped);
+  const Acc my2 = (Acc{c[0]} * st.sin_roll_sin_pitch - Acc{c[2]} * st.sin_roll_cos_pitch) *
+                      (Acc{1} << (f - pf)) +
+                  Acc{c[1]} * st.cos_roll * (Acc{1} << (f - tf));
+  st.level_y = detail::requantize_acc(my2, cf + f, spec_.level, sites_.level, &clipped);
+  st.status |= status_if(clipped, status_bit::level_clipped);
 }
 
 inline void heading_pipeline::heading(pipeline_stages& st) const {
@@ -369,21 +293,14 @@ inline void heading_pipeline::correct_sum_in(pipeline_stages& st, const cordic_v
   st.sin_heading = t1.y;
   st.cos_2heading = t2.x;
   st.sin_2heading = t2.y;
-  st.correction = correction_value<Acc>(t1.x, t1.y, t2.x, t2.y);
-  st.heading = wrap_angle(static_cast<std::int64_t>(st.magnetic_heading) + st.correction,
-                          spec_.heading_bits);
-}
-
-template <class Acc>
-inline std::int64_t heading_pipeline::correction_value(std::int64_t cos1, std::int64_t sin1,
-                                                       std::int64_t cos2,
-                                                       std::int64_t sin2) const noexcept {
   const auto& d = k_.deviation;
   const int tf = spec_.deviation_trig.frac;
-  const Acc sum = Acc{d[0] + k_.declination} * (Acc{1} << tf) + Acc{d[1]} * sin1 +
-                  Acc{d[2]} * cos1 + Acc{d[3]} * sin2 + Acc{d[4]} * cos2;
-  return static_cast<std::int64_t>(
+  const Acc sum = Acc{d[0] + k_.declination} * (Acc{1} << tf) + Acc{d[1]} * t1.y +
+                  Acc{d[2]} * t1.x + Acc{d[3]} * t2.y + Acc{d[4]} * t2.x;
+  st.correction = static_cast<std::int64_t>(
       shift_right(sum, spec_.deviation_coef.frac + tf, spec_.deviation_rounding));
+  st.heading = wrap_angle(static_cast<std::int64_t>(st.magnetic_heading) + st.correction,
+                          spec_.heading_bits);
 }
 
 }  // namespace magfx::fixed
