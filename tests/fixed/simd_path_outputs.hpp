@@ -91,7 +91,10 @@ inline std::vector<cordic_atan2_config> lanes_atan2_configs() {
 
 /// The outputs on path p (set for the call, restored after); scalar = true gives the scalar
 /// functions' outputs instead (operator(), sincos(), run()), which use no lanes.
-inline lanes_outputs compute_lanes_outputs(simd_path p, bool scalar = false) {
+/// memo_tables = false leaves the sin/cos tables out (sincos_table::shared keeps tables built on
+/// whichever path was active, so a path broken on purpose would leak into the others' outputs).
+inline lanes_outputs compute_lanes_outputs(simd_path p, bool scalar = false,
+                                           bool memo_tables = true) {
   const lanes_inputs& in = shared_lanes_inputs();
   const simd_path before = active_simd_path();
   set_simd_path(p);
@@ -128,6 +131,7 @@ inline lanes_outputs compute_lanes_outputs(simd_path p, bool scalar = false) {
   }
   for (std::size_t i = 0; i < in.specs.size(); ++i)
     for (const bool memo : {false, true}) {
+      if (memo && !memo_tables) continue;
       const heading_pipeline pipe(in.specs[i], in.constants[i], pipeline_options{memo});
       std::vector<pipeline_stages> st(in.count);
       if (scalar)

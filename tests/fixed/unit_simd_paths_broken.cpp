@@ -13,10 +13,11 @@ using magfx::fixed::simd_path;
 namespace ft = magfx::fixed::test;
 
 TEST(SimdPathsBroken, the_comparison_reports_the_broken_path_only) {
-  const ft::lanes_outputs scalar = ft::compute_lanes_outputs(simd_path::sse2, true);
+  // Without the shared sin/cos tables: one built on the broken path would be reused by the others.
+  const ft::lanes_outputs scalar = ft::compute_lanes_outputs(simd_path::sse2, true, false);
   for (const simd_path p : magfx::fixed::all_simd_paths) {
     if (!magfx::fixed::simd_path_supported(p)) continue;
-    const ft::lanes_outputs out = ft::compute_lanes_outputs(p);
+    const ft::lanes_outputs out = ft::compute_lanes_outputs(p, false, false);
     std::size_t first = 0;
     const std::size_t atan2 = ft::count_differences(out.atan2, scalar.atan2, first);
     const std::size_t sincos = ft::count_differences(out.sincos, scalar.sincos, first);
