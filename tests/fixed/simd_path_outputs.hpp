@@ -27,6 +27,15 @@ struct lanes_outputs {
   friend bool operator==(const lanes_outputs&, const lanes_outputs&) = default;
 };
 
+/// Every shipped spec and the mode-matrix specs (every rounding and overflow mode, narrow
+/// formats that clip): run_batch's int64 and i128 stage forms all run.
+inline std::vector<std::string> lanes_specs() {
+  std::vector<std::string> names = {"low-power-12", "default-16", "precise-24",
+                                    "accel-16",     "dual-16",    "rounded-16"};
+  for (int m = 0; m < 6; ++m) names.push_back("modes/m" + std::to_string(m));
+  return names;
+}
+
 /// The inputs: fixed seeds (the comparison is between paths, not over seeds). Sizes are not
 /// multiples of any path's block, so every path runs a short tail.
 struct lanes_inputs {
@@ -46,8 +55,14 @@ struct lanes_inputs {
     }
     for (std::uint64_t a = 0; a < 65536; ++a) angles16.push_back(a);
     for (std::size_t k = 0; k < count; ++k) angles24.push_back(rng() & 0xFFFFFFU);
-    for (const char* name : {"low-power-12", "default-16", "precise-24"}) {
-      specs.push_back(analysis::load_spec(name));
+    std::vector<pipeline_spec> all;
+    for (const std::string& name : lanes_specs()) all.push_back(analysis::load_spec(name));
+    // modes/m0 with an exact accumulation: its narrow calibrated format then clips in the int64
+    // calibrate stage (the mode specs round their products, which takes i128).
+    all.push_back(all[6]);  // modes/m0
+    all.back().matrix_accumulation = accumulation::full();
+    for (const pipeline_spec& spec : all) {
+      specs.push_back(spec);
       constants.push_back(random_constants(specs.back(), rng));
       std::vector<pipeline_input> in(count);
       for (auto& v : in) v = random_input(specs.back(), rng);
@@ -76,7 +91,10 @@ inline std::vector<cordic_atan2_config> lanes_atan2_configs() {
 
 /// The outputs on path p (set for the call, restored after); scalar = true gives the scalar
 /// functions' outputs instead (operator(), sincos(), run()), which use no lanes.
-inline lanes_outputs compute_lanes_outputs(simd_path p, bool scalar = false) {
+/// memo_tables = false leaves the sin/cos tables out (sincos_table::shared keeps tables built on
+/// whichever path was active, so a path broken on purpose would leak into the others' outputs).
+inline lanes_outputs compute_lanes_outputs(simd_path p, bool scalar = false,
+                                           bool memo_tables = true) {
   const lanes_inputs& in = shared_lanes_inputs();
   const simd_path before = active_simd_path();
   set_simd_path(p);
@@ -113,6 +131,7 @@ inline lanes_outputs compute_lanes_outputs(simd_path p, bool scalar = false) {
   }
   for (std::size_t i = 0; i < in.specs.size(); ++i)
     for (const bool memo : {false, true}) {
+      if (memo && !memo_tables) continue;
       const heading_pipeline pipe(in.specs[i], in.constants[i], pipeline_options{memo});
       std::vector<pipeline_stages> st(in.count);
       if (scalar)
