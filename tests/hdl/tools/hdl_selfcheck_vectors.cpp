@@ -194,10 +194,13 @@ void weak_field_edges(const mf::pipeline_spec& spec, const mf::pipeline_constant
   const std::int64_t thr = e.status.min_horizontal_magnitude;
   const auto reach = static_cast<std::int64_t>(4.0 * spec.status.min_horizontal) + 2;
   int found[2] = {0, 0};  // magnitude == thr - 1, == thr
+  const std::int64_t mhi = (std::int64_t{1} << (spec.mag_bits - 1)) - 1;
   for (long t = 0; t < 2000000 && found[0] + found[1] < 8; ++t) {
     mf::pipeline_input x = random_input(spec, g);
-    for (std::size_t i = 0; i < 3; ++i)
-      x.mag[0][i] = (k.sensor[0].offset[i] >> spec.offset.frac) + uniform(g, -reach, reach);
+    for (std::size_t i = 0; i < 3; ++i)  // (clamped: an offset near full scale plus the reach
+                                         // can leave the sensor's range)
+      x.mag[0][i] = std::clamp<std::int64_t>(
+          (k.sensor[0].offset[i] >> spec.offset.frac) + uniform(g, -reach, reach), -mhi - 1, mhi);
     const mf::pipeline_stages st = p.run(x);
     const std::int64_t m = heading_unit(st.level_y, st.level_x).magnitude;
     const int c = m == thr - 1 ? 0 : m == thr ? 1 : -1;
