@@ -16,7 +16,7 @@ import subprocess
 import sys
 import time
 
-# Mutants proven equivalent, by (architecture, kind, description), with the argument
+# Mutants proven equivalent, by (architecture, kind, file, description), with the argument
 # (docs/hdl.md, "Mutation testing"). Mutants of dead localparams and those a requantiser's own
 # widths settle (width_argument) are recognised without a list.
 SINCOS = ("a CORDIC sin/cos result: |value| <= 1 (plus the gain's rounding) in a format with two "
@@ -25,20 +25,37 @@ OCTANT = ("the first-octant heading angle, 0 .. 1/8 turn, fits the heading width
           "saturate agree")
 PRODUCT = ("a product of two sin/cos values: |value| <= 1 + 2^-frac in trig_product's two integer "
            "bits, so saturate and wrap agree")
+ROTATION_TIE = ("the serial rotation result is read (words after the gain multiply) when Pr = X * "
+                "IG or Y * IG, X and Y 30-bit registers; IG = 2 * odd, so a tie (Pr = 2^36 mod "
+                "2^37) needs X = 2^35 mod 2^36, which no 30-bit value is: ties are unreachable "
+                "and the round-to-nearest modes agree")
+ROTATION_FIT = ("a CORDIC rotation keeps the length: the gain-compensated result is at most "
+                "|(x_i, y_i)| plus a few LSB of error (cordic_rotate::error_bound_lsb), and "
+                "|(x_i, y_i)| <= sqrt(2) 2^(B-1) with B-bit inputs (pitch unit 20 bits: 741 455 "
+                "< 2^21; roll unit 21 bits: 1 482 910 < 2^22), so the value never overflows "
+                "and wrap and saturate agree")
 EQUIVALENT = {}
-for _arch, _wire, _why in (
-        [("serial", w, SINCOS) for w in ("tcx_w", "tcy_w", "dcx_w", "dcy_w")]
-        + [("pipelined", w, SINCOS) for w in ("cos_w", "sin_w")]
-        + [("serial", "hr_w", OCTANT), ("pipelined", "r_w", OCTANT)]):
-    EQUIVALENT[(_arch, "overflow", f"{_wire} OVF 0 -> 1")] = _why
-for _arch, _wire in (("serial", "tp_w"), ("pipelined", "ss_w"), ("pipelined", "sc_w")):
-    EQUIVALENT[(_arch, "overflow", f"{_wire} OVF 1 -> 0")] = PRODUCT
-EQUIVALENT[("serial", "handshake",
+for _arch, _file, _wire, _why in (
+        [("serial", "magfx_heading.v", w, SINCOS) for w in ("tcx_w", "tcy_w", "dcx_w", "dcy_w")]
+        + [("pipelined", f, w, SINCOS) for f in ("magfx_sincos_tilt.v", "magfx_sincos_dev.v")
+           for w in ("cos_w", "sin_w")]
+        + [("serial", "magfx_heading.v", "hr_w", OCTANT),
+           ("pipelined", "magfx_atan2_heading.v", "r_w", OCTANT),
+           ("serial", "magfx_heading.v", "rf1_w", ROTATION_FIT),
+           ("serial", "magfx_heading.v", "rf2_w", ROTATION_FIT)]):
+    EQUIVALENT[(_arch, "overflow", _file, f"{_wire} OVF 0 -> 1")] = _why
+for _arch, _file, _wire in (("serial", "magfx_heading.v", "tp_w"),
+                            ("pipelined", "magfx_tilt.v", "ss_w"),
+                            ("pipelined", "magfx_tilt.v", "sc_w")):
+    EQUIVALENT[(_arch, "overflow", _file, f"{_wire} OVF 1 -> 0")] = PRODUCT
+for _wire in ("rf1_w", "rf2_w"):
+    EQUIVALENT[("serial", "rounding", "magfx_heading.v", f"{_wire} RND 6 -> 4")] = ROTATION_TIE
+EQUIVALENT[("serial", "handshake", "magfx_heading.v",
             "decode and product register not frozen while the last word waits")] = (
     "the last microcode word only rounds acc (it reads neither the decoded operands nor the "
     "product register), and at its release pc_next is 0 either way, so freezing them is for "
     "power only")
-EQUIVALENT[("pipelined", "overflow", "m_w OVF 0 -> 1")] = (
+EQUIVALENT[("pipelined", "overflow", "magfx_atan2_heading.v", "m_w OVF 0 -> 1")] = (
     "m_w drives mag_o of magfx_atan2_heading, read as unsigned by magfx_heading only in the "
     "weak-field compare (status bit 4): saturating at 2^nb - 1 instead of wrapping changes no "
     "compare with a threshold below 2^nb (the block testbench's output otherwise)")
@@ -219,6 +236,35 @@ def first_octant_argument(kind, line, text):
             "every shift is 0")
 
 
+def late_iteration_argument(kind, line, new, text):
+    """Late micro-rotations of the heading atan2 (first-octant input, x >= 0 and growing): with
+    s_i = x_i >> i, |y_(i+1)| = ||y_i| - s_i|, so by induction from y_0 <= x_0 the bound
+    |y_i| <= 2 s_i + i <= 2^(W-i) + i holds (x_i < 2^(W-1) in its W-bit register). When that is
+    below 2^i, y_i >> i and y_i >> (i+1) are both 0 for y_i >= 0 and both -1 for y_i < 0: the x
+    update's shift one more changes nothing in either branch, nor its sign in the y >= 0 branch
+    (it adds 0)."""
+    if kind not in ("shift", "operator") or "lo = swp ? ax : ay" not in text:
+        return None
+    m = re.search(r"(if \(!y\d+\[(\d+)\]\) begin|else begin) x\d+ <= x\d+ ([+-]) \(y\d+ >>> "
+                  r"(\d+)\);", line)
+    if not m:
+        return None
+    i = int(m.group(4))
+    msb = re.search(r"if \(!y\d+\[(\d+)\]\)", text)
+    w = int(m.group(2) or msb.group(1)) + 1
+    nonneg = m.group(1).startswith("if")
+    if kind == "operator" and not nonneg:
+        return None  # (y < 0: y >> i = -1, so the flipped sign moves x by 2)
+    if kind == "operator" and f"x{i + 1} <= x{i} {'-' if m.group(3) == '+' else '+'} (" not in new:
+        return None
+    bound = (1 << (w - i)) + i
+    if bound > (1 << i) - 1:
+        return None
+    what = "shift + 1" if kind == "shift" else "sign flipped (y >= 0)"
+    return (f"iteration {i}: |y_{i}| <= 2^{w - i} + {i} < 2^{i} (W = {w}), so y >> {i} and "
+            f"y >> {i + 1} are both 0 or both -1: the x update's {what} adds the same")
+
+
 def decode_freeze_argument(kind, line, new, text):
     """The serial design's `stall` wire freezes the decode and the product register while the
     last microcode word N waits for out_ready (for power: that word reads neither, and releases
@@ -234,6 +280,112 @@ def decode_freeze_argument(kind, line, new, text):
         return None
     return (f"the decode freeze moved to word {int(m.group(2)) - 1}, no CORDIC step: the last "
             "word reads neither the decoded operands nor the product register")
+
+
+def constant_product(line, text):
+    """(SH, WO, constant C, operand width WA) when the requantiser of `line` rounds a product
+    `v = A * C` of a WA-bit signed operand and a positive localparam constant, else None."""
+    m = re.search(r"\.SH\((\d+)\), \.WO\((\d+)\).*\.v\((\w+)\)", line)
+    if not m:
+        return None
+    sh, wo, v = int(m.group(1)), int(m.group(2)), m.group(3)
+    prod = re.search(rf"\b{v} = (\w+) \* (\w+)", text)
+    if not prod:
+        return None
+    for a, c in (prod.groups(), prod.groups()[::-1]):
+        const = re.search(rf"\b{c} = \d+'s?d(\d+)", text)
+        width = re.search(rf"(?:reg|wire) signed \[(\d+):0\] [^;=]*?\b{a}\b", text)
+        if const and width and int(const.group(1)) > 0:
+            return sh, wo, int(const.group(1)), int(width.group(1)) + 1
+    return None
+
+
+def constant_product_tie_argument(kind, line, text):
+    """A round-to-nearest mode changed to another one (they differ only on ties) where the
+    rounded value is A * C, C a constant with t trailing zero bits: a tie, A C = 2^(SH-1) mod
+    2^SH, needs A to be an odd multiple of 2^(SH-1-t), so when that exceeds every WA-bit value
+    (SH - 1 - t > WA - 1) no input reaches a tie and the modes agree."""
+    m = re.search(r"\.RND\((\d)\)", line)
+    if kind != "rounding" or not m or int(m.group(1)) < 2 or RND_ALT[int(m.group(1))] < 2:
+        return None
+    cp = constant_product(line, text)
+    if not cp or cp[0] < 1:
+        return None
+    sh, _, c, wa = cp
+    t = (c & -c).bit_length() - 1
+    if t < sh and sh - 1 - t <= wa - 1:
+        return None
+    return (f"the rounded value is a {wa}-bit operand times {c} = 2^{t} * odd: a tie in its low "
+            f"{sh} bits needs an odd multiple of 2^{sh - 1 - t}, beyond {wa} bits, so the "
+            "round-to-nearest modes agree")
+
+
+def constant_product_fit_argument(kind, line, text):
+    """An overflow mutant where the value is A * C, C a constant: |A C| <= 2^(WA-1) C, so the
+    rounded value is at most (2^(WA-1) C >> SH) + 1; when that fits WO bits nothing overflows."""
+    if kind != "overflow":
+        return None
+    cp = constant_product(line, text)
+    if not cp:
+        return None
+    sh, wo, c, wa = cp
+    bound = ((c << (wa - 1)) >> sh) + 1
+    if bound > (1 << (wo - 1)) - 1:
+        return None
+    return (f"|{wa}-bit operand * {c}| >> {sh} is at most {bound} (rounded), inside {wo} bits: "
+            "no value overflows")
+
+
+def weak_compare_parity_argument(kind, fname, line, texts):
+    """half_to_even -> half_away_from_zero at the heading unit's magnitude, read only by the
+    weak-field compare `m < T`. The magnitude is >= 0 (CORDIC vectoring x starts at max(|x|,
+    |y|) and only grows), where the two modes differ only on a tie above an even q (q against
+    q + 1); the compare tells them apart only for q = T - 1, which is odd when T is even."""
+    m = re.search(r"\.RND\(6\).*\.y\((\w+)\)", line)
+    if kind != "rounding" or not m or RND_ALT[6] != 4:
+        return None
+    w, text = m.group(1), texts[fname]
+    name, where = w, text
+    readers = [ln for ln in text.split("\n") if re.search(rf"\b{w}\b", ln)
+               and ln.strip() != line.strip() and not ln.strip().startswith("wire signed")]
+    port = re.fullmatch(r"\s*always @\(posedge clk\) if \(\w+(?:\[\d+\])?\) begin angle_o <= "
+                        rf"\w+; mag_o <= {w}; end", readers[0]) if len(readers) == 1 else None
+    if port:  # through the unit's mag_o port to its one instance
+        inst = [re.search(r"\.mag_o\((\w+)\)", t) for t in texts.values()]
+        inst = [i.group(1) for i in inst if i]
+        if len(inst) != 1:
+            return None
+        name = inst[0]
+        where = next(t for t in texts.values() if re.search(rf"\.mag_o\({name}\)", t))
+        readers = [ln for ln in where.split("\n") if re.search(rf"\b{name}\b", ln)
+                   and ".mag_o(" not in ln and not re.fullmatch(rf"\s*wire \[\d+:0\] {name};", ln)]
+    if len(readers) != 1:
+        return None
+    cmp = re.fullmatch(rf"\s*wire weak_w = {name} < \d+'s?d(\d+);", readers[0])
+    if not cmp or int(cmp.group(1)) % 2 != 0:
+        return None
+    return (f"{name} is read only by the weak-field compare '< {cmp.group(1)}' (even): on a "
+            "magnitude >= 0 the modes differ only on ties above an even q, and q = "
+            f"{int(cmp.group(1)) - 1} is odd")
+
+
+def magnitude_fit_argument(kind, line, text):
+    """wrap -> saturate at the serial heading magnitude (read only by the weak-field compare):
+    CORDIC vectoring of level fields of L bits gives K_n |(lx, ly)| <= 1.65 sqrt(2) 2^(L-1)
+    (< 2.33 2^(L-1)) plus a few LSB of floor-shift error, which fits WO >= L + 2 bits (2^(L+1)):
+    no value overflows."""
+    m = re.search(r"\.WO\((\d+)\), .*\.OVF\(\d\)\) \w+ \(\.v\(X\), \.y\((\w+)\)", line)
+    if kind != "overflow" or not m:
+        return None
+    wo, w = int(m.group(1)), m.group(2)
+    level = re.search(r"reg signed \[(\d+):0\] lx, ly;", text)
+    if not level or not re.search(rf"wire weak_w = {w} < \d+'s?d\d+;", text):
+        return None
+    lw = int(level.group(1)) + 1
+    if wo < lw + 2:
+        return None
+    return (f"{w} is the vectoring magnitude of {lw}-bit level fields, below 1.65 sqrt(2) "
+            f"2^{lw - 1} plus a few LSB, inside {wo} bits: no value overflows")
 
 
 def accept_reset_argument(kind, line, text):
@@ -280,9 +432,16 @@ def sets_of(args, spec):
         if n in order and os.path.exists(os.path.join(d, "heading.hex")):
             sets.append((d, []))
     sets = [(args.selfcheck_dir(spec, "directed"), []),
-            (args.selfcheck_dir(spec, "directed-octant"), [])] + sets
+            (args.selfcheck_dir(spec, "directed-octant"), []),
+            (args.selfcheck_dir(spec, "directed-saturate"), [])] + sets
     sets.append((args.selfcheck_dir(spec, "random"), []))
     sets.append((args.selfcheck_dir(spec, "random"), ["+stress=1", f"+seed={args.seed}"]))
+    # Two more stress runs with the pipeline full (no idle source, no stalled sink): a valid bit
+    # that misses its reset leaks a record only if one sits in it at a 1-clock reset, and the
+    # seeded resets of the first run can fall while the deep stages are still empty.
+    for k in (1, 2):
+        sets.append((args.selfcheck_dir(spec, "random"),
+                     ["+stress=1", f"+seed={args.seed + k}", "+gap=0", "+stall=0"]))
     return sets
 
 
@@ -295,7 +454,11 @@ def trace_disagrees(args, spec, arch, folder, trace):
 
 
 def records(folder):
-    with open(os.path.join(folder, "heading.hex")) as f:
+    return records_of(folder, "heading")
+
+
+def records_of(folder, stream):
+    with open(os.path.join(folder, f"{stream}.hex")) as f:
         return sum(1 for ln in f if ln.strip() and not ln.startswith("//"))
 
 
@@ -305,21 +468,56 @@ def design_files(design_dir):
         return [ln.strip() for ln in f if ln.strip()]
 
 
-def build(sim, work, design_dir, tag):
+def build(sim, work, design_dir, tag, top="tb_magfx_heading"):
+    """Compiles the design with testbench `top`; returns the command that runs it. Verilator:
+    -O0 and the generated C++ through ccache (only the mutated model's one translation unit
+    misses; the runtime library hits), a 30-60 s build becomes a few seconds of CPU."""
     srcs = [os.path.join(design_dir, f) for f in design_files(design_dir)]
-    srcs.append(os.path.join(design_dir, "tb_magfx_heading.sv"))
+    srcs.append(os.path.join(design_dir, f"{top}.sv"))
     if sim == "iverilog":
-        exe = os.path.join(work, f"{tag}.vvp")
-        subprocess.run(["iverilog", "-g2012", "-s", "tb_magfx_heading", "-o", exe] + srcs,
+        exe = os.path.join(work, f"{tag}-{top}.vvp")
+        subprocess.run(["iverilog", "-g2012", "-s", top, "-o", exe] + srcs,
                        check=True, capture_output=True)
         return ["vvp", "-n", exe]
-    mdir = os.path.join(work, f"obj-{tag}")
+    mdir = os.path.join(work, f"obj-{tag}-{top}")
+    shutil.rmtree(mdir, ignore_errors=True)
+    cache = " OBJCACHE=ccache" if shutil.which("ccache") else ""
     subprocess.run(["verilator", "--binary", "-Wno-fatal", "-Wno-lint", "-Wno-style",
                     "--x-assign", "unique", "--x-initial", "unique", "--top-module",
-                    "tb_magfx_heading", "-Mdir", mdir, "-j", "2", "-MAKEFLAGS",
-                    "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0"] + srcs,
+                    top, "-Mdir", mdir, "-j", "2", "-MAKEFLAGS",
+                    "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0" + cache] + srcs,
                    check=True, capture_output=True)
-    return [os.path.join(mdir, "Vtb_magfx_heading"), "+verilator+rand+reset+2"]
+    return [os.path.join(mdir, f"V{top}"), "+verilator+rand+reset+2"]
+
+
+def block_sets_of(args, spec, arch):
+    """Block sets for the pipelined units (cordic-atan2: the heading unit, whose magnitude port
+    shows changes the weak-field compare hides; cordic-sincos; matvec), made with `magfx
+    vectors` (256 records each); the serial design has no separate units."""
+    if arch != "pipelined":
+        return []
+    out = []
+    for block in ("cordic-atan2", "cordic-sincos", "matvec"):
+        d = os.path.join(args.work, f"block-{spec}-{block}")
+        if not os.path.isdir(d):
+            subprocess.run([args.magfx, "vectors", "--spec", spec, "--scenario", block, "--count",
+                            "256", "--seed", str(args.seed), "--out", d, "--no-rtl"],
+                           check=True, capture_output=True)
+        out.append((d, block))
+    return out
+
+
+def block_killer(cmd, block_sets):
+    """The first block set whose run in the block testbench FAILs, or None."""
+    for folder, block in block_sets:
+        n = records_of(folder, "x" if block == "cordic-atan2" else
+                       "angle" if block == "cordic-sincos" else "v_x")
+        r = subprocess.run(cmd + [f"+n={n}", f"+block={block}", f"+vectors={folder}"],
+                           capture_output=True, text=True, timeout=1800)
+        verdict = next((ln for ln in r.stdout.splitlines() if ln.startswith(("PASS", "FAIL"))), "")
+        if r.returncode != 0 or not verdict.startswith("PASS"):
+            return os.path.basename(folder)
+    return None
 
 
 def killed_by(args, spec, arch, work, cmd, sets):
@@ -330,20 +528,29 @@ def killed_by(args, spec, arch, work, cmd, sets):
         r = subprocess.run(cmd + [f"+n={records(folder)}", f"+vectors={folder}"] + extra + trace,
                            capture_output=True, text=True, timeout=1800)
         verdict = next((ln for ln in r.stdout.splitlines() if ln.startswith(("PASS", "FAIL"))), "")
+        tag = os.path.basename(folder) + (" " + " ".join(e.lstrip("+") for e in extra) if extra
+                                          else "")
         if r.returncode != 0 or not verdict.startswith("PASS"):
-            return os.path.basename(folder) + (" stress" if extra else "")
+            return tag
         if extra and trace_disagrees(args, spec, arch, folder, trace[0][len("+trace="):]):
-            return os.path.basename(folder) + " stress trace (rtl-model)"
+            return tag + " trace (rtl-model)"
     return None
 
 
-def equivalence(arch, kind, desc, text, line, new):
-    """The argument that a mutant is equivalent, or None: listed in EQUIVALENT, or mechanical."""
+def equivalence(arch, kind, fname, desc, texts, line, new):
+    """The argument that a mutant is equivalent, or None: listed in EQUIVALENT (by file and
+    description), or mechanical."""
+    text = texts[fname]
     dead = dead_constant(text, line)
-    return (EQUIVALENT.get((arch, kind, re.sub(r" \([\w.]+:\d+\)$", "", desc)))
+    return (EQUIVALENT.get((arch, kind, fname, re.sub(r" \([\w.]+:\d+\)$", "", desc)))
+            or constant_product_tie_argument(kind, line, text)
+            or constant_product_fit_argument(kind, line, text)
+            or weak_compare_parity_argument(kind, fname, line, texts)
+            or magnitude_fit_argument(kind, line, text)
             or (f"{dead} is never used (dead localparam)" if dead else None)
             or width_argument(kind, line) or angle_tie_argument(kind, line, text)
             or first_octant_argument(kind, line, text)
+            or late_iteration_argument(kind, line, new, text)
             or decode_freeze_argument(kind, line, new, text)
             or accept_reset_argument(kind, line, text))
 
@@ -355,7 +562,10 @@ def run_design(args, spec, arch, sim, report):
     design = os.path.join(work, "design")
     subprocess.run([args.generator, spec, arch, design], check=True, capture_output=True)
     sets = sets_of(args, spec)
-    if killed_by(args, spec, arch, work, build(sim, work, design, "orig"), sets) is not None:
+    blocks = block_sets_of(args, spec, arch)
+    if (killed_by(args, spec, arch, work, build(sim, work, design, "orig"), sets) is not None
+            or (blocks and block_killer(build(sim, work, design, "orig", "tb_magfx_blocks"),
+                                        blocks))):
         sys.exit(f"mutate-hdl: the unmutated {spec} {arch} design fails in {sim}")
     texts, ms = {}, []
     for fname in design_files(design):
@@ -383,12 +593,15 @@ def run_design(args, spec, arch, sim, report):
         with open(os.path.join(mdir, fname), "w") as f:
             f.write("\n".join(lines[:i] + [new] + lines[i + 1:]))
         t0 = time.time()
-        eq = equivalence(arch, kind, desc, text, old, new) or unused_module_argument(fname, texts)
+        eq = (equivalence(arch, kind, fname, desc, texts, old, new)
+              or unused_module_argument(fname, texts))
         if eq and not args.simulate_equivalent:
             by = None  # proven equivalent: not simulated (--simulate-equivalent runs them too)
         else:
             try:
                 by = killed_by(args, spec, arch, work, build(sim, work, mdir, "mutant"), sets)
+                if not by and blocks:  # (built only for a mutant the whole pipeline misses)
+                    by = block_killer(build(sim, work, mdir, "mutant", "tb_magfx_blocks"), blocks)
             except subprocess.CalledProcessError:
                 by = "compile error"
         if eq and by:
@@ -423,6 +636,7 @@ def main():
     args.generator = os.path.join(tools, "hdl_generate")
     selfcheck = os.path.join(tools, "hdl_selfcheck_vectors")
     args.trace_tool = os.path.join(tools, "hdl_handshake_trace")
+    args.magfx = os.path.join(args.build, "apps", "magfx")
     args.golden = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "vectors",
                                "golden")
     args.work = args.work or os.path.join(args.build, "mutate-hdl")

@@ -10,7 +10,7 @@
 // where the spec's mode and a mode differing only on ties give different outputs (exact ties)
 // with mag_x one LSB either side; the same for each saturating overflow site; and, with
 // `directed-octant` (matrix rows x and y equal), level fields on the axes and diagonals.
-//   hdl_selfcheck_vectors SPEC COUNT SEED OUTDIR [directed|directed-octant]
+//   hdl_selfcheck_vectors SPEC COUNT SEED OUTDIR [directed|directed-octant|directed-saturate]
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -183,6 +183,41 @@ void add_start_value_records(const mf::heading_pipeline& p, std::mt19937_64& g,
     }
 }
 
+// Magnitude ties below the weak-field threshold: the heading unit's x register exactly half an
+// LSB above thr - 1 (its G guard bits 10...0), where half_to_even and half_away_from_zero give
+// thr - 1 and thr when thr - 1 is even, so the weak-field bit tells the modes apart. From each
+// record already at thr - 1, pitch and roll moved by up to 64 steps each (the tilt mixes the
+// fields finely); the magnitude without gain compensation only (x >> G is the rounding).
+void magnitude_tie_records(const mf::heading_pipeline& p, const mf::cordic_atan2& unit,
+                           std::int64_t thr, std::vector<mf::pipeline_input>& out) {
+  const int gb = unit.config().xy_guard_bits;
+  if (unit.config().compensate_gain || gb < 1) return;
+  const std::int64_t tie = ((thr - 1) << gb) + (std::int64_t{1} << (gb - 1));
+  const std::uint64_t amask = (std::uint64_t{1} << p.spec().attitude_bits) - 1U;
+  // (steps of 2^(W-12): about 0.09 degrees, whatever the attitude width W)
+  const std::int64_t stride = std::int64_t{1} << std::max(0, p.spec().attitude_bits - 12);
+  const std::vector<mf::pipeline_input> seeds = out;
+  int found = 0;
+  for (const mf::pipeline_input& base : seeds) {
+    const mf::pipeline_stages st0 = p.run(base);
+    if (unit(st0.level_y, st0.level_x).magnitude != thr - 1) continue;
+    for (std::int64_t dp = -64; dp <= 64 && found < 4; ++dp)
+      for (std::int64_t dr = -64; dr <= 64 && found < 4; ++dr) {
+        mf::pipeline_input x = base;
+        x.pitch = (x.pitch + static_cast<std::uint64_t>(dp * stride)) & amask;
+        x.roll = (x.roll + static_cast<std::uint64_t>(dr * stride)) & amask;
+        const mf::pipeline_stages st = p.run(x);
+        mf::cordic_atan2_state s = unit.pre_rotate(st.level_y, st.level_x);
+        for (int i = 0; i < unit.config().iterations; ++i) s = unit.iterate(s, i);
+        if (s.x != tie) continue;
+        out.push_back(x);
+        ++found;
+      }
+  }
+  std::fprintf(stderr, "directed: magnitude tie at threshold - 1 (%s): %d records\n",
+               (thr - 1) % 2 == 0 ? "even: the modes differ" : "odd", found);
+}
+
 // Status bit 4 at its edge: records whose heading-unit magnitude K_n |(level_x, level_y)| is
 // exactly the threshold (bit clear) and one below it (bit set), searched with fields of about
 // H_min around the offsets, so that a compare off by one in either direction fails.
@@ -210,6 +245,167 @@ void weak_field_edges(const mf::pipeline_spec& spec, const mf::pipeline_constant
   }
   std::fprintf(stderr, "directed: weak field edge: %d records at threshold - 1, %d at threshold\n",
                found[0], found[1]);
+  magnitude_tie_records(p, heading_unit, thr, out);
+}
+
+// Both level fields 0 (x = y = 0 at the heading atan2, where its octant fold's `>` against `>=`
+// gives 0 against 90 degrees): every field equal to its offset in whole counts (the directed
+// offsets have no fraction bits), so every calibrated axis is 0, under random attitudes.
+void zero_level_records(const mf::heading_pipeline& p, std::mt19937_64& g,
+                        std::vector<mf::pipeline_input>& out) {
+  const mf::pipeline_spec& spec = p.spec();
+  const mf::pipeline_constants& k = p.constants();
+  int found = 0;
+  for (int t = 0; t < 4; ++t) {
+    mf::pipeline_input x = random_input(spec, g);
+    for (std::size_t i = 0; i < 3; ++i) x.mag[0][i] = k.sensor[0].offset[i] >> spec.offset.frac;
+    if (t == 0) x.pitch = x.roll = 0;
+    const mf::pipeline_stages st = p.run(x);
+    if (st.level_x != 0 || st.level_y != 0) continue;
+    out.push_back(x);
+    ++found;
+  }
+  std::fprintf(stderr, "directed: level fields both 0: %d records\n", found);
+}
+
+// cordic_rotation: the rotation units' gain constant round(2^30 / K_n) one lower (the generated
+// Verilog's constant mutant) moves a product by |x| << 2^SH, so it shows only where the product
+// sits within |x| of a rounding boundary: inputs whose rotated x (pitch unit: also its y, through
+// the roll unit) change under the lower constant.
+void rotation_gain_records(const mf::heading_pipeline& p, std::mt19937_64& g,
+                           std::vector<mf::pipeline_input>& out) {
+  const mf::pipeline_spec& spec = p.spec();
+  if (spec.tilt != mf::tilt_form::cordic_rotation) return;
+  const mf::cordic_rotate& pitch_unit = *p.tilt_pitch_unit();
+  const mf::cordic_rotate& roll_unit = *p.tilt_roll_unit();
+  auto lowered = [](const mf::cordic_rotate& u, std::int64_t x, std::int64_t y, std::uint64_t a) {
+    mf::cordic_rotate_state s = u.start_rotate(x, y, a);
+    for (int i = 0; i < u.config().iterations; ++i) s = u.iterate(s, i);
+    const int shift = u.config().xy_guard_bits + mf::inverse_gain_bits;
+    const std::int64_t ig = u.inverse_gain_q30() - 1;
+    const mf::rounding r = u.config().final_rounding;
+    return mf::cordic_vec2{mf::shift_right(s.x * ig, shift, r),
+                           mf::shift_right(s.y * ig, shift, r)};
+  };
+  int found[2] = {0, 0};  // pitch unit, roll unit
+  for (long t = 0; t < 400000 && found[0] + found[1] < 12; ++t) {
+    const mf::pipeline_input x = random_input(spec, g);
+    const mf::pipeline_stages st = p.run(x);
+    const auto& c = st.calibrated;
+    const std::uint64_t negp = mf::negate_angle(x.pitch, spec.attitude_bits);
+    const mf::cordic_vec2 r1 = pitch_unit.rotate(c[0], c[2], negp);
+    const mf::cordic_vec2 m1 = lowered(pitch_unit, c[0], c[2], negp);
+    const bool pitch_shows = m1.x != r1.x || roll_unit.rotate(c[1], m1.y, x.roll).x !=
+                                                 roll_unit.rotate(c[1], r1.y, x.roll).x;
+    const bool roll_shows = lowered(roll_unit, c[1], r1.y, x.roll).x != st.rolled_y;
+    const int u = pitch_shows && found[0] < 6 ? 0 : roll_shows && found[1] < 6 ? 1 : -1;
+    if (u < 0) continue;
+    ++found[u];
+    out.push_back(x);
+  }
+  std::fprintf(stderr, "directed: rotation gain constant - 1: %d records (pitch), %d (roll)\n",
+               found[0], found[1]);
+}
+
+// The heading atan2's x update of one micro-rotation changed as the generated Verilog's
+// operator and shift mutants change it: in the y >= 0 branch (x += y >> i) or the y < 0 branch
+// (x -= y >> i), the sign of the update flipped or its shift one more. Such a change moves x by a
+// few LSB, which reaches the angle only through a later y close to 0, and the magnitude (the
+// weak-field flag) only near its threshold: a search for inputs where either changes.
+struct atan2_x_mutant {
+  int iteration;
+  bool y_negative_branch;
+  bool shift_plus_one;  // else the sign flipped
+};
+
+mf::cordic_atan2_result mutated_atan2(const mf::cordic_atan2& u, const atan2_x_mutant& m,
+                                      std::int64_t y, std::int64_t x) {
+  mf::cordic_atan2_state s = u.pre_rotate(y, x);
+  for (int i = 0; i < u.config().iterations; ++i) {
+    const mf::cordic_atan2_state before = s;
+    s = u.iterate(s, i);
+    if (i != m.iteration || (before.y < 0) != m.y_negative_branch) continue;
+    // Unmutated: x += y >> i (y >= 0), x -= y >> i (y < 0); y and z stay as iterate left them.
+    const std::int64_t d = before.y >> (m.shift_plus_one ? i + 1 : i);
+    const bool add = before.y >= 0 ? m.shift_plus_one : !m.shift_plus_one;
+    s.x = add ? before.x + d : before.x - d;
+  }
+  return u.finish(s);
+}
+
+// Inputs for every atan2_x_mutant of the heading unit (up to 2 each), from random fields, small
+// fields and fields near the offsets (magnitudes near the weak-field threshold).
+void atan2_x_update_records(const mf::heading_pipeline& p, std::mt19937_64& g,
+                            std::vector<mf::pipeline_input>& out) {
+  const mf::pipeline_spec& spec = p.spec();
+  const mf::pipeline_constants& k = p.constants();
+  const mf::elaborated_spec e(spec);
+  const mf::cordic_atan2 unit(e.heading_atan2);
+  const std::int64_t thr = e.status.min_horizontal_magnitude;
+  const std::int64_t mhi = (std::int64_t{1} << (spec.mag_bits - 1)) - 1;
+  const auto reach = static_cast<std::int64_t>(8.0 * spec.status.min_horizontal) + 2;
+  std::vector<atan2_x_mutant> ms;
+  for (int i = 0; i < unit.config().iterations; ++i)
+    for (const bool neg : {false, true})
+      for (const bool plus_one : {false, true}) ms.push_back({i, neg, plus_one});
+  std::vector<int> found(ms.size(), 0);
+  for (long t = 0; t < 300000; ++t) {
+    mf::pipeline_input x = random_input(spec, g);
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (t % 3 == 1) x.mag[0][i] /= 64;
+      if (t % 3 == 2)
+        x.mag[0][i] = std::clamp<std::int64_t>(
+            (k.sensor[0].offset[i] >> spec.offset.frac) + uniform(g, -reach, reach), -mhi - 1, mhi);
+    }
+    const mf::pipeline_stages st = p.run(x);
+    const mf::cordic_atan2_result r = unit(st.level_y, st.level_x);
+    bool keep = false;
+    for (std::size_t m = 0; m < ms.size(); ++m) {
+      if (found[m] >= 2) continue;
+      const mf::cordic_atan2_result q = mutated_atan2(unit, ms[m], st.level_y, st.level_x);
+      if (q.angle == r.angle && (q.magnitude < thr) == (r.magnitude < thr)) continue;
+      ++found[m];
+      keep = true;
+    }
+    if (keep) out.push_back(x);
+  }
+  int killed = 0;
+  for (const int f : found) killed += f > 0 ? 1 : 0;
+  std::fprintf(stderr, "directed: heading atan2 x updates: %d of %zu mutated updates shown\n",
+               killed, ms.size());
+  for (std::size_t m = 0; m < ms.size(); ++m)
+    if (found[m] == 0)
+      std::fprintf(stderr, "  (none for iteration %d, y %s 0, %s)\n", ms[m].iteration,
+                   ms[m].y_negative_branch ? "<" : ">=",
+                   ms[m].shift_plus_one ? "shift + 1" : "sign flipped");
+}
+
+// directed-saturate: for each overflow site, inputs near full scale whose outputs change with the
+// site's overflow mode, until every axis of it differs (the constants saturate all three).
+std::vector<mf::pipeline_input> saturating_inputs(const mf::pipeline_spec& spec,
+                                                  const mf::pipeline_constants& k,
+                                                  std::mt19937_64& g) {
+  std::vector<mf::pipeline_input> out;
+  const mf::heading_pipeline p(spec, k);
+  const std::int64_t mhi = (std::int64_t{1} << (spec.mag_bits - 1)) - 1;
+  for (const site& st : rounding_and_overflow_sites(spec)) {
+    if (std::string(st.name).find("overflow") == std::string::npos) continue;
+    const mf::heading_pipeline alt(st.changed, k);
+    unsigned covered = 0;
+    int found = 0;
+    for (long t = 0; t < 200000 && found < 12; ++t) {
+      mf::pipeline_input x = random_input(spec, g);
+      for (auto& m : x.mag[0]) m = (m < 0 ? -1 : 1) * (mhi - uniform(g, 0, mhi / 8));
+      const unsigned diff = differing_outputs(spec, p.run(x), alt.run(x));
+      if (diff == 0 || (found >= 3 && (diff & ~covered) == 0)) continue;
+      covered |= diff;
+      ++found;
+      out.push_back(x);
+    }
+    std::fprintf(stderr, "directed-saturate: %s: %d records (outputs differing: 0x%02x)\n", st.name,
+                 found, covered);
+  }
+  return out;
 }
 
 // Records of the directed set: the 45-degree grid of the attitude, then for every site up to
@@ -281,6 +477,9 @@ std::vector<mf::pipeline_input> directed_inputs(const mf::pipeline_spec& spec,
                  st.name, found, covered);
   }
   weak_field_edges(spec, k, g, out);
+  zero_level_records(p, g, out);
+  rotation_gain_records(p, g, out);
+  atan2_x_update_records(p, g, out);
   return out;
 }
 
@@ -322,13 +521,16 @@ std::vector<mf::pipeline_input> octant_inputs(const mf::pipeline_spec& spec,
 
 int main(int argc, char** argv) try {
   if (argc != 5 && argc != 6) {
-    std::fprintf(
-        stderr, "usage: hdl_selfcheck_vectors SPEC COUNT SEED OUTDIR [directed|directed-octant]\n");
+    std::fprintf(stderr,
+                 "usage: hdl_selfcheck_vectors SPEC COUNT SEED OUTDIR "
+                 "[directed|directed-octant|directed-saturate]\n");
     return 2;
   }
   const std::string mode = argc == 6 ? argv[5] : "";
-  if (!mode.empty() && mode != "directed" && mode != "directed-octant")
-    throw std::invalid_argument("mode '" + mode + "': expected directed or directed-octant");
+  if (!mode.empty() && mode != "directed" && mode != "directed-octant" &&
+      mode != "directed-saturate")
+    throw std::invalid_argument("mode '" + mode +
+                                "': expected directed, directed-octant or directed-saturate");
   const mf::pipeline_spec spec = magfx::analysis::load_spec(argv[1]);
   long count = std::stol(argv[2]);
   const std::uint64_t seed = std::stoull(argv[3]);
@@ -360,6 +562,12 @@ int main(int argc, char** argv) try {
       o = (i % 2 == 0 ? -1 : 1) * (omax / 10 * 9 + uniform(g, 0, omax / 20));
       o -= o % (std::int64_t{1} << spec.offset.frac);
     }
+  }
+  if (mode == "directed-saturate") {  // gains near 2, offsets at -0.9 of their range: every axis
+    auto& sc = k.sensor[0];           // of the calibrated and level fields saturates
+    for (std::size_t i = 0; i < 9; ++i) sc.matrix[i] = i % 4 == 0 ? one * 15 / 8 : one * 3 / 8;
+    const std::int64_t o = std::int64_t{1} << (spec.offset.width - 2);
+    for (auto& v : sc.offset) v = -(o / 10 * 9) & ~((std::int64_t{1} << spec.offset.frac) - 1);
   }
   if (mode == "directed-octant") {  // row y = row x with x and y swapped, same offset
     auto& sc = k.sensor[0];
@@ -405,6 +613,7 @@ int main(int argc, char** argv) try {
                                 " records are for one sensor and angle attitude");
   if (mode == "directed") inputs = directed_inputs(spec, k, g);
   if (mode == "directed-octant") inputs = octant_inputs(spec, k, g);
+  if (mode == "directed-saturate") inputs = saturating_inputs(spec, k, g);
   if (!mode.empty()) count = static_cast<long>(inputs.size());
   for (long r = 0; r < count; ++r) {
     mf::pipeline_input x;
