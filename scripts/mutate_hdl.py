@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """Mutation testing of the generated Verilog (scripts/mutate-hdl.sh runs this; docs/hdl.md).
 
-Plants one-line mutants in magfx_heading.v of a spec and architecture - rounding and overflow
-parameters, shift amounts, constants (quarter turns, 45 degrees, gains, table entries), operators,
-reset and valid/handshake logic - and runs each through the HDL flow of tests/hdl: the generated
-testbench on the directed, golden and self-check sets, back to back, then the seeded stress run.
-A mutant is killed when any run FAILs. Survivors listed in EQUIVALENT (with the argument) count
-as proven equivalent; any other survivor is reported.
+Plants one-line mutants in the generated module files of a spec and architecture - rounding and
+overflow parameters, shift amounts, constants (quarter turns, 45 degrees, gains, table entries),
+operators, reset and valid/handshake logic - and runs each through the HDL flow of tests/hdl: the
+generated testbench on the directed, golden and self-check sets, back to back, then the seeded
+stress runs; a pipelined mutant that passes them all also runs the block testbench on block sets.
+A mutant is killed when any run FAILs. Survivors with a mechanical argument or listed in
+EQUIVALENT (with the argument) count as proven equivalent; any other survivor is reported.
 """
 import argparse
 import os

@@ -102,7 +102,7 @@ fi
 "$selfcheck" "$spec" "$count" 1 "$work/selfcheck/random" >/dev/null
 # Directed records (ties at every rounding site, the 45-degree grid, the atan2 axes and diagonals).
 # (One sensor and angle attitude only: the tool says so for the others.)
-for kind in directed directed-octant; do
+for kind in directed directed-octant directed-saturate; do
   if "$selfcheck" "$spec" 0 1 "$work/selfcheck/$kind" $kind >"$work/$kind.log" 2>&1; then
     sets+=("$work/selfcheck/$kind")
   else

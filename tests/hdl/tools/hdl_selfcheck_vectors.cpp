@@ -9,7 +9,8 @@
 // roll at every multiple of 45 degrees and one LSB either side; for each rounding site, records
 // where the spec's mode and a mode differing only on ties give different outputs (exact ties)
 // with mag_x one LSB either side; the same for each saturating overflow site; and, with
-// `directed-octant` (matrix rows x and y equal), level fields on the axes and diagonals.
+// `directed-octant` (matrix rows x and y equal), level fields on the axes and diagonals; with
+// `directed-saturate` (gains near 2, offsets near full scale), records that saturate every axis.
 //   hdl_selfcheck_vectors SPEC COUNT SEED OUTDIR [directed|directed-octant|directed-saturate]
 #include <algorithm>
 #include <cstdint>
