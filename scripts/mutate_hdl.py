@@ -56,10 +56,9 @@ EQUIVALENT[("serial", "handshake", "magfx_heading.v",
     "the last microcode word only rounds acc (it reads neither the decoded operands nor the "
     "product register), and at its release pc_next is 0 either way, so freezing them is for "
     "power only")
-EQUIVALENT[("pipelined", "overflow", "magfx_atan2_heading.v", "m_w OVF 0 -> 1")] = (
-    "m_w drives mag_o of magfx_atan2_heading, read as unsigned by magfx_heading only in the "
-    "weak-field compare (status bit 4): saturating at 2^nb - 1 instead of wrapping changes no "
-    "compare with a threshold below 2^nb (the block testbench's output otherwise)")
+# (Not listed: the pipelined heading unit's magnitude m_w. In magfx_heading only the weak-field
+# compare reads it, so its wrap -> saturate and tie-rounding mutants change no pipeline output,
+# but the block testbench compares the unit's mag_o port, and its block set kills both.)
 
 RND_ALT = {0: 1, 1: 0, 2: 5, 3: 4, 4: 3, 5: 2, 6: 4, 7: 6}  # a mode differing on ties only
 
@@ -338,28 +337,17 @@ def constant_product_fit_argument(kind, line, text):
 
 
 def weak_compare_parity_argument(kind, fname, line, texts):
-    """half_to_even -> half_away_from_zero at the heading unit's magnitude, read only by the
+    """half_to_even -> half_away_from_zero at the serial heading magnitude, read only by the
     weak-field compare `m < T`. The magnitude is >= 0 (CORDIC vectoring x starts at max(|x|,
     |y|) and only grows), where the two modes differ only on a tie above an even q (q against
-    q + 1); the compare tells them apart only for q = T - 1, which is odd when T is even."""
+    q + 1); the compare tells them apart only for q = T - 1, which is odd when T is even. (Not
+    for the pipelined unit: its mag_o port is compared by the block testbench.)"""
     m = re.search(r"\.RND\(6\).*\.y\((\w+)\)", line)
     if kind != "rounding" or not m or RND_ALT[6] != 4:
         return None
-    w, text = m.group(1), texts[fname]
-    name, where = w, text
-    readers = [ln for ln in text.split("\n") if re.search(rf"\b{w}\b", ln)
+    name, text = m.group(1), texts[fname]
+    readers = [ln for ln in text.split("\n") if re.search(rf"\b{name}\b", ln)
                and ln.strip() != line.strip() and not ln.strip().startswith("wire signed")]
-    port = re.fullmatch(r"\s*always @\(posedge clk\) if \(\w+(?:\[\d+\])?\) begin angle_o <= "
-                        rf"\w+; mag_o <= {w}; end", readers[0]) if len(readers) == 1 else None
-    if port:  # through the unit's mag_o port to its one instance
-        inst = [re.search(r"\.mag_o\((\w+)\)", t) for t in texts.values()]
-        inst = [i.group(1) for i in inst if i]
-        if len(inst) != 1:
-            return None
-        name = inst[0]
-        where = next(t for t in texts.values() if re.search(rf"\.mag_o\({name}\)", t))
-        readers = [ln for ln in where.split("\n") if re.search(rf"\b{name}\b", ln)
-                   and ".mag_o(" not in ln and not re.fullmatch(rf"\s*wire \[\d+:0\] {name};", ln)]
     if len(readers) != 1:
         return None
     cmp = re.fullmatch(rf"\s*wire weak_w = {name} < \d+'s?d(\d+);", readers[0])
