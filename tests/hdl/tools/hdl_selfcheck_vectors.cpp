@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -226,9 +227,8 @@ void magnitude_tie_records(const mf::heading_pipeline& p, const mf::cordic_atan2
   double gain = 1;
   for (int i = 0; i < unit.config().iterations; ++i) gain *= std::sqrt(1 + std::ldexp(1.0, -2 * i));
   const double radius = (static_cast<double>(thr) - 0.5) / gain;
-  std::uniform_real_distribution<double> turn(0, 2 * 3.14159265358979323846);
-  const auto tilt =
-      static_cast<std::int64_t>(std::int64_t{1} << std::max(0, spec.attitude_bits - 9));
+  std::uniform_real_distribution<double> turn(0, 2 * std::numbers::pi);
+  const std::int64_t tilt = std::int64_t{1} << std::max(0, spec.attitude_bits - 9);  // 0.7 deg
   int found = 0;
   for (long t = 0; t < 3000000 && found < 4; ++t) {
     const double th = turn(g);
