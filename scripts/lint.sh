@@ -7,8 +7,9 @@
 #
 #   scripts/lint.sh                      # format + tidy, whole tree
 #   scripts/lint.sh --changed BASE       # format (whole tree) + tidy of the translation units that
-#                                        # changed against revision BASE or include a changed
-#                                        # header (from the build's header dependencies)
+#                                        # changed against revision BASE, plus for each changed
+#                                        # header one unit that includes it (from the build's
+#                                        # header dependencies)
 #   scripts/lint.sh --format-only        # only step 1
 #   scripts/lint.sh --tidy-only [PATH..] # only step 2, optionally on the sources under PATH..
 # Environment: MAGFX_LINT_BUILD (build folder), MAGFX_LINT_JOBS (parallel clang-tidy runs, 2).
@@ -24,7 +25,7 @@ while (($#)); do
     --changed) base=${2:?--changed needs a revision}; shift 2 ;;
     --format-only) do_tidy=0; shift ;;
     --tidy-only) do_format=0; shift ;;
-    -h | --help) sed -n '2,14p' "$0" | cut -c3-; exit 0 ;;
+    -h | --help) sed -n '2,15p' "$0" | cut -c3-; exit 0 ;;
     -*) echo "lint.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
     *) paths+=("$1"); shift ;;
   esac
@@ -62,9 +63,8 @@ prefixes = [os.path.join(root, p) for p in sys.argv[1:]]
 if prefixes:
     units = [u for u in units if any(u.startswith(p) for p in prefixes)]
 if os.environ["CHANGED_MODE"]:
-    # A unit is affected if it changed or one of its recorded header dependencies did (ninja's
-    # deps log, "object: ..." then the source and its headers indented; without a build only the
-    # changed units themselves are found).
+    # Header dependencies from ninja's deps log ("object: ..." then the source and its headers
+    # indented; without a build only the changed units themselves are found).
     changed = set(os.environ["CHANGED"].split())
     deps = {}
     try:
@@ -79,7 +79,19 @@ if os.environ["CHANGED_MODE"]:
         elif files:
             deps[files[0]] = set(files)
             files = []
-    units = [u for u in units if u in changed or changed & deps.get(u, set())]
+    # The changed sources, and for each changed header not yet covered one unit that includes it
+    # (a finding in a header shows in every unit that includes it, so one unit is enough; the
+    # first in order, for the same choice on every run).
+    chosen = [u for u in units if u in changed]
+    covered = set().union(*(deps.get(u, set()) for u in chosen)) if chosen else set()
+    for header in sorted(changed - set(units)):
+        if header in covered:
+            continue
+        unit = next((u for u in units if header in deps.get(u, set())), None)
+        if unit is not None:
+            chosen.append(unit)
+            covered |= deps[unit]
+    units = sorted(chosen)
 if units:
     print("\n".join(units))
 PY
