@@ -11,6 +11,7 @@ set(hdl_sources
   src/output_buffer.cpp
   src/pnr_wrapper.cpp
   src/serial.cpp
+  src/serial_program.cpp
   src/testbench.cpp
   src/testbench_blocks.cpp)
 magfx_add_library(hdl SOURCES ${hdl_sources} ${CMAKE_CURRENT_BINARY_DIR}/prims_embed.cpp
