@@ -51,13 +51,19 @@ void bm_cordic16(benchmark::State& state) {
   magfx::bench::time_batch(state, out, pairs, [&] { atan2.batch(in.y, in.x, out); });
 }
 
-void bm_cordic16_scalar(benchmark::State& state) {
+// The scalar angle (cordic_atan2::angle: the rounding test, micro-rotations only near a rounding
+// boundary) and, "_iterated", operator() (every micro-rotation, and the magnitude).
+void bm_cordic16_scalar(benchmark::State& state, bool iterated) {
   const auto& in = data();
   const magfx::fixed::cordic_atan2 atan2{magfx::fixed::cordic_atan2_config::sized(16, 16)};
   std::vector<std::uint32_t> out(pairs);
   magfx::bench::time_batch(state, out, pairs, [&] {
-    for (std::size_t k = 0; k < pairs; ++k)
-      out[k] = static_cast<std::uint32_t>(atan2(in.y[k], in.x[k]).angle);
+    if (iterated)
+      for (std::size_t k = 0; k < pairs; ++k)
+        out[k] = static_cast<std::uint32_t>(atan2(in.y[k], in.x[k]).angle);
+    else
+      for (std::size_t k = 0; k < pairs; ++k)
+        out[k] = static_cast<std::uint32_t>(atan2.angle(in.y[k], in.x[k]));
   });
 }
 
@@ -66,4 +72,5 @@ void bm_cordic16_scalar(benchmark::State& state) {
 BENCHMARK(bm_std)->Name("fixed/atan2/std");
 const bool cordic16_registered =
     magfx::bench::register_simd_cases("fixed/atan2/cordic16", bm_cordic16);
-BENCHMARK(bm_cordic16_scalar)->Name("fixed/atan2/cordic16_scalar");
+BENCHMARK_CAPTURE(bm_cordic16_scalar, angle, false)->Name("fixed/atan2/cordic16_scalar");
+BENCHMARK_CAPTURE(bm_cordic16_scalar, iterated, true)->Name("fixed/atan2/cordic16_scalar_iterated");

@@ -225,7 +225,8 @@ cordic_sweep_report cordic_sweep(
     if (progress) progress(done, total);
   });
   if (progress) progress(total, total);
-  cordic_sweep_report rep{r.batch_mismatches == 0 && r.budget_violations == 0, ""};
+  cordic_sweep_report rep{
+      r.batch_mismatches == 0 && r.angle_mismatches == 0 && r.budget_violations == 0, ""};
   appendf(rep.text, "%llu pairs (folded by symmetry) in %.1f s\n\n", static_cast<ull>(r.pairs),
           r.seconds);
   rep.text += format_octave_table(r, cfg.angle_bits) + "\n";
@@ -234,8 +235,10 @@ cordic_sweep_report cordic_sweep(
           all.rms_lsb());
   appendf(rep.text, "max error for |v| >= 2^%d: %.4f LSB; for |v| >= 2^%d: %.4f LSB\n", n - 2,
           r.max_error_from(n - 2), n - 6, r.max_error_from(n - 6));
-  appendf(rep.text, "batch != scalar: %llu; error above the budget: %llu\n",
-          static_cast<ull>(r.batch_mismatches), static_cast<ull>(r.budget_violations));
+  appendf(rep.text,
+          "batch != scalar: %llu; angle() != scalar: %llu; error above the budget: %llu\n",
+          static_cast<ull>(r.batch_mismatches), static_cast<ull>(r.angle_mismatches),
+          static_cast<ull>(r.budget_violations));
   if (!rep.ok)
     appendf(rep.text, "first offending pair: y=%lld x=%lld\n",
             static_cast<long long>(r.first_bad_y), static_cast<long long>(r.first_bad_x));

@@ -37,6 +37,7 @@ TEST_P(CordicExhaustive, every_pair_is_within_budget_and_meets_the_sizing_target
               magfx::analysis::format_octave_table(r, c.angle_bits).c_str());
   EXPECT_EQ(r.pairs, std::uint64_t{1} << (2 * n));
   EXPECT_EQ(r.batch_mismatches, 0U) << "first at y=" << r.first_bad_y << " x=" << r.first_bad_x;
+  EXPECT_EQ(r.angle_mismatches, 0U) << "first at y=" << r.first_bad_y << " x=" << r.first_bad_x;
   EXPECT_EQ(r.budget_violations, 0U) << "first at y=" << r.first_bad_y << " x=" << r.first_bad_x;
   // The default sizing targets (cordic_sizing.hpp): <= 0.6 LSB from 2^(N-2), <= 0.95 from 2^(N-6).
   EXPECT_LE(r.max_error_from(n - 2), 0.6);

@@ -113,6 +113,7 @@ struct cordic_sweep_result {
   std::vector<cordic_octave_stats> octaves;       ///< index = octave; (0, 0) is excluded
   std::uint64_t pairs = 0;                        ///< pairs evaluated (including (0, 0))
   std::uint64_t batch_mismatches = 0;             ///< batch() != operator() (must be 0)
+  std::uint64_t angle_mismatches = 0;             ///< angle() != operator() (must be 0)
   std::uint64_t budget_violations = 0;            ///< |error| > cordic_atan2_error_bound_lsb
   std::int64_t first_bad_y = 0, first_bad_x = 0;  ///< an offending pair, if any
   double seconds = 0.0;                           ///< wall time
@@ -165,20 +166,22 @@ struct sweep_part {
     result.octaves.resize(octaves);
   }
 
-  /// One pair: batch against scalar, error binned and checked against the budget; it stands for
-  /// `weight` pairs of equal |error| and length (a folded sweep's orbit).
+  /// One pair: batch and angle() against operator(), error binned and checked against the
+  /// budget; it stands for `weight` pairs of equal |error| and length (a folded sweep's orbit).
   void add(const cordic_atan2& atan2, const sweep_budget& budget, std::size_t k,
            std::uint64_t weight = 1) {
     const int w = atan2.config().angle_bits;
     const cordic_atan2_result s = atan2(y[k], x[k]);
     result.pairs += weight;
-    const bool mismatch = s.angle != angles[k];
-    result.batch_mismatches += mismatch ? 1U : 0U;
+    const bool batch_mismatch = s.angle != angles[k];
+    const bool angle_mismatch = s.angle != atan2.angle(y[k], x[k]);
+    result.batch_mismatches += batch_mismatch ? 1U : 0U;
+    result.angle_mismatches += angle_mismatch ? 1U : 0U;
     if (y[k] == 0 && x[k] == 0) return;
     const double err = atan2_error_lsb(s.angle, w, y[k], x[k]);
     const bool bad = atan2_error_exceeds(err, budget.at(y[k], x[k]), s.angle, w, y[k], x[k]);
     result.budget_violations += bad ? weight : 0U;
-    if ((bad || mismatch) && !have_bad) {
+    if ((bad || batch_mismatch || angle_mismatch) && !have_bad) {
       have_bad = true;
       result.first_bad_y = y[k];
       result.first_bad_x = x[k];
@@ -190,11 +193,13 @@ struct sweep_part {
   /// Adds this part into `total` (the first offending pair of the first part that has one).
   void merge_into(cordic_sweep_result& total) const {
     total.pairs += result.pairs;
-    if (have_bad && total.batch_mismatches + total.budget_violations == 0) {
+    if (have_bad &&
+        total.batch_mismatches + total.angle_mismatches + total.budget_violations == 0) {
       total.first_bad_y = result.first_bad_y;
       total.first_bad_x = result.first_bad_x;
     }
     total.batch_mismatches += result.batch_mismatches;
+    total.angle_mismatches += result.angle_mismatches;
     total.budget_violations += result.budget_violations;
     for (std::size_t b = 0; b < total.octaves.size(); ++b)
       total.octaves[b].merge(result.octaves[b]);

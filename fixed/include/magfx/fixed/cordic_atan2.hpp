@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "magfx/fixed/binary_angle.hpp"
+#include "magfx/fixed/cordic_angle_estimate.hpp"
 #include "magfx/fixed/cordic_lanes.hpp"
 #include "magfx/fixed/cordic_sizing.hpp"
 #include "magfx/fixed/cordic_table.hpp"
@@ -105,9 +106,12 @@ struct cordic_atan2_state {
 class cordic_atan2 {
  public:
   /// Validates cfg (std::invalid_argument) and computes the angle table and gain constant.
-  explicit cordic_atan2(const cordic_atan2_config& cfg) : cfg_(cfg) {
-    cfg_.validate();
-    table_ = cordic_angle_table(cfg_.iterations, cfg_.accumulator_bits());
+  explicit cordic_atan2(const cordic_atan2_config& cfg)
+      : cfg_((cfg.validate(), cfg)),
+        table_(cordic_angle_table(cfg.iterations, cfg.accumulator_bits())),
+        estimate_({cfg.input_bits, cfg.angle_bits, cfg.iterations, cfg.xy_guard_bits,
+                   cfg.angle_guard_bits, cfg.final_rounding},
+                  table_) {
     inverse_gain_ = inverse_gain(cfg_.iterations);
     if (batch_uses_int32())
       for (const std::int64_t t : table_) table32_.push_back(static_cast<std::int32_t>(t));
@@ -130,18 +134,10 @@ class cordic_atan2 {
 
   /// Octant fold: x' = max(|x|, |y|) 2^G, y' = min(|x|, |y|) 2^G, z = 0, flags recorded.
   [[nodiscard]] cordic_atan2_state pre_rotate(std::int64_t y, std::int64_t x) const {
-    // One unsigned compare per input (v + lim < 2 lim); check_input names the offender.
-    const auto lim = std::uint64_t{1} << (cfg_.input_bits - 1);
-    if (static_cast<std::uint64_t>(y) + lim >= 2 * lim ||
-        static_cast<std::uint64_t>(x) + lim >= 2 * lim) [[unlikely]] {
-      check_input(y, "y");
-      check_input(x, "x");
-    }
-    const std::int64_t ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
-    const bool swap = ay > ax;
-    const std::int64_t hi = swap ? ay : ax, lo = swap ? ax : ay;
+    const octant o = fold(y, x);
     const int g = cfg_.xy_guard_bits;
-    return {hi << g, lo << g, 0, swap, x < 0, y < 0, lo == 0, lo == hi && lo != 0};
+    return {o.hi << g,    o.lo << g,    0,         o.swapped,
+            o.x_negative, o.y_negative, o.lo == 0, o.lo == o.hi && o.lo != 0};
   }
 
   /// Micro-rotation i: floor shifts, direction from the sign of y (y >= 0 rotates clockwise:
@@ -154,19 +150,6 @@ class cordic_atan2 {
   /// Round the accumulator to W bits (final_rounding), apply the exact axis/diagonal values,
   /// unfold the octant modulo 2^W; magnitude = x with G removed (times the inverse gain).
   [[nodiscard]] cordic_atan2_result finish(const cordic_atan2_state& s) const noexcept {
-    const int w = cfg_.angle_bits;
-    std::int64_t r = shift_right(s.z, cfg_.angle_guard_bits, cfg_.final_rounding);
-    if (s.on_axis) r = 0;
-    if (s.diagonal) r = std::int64_t{1} << (w - 3);
-    const std::int64_t quarter = std::int64_t{1} << (w - 2), half = std::int64_t{1} << (w - 1);
-    // Unfold branchlessly (the flags are data-dependent): with m = -flag, (a ^ m) - m is a or
-    // -a, and base & m adds the base only when the flag is set.
-    const std::int64_t ms = -static_cast<std::int64_t>(s.swapped);
-    const std::int64_t mx = -static_cast<std::int64_t>(s.x_negative);
-    const std::int64_t my = -static_cast<std::int64_t>(s.y_negative);
-    std::int64_t a = ((r ^ ms) - ms) + (quarter & ms);  // swapped: quarter - r
-    a = ((a ^ mx) - mx) + (half & mx);                  // x < 0: half - a
-    a = (a ^ my) - my;                                  // y < 0: -a
     std::int64_t mag = 0;
     if (cfg_.compensate_gain)
       mag = static_cast<std::int64_t>(shift_right(static_cast<i128>(s.x) * inverse_gain_,
@@ -174,18 +157,37 @@ class cordic_atan2 {
                                                   cfg_.final_rounding));
     else
       mag = shift_right(s.x, cfg_.xy_guard_bits, cfg_.final_rounding);
-    return {wrap_angle(a, w), mag};
+    return {finish_angle(s), mag};
+  }
+
+  /// The angle of finish(s) alone.
+  [[nodiscard]] std::uint64_t finish_angle(const cordic_atan2_state& s) const noexcept {
+    std::int64_t r = shift_right(s.z, cfg_.angle_guard_bits, cfg_.final_rounding);
+    if (s.on_axis) r = 0;
+    if (s.diagonal) r = std::int64_t{1} << (cfg_.angle_bits - 3);
+    return unfold(r, s.swapped, s.x_negative, s.y_negative);
   }
 
   /// atan2(y, x) and |(x, y)|: pre_rotate, iterations 0..n-1, finish.
   [[nodiscard]] cordic_atan2_result operator()(std::int64_t y, std::int64_t x) const {
-    cordic_atan2_state s = pre_rotate(y, x);
-    // pre_rotate leaves 0 <= y <= x, so micro-rotation 0 is clockwise for every input: its
-    // direction needs no sign test (iterate(s, 0) computes the same state).
-    s = rotate_by_mask(s, 0, table_[0], 0);
-    for (int i = 1; i < cfg_.iterations; ++i) s = iterate(s, i);
-    return finish(s);
+    return finish(rotate_all(pre_rotate(y, x)));
   }
+
+  /// operator()(y, x).angle, mostly without the micro-rotations: the exact first-octant angle in
+  /// double decides the rounded output whenever it lies farther from a rounding boundary than the
+  /// proven bound on the accumulator's error (cordic_angle_estimate.hpp; about 87 % of uniform
+  /// 16-bit pairs); the others run every micro-rotation. Equal on every input (exhaustive at
+  /// 16 bits).
+  [[nodiscard]] std::uint64_t angle(std::int64_t y, std::int64_t x) const {
+    const octant o = fold(y, x);
+    const std::int64_t r = estimate_.rounded(o.lo, o.hi);
+    if (r >= 0) [[likely]]
+      return unfold(r, o.swapped, o.x_negative, o.y_negative);
+    return rotated_angle(y, x);
+  }
+
+  /// The rounding test of angle() (windows by input length, the exact angle).
+  [[nodiscard]] const cordic_angle_estimate& estimate() const noexcept { return estimate_; }
 
   /// True if batch() runs in int32 lanes (datapath and accumulator fit 31 bits, W <= 32).
   [[nodiscard]] bool batch_uses_int32() const noexcept {
@@ -200,6 +202,54 @@ class cordic_atan2 {
              std::span<std::uint32_t> angle) const;
 
  private:
+  /// Micro-rotations 0 .. n-1 from a pre-rotated state. pre_rotate leaves 0 <= y <= x, so
+  /// micro-rotation 0 is clockwise for every input: its direction needs no sign test
+  /// (iterate(s, 0) computes the same state).
+  [[nodiscard]] cordic_atan2_state rotate_all(cordic_atan2_state s) const noexcept {
+    s = rotate_by_mask(s, 0, table_[0], 0);
+    for (int i = 1; i < cfg_.iterations; ++i) s = iterate(s, i);
+    return s;
+  }
+
+  /// angle()'s fallback, out of line so the shortcut stays small where it is inlined.
+  /// angle()'s fallback, out of line (and from y, x again, so the shortcut keeps no state in
+  /// memory for it) so the shortcut stays small where it is inlined.
+  [[gnu::noinline]] std::uint64_t rotated_angle(std::int64_t y, std::int64_t x) const {
+    return finish_angle(rotate_all(pre_rotate(y, x)));
+  }
+
+  /// The octant fold of pre_rotate before the guard bits: hi = max(|x|, |y|), lo = min.
+  struct octant {
+    std::int64_t hi, lo;
+    bool swapped, x_negative, y_negative;
+  };
+  [[nodiscard]] octant fold(std::int64_t y, std::int64_t x) const {
+    // One unsigned compare per input (v + lim < 2 lim); check_input names the offender.
+    const auto lim = std::uint64_t{1} << (cfg_.input_bits - 1);
+    if (static_cast<std::uint64_t>(y) + lim >= 2 * lim ||
+        static_cast<std::uint64_t>(x) + lim >= 2 * lim) [[unlikely]] {
+      check_input(y, "y");
+      check_input(x, "x");
+    }
+    const std::int64_t ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
+    const bool swap = ay > ax;
+    return {swap ? ay : ax, swap ? ax : ay, swap, x < 0, y < 0};
+  }
+
+  /// The first-octant angle r (W bits) unfolded by the octant flags, modulo 2^W. Branchless (the
+  /// flags are data-dependent): with m = -flag, (a ^ m) - m is a or -a, and base & m adds the
+  /// base only when the flag is set.
+  [[nodiscard]] std::uint64_t unfold(std::int64_t r, bool swapped, bool x_negative,
+                                     bool y_negative) const noexcept {
+    const std::int64_t ms = -static_cast<std::int64_t>(swapped);
+    const std::int64_t mx = -static_cast<std::int64_t>(x_negative);
+    const std::int64_t my = -static_cast<std::int64_t>(y_negative);
+    std::int64_t a = ((r ^ ms) - ms) + (quarter_ & ms);  // swapped: quarter - r
+    a = ((a ^ mx) - mx) + (half_ & mx);                  // x < 0: half - a
+    a = (a ^ my) - my;                                   // y < 0: -a
+    return static_cast<std::uint64_t>(a) & angle_mask_;  // modulo 2^W (wrap_angle)
+  }
+
   /// iterate(s, i) with table entry t.
   [[gnu::always_inline]] static cordic_atan2_state rotate_toward_zero(cordic_atan2_state s, int i,
                                                                       std::int64_t t) noexcept {
@@ -226,8 +276,13 @@ class cordic_atan2 {
 
   cordic_atan2_config cfg_;
   std::vector<std::int64_t> table_;
+  cordic_angle_estimate estimate_;     // after table_, from which it is built
   std::vector<std::int32_t> table32_;  // the same table for the int32 batch lanes
   std::int64_t inverse_gain_ = 0;
+  // unfold()'s constants: a quarter and a half turn, and 2^W - 1.
+  std::int64_t quarter_ = std::int64_t{1} << (cfg_.angle_bits - 2);
+  std::int64_t half_ = std::int64_t{1} << (cfg_.angle_bits - 1);
+  std::uint64_t angle_mask_ = (std::uint64_t{1} << cfg_.angle_bits) - 1U;
 };
 
 template <rounding R, simd_path P>
