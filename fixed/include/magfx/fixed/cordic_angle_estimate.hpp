@@ -34,8 +34,10 @@ class cordic_angle_estimate {
   static constexpr double max_useful_window_lsb = 0.25;
   /// |u| <= u_max after the reduction in rounded(): tan(pi/8) = 0.41421356... rounded up.
   static constexpr double u_max = 0.41422;
-  /// Terms u, u^3, ..., u^(2 terms - 1) of the arctangent series.
-  static constexpr int series_terms = 12;
+  /// Terms u, u^3, ..., u^(2 terms - 1) of the arctangent series: the long form, and the short
+  /// one that angles of few bits use (remainder below short_series_max_lsb).
+  static constexpr int series_terms = 12, short_series_terms = 8;
+  static constexpr double short_series_max_lsb = 1.0 / 1024;
 
   /// `table` is the unit's angle table (cordic_angle_table of n entries at W + Ga bits).
   cordic_angle_estimate(const cordic_estimate_widths& w, std::span<const std::int64_t> table)
@@ -45,6 +47,7 @@ class cordic_angle_estimate {
                  w.final_rounding != rounding::trunc_to_zero),
         offset_{nearest_ ? 0.5 : 1.0, eighth_ + (nearest_ ? 0.5 : 1.0)},
         result_bias_(nearest_ ? 0 : -1),
+        short_series_(uses_short_series(w)),
         window_(static_cast<std::size_t>(w.input_bits) + 1,
                 std::numeric_limits<double>::infinity()) {
     for (int b = 1; b <= w.input_bits; ++b) {
@@ -63,7 +66,7 @@ class cordic_angle_estimate {
   /// 0 <= lo <= hi, hi > 0, both below 2^31; error bounded by fp_error_lsb().
   [[nodiscard]] double exact_lsb(std::int64_t lo, std::int64_t hi) const noexcept {
     const reduced r = reduce(lo, hi);
-    return r.u * series(r.u * r.u) * scale_ + (r.upper ? eighth_ : 0.0);
+    return r.u * series(r.u * r.u, short_series_) * scale_ + (r.upper ? eighth_ : 0.0);
   }
 
   /// The first-octant output angle of the CORDIC, R(z / 2^Ga) with R the final rounding, for
@@ -77,7 +80,7 @@ class cordic_angle_estimate {
     // boundaries at integers): the boundaries of c are integers and c >= 1/2, so the conversion
     // truncates to floor(c). The offset is a load, not a branch: `upper` is data-dependent.
     const reduced r = reduce(lo, hi);
-    const double c = r.u * series(r.u * r.u) * scale_ + offset_[r.upper ? 1 : 0];
+    const double c = r.u * series(r.u * r.u, short_series_) * scale_ + offset_[r.upper ? 1 : 0];
     const auto f = static_cast<std::int64_t>(c);
     const double frac = c - static_cast<double>(f);  // exact: f <= c < f + 1, c < 2^52
     if (!(std::fabs(frac - 0.5) < 0.5 - win)) return -1;
@@ -99,28 +102,42 @@ class cordic_angle_estimate {
     return {static_cast<double>(lo - (hi & m)) / static_cast<double>(den), upper};
   }
 
-  /// sum_k (-1)^k s^k / (2k + 1), k < series_terms, by Estrin's scheme (short dependency chains:
-  /// the scalar angle is bound by latency, not by the number of operations).
-  static double series(double s) noexcept {
+  /// sum_k (-1)^k s^k / (2k + 1), k < series_terms (short: k < short_series_terms), by Estrin's
+  /// scheme (short dependency chains: the scalar angle is bound by latency as much as by the
+  /// number of operations).
+  static double series(double s, bool short_form) noexcept {
     constexpr double c[series_terms] = {1.0,      -1.0 / 3,  1.0 / 5,  -1.0 / 7,
                                         1.0 / 9,  -1.0 / 11, 1.0 / 13, -1.0 / 15,
                                         1.0 / 17, -1.0 / 19, 1.0 / 21, -1.0 / 23};
-    const double s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
+    const double s2 = s * s, s4 = s2 * s2;
     const double p01 = c[0] + c[1] * s, p23 = c[2] + c[3] * s, p45 = c[4] + c[5] * s;
-    const double p67 = c[6] + c[7] * s, p89 = c[8] + c[9] * s, pab = c[10] + c[11] * s;
-    const double q0 = p01 + p23 * s2, q1 = p45 + p67 * s2, q2 = p89 + pab * s2;
-    return (q0 + q1 * s4) + q2 * s8;
+    const double p67 = c[6] + c[7] * s;
+    const double q0 = p01 + p23 * s2, q1 = p45 + p67 * s2;
+    static_assert(short_series_terms == 8);
+    if (short_form) return q0 + q1 * s4;
+    const double p89 = c[8] + c[9] * s, pab = c[10] + c[11] * s;
+    const double q2 = p89 + pab * s2;
+    return (q0 + q1 * s4) + q2 * (s4 * s4);
   }
 
-  /// Error of exact_lsb in output LSB: the series' remainder (alternating, below its first
-  /// omitted term u^(2 terms + 1) / (2 terms + 1)) and the roundings of the division, the series
-  /// (< 64 units of 2^-53 rad for |u| < 0.5) and the scaling (a few units of 2^-53 of a value
-  /// below 2^(W-3), bounded by 2^-48 of it).
+  /// The remainder of `terms` terms of the series at |u| <= u_max (alternating, below its first
+  /// omitted term u^(2 terms + 1) / (2 terms + 1)), output LSB.
+  static double remainder_lsb(const cordic_estimate_widths& w, int terms) {
+    return std::pow(u_max, 2 * terms + 1) / (2 * terms + 1) * std::ldexp(1.0, w.angle_bits) /
+           (2.0 * std::numbers::pi);
+  }
+
+  /// Error of exact_lsb in output LSB: the series' remainder and the roundings of the division,
+  /// the series (< 64 units of 2^-53 rad for |u| < 0.5) and the scaling (a few units of 2^-53 of
+  /// a value below 2^(W-3), bounded by 2^-48 of it).
   static double fp_error_lsb(const cordic_estimate_widths& w) {
     const double scale = std::ldexp(1.0, w.angle_bits) / (2.0 * std::numbers::pi);
-    const double remainder = std::pow(u_max, 2 * series_terms + 1) / (2 * series_terms + 1);
-    return (remainder + 64.0 * std::ldexp(1.0, -53)) * scale +
-           std::ldexp(1.0, w.angle_bits - 3 - 48);
+    return remainder_lsb(w, uses_short_series(w) ? short_series_terms : series_terms) +
+           64.0 * std::ldexp(1.0, -53) * scale + std::ldexp(1.0, w.angle_bits - 3 - 48);
+  }
+
+  static bool uses_short_series(const cordic_estimate_widths& w) {
+    return remainder_lsb(w, short_series_terms) < short_series_max_lsb;
   }
 
   /// The bound on |z 2^-Ga - exact_lsb| for hi >= 2^(b-1), output LSB (docs/cordic.md, "Scalar
@@ -178,6 +195,7 @@ class cordic_angle_estimate {
   bool nearest_;              ///< rounding to nearest (boundaries at half-integers)
   double offset_[2];          ///< rounded()'s c minus the scaled series, below and above tan(pi/8)
   std::int64_t result_bias_;  ///< the rounded angle is floor(c) plus this
+  bool short_series_;         ///< short_series_terms suffice at this W
   std::vector<double> window_;  ///< by bit_width(hi)
 };
 
