@@ -1,6 +1,14 @@
 # HDL tests (label hdl): generated Verilog of every shipped spec and architecture, run in Icarus
 # Verilog and Verilator against vector folders, plus one-flipped-bit checks that must fail.
-add_executable(hdl_selfcheck_vectors tools/hdl_selfcheck_vectors.cpp)
+# (Its record families are in tools/selfcheck/, one file each.)
+add_executable(hdl_selfcheck_vectors tools/hdl_selfcheck_vectors.cpp
+               tools/selfcheck/atan2_x_update_records.cpp tools/selfcheck/differing_outputs.cpp
+               tools/selfcheck/directed_records.cpp tools/selfcheck/mode_sites.cpp
+               tools/selfcheck/octant_records.cpp tools/selfcheck/random_constants.cpp
+               tools/selfcheck/random_records.cpp tools/selfcheck/rotation_gain_records.cpp
+               tools/selfcheck/saturating_records.cpp tools/selfcheck/site_records.cpp
+               tools/selfcheck/start_value_records.cpp tools/selfcheck/vector_folder.cpp
+               tools/selfcheck/weak_field_records.cpp)
 magfx_set_warnings(hdl_selfcheck_vectors)
 target_link_libraries(hdl_selfcheck_vectors PRIVATE magfx::fixed magfx::analysis magfx::vectors)
 add_executable(hdl_handshake_trace tools/hdl_handshake_trace.cpp)
