@@ -10,6 +10,7 @@
 #include "magfx/fixed/binary_angle.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
 #include "magfx/ref/attitude.hpp"
+#include "support/test_name.hpp"
 
 namespace {
 
@@ -132,6 +133,7 @@ TEST_P(FixedPipeline, coefficient_outside_its_format_is_refused_not_clipped) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, FixedPipeline,
-                         ::testing::Values("default-16", "low-power-12", "precise-24"));
+                         ::testing::Values("default-16", "low-power-12", "precise-24"),
+                         [](const auto& p) { return magfx::test_support::gtest_name(p.param); });
 
 }  // namespace

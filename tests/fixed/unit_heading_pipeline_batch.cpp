@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -34,10 +35,18 @@ struct variant {
   bool accelerometer;
 };
 
+std::string variant_label(const variant& v) {
+  return v.spec + (v.sensors == 2 ? "_dual" : "") + (v.accelerometer ? "_accel" : "");
+}
+
+// gtest prints a parameter without a printer as its bytes (here a std::string's pointer), which
+// ctest puts into the test's name: the label instead keeps the names readable and stable.
+void PrintTo(const variant& v, std::ostream* os) {
+  *os << variant_label(v);
+}
+
 std::string variant_name(const ::testing::TestParamInfo<variant>& info) {
-  return magfx::test_support::gtest_name(info.param.spec +
-                                         (info.param.sensors == 2 ? "_dual" : "") +
-                                         (info.param.accelerometer ? "_accel" : ""));
+  return magfx::test_support::gtest_name(variant_label(info.param));
 }
 
 fixed::pipeline_spec load_variant(const variant& v) {

@@ -5,11 +5,22 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
+#include <string>
 
 #include "magfx/ref/fit.hpp"
 #include "magfx/ref/fit_six_parameter.hpp"
 #include "magfx/ref/simulator.hpp"
 #include "support/seed.hpp"
+#include "support/test_name.hpp"
+
+// gtest prints a parameter without a printer as its bytes, which ctest puts into the test's
+// name: the method's own name instead (found by argument-dependent lookup, so in its namespace).
+namespace magfx::ref {
+void PrintTo(fit_method m, std::ostream* os) {
+  *os << to_string(m);
+}
+}  // namespace magfx::ref
 
 namespace {
 
@@ -76,7 +87,7 @@ TEST_P(FitSimulated, full_fit_recovers_offset_and_gram_matrix_within_noise_budge
 INSTANTIATE_TEST_SUITE_P(FullFits, FitSimulated,
                          ::testing::Values(fit_method::ellipsoid, fit_method::ellipsoid_lm),
                          [](const ::testing::TestParamInfo<fit_method>& p) {
-                           return p.param == fit_method::ellipsoid ? "ellipsoid" : "ellipsoid_lm";
+                           return magfx::test_support::gtest_name(std::string(to_string(p.param)));
                          });
 
 sensor_model hand_sensor(double offdiag) {
