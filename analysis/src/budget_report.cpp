@@ -78,8 +78,7 @@ void envelope_note(std::ostream& os, const std::vector<budget_run>& runs) {
     for (const auto& r : e.recordings)
       os << "`" << e.spec.name << "` on " << r.source << " (" << r.evaluated
          << " samples): datapath max " << both(r.datapath.heading.max, e.budget.lsb_deg) << ". ";
-  // The recorded command keeps the spelling of the committed table (--samples, now --count).
-  os << "Regenerate with `magfx budget --readme-table --samples " << s.samples
+  os << "Regenerate with `magfx budget --readme-table --count " << s.samples
      << " --update-readme README.md`.\n";
 }
 
