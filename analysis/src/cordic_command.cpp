@@ -8,10 +8,22 @@
 #include <stdexcept>
 
 #include "magfx/analysis/text_file.hpp"
+#include "magfx/ref/output_file.hpp"
 
 namespace magfx::analysis {
 
 namespace mf = magfx::fixed;
+
+namespace {
+
+// Throws std::runtime_error naming `path` ("PATH: cannot open for writing: REASON") unless a file
+// can be written there: called before a sweep or table of minutes, not after it. It opens the
+// output's temporary file, which the probe removes again when it goes out of scope.
+void refuse_unwritable(const std::string& path) {
+  const ref::output_file probe(path);
+}
+
+}  // namespace
 
 mf::cordic_atan2_config cordic_config(const cordic_sweep_request& q) {
   auto cfg = mf::cordic_atan2_config::sized(q.input_bits, q.angle_bits);
@@ -38,6 +50,7 @@ mf::cordic_atan2_config cordic_config(const cordic_sweep_request& q) {
 bool run_cordic_sweep(const cordic_sweep_request& q,
                       const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
   const mf::cordic_atan2_config cfg = cordic_config(q);
+  if (!q.json.empty()) refuse_unwritable(q.json);
   std::printf("magfx cordic --sweep: every pair, %s, %u threads\n", describe(cfg).c_str(),
               q.threads);
   std::fflush(stdout);  // before the progress line on stderr
@@ -58,6 +71,7 @@ bool run_cordic_sweep(const cordic_sweep_request& q,
 
 bool write_cordic_accuracy(const std::string& path, cordic_table_options o) {
   if (!o.log) o.log = [](const std::string& line) { std::fprintf(stderr, "  %s\n", line.c_str()); };
+  if (path != "-") refuse_unwritable(path);
   const std::string doc = cordic_accuracy_document(o);
   if (path == "-") return std::fputs(doc.c_str(), stdout) >= 0;
   write_text_file(path, doc);

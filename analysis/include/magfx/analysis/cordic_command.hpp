@@ -30,13 +30,16 @@ struct cordic_sweep_request {
 fixed::cordic_atan2_config cordic_config(const cordic_sweep_request& q);
 
 /// Sweeps the request's configuration: a header line, then the report, on stdout; the JSON file
-/// when asked. True when it passed (batch equals scalar, no error above the budget).
+/// when asked (a JSON path that cannot be written is refused before the sweep, by a
+/// std::runtime_error naming it). True when it passed (batch equals scalar, no error above the
+/// budget).
 bool run_cordic_sweep(const cordic_sweep_request& q,
                       const std::function<void(std::uint64_t, std::uint64_t)>& progress);
 
 /// Writes the accuracy document (cordic_accuracy_document) to `path` ("-": stdout; a file is
 /// named on stderr once written), logging each configuration on stderr unless `o.log` is set.
-/// False when stdout refused the text.
+/// A path that cannot be written is refused before the run (std::runtime_error naming it). False
+/// when stdout refused the text.
 bool write_cordic_accuracy(const std::string& path, cordic_table_options o);
 
 }  // namespace magfx::analysis
