@@ -11,6 +11,9 @@ add_executable(hdl_selfcheck_vectors tools/hdl_selfcheck_vectors.cpp
                tools/selfcheck/weak_field_records.cpp)
 magfx_set_warnings(hdl_selfcheck_vectors)
 target_link_libraries(hdl_selfcheck_vectors PRIVATE magfx::fixed magfx::analysis magfx::vectors)
+add_executable(hdl_requant_exhaustive tools/hdl_requant_exhaustive.cpp)
+magfx_set_warnings(hdl_requant_exhaustive)
+target_link_libraries(hdl_requant_exhaustive PRIVATE magfx::fixed)
 add_executable(hdl_handshake_trace tools/hdl_handshake_trace.cpp)
 magfx_set_warnings(hdl_handshake_trace)
 target_link_libraries(hdl_handshake_trace PRIVATE magfx::rtl_model magfx::analysis)
@@ -67,6 +70,16 @@ foreach(sim ${hdl_sims})
     endforeach()
   endforeach()
 endforeach()
+
+# magfx_requant.v exhaustively against fixed::requantize (small widths, every mode; ~10 s in
+# Icarus). Verilator would compile one C++ module per parameter set (3840): not run.
+if(MAGFX_IVERILOG AND MAGFX_VVP)
+  add_test(NAME hdl_requant_exhaustive_iverilog
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hdl_requant.sh
+                   $<TARGET_FILE:hdl_requant_exhaustive> ${PROJECT_SOURCE_DIR}/hdl/rtl/magfx_requant.v
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/requant-exhaustive)
+  set_tests_properties(hdl_requant_exhaustive_iverilog PROPERTIES LABELS "hdl" TIMEOUT 300)
+endif()
 
 # Lint: verilator --lint-only -Wall without a warning and yosys check -assert on every spec
 # above and architecture (a few seconds each).
