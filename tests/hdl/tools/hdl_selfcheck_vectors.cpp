@@ -24,11 +24,8 @@
 
 #include "magfx/analysis/spec_json.hpp"
 #include "magfx/fixed/heading_pipeline.hpp"
-#include "selfcheck/directed_records.hpp"
-#include "selfcheck/octant_records.hpp"
 #include "selfcheck/random_constants.hpp"
-#include "selfcheck/random_records.hpp"
-#include "selfcheck/saturating_records.hpp"
+#include "selfcheck/record_families.hpp"
 #include "selfcheck/vector_folder.hpp"
 
 namespace mf = magfx::fixed;

@@ -1,5 +1,3 @@
-#include "atan2_x_update_records.hpp"
-
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -8,6 +6,7 @@
 #include "magfx/fixed/cordic_atan2.hpp"
 #include "magfx/fixed/elaborated_spec.hpp"
 #include "random_input.hpp"
+#include "record_families.hpp"
 
 namespace selfcheck {
 

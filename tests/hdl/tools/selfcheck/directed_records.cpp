@@ -1,14 +1,7 @@
-#include "directed_records.hpp"
-
 #include <cstdint>
 
-#include "atan2_x_update_records.hpp"
-#include "octant_records.hpp"
 #include "random_input.hpp"
-#include "rotation_gain_records.hpp"
-#include "site_records.hpp"
-#include "start_value_records.hpp"
-#include "weak_field_records.hpp"
+#include "record_families.hpp"
 
 namespace selfcheck {
 

@@ -1,11 +1,10 @@
-#include "octant_records.hpp"
-
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 
 #include "random_input.hpp"
+#include "record_families.hpp"
 
 namespace selfcheck {
 

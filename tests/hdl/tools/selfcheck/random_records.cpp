@@ -1,8 +1,7 @@
-#include "random_records.hpp"
-
 #include <cstdint>
 
 #include "random_input.hpp"
+#include "record_families.hpp"
 
 namespace selfcheck {
 

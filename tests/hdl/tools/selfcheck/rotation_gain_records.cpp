@@ -1,10 +1,9 @@
-#include "rotation_gain_records.hpp"
-
 #include <cstdint>
 #include <cstdio>
 
 #include "magfx/fixed/cordic_rotate.hpp"
 #include "random_input.hpp"
+#include "record_families.hpp"
 
 namespace selfcheck {
 

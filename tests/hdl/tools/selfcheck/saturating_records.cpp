@@ -1,10 +1,9 @@
-#include "saturating_records.hpp"
-
 #include <cstdio>
 
 #include "differing_outputs.hpp"
 #include "mode_sites.hpp"
 #include "random_input.hpp"
+#include "record_families.hpp"
 
 namespace selfcheck {
 

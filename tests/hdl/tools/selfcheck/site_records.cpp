@@ -1,5 +1,3 @@
-#include "site_records.hpp"
-
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -8,6 +6,7 @@
 #include "differing_outputs.hpp"
 #include "mode_sites.hpp"
 #include "random_input.hpp"
+#include "record_families.hpp"
 
 namespace selfcheck {
 

@@ -1,11 +1,10 @@
-#include "start_value_records.hpp"
-
 #include <cstdint>
 #include <cstdio>
 
 #include "magfx/fixed/cordic_rotate.hpp"
 #include "magfx/vectors/start_value.hpp"
 #include "random_input.hpp"
+#include "record_families.hpp"
 
 namespace selfcheck {
 

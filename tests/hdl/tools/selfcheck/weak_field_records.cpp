@@ -1,5 +1,3 @@
-#include "weak_field_records.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,6 +9,7 @@
 #include "magfx/fixed/cordic_atan2.hpp"
 #include "magfx/fixed/elaborated_spec.hpp"
 #include "random_input.hpp"
+#include "record_families.hpp"
 
 namespace selfcheck {
 
