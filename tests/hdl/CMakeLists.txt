@@ -71,15 +71,20 @@ foreach(sim ${hdl_sims})
   endforeach()
 endforeach()
 
-# magfx_requant.v exhaustively against fixed::requantize (small widths, every mode; ~10 s in
-# Icarus). Verilator would compile one C++ module per parameter set (3840): not run.
-if(MAGFX_IVERILOG AND MAGFX_VVP)
-  add_test(NAME hdl_requant_exhaustive_iverilog
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hdl_requant.sh
+# magfx_requant.v exhaustively against fixed::requantize (small widths, every mode): ~15 s in
+# Icarus; Verilator compiles one C++ module per parameter set (3840, ~80 s of CPU), so its run is
+# left to the long label.
+foreach(sim ${hdl_sims})
+  add_test(NAME hdl_requant_exhaustive_${sim}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hdl_requant.sh ${sim}
                    $<TARGET_FILE:hdl_requant_exhaustive> ${PROJECT_SOURCE_DIR}/hdl/rtl/magfx_requant.v
-                   ${CMAKE_CURRENT_BINARY_DIR}/work/requant-exhaustive)
-  set_tests_properties(hdl_requant_exhaustive_iverilog PROPERTIES LABELS "hdl" TIMEOUT 300)
-endif()
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/requant-exhaustive-${sim})
+  if(sim STREQUAL "verilator")
+    set_tests_properties(hdl_requant_exhaustive_${sim} PROPERTIES LABELS "hdl;long" TIMEOUT 900)
+  else()
+    set_tests_properties(hdl_requant_exhaustive_${sim} PROPERTIES LABELS "hdl" TIMEOUT 300)
+  endif()
+endforeach()
 
 # Lint: verilator --lint-only -Wall without a warning and yosys check -assert on every spec
 # above and architecture (a few seconds each).

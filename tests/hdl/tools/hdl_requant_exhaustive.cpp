@@ -111,7 +111,7 @@ void write_testbench(const std::string& path, const std::vector<parameter_set>& 
     if (i == 0 || grid[i - 1].wi != p.wi) {
       if (i != 0) tb << "    end\n";
       tb << "    for (kk = 0; kk < " << (1U << p.wi) << "; kk = kk + 1) begin\n"
-         << "      k = kk;\n      #1;\n";
+         << "      k = kk[6:0];\n      #1;\n";
     }
     const std::string pad = p.wo < 8 ? std::to_string(8 - p.wo) + "'b0, " : "";
     tb << "      check(" << base << ", {c" << i << ", " << pad << "y" << i << "}, \"" << describe(p)
