@@ -1,8 +1,19 @@
 # HDL tests (label hdl): generated Verilog of every shipped spec and architecture, run in Icarus
 # Verilog and Verilator against vector folders, plus one-flipped-bit checks that must fail.
-add_executable(hdl_selfcheck_vectors tools/hdl_selfcheck_vectors.cpp)
+# (Its record families are in tools/selfcheck/, one file each.)
+add_executable(hdl_selfcheck_vectors tools/hdl_selfcheck_vectors.cpp
+               tools/selfcheck/atan2_x_update_records.cpp tools/selfcheck/differing_outputs.cpp
+               tools/selfcheck/directed_records.cpp tools/selfcheck/mode_sites.cpp
+               tools/selfcheck/octant_records.cpp tools/selfcheck/random_constants.cpp
+               tools/selfcheck/random_records.cpp tools/selfcheck/rotation_gain_records.cpp
+               tools/selfcheck/saturating_records.cpp tools/selfcheck/site_records.cpp
+               tools/selfcheck/start_value_records.cpp tools/selfcheck/vector_folder.cpp
+               tools/selfcheck/weak_field_records.cpp)
 magfx_set_warnings(hdl_selfcheck_vectors)
 target_link_libraries(hdl_selfcheck_vectors PRIVATE magfx::fixed magfx::analysis magfx::vectors)
+add_executable(hdl_requant_exhaustive tools/hdl_requant_exhaustive.cpp)
+magfx_set_warnings(hdl_requant_exhaustive)
+target_link_libraries(hdl_requant_exhaustive PRIVATE magfx::fixed)
 add_executable(hdl_handshake_trace tools/hdl_handshake_trace.cpp)
 magfx_set_warnings(hdl_handshake_trace)
 target_link_libraries(hdl_handshake_trace PRIVATE magfx::rtl_model magfx::analysis)
@@ -58,6 +69,21 @@ foreach(sim ${hdl_sims})
       endif()
     endforeach()
   endforeach()
+endforeach()
+
+# magfx_requant.v exhaustively against fixed::requantize (small widths, every mode): ~15 s in
+# Icarus; Verilator compiles one C++ module per parameter set (3840, ~80 s of CPU), so its run is
+# left to the long label.
+foreach(sim ${hdl_sims})
+  add_test(NAME hdl_requant_exhaustive_${sim}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_hdl_requant.sh ${sim}
+                   $<TARGET_FILE:hdl_requant_exhaustive> ${PROJECT_SOURCE_DIR}/hdl/rtl/magfx_requant.v
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/requant-exhaustive-${sim})
+  if(sim STREQUAL "verilator")
+    set_tests_properties(hdl_requant_exhaustive_${sim} PROPERTIES LABELS "hdl;long" TIMEOUT 900)
+  else()
+    set_tests_properties(hdl_requant_exhaustive_${sim} PROPERTIES LABELS "hdl" TIMEOUT 300)
+  endif()
 endforeach()
 
 # Lint: verilator --lint-only -Wall without a warning and yosys check -assert on every spec
