@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "coefficients.hpp"
+#include "magfx/fixed/cordic_lanes.hpp"
 #include "pipelined_detail.hpp"
 
 namespace magfx::rtl_model {
@@ -12,7 +13,7 @@ namespace magfx::rtl_model {
 using pdetail::op_name;
 
 pipelined_model::pipelined_model(const pipeline_spec& spec, const pipeline_constants& constants)
-    : pl_(spec, constants) {
+    : pl_(spec, constants), path_(active_simd_path()) {
   coef_ = detail::matrix_operands(spec, constants);
   build_schedule();
   build_plan();
@@ -20,6 +21,8 @@ pipelined_model::pipelined_model(const pipeline_spec& spec, const pipeline_const
   while (cap < static_cast<std::size_t>(last_) + 1) cap <<= 1;
   slots_.assign(cap, token{});
   mask_ = cap - 1;
+  lane_stride_ = cap + static_cast<std::size_t>(fixed::detail::cordic_staggered_pad);
+  lanes_.assign(static_cast<std::size_t>(lane_reg::count_) * lane_stride_, 0);
   buffer_.assign(static_cast<std::size_t>(output_buffer_depth()), fixed::pipeline_stages{});
   build_registers();
   reset();
@@ -29,6 +32,7 @@ pipelined_model::~pipelined_model() = default;
 
 void pipelined_model::reset() noexcept {
   for (auto& t : slots_) t.valid = false;
+  std::fill_n(lanes(lane_reg::enable), lane_stride_, 0);
   buf_head_ = held_ = flight_ = 0;
   out_ = {false, &slots_[(head_ - static_cast<std::size_t>(last_)) & mask_].st};
 }
@@ -99,22 +103,59 @@ bool is_micro_rotation(pk k) {
 }  // namespace
 
 // A micro-rotation reads and writes only its unit's CORDIC registers, which no other operation of
-// its stage touches, so the run of one unit's micro-rotations can execute as one loop over the
-// samples in those stages (each loop pass is a different sample) without changing any register.
+// its stage touches, and every operation reads and writes only the sample of its own stage, so
+// the run of one unit's micro-rotations can execute as one loop over the samples in those stages
+// (each loop pass is a different sample), after the other operations, without changing any
+// register.
 void pipelined_model::build_plan() {
+  std::vector<op> merged;
   plan_.clear();
   for (const op& o : ops_) {
-    if (is_micro_rotation(o.kind)) {
-      auto run = std::find_if(plan_.begin(), plan_.end(), [&](const op& r) {
-        return r.kind == o.kind && r.unit == o.unit && r.stage + r.count == o.stage &&
-               r.iter + r.count == o.iter;
-      });
-      if (run != plan_.end()) {
-        ++run->count;
-        continue;
-      }
+    if (!is_micro_rotation(o.kind)) {
+      plan_.push_back(o);
+      continue;
     }
-    plan_.push_back(o);
+    auto run = std::find_if(merged.begin(), merged.end(), [&](const op& r) {
+      return r.kind == o.kind && r.unit == o.unit && r.stage + r.count == o.stage &&
+             r.iter + r.count == o.iter;
+    });
+    if (run != merged.end())
+      ++run->count;
+    else
+      merged.push_back(o);
+  }
+  runs_.clear();
+  for (const op& o : merged) {
+    auto add = [&](lane_reg x, bool vectoring, std::span<const std::int64_t> table) {
+      iteration_run r{x, vectoring, o.stage, o.count, {}, {}};
+      const auto padded = static_cast<std::size_t>(o.count + fixed::detail::cordic_staggered_pad);
+      r.table.assign(padded, 0);
+      r.shift.assign(padded, 0);
+      for (int k = 0; k < o.count; ++k) {
+        r.table[static_cast<std::size_t>(k)] = table[static_cast<std::size_t>(o.iter + k)];
+        r.shift[static_cast<std::size_t>(k)] = o.iter + k;
+      }
+      runs_.push_back(std::move(r));
+    };
+    switch (o.kind) {
+      case pk::att_iter:
+        add(lane_reg::att_x, true,
+            (o.unit == 0 ? pl_.attitude_pitch_unit() : pl_.attitude_roll_unit())->angle_table());
+        break;
+      case pk::rot_iter_ab: {
+        const cordic_rotate& u = o.unit == 0 ? pl_.tilt_sincos_unit() : *pl_.deviation_unit();
+        add(lane_reg::ra_x, false, u.angle_table());
+        add(lane_reg::rb_x, false, u.angle_table());
+        break;
+      }
+      case pk::rot_iter_a:
+        add(lane_reg::ra_x, false,
+            (o.unit == 1 ? pl_.tilt_pitch_unit() : pl_.tilt_roll_unit())->angle_table());
+        break;
+      default:  // pk::hd_iter
+        add(lane_reg::hd_x, true, pl_.heading_unit().angle_table());
+        break;
+    }
   }
 }
 
@@ -139,6 +180,7 @@ bool pipelined_model::step(const input_port& in) {
   head_ = (head_ + 1) & mask_;
   token& t0 = slots_[head_];
   t0.valid = accept;
+  lanes(lane_reg::enable)[mask_ - head_] = accept ? -1 : 0;
   if (accept) {
     t0.in = in.data;
     t0.st.status = 0;  // the status register starts clear with each sample; stages OR into it
@@ -146,13 +188,11 @@ bool pipelined_model::step(const input_port& in) {
       pl_.attitude(t0.in, t0.st);  // a register copy
   }
   for (const op& o : plan_) {
-    if (is_micro_rotation(o.kind)) {
-      exec_iterations(o);
-      continue;
-    }
-    token& t = slots_[(head_ - static_cast<std::size_t>(o.stage)) & mask_];
-    if (t.valid) exec(o, t);
+    const std::size_t slot = (head_ - static_cast<std::size_t>(o.stage)) & mask_;
+    token& t = slots_[slot];
+    if (t.valid) exec(o, t, mask_ - slot);
   }
+  iterate_runs();
   const token& out = slots_[(head_ - static_cast<std::size_t>(last_)) & mask_];
   out_.valid = out.valid || held_ > 0;
   out_.stages = held_ > 0 ? &buffer_[buf_head_] : &out.st;
@@ -160,63 +200,63 @@ bool pipelined_model::step(const input_port& in) {
   return accept;
 }
 
-// One plan entry of micro-rotations: sample in stage o.stage + k gets iteration o.iter + k.
-void pipelined_model::exec_iterations(const op& o) {
-  // Stage o.stage + k is slot first - k of the ring: a walk down to slot 0, then down from the top.
-  auto each = [&](auto&& rotate) {
-    const std::size_t first = (head_ - static_cast<std::size_t>(o.stage)) & mask_;
-    const int below = static_cast<int>(std::min(static_cast<std::size_t>(o.count), first + 1));
-    token* t = slots_.data() + first;
-    int i = o.iter;
-    for (const int end = o.iter + below; i < end; ++i, --t)
-      if (t->valid) rotate(*t, i);
-    t = slots_.data() + mask_;
-    for (const int end = o.iter + o.count; i < end; ++i, --t)
-      if (t->valid) rotate(*t, i);
+// Every run of micro-rotations, on the vector instruction set chosen at construction.
+void pipelined_model::iterate_runs() {
+  auto all = [&]<simd_path P>() {
+    for (const iteration_run& r : runs_) {
+      // Stage r.stage + k is lane first + k: up to the last slot's lane, then on from lane 0.
+      const std::size_t first = (static_cast<std::size_t>(r.stage) - head_ - 1) & mask_;
+      const auto count = static_cast<std::size_t>(r.count);
+      const std::size_t upper = std::min(count, slots_.size() - first);
+      iterate_run<P>(r, first, 0, upper);
+      if (upper < count) iterate_run<P>(r, 0, upper, count - upper);
+    }
   };
-  switch (o.kind) {
-    case pk::att_iter: {
-      const cordic_atan2& u = *(o.unit == 0 ? pl_.attitude_pitch_unit() : pl_.attitude_roll_unit());
-      each([&](token& t, int i) { t.att = u.iterate(t.att, i); });
-      return;
-    }
-    case pk::rot_iter_ab: {
-      const cordic_rotate& u = o.unit == 0 ? pl_.tilt_sincos_unit() : *pl_.deviation_unit();
-      each([&](token& t, int i) {
-        t.ra = u.iterate(t.ra, i);
-        t.rb = u.iterate(t.rb, i);
-      });
-      return;
-    }
-    case pk::rot_iter_a: {
-      const cordic_rotate& u = *(o.unit == 1 ? pl_.tilt_pitch_unit() : pl_.tilt_roll_unit());
-      each([&](token& t, int i) { t.ra = u.iterate(t.ra, i); });
-      return;
-    }
-    case pk::hd_iter: {
-      const cordic_atan2& u = pl_.heading_unit();
-      each([&](token& t, int i) { t.hd = u.iterate(t.hd, i); });
-      return;
-    }
-    default:
-      return;
+  switch (path_) {
+    case simd_path::avx512:
+      return fixed::detail::run_simd_avx512<simd_path::avx512>(all);
+    case simd_path::avx2:
+      return fixed::detail::run_simd_avx2<simd_path::avx2>(all);
+    case simd_path::sse2:
+      break;
   }
+  fixed::detail::run_simd_sse2<simd_path::sse2>(all);
+}
+
+// Lanes lane .. lane + n - 1 of run r, taking its table and shift entries from `from` on.
+template <simd_path P>
+void pipelined_model::iterate_run(const iteration_run& r, std::size_t lane, std::size_t from,
+                                  std::size_t n) {
+  std::int64_t* x = lanes(r.x) + lane;
+  const std::int64_t* enable = lanes(lane_reg::enable) + lane;
+  const std::int64_t* table = r.table.data() + from;
+  const std::int64_t* shift = r.shift.data() + from;
+  if (r.vectoring)
+    fixed::detail::cordic_iterate_staggered<true, P>(x, x + lane_stride_, x + 2 * lane_stride_,
+                                                     enable, table, shift, static_cast<int>(n));
+  else
+    fixed::detail::cordic_iterate_staggered<false, P>(x, x + lane_stride_, x + 2 * lane_stride_,
+                                                      enable, table, shift, static_cast<int>(n));
 }
 
 // Centre, matrix product and sum; the accelerometer attitude CORDICs.
-void pipelined_model::exec_calibration_attitude(const op& o, token& t) const {
+void pipelined_model::exec_calibration_attitude(const op& o, token& t, std::size_t lane) {
   const pipeline_spec& s = pl_.spec();
   switch (o.kind) {
     case pk::centre:
       pl_.centre(t.in, t.st);
       return;
     case pk::mat_mul: {
+      // In int64 where the elaborated spec's plan proves the sums exact (as fixed/ does).
       const mac_config& m = pl_.calibration_mac();
       const std::size_t n3 = 3 * static_cast<std::size_t>(s.sensors);
       bool clipped = false;
-      for (std::size_t j = 0; j < 3; ++j)
-        for (std::size_t k = 0; k < n3; ++k)
-          t.prod[j * n3 + k] = mac_product(coef_[j][k], t.st.centred[k / 3][k % 3], m, &clipped);
+      fixed::detail::with_accumulator(pl_.elaborated().plan.calibrate, [&]<class Acc> {
+        for (std::size_t j = 0; j < 3; ++j)
+          for (std::size_t k = 0; k < n3; ++k)
+            t.prod[j * n3 + k] =
+                mac_product<Acc>(coef_[j][k], t.st.centred[k / 3][k % 3], m, &clipped);
+      });
       t.st.status |= status_if(clipped, status_bit::calibrated_clipped);
       return;
     }
@@ -224,29 +264,36 @@ void pipelined_model::exec_calibration_attitude(const op& o, token& t) const {
       const mac_config& m = pl_.calibration_mac();
       const std::size_t n3 = 3 * static_cast<std::size_t>(s.sensors);
       bool clipped = false;
-      for (std::size_t j = 0; j < 3; ++j) {
-        i128 acc = 0;
-        for (std::size_t k = 0; k < n3; ++k)
-          acc = mac_accumulate(acc, t.prod[j * n3 + k], m, &clipped);
-        t.st.calibrated[j] = mac_result(acc, m, nullptr, &clipped);
-      }
+      fixed::detail::with_accumulator(pl_.elaborated().plan.calibrate, [&]<class Acc> {
+        for (std::size_t j = 0; j < 3; ++j) {
+          Acc acc = 0;
+          for (std::size_t k = 0; k < n3; ++k)
+            acc = mac_accumulate<Acc>(acc, static_cast<Acc>(t.prod[j * n3 + k]), m, &clipped);
+          t.st.calibrated[j] =
+              fixed::detail::requantize_acc(acc, m.acc_frac(), m.out, nullptr, &clipped);
+        }
+      });
       t.st.status |= status_if(clipped, status_bit::calibrated_clipped);
       return;
     }
     case pk::att_pitch_pre:
-      t.att = pl_.attitude_pitch_unit()->pre_rotate(t.in.accel[0], -t.in.accel[2]);
+      t.att = at(lane_reg::att_x, lane)
+                  .store(pl_.attitude_pitch_unit()->pre_rotate(t.in.accel[0], -t.in.accel[2]));
       return;
     case pk::att_pitch_finish: {
-      const cordic_atan2_result r = pl_.attitude_pitch_unit()->finish(t.att);
+      const cordic_atan2_result r =
+          pl_.attitude_pitch_unit()->finish(at(lane_reg::att_x, lane).vectoring(t.att));
       pl_.attitude_pitch_result(t.st, r);
       t.att_mag = r.magnitude;
       return;
     }
     case pk::att_roll_pre:
-      t.att = pl_.attitude_roll_unit()->pre_rotate(-t.in.accel[1], t.att_mag);
+      t.att = at(lane_reg::att_x, lane)
+                  .store(pl_.attitude_roll_unit()->pre_rotate(-t.in.accel[1], t.att_mag));
       return;
     case pk::att_roll_finish:
-      t.st.roll = pl_.attitude_roll_unit()->finish(t.att).angle;
+      t.st.roll =
+          pl_.attitude_roll_unit()->finish(at(lane_reg::att_x, lane).vectoring(t.att)).angle;
       return;
     default:
       return;
@@ -254,16 +301,18 @@ void pipelined_model::exec_calibration_attitude(const op& o, token& t) const {
 }
 
 // Tilt compensation: eq. 5 with CORDIC sin/cos, or the two vector rotations.
-void pipelined_model::exec_tilt(const op& o, token& t) const {
+void pipelined_model::exec_tilt(const op& o, token& t, std::size_t lane) {
   const pipeline_spec& s = pl_.spec();
   switch (o.kind) {
     case pk::sc_start:
-      t.ra = pl_.tilt_sincos_unit().start_sincos(t.st.pitch);
-      t.rb = pl_.tilt_sincos_unit().start_sincos(t.st.roll);
+      at(lane_reg::ra_x, lane).store(pl_.tilt_sincos_unit().start_sincos(t.st.pitch));
+      at(lane_reg::rb_x, lane).store(pl_.tilt_sincos_unit().start_sincos(t.st.roll));
       return;
     case pk::sc_finish: {
-      const cordic_vec2 p = pl_.tilt_sincos_unit().finish_sincos(t.ra);
-      const cordic_vec2 r = pl_.tilt_sincos_unit().finish_sincos(t.rb);
+      const cordic_vec2 p =
+          pl_.tilt_sincos_unit().finish_sincos(at(lane_reg::ra_x, lane).rotation());
+      const cordic_vec2 r =
+          pl_.tilt_sincos_unit().finish_sincos(at(lane_reg::rb_x, lane).rotation());
       t.st.cos_pitch = p.x;
       t.st.sin_pitch = p.y;
       t.st.cos_roll = r.x;
@@ -277,17 +326,19 @@ void pipelined_model::exec_tilt(const op& o, token& t) const {
       pl_.tilt_level(t.st);
       return;
     case pk::rot1_start:
-      t.ra = pl_.tilt_pitch_unit()->start_rotate(t.st.calibrated[0], t.st.calibrated[2],
-                                                 negate_angle(t.st.pitch, s.attitude_bits));
+      at(lane_reg::ra_x, lane)
+          .store(pl_.tilt_pitch_unit()->start_rotate(t.st.calibrated[0], t.st.calibrated[2],
+                                                     negate_angle(t.st.pitch, s.attitude_bits)));
       return;
     case pk::rot1_finish:
-      t.r1 = pl_.tilt_pitch_unit()->finish_rotate(t.ra);
+      t.r1 = pl_.tilt_pitch_unit()->finish_rotate(at(lane_reg::ra_x, lane).rotation());
       return;
     case pk::rot2_start:
-      t.ra = pl_.tilt_roll_unit()->start_rotate(t.st.calibrated[1], t.r1.y, t.st.roll);
+      at(lane_reg::ra_x, lane)
+          .store(pl_.tilt_roll_unit()->start_rotate(t.st.calibrated[1], t.r1.y, t.st.roll));
       return;
     case pk::rot2_finish:
-      t.r2 = pl_.tilt_roll_unit()->finish_rotate(t.ra);
+      t.r2 = pl_.tilt_roll_unit()->finish_rotate(at(lane_reg::ra_x, lane).rotation());
       return;
     case pk::level_rot:
       pl_.tilt_level_rotated(t.st, t.r1, t.r2);
@@ -298,24 +349,26 @@ void pipelined_model::exec_tilt(const op& o, token& t) const {
 }
 
 // Heading vectoring, then the deviation sin/cos and correction sum.
-void pipelined_model::exec_heading_deviation(const op& o, token& t) const {
+void pipelined_model::exec_heading_deviation(const op& o, token& t, std::size_t lane) {
   const pipeline_spec& s = pl_.spec();
   switch (o.kind) {
     case pk::hd_pre:
-      t.hd = pl_.heading_unit().pre_rotate(t.st.level_y, t.st.level_x);
+      t.hd =
+          at(lane_reg::hd_x, lane).store(pl_.heading_unit().pre_rotate(t.st.level_y, t.st.level_x));
       return;
     case pk::hd_finish:
-      pl_.heading_result(t.st, pl_.heading_unit().finish(t.hd));
+      pl_.heading_result(t.st, pl_.heading_unit().finish(at(lane_reg::hd_x, lane).vectoring(t.hd)));
       if (!s.deviation) pl_.correct(t.st);  // heading = magnetic heading (wiring)
       return;
     case pk::dev_start:
-      t.ra = pl_.deviation_unit()->start_sincos(t.st.magnetic_heading);
-      t.rb = pl_.deviation_unit()->start_sincos(
-          wrap_angle(static_cast<std::int64_t>(t.st.magnetic_heading << 1), s.heading_bits));
+      at(lane_reg::ra_x, lane).store(pl_.deviation_unit()->start_sincos(t.st.magnetic_heading));
+      at(lane_reg::rb_x, lane)
+          .store(pl_.deviation_unit()->start_sincos(
+              wrap_angle(static_cast<std::int64_t>(t.st.magnetic_heading << 1), s.heading_bits)));
       return;
     case pk::dev_finish:
-      t.t1 = pl_.deviation_unit()->finish_sincos(t.ra);
-      t.t2 = pl_.deviation_unit()->finish_sincos(t.rb);
+      t.t1 = pl_.deviation_unit()->finish_sincos(at(lane_reg::ra_x, lane).rotation());
+      t.t2 = pl_.deviation_unit()->finish_sincos(at(lane_reg::rb_x, lane).rotation());
       return;
     case pk::dev_sum:
       pl_.correct_sum(t.st, t.t1, t.t2);
@@ -325,14 +378,14 @@ void pipelined_model::exec_heading_deviation(const op& o, token& t) const {
   }
 }
 
-void pipelined_model::exec(const op& o, token& t) const {
+void pipelined_model::exec(const op& o, token& t, std::size_t lane) {
   // The op kinds are declared in datapath order (pipelined_detail.hpp).
   if (o.kind < pk::sc_start)
-    exec_calibration_attitude(o, t);
+    exec_calibration_attitude(o, t, lane);
   else if (o.kind < pk::hd_pre)
-    exec_tilt(o, t);
+    exec_tilt(o, t, lane);
   else
-    exec_heading_deviation(o, t);
+    exec_heading_deviation(o, t, lane);
 }
 
 }  // namespace magfx::rtl_model

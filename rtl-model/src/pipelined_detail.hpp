@@ -122,7 +122,17 @@ struct io {
   }
 };
 
-inline std::uint64_t flags_of(const cordic_atan2_state& s) {
+/// The octant fold of a vectoring CORDIC (pre_rotate's flags, read by finish); its x, y, z are
+/// lanes of the model (lane_reg).
+struct fold_flags {
+  bool swapped = false, x_negative = false, y_negative = false, on_axis = false, diagonal = false;
+};
+
+inline fold_flags fold_of(const cordic_atan2_state& s) {
+  return {s.swapped, s.x_negative, s.y_negative, s.on_axis, s.diagonal};
+}
+
+inline std::uint64_t flags_of(const fold_flags& s) {
   return static_cast<std::uint64_t>(s.swapped) | static_cast<std::uint64_t>(s.x_negative) << 1 |
          static_cast<std::uint64_t>(s.y_negative) << 2 |
          static_cast<std::uint64_t>(s.on_axis) << 3 | static_cast<std::uint64_t>(s.diagonal) << 4;
@@ -171,18 +181,73 @@ struct pipelined_model::op {
   int count = 1;
 };
 
-// The valid bit and the CORDIC registers first: the micro-rotation loops, most of each edge,
-// touch only the token's first two cache lines.
+/// The CORDIC working registers x, y, z of the rotation lanes a and b and of the attitude and
+/// heading vectoring units, kept out of the token as lanes (one array per register, one element
+/// per ring slot) so that a unit's micro-rotations run as vector lanes
+/// (cordic_iterate_staggered); `enable` holds each slot's valid bit as -1 / 0. x, y, z of a unit
+/// are consecutive.
+enum class lane_reg : std::uint8_t {
+  att_x,
+  att_y,
+  att_z,
+  ra_x,
+  ra_y,
+  ra_z,
+  rb_x,
+  rb_y,
+  rb_z,
+  hd_x,
+  hd_y,
+  hd_z,
+  enable,
+  count_
+};
+
+// The valid bit first; the CORDIC x, y, z are lanes of the model (lane_reg).
 struct pipelined_model::token {
   bool valid = false;
-  cordic_rotate_state ra{}, rb{};  // rotation CORDIC lanes a and b
-  cordic_atan2_state att{}, hd{};  // attitude and heading vectoring CORDIC registers
+  pdetail::fold_flags att, hd;  // octant folds of the attitude and heading vectoring CORDICs
   pipeline_input in{};
   pipeline_stages st{};
   std::array<i128, 18> prod{};         // matrix products, row j operand k at [j * 3 sensors + k]
   std::int64_t att_mag = 0;            // |(a_x, -a_z)| from the pitch CORDIC
   cordic_vec2 r1{}, r2{}, t1{}, t2{};  // tilt rotations' and deviation sin/cos results
 };
+
+/// One unit's consecutive micro-rotations (a plan entry of count stages) as one call of
+/// cordic_iterate_staggered: stage `stage` + k takes table[k] and shift[k] (its iteration), both
+/// padded with cordic_staggered_pad zeros.
+struct pipelined_model::iteration_run {
+  lane_reg x;  // the unit's x lane (y, z follow)
+  bool vectoring;
+  int stage, count;
+  std::vector<std::int64_t> table, shift;
+};
+
+/// One slot's x, y, z lanes of one unit: p[0], p[stride], p[2 stride].
+struct pipelined_model::unit_lanes {
+  std::int64_t* p;
+  std::size_t stride;
+  void store(const cordic_rotate_state& s) const {
+    p[0] = s.x;
+    p[stride] = s.y;
+    p[2 * stride] = s.z;
+  }
+  /// Stores x, y, z; the fold flags go to the token.
+  [[nodiscard]] pdetail::fold_flags store(const cordic_atan2_state& s) const {
+    store(cordic_rotate_state{s.x, s.y, s.z});
+    return pdetail::fold_of(s);
+  }
+  [[nodiscard]] cordic_rotate_state rotation() const { return {p[0], p[stride], p[2 * stride]}; }
+  [[nodiscard]] cordic_atan2_state vectoring(const pdetail::fold_flags& f) const {
+    return {p[0],         p[stride],    p[2 * stride], f.swapped,
+            f.x_negative, f.y_negative, f.on_axis,     f.diagonal};
+  }
+};
+
+inline pipelined_model::unit_lanes pipelined_model::at(lane_reg x, std::size_t lane) noexcept {
+  return {lanes(x) + lane, lane_stride_};
+}
 
 struct pipelined_model::reg_ref {
   int stage;
@@ -193,7 +258,15 @@ struct pipelined_model::reg_ref {
 namespace pdetail {
 const char* op_name(pk k);
 io op_io(const pipelined_model::op& o, const heading_pipeline& pl);
-i128 read_signal(const pipelined_model::token& t, grp g, int i);
+/// One slot's lanes: lane_reg r of it is base[r * stride].
+struct lane_view {
+  const std::int64_t* base;
+  std::size_t stride;
+  [[nodiscard]] std::int64_t at(lane_reg r) const {
+    return base[static_cast<std::size_t>(r) * stride];
+  }
+};
+i128 read_signal(const pipelined_model::token& t, lane_view lanes, grp g, int i);
 }  // namespace pdetail
 
 }  // namespace magfx::rtl_model

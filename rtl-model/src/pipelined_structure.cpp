@@ -315,30 +315,30 @@ io op_io(const pipelined_model::op& o, const heading_pipeline& pl) {
 namespace {
 
 // The CORDIC working registers and rotation results of a token (no element index).
-i128 read_cordic_register(const pipelined_model::token& t, grp g) {
+i128 read_cordic_register(const pipelined_model::token& t, lane_view l, grp g) {
   switch (g) {
     case grp::att_x:
-      return t.att.x;
+      return l.at(lane_reg::att_x);
     case grp::att_y:
-      return t.att.y;
+      return l.at(lane_reg::att_y);
     case grp::att_z:
-      return t.att.z;
+      return l.at(lane_reg::att_z);
     case grp::att_flags:
       return static_cast<i128>(flags_of(t.att));
     case grp::att_mag:
       return t.att_mag;
     case grp::ra_x:
-      return t.ra.x;
+      return l.at(lane_reg::ra_x);
     case grp::ra_y:
-      return t.ra.y;
+      return l.at(lane_reg::ra_y);
     case grp::ra_z:
-      return t.ra.z;
+      return l.at(lane_reg::ra_z);
     case grp::rb_x:
-      return t.rb.x;
+      return l.at(lane_reg::rb_x);
     case grp::rb_y:
-      return t.rb.y;
+      return l.at(lane_reg::rb_y);
     case grp::rb_z:
-      return t.rb.z;
+      return l.at(lane_reg::rb_z);
     case grp::r1_x:
       return t.r1.x;
     case grp::r1_y:
@@ -346,11 +346,11 @@ i128 read_cordic_register(const pipelined_model::token& t, grp g) {
     case grp::r2_x:
       return t.r2.x;
     case grp::hd_x:
-      return t.hd.x;
+      return l.at(lane_reg::hd_x);
     case grp::hd_y:
-      return t.hd.y;
+      return l.at(lane_reg::hd_y);
     case grp::hd_z:
-      return t.hd.z;
+      return l.at(lane_reg::hd_z);
     case grp::hd_flags:
       return static_cast<i128>(flags_of(t.hd));
     case grp::t1_x:
@@ -369,7 +369,7 @@ i128 read_cordic_register(const pipelined_model::token& t, grp g) {
 
 }  // namespace
 
-i128 read_signal(const pipelined_model::token& t, grp g, int i) {
+i128 read_signal(const pipelined_model::token& t, lane_view lanes, grp g, int i) {
   const auto u = static_cast<std::size_t>(i);
   switch (g) {
     case grp::mag:
@@ -409,7 +409,7 @@ i128 read_signal(const pipelined_model::token& t, grp g, int i) {
     case grp::heading:
       return static_cast<i128>(t.st.heading);
     default:
-      return read_cordic_register(t, g);
+      return read_cordic_register(t, lanes, g);
   }
 }
 
@@ -499,13 +499,14 @@ void pipelined_model::attach_probe(probe* p) {
 void pipelined_model::capture() {
   for (std::size_t r = 0; r < reg_refs_.size(); ++r) {
     const reg_ref& rr = reg_refs_[r];
-    const token& t = slots_[(head_ - static_cast<std::size_t>(rr.stage)) & mask_];
+    const std::size_t slot = (head_ - static_cast<std::size_t>(rr.stage)) & mask_;
+    const token& t = slots_[slot];
     if (rr.g == grp::count_) {
       values_[r] = t.valid ? 1U : 0U;
       continue;
     }
     if (!t.valid) continue;  // clock enable off: the register holds its value
-    const i128 v = read_signal(t, rr.g, rr.index);
+    const i128 v = read_signal(t, {lanes_.data() + (mask_ - slot), lane_stride_}, rr.g, rr.index);
     const int w = regs_[r].width;
     if (!fits_width(v, w, !is_unsigned(rr.g))) ++probe_->width_violations;
     values_[r] = static_cast<std::uint64_t>(static_cast<u128>(v)) & width_mask(w);

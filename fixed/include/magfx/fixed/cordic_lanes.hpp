@@ -6,7 +6,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "magfx/fixed/simd_path.hpp"
 
@@ -30,10 +32,35 @@ inline constexpr std::size_t simd_register_bytes = P == simd_path::sse2   ? 16
                                                    : P == simd_path::avx2 ? 32
                                                                           : 64;
 
-/// Micro-rotations i = 0..n-1 on lanes bx, by, bz (cordic_lanes<P, T> each) with angle table
-/// `table`. Vectoring (atan2): the sign of y steers, y >= 0 rotates clockwise and adds t_i to z.
-/// Rotation: the sign of z steers, z >= 0 rotates counter-clockwise and subtracts t_i.
-/// Branchless: with m the sign mask, (v ^ m) - m is v or -v. Each register is an array of
+/// One micro-rotation of registers x, y, z (vectors, or scalars) by shift i (a scalar, or a vector
+/// of one shift per lane) and table entry t (a scalar, or a vector of x's lane type). Vectoring
+/// (atan2): the sign of y steers, y >= 0 rotates clockwise and adds t to z. Rotation: the sign of z
+/// steers, z >= 0 rotates counter-clockwise and subtracts t. Branchless: with m the sign mask, (v ^
+/// m) - m is v or -v.
+template <bool Vectoring, class V, class I, class T>
+[[gnu::always_inline]] inline void micro_rotate(V& x, V& y, V& z, const I& i, const T& t) noexcept {
+  constexpr int sign_shift = [] {  // bits of one lane, less one
+    if constexpr (std::is_arithmetic_v<V>)
+      return static_cast<int>(sizeof(V) * 8 - 1);
+    else
+      return static_cast<int>(sizeof(V{}[0]) * 8 - 1);
+  }();
+  const V xs = x >> i, ys = y >> i;  // arithmetic shift = floor
+  if constexpr (Vectoring) {
+    const V m = y >> sign_shift;  // 0 when y >= 0, -1 when y < 0
+    x += (ys ^ m) - m;
+    y -= (xs ^ m) - m;
+    z += (t ^ m) - m;
+  } else {
+    const V m = z >> sign_shift;  // 0 when z >= 0, -1 when z < 0
+    x -= (ys ^ m) - m;
+    y += (xs ^ m) - m;
+    z -= (t ^ m) - m;
+  }
+}
+
+/// Micro-rotations i = 0..n-1 (micro_rotate, shift i, table[i]) on lanes bx, by, bz
+/// (cordic_lanes<P, T> each) with angle table `table`. Each register is an array of
 /// vectors of exactly the path's register width: GCC splits a wider vector type through memory
 /// (that made AVX2 slower than SSE2), and the auto-vectoriser does not take this loop nest
 /// reliably. Always inlined, so the caller's instruction set (with_simd_path) decides the
@@ -45,7 +72,6 @@ template <bool Vectoring, simd_path P, class T>
   constexpr std::size_t width = simd_register_bytes<P> / sizeof(T);  // lanes per vector
   constexpr std::size_t count = lanes / width;                       // vectors per register
   using V [[gnu::vector_size(simd_register_bytes<P>)]] = T;
-  constexpr int sign_shift = static_cast<int>(sizeof(T) * 8 - 1);
   V x[count], y[count], z[count];
   std::memcpy(&x, bx, sizeof x);
   std::memcpy(&y, by, sizeof y);
@@ -53,20 +79,7 @@ template <bool Vectoring, simd_path P, class T>
   for (int i = 0; i < n; ++i) {
     const T t = table[i];
 #pragma GCC unroll 8
-    for (std::size_t j = 0; j < count; ++j) {
-      const V xs = x[j] >> i, ys = y[j] >> i;  // arithmetic shift = floor
-      if constexpr (Vectoring) {
-        const V m = y[j] >> sign_shift;  // 0 when y >= 0, -1 when y < 0
-        x[j] += (ys ^ m) - m;
-        y[j] -= (xs ^ m) - m;
-        z[j] += (t ^ m) - m;
-      } else {
-        const V m = z[j] >> sign_shift;  // 0 when z >= 0, -1 when z < 0
-        x[j] -= (ys ^ m) - m;
-        y[j] += (xs ^ m) - m;
-        z[j] -= (t ^ m) - m;
-      }
-    }
+    for (std::size_t j = 0; j < count; ++j) micro_rotate<Vectoring>(x[j], y[j], z[j], i, t);
   }
 #ifdef MAGFX_TEST_BREAK_SIMD_PATH  // tests/fixed/unit_simd_paths_broken.cpp only
   if constexpr (P == simd_path::MAGFX_TEST_BREAK_SIMD_PATH) {  // a wrong angle and length
@@ -79,6 +92,60 @@ template <bool Vectoring, simd_path P, class T>
   std::memcpy(bx, &x, sizeof x);
   std::memcpy(by, &y, sizeof y);
   std::memcpy(bz, &z, sizeof z);
+}
+
+/// Lanes the caller of cordic_iterate_staggered must keep readable and writable past the n-th
+/// (the widest path's int64 vector less one, rounded up).
+inline constexpr int cordic_staggered_pad = 8;
+
+/// Micro-rotations at staggered iterations, as the stages of an unrolled (pipelined) CORDIC hold
+/// them: lane k < n of x, y, z takes micro-rotation shift[k] with table entry table[k] if
+/// enable[k] is -1 and keeps its registers if it is 0 (a stage without clock enable). The same
+/// micro_rotate as the batch lanes, so every lane equals the unit's scalar iterate(). Lanes n ..
+/// n + cordic_staggered_pad - 1 of every array are read and written back unchanged (shift them
+/// by a count in 0..63). (T is a parameter only because GCC drops vector_size from an alias of
+/// a non-dependent type.)
+template <bool Vectoring, simd_path P, class T = std::int64_t>
+[[gnu::always_inline]] inline void cordic_iterate_staggered(T* x, T* y, T* z, const T* enable,
+                                                            const T* table, const T* shift,
+                                                            int n) noexcept {
+  static_assert(std::is_same_v<T, std::int64_t>);
+  if constexpr (P == simd_path::sse2) {  // no SSE2 variable or 64-bit arithmetic shift: scalars
+    for (int k = 0; k < n; ++k) {
+      if (enable[k] == 0) continue;
+      T vx = x[k], vy = y[k], vz = z[k];
+      micro_rotate<Vectoring>(vx, vy, vz, shift[k], table[k]);
+      x[k] = vx;
+      y[k] = vy;
+      z[k] = vz;
+    }
+    return;
+  }
+  constexpr std::size_t width = simd_register_bytes<P> / sizeof(T);
+  static_assert(width <= static_cast<std::size_t>(cordic_staggered_pad));
+  using V [[gnu::vector_size(simd_register_bytes<P>)]] = T;
+  V lane{};
+  for (std::size_t k = 0; k < width; ++k) lane[k] = static_cast<T>(k);
+  const auto count = static_cast<std::size_t>(n);
+  for (std::size_t j = 0; j < count; j += width) {
+    V vx, vy, vz, e, t, s;
+    std::memcpy(&vx, x + j, sizeof vx);
+    std::memcpy(&vy, y + j, sizeof vy);
+    std::memcpy(&vz, z + j, sizeof vz);
+    std::memcpy(&e, enable + j, sizeof e);
+    std::memcpy(&t, table + j, sizeof t);
+    std::memcpy(&s, shift + j, sizeof s);
+    // Enabled and below n: -1; the others keep their registers.
+    const V on = e & (lane < static_cast<T>(count - j));
+    V nx = vx, ny = vy, nz = vz;
+    micro_rotate<Vectoring>(nx, ny, nz, s, t);
+    vx ^= (nx ^ vx) & on;
+    vy ^= (ny ^ vy) & on;
+    vz ^= (nz ^ vz) & on;
+    std::memcpy(x + j, &vx, sizeof vx);
+    std::memcpy(y + j, &vy, sizeof vy);
+    std::memcpy(z + j, &vz, sizeof vz);
+  }
 }
 
 }  // namespace magfx::fixed::detail

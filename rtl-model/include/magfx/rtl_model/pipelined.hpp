@@ -9,10 +9,13 @@
 #include <vector>
 
 #include "magfx/fixed/heading_pipeline.hpp"
+#include "magfx/fixed/simd_path.hpp"
 #include "magfx/rtl_model/clocked.hpp"
 #include "magfx/rtl_model/resources.hpp"
 
 namespace magfx::rtl_model {
+
+enum class lane_reg : std::uint8_t;  // the CORDIC registers kept as lanes (pipelined_detail.hpp)
 
 /// One pipeline stage: its register name prefix and the operations that load it.
 struct stage_info {
@@ -74,14 +77,22 @@ class pipelined_model {
 
   struct op;     // one operation of one stage (pipelined.cpp)
   struct token;  // the registers a sample occupies as it travels (pipelined.cpp)
+  struct iteration_run;
+  struct unit_lanes;
   struct reg_ref;
 
  private:
-  void exec(const op& o, token& t) const;
-  void exec_calibration_attitude(const op& o, token& t) const;
-  void exec_tilt(const op& o, token& t) const;
-  void exec_heading_deviation(const op& o, token& t) const;
-  void exec_iterations(const op& o);
+  void exec(const op& o, token& t, std::size_t lane);
+  void exec_calibration_attitude(const op& o, token& t, std::size_t lane);
+  void exec_tilt(const op& o, token& t, std::size_t lane);
+  void exec_heading_deviation(const op& o, token& t, std::size_t lane);
+  void iterate_runs();
+  template <fixed::simd_path P>
+  void iterate_run(const iteration_run& r, std::size_t lane, std::size_t from, std::size_t n);
+  [[nodiscard]] std::int64_t* lanes(lane_reg r) noexcept {
+    return lanes_.data() + static_cast<std::size_t>(r) * lane_stride_;
+  }
+  [[nodiscard]] unit_lanes at(lane_reg x, std::size_t lane) noexcept;
   void build_plan();
   void capture();
   void build_schedule();
@@ -89,8 +100,12 @@ class pipelined_model {
 
   fixed::heading_pipeline pl_;
   std::vector<op> ops_;
-  std::vector<op> plan_;      // ops_ with each unit's consecutive micro-rotations as one entry
-  std::vector<token> slots_;  // ring: the sample in stage s is slots_[(head_ - s) & mask_]
+  std::vector<op> plan_;             // ops_ but the micro-rotations, which runs_ holds
+  std::vector<iteration_run> runs_;  // each unit's consecutive micro-rotations, one entry
+  std::vector<token> slots_;         // ring: the sample in stage s is slots_[(head_ - s) & mask_]
+  std::vector<std::int64_t> lanes_;  // the CORDIC x, y, z of slot i at lane mask_ - i
+  std::size_t lane_stride_ = 0;      // elements per lane register (slots plus padding)
+  fixed::simd_path path_;            // the micro-rotations' instruction set (at construction)
   std::size_t mask_ = 0, head_ = 0;
   int last_ = 0;
   std::uint64_t cycle_ = 0;
