@@ -15,6 +15,9 @@ using pdetail::op_name;
 pipelined_model::pipelined_model(const pipeline_spec& spec, const pipeline_constants& constants)
     : pl_(spec, constants), path_(active_simd_path()) {
   coef_ = detail::matrix_operands(spec, constants);
+  // The start vector's x of each sin/cos unit: start_sincos(0) leaves it unrotated.
+  sincos_x0_[0] = pl_.tilt_sincos_unit().start_sincos(0).x;
+  if (pl_.deviation_unit() != nullptr) sincos_x0_[1] = pl_.deviation_unit()->start_sincos(0).x;
   build_schedule();
   build_plan();
   std::size_t cap = 1;
@@ -126,8 +129,8 @@ void pipelined_model::build_plan() {
   }
   runs_.clear();
   for (const op& o : merged) {
-    auto add = [&](lane_reg x, bool vectoring, std::span<const std::int64_t> table) {
-      iteration_run r{x, vectoring, o.stage, o.count, {}, {}};
+    auto add = [&](lane_reg x, bool pair, bool vectoring, std::span<const std::int64_t> table) {
+      iteration_run r{x, pair, vectoring, o.stage, o.count, {}, {}};
       const auto padded = static_cast<std::size_t>(o.count + fixed::detail::cordic_staggered_pad);
       r.table.assign(padded, 0);
       r.shift.assign(padded, 0);
@@ -139,21 +142,20 @@ void pipelined_model::build_plan() {
     };
     switch (o.kind) {
       case pk::att_iter:
-        add(lane_reg::att_x, true,
+        add(lane_reg::att_x, false, true,
             (o.unit == 0 ? pl_.attitude_pitch_unit() : pl_.attitude_roll_unit())->angle_table());
         break;
       case pk::rot_iter_ab: {
         const cordic_rotate& u = o.unit == 0 ? pl_.tilt_sincos_unit() : *pl_.deviation_unit();
-        add(lane_reg::ra_x, false, u.angle_table());
-        add(lane_reg::rb_x, false, u.angle_table());
+        add(lane_reg::ra_x, true, false, u.angle_table());
         break;
       }
       case pk::rot_iter_a:
-        add(lane_reg::ra_x, false,
+        add(lane_reg::ra_x, false, false,
             (o.unit == 1 ? pl_.tilt_pitch_unit() : pl_.tilt_roll_unit())->angle_table());
         break;
       default:  // pk::hd_iter
-        add(lane_reg::hd_x, true, pl_.heading_unit().angle_table());
+        add(lane_reg::hd_x, false, true, pl_.heading_unit().angle_table());
         break;
     }
   }
@@ -227,16 +229,19 @@ void pipelined_model::iterate_runs() {
 template <simd_path P>
 void pipelined_model::iterate_run(const iteration_run& r, std::size_t lane, std::size_t from,
                                   std::size_t n) {
-  std::int64_t* x = lanes(r.x) + lane;
+  namespace fd = fixed::detail;
+  std::int64_t* a = lanes(r.x) + lane;
   const std::int64_t* enable = lanes(lane_reg::enable) + lane;
   const std::int64_t* table = r.table.data() + from;
   const std::int64_t* shift = r.shift.data() + from;
-  if (r.vectoring)
-    fixed::detail::cordic_iterate_staggered<true, P>(x, x + lane_stride_, x + 2 * lane_stride_,
-                                                     enable, table, shift, static_cast<int>(n));
+  const auto m = static_cast<int>(n);
+  if (r.pair)  // a sin/cos pair: rotation, lanes a and b
+    fd::cordic_iterate_staggered<false, P, 2>({a, lanes(lane_reg::rb_x) + lane}, lane_stride_,
+                                              enable, table, shift, m);
+  else if (r.vectoring)
+    fd::cordic_iterate_staggered<true, P, 1>({a}, lane_stride_, enable, table, shift, m);
   else
-    fixed::detail::cordic_iterate_staggered<false, P>(x, x + lane_stride_, x + 2 * lane_stride_,
-                                                      enable, table, shift, static_cast<int>(n));
+    fd::cordic_iterate_staggered<false, P, 1>({a}, lane_stride_, enable, table, shift, m);
 }
 
 // Centre, matrix product and sum; the accelerometer attitude CORDICs.
@@ -305,8 +310,11 @@ void pipelined_model::exec_tilt(const op& o, token& t, std::size_t lane) {
   const pipeline_spec& s = pl_.spec();
   switch (o.kind) {
     case pk::sc_start:
-      at(lane_reg::ra_x, lane).store(pl_.tilt_sincos_unit().start_sincos(t.st.pitch));
-      at(lane_reg::rb_x, lane).store(pl_.tilt_sincos_unit().start_sincos(t.st.roll));
+      // start_sincos(angle) is pre_rotate of the unit's constant start vector, taken once.
+      at(lane_reg::ra_x, lane)
+          .store(pl_.tilt_sincos_unit().pre_rotate(sincos_x0_[0], 0, t.st.pitch));
+      at(lane_reg::rb_x, lane)
+          .store(pl_.tilt_sincos_unit().pre_rotate(sincos_x0_[0], 0, t.st.roll));
       return;
     case pk::sc_finish: {
       const cordic_vec2 p =
@@ -361,9 +369,11 @@ void pipelined_model::exec_heading_deviation(const op& o, token& t, std::size_t 
       if (!s.deviation) pl_.correct(t.st);  // heading = magnetic heading (wiring)
       return;
     case pk::dev_start:
-      at(lane_reg::ra_x, lane).store(pl_.deviation_unit()->start_sincos(t.st.magnetic_heading));
+      at(lane_reg::ra_x, lane)
+          .store(pl_.deviation_unit()->pre_rotate(sincos_x0_[1], 0, t.st.magnetic_heading));
       at(lane_reg::rb_x, lane)
-          .store(pl_.deviation_unit()->start_sincos(
+          .store(pl_.deviation_unit()->pre_rotate(
+              sincos_x0_[1], 0,
               wrap_angle(static_cast<std::int64_t>(t.st.magnetic_heading << 1), s.heading_bits)));
       return;
     case pk::dev_finish:

@@ -219,6 +219,7 @@ struct pipelined_model::token {
 /// padded with cordic_staggered_pad zeros.
 struct pipelined_model::iteration_run {
   lane_reg x;  // the unit's x lane (y, z follow)
+  bool pair;   // and the same micro-rotations on the b lanes (x = ra_x: rb_x)
   bool vectoring;
   int stage, count;
   std::vector<std::int64_t> table, shift;

@@ -5,6 +5,7 @@
 // width follows the instruction set of the calling path (simd_path.hpp).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -99,25 +100,31 @@ template <bool Vectoring, simd_path P, class T>
 inline constexpr int cordic_staggered_pad = 8;
 
 /// Micro-rotations at staggered iterations, as the stages of an unrolled (pipelined) CORDIC hold
-/// them: lane k < n of x, y, z takes micro-rotation shift[k] with table entry table[k] if
-/// enable[k] is -1 and keeps its registers if it is 0 (a stage without clock enable). The same
-/// micro_rotate as the batch lanes, so every lane equals the unit's scalar iterate(). Lanes n ..
-/// n + cordic_staggered_pad - 1 of every array are read and written back unchanged (shift them
-/// by a count in 0..63). (T is a parameter only because GCC drops vector_size from an alias of
-/// a non-dependent type.)
-template <bool Vectoring, simd_path P, class T = std::int64_t>
-[[gnu::always_inline]] inline void cordic_iterate_staggered(T* x, T* y, T* z, const T* enable,
+/// them: lane k < n takes micro-rotation shift[k] with table entry table[k] if enable[k] is -1
+/// and keeps its registers if it is 0 (a stage without clock enable). Units register sets share
+/// the lanes' enable, shifts and table (the two lanes of a sin/cos pair); set u's x, y, z start at
+/// xyz[u], xyz[u] + stride and xyz[u] + 2 stride. The same micro_rotate as the batch lanes, so
+/// every lane equals the unit's scalar iterate(). Lanes n .. n + cordic_staggered_pad - 1 of
+/// every array are read and written back unchanged (shift them by a count in 0..63). (T is a
+/// parameter only because GCC drops vector_size from an alias of a non-dependent type.)
+template <bool Vectoring, simd_path P, std::size_t Units, class T = std::int64_t>
+[[gnu::always_inline]] inline void cordic_iterate_staggered(const std::array<T*, Units>& xyz,
+                                                            std::size_t stride, const T* enable,
                                                             const T* table, const T* shift,
                                                             int n) noexcept {
   static_assert(std::is_same_v<T, std::int64_t>);
+  const auto count = static_cast<std::size_t>(n);
   if constexpr (P == simd_path::sse2) {  // no SSE2 variable or 64-bit arithmetic shift: scalars
-    for (int k = 0; k < n; ++k) {
+    for (std::size_t k = 0; k < count; ++k) {
       if (enable[k] == 0) continue;
-      T vx = x[k], vy = y[k], vz = z[k];
-      micro_rotate<Vectoring>(vx, vy, vz, shift[k], table[k]);
-      x[k] = vx;
-      y[k] = vy;
-      z[k] = vz;
+      for (T* const r : xyz) {
+        T* const x = r + k;
+        T vx = x[0], vy = x[stride], vz = x[2 * stride];
+        micro_rotate<Vectoring>(vx, vy, vz, shift[k], table[k]);
+        x[0] = vx;
+        x[stride] = vy;
+        x[2 * stride] = vz;
+      }
     }
     return;
   }
@@ -126,25 +133,28 @@ template <bool Vectoring, simd_path P, class T = std::int64_t>
   using V [[gnu::vector_size(simd_register_bytes<P>)]] = T;
   V lane{};
   for (std::size_t k = 0; k < width; ++k) lane[k] = static_cast<T>(k);
-  const auto count = static_cast<std::size_t>(n);
   for (std::size_t j = 0; j < count; j += width) {
-    V vx, vy, vz, e, t, s;
-    std::memcpy(&vx, x + j, sizeof vx);
-    std::memcpy(&vy, y + j, sizeof vy);
-    std::memcpy(&vz, z + j, sizeof vz);
+    V e, t, s;
     std::memcpy(&e, enable + j, sizeof e);
     std::memcpy(&t, table + j, sizeof t);
     std::memcpy(&s, shift + j, sizeof s);
     // Enabled and below n: -1; the others keep their registers.
     const V on = e & (lane < static_cast<T>(count - j));
-    V nx = vx, ny = vy, nz = vz;
-    micro_rotate<Vectoring>(nx, ny, nz, s, t);
-    vx ^= (nx ^ vx) & on;
-    vy ^= (ny ^ vy) & on;
-    vz ^= (nz ^ vz) & on;
-    std::memcpy(x + j, &vx, sizeof vx);
-    std::memcpy(y + j, &vy, sizeof vy);
-    std::memcpy(z + j, &vz, sizeof vz);
+    for (T* const r : xyz) {
+      T* const x = r + j;
+      V vx, vy, vz;
+      std::memcpy(&vx, x, sizeof vx);
+      std::memcpy(&vy, x + stride, sizeof vy);
+      std::memcpy(&vz, x + 2 * stride, sizeof vz);
+      V nx = vx, ny = vy, nz = vz;
+      micro_rotate<Vectoring>(nx, ny, nz, s, t);
+      vx = on ? nx : vx;
+      vy = on ? ny : vy;
+      vz = on ? nz : vz;
+      std::memcpy(x, &vx, sizeof vx);
+      std::memcpy(x + stride, &vy, sizeof vy);
+      std::memcpy(x + 2 * stride, &vz, sizeof vz);
+    }
   }
 }
 

@@ -118,6 +118,7 @@ class pipelined_model {
   std::vector<std::uint64_t> values_;
   probe* probe_ = nullptr;
   std::array<std::array<std::int64_t, 6>, 3> coef_{};  // matrix row j, operand k (dual: 6)
+  std::array<std::int64_t, 2> sincos_x0_{};  // start_sincos's x: tilt sin/cos, deviation units
 };
 
 }  // namespace magfx::rtl_model
