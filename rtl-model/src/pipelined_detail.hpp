@@ -184,24 +184,9 @@ struct pipelined_model::op {
 /// The CORDIC working registers x, y, z of the rotation lanes a and b and of the attitude and
 /// heading vectoring units, kept out of the token as lanes (one array per register, one element
 /// per ring slot) so that a unit's micro-rotations run as vector lanes
-/// (cordic_iterate_staggered); `enable` holds each slot's valid bit as -1 / 0. x, y, z of a unit
-/// are consecutive.
-enum class lane_reg : std::uint8_t {
-  att_x,
-  att_y,
-  att_z,
-  ra_x,
-  ra_y,
-  ra_z,
-  rb_x,
-  rb_y,
-  rb_z,
-  hd_x,
-  hd_y,
-  hd_z,
-  enable,
-  count_
-};
+/// (cordic_iterate_staggered): each unit's x, followed by its y and z; `enable` holds each slot's
+/// valid bit as -1 / 0.
+enum class lane_reg : std::uint8_t { att_x = 0, ra_x = 3, rb_x = 6, hd_x = 9, enable = 12, count_ };
 
 // The valid bit first; the CORDIC x, y, z are lanes of the model (lane_reg).
 struct pipelined_model::token {
@@ -259,12 +244,13 @@ struct pipelined_model::reg_ref {
 namespace pdetail {
 const char* op_name(pk k);
 io op_io(const pipelined_model::op& o, const heading_pipeline& pl);
-/// One slot's lanes: lane_reg r of it is base[r * stride].
+/// One slot's lanes: register r of it is base[r * stride].
 struct lane_view {
   const std::int64_t* base;
   std::size_t stride;
-  [[nodiscard]] std::int64_t at(lane_reg r) const {
-    return base[static_cast<std::size_t>(r) * stride];
+  /// Register k (0 x, 1 y, 2 z) of the unit whose x is r.
+  [[nodiscard]] std::int64_t at(lane_reg r, int k) const {
+    return base[(static_cast<std::size_t>(r) + static_cast<std::size_t>(k)) * stride];
   }
 };
 i128 read_signal(const pipelined_model::token& t, lane_view lanes, grp g, int i);

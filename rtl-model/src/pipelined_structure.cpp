@@ -318,27 +318,27 @@ namespace {
 i128 read_cordic_register(const pipelined_model::token& t, lane_view l, grp g) {
   switch (g) {
     case grp::att_x:
-      return l.at(lane_reg::att_x);
+      return l.at(lane_reg::att_x, 0);
     case grp::att_y:
-      return l.at(lane_reg::att_y);
+      return l.at(lane_reg::att_x, 1);
     case grp::att_z:
-      return l.at(lane_reg::att_z);
+      return l.at(lane_reg::att_x, 2);
     case grp::att_flags:
       return static_cast<i128>(flags_of(t.att));
     case grp::att_mag:
       return t.att_mag;
     case grp::ra_x:
-      return l.at(lane_reg::ra_x);
+      return l.at(lane_reg::ra_x, 0);
     case grp::ra_y:
-      return l.at(lane_reg::ra_y);
+      return l.at(lane_reg::ra_x, 1);
     case grp::ra_z:
-      return l.at(lane_reg::ra_z);
+      return l.at(lane_reg::ra_x, 2);
     case grp::rb_x:
-      return l.at(lane_reg::rb_x);
+      return l.at(lane_reg::rb_x, 0);
     case grp::rb_y:
-      return l.at(lane_reg::rb_y);
+      return l.at(lane_reg::rb_x, 1);
     case grp::rb_z:
-      return l.at(lane_reg::rb_z);
+      return l.at(lane_reg::rb_x, 2);
     case grp::r1_x:
       return t.r1.x;
     case grp::r1_y:
@@ -346,11 +346,11 @@ i128 read_cordic_register(const pipelined_model::token& t, lane_view l, grp g) {
     case grp::r2_x:
       return t.r2.x;
     case grp::hd_x:
-      return l.at(lane_reg::hd_x);
+      return l.at(lane_reg::hd_x, 0);
     case grp::hd_y:
-      return l.at(lane_reg::hd_y);
+      return l.at(lane_reg::hd_x, 1);
     case grp::hd_z:
-      return l.at(lane_reg::hd_z);
+      return l.at(lane_reg::hd_x, 2);
     case grp::hd_flags:
       return static_cast<i128>(flags_of(t.hd));
     case grp::t1_x:
