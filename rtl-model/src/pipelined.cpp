@@ -131,12 +131,14 @@ void pipelined_model::build_plan() {
   for (const op& o : merged) {
     auto add = [&](lane_reg x, bool pair, bool vectoring, std::span<const std::int64_t> table) {
       iteration_run r{x, pair, vectoring, o.stage, o.count, {}, {}};
-      const auto padded = static_cast<std::size_t>(o.count + fixed::detail::cordic_staggered_pad);
-      r.table.assign(padded, 0);
-      r.shift.assign(padded, 0);
-      for (int k = 0; k < o.count; ++k) {
-        r.table[static_cast<std::size_t>(k)] = table[static_cast<std::size_t>(o.iter + k)];
-        r.shift[static_cast<std::size_t>(k)] = o.iter + k;
+      const auto count = static_cast<std::size_t>(o.count);
+      const auto iter = static_cast<std::size_t>(o.iter);
+      const auto pad = static_cast<std::size_t>(fixed::detail::cordic_staggered_pad);
+      r.table.assign(count + pad, 0);
+      r.shift.assign(count + pad, 0);
+      for (std::size_t k = 0; k < count; ++k) {
+        r.table[k] = table[iter + k];
+        r.shift[k] = static_cast<std::int64_t>(iter + k);
       }
       runs_.push_back(std::move(r));
     };
