@@ -28,6 +28,10 @@
 
 namespace magfx::fixed {
 
+namespace detail {
+struct lanes_block;  // heading_pipeline_lanes.hpp
+}  // namespace detail
+
 /// The per-unit constants of a pipeline, already quantised to the spec's formats.
 struct pipeline_constants {
   struct sensor_constants {
@@ -207,6 +211,25 @@ class heading_pipeline {
   void tilt_block(pipeline_stages* out, std::size_t n) const;
   void heading_block(pipeline_stages* out, std::size_t n) const;
   void correct_block(pipeline_stages* out, std::size_t n) const;
+  // run_batch's lanes path (heading_pipeline_lanes.hpp): whole blocks in int64 vectors of path P.
+  [[nodiscard]] bool takes_lanes_path() const noexcept;
+  template <class Write>
+  void lanes_run(std::span<const pipeline_input> in, Write write) const;
+  template <simd_path P>
+  void lanes_run_block(const pipeline_input* in, std::size_t n, detail::lanes_block& b) const;
+  void lanes_inputs(const pipeline_input* in, std::size_t n, detail::lanes_block& b) const;
+  template <simd_path P>
+  void lanes_calibrate(detail::lanes_block& b) const noexcept;
+  template <simd_path P>
+  void lanes_tilt(detail::lanes_block& b) const noexcept;
+  template <simd_path P>
+  void lanes_heading(detail::lanes_block& b) const noexcept;
+  template <simd_path P>
+  void lanes_heading_finish(detail::lanes_block& b) const noexcept;
+  template <simd_path P>
+  void lanes_correct(detail::lanes_block& b) const;
+  static void lanes_write(const detail::lanes_block& b, std::size_t k,
+                          pipeline_stages& st) noexcept;
   /// st = {} as a copy of a zero constant: GCC turns the value-initialisation of this 192-byte
   /// struct into `rep stos`, which cost a tenth of the whole pipeline; the copy is plain stores.
   static void clear(pipeline_stages& st) noexcept {
@@ -226,3 +249,4 @@ class heading_pipeline {
 
 #include "magfx/fixed/heading_pipeline_batch.hpp"
 #include "magfx/fixed/heading_pipeline_impl.hpp"
+#include "magfx/fixed/heading_pipeline_lanes.hpp"

@@ -27,31 +27,14 @@ namespace detail {
 /// Samples per block of run_batch: the block's stage arrays stay in L1.
 inline constexpr std::size_t pipeline_batch_block = 64;
 
-/// The micro-rotations on states s[0..m) in T lanes of path P (m <= cordic_lanes<P, T>; the tail
-/// lanes run on zeros).
-template <simd_path P, class T>
-inline void atan2_iterate_chunk(cordic_atan2_state* s, std::size_t m, const T* table,
-                                int n) noexcept {
-  constexpr auto lanes = static_cast<std::size_t>(cordic_lanes<P, T>);
-  T bx[lanes] = {}, by[lanes] = {}, bz[lanes] = {};
-  for (std::size_t k = 0; k < m; ++k) {
-    bx[k] = static_cast<T>(s[k].x);
-    by[k] = static_cast<T>(s[k].y);
-    bz[k] = static_cast<T>(s[k].z);
-  }
-  cordic_iterate_lanes<true, P>(bx, by, bz, table, n);
-  for (std::size_t k = 0; k < m; ++k) {
-    s[k].x = bx[k];
-    s[k].y = by[k];
-    s[k].z = bz[k];
-  }
-}
-
-/// The micro-rotations of unit u on states st[0..count) in place (pre_rotate before, finish
-/// after, both scalar), on active_simd_path(). int32 lanes when a chunk's x registers are
-/// <= 2^28 (then |x|, |y| < 2.33 * 2^28 throughout, as cordic_atan2::batch_uses_int32 argues)
-/// and the accumulator has <= 30 bits, else int64 (validate() bounds every register by 2^62).
-inline void atan2_iterate_states(const cordic_atan2& u, cordic_atan2_state* st, std::size_t count) {
+/// The micro-rotations of unit u on registers x, y, z [0..count) in place (after pre_rotate,
+/// before finish), in lanes of path P: int32 lanes for a chunk whose x registers are <= 2^28
+/// (then |x|, |y| < 2.33 * 2^28 throughout, as cordic_atan2::batch_uses_int32 argues) when the
+/// accumulator has <= 30 bits, else int64 (validate() bounds every register by 2^62). A short
+/// last chunk runs its tail lanes on zeros.
+template <simd_path P>
+inline void atan2_iterate_lanes(const cordic_atan2& u, std::int64_t* x, std::int64_t* y,
+                                std::int64_t* z, std::size_t count) noexcept {
   const int n = u.config().iterations;
   const auto tab = u.angle_table();
   std::int32_t t32[48] = {};
@@ -61,22 +44,32 @@ inline void atan2_iterate_states(const cordic_atan2& u, cordic_atan2_state* st, 
     t64[i] = tab[static_cast<std::size_t>(i)];
     if (acc32) t32[i] = static_cast<std::int32_t>(t64[i]);
   }
-  with_simd_path([&]<simd_path P>() {
-    constexpr auto wide = static_cast<std::size_t>(cordic_lanes<P, std::int32_t>);
-    constexpr auto narrow = static_cast<std::size_t>(cordic_lanes<P, std::int64_t>);
-    for (std::size_t base = 0; base < count; base += wide) {
-      const std::size_t m = std::min(wide, count - base);
-      cordic_atan2_state* s = st + base;
-      std::int64_t xmax = 0;
-      for (std::size_t k = 0; k < m; ++k) xmax = std::max(xmax, s[k].x);  // x >= 0 after pre_rotate
-      if (acc32 && xmax <= (std::int64_t{1} << 28)) {
-        atan2_iterate_chunk<P>(s, m, t32, n);
-        continue;
-      }
-      for (std::size_t j = 0; j < m; j += narrow)
-        atan2_iterate_chunk<P>(s + j, std::min(narrow, m - j), t64, n);
+  const auto chunk = [&]<class T>(const T* table, std::size_t base, std::size_t m) {
+    constexpr auto lanes = static_cast<std::size_t>(cordic_lanes<P, T>);
+    T bx[lanes] = {}, by[lanes] = {}, bz[lanes] = {};
+    for (std::size_t k = 0; k < m; ++k) {
+      bx[k] = static_cast<T>(x[base + k]);
+      by[k] = static_cast<T>(y[base + k]);
+      bz[k] = static_cast<T>(z[base + k]);
     }
-  });
+    cordic_iterate_lanes<true, P>(bx, by, bz, table, n);
+    for (std::size_t k = 0; k < m; ++k) {
+      x[base + k] = bx[k];
+      y[base + k] = by[k];
+      z[base + k] = bz[k];
+    }
+  };
+  constexpr auto wide = static_cast<std::size_t>(cordic_lanes<P, std::int32_t>);
+  constexpr auto narrow = static_cast<std::size_t>(cordic_lanes<P, std::int64_t>);
+  for (std::size_t base = 0; base < count; base += wide) {
+    const std::size_t m = std::min(wide, count - base);
+    const std::int64_t xmax = *std::max_element(x + base, x + base + m);  // x >= 0 here
+    if (acc32 && xmax <= (std::int64_t{1} << 28)) {
+      chunk(t32, base, m);
+      continue;
+    }
+    for (std::size_t j = 0; j < m; j += narrow) chunk(t64, base + j, std::min(narrow, m - j));
+  }
 }
 
 /// (c[k], s[k]) = (cos, sin) of a[k] for k < a.size(): table lookups in one tight loop (their
@@ -178,10 +171,22 @@ inline void heading_pipeline::heading_block(pipeline_stages* out, std::size_t n)
   // pre_rotate and finish scalar, the micro-rotations in lanes: finish() gives the magnitude
   // that status bit 4 compares, which the angle-only cordic_atan2::batch() does not.
   std::array<cordic_atan2_state, B> hs;
-  for (std::size_t k = 0; k < n; ++k)
+  std::array<std::int64_t, B> x, y, z;
+  for (std::size_t k = 0; k < n; ++k) {
     hs[k] = heading_atan2_.pre_rotate(out[k].level_y, out[k].level_x);
-  detail::atan2_iterate_states(heading_atan2_, hs.data(), n);
-  for (std::size_t k = 0; k < n; ++k) heading_result(out[k], heading_atan2_.finish(hs[k]));
+    x[k] = hs[k].x;
+    y[k] = hs[k].y;
+    z[k] = hs[k].z;
+  }
+  with_simd_path([&]<simd_path P>() {
+    detail::atan2_iterate_lanes<P>(heading_atan2_, x.data(), y.data(), z.data(), n);
+  });
+  for (std::size_t k = 0; k < n; ++k) {
+    hs[k].x = x[k];
+    hs[k].y = y[k];
+    hs[k].z = z[k];
+    heading_result(out[k], heading_atan2_.finish(hs[k]));
+  }
 }
 
 inline void heading_pipeline::correct_block(pipeline_stages* out, std::size_t n) const {
@@ -213,30 +218,6 @@ inline void heading_pipeline::run_block(const pipeline_input* in, pipeline_stage
   tilt_block(out, n);
   heading_block(out, n);
   correct_block(out, n);
-}
-
-inline void heading_pipeline::run_batch(std::span<const pipeline_input> in,
-                                        std::span<pipeline_stages> out) const {
-  if (in.size() != out.size())
-    throw std::invalid_argument("heading_pipeline::run_batch: " + std::to_string(in.size()) +
-                                " inputs but " + std::to_string(out.size()) + " outputs");
-  constexpr std::size_t B = detail::pipeline_batch_block;
-  for (std::size_t base = 0; base < in.size(); base += B)
-    run_block(in.data() + base, out.data() + base, std::min(B, in.size() - base));
-}
-
-inline void heading_pipeline::run_batch(std::span<const pipeline_input> in,
-                                        std::span<std::uint64_t> heading) const {
-  if (in.size() != heading.size())
-    throw std::invalid_argument("heading_pipeline::run_batch: " + std::to_string(in.size()) +
-                                " inputs but " + std::to_string(heading.size()) + " headings");
-  constexpr std::size_t B = detail::pipeline_batch_block;
-  std::array<pipeline_stages, B> st;
-  for (std::size_t base = 0; base < in.size(); base += B) {
-    const std::size_t n = std::min(B, in.size() - base);
-    run_block(in.data() + base, st.data(), n);
-    for (std::size_t k = 0; k < n; ++k) heading[base + k] = st[k].heading;
-  }
 }
 
 }  // namespace magfx::fixed
