@@ -63,7 +63,8 @@ inline void atan2_iterate_lanes(const cordic_atan2& u, std::int64_t* x, std::int
   constexpr auto narrow = static_cast<std::size_t>(cordic_lanes<P, std::int64_t>);
   for (std::size_t base = 0; base < count; base += wide) {
     const std::size_t m = std::min(wide, count - base);
-    const std::int64_t xmax = *std::max_element(x + base, x + base + m);  // x >= 0 here
+    std::int64_t xmax = 0;  // x >= 0 here; a plain loop, which GCC vectorises
+    for (std::size_t k = 0; k < m; ++k) xmax = std::max(xmax, x[base + k]);
     if (acc32 && xmax <= (std::int64_t{1} << 28)) {
       chunk(t32, base, m);
       continue;

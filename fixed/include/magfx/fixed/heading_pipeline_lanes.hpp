@@ -52,10 +52,9 @@ struct alignas(64) lanes_block {
   column<std::int64_t> octant{};       ///< pre_rotate's flags: bits 0..4 as lanes_octant
 };
 
-/// The bits of lanes_block::octant: cordic_atan2_state's flags of one lane.
+/// The bit numbers of lanes_block::octant: cordic_atan2_state's flags of one lane.
 namespace octant {
-inline constexpr std::int64_t swapped = 1, x_negative = 2, y_negative = 4, on_axis = 8,
-                              diagonal = 16;
+inline constexpr int swapped = 0, x_negative = 1, y_negative = 2, on_axis = 3, diagonal = 4;
 }  // namespace octant
 
 }  // namespace detail
@@ -101,7 +100,10 @@ inline void heading_pipeline::lanes_calibrate(detail::lanes_block& b) const noex
       for (std::size_t i = 0; i < 3; ++i) {  // centre: d = mag 2^offset.frac - offset
         S& v = d[sn][i];
         L::load(v, &b.centred[sn][i][j]);
-        rail |= (v == -lim) | (v == lim - 1);
+        S not_min, not_max;
+        L::not_equal(not_min, v, S{} - lim);
+        L::not_equal(not_max, v, S{} + (lim - 1));
+        rail |= ~(not_min & not_max);
         L::shift_left(v, spec_.offset.frac);
         v -= k_.sensor[sn].offset[i];
         L::store(&b.centred[sn][i][j], v);
@@ -171,10 +173,14 @@ inline void heading_pipeline::lanes_heading(detail::lanes_block& b) const noexce
     L::load(y, &b.level_y[j]);
     const S sx = x >> 63, sy = y >> 63;
     const S ax = (x ^ sx) - sx, ay = (y ^ sy) - sy;
-    const S swap = ay > ax;
+    S swap, nonzero, unequal;
+    L::less(swap, ax, ay);
     S hi = (swap & ay) | (~swap & ax), lo = (swap & ax) | (~swap & ay);
-    const S flags = (swap & oct::swapped) | (sx & oct::x_negative) | (sy & oct::y_negative) |
-                    ((lo == 0) & oct::on_axis) | ((lo == hi) & (lo != 0) & oct::diagonal);
+    L::not_equal(nonzero, lo, S{});
+    L::not_equal(unequal, lo, hi);
+    const S flags = (swap & (1 << oct::swapped)) | (sx & (1 << oct::x_negative)) |
+                    (sy & (1 << oct::y_negative)) | (~nonzero & (1 << oct::on_axis)) |
+                    (~unequal & nonzero & (1 << oct::diagonal));
     L::store(&b.octant[j], flags);
     L::shift_left(hi, g);
     L::shift_left(lo, g);
@@ -202,14 +208,18 @@ inline void heading_pipeline::lanes_heading_finish(detail::lanes_block& b) const
     L::load(o, &b.octant[j]);
     L::load(a, &b.z[j]);
     L::shift_right(a, angle);
-    a &= (o & (oct::on_axis | oct::diagonal)) == 0;  // exact first-octant angles 0 and 45 deg
-    a |= ((o & oct::diagonal) != 0) & eighth;
-    const S ms = (o & oct::swapped) != 0, mx = (o & oct::x_negative) != 0;
-    const S my = (o & oct::y_negative) != 0;
-    a = ((a ^ ms) - ms) + (ms & quarter);      // swapped: quarter - r
-    a = ((a ^ mx) - mx) + (mx & half);         // x < 0: half - a
-    a = (a ^ my) - my;                         // y < 0: -a
-    const S mh = (S{} - (a & wmask)) & wmask;  // CK = -atan2(My2, Mx2)
+    const auto flag = [&o](int bit, S& m) { m = S{} - ((o >> bit) & 1); };
+    S axis, diagonal, ms, mx, my, weak;
+    flag(oct::on_axis, axis);
+    flag(oct::diagonal, diagonal);
+    flag(oct::swapped, ms);
+    flag(oct::x_negative, mx);
+    flag(oct::y_negative, my);
+    a = (a & ~(axis | diagonal)) | (diagonal & eighth);  // exact first-octant 0 and 45 degrees
+    a = ((a ^ ms) - ms) + (ms & quarter);                // swapped: quarter - r
+    a = ((a ^ mx) - mx) + (mx & half);                   // x < 0: half - a
+    a = (a ^ my) - my;                                   // y < 0: -a
+    const S mh = (S{} - (a & wmask)) & wmask;            // CK = -atan2(My2, Mx2)
     L::store(&b.magnetic_heading[j], mh);
     S twice = mh;
     L::shift_left(twice, 1);
@@ -217,8 +227,8 @@ inline void heading_pipeline::lanes_heading_finish(detail::lanes_block& b) const
     L::load(mag, &b.x[j]);
     L::shift_right(mag, magnitude);
     L::load(st, &b.status[j]);
-    st |= (mag < elab_.status.min_horizontal_magnitude) &
-          status_mask(status_bit::weak_horizontal_field);
+    L::less(weak, mag, S{} + elab_.status.min_horizontal_magnitude);
+    st |= weak & status_mask(status_bit::weak_horizontal_field);
     L::store(&b.status[j], st);
   }
 }

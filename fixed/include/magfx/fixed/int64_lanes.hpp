@@ -67,10 +67,11 @@ struct int64_vectors<64> {
   using U [[gnu::vector_size(64)]] = std::uint64_t;
 };
 
-// Every function below takes its vectors by reference and returns none: a ymm/zmm vector passed
-// by value to a function compiled without AVX draws GCC's -Wpsabi warning (at the end of the
-// including file, out of reach of a diagnostic pragma), although with_simd_path's per-path
-// kernel inlines them all.
+// Two GCC constraints shape the functions below, which are compiled without the path's target and
+// inlined into with_simd_path's per-path kernel: a ymm/zmm vector passed by value draws -Wpsabi
+// (at the end of the including file, out of reach of a diagnostic pragma), so vectors go by
+// reference and nothing returns one; and GCC scalarises vector comparisons (==, <) written in such
+// code, so comparisons are arithmetic on sign bits (less, not_equal).
 /// int64 lanes of path P: one vector register of S (signed) or U (unsigned) 64-bit lanes, and
 /// the operations of run_batch's stages on them. Always inlined into with_simd_path's kernel.
 template <simd_path P>
@@ -95,6 +96,18 @@ struct int64_lanes {
     v = __builtin_bit_cast(S, __builtin_bit_cast(U, v) << n);
   }
 
+  /// m = all ones in the lanes where a < b (signed), else 0: the sign of a - b corrected for
+  /// overflow, (a & ~b) | (~(a ^ b) & (a - b)), in unsigned lanes.
+  [[gnu::always_inline]] static void less(S& m, const S& a, const S& b) noexcept {
+    const U x = __builtin_bit_cast(U, a), y = __builtin_bit_cast(U, b);
+    m = __builtin_bit_cast(S, (x & ~y) | (~(x ^ y) & (x - y))) >> 63;
+  }
+  /// m = all ones in the lanes where a != b, else 0: d | -d has its sign bit set iff d != 0.
+  [[gnu::always_inline]] static void not_equal(S& m, const S& a, const S& b) noexcept {
+    const U d = __builtin_bit_cast(U, a) - __builtin_bit_cast(U, b);
+    m = __builtin_bit_cast(S, d | (U{} - d)) >> 63;
+  }
+
   /// v = shift_right(v, t.shift, mode) per lane (t = lanes_shift::of(shift, mode)): q = floor, r
   /// the dropped bits, q + (r + bias) >> shift as shift_right_impl computes it.
   [[gnu::always_inline]] static void shift_right(S& v, const lanes_shift& t) noexcept {
@@ -115,9 +128,13 @@ struct int64_lanes {
       case overflow::wrap:
         v = __builtin_bit_cast(S, ((__builtin_bit_cast(U, v) & (2 * sign - 1U)) ^ sign) - sign);
         return;
-      case overflow::saturate_to_zero:
-        v &= ~((v < lo) | (v > hi));
+      case overflow::saturate_to_zero: {
+        S below, above;
+        less(below, v, S{} + lo);
+        less(above, S{} + hi, v);
+        v &= ~(below | above);
         return;
+      }
       case overflow::saturate_symmetric:
         return clamp(v, -hi, hi);
       case overflow::saturate:
@@ -133,14 +150,17 @@ struct int64_lanes {
     shift_right(v, t);
     const S before = v;
     fit(v, to.width, to.ovf);
-    clipped |= v != before;
+    S changed;
+    not_equal(changed, v, before);
+    clipped |= changed;
   }
 
  private:
   [[gnu::always_inline]] static void clamp(S& v, std::int64_t lo, std::int64_t hi) noexcept {
-    const S below = v < lo;
+    S below, above;
+    less(below, v, S{} + lo);
     v = (below & lo) | (~below & v);
-    const S above = v > hi;
+    less(above, S{} + hi, v);
     v = (above & hi) | (~above & v);
   }
 };
