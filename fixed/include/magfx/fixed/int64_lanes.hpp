@@ -1,5 +1,5 @@
-// requantize's arithmetic in int64 lanes: the rounding shift, the overflow fit and the products of
-// int32-wide operands over GCC vectors of one SIMD path's register width (simd_path.hpp), for
+// requantize's arithmetic in int64 lanes: the rounding shift, the overflow fit and the comparisons
+// behind them, over GCC vectors of one SIMD path's register width (simd_path.hpp), for
 // heading_pipeline::run_batch's lanes stages. Lane k equals the scalar shift_right,
 // fit_to_width64 and requantize_int64 of lane k bit for bit (tests/fixed/unit_int64_lanes.cpp
 // checks every rounding and overflow mode on every path).
