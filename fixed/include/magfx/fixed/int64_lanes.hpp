@@ -119,9 +119,9 @@ struct int64_lanes {
     v = q + __builtin_bit_cast(S, ((__builtin_bit_cast(U, v) & t.mask) + bias) >> t.shift);
   }
 
-  /// v = fit_to_width64(v, width, true, mode) per lane (the pipeline's formats are signed).
-  [[gnu::always_inline]] static void fit(S& v, int width, overflow mode) noexcept {
-    const int w = width < 1 ? 1 : (width > 63 ? 63 : width);
+  /// v = fit_to_width64(v, bits, true, mode) per lane (the pipeline's formats are signed).
+  [[gnu::always_inline]] static void fit(S& v, int bits, overflow mode) noexcept {
+    const int w = bits < 1 ? 1 : (bits > 63 ? 63 : bits);
     const std::uint64_t sign = std::uint64_t{1} << (w - 1);
     const auto hi = static_cast<std::int64_t>(sign - 1U), lo = -hi - 1;
     switch (mode) {
