@@ -63,15 +63,15 @@ class cordic_angle_estimate {
   }
 
   /// The exact first-octant angle atan(lo / hi) in output LSB (2^W per turn), for
-  /// 0 <= lo <= hi, hi > 0, both below 2^31; error bounded by fp_error_lsb().
+  /// 0 <= lo <= hi <= 2^31, hi > 0; error bounded by fp_error_lsb().
   [[nodiscard]] double exact_lsb(std::int64_t lo, std::int64_t hi) const noexcept {
     const reduced r = reduce(lo, hi);
     return r.u * series(r.u * r.u, short_series_) * scale_ + (r.upper ? eighth_ : 0.0);
   }
 
   /// The first-octant output angle of the CORDIC, R(z / 2^Ga) with R the final rounding, for
-  /// 0 <= lo <= hi < 2^31 (the octant fold's min and max of |x|, |y|); -1 when the exact angle lies
-  /// within the window of a rounding boundary (or the shortcut is off for this length).
+  /// 0 <= lo <= hi <= 2^31 (the octant fold's min and max of |x|, |y|); -1 when the exact angle
+  /// lies within the window of a rounding boundary (or the shortcut is off for this length).
   [[nodiscard]] std::int64_t rounded(std::int64_t lo, std::int64_t hi) const noexcept {
     // bit_width(hi | 1): no zero test; hi = 0 is (0, 0), whose u = 0 rounds like the CORDIC.
     const double win =
