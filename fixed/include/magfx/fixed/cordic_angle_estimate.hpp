@@ -41,7 +41,7 @@ class cordic_angle_estimate {
 
   /// `table` is the unit's angle table (cordic_angle_table of n entries at W + Ga bits).
   cordic_angle_estimate(const cordic_estimate_widths& w, std::span<const std::int64_t> table)
-      : scale_(std::ldexp(1.0, w.angle_bits) / (2.0 * std::numbers::pi)),
+      : scale_(lsb_per_radian(w)),
         eighth_(std::ldexp(1.0, w.angle_bits - 3)),
         nearest_(w.final_rounding != rounding::trunc_to_neg_inf &&
                  w.final_rounding != rounding::trunc_to_zero),
@@ -123,15 +123,19 @@ class cordic_angle_estimate {
   /// The remainder of `terms` terms of the series at |u| <= u_max (alternating, below its first
   /// omitted term u^(2 terms + 1) / (2 terms + 1)), output LSB.
   static double remainder_lsb(const cordic_estimate_widths& w, int terms) {
-    return std::pow(u_max, 2 * terms + 1) / (2 * terms + 1) * std::ldexp(1.0, w.angle_bits) /
-           (2.0 * std::numbers::pi);
+    return std::pow(u_max, 2 * terms + 1) / (2 * terms + 1) * lsb_per_radian(w);
+  }
+
+  /// 2^W / (2 pi): radians to output LSB.
+  static double lsb_per_radian(const cordic_estimate_widths& w) {
+    return std::ldexp(1.0, w.angle_bits) / (2.0 * std::numbers::pi);
   }
 
   /// Error of exact_lsb in output LSB: the series' remainder and the roundings of the division,
   /// the series (< 64 units of 2^-53 rad for |u| < 0.5) and the scaling (a few units of 2^-53 of
   /// a value below 2^(W-3), bounded by 2^-48 of it).
   static double fp_error_lsb(const cordic_estimate_widths& w) {
-    const double scale = std::ldexp(1.0, w.angle_bits) / (2.0 * std::numbers::pi);
+    const double scale = lsb_per_radian(w);
     return remainder_lsb(w, uses_short_series(w) ? short_series_terms : series_terms) +
            64.0 * std::ldexp(1.0, -53) * scale + std::ldexp(1.0, w.angle_bits - 3 - 48);
   }
@@ -152,7 +156,7 @@ class cordic_angle_estimate {
   /// +inf when the vector is too short for the bound.
   static double window_for(const cordic_estimate_widths& w, std::span<const std::int64_t> table,
                            int b) {
-    const double scale = std::ldexp(1.0, w.angle_bits) / (2.0 * std::numbers::pi);
+    const double scale = lsb_per_radian(w);
     const double r0 = std::ldexp(1.0, b - 1 + w.xy_guard_bits);  // |v_0| >= hi 2^G
     const double e = std::numbers::sqrt2;
     if (r0 - w.iterations <= 2.0 * e) return std::numeric_limits<double>::infinity();

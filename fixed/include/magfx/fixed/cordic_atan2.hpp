@@ -175,7 +175,7 @@ class cordic_atan2 {
 
   /// operator()(y, x).angle, mostly without the micro-rotations: the exact first-octant angle in
   /// double decides the rounded output whenever it lies farther from a rounding boundary than the
-  /// proven bound on the accumulator's error (cordic_angle_estimate.hpp; about 87 % of uniform
+  /// proven bound on the accumulator's error (cordic_angle_estimate.hpp; about 89 % of uniform
   /// 16-bit pairs); the others run every micro-rotation. Equal on every input (exhaustive at
   /// 16 bits).
   [[nodiscard]] std::uint64_t angle(std::int64_t y, std::int64_t x) const {
@@ -211,7 +211,6 @@ class cordic_atan2 {
     return s;
   }
 
-  /// angle()'s fallback, out of line so the shortcut stays small where it is inlined.
   /// angle()'s fallback, out of line (and from y, x again, so the shortcut keeps no state in
   /// memory for it) so the shortcut stays small where it is inlined.
   [[gnu::noinline]] std::uint64_t rotated_angle(std::int64_t y, std::int64_t x) const {
